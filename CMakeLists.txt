@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.16)
+project(hexafly VERSION 0.1.0 LANGUAGES CXX)
+
+# hexafly: a workbench for CNN-CPG hexapod locomotion (see README.md).
+# Targets and their one-way dependencies (a lower layer never links an upper one):
+#   hexcore  (core/)     neural controller, experiments' logic   -> Eigen, nlohmann_json only
+#   hexafly  (app/)      the program: headless experiments (GUI once widgets/ lands)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEXAFLY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEXAFLY_WERROR "Treat warnings as errors" OFF)
+option(HEXAFLY_BUILD_TESTS "Build the test suite" ON)
+option(HEXAFLY_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+
+# Warnings and floating-point discipline for every target of this project.
+# -ffp-contract=off: no fused multiply-add contraction, so the same source gives the same
+# trajectory regardless of what the optimiser decides (determinism, see docs/ARCHITECTURE.md).
+add_library(hexafly_options INTERFACE)
+target_compile_options(hexafly_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion -ffp-contract=off)
+if(HEXAFLY_WERROR)
+  target_compile_options(hexafly_options INTERFACE -Werror)
+endif()
+if(HEXAFLY_SANITIZE)
+  target_compile_options(hexafly_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(hexafly_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(HEXAFLY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEXAFLY_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

@@ -1,0 +1,17 @@
+# hexcore: the neural controller and the experiments' logic.
+# Depends on the C++ standard library, Eigen and nlohmann_json only: no Qt, no OSG, no ODE.
+add_library(hexcore STATIC
+  cnn/cell.cpp
+  cpg/legs.cpp
+  cpg/gait.cpp
+  cpg/command_network.cpp
+  cpg/primitives.cpp
+  cpg/leg_kinematics.cpp
+  cpg/phase_meter.cpp
+  cpg/cpg_controller.cpp
+  io/atomic_file.cpp
+  io/output_dir.cpp
+  experiments/cpg_experiment.cpp
+)
+target_include_directories(hexcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE hexafly_options)

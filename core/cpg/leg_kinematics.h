@@ -1,0 +1,31 @@
+// The leg kinematic model the primitives were designed on (SPEC §3.4, §4.2): a vertical leg
+// plane yawing about the coxa base, a coxa link at a fixed -60 deg elevation, femur and tibia
+// pitching in the plane, and a rigid tarsus bent +35 deg from the tibia. Lengths in mm.
+// Frame: thorax origin, x forward, y left, z up from the ground.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "cpg/legs.h"
+#include "cpg/primitives.h"
+
+namespace hexafly {
+
+struct LegGeometry {
+    double baseX = 0;          ///< mm, coxa base, forward of the thorax origin
+    double baseY = 0;          ///< mm, coxa base, to the left (mirrored for right legs)
+    double baseHeight = 0.55;  ///< mm, coxa base above the ground
+    double coxaLength = 0;     ///< mm
+    double femurLength = 0;    ///< mm (incl. trochanter)
+    double tibiaLength = 0;    ///< mm
+    double tarsusLength = 0;   ///< mm (tarsomeres 1-5)
+    double tarsusBendDeg = 35.0;
+};
+
+/// NeuroMechFly-proportioned geometry of SPEC §4.2 (left side).
+LegGeometry defaultLegGeometry(LegType type);
+
+/// Tarsus-tip position for the given leg-plane angles.
+Eigen::Vector3d footPosition(const LegGeometry& g, const LegAngles& a, bool leftSide);
+
+}  // namespace hexafly

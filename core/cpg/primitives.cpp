@@ -1,0 +1,49 @@
+#include "cpg/primitives.h"
+
+#include <algorithm>
+
+namespace hexafly {
+
+LegPrimitive defaultLegPrimitive(LegType type) {
+    LegPrimitive p;
+    switch (type) {
+    case LegType::Front:  // omega + 2 omega; stance line 0.9 mm
+        p.coxaYaw = {10.0, 43.32, 0, 0, 0};
+        p.femurElevation = {73.17, -11.10, 0, -11.47, 20.0};
+        p.kneeFlexion = {144.86, -15.16, 0, -15.22, 0};
+        break;
+    case LegType::Middle:  // 2 omega; stance line 1.3 mm
+        p.coxaYaw = {0.0, 34.70, 0, 0, 0};
+        p.femurElevation = {51.52, 0, 0, -6.80, 20.0};
+        p.kneeFlexion = {119.22, 0, 0, -10.66, 0};
+        break;
+    case LegType::Hind:  // omega only (phase-shifted by the yC2 terms); stance line 1.4 mm
+        p.coxaYaw = {-15.0, 30.33, 0, 0, 0};
+        p.femurElevation = {41.34, 12.45, 15.96, 0, 20.0};
+        p.kneeFlexion = {100.98, 19.31, 25.05, 0, 0};
+        break;
+    }
+    return p;
+}
+
+std::array<LegPrimitive, 3> defaultLegPrimitives() {
+    return {defaultLegPrimitive(LegType::Front), defaultLegPrimitive(LegType::Middle),
+            defaultLegPrimitive(LegType::Hind)};
+}
+
+namespace {
+double evalTerm(const PrimitiveTerm& t, const MotorSignals& s, double c1Sign) {
+    return t.offset + c1Sign * t.c1 * s.c1 + t.c2 * s.c2 + t.d1 * s.d1 + t.lift * std::max(0.0, -s.c2);
+}
+}  // namespace
+
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign) {
+    return {evalTerm(prim.coxaYaw, s, coxaGainSign), evalTerm(prim.femurElevation, s, 1.0),
+            evalTerm(prim.kneeFlexion, s, 1.0)};
+}
+
+JointCommand toJointCommand(const LegAngles& a) {
+    return {a.psi, a.alphaF - kCoxaLinkElevationDeg, -a.kappa};
+}
+
+}  // namespace hexafly

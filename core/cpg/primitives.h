@@ -1,0 +1,63 @@
+// Primitive functions (SPEC §3.4): motor-neuron outputs -> coxa/femur/tibia commands.
+// Every primitive has the form  angle = offset + c1*yC1 + c2*yC2 + d1*yD1 + lift*[-yC2]+
+// where yC1 ~ cos(theta), yC2 ~ sin(theta) come from the leg's coxa motor neuron,
+// yD1 ~ cos(2 theta) from its double-frequency cell (front and middle legs), all normalised
+// by the cycle's output amplitude, and [u]+ = max(0, u) gates the lift to swing.
+// Stance is commanded while the coxa neuron retracts: yC2 > 0 (theta in (0, pi)).
+#pragma once
+
+#include <array>
+
+#include "cpg/legs.h"
+
+namespace hexafly {
+
+struct PrimitiveTerm {
+    double offset = 0;  ///< deg
+    double c1 = 0;      ///< deg per unit of yC1
+    double c2 = 0;      ///< deg per unit of yC2
+    double d1 = 0;      ///< deg per unit of yD1 (double frequency)
+    double lift = 0;    ///< deg, swing-gated: lift * max(0, -yC2)
+};
+
+/// One leg type's three primitives, in the leg-plane angles of SPEC §3.4.
+struct LegPrimitive {
+    PrimitiveTerm coxaYaw;         ///< psi, deg; > 0 puts the foot anterior (both sides)
+    PrimitiveTerm femurElevation;  ///< alpha_f, deg, positive up
+    PrimitiveTerm kneeFlexion;     ///< kappa, deg
+};
+
+/// The fitted table of SPEC §3.4 (stride S = 1.8 mm, coxa height 0.55 mm).
+LegPrimitive defaultLegPrimitive(LegType type);
+std::array<LegPrimitive, 3> defaultLegPrimitives();
+
+/// Normalised motor-neuron signals feeding the primitives.
+struct MotorSignals {
+    double c1 = 0;  ///< yC1 ~ cos(theta)
+    double c2 = 0;  ///< yC2 ~ sin(theta)
+    double d1 = 0;  ///< yD1 ~ cos(2 theta); 0 for legs without a double-frequency cell
+};
+
+/// Leg-plane angles (SPEC §3.4 kinematic model), degrees.
+struct LegAngles {
+    double psi = 0;     ///< coxa yaw
+    double alphaF = 0;  ///< femur elevation
+    double kappa = 0;   ///< knee flexion
+};
+
+/// Joint commands in degrees: coxa = psi, femur = alpha_f - alpha_c (coxa link elevation,
+/// -60 deg), tibia = -kappa. Sides share one convention; a robot mirrors them itself.
+struct JointCommand {
+    double coxa = 0;
+    double femur = 0;
+    double tibia = 0;
+};
+
+constexpr double kCoxaLinkElevationDeg = -60.0;
+
+/// coxaGainSign flips the coxa gain c1 (turning on the spot, SPEC §3.6); +1 normally.
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign = 1.0);
+JointCommand toJointCommand(const LegAngles& a);
+inline bool commandedStance(const MotorSignals& s) { return s.c2 > 0.0; }
+
+}  // namespace hexafly
