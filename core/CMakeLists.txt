@@ -2,6 +2,7 @@
 # Depends on the C++ standard library, Eigen and nlohmann_json only: no Qt, no OSG, no ODE.
 add_library(hexcore STATIC
   cnn/cell.cpp
+  cnn/cycle_phase.cpp
   cpg/legs.cpp
   cpg/gait.cpp
   cpg/command_network.cpp

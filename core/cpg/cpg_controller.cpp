@@ -43,6 +43,7 @@ void CpgController::reset(std::uint64_t seed) {
     m_tickBase = 0;
     m_tickDt = 0;
     m_lastJump.fill(0.0);
+    m_impulses.fill(0);
     m_meter.reset();
     computeOutput();
 }
@@ -116,7 +117,8 @@ void CpgController::derivative(const State& x, State* dx) const {
 //   2. per sub-step: one RK4 step of the whole state (command net + every leg's neurons,
 //      integrated together because the legs read the command cells continuously);
 //      then the impulsive synchronisation: wherever a coxa neuron's x2 changed sign during
-//      the sub-step, its double-frequency cell jumps x_D += beta (p* - x_D);
+//      the sub-step, its double-frequency cell jumps x_D += beta (p* - x_D) at the
+//      interpolated crossing instant (applyImpulse);
 //   3. the phase meter reads the command cells' x1 of the six leg cells;
 //   4. the primitives turn the motor neurons into joint commands and commanded stance.
 // Commands (phases, k, period, connections) are applied by the setters before a tick starts.
@@ -139,12 +141,8 @@ void CpgController::tick(double dt) {
             const int j = legIndex(leg);
             const double before = x0(kCoxaOffset + 2 * j + 1);
             const double after = m_state(kCoxaOffset + 2 * j + 1);
-            if ((before < 0.0) != (after < 0.0)) {
-                auto xd = m_state.segment<2>(kDoubleOffset + 2 * j);
-                const Vec2 jump = m_config.impulseGain * (m_cycle.pStar - Vec2(xd));
-                xd += jump;
-                m_lastJump[j] = jump.norm();
-            }
+            if ((before < 0.0) != (after < 0.0))
+                applyImpulse(leg, x0.segment<2>(kDoubleOffset + 2 * j), h, before / (before - after));
         }
     }
     // Time is derived from the integer tick count (no drift from summing dt).
@@ -160,6 +158,29 @@ void CpgController::tick(double dt) {
         x1[legIndex(leg)] = m_state(2 * commandCellOfLeg(leg));
     m_meter.update(m_time, x1);
     computeOutput();
+}
+
+// The double-frequency cell is a free cell (nothing feeds it but the impulses), so the impulse
+// can be placed at the interpolated crossing instant: integrate the cell from the sub-step's
+// start to the crossing, jump, and integrate the rest of the sub-step.
+void CpgController::applyImpulse(LegId leg, const Vec2& startState, double h, double fraction) {
+    const int j = legIndex(leg);
+    const CellParams& cell = m_config.cell;
+    const double rate = 2.0 * m_timeScale;
+    auto rk4 = [&](Vec2 x, double step) {
+        if (step <= 0.0)
+            return x;
+        const Vec2 k1 = rate * cellField(cell, m_template, x);
+        const Vec2 k2 = rate * cellField(cell, m_template, x + 0.5 * step * k1);
+        const Vec2 k3 = rate * cellField(cell, m_template, x + 0.5 * step * k2);
+        const Vec2 k4 = rate * cellField(cell, m_template, x + step * k3);
+        return Vec2(x + (step / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+    };
+    const Vec2 atCrossing = rk4(startState, fraction * h);
+    const Vec2 jump = m_config.impulseGain * (m_cycle.pStar - atCrossing);
+    m_state.segment<2>(kDoubleOffset + 2 * j) = rk4(atCrossing + jump, (1.0 - fraction) * h);
+    m_lastJump[j] = jump.norm();
+    ++m_impulses[j];
 }
 
 void CpgController::computeOutput() {

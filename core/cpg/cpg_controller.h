@@ -62,6 +62,8 @@ public:
     bool hasDoubleCell(LegId leg) const { return legType(leg) != LegType::Hind; }
     /// Size of the last impulsive correction applied to a leg's double-frequency cell.
     double lastImpulseJump(LegId leg) const { return m_lastJump[legIndex(leg)]; }
+    /// Number of impulses applied to a leg's double-frequency cell since the last reset.
+    std::int64_t impulseCount(LegId leg) const { return m_impulses[legIndex(leg)]; }
     const State& state() const { return m_state; }
     const PhaseMeter& phaseMeter() const { return m_meter; }
     bool legConnected(LegId leg) const { return m_connected[legIndex(leg)]; }
@@ -83,6 +85,7 @@ private:
 
     void derivative(const State& x, State* dx) const;
     void computeOutput();
+    void applyImpulse(LegId leg, const Vec2& startState, double h, double fraction);
     void checkCoupling();
 
     ControllerConfig m_config;
@@ -102,6 +105,7 @@ private:
     std::array<bool, kLegCount> m_connected{};
     std::array<double, kLegCount> m_coxaSign{};
     std::array<double, kLegCount> m_lastJump{};
+    std::array<std::int64_t, kLegCount> m_impulses{};
     ControllerOutput m_output;
     PhaseMeter m_meter;
     std::vector<std::string> m_warnings;

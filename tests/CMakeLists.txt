@@ -1,0 +1,27 @@
+# Tests mirror the source tree: tests/core/<dir>/tst_<file>.cpp tests core/<dir>/<file>.cpp.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(hexafly_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main hexafly_options)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+hexafly_gtest(tst_core
+  core/cnn/tst_cell.cpp
+  core/cnn/tst_cycle_phase.cpp
+  core/cpg/tst_command_network.cpp
+  core/cpg/tst_phase_convergence.cpp
+  core/cpg/tst_motor_neurons.cpp
+  core/cpg/tst_primitives.cpp
+  core/cpg/tst_phase_meter.cpp
+  core/cpg/tst_cpg_controller.cpp
+  core/io/tst_atomic_file.cpp
+)
+target_link_libraries(tst_core PRIVATE hexcore)
+
+hexafly_gtest(tst_cli app/tst_cli.cpp)
+target_link_libraries(tst_cli PRIVATE hexcli)
+target_compile_definitions(tst_cli PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
+add_dependencies(tst_cli hexafly)
