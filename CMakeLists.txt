@@ -38,6 +38,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(physics)
 add_subdirectory(app)
 
 if(HEXAFLY_BUILD_TESTS)

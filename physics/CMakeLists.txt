@@ -1,0 +1,15 @@
+# hexphys: the ODE world, the robot built from its description file, sensors, arena and the
+# simulation object. Links hexcore; no Qt, no OSG.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+
+add_library(hexphys STATIC
+  robot_description.cpp
+  ode_runtime.cpp
+  hexapod.cpp
+  simulation.cpp
+)
+target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE PRIVATE PkgConfig::TINYXML2 hexafly_options)
+target_compile_definitions(hexphys PUBLIC HEXAFLY_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

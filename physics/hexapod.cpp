@@ -1,0 +1,214 @@
+#include "hexapod.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "cnn/rotation.h"
+
+namespace hexafly {
+
+namespace {
+// Geom user data: 0 for plain robot geoms, 1 + leg index for feet.
+void* footTag(int leg) { return reinterpret_cast<void*>(static_cast<std::intptr_t>(1 + leg)); }
+
+void toOde(const Eigen::Matrix3d& r, dMatrix3 out) {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j)
+            out[4 * i + j] = r(i, j);
+        out[4 * i + 3] = 0;
+    }
+}
+
+Eigen::Matrix3d fromOde(const dReal* r) {
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            m(i, j) = r[4 * i + j];
+    return m;
+}
+
+// ODE capsules and cylinders lie along their local z axis, like URDF's cylinder: no rotation needed.
+dGeomID createGeom(const Shape& s, dSpaceID space) {
+    switch (s.type) {
+    case ShapeType::Sphere: return dCreateSphere(space, s.radius);
+    case ShapeType::Capsule: return dCreateCapsule(space, s.radius, s.length);
+    case ShapeType::Cylinder: return dCreateCylinder(space, s.radius, s.length);
+    case ShapeType::Box: return dCreateBox(space, s.size.x(), s.size.y(), s.size.z());
+    case ShapeType::Mesh: break;
+    }
+    return nullptr;
+}
+}  // namespace
+
+const std::vector<std::string>& jointChannelNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (LegId leg : kAllLegs)
+            for (const char* j : {"coxa", "femur", "tibia"})
+                n.push_back(std::string(legName(leg)) + "." + j);
+        return n;
+    }();
+    return names;
+}
+
+Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, const Pose& rootPose) : m_desc(d) {
+    // Link frames at q = 0, root first (joints are ordered parents before children).
+    std::vector<Pose> linkWorld(d.links.size());
+    linkWorld[0] = rootPose;
+    for (const auto& j : d.joints)
+        linkWorld[d.linkIndex(j.child)] = linkWorld[d.linkIndex(j.parent)] * j.origin;
+
+    for (std::size_t i = 0; i < d.links.size(); ++i) {
+        const LinkDescription& l = d.links[i];
+        const Pose com = linkWorld[i] * l.inertialOrigin;
+        dBodyID b = dBodyCreate(world);
+        dBodySetPosition(b, com.xyz.x(), com.xyz.y(), com.xyz.z());
+        dMatrix3 r;
+        toOde(com.rot, r);
+        dBodySetRotation(b, r);
+        dMass m;
+        dMassSetParameters(&m, l.mass, 0, 0, 0, l.inertia(0, 0), l.inertia(1, 1), l.inertia(2, 2), l.inertia(0, 1),
+                           l.inertia(0, 2), l.inertia(1, 2));
+        dBodySetMass(b, &m);
+        m_totalMass += l.mass;
+        m_bodies.push_back(b);
+        m_comInLink.push_back(l.inertialOrigin);
+        for (const Shape& s : l.collisions) {
+            dGeomID g = createGeom(s, space);
+            dGeomSetBody(g, b);
+            const Pose off = l.inertialOrigin.inverse() * s.origin;  // shape in the body (COM) frame
+            dGeomSetOffsetPosition(g, off.xyz.x(), off.xyz.y(), off.xyz.z());
+            dMatrix3 gr;
+            toOde(off.rot, gr);
+            dGeomSetOffsetRotation(g, gr);
+            dGeomSetData(g, nullptr);
+            m_geoms.push_back(g);
+        }
+    }
+
+    m_channelJoint.fill(-1);
+    const auto& channels = jointChannelNames();
+    for (std::size_t k = 0; k < d.joints.size(); ++k) {
+        const JointDescription& j = d.joints[k];
+        const Pose frame = linkWorld[d.linkIndex(j.child)];
+        // ODE's hinge angle grows as body 1 (here the parent) turns about the axis relative to
+        // body 2; URDF's q is the child's turn relative to the parent: give ODE the axis reversed.
+        const Eigen::Vector3d axis = -(frame.rot * j.axis);
+        dJointID h = dJointCreateHinge(world, nullptr);
+        dJointAttach(h, m_bodies[d.linkIndex(j.parent)], m_bodies[d.linkIndex(j.child)]);
+        dJointSetHingeAnchor(h, frame.xyz.x(), frame.xyz.y(), frame.xyz.z());
+        dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
+        dJointSetHingeParam(h, dParamLoStop, j.lower);
+        dJointSetHingeParam(h, dParamHiStop, j.upper);
+        dJointSetHingeParam(h, dParamFMax, j.effort);
+        dJointSetHingeParam(h, dParamVel, 0.0);
+        m_joints.push_back(h);
+        const auto it = std::find(channels.begin(), channels.end(), j.command);
+        if (it != channels.end())
+            m_channelJoint[it - channels.begin()] = int(k);
+    }
+
+    // Feet: the collision shape named "foot" on the link driven by "<leg>.tibia".
+    for (LegId leg : kAllLegs) {
+        const int ch = 3 * legIndex(leg) + 2;
+        const std::string& tibiaLink = d.joints[m_channelJoint[ch]].child;
+        const int li = d.linkIndex(tibiaLink);
+        m_feet[legIndex(leg)] = nullptr;
+        std::size_t geomIndex = 0;
+        for (std::size_t i = 0; i < d.links.size(); ++i)
+            for (const Shape& s : d.links[i].collisions) {
+                if (int(i) == li && s.name == "foot") {
+                    m_feet[legIndex(leg)] = m_geoms[geomIndex];
+                    dGeomSetData(m_geoms[geomIndex], footTag(legIndex(leg)));
+                }
+                ++geomIndex;
+            }
+        if (!m_feet[legIndex(leg)])
+            throw RobotFileError(d.file + ": link '" + tibiaLink + "' (driven by " + legName(leg) +
+                                 ".tibia) needs a <collision name=\"foot\"> for the contact sensor");
+    }
+    m_targetDeg.fill(0.0);
+    for (int c = 0; c < kJointChannels; ++c)
+        m_targetDeg[c] = d.joints[m_channelJoint[c]].zeroDeg;
+}
+
+Hexapod::~Hexapod() {
+    for (dJointID j : m_joints)
+        dJointDestroy(j);
+    for (dGeomID g : m_geoms)
+        dGeomDestroy(g);
+    for (dBodyID b : m_bodies)
+        dBodyDestroy(b);
+}
+
+Pose Hexapod::linkPose(int link) const {
+    const dBodyID b = m_bodies[link];
+    const dReal* p = dBodyGetPosition(b);
+    Pose com{Eigen::Vector3d(p[0], p[1], p[2]), fromOde(dBodyGetRotation(b))};
+    return com * m_comInLink[link].inverse();
+}
+
+Eigen::Vector3d Hexapod::rootVelocity() const {
+    const dReal* v = dBodyGetLinearVel(m_bodies[0]);
+    return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d Hexapod::rootAngularVelocity() const {
+    const dReal* v = dBodyGetAngularVel(m_bodies[0]);
+    return {v[0], v[1], v[2]};
+}
+
+double Hexapod::channelAngleDeg(int channel) const {
+    const int k = m_channelJoint[channel];
+    return radToDeg(dJointGetHingeAngle(m_joints[k])) + m_desc.joints[k].zeroDeg;
+}
+
+void Hexapod::driveServos(const std::array<JointCommand, kLegCount>& commands, const ServoParams& servo, double dt) {
+    for (int c = 0; c < kJointChannels; ++c) {
+        const JointCommand& jc = commands[c / 3];
+        const double cmdDeg = (c % 3 == 0) ? jc.coxa : (c % 3 == 1) ? jc.femur : jc.tibia;
+        const int k = m_channelJoint[c];
+        const JointDescription& jd = m_desc.joints[k];
+        const double target = std::clamp(degToRad(cmdDeg - jd.zeroDeg), jd.lower, jd.upper);
+        m_targetDeg[c] = radToDeg(target) + jd.zeroDeg;
+        const double q = dJointGetHingeAngle(m_joints[k]);
+        double vel = servo.gain * (target - q);
+        if (servo.feedForward && m_hasPrevTarget)
+            vel += (target - m_prevTargetRad[c]) / dt;
+        vel = std::clamp(vel, -jd.velocity, jd.velocity);
+        dJointSetHingeParam(m_joints[k], dParamVel, vel);
+        m_prevTargetRad[c] = target;
+    }
+    m_hasPrevTarget = true;
+}
+
+int Hexapod::footLegOfGeom(dGeomID g) {
+    const auto tag = reinterpret_cast<std::intptr_t>(dGeomGetData(g));
+    return tag >= 1 && tag <= kLegCount ? int(tag - 1) : -1;
+}
+
+Eigen::Vector3d Hexapod::footPosition(LegId leg) const {
+    const dReal* p = dGeomGetPosition(m_feet[legIndex(leg)]);
+    return {p[0], p[1], p[2]};
+}
+
+void Hexapod::translate(const Eigen::Vector3d& d) {
+    for (dBodyID b : m_bodies) {
+        const dReal* p = dBodyGetPosition(b);
+        dBodySetPosition(b, p[0] + d.x(), p[1] + d.y(), p[2] + d.z());
+    }
+}
+
+double Hexapod::lowestPoint() const {
+    double lowest = 1e300;
+    for (dGeomID g : m_geoms) {
+        dReal aabb[6];
+        dGeomGetAABB(g, aabb);
+        lowest = std::min(lowest, double(aabb[4]));
+    }
+    return lowest;
+}
+
+}  // namespace hexafly

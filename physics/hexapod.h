@@ -1,0 +1,74 @@
+// The robot in ODE, built at runtime from a RobotDescription: one body per link (placed at
+// its centre of mass), one hinge per joint with a position servo (the hinge's velocity
+// motor, torque-limited) and stops, and collision geoms for the shapes. Render nodes are
+// never created here: viewers read link poses from the simulation's snapshot.
+#pragma once
+
+#include <array>
+#include <ode/ode.h>
+#include <vector>
+
+#include "cpg/legs.h"
+#include "cpg/primitives.h"
+#include "robot_description.h"
+#include "world_config.h"
+
+namespace hexafly {
+
+constexpr int kJointChannels = 3 * kLegCount;  ///< L1.coxa, L1.femur, L1.tibia, R1.coxa, ...
+
+/// Controller channel names in channel order.
+const std::vector<std::string>& jointChannelNames();
+
+class Hexapod {
+public:
+    /// Builds the robot with its root link frame at rootPose, every joint at q = 0.
+    Hexapod(const RobotDescription& description, dWorldID world, dSpaceID space, const Pose& rootPose);
+    ~Hexapod();
+    Hexapod(const Hexapod&) = delete;
+    Hexapod& operator=(const Hexapod&) = delete;
+
+    const RobotDescription& description() const { return m_desc; }
+    double totalMass() const { return m_totalMass; }
+    double bodyLength() const { return m_desc.bodyLength; }
+
+    /// World pose of a link's frame (not its centre of mass).
+    Pose linkPose(int link) const;
+    Pose rootPose() const { return linkPose(0); }
+    dBodyID body(int link) const { return m_bodies[link]; }
+    int linkCount() const { return int(m_bodies.size()); }
+    Eigen::Vector3d rootVelocity() const;
+    Eigen::Vector3d rootAngularVelocity() const;
+
+    /// Joint angle in the controller's convention (deg): q + zero_deg.
+    double channelAngleDeg(int channel) const;
+    /// The last servo target of a channel (deg, controller convention, clamped to the stops).
+    double channelTargetDeg(int channel) const { return m_targetDeg[channel]; }
+
+    /// Sets each hinge's motor from the commands (call once per physics step).
+    void driveServos(const std::array<JointCommand, kLegCount>& commands, const ServoParams& servo, double dt);
+
+    /// Leg whose foot this geom is, or -1 (geoms carry their tag as ODE user data).
+    static int footLegOfGeom(dGeomID g);
+    Eigen::Vector3d footPosition(LegId leg) const;
+
+    /// Moves the whole robot rigidly (before stepping, e.g. to stand it on the floor).
+    void translate(const Eigen::Vector3d& d);
+    /// Lowest point of any collision shape (world z), for placing the robot.
+    double lowestPoint() const;
+
+private:
+    RobotDescription m_desc;
+    std::vector<dBodyID> m_bodies;
+    std::vector<Pose> m_comInLink;  ///< inertial frame in the link frame, per link
+    std::vector<dGeomID> m_geoms;
+    std::vector<dJointID> m_joints;                  ///< per description joint
+    std::array<int, kJointChannels> m_channelJoint{};  ///< description joint per channel
+    std::array<double, kJointChannels> m_targetDeg{};
+    std::array<double, kJointChannels> m_prevTargetRad{};
+    bool m_hasPrevTarget = false;
+    std::array<dGeomID, kLegCount> m_feet{};
+    double m_totalMass = 0;
+};
+
+}  // namespace hexafly

@@ -1,0 +1,282 @@
+#include "simulation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cnn/rotation.h"
+#include "ode_runtime.h"
+
+namespace hexafly {
+
+namespace {
+template <typename T>
+std::string str(T v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+void require(bool ok, const std::string& field, const std::string& rule, double got) {
+    if (!ok)
+        throw std::invalid_argument(field + " must be " + rule + ", got " + str(got));
+}
+
+struct RayQuery {
+    dGeomID ray;
+    double nearest;
+};
+
+void rayCallback(void* data, dGeomID a, dGeomID b) {
+    auto* q = static_cast<RayQuery*>(data);
+    dContactGeom c;
+    const dGeomID other = (a == q->ray) ? b : a;
+    if (dCollide(q->ray, other, 1, &c, sizeof(dContactGeom)) > 0)
+        q->nearest = std::min(q->nearest, double(c.depth));
+}
+}  // namespace
+
+void validateSimulationConfig(const SimulationConfig& c) {
+    if (c.robotFile.empty())
+        throw std::invalid_argument("robot file is not set");
+    const WorldConfig& w = c.world;
+    require(std::isfinite(w.dt) && w.dt > 0 && w.dt <= 0.02, "world.dt", "in (0, 0.02] s", w.dt);
+    require(std::isfinite(w.gravity) && w.gravity >= 0, "world.gravity", "a finite value >= 0 mm/s^2", w.gravity);
+    require(w.quickIterations >= 1 && w.quickIterations <= 1000, "world.quick_iterations", "in [1, 1000]",
+            w.quickIterations);
+    require(std::isfinite(w.erp) && w.erp > 0 && w.erp <= 1, "world.erp", "in (0, 1]", w.erp);
+    require(std::isfinite(w.cfm) && w.cfm >= 0 && w.cfm < 1, "world.cfm", "in [0, 1)", w.cfm);
+    require(std::isfinite(w.contact.stiffness) && w.contact.stiffness > 0, "contact.stiffness", "> 0 mg/s^2",
+            w.contact.stiffness);
+    require(std::isfinite(w.contact.damping) && w.contact.damping >= 0, "contact.damping", ">= 0 mg/s",
+            w.contact.damping);
+    require(std::isfinite(w.contact.friction) && w.contact.friction >= 0, "contact.friction", ">= 0",
+            w.contact.friction);
+    require(w.contact.maxContactsPerPair >= 1 && w.contact.maxContactsPerPair <= 16, "contact.max_contacts",
+            "in [1, 16]", w.contact.maxContactsPerPair);
+    require(std::isfinite(w.servo.gain) && w.servo.gain > 0, "servo.gain", "> 0 1/s", w.servo.gain);
+    require(w.maxLinearSpeed > 0 && w.maxAngularSpeed > 0, "world.max_speed", "> 0",
+            std::min(w.maxLinearSpeed, w.maxAngularSpeed));
+    const ArenaConfig& a = c.arena;
+    require(std::isfinite(a.size) && a.size >= 5 && a.size <= 1e4, "arena.size", "in [5, 10000] mm", a.size);
+    require(a.wallHeight > 0 && a.wallThickness > 0, "arena.wall", "> 0 mm", std::min(a.wallHeight, a.wallThickness));
+    for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+        const Obstacle& o = a.obstacles[i];
+        const std::string f = "arena.obstacles[" + str(i) + "]";
+        require(o.sizeX > 0 && o.sizeY > 0 && o.height > 0, f + ".size", "> 0 mm", std::min({o.sizeX, o.sizeY, o.height}));
+        require(std::fabs(o.x) < a.size / 2 && std::fabs(o.y) < a.size / 2, f + " position", "inside the arena",
+                std::max(std::fabs(o.x), std::fabs(o.y)));
+    }
+    require(c.sensors.rayLength > 0, "sensors.ray_length", "> 0 mm", c.sensors.rayLength);
+    require(std::isfinite(c.cpgWarmupS) && c.cpgWarmupS >= 0, "cpg_warmup", ">= 0 s", c.cpgWarmupS);
+    require(std::fabs(c.startX) < a.size / 2 && std::fabs(c.startY) < a.size / 2, "start position", "inside the arena",
+            std::max(std::fabs(c.startX), std::fabs(c.startY)));
+}
+
+Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
+    : m_config(config), m_seed(seed), m_controller(config.controller, seed) {
+    validateSimulationConfig(config);
+    ensureOdeForThisThread();
+    const RobotDescription desc = loadRobotDescription(config.robotFile, jointChannelNames());
+
+    // QuickStep reorders constraints with ODE's global generator: seed it for reproducibility.
+    dRandSetSeed(static_cast<unsigned long>(seed));
+    m_world = dWorldCreate();
+    dWorldSetGravity(m_world, 0, 0, -config.world.gravity);
+    dWorldSetERP(m_world, config.world.erp);
+    dWorldSetCFM(m_world, config.world.cfm);
+    dWorldSetQuickStepNumIterations(m_world, config.world.quickIterations);
+    dWorldSetContactSurfaceLayer(m_world, 0.001);        // mm
+    dWorldSetContactMaxCorrectingVel(m_world, 50.0);     // mm/s
+    m_robotSpace = dSimpleSpaceCreate(nullptr);
+    m_envSpace = dSimpleSpaceCreate(nullptr);
+    m_contacts = dJointGroupCreate(0);
+    buildArena();
+
+    Pose start;
+    start.rot = Eigen::AngleAxisd(degToRad(config.startYawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    start.xyz = Eigen::Vector3d(config.startX, config.startY, 2.0);
+    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start);
+    m_robot->translate(Eigen::Vector3d(0, 0, 0.005 - m_robot->lowestPoint()));  // stand 5 um above the floor
+
+    for (std::size_t i = 0; i < config.sensors.rayAnglesDeg.size(); ++i)
+        m_rays.push_back(dCreateRay(nullptr, config.sensors.rayLength));
+
+    const double h = config.world.dt, kp = config.world.contact.stiffness, kd = config.world.contact.damping;
+    m_softErp = h * kp / (h * kp + kd);
+    m_softCfm = 1.0 / (h * kp + kd);
+
+    // Phase-lock the CPG before the robot moves: the walk starts in the imposed gait.
+    const auto warm = static_cast<std::int64_t>(std::llround(config.cpgWarmupS / h));
+    for (std::int64_t i = 0; i < warm; ++i)
+        m_controller.tick(h);
+    readSensors();
+    updateSnapshot();
+}
+
+Simulation::~Simulation() {
+    m_robot.reset();
+    for (dGeomID r : m_rays)
+        dGeomDestroy(r);
+    for (dGeomID g : m_envGeoms)
+        dGeomDestroy(g);
+    dJointGroupDestroy(m_contacts);
+    dSpaceDestroy(m_robotSpace);
+    dSpaceDestroy(m_envSpace);
+    dWorldDestroy(m_world);
+}
+
+void Simulation::buildArena() {
+    const ArenaConfig& a = m_config.arena;
+    m_envGeoms.push_back(dCreatePlane(m_envSpace, 0, 0, 1, 0));
+    auto box = [&](double x, double y, double sx, double sy, double sz) {
+        dGeomID g = dCreateBox(m_envSpace, sx, sy, sz);
+        dGeomSetPosition(g, x, y, sz / 2);
+        m_envGeoms.push_back(g);
+    };
+    if (a.walls) {
+        const double half = a.size / 2, t = a.wallThickness, len = a.size + 2 * t;
+        box(half + t / 2, 0, t, len, a.wallHeight);
+        box(-half - t / 2, 0, t, len, a.wallHeight);
+        box(0, half + t / 2, len, t, a.wallHeight);
+        box(0, -half - t / 2, len, t, a.wallHeight);
+    }
+    for (const Obstacle& o : a.obstacles)
+        box(o.x, o.y, o.sizeX, o.sizeY, o.height);
+}
+
+// One simulation step, in this order:
+//   1. sensors: joint angles, pose, head rays (the foot contacts are those found by the
+//      previous step's collision pass);
+//   2. controller: one CPG tick of dt;
+//   3. motors: servo velocities from the joint commands;
+//   4. collision: robot against the environment (floor, walls, obstacles) -> contact joints;
+//      foot contact flags;
+//   5. physics: one world step of dt, then the contact joints are dropped;
+//   6. step counter, health check (NaN, runaway), snapshot.
+void Simulation::step() {
+    if (m_stopped)
+        throw std::logic_error("the simulation stopped after a blow-up at step " + str(m_step));
+    const double h = m_config.world.dt;
+    readSensors();
+    m_controller.tick(h);
+    m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
+    collide();
+    if (m_config.world.stepper == Stepper::Exact)
+        dWorldStep(m_world, h);
+    else
+        dWorldQuickStep(m_world, h);
+    dJointGroupEmpty(m_contacts);
+    ++m_step;
+    checkHealth();
+    updateSnapshot();
+}
+
+void Simulation::runUntil(double t) {
+    while (time() < t - 1e-12)
+        step();
+}
+
+void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
+    auto* sim = static_cast<Simulation*>(self);
+    const ContactParams& cp = sim->m_config.world.contact;
+    dContact contacts[16];
+    const int n = dCollide(a, b, cp.maxContactsPerPair, &contacts[0].geom, sizeof(dContact));
+    if (n == 0)
+        return;
+    const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    for (int i = 0; i < n; ++i) {
+        dContact& c = contacts[i];
+        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = cp.friction;
+        c.surface.soft_erp = sim->m_softErp;
+        c.surface.soft_cfm = sim->m_softCfm;
+        dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);
+        dJointAttach(j, ba, bb);
+    }
+    sim->m_contactCount += n;
+    for (dGeomID g : {a, b}) {
+        const int leg = Hexapod::footLegOfGeom(g);
+        if (leg >= 0)
+            sim->m_footContact[leg] = true;
+    }
+}
+
+void Simulation::collide() {
+    m_footContact.fill(false);
+    m_contactCount = 0;
+    dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
+                   &Simulation::nearCallback);
+}
+
+void Simulation::readSensors() {
+    // Head rays: horizontal, from the front of the body, at heading + angle.
+    const Pose body = m_robot->rootPose();
+    const Eigen::Vector3d fwd = body.rot.col(0);
+    const double heading = std::atan2(fwd.y(), fwd.x());
+    const Eigen::Vector3d origin = body.xyz + body.rot * Eigen::Vector3d(0.5, 0, 0);
+    m_snapshot.rayDistance.resize(m_rays.size());
+    for (std::size_t i = 0; i < m_rays.size(); ++i) {
+        const double a = heading + degToRad(m_config.sensors.rayAnglesDeg[i]);
+        dGeomRaySet(m_rays[i], origin.x(), origin.y(), origin.z(), std::cos(a), std::sin(a), 0.0);
+        RayQuery q{m_rays[i], m_config.sensors.rayLength};
+        dSpaceCollide2(m_rays[i], reinterpret_cast<dGeomID>(m_envSpace), &q, &rayCallback);
+        m_snapshot.rayDistance[i] = q.nearest;
+    }
+}
+
+void Simulation::checkHealth() {
+    const WorldConfig& w = m_config.world;
+    for (int i = 0; i < m_robot->linkCount(); ++i) {
+        const dBodyID b = m_robot->body(i);
+        const dReal* p = dBodyGetPosition(b);
+        const dReal* v = dBodyGetLinearVel(b);
+        const dReal* o = dBodyGetAngularVel(b);
+        const Eigen::Vector3d pv(p[0], p[1], p[2]), vv(v[0], v[1], v[2]), ov(o[0], o[1], o[2]);
+        const std::string name = m_robot->description().links[i].name;
+        std::string why;
+        if (!pv.allFinite() || !vv.allFinite() || !ov.allFinite())
+            why = "link '" + name + "' has a non-finite state";
+        else if (vv.norm() > w.maxLinearSpeed)
+            why = "link '" + name + "' moves at " + str(vv.norm()) + " mm/s (limit " + str(w.maxLinearSpeed) + ")";
+        else if (ov.norm() > w.maxAngularSpeed)
+            why = "link '" + name + "' spins at " + str(ov.norm()) + " rad/s (limit " + str(w.maxAngularSpeed) + ")";
+        if (!why.empty()) {
+            m_stopped = true;
+            throw SimulationBlowUp(m_step, "simulation blew up at step " + str(m_step) + " (t = " + str(time()) +
+                                               " s): " + why);
+        }
+    }
+}
+
+void Simulation::updateSnapshot() {
+    SimSnapshot& s = m_snapshot;
+    s.step = m_step;
+    s.time = time();
+    s.body = m_robot->rootPose();
+    s.bodyVelocity = m_robot->rootVelocity();
+    const Eigen::Matrix3d& r = s.body.rot;
+    s.headingDeg = radToDeg(std::atan2(r(1, 0), r(0, 0)));
+    s.pitchDeg = radToDeg(std::asin(std::clamp(-r(2, 0), -1.0, 1.0)));
+    s.rollDeg = radToDeg(std::atan2(r(2, 1), r(2, 2)));
+    s.upright = r(2, 2) > 0.5;
+    s.links.resize(m_robot->linkCount());
+    for (int i = 0; i < m_robot->linkCount(); ++i)
+        s.links[i] = m_robot->linkPose(i);
+    s.footContact = m_footContact;
+    s.stanceCommanded = m_controller.output().stance;
+    for (LegId leg : kAllLegs)
+        s.footPosition[legIndex(leg)] = m_robot->footPosition(leg);
+    for (int c = 0; c < kJointChannels; ++c) {
+        s.jointAngleDeg[c] = m_robot->channelAngleDeg(c);
+        s.jointTargetDeg[c] = m_robot->channelTargetDeg(c);
+    }
+    for (int c = 0; c < kCommandCells; ++c)
+        s.commandCells[c] = m_controller.commandState(c);
+    s.phi2 = m_controller.phases().phi2;
+    s.phi3 = m_controller.phases().phi3;
+    s.contactCount = m_contactCount;
+}
+
+}  // namespace hexafly

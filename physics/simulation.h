@@ -1,0 +1,90 @@
+// The simulation: the CNN-CPG controller driving the ODE robot in its arena, advanced by a
+// fixed dt with an integer step counter. One object; the order of a step is written down in
+// simulation.cpp. Same seed, same binary -> the same trajectory, bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <ode/ode.h>
+#include <stdexcept>
+#include <string>
+
+#include "cpg/cpg_controller.h"
+#include "hexapod.h"
+#include "snapshot.h"
+#include "world_config.h"
+
+namespace hexafly {
+
+/// The simulation became non-finite or ran away; it has stopped at `step`.
+struct SimulationBlowUp : std::runtime_error {
+    SimulationBlowUp(std::int64_t s, const std::string& what) : std::runtime_error(what), step(s) {}
+    std::int64_t step;
+};
+
+struct SimulationConfig {
+    std::string robotFile;          ///< robot description (URDF); required
+    WorldConfig world;
+    ArenaConfig arena;
+    SensorConfig sensors;
+    ControllerConfig controller;
+    double cpgWarmupS = 12.0;       ///< s of controller-only run before the robot moves (phase locking)
+    double startX = 0, startY = 0;  ///< mm, body start position
+    double startYawDeg = 0;         ///< deg, body start heading
+};
+
+/// Checks a configuration; throws std::invalid_argument naming the field.
+void validateSimulationConfig(const SimulationConfig& c);
+
+class Simulation {
+public:
+    /// Loads the robot file (RobotFileError), builds world and arena, warms the CPG up.
+    Simulation(const SimulationConfig& config, std::uint64_t seed);
+    ~Simulation();
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    /// One physics step of dt. Throws SimulationBlowUp (and stays stopped) on NaN or runaway.
+    void step();
+    /// Steps until time >= t (s).
+    void runUntil(double t);
+
+    std::int64_t stepCount() const { return m_step; }
+    double time() const { return double(m_step) * m_config.world.dt; }
+    double dt() const { return m_config.world.dt; }
+    const SimSnapshot& snapshot() const { return m_snapshot; }
+    CpgController& controller() { return m_controller; }
+    const CpgController& controller() const { return m_controller; }
+    const Hexapod& robot() const { return *m_robot; }
+    double bodyLength() const { return m_robot->bodyLength(); }
+    const SimulationConfig& config() const { return m_config; }
+    std::uint64_t seed() const { return m_seed; }
+    bool stopped() const { return m_stopped; }
+
+private:
+    static void nearCallback(void* self, dGeomID a, dGeomID b);
+    void readSensors();
+    void collide();
+    void checkHealth();
+    void buildArena();
+    void updateSnapshot();
+
+    SimulationConfig m_config;
+    std::uint64_t m_seed;
+    CpgController m_controller;
+    dWorldID m_world = nullptr;
+    dSpaceID m_robotSpace = nullptr;
+    dSpaceID m_envSpace = nullptr;
+    dJointGroupID m_contacts = nullptr;
+    std::vector<dGeomID> m_envGeoms;
+    std::vector<dGeomID> m_rays;
+    std::unique_ptr<Hexapod> m_robot;
+    std::int64_t m_step = 0;
+    bool m_stopped = false;
+    std::array<bool, kLegCount> m_footContact{};
+    int m_contactCount = 0;
+    double m_softErp = 0, m_softCfm = 0;
+    SimSnapshot m_snapshot;
+};
+
+}  // namespace hexafly

@@ -1,0 +1,61 @@
+// Configuration of the physical world: one plain struct per concern, units in comments,
+// defaults in the member initialisers. Units: mm, mg, s (force nN = mg*mm/s^2).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace hexafly {
+
+enum class Stepper {
+    Exact,  ///< dWorldStep: exact LCP, O(n^3), accurate for legged robots on the ground
+    Quick,  ///< dWorldQuickStep: iterative (SOR), O(n), less accurate; uses ODE's global dRand
+};
+
+struct ContactParams {
+    double stiffness = 4.0e5;    ///< mg/s^2 (= nN/mm): foot sinks ~8 um under a third of the weight
+    double damping = 1.5e3;      ///< mg/s, about critical for a third of the robot's mass
+    double friction = 1.0;       ///< Coulomb coefficient (friction pyramid, dContactApprox1)
+    int maxContactsPerPair = 3;  ///< contact points kept per colliding geom pair
+};
+
+struct ServoParams {
+    double gain = 60.0;          ///< 1/s: joint velocity = gain * (target - angle) + feed-forward
+    bool feedForward = true;     ///< add the target's own rate of change
+};
+
+struct WorldConfig {
+    double dt = 0.002;               ///< s, fixed physics step (the controller ticks with it)
+    double gravity = 9810.0;         ///< mm/s^2
+    Stepper stepper = Stepper::Exact;
+    int quickIterations = 20;        ///< dWorldQuickStep iterations
+    double erp = 0.2;                ///< joint error reduction
+    double cfm = 1e-9;               ///< joint constraint force mixing
+    ContactParams contact;
+    ServoParams servo;
+    double maxLinearSpeed = 1000.0;  ///< mm/s: a body faster than this means the simulation blew up
+    double maxAngularSpeed = 3000.0; ///< rad/s, same for rotation
+};
+
+/// An axis-aligned box obstacle standing on the floor.
+struct Obstacle {
+    double x = 0, y = 0;             ///< mm, centre on the floor
+    double sizeX = 5, sizeY = 5;     ///< mm
+    double height = 3;               ///< mm
+};
+
+struct ArenaConfig {
+    double size = 60.0;              ///< mm, side of the square floor bounded by walls (24 BL)
+    double wallHeight = 3.0;         ///< mm
+    double wallThickness = 1.0;      ///< mm
+    bool walls = true;
+    std::vector<Obstacle> obstacles;
+};
+
+struct SensorConfig {
+    double rayLength = 15.0;                         ///< mm, range of the head distance rays
+    std::vector<double> rayAnglesDeg{-20.0, 0.0, 20.0};  ///< ray directions from the heading
+};
+
+}  // namespace hexafly
