@@ -194,6 +194,12 @@ Eigen::Vector3d Hexapod::footPosition(LegId leg) const {
     return {p[0], p[1], p[2]};
 }
 
+void Hexapod::addFootForce(LegId leg, const Eigen::Vector3d& f) {
+    const dGeomID g = m_feet[legIndex(leg)];
+    const dReal* p = dGeomGetPosition(g);
+    dBodyAddForceAtPos(dGeomGetBody(g), f.x(), f.y(), f.z(), p[0], p[1], p[2]);
+}
+
 void Hexapod::translate(const Eigen::Vector3d& d) {
     for (dBodyID b : m_bodies) {
         const dReal* p = dBodyGetPosition(b);

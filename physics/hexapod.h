@@ -51,6 +51,8 @@ public:
     /// Leg whose foot this geom is, or -1 (geoms carry their tag as ODE user data).
     static int footLegOfGeom(dGeomID g);
     Eigen::Vector3d footPosition(LegId leg) const;
+    /// Adds a force (world frame) at the foot's centre to the body that carries the foot.
+    void addFootForce(LegId leg, const Eigen::Vector3d& f);
 
     /// Moves the whole robot rigidly (before stepping, e.g. to stand it on the floor).
     void translate(const Eigen::Vector3d& d);

@@ -55,6 +55,7 @@ void validateSimulationConfig(const SimulationConfig& c) {
             w.contact.friction);
     require(w.contact.maxContactsPerPair >= 1 && w.contact.maxContactsPerPair <= 16, "contact.max_contacts",
             "in [1, 16]", w.contact.maxContactsPerPair);
+    require(std::isfinite(w.adhesion.force) && w.adhesion.force >= 0, "adhesion.force", ">= 0 nN", w.adhesion.force);
     require(std::isfinite(w.servo.gain) && w.servo.gain > 0, "servo.gain", "> 0 1/s", w.servo.gain);
     require(w.maxLinearSpeed > 0 && w.maxAngularSpeed > 0, "world.max_speed", "> 0",
             std::min(w.maxLinearSpeed, w.maxAngularSpeed));
@@ -152,7 +153,7 @@ void Simulation::buildArena() {
 //   2. controller: one CPG tick of dt;
 //   3. motors: servo velocities from the joint commands;
 //   4. collision: robot against the environment (floor, walls, obstacles) -> contact joints;
-//      foot contact flags;
+//      foot contact flags; tarsal adhesion on the feet that touch and are commanded in stance;
 //   5. physics: one world step of dt, then the contact joints are dropped;
 //   6. step counter, health check (NaN, runaway), snapshot.
 void Simulation::step() {
@@ -163,6 +164,7 @@ void Simulation::step() {
     m_controller.tick(h);
     m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
     collide();
+    applyAdhesion();
     if (m_config.world.stepper == Stepper::Exact)
         dWorldStep(m_world, h);
     else
@@ -208,6 +210,17 @@ void Simulation::collide() {
     m_contactCount = 0;
     dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
                    &Simulation::nearCallback);
+}
+
+void Simulation::applyAdhesion() {
+    const AdhesionParams& a = m_config.world.adhesion;
+    if (!a.enabled)
+        return;
+    for (LegId leg : kAllLegs) {
+        const int j = legIndex(leg);
+        if (m_footContact[j] && m_controller.output().stance[j])
+            m_robot->addFootForce(leg, Eigen::Vector3d(0, 0, -a.force));
+    }
 }
 
 void Simulation::readSensors() {

@@ -65,6 +65,7 @@ private:
     static void nearCallback(void* self, dGeomID a, dGeomID b);
     void readSensors();
     void collide();
+    void applyAdhesion();
     void checkHealth();
     void buildArena();
     void updateSnapshot();

@@ -25,6 +25,15 @@ struct ServoParams {
     bool feedForward = true;     ///< add the target's own rate of change
 };
 
+/// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): while a foot touches the
+/// ground and its leg is commanded in stance, a force pulls the foot onto the surface. Flies
+/// hold on with claws and pulvilli; without it a fly-proportioned tripod is statically unstable
+/// (its support triangle spans ~0.7 mm along the body, the stride is 1.8 mm).
+struct AdhesionParams {
+    bool enabled = true;
+    double force = 1.0e4;            ///< nN per foot (~ the robot's weight, 9810 nN)
+};
+
 struct WorldConfig {
     double dt = 0.002;               ///< s, fixed physics step (the controller ticks with it)
     double gravity = 9810.0;         ///< mm/s^2
@@ -34,6 +43,7 @@ struct WorldConfig {
     double cfm = 1e-9;               ///< joint constraint force mixing
     ContactParams contact;
     ServoParams servo;
+    AdhesionParams adhesion;
     double maxLinearSpeed = 1000.0;  ///< mm/s: a body faster than this means the simulation blew up
     double maxAngularSpeed = 3000.0; ///< rad/s, same for rotation
 };

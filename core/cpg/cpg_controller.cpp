@@ -192,12 +192,12 @@ void CpgController::computeOutput() {
         s.c1 = cellOutput(out, m_state(kCoxaOffset + 2 * j)) / y;
         s.c2 = cellOutput(out, m_state(kCoxaOffset + 2 * j + 1)) / y;
         s.d1 = hasDoubleCell(leg) ? cellOutput(out, m_state(kDoubleOffset + 2 * j)) / y : 0.0;
-        const LegAngles a =
-            evaluatePrimitive(m_config.primitives[int(legType(leg))], s, m_coxaSign[j]);
+        const LegPrimitive& prim = m_config.primitives[int(legType(leg))];
+        const LegAngles a = evaluatePrimitive(prim, s, m_coxaSign[j]);
         m_output.signals[j] = s;
         m_output.angles[j] = a;
         m_output.joints[j] = toJointCommand(a);
-        m_output.stance[j] = commandedStance(s);
+        m_output.stance[j] = commandedStance(prim, s);
     }
 }
 

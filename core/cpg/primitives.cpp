@@ -32,14 +32,20 @@ std::array<LegPrimitive, 3> defaultLegPrimitives() {
 }
 
 namespace {
-double evalTerm(const PrimitiveTerm& t, const MotorSignals& s, double c1Sign) {
-    return t.offset + c1Sign * t.c1 * s.c1 + t.c2 * s.c2 + t.d1 * s.d1 + t.lift * std::max(0.0, -s.c2);
+double evalTerm(const PrimitiveTerm& t, const MotorSignals& s, double c1Sign, double lift) {
+    return t.offset + c1Sign * t.c1 * s.c1 + t.c2 * s.c2 + t.d1 * s.d1 + t.lift * lift;
 }
 }  // namespace
 
+double swingLift(const LegPrimitive& prim, const MotorSignals& s) {
+    const double g = prim.swingGate;
+    return std::max(0.0, -s.c2 - g) / (1.0 - g);
+}
+
 LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign) {
-    return {evalTerm(prim.coxaYaw, s, coxaGainSign), evalTerm(prim.femurElevation, s, 1.0),
-            evalTerm(prim.kneeFlexion, s, 1.0)};
+    const double lift = swingLift(prim, s);
+    return {evalTerm(prim.coxaYaw, s, coxaGainSign, lift), evalTerm(prim.femurElevation, s, 1.0, lift),
+            evalTerm(prim.kneeFlexion, s, 1.0, lift)};
 }
 
 JointCommand toJointCommand(const LegAngles& a) {

@@ -25,6 +25,11 @@ struct LegPrimitive {
     PrimitiveTerm coxaYaw;         ///< psi, deg; > 0 puts the foot anterior (both sides)
     PrimitiveTerm femurElevation;  ///< alpha_f, deg, positive up
     PrimitiveTerm kneeFlexion;     ///< kappa, deg
+    /// Swing gate g in [0, 1): the lift acts as lift * max(0, -yC2 - g) / (1 - g), so the foot
+    /// stays down while yC2 > -g, i.e. for asin(g) of phase on each side of the AEP-PEP stance.
+    /// g = 0 is SPEC §3.4's [-yC2]+ (duty factor 0.5); g > 0 overlaps the stances of
+    /// successive tripods near AEP and PEP, where the coxa barely moves.
+    double swingGate = 0.0;
 };
 
 /// The fitted table of SPEC §3.4 (stride S = 1.8 mm, coxa height 0.55 mm).
@@ -45,6 +50,9 @@ struct LegAngles {
     double kappa = 0;   ///< knee flexion
 };
 
+/// The swing gate: 0 in stance, rising to 1 at mid-swing.
+double swingLift(const LegPrimitive& prim, const MotorSignals& s);
+
 /// Joint commands in degrees: coxa = psi, femur = alpha_f - alpha_c (coxa link elevation,
 /// -60 deg), tibia = -kappa. Sides share one convention; a robot mirrors them itself.
 struct JointCommand {
@@ -58,6 +66,7 @@ constexpr double kCoxaLinkElevationDeg = -60.0;
 /// coxaGainSign flips the coxa gain c1 (turning on the spot, SPEC §3.6); +1 normally.
 LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign = 1.0);
 JointCommand toJointCommand(const LegAngles& a);
-inline bool commandedStance(const MotorSignals& s) { return s.c2 > 0.0; }
+/// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, SPEC §3.5).
+inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) { return s.c2 > -prim.swingGate; }
 
 }  // namespace hexafly

@@ -110,6 +110,14 @@ TEST(Primitives, JointConventionAndTurningSign) {
     const LegAngles swing = evaluatePrimitive(prim, {0, -1, 0});
     const LegAngles stance = evaluatePrimitive(prim, {0, 1, 0});
     EXPECT_DOUBLE_EQ(swing.alphaF - stance.alphaF, 20.0);
-    EXPECT_TRUE(commandedStance({0, 0.1, 0}));
-    EXPECT_FALSE(commandedStance({0, -0.1, 0}));
+    EXPECT_TRUE(commandedStance(prim, {0, 0.1, 0}));
+    EXPECT_FALSE(commandedStance(prim, {0, -0.1, 0}));
+    // A swing gate keeps the foot down a little into the negative half-wave.
+    LegPrimitive gated = prim;
+    gated.swingGate = 0.25;
+    EXPECT_TRUE(commandedStance(gated, {0, -0.2, 0}));
+    EXPECT_DOUBLE_EQ(evaluatePrimitive(gated, {0, -0.2, 0}).alphaF, evaluatePrimitive(gated, {0, 0.2, 0}).alphaF)
+        << "middle femur has no yC2 term: with the gate closed, +-yC2 give the same pose";
+    EXPECT_DOUBLE_EQ(swingLift(gated, {0, -1, 0}), 1.0);
+    EXPECT_DOUBLE_EQ(swingLift(gated, {0, -0.625, 0}), 0.5);
 }
