@@ -7,6 +7,7 @@ add_library(hexcore STATIC
   cpg/gait.cpp
   cpg/command_network.cpp
   cpg/primitives.cpp
+  cpg/primitive_design.cpp
   cpg/leg_kinematics.cpp
   cpg/phase_meter.cpp
   cpg/cpg_controller.cpp

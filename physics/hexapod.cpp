@@ -53,12 +53,35 @@ const std::vector<std::string>& jointChannelNames() {
     return names;
 }
 
-Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, const Pose& rootPose) : m_desc(d) {
-    // Link frames at q = 0, root first (joints are ordered parents before children).
+namespace {
+double commandOf(const std::array<JointCommand, kLegCount>& cmds, int channel) {
+    const JointCommand& jc = cmds[channel / 3];
+    return (channel % 3 == 0) ? jc.coxa : (channel % 3 == 1) ? jc.femur : jc.tibia;
+}
+}  // namespace
+
+Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, const Pose& rootPose,
+                 const std::array<JointCommand, kLegCount>& initialCommands)
+    : m_desc(d) {
+    // Initial joint angles from the commands (joints without a command stay at 0).
+    const auto& channels = jointChannelNames();
+    m_angleOffset.assign(d.joints.size(), 0.0);
+    for (std::size_t k = 0; k < d.joints.size(); ++k) {
+        const auto it = std::find(channels.begin(), channels.end(), d.joints[k].command);
+        if (it != channels.end())
+            m_angleOffset[k] = std::clamp(degToRad(commandOf(initialCommands, int(it - channels.begin())) -
+                                                   d.joints[k].zeroDeg),
+                                          d.joints[k].lower, d.joints[k].upper);
+    }
+    // Link frames in that posture, root first (joints are ordered parents before children).
     std::vector<Pose> linkWorld(d.links.size());
     linkWorld[0] = rootPose;
-    for (const auto& j : d.joints)
-        linkWorld[d.linkIndex(j.child)] = linkWorld[d.linkIndex(j.parent)] * j.origin;
+    for (std::size_t k = 0; k < d.joints.size(); ++k) {
+        const JointDescription& j = d.joints[k];
+        Pose turn;
+        turn.rot = Eigen::AngleAxisd(m_angleOffset[k], j.axis).toRotationMatrix();
+        linkWorld[d.linkIndex(j.child)] = linkWorld[d.linkIndex(j.parent)] * j.origin * turn;
+    }
 
     for (std::size_t i = 0; i < d.links.size(); ++i) {
         const LinkDescription& l = d.links[i];
@@ -89,7 +112,6 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
     }
 
     m_channelJoint.fill(-1);
-    const auto& channels = jointChannelNames();
     for (std::size_t k = 0; k < d.joints.size(); ++k) {
         const JointDescription& j = d.joints[k];
         const Pose frame = linkWorld[d.linkIndex(j.child)];
@@ -100,8 +122,9 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
         dJointAttach(h, m_bodies[d.linkIndex(j.parent)], m_bodies[d.linkIndex(j.child)]);
         dJointSetHingeAnchor(h, frame.xyz.x(), frame.xyz.y(), frame.xyz.z());
         dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
-        dJointSetHingeParam(h, dParamLoStop, j.lower);
-        dJointSetHingeParam(h, dParamHiStop, j.upper);
+        // ODE counts the angle from the posture at creation: shift the stops accordingly.
+        dJointSetHingeParam(h, dParamLoStop, j.lower - m_angleOffset[k]);
+        dJointSetHingeParam(h, dParamHiStop, j.upper - m_angleOffset[k]);
         dJointSetHingeParam(h, dParamFMax, j.effort);
         dJointSetHingeParam(h, dParamVel, 0.0);
         m_joints.push_back(h);
@@ -129,9 +152,8 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
             throw RobotFileError(d.file + ": link '" + tibiaLink + "' (driven by " + legName(leg) +
                                  ".tibia) needs a <collision name=\"foot\"> for the contact sensor");
     }
-    m_targetDeg.fill(0.0);
     for (int c = 0; c < kJointChannels; ++c)
-        m_targetDeg[c] = d.joints[m_channelJoint[c]].zeroDeg;
+        m_targetDeg[c] = radToDeg(m_angleOffset[m_channelJoint[c]]) + d.joints[m_channelJoint[c]].zeroDeg;
 }
 
 Hexapod::~Hexapod() {
@@ -160,9 +182,11 @@ Eigen::Vector3d Hexapod::rootAngularVelocity() const {
     return {v[0], v[1], v[2]};
 }
 
+double Hexapod::jointAngle(int k) const { return dJointGetHingeAngle(m_joints[k]) + m_angleOffset[k]; }
+
 double Hexapod::channelAngleDeg(int channel) const {
     const int k = m_channelJoint[channel];
-    return radToDeg(dJointGetHingeAngle(m_joints[k])) + m_desc.joints[k].zeroDeg;
+    return radToDeg(jointAngle(k)) + m_desc.joints[k].zeroDeg;
 }
 
 void Hexapod::driveServos(const std::array<JointCommand, kLegCount>& commands, const ServoParams& servo, double dt) {
@@ -173,12 +197,13 @@ void Hexapod::driveServos(const std::array<JointCommand, kLegCount>& commands, c
         const JointDescription& jd = m_desc.joints[k];
         const double target = std::clamp(degToRad(cmdDeg - jd.zeroDeg), jd.lower, jd.upper);
         m_targetDeg[c] = radToDeg(target) + jd.zeroDeg;
-        const double q = dJointGetHingeAngle(m_joints[k]);
+        const double q = jointAngle(k);
         double vel = servo.gain * (target - q);
         if (servo.feedForward && m_hasPrevTarget)
             vel += (target - m_prevTargetRad[c]) / dt;
         vel = std::clamp(vel, -jd.velocity, jd.velocity);
         dJointSetHingeParam(m_joints[k], dParamVel, vel);
+        dJointSetHingeParam(m_joints[k], dParamFMax, jd.effort * servo.torqueScale);
         m_prevTargetRad[c] = target;
     }
     m_hasPrevTarget = true;

@@ -22,8 +22,10 @@ const std::vector<std::string>& jointChannelNames();
 
 class Hexapod {
 public:
-    /// Builds the robot with its root link frame at rootPose, every joint at q = 0.
-    Hexapod(const RobotDescription& description, dWorldID world, dSpaceID space, const Pose& rootPose);
+    /// Builds the robot with its root link frame at rootPose, in the posture the joint
+    /// commands give (clamped to the stops), so that a run starts without a jump.
+    Hexapod(const RobotDescription& description, dWorldID world, dSpaceID space, const Pose& rootPose,
+            const std::array<JointCommand, kLegCount>& initialCommands);
     ~Hexapod();
     Hexapod(const Hexapod&) = delete;
     Hexapod& operator=(const Hexapod&) = delete;
@@ -56,6 +58,8 @@ public:
 
     /// Moves the whole robot rigidly (before stepping, e.g. to stand it on the floor).
     void translate(const Eigen::Vector3d& d);
+    /// Joint angle q (rad, description convention) of description joint k.
+    double jointAngle(int k) const;
     /// Lowest point of any collision shape (world z), for placing the robot.
     double lowestPoint() const;
 
@@ -65,6 +69,7 @@ private:
     std::vector<Pose> m_comInLink;  ///< inertial frame in the link frame, per link
     std::vector<dGeomID> m_geoms;
     std::vector<dJointID> m_joints;                  ///< per description joint
+    std::vector<double> m_angleOffset;               ///< rad: q = ODE hinge angle + offset (built posed)
     std::array<int, kJointChannels> m_channelJoint{};  ///< description joint per channel
     std::array<double, kJointChannels> m_targetDeg{};
     std::array<double, kJointChannels> m_prevTargetRad{};

@@ -95,23 +95,24 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     m_contacts = dJointGroupCreate(0);
     buildArena();
 
+    // Phase-lock the CPG before the robot moves, then build the robot in the posture the
+    // controller commands at that instant: the walk starts in the imposed gait, without a jump.
+    const double h = config.world.dt;
+    const auto warm = static_cast<std::int64_t>(std::llround(config.cpgWarmupS / h));
+    for (std::int64_t i = 0; i < warm; ++i)
+        m_controller.tick(h);
     Pose start;
     start.rot = Eigen::AngleAxisd(degToRad(config.startYawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     start.xyz = Eigen::Vector3d(config.startX, config.startY, 2.0);
-    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start);
-    m_robot->translate(Eigen::Vector3d(0, 0, 0.005 - m_robot->lowestPoint()));  // stand 5 um above the floor
+    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start, m_controller.output().joints);
+    m_robot->translate(Eigen::Vector3d(0, 0, 0.002 - m_robot->lowestPoint()));  // 2 um above the floor
 
     for (std::size_t i = 0; i < config.sensors.rayAnglesDeg.size(); ++i)
         m_rays.push_back(dCreateRay(nullptr, config.sensors.rayLength));
 
-    const double h = config.world.dt, kp = config.world.contact.stiffness, kd = config.world.contact.damping;
+    const double kp = config.world.contact.stiffness, kd = config.world.contact.damping;
     m_softErp = h * kp / (h * kp + kd);
     m_softCfm = 1.0 / (h * kp + kd);
-
-    // Phase-lock the CPG before the robot moves: the walk starts in the imposed gait.
-    const auto warm = static_cast<std::int64_t>(std::llround(config.cpgWarmupS / h));
-    for (std::int64_t i = 0; i < warm; ++i)
-        m_controller.tick(h);
     readSensors();
     updateSnapshot();
 }
@@ -190,8 +191,13 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
     const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
     for (int i = 0; i < n; ++i) {
         dContact& c = contacts[i];
-        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        c.surface.mu = cp.friction;
+        if (cp.frictionForceLimit > 0) {
+            c.surface.mode = dContactSoftERP | dContactSoftCFM;
+            c.surface.mu = cp.frictionForceLimit;
+        } else {
+            c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+            c.surface.mu = cp.friction;
+        }
         c.surface.soft_erp = sim->m_softErp;
         c.surface.soft_cfm = sim->m_softCfm;
         dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);

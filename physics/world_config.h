@@ -17,12 +17,16 @@ struct ContactParams {
     double stiffness = 4.0e5;    ///< mg/s^2 (= nN/mm): foot sinks ~8 um under a third of the weight
     double damping = 1.5e3;      ///< mg/s, about critical for a third of the robot's mass
     double friction = 1.0;       ///< Coulomb coefficient (friction pyramid, dContactApprox1)
+    /// If > 0: friction is a fixed force limit per contact point (nN) instead of mu * normal
+    /// force, so adhesion holds feet down without adding grip.
+    double frictionForceLimit = 0.0;
     int maxContactsPerPair = 3;  ///< contact points kept per colliding geom pair
 };
 
 struct ServoParams {
     double gain = 60.0;          ///< 1/s: joint velocity = gain * (target - angle) + feed-forward
     bool feedForward = true;     ///< add the target's own rate of change
+    double torqueScale = 1.0;    ///< multiplies every joint's effort limit from the robot file
 };
 
 /// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): while a foot touches the

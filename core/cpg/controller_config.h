@@ -7,6 +7,7 @@
 
 #include "cnn/cell.h"
 #include "cpg/gait.h"
+#include "cpg/primitive_design.h"
 #include "cpg/primitives.h"
 
 namespace hexafly {
@@ -22,7 +23,8 @@ struct ControllerConfig {
     double impulseGain = 1.0;       ///< beta of the impulsive reset of the double-frequency cells [§3.3]
     double maxModelStep = 0.01;     ///< model time units, largest RK4 sub-step [§1 numerics]
     double initialStateRange = 1.0; ///< initial states uniform in [-r, r] from the controller's seed
-    std::array<LegPrimitive, 3> primitives = defaultLegPrimitives();  ///< front, middle, hind [§3.4]
+    /// front, middle, hind [§3.4]; fitted for PrimitiveDesign's defaults (stride 1.65 mm, swing gates)
+    std::array<LegPrimitive, 3> primitives = designLegPrimitives(PrimitiveDesign{});
 };
 
 }  // namespace hexafly

@@ -4,7 +4,7 @@
 
 namespace hexafly {
 
-LegPrimitive defaultLegPrimitive(LegType type) {
+LegPrimitive specTableLegPrimitive(LegType type) {
     LegPrimitive p;
     switch (type) {
     case LegType::Front:  // omega + 2 omega; stance line 0.9 mm
@@ -24,11 +24,6 @@ LegPrimitive defaultLegPrimitive(LegType type) {
         break;
     }
     return p;
-}
-
-std::array<LegPrimitive, 3> defaultLegPrimitives() {
-    return {defaultLegPrimitive(LegType::Front), defaultLegPrimitive(LegType::Middle),
-            defaultLegPrimitive(LegType::Hind)};
 }
 
 namespace {

@@ -32,9 +32,9 @@ struct LegPrimitive {
     double swingGate = 0.0;
 };
 
-/// The fitted table of SPEC §3.4 (stride S = 1.8 mm, coxa height 0.55 mm).
-LegPrimitive defaultLegPrimitive(LegType type);
-std::array<LegPrimitive, 3> defaultLegPrimitives();
+/// The fitted table as printed in SPEC §3.4 (stride S = 1.8 mm, coxa height 0.55 mm, no swing
+/// gate). The controller's defaults are fitted by primitive_design.h instead.
+LegPrimitive specTableLegPrimitive(LegType type);
 
 /// Normalised motor-neuron signals feeding the primitives.
 struct MotorSignals {

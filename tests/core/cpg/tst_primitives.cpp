@@ -7,6 +7,7 @@
 
 #include "cpg/cpg_controller.h"
 #include "cpg/leg_kinematics.h"
+#include "cpg/primitive_design.h"
 
 using namespace hexafly;
 
@@ -17,9 +18,10 @@ struct LegTrace {
     double maxSwingHeight = -1e9;
 };
 
-std::array<LegTrace, kLegCount> traceLegs(Gait gait) {
+std::array<LegTrace, kLegCount> traceLegs(Gait gait, const PrimitiveDesign& design) {
     ControllerConfig cfg;
     cfg.phases = gaitPhases(gait);
+    cfg.primitives = designLegPrimitives(design);
     CpgController c(cfg, 3);
     for (int i = 0; i < 20000; ++i)
         c.tick(0.001);
@@ -29,11 +31,11 @@ std::array<LegTrace, kLegCount> traceLegs(Gait gait) {
         for (LegId leg : kAllLegs) {
             const int j = legIndex(leg);
             const auto foot = footPosition(defaultLegGeometry(legType(leg)), c.output().angles[j], isLeftLeg(leg));
-            if (c.output().stance[j]) {
+            if (c.output().signals[j].c2 > 0) {  // the AEP-PEP half-cycle the primitives were fitted on
                 t[j].maxStanceHeight = std::max(t[j].maxStanceHeight, std::fabs(foot.z()));
                 t[j].minX = std::min(t[j].minX, foot.x());
                 t[j].maxX = std::max(t[j].maxX, foot.x());
-            } else {
+            } else if (!c.output().stance[j]) {
                 t[j].maxSwingHeight = std::max(t[j].maxSwingHeight, foot.z());
             }
         }
@@ -43,12 +45,13 @@ std::array<LegTrace, kLegCount> traceLegs(Gait gait) {
 }  // namespace
 
 TEST(Primitives, StanceFootStaysOnTheGroundWithTheDesignStride) {
+    for (const PrimitiveDesign& design : {PrimitiveDesign{}, specPrimitiveDesign()})
     for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
-        const auto t = traceLegs(g);
+        const auto t = traceLegs(g, design);
         for (LegId leg : kAllLegs) {
             const LegTrace& lt = t[legIndex(leg)];
             EXPECT_LT(lt.maxStanceHeight, 0.02) << gaitName(g) << " " << legName(leg);
-            EXPECT_NEAR(lt.maxX - lt.minX, 1.8, 0.03 * 1.8) << gaitName(g) << " " << legName(leg) << " stride";
+            EXPECT_NEAR(lt.maxX - lt.minX, design.stride, 0.03 * design.stride) << gaitName(g) << " " << legName(leg) << " stride";
             EXPECT_GT(lt.maxSwingHeight, 0.25) << gaitName(g) << " " << legName(leg) << " swing clearance";
         }
     }
@@ -59,6 +62,8 @@ TEST(Primitives, StanceLinesAndExtremePositionsMatchTheSpec) {
     // base) F 0.826-0.915, M 1.262-1.302, H 1.304-1.494 mm; AEP/PEP x near the nominal table.
     ControllerConfig cfg;
     cfg.phases = gaitPhases(Gait::G3);
+    cfg.primitives = {specTableLegPrimitive(LegType::Front), specTableLegPrimitive(LegType::Middle),
+                      specTableLegPrimitive(LegType::Hind)};
     CpgController c(cfg, 3);
     for (int i = 0; i < 20000; ++i)
         c.tick(0.001);
@@ -96,7 +101,7 @@ TEST(Primitives, StanceLinesAndExtremePositionsMatchTheSpec) {
 }
 
 TEST(Primitives, JointConventionAndTurningSign) {
-    const LegPrimitive prim = defaultLegPrimitive(LegType::Middle);
+    const LegPrimitive prim = specTableLegPrimitive(LegType::Middle);
     const MotorSignals s{0.5, 0.2, -0.3};
     const LegAngles a = evaluatePrimitive(prim, s);
     const JointCommand j = toJointCommand(a);
@@ -120,4 +125,57 @@ TEST(Primitives, JointConventionAndTurningSign) {
         << "middle femur has no yC2 term: with the gate closed, +-yC2 give the same pose";
     EXPECT_DOUBLE_EQ(swingLift(gated, {0, -1, 0}), 1.0);
     EXPECT_DOUBLE_EQ(swingLift(gated, {0, -0.625, 0}), 0.5);
+}
+
+TEST(PrimitiveDesign, ReproducesTheSpecTable) {
+    // SPEC §3.4 fitted its table for S = 1.8 mm; the fitter, given the same inputs, agrees.
+    const PrimitiveDesign spec = specPrimitiveDesign();
+    for (LegType t : {LegType::Front, LegType::Middle, LegType::Hind}) {
+        const LegPrimitive fit = designLegPrimitive(t, spec), table = specTableLegPrimitive(t);
+        for (auto [a, b] : {std::pair{fit.coxaYaw, table.coxaYaw}, std::pair{fit.femurElevation, table.femurElevation},
+                            std::pair{fit.kneeFlexion, table.kneeFlexion}}) {
+            EXPECT_NEAR(a.offset, b.offset, 0.6) << legTypeName(t);
+            EXPECT_NEAR(a.c1, b.c1, 0.6) << legTypeName(t);
+            EXPECT_NEAR(a.c2, b.c2, 0.6) << legTypeName(t);
+            EXPECT_NEAR(a.d1, b.d1, 0.6) << legTypeName(t);
+            EXPECT_DOUBLE_EQ(a.lift, b.lift);
+        }
+    }
+}
+
+TEST(PrimitiveDesign, AnyReachableStrideKeepsTheFootOnTheGround) {
+    for (double stride : {0.8, 1.2, 1.65, 2.0}) {
+        PrimitiveDesign d;
+        d.stride = stride;
+        for (LegType t : {LegType::Front, LegType::Middle, LegType::Hind}) {
+            PrimitiveFitReport r;
+            designLegPrimitive(t, d, &r);
+            EXPECT_LT(r.maxHeightErrorMm, 0.02) << legTypeName(t) << " S " << stride;
+            EXPECT_NEAR(r.strideMm, stride, 0.03 * stride) << legTypeName(t);
+        }
+    }
+}
+
+TEST(PrimitiveDesign, UnreachableDesignsAreRejected) {
+    PrimitiveDesign d;
+    d.stride = 6.0;
+    EXPECT_THROW(designLegPrimitives(d), std::invalid_argument);
+    d = PrimitiveDesign{};
+    d.legs[0].stanceLine = 3.0;  // beyond the front leg's reach at 0.55 mm height
+    EXPECT_THROW(designLegPrimitives(d), std::invalid_argument);
+    d = PrimitiveDesign{};
+    d.legs[2].swingGate = 1.0;
+    EXPECT_THROW(designLegPrimitives(d), std::invalid_argument);
+}
+
+TEST(PrimitiveDesign, InverseKinematicsRoundTrips) {
+    const LegGeometry g = defaultLegGeometry(LegType::Middle);
+    for (double reach : {0.9, 1.3, 1.7}) {
+        const auto a = legPlaneInverseKinematics(g, reach, 12.0);
+        ASSERT_TRUE(a);
+        const auto foot = footPosition(g, *a, true);
+        EXPECT_NEAR(foot.z(), 0.0, 1e-9);
+        EXPECT_NEAR(std::hypot(foot.x() - g.baseX, foot.y() - g.baseY), reach, 1e-9);
+    }
+    EXPECT_FALSE(legPlaneInverseKinematics(g, 5.0, 0.0));
 }

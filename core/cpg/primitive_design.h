@@ -1,0 +1,52 @@
+// Designing the primitive functions for a stride (SPEC §3.4's procedure, as code): the coxa
+// gain is set so that the foot sweeps `stride` along a straight stance line at lateral
+// distance d, and the femur/knee terms are least-squares fits of the inverse kinematics that
+// keep the foot on the ground along that line, over the stance half-cycle.
+// Front and middle legs use {1, cos th, cos 2th} (double-frequency cell), hind legs use
+// {1, cos th, sin th} (same frequency only).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+
+#include "cpg/leg_kinematics.h"
+#include "cpg/primitives.h"
+
+namespace hexafly {
+
+struct LegDesign {
+    double stanceLine = 1.0;   ///< mm, lateral distance of the stance line from the coxa base
+    double coxaOffsetDeg = 0;  ///< deg, psi at mid-stance
+    double swingGate = 0.0;    ///< see LegPrimitive::swingGate (0: SPEC's [-yC2]+)
+};
+
+/// Defaults: SPEC §3.4's stance lines and coxa offsets; stride and swing gates chosen by
+/// walking the ODE robot (README, "Calibration"): S = 1.65 mm, the feet stay down 24 deg of
+/// phase (front, middle) and 44 deg (hind) past AEP and PEP, so successive support sets
+/// overlap and the fly-proportioned robot does not tip back onto its abdomen.
+struct PrimitiveDesign {
+    double stride = 1.65;      ///< mm, foot travel relative to the body during stance (all legs)
+    double liftDeg = 20.0;     ///< deg of femur elevation at mid-swing
+    std::array<LegDesign, 3> legs{{{0.9, 10.0, 0.4}, {1.3, 0.0, 0.4}, {1.4, -15.0, 0.7}}};  ///< front, middle, hind
+    std::array<LegGeometry, 3> geometry{defaultLegGeometry(LegType::Front), defaultLegGeometry(LegType::Middle),
+                                        defaultLegGeometry(LegType::Hind)};
+};
+
+struct PrimitiveFitReport {
+    double maxHeightErrorMm = 0;  ///< worst |foot height| over the stance (ideal harmonic signals)
+    double strideMm = 0;          ///< achieved foot travel along the line
+};
+
+/// Inverse kinematics of the leg plane: femur elevation and knee flexion (deg) that put the
+/// foot on the ground at horizontal reach r (mm) from the coxa axis; nullopt if out of reach.
+std::optional<LegAngles> legPlaneInverseKinematics(const LegGeometry& g, double reach, double psiDeg);
+
+/// SPEC §3.4's design: stride 1.8 mm, no swing gate (the published table's inputs).
+PrimitiveDesign specPrimitiveDesign();
+
+/// Fits one leg type's primitive. Throws std::invalid_argument if the stride is out of reach.
+LegPrimitive designLegPrimitive(LegType type, const PrimitiveDesign& d, PrimitiveFitReport* report = nullptr);
+std::array<LegPrimitive, 3> designLegPrimitives(const PrimitiveDesign& d);
+
+}  // namespace hexafly
