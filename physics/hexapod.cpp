@@ -1,5 +1,6 @@
 #include "hexapod.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,7 @@ double commandOf(const std::array<JointCommand, kLegCount>& cmds, int channel) {
 }  // namespace
 
 Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, const Pose& rootPose,
-                 const std::array<JointCommand, kLegCount>& initialCommands)
+                 const std::array<JointCommand, kLegCount>& initialCommands, double minPrincipalInertia)
     : m_desc(d) {
     // Initial joint angles from the commands (joints without a command stay at 0).
     const auto& channels = jointChannelNames();
@@ -91,9 +92,15 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
         dMatrix3 r;
         toOde(com.rot, r);
         dBodySetRotation(b, r);
+        Eigen::Matrix3d inertia = l.inertia;
+        if (minPrincipalInertia > 0) {
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia);
+            const Eigen::Vector3d moments = es.eigenvalues().cwiseMax(minPrincipalInertia);
+            inertia = es.eigenvectors() * moments.asDiagonal() * es.eigenvectors().transpose();
+        }
         dMass m;
-        dMassSetParameters(&m, l.mass, 0, 0, 0, l.inertia(0, 0), l.inertia(1, 1), l.inertia(2, 2), l.inertia(0, 1),
-                           l.inertia(0, 2), l.inertia(1, 2));
+        dMassSetParameters(&m, l.mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1),
+                           inertia(0, 2), inertia(1, 2));
         dBodySetMass(b, &m);
         m_totalMass += l.mass;
         m_bodies.push_back(b);

@@ -25,7 +25,7 @@ public:
     /// Builds the robot with its root link frame at rootPose, in the posture the joint
     /// commands give (clamped to the stops), so that a run starts without a jump.
     Hexapod(const RobotDescription& description, dWorldID world, dSpaceID space, const Pose& rootPose,
-            const std::array<JointCommand, kLegCount>& initialCommands);
+            const std::array<JointCommand, kLegCount>& initialCommands, double minPrincipalInertia = 0.0);
     ~Hexapod();
     Hexapod(const Hexapod&) = delete;
     Hexapod& operator=(const Hexapod&) = delete;

@@ -104,7 +104,8 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     Pose start;
     start.rot = Eigen::AngleAxisd(degToRad(config.startYawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     start.xyz = Eigen::Vector3d(config.startX, config.startY, 2.0);
-    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start, m_controller.output().joints);
+    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start, m_controller.output().joints,
+                                        config.world.minPrincipalInertia);
     m_robot->translate(Eigen::Vector3d(0, 0, 0.002 - m_robot->lowestPoint()));  // 2 um above the floor
 
     for (std::size_t i = 0; i < config.sensors.rayAnglesDeg.size(); ++i)

@@ -39,7 +39,7 @@ struct AdhesionParams {
 };
 
 struct WorldConfig {
-    double dt = 0.002;               ///< s, fixed physics step (the controller ticks with it)
+    double dt = 0.01;                ///< s, fixed physics step (the controller ticks with it); see README "Solver and step"
     double gravity = 9810.0;         ///< mm/s^2
     Stepper stepper = Stepper::Exact;
     int quickIterations = 20;        ///< dWorldQuickStep iterations
@@ -48,6 +48,10 @@ struct WorldConfig {
     ContactParams contact;
     ServoParams servo;
     AdhesionParams adhesion;
+    /// mg*mm^2: every principal moment of inertia is raised to at least this. Thin leg
+    /// segments have axial moments ~1e5 times smaller than the body's, which the iterative
+    /// solver cannot handle; raising them changes the slow (1.5 s period) motion very little.
+    double minPrincipalInertia = 0.0;
     double maxLinearSpeed = 1000.0;  ///< mm/s: a body faster than this means the simulation blew up
     double maxAngularSpeed = 3000.0; ///< rad/s, same for rotation
 };
@@ -63,7 +67,7 @@ struct ArenaConfig {
     double size = 60.0;              ///< mm, side of the square floor bounded by walls (24 BL)
     double wallHeight = 3.0;         ///< mm
     double wallThickness = 1.0;      ///< mm
-    bool walls = true;
+    bool walls = true;               ///< false: an open floor (long walks without avoidance)
     std::vector<Obstacle> obstacles;
 };
 

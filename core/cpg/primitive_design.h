@@ -22,13 +22,13 @@ struct LegDesign {
 };
 
 /// Defaults: SPEC §3.4's stance lines and coxa offsets; stride and swing gates chosen by
-/// walking the ODE robot (README, "Calibration"): S = 1.65 mm, the feet stay down 24 deg of
+/// walking the ODE robot (README, "Calibration"): S = 1.65 mm, the feet stay down 17 deg of
 /// phase (front, middle) and 44 deg (hind) past AEP and PEP, so successive support sets
 /// overlap and the fly-proportioned robot does not tip back onto its abdomen.
 struct PrimitiveDesign {
     double stride = 1.65;      ///< mm, foot travel relative to the body during stance (all legs)
     double liftDeg = 20.0;     ///< deg of femur elevation at mid-swing
-    std::array<LegDesign, 3> legs{{{0.9, 10.0, 0.4}, {1.3, 0.0, 0.4}, {1.4, -15.0, 0.7}}};  ///< front, middle, hind
+    std::array<LegDesign, 3> legs{{{0.9, 10.0, 0.3}, {1.3, 0.0, 0.3}, {1.4, -15.0, 0.7}}};  ///< front, middle, hind
     std::array<LegGeometry, 3> geometry{defaultLegGeometry(LegType::Front), defaultLegGeometry(LegType::Middle),
                                         defaultLegGeometry(LegType::Hind)};
 };

@@ -38,8 +38,6 @@
     <inertial><origin xyz="0 0.259 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.00013086" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.00013086"/></inertial>
     <visual><origin xyz="0 0.259 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.518"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 0.796512 0.195016" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.68"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 0.259 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.518"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 0.796512 0.195016" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.68"/></geometry></collision>
     <collision name="foot"><origin xyz="0 1.07502 0.390032" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="L1_tibia" type="revolute">
@@ -75,8 +73,6 @@
     <inertial><origin xyz="0 -0.259 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.00013086" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.00013086"/></inertial>
     <visual><origin xyz="0 -0.259 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.518"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 -0.796512 0.195016" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.68"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 -0.259 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.518"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 -0.796512 0.195016" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.68"/></geometry></collision>
     <collision name="foot"><origin xyz="0 -1.07502 0.390032" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="R1_tibia" type="revolute">
@@ -112,8 +108,6 @@
     <inertial><origin xyz="0 0.3335 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.000209395" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.000209395"/></inertial>
     <visual><origin xyz="0 0.3335 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.667"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 0.961895 0.206488" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.72"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 0.3335 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.667"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 0.961895 0.206488" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.72"/></geometry></collision>
     <collision name="foot"><origin xyz="0 1.25679 0.412975" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="L2_tibia" type="revolute">
@@ -149,8 +143,6 @@
     <inertial><origin xyz="0 -0.3335 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.000209395" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.000209395"/></inertial>
     <visual><origin xyz="0 -0.3335 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.667"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 -0.961895 0.206488" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.72"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 -0.3335 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.667"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 -0.961895 0.206488" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.72"/></geometry></collision>
     <collision name="foot"><origin xyz="0 -1.25679 0.412975" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="R2_tibia" type="revolute">
@@ -186,8 +178,6 @@
     <inertial><origin xyz="0 0.342 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.000219532" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.000219532"/></inertial>
     <visual><origin xyz="0 0.342 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.684"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 1.01166 0.229431" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.8"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 0.342 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.684"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 1.01166 0.229431" rpy="-0.959931 0 0"/><geometry><capsule radius="0.025" length="0.8"/></geometry></collision>
     <collision name="foot"><origin xyz="0 1.33932 0.458861" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="L3_tibia" type="revolute">
@@ -223,8 +213,6 @@
     <inertial><origin xyz="0 -0.342 0" rpy="0 0 0"/><mass value="0.005"/><inertia ixx="0.000219532" ixy="0" ixz="0" iyy="2.25e-06" iyz="0" izz="0.000219532"/></inertial>
     <visual><origin xyz="0 -0.342 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.684"/></geometry></visual>
     <visual name="tarsus"><origin xyz="0 -1.01166 0.229431" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.8"/></geometry></visual>
-    <collision name="tibia"><origin xyz="0 -0.342 0" rpy="-1.5708 0 0"/><geometry><capsule radius="0.03" length="0.684"/></geometry></collision>
-    <collision name="tarsus"><origin xyz="0 -1.01166 0.229431" rpy="-2.18166 0 0"/><geometry><capsule radius="0.025" length="0.8"/></geometry></collision>
     <collision name="foot"><origin xyz="0 -1.33932 0.458861" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <joint name="R3_tibia" type="revolute">

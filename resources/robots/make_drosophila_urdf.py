@@ -146,7 +146,8 @@ def leg(leg_id, kind, side):
     out += joint(f"{leg_id}_femur", f"{leg_id}_coxa", f"{leg_id}_femur",
                  [v * lc for v in coxa_dir], (side * math.radians(af0), 0, 0), (side, 0, 0),
                  -(aaf + MARGIN), aaf + lift + MARGIN, f"{leg_id}.femur", zero_f)
-    # tibia + rigid tarsus; collision: tibia and tarsus capsules and the foot sphere
+    # tibia + rigid tarsus; collision: the foot sphere only (ground contact happens at the tarsus
+    # tip in every commanded posture; fewer contacts keep the exact LCP solver fast)
     bend = math.radians(TARSUS_BEND)
     tdir = (0.0, side * math.cos(bend), math.sin(bend))
     tc = (0.0, side * lt + tdir[1] * ls / 2, tdir[2] * ls / 2)
@@ -155,10 +156,6 @@ def leg(leg_id, kind, side):
     extra = [
         f'    <visual name="tarsus"><origin xyz="0 {f(tc[1])} {f(tc[2])}" rpy="{f(math.radians(roll_t) + Y_FROM_Z)} 0 0"/>'
         f'<geometry><capsule radius="{f(0.025)}" length="{f(ls)}"/></geometry></visual>',
-        f'    <collision name="tibia"><origin xyz="0 {f(side * lt / 2)} 0" rpy="{f(Y_FROM_Z)} 0 0"/>'
-        f'<geometry><capsule radius="{f(LEG_RADIUS["tibia"])}" length="{f(lt)}"/></geometry></collision>',
-        f'    <collision name="tarsus"><origin xyz="0 {f(tc[1])} {f(tc[2])}" rpy="{f(math.radians(roll_t) + Y_FROM_Z)} 0 0"/>'
-        f'<geometry><capsule radius="{f(0.025)}" length="{f(ls)}"/></geometry></collision>',
         f'    <collision name="foot"><origin xyz="0 {f(tip[1])} {f(tip[2])}" rpy="0 0 0"/>'
         f'<geometry><sphere radius="{f(FOOT_RADIUS)}"/></geometry></collision>',
     ]
