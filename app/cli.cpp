@@ -3,7 +3,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
+
+#include "experiments/cpg_experiment.h"
+#include "experiments/walking_experiments.h"
 
 namespace hexafly::cli {
 
@@ -31,17 +35,38 @@ double parsePositive(const std::string& option, const std::string& text, double 
     return v;
 }
 
-std::uint64_t parseSeed(const std::string& text) {
+std::uint64_t parseUnsigned(const std::string& option, const std::string& text) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-        throw UsageError("option --seed needs a non-negative integer, got '" + text + "'");
+        throw UsageError("option " + option + " needs a non-negative integer, got '" + text + "'");
     errno = 0;
     const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
     if (errno == ERANGE)
-        throw UsageError("option --seed: '" + text + "' is too large for a 64-bit seed");
+        throw UsageError("option " + option + ": '" + text + "' is too large");
     return v;
 }
 
+// Options each experiment accepts (the shared ones are added below).
+const std::map<std::string, std::set<std::string>>& experimentOptions() {
+    static const std::map<std::string, std::set<std::string>> m = [] {
+        const std::set<std::string> common{"--seed", "--out", "--quiet", "--sample", "--k", "--period"};
+        std::map<std::string, std::set<std::string>> r{
+            {"cpg", {"--gait", "--phases", "--duration", "--dt", "--phase-sign", "--output"}},
+            {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
+            {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
+        };
+        for (auto& [name, opts] : r)
+            opts.insert(common.begin(), common.end());
+        return r;
+    }();
+    return m;
+}
+
 }  // namespace
+
+const std::vector<std::string>& experimentNames() {
+    static const std::vector<std::string> names{"cpg", "gaits", "walk"};
+    return names;
+}
 
 PhasePair parsePhases(const std::string& text) {
     const auto comma = text.find(',');
@@ -68,27 +93,41 @@ Experiments:
   cpg        the CNN central pattern generator alone (no robot): every command cell's
              state, every leg's coxa/femur/tibia command, and each leg's measured lag
              behind L1. Writes DIR/summary.json and DIR/cpg.csv.
+  gaits      the ODE robot walks G1, G2 and G3 from rest, each for N stepping cycles after
+             one settling cycle: speed (BL/s), duty factors, stance agreement, upright.
+             Writes DIR/summary.json and DIR/gaits.csv.
+  walk       one long walk with a gait or phase pair: speed, distance, upright, timing.
+             Writes DIR/summary.json and DIR/walk.csv.
 
-Options of cpg:
+Options (the experiments that take them in brackets):
   --gait G1|G2|G3      gait preset of Table 5.1 (default G1): G1 = 270,180,
-                       G2 = 240,120, G3 (tripod) = 180,0
+                       G2 = 240,120, G3 (tripod) = 180,0              [cpg, walk]
   --phases PHI2,PHI3   lags of L2 and L3 behind L1 in degrees, each in [0, 360);
-                       R2 and R3 follow in antiphase. Overrides --gait.
-  --duration S         simulated time in seconds, > 0 (default 30)
+                       R2 and R3 follow in antiphase. Overrides --gait. [cpg, walk]
+  --duration S         simulated seconds, > 0 (default: cpg 30, walk 60) [cpg, walk]
+  --cycles N           stepping cycles measured per gait, >= 1 (default 8) [gaits]
   --seed N             seed of the random initial states, integer >= 0 (default 1)
   --out DIR            output folder, created if missing
-                       (default results/cpg-YYYYmmdd-HHMMSS)
+                       (default results/EXPERIMENT-YYYYmmdd-HHMMSS)
   --k K                coupling gain of the command network, > 0
                        (default 1.3 x k_min; a k below k_min runs with a warning)
   --period S           stepping period in seconds, > 0 (default 1.5)
-  --dt S               controller tick in seconds, in (0, 0.05] (default 0.001)
-  --sample S           interval between CSV rows in seconds, >= dt (default 0.01)
+  --dt S               time step in seconds: the controller tick for cpg, in (0, 0.05]
+                       (default 0.001); the physics step for gaits and walk, in
+                       (0, 0.02] (default 0.01)                      [cpg, gaits, walk]
+  --sample S           interval between CSV rows in seconds, >= dt
+                       (default: cpg 0.01, gaits 0.02, walk 0.05)
+  --robot FILE         robot description (URDF; default resources/robots/drosophila.urdf)
+                                                                      [gaits, walk]
+  --arena SIZE         walled square arena of SIZE mm (default: open floor)
+                                                                      [gaits, walk]
   --phase-sign lag|lead  read phases as lags behind L1 (default) or, as Eq. 5.6
-                       literally does, as leads
-  --output tanh|pwl    cell output function (default tanh; pwl = original CNN)
+                       literally does, as leads                       [cpg]
+  --output tanh|pwl    cell output function (default tanh; pwl = original CNN) [cpg]
   --quiet              no progress lines on stderr
 
-Exit status: 0 success, 1 run failed, 2 bad command line.
+Exit status: 0 success, 1 run failed, 2 bad command line or input file,
+3 the simulation blew up (its results up to that step are written).
 )";
 }
 
@@ -102,7 +141,6 @@ Invocation parse(const std::vector<std::string>& args) {
             throw UsageError("option " + opt + " needs a value");
         return args[++i];
     };
-    bool gaitGiven = false, phasesGiven = false;
     for (; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") {
@@ -113,54 +151,59 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.mode = Mode::Version;
             return inv;
         }
+        if (a.rfind("--", 0) == 0 && a != "--headless")
+            inv.given.insert(a);
         if (a == "--headless") {
             inv.mode = Mode::Headless;
             inv.experiment = value(a);
-            if (inv.experiment != "cpg")
-                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg)");
+            if (!experimentOptions().count(inv.experiment))
+                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk)");
         } else if (a == "--gait") {
             const std::string g = value(a);
-            const auto gait = parseGait(g);
-            if (!gait)
+            inv.gait = parseGait(g);
+            if (!inv.gait)
                 throw UsageError("unknown gait '" + g + "' (known: G1, G2, G3)");
-            inv.cpg.gait = *gait;
-            if (!phasesGiven)
-                inv.cpg.controller.phases = gaitPhases(*gait);
-            gaitGiven = true;
         } else if (a == "--phases") {
-            inv.cpg.controller.phases = parsePhases(value(a));
-            inv.cpg.gait.reset();
-            phasesGiven = true;
+            inv.phases = parsePhases(value(a));
         } else if (a == "--duration") {
-            inv.cpg.durationS = parsePositive(a, value(a), 1e6);
+            inv.durationS = parsePositive(a, value(a), 1e6);
+        } else if (a == "--cycles") {
+            const auto n = parseUnsigned(a, value(a));
+            if (n < 1 || n > 100000)
+                throw UsageError("option --cycles must be in [1, 100000], got " + std::to_string(n));
+            inv.cycles = int(n);
         } else if (a == "--seed") {
-            inv.cpg.seed = parseSeed(value(a));
+            inv.seed = parseUnsigned(a, value(a));
         } else if (a == "--out") {
             inv.outDir = value(a);
             if (inv.outDir->empty())
                 throw UsageError("option --out needs a folder name");
         } else if (a == "--k") {
-            inv.cpg.controller.k = parsePositive(a, value(a), 1e4);
+            inv.k = parsePositive(a, value(a), 1e4);
         } else if (a == "--period") {
-            inv.cpg.controller.stepPeriodS = parsePositive(a, value(a), 1e3);
+            inv.periodS = parsePositive(a, value(a), 1e3);
         } else if (a == "--dt") {
-            inv.cpg.dtS = parsePositive(a, value(a), 0.05);
+            inv.dtS = parsePositive(a, value(a), 0.05);
         } else if (a == "--sample") {
-            inv.cpg.sampleDtS = parsePositive(a, value(a), 1e3);
+            inv.sampleS = parsePositive(a, value(a), 1e3);
+        } else if (a == "--robot") {
+            inv.robotFile = value(a);
+        } else if (a == "--arena") {
+            inv.arenaSize = parsePositive(a, value(a), 1e4);
         } else if (a == "--phase-sign") {
             const std::string s = value(a);
             if (s == "lag")
-                inv.cpg.controller.phaseSign = -1;
+                inv.phaseSign = -1;
             else if (s == "lead")
-                inv.cpg.controller.phaseSign = +1;
+                inv.phaseSign = +1;
             else
                 throw UsageError("option --phase-sign must be 'lag' or 'lead', got '" + s + "'");
         } else if (a == "--output") {
             const std::string s = value(a);
             if (s == "tanh")
-                inv.cpg.controller.cell.output = CellOutput::Tanh;
+                inv.output = CellOutput::Tanh;
             else if (s == "pwl")
-                inv.cpg.controller.cell.output = CellOutput::PiecewiseLinear;
+                inv.output = CellOutput::PiecewiseLinear;
             else
                 throw UsageError("option --output must be 'tanh' or 'pwl', got '" + s + "'");
         } else if (a == "--quiet") {
@@ -169,13 +212,94 @@ Invocation parse(const std::vector<std::string>& args) {
             throw UsageError("unknown option '" + a + "'");
         }
     }
-    if (gaitGiven && phasesGiven)
-        inv.cpg.gait.reset();
-    if (inv.mode != Mode::Headless && args.size() > 0)
+    if (inv.mode != Mode::Headless)
         throw UsageError("experiment options need --headless EXPERIMENT");
-    if (inv.cpg.sampleDtS < inv.cpg.dtS)
+    const auto& allowed = experimentOptions().at(inv.experiment);
+    for (const std::string& opt : inv.given)
+        if (!allowed.count(opt))
+            throw UsageError("option " + opt + " does not apply to experiment '" + inv.experiment + "'");
+    if (inv.dtS && inv.experiment != "cpg" && *inv.dtS > 0.02)
+        throw UsageError("option --dt must be at most 0.02 s for the physics experiments, got " +
+                         std::to_string(*inv.dtS));
+    if (inv.sampleS && inv.dtS && *inv.sampleS < *inv.dtS)
         throw UsageError("option --sample must be >= --dt");
     return inv;
+}
+
+namespace {
+void applyController(const Invocation& inv, ControllerConfig& c) {
+    if (inv.phases)
+        c.phases = *inv.phases;
+    else if (inv.gait)
+        c.phases = gaitPhases(*inv.gait);
+    if (inv.k)
+        c.k = *inv.k;
+    if (inv.periodS)
+        c.stepPeriodS = *inv.periodS;
+    c.phaseSign = inv.phaseSign;
+    c.cell.output = inv.output;
+}
+
+std::optional<Gait> reportedGait(const Invocation& inv) {
+    if (inv.phases)
+        return std::nullopt;
+    return inv.gait ? inv.gait : std::optional<Gait>(Gait::G1);
+}
+
+void applySimulation(const Invocation& inv, SimulationConfig& s) {
+    applyController(inv, s.controller);
+    if (inv.dtS)
+        s.world.dt = *inv.dtS;
+    if (inv.robotFile)
+        s.robotFile = *inv.robotFile;
+    if (inv.arenaSize) {
+        s.arena.walls = true;
+        s.arena.size = *inv.arenaSize;
+    }
+}
+}  // namespace
+
+CpgExperimentConfig cpgConfig(const Invocation& inv) {
+    CpgExperimentConfig c;
+    applyController(inv, c.controller);
+    c.gait = reportedGait(inv);
+    if (inv.durationS)
+        c.durationS = *inv.durationS;
+    if (inv.dtS)
+        c.dtS = *inv.dtS;
+    if (inv.sampleS)
+        c.sampleDtS = *inv.sampleS;
+    c.seed = inv.seed;
+    if (c.sampleDtS < c.dtS)
+        throw UsageError("option --sample must be >= --dt");
+    return c;
+}
+
+GaitsExperimentConfig gaitsConfig(const Invocation& inv) {
+    GaitsExperimentConfig c;
+    applySimulation(inv, c.sim);
+    if (inv.cycles)
+        c.cycles = *inv.cycles;
+    if (inv.sampleS)
+        c.sampleDtS = *inv.sampleS;
+    c.seed = inv.seed;
+    if (c.sampleDtS < c.sim.world.dt)
+        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    return c;
+}
+
+WalkExperimentConfig walkConfig(const Invocation& inv) {
+    WalkExperimentConfig c;
+    applySimulation(inv, c.sim);
+    c.gait = reportedGait(inv);
+    if (inv.durationS)
+        c.durationS = *inv.durationS;
+    if (inv.sampleS)
+        c.sampleDtS = *inv.sampleS;
+    c.seed = inv.seed;
+    if (c.sampleDtS < c.sim.world.dt)
+        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    return c;
 }
 
 }  // namespace hexafly::cli

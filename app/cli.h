@@ -1,13 +1,22 @@
-// Command-line interface of the hexafly program: parsing into plain option structs, with
-// every error reported as a message that names the offending option or value.
+// Command-line interface of the hexafly program: parsing into plain option values, checks of
+// which options each experiment takes, and every error reported as a message that names the
+// offending option or value.
 #pragma once
 
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "experiments/cpg_experiment.h"
+#include "cnn/cell.h"
+#include "cpg/gait.h"
+
+namespace hexafly {
+struct CpgExperimentConfig;
+struct GaitsExperimentConfig;
+struct WalkExperimentConfig;
+}  // namespace hexafly
 
 namespace hexafly::cli {
 
@@ -18,12 +27,25 @@ struct UsageError : std::runtime_error {
 
 enum class Mode { Help, Version, Gui, Headless };
 
+/// The experiments the program knows, in --help order.
+const std::vector<std::string>& experimentNames();
+
 struct Invocation {
     Mode mode = Mode::Gui;
     std::string experiment;                 ///< headless experiment name
+    std::set<std::string> given;            ///< options present on the command line
     std::optional<std::string> outDir;      ///< --out
-    bool quiet = false;                     ///< --quiet: no progress lines
-    CpgExperimentConfig cpg;                ///< options of the cpg experiment
+    bool quiet = false;                     ///< --quiet
+    std::uint64_t seed = 1;                 ///< --seed
+    std::optional<double> durationS;        ///< --duration
+    std::optional<int> cycles;              ///< --cycles
+    std::optional<Gait> gait;               ///< --gait
+    std::optional<PhasePair> phases;        ///< --phases (overrides --gait)
+    std::optional<double> k, periodS, dtS, sampleS;
+    int phaseSign = -1;                     ///< --phase-sign
+    CellOutput output = CellOutput::Tanh;   ///< --output
+    std::optional<std::string> robotFile;   ///< --robot
+    std::optional<double> arenaSize;        ///< --arena (walls on)
 };
 
 /// Parses argv (without argv[0]). Throws UsageError.
@@ -34,5 +56,10 @@ std::string helpText();
 
 /// Parses "PHI2,PHI3" (degrees, each in [0, 360)). Throws UsageError.
 PhasePair parsePhases(const std::string& text);
+
+/// Experiment configurations from an invocation (defaults where an option is absent).
+CpgExperimentConfig cpgConfig(const Invocation& inv);
+GaitsExperimentConfig gaitsConfig(const Invocation& inv);
+WalkExperimentConfig walkConfig(const Invocation& inv);
 
 }  // namespace hexafly::cli

@@ -2,7 +2,6 @@
 // its results; without it, it opens the workbench (not built yet: it says so and runs the
 // headless reproduction instead).
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +10,7 @@
 #include "cli.h"
 #include "console_progress.h"
 #include "experiments/cpg_experiment.h"
+#include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
 
 #ifndef HEXAFLY_VERSION
@@ -19,8 +19,48 @@
 
 namespace {
 
-int runHeadless(const hexafly::cli::Invocation& inv) {
-    using namespace hexafly;
+using namespace hexafly;
+
+int runExperiment(const cli::Invocation& inv, OutputDir& out) {
+    const bool show = !inv.quiet;
+    if (inv.experiment == "cpg") {
+        const CpgExperimentConfig cfg = cli::cpgConfig(inv);
+        ConsoleProgress progress("cpg", cfg.durationS, show);
+        const auto r = runCpgExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+        progress.finish();
+        std::cout << "hexafly: cpg experiment done\n  summary: " << r.summaryFile << "\n  series:  " << r.csvFile << "\n";
+        if (r.lagsMeasured)
+            std::printf("  worst lag error vs imposed phases: %.3f deg\n", r.maxLagErrorDeg);
+        return 0;
+    }
+    if (inv.experiment == "gaits") {
+        const GaitsExperimentConfig cfg = cli::gaitsConfig(inv);
+        const double total = 3 * (cfg.cycles + 1) * cfg.sim.controller.stepPeriodS;
+        ConsoleProgress progress("gaits", total, show);
+        const auto r = runGaitsExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+        progress.finish();
+        std::cout << "hexafly: gaits experiment done\n";
+        for (int g = 0; g < 3; ++g)
+            std::printf("  %s: %.3f BL/s, stance agreement %.3f, %s\n", gaitName(static_cast<Gait>(g)),
+                        r.gaits[g].speedBlS, r.gaits[g].stanceAgreement, r.gaits[g].upright ? "upright" : "FELL");
+        std::cout << "  summary: " << r.summaryFile << "\n";
+        return 0;
+    }
+    const WalkExperimentConfig cfg = cli::walkConfig(inv);
+    ConsoleProgress progress("walk", cfg.durationS, show);
+    const auto r = runWalkExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+    progress.finish();
+    if (r.blewUp) {
+        std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
+        return 3;
+    }
+    std::printf("hexafly: walk done: %.3f BL/s, %.1f BL, %s\n", r.speedBlS, r.distanceBl,
+                r.upright ? "upright throughout" : "FELL at some point");
+    std::cout << "  summary: " << r.summaryFile << "\n";
+    return 0;
+}
+
+int runHeadless(const cli::Invocation& inv) {
     OutputDir out;
     try {
         out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.experiment));
@@ -29,20 +69,25 @@ int runHeadless(const hexafly::cli::Invocation& inv) {
         return 2;
     }
     try {
-        ConsoleProgress progress(inv.experiment, inv.cpg.durationS, !inv.quiet);
-        const auto result = runCpgExperiment(inv.cpg, out, [&](double f, double t) { progress.update(f, t); });
-        progress.finish();
-        std::cout << "hexafly: cpg experiment done\n"
-                  << "  summary: " << result.summaryFile << "\n"
-                  << "  series:  " << result.csvFile << "\n";
-        if (result.lagsMeasured)
-            std::printf("  worst lag error vs imposed phases: %.3f deg\n", result.maxLagErrorDeg);
+        const int status = runExperiment(inv, out);
         std::cout << "results are in " << out.path().string() << "\n";
-        return 0;
+        return status;
+    } catch (const cli::UsageError& e) {
+        out.abandon();
+        std::cerr << "hexafly: " << e.what() << "\n(see hexafly --help)\n";
+        return 2;
+    } catch (const RobotFileError& e) {
+        out.abandon();
+        std::cerr << "hexafly: bad robot file: " << e.what() << "\n";
+        return 2;
     } catch (const std::invalid_argument& e) {
         out.abandon();
         std::cerr << "hexafly: " << e.what() << "\n";
         return 2;
+    } catch (const SimulationBlowUp& e) {
+        out.abandon();
+        std::cerr << "hexafly: " << e.what() << "\n";
+        return 3;
     } catch (const std::exception& e) {
         out.abandon();
         std::cerr << "hexafly: run failed: " << e.what() << "\n";
@@ -53,23 +98,22 @@ int runHeadless(const hexafly::cli::Invocation& inv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace hexafly::cli;
-    Invocation inv;
+    cli::Invocation inv;
     try {
-        inv = parse(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const UsageError& e) {
+        inv = cli::parse(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const cli::UsageError& e) {
         std::cerr << "hexafly: " << e.what() << "\n(see hexafly --help)\n";
         return 2;
     }
     switch (inv.mode) {
-    case Mode::Help: std::cout << helpText(); return 0;
-    case Mode::Version: std::cout << "hexafly " << HEXAFLY_VERSION << "\n"; return 0;
-    case Mode::Headless: return runHeadless(inv);
-    case Mode::Gui:
+    case cli::Mode::Help: std::cout << cli::helpText(); return 0;
+    case cli::Mode::Version: std::cout << "hexafly " << HEXAFLY_VERSION << "\n"; return 0;
+    case cli::Mode::Headless: return runHeadless(inv);
+    case cli::Mode::Gui:
         std::cerr << "hexafly: the interactive workbench is not built yet; running the headless "
-                     "reproduction (hexafly --headless cpg) instead\n";
-        inv.mode = Mode::Headless;
-        inv.experiment = "cpg";
+                     "reproduction (hexafly --headless gaits) instead\n";
+        inv.mode = cli::Mode::Headless;
+        inv.experiment = "gaits";
         return runHeadless(inv);
     }
     return 0;

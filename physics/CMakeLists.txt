@@ -9,6 +9,7 @@ add_library(hexphys STATIC
   ode_runtime.cpp
   hexapod.cpp
   simulation.cpp
+  experiments/walking_experiments.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE PRIVATE PkgConfig::TINYXML2 hexafly_options)

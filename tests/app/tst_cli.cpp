@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "cli.h"
+#include "experiments/cpg_experiment.h"
 #include "cnn/rotation.h"
 
 using namespace hexafly;
@@ -42,14 +43,16 @@ fs::path scratch(const std::string& name) {
 TEST(CliParse, GaitAndPhases) {
     auto inv = cli::parse({"--headless", "cpg", "--gait", "G3"});
     EXPECT_EQ(inv.mode, cli::Mode::Headless);
-    EXPECT_DOUBLE_EQ(inv.cpg.controller.phases.phi2, 180);
-    EXPECT_DOUBLE_EQ(inv.cpg.controller.phases.phi3, 0);
+    auto cfg = cli::cpgConfig(inv);
+    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi2, 180);
+    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi3, 0);
     inv = cli::parse({"--headless", "cpg", "--phases", "200,100", "--duration", "12.5", "--seed", "9"});
-    EXPECT_DOUBLE_EQ(inv.cpg.controller.phases.phi2, 200);
-    EXPECT_DOUBLE_EQ(inv.cpg.controller.phases.phi3, 100);
-    EXPECT_DOUBLE_EQ(inv.cpg.durationS, 12.5);
-    EXPECT_EQ(inv.cpg.seed, 9u);
-    EXPECT_FALSE(inv.cpg.gait);
+    cfg = cli::cpgConfig(inv);
+    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi2, 200);
+    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi3, 100);
+    EXPECT_DOUBLE_EQ(cfg.durationS, 12.5);
+    EXPECT_EQ(cfg.seed, 9u);
+    EXPECT_FALSE(cfg.gait);
 }
 
 TEST(CliParse, BadValuesNameTheProblem) {
@@ -66,6 +69,10 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "cpg", "--k", "0"}, "must be > 0"},
         {{"--headless", "cpg", "--frobnicate"}, "unknown option '--frobnicate'"},
         {{"--headless", "walkies"}, "unknown experiment 'walkies'"},
+        {{"--headless", "cpg", "--cycles", "3"}, "does not apply to experiment 'cpg'"},
+        {{"--headless", "gaits", "--phases", "10,20"}, "does not apply to experiment 'gaits'"},
+        {{"--headless", "walk", "--dt", "0.04"}, "at most 0.02 s"},
+        {{"--headless", "gaits", "--cycles", "0"}, "[1, 100000]"},
         {{"--headless", "cpg", "--duration"}, "needs a value"},
         {{"--gait", "G1"}, "need --headless"},
     };
@@ -83,7 +90,8 @@ TEST(CliRun, HelpDocumentsEveryOption) {
     const auto r = runHexafly("--help");
     EXPECT_EQ(r.status, 0);
     for (const char* opt : {"--headless", "--gait", "--phases", "--duration", "--seed", "--out", "--k", "--period",
-                            "--dt", "--sample", "--phase-sign", "--output", "--quiet"})
+                            "--dt", "--sample", "--phase-sign", "--output", "--quiet", "--cycles", "--robot",
+                            "--arena", "gaits", "walk", "cpg"})
         EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
 }
 
