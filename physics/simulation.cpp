@@ -70,6 +70,8 @@ void validateSimulationConfig(const SimulationConfig& c) {
                 std::max(std::fabs(o.x), std::fabs(o.y)));
     }
     require(c.sensors.rayLength > 0, "sensors.ray_length", "> 0 mm", c.sensors.rayLength);
+    require(std::isfinite(c.dropHeight) && c.dropHeight >= 0 && c.dropHeight <= 100, "drop_height", "in [0, 100] mm",
+            c.dropHeight);
     require(std::isfinite(c.cpgWarmupS) && c.cpgWarmupS >= 0, "cpg_warmup", ">= 0 s", c.cpgWarmupS);
     require(std::fabs(c.startX) < a.size / 2 && std::fabs(c.startY) < a.size / 2, "start position", "inside the arena",
             std::max(std::fabs(c.startX), std::fabs(c.startY)));
@@ -106,7 +108,7 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     start.xyz = Eigen::Vector3d(config.startX, config.startY, 2.0);
     m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start, m_controller.output().joints,
                                         config.world.minPrincipalInertia);
-    m_robot->translate(Eigen::Vector3d(0, 0, 0.002 - m_robot->lowestPoint()));  // 2 um above the floor
+    m_robot->translate(Eigen::Vector3d(0, 0, config.dropHeight - m_robot->lowestPoint()));
 
     for (std::size_t i = 0; i < config.sensors.rayAnglesDeg.size(); ++i)
         m_rays.push_back(dCreateRay(nullptr, config.sensors.rayLength));

@@ -31,6 +31,7 @@ struct SimulationConfig {
     double cpgWarmupS = 12.0;       ///< s of controller-only run before the robot moves (phase locking)
     double startX = 0, startY = 0;  ///< mm, body start position
     double startYawDeg = 0;         ///< deg, body start heading
+    double dropHeight = 0.002;      ///< mm between the robot's lowest point and the floor at start
 };
 
 /// Checks a configuration; throws std::invalid_argument naming the field.

@@ -25,3 +25,11 @@ hexafly_gtest(tst_cli app/tst_cli.cpp)
 target_link_libraries(tst_cli PRIVATE hexcli)
 target_compile_definitions(tst_cli PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
 add_dependencies(tst_cli hexafly)
+
+hexafly_gtest(tst_physics
+  physics/tst_robot_description.cpp
+  physics/tst_hexapod.cpp
+  physics/tst_simulation.cpp
+)
+target_link_libraries(tst_physics PRIVATE hexphys)
+target_include_directories(tst_physics PRIVATE physics)

@@ -1,0 +1,83 @@
+// Tests for physics/robot_description.cpp: the shipped robot loads with the morphology of
+// SPEC §4, and bad files are rejected with a message naming the file, line and field.
+#include <gtest/gtest.h>
+
+#include "hexapod.h"
+#include "physics_test_util.h"
+#include "robot_description.h"
+
+using namespace hexafly;
+using hexafly::testing::robotVariant;
+
+namespace {
+RobotDescription load(const std::string& f) { return loadRobotDescription(f, jointChannelNames()); }
+
+void expectError(const std::string& file, const std::string& needle) {
+    try {
+        load(file);
+        ADD_FAILURE() << "accepted " << file;
+    } catch (const RobotFileError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+        EXPECT_NE(msg.find(file), std::string::npos) << "names the file: " << msg;
+    }
+}
+}  // namespace
+
+TEST(RobotDescription, DefaultRobotMatchesTheSpecMorphology) {
+    const RobotDescription d = load(defaultRobotFile());
+    EXPECT_EQ(d.links.size(), 19u);
+    EXPECT_EQ(d.joints.size(), 18u);
+    EXPECT_EQ(d.links[0].name, "body");
+    double mass = 0;
+    for (const auto& l : d.links)
+        mass += l.mass;
+    EXPECT_NEAR(mass, 1.0, 1e-9);  // mg
+    EXPECT_DOUBLE_EQ(d.bodyLength, 2.5);
+    // Front, middle and hind legs differ (femur lengths 0.705, 0.784, 0.836 mm).
+    const auto femurJointX = [&](const char* leg) {
+        for (const auto& j : d.joints)
+            if (j.name == std::string(leg) + "_tibia")
+                return j.origin.xyz.norm();
+        return 0.0;
+    };
+    EXPECT_NEAR(femurJointX("L1"), 0.705, 1e-6);
+    EXPECT_NEAR(femurJointX("L2"), 0.784, 1e-6);
+    EXPECT_NEAR(femurJointX("R3"), 0.836, 1e-6);
+    for (const auto& j : d.joints) {
+        EXPECT_FALSE(j.command.empty()) << j.name;
+        EXPECT_GT(j.effort, 0) << j.name;
+    }
+}
+
+TEST(RobotDescription, MissingAndMalformedFiles) {
+    expectError("/nonexistent/robot.urdf", "not found");
+    const std::string broken = robotVariant("broken", "</robot>", "<link name=\"x\">");
+    expectError(broken, "malformed XML");
+}
+
+TEST(RobotDescription, NonPositiveMassNamesTheLink) {
+    const std::string f = robotVariant("mass", "<mass value=\"0.005\"/>", "<mass value=\"-0.005\"/>");
+    expectError(f, "link 'L1_coxa': mass must be > 0");
+    try {
+        load(f);
+    } catch (const RobotFileError& e) {
+        EXPECT_NE(std::string(e.what()).find(f + ":"), std::string::npos) << "names the line: " << e.what();
+    }
+}
+
+TEST(RobotDescription, UnknownAndMissingCommands) {
+    expectError(robotVariant("cmd", "name=\"L1.coxa\"", "name=\"L7.coxa\""), "unknown command 'L7.coxa'");
+    expectError(robotVariant("nocmd", "<hexafly:command name=\"R3.tibia\"", "<hexafly:ignored name=\"R3.tibia\""),
+                "no joint is driven by controller command 'R3.tibia'");
+}
+
+TEST(RobotDescription, StructuralErrors) {
+    expectError(robotVariant("parent", "<parent link=\"body\"/><child link=\"L1_coxa\"/>",
+                             "<parent link=\"thorax\"/><child link=\"L1_coxa\"/>"),
+                "unknown parent link 'thorax'");
+    expectError(robotVariant("geom", "<sphere radius=\"0.25\"/>", "<torus radius=\"0.25\"/>"), "unknown geometry <torus>");
+    expectError(robotVariant("limit", "lower=\"-1.01788\"", "lower=\"2.5\""), "limits need");
+    expectError(robotVariant("num", "<mass value=\"0.91\"/>", "<mass value=\"heavy\"/>"), "not a finite number");
+    expectError(robotVariant("type", "type=\"revolute\"", "type=\"prismatic\""), "not supported");
+}
