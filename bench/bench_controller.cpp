@@ -46,4 +46,4 @@ static void BM_SetPhasesRebuildsLaplacian(benchmark::State& state) {
 }
 BENCHMARK(BM_SetPhasesRebuildsLaplacian);
 
-BENCHMARK_MAIN();
+

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -163,10 +164,13 @@ void Simulation::buildArena() {
 void Simulation::step() {
     if (m_stopped)
         throw std::logic_error("the simulation stopped after a blow-up at step " + str(m_step));
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
     const double h = m_config.world.dt;
     readSensors();
     m_controller.tick(h);
     m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
+    const auto t1 = Clock::now();
     collide();
     applyAdhesion();
     if (m_config.world.stepper == Stepper::Exact)
@@ -174,9 +178,23 @@ void Simulation::step() {
     else
         dWorldQuickStep(m_world, h);
     dJointGroupEmpty(m_contacts);
+    const auto t2 = Clock::now();
     ++m_step;
     checkHealth();
     updateSnapshot();
+    const auto t3 = Clock::now();
+    ++m_profile.steps;
+    m_profile.odeSeconds += std::chrono::duration<double>(t2 - t1).count();
+    m_profile.totalSeconds += std::chrono::duration<double>(t3 - t0).count();
+}
+
+void Simulation::stepPhysicsOnly() {
+    collide();
+    if (m_config.world.stepper == Stepper::Exact)
+        dWorldStep(m_world, m_config.world.dt);
+    else
+        dWorldQuickStep(m_world, m_config.world.dt);
+    dJointGroupEmpty(m_contacts);
 }
 
 void Simulation::runUntil(double t) {

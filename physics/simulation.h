@@ -16,6 +16,13 @@
 
 namespace hexafly {
 
+/// Cumulative wall time of the steps, split into ODE (collision + world step) and the rest.
+struct StepProfile {
+    std::int64_t steps = 0;
+    double odeSeconds = 0;    ///< dSpaceCollide2 + dWorldStep + dJointGroupEmpty
+    double totalSeconds = 0;  ///< the whole step()
+};
+
 /// The simulation became non-finite or ran away; it has stopped at `step`.
 struct SimulationBlowUp : std::runtime_error {
     SimulationBlowUp(std::int64_t s, const std::string& what) : std::runtime_error(what), step(s) {}
@@ -49,6 +56,10 @@ public:
     void step();
     /// Steps until time >= t (s).
     void runUntil(double t);
+    /// Bare ODE stepping (collision, world step, contact cleanup) with the motors as they are:
+    /// no sensors, controller, servo update, health check or snapshot. For benchmarks only;
+    /// it does not advance the step counter.
+    void stepPhysicsOnly();
 
     std::int64_t stepCount() const { return m_step; }
     double time() const { return double(m_step) * m_config.world.dt; }
@@ -61,6 +72,8 @@ public:
     const SimulationConfig& config() const { return m_config; }
     std::uint64_t seed() const { return m_seed; }
     bool stopped() const { return m_stopped; }
+    /// Where the time of step() went (measured on every step; a few steady_clock reads).
+    const StepProfile& profile() const { return m_profile; }
 
 private:
     static void nearCallback(void* self, dGeomID a, dGeomID b);
@@ -87,6 +100,7 @@ private:
     int m_contactCount = 0;
     double m_softErp = 0, m_softCfm = 0;
     SimSnapshot m_snapshot;
+    StepProfile m_profile;
 };
 
 }  // namespace hexafly
