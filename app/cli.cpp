@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "experiments/cpg_experiment.h"
+#include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 
 namespace hexafly::cli {
@@ -53,6 +54,8 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"cpg", {"--gait", "--phases", "--duration", "--dt", "--phase-sign", "--output"}},
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
+            {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
         };
         for (auto& [name, opts] : r)
             opts.insert(common.begin(), common.end());
@@ -64,7 +67,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
 }  // namespace
 
 const std::vector<std::string>& experimentNames() {
-    static const std::vector<std::string> names{"cpg", "gaits", "walk"};
+    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track"};
     return names;
 }
 
@@ -99,12 +102,20 @@ Experiments:
   walk       one long walk with a gait or phase pair: speed, distance, upright, timing.
              Writes DIR/summary.json and DIR/walk.csv.
 
+  learn      the Motor Map learns the phase increments that make the robot walk at a
+             reference speed (Figs. 5.4-5.7), in the 60 mm walled arena with the avoidance
+             reflex. Writes summary.json, learn.csv (per iteration), learn_trajectory.csv
+             and learn_map.json (the learned map, reusable with --map).
+  track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
+             first learns one (learn's defaults) and tracks with that.
+
 Options (the experiments that take them in brackets):
   --gait G1|G2|G3      gait preset of Table 5.1 (default G1): G1 = 270,180,
-                       G2 = 240,120, G3 (tripod) = 180,0              [cpg, walk]
+                       G2 = 240,120, G3 (tripod) = 180,0  [cpg, walk, learn, track]
   --phases PHI2,PHI3   lags of L2 and L3 behind L1 in degrees, each in [0, 360);
                        R2 and R3 follow in antiphase. Overrides --gait. [cpg, walk]
-  --duration S         simulated seconds, > 0 (default: cpg 30, walk 60) [cpg, walk]
+  --duration S         simulated seconds, > 0 (default: cpg 30, walk 60, learn 1500,
+                       track 450)                         [cpg, walk, learn, track]
   --cycles N           stepping cycles measured per gait, >= 1 (default 8) [gaits]
   --seed N             seed of the random initial states, integer >= 0 (default 1)
   --out DIR            output folder, created if missing
@@ -113,14 +124,20 @@ Options (the experiments that take them in brackets):
                        (default 1.3 x k_min; a k below k_min runs with a warning)
   --period S           stepping period in seconds, > 0 (default 1.5)
   --dt S               time step in seconds: the controller tick for cpg, in (0, 0.05]
-                       (default 0.001); the physics step for gaits and walk, in
-                       (0, 0.02] (default 0.01)                      [cpg, gaits, walk]
+                       (default 0.001); the physics step for the robot experiments,
+                       in (0, 0.02] (default 0.01)
   --sample S           interval between CSV rows in seconds, >= dt
                        (default: cpg 0.01, gaits 0.02, walk 0.05)
   --robot FILE         robot description (URDF; default resources/robots/drosophila.urdf)
-                                                                      [gaits, walk]
-  --arena SIZE         walled square arena of SIZE mm (default: open floor)
-                                                                      [gaits, walk]
+                                                         [gaits, walk, learn, track]
+  --arena SIZE         walled square arena of SIZE mm (default: open floor for gaits
+                       and walk, 60 mm for learn and track)  [gaits, walk, learn, track]
+  --target V           reference speed in BL/s, in (0, 5] (default 0.57)   [learn]
+  --profile V1,V2,...  reference speeds in BL/s, equal-length segments over the
+                       duration (default 0.71,0.57,0.71)               [track]
+  --map FILE           a saved Motor Map (JSON) to start from (learn) or to track
+                       with (track)                                   [learn, track]
+  --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
   --phase-sign lag|lead  read phases as lags behind L1 (default) or, as Eq. 5.6
                        literally does, as leads                       [cpg]
   --output tanh|pwl    cell output function (default tanh; pwl = original CNN) [cpg]
@@ -157,7 +174,7 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.mode = Mode::Headless;
             inv.experiment = value(a);
             if (!experimentOptions().count(inv.experiment))
-                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk)");
+                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk, learn, track)");
         } else if (a == "--gait") {
             const std::string g = value(a);
             inv.gait = parseGait(g);
@@ -206,6 +223,26 @@ Invocation parse(const std::vector<std::string>& args) {
                 inv.output = CellOutput::PiecewiseLinear;
             else
                 throw UsageError("option --output must be 'tanh' or 'pwl', got '" + s + "'");
+        } else if (a == "--target") {
+            inv.targetBlS = parsePositive(a, value(a), 5.0);
+        } else if (a == "--profile") {
+            const std::string text = value(a);
+            std::vector<double> v;
+            std::size_t start = 0;
+            while (true) {
+                const auto comma = text.find(',', start);
+                v.push_back(parsePositive(a, text.substr(start, comma - start), 5.0));
+                if (comma == std::string::npos)
+                    break;
+                start = comma + 1;
+            }
+            if (v.size() > 100)
+                throw UsageError("option --profile takes at most 100 speeds");
+            inv.profileBlS = v;
+        } else if (a == "--map") {
+            inv.mapFile = value(a);
+        } else if (a == "--no-avoidance") {
+            inv.noAvoidance = true;
         } else if (a == "--quiet") {
             inv.quiet = true;
         } else {
@@ -297,6 +334,38 @@ WalkExperimentConfig walkConfig(const Invocation& inv) {
     if (inv.sampleS)
         c.sampleDtS = *inv.sampleS;
     c.seed = inv.seed;
+    if (c.sampleDtS < c.sim.world.dt)
+        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    return c;
+}
+
+}  // namespace hexafly::cli
+
+namespace hexafly::cli {
+
+LearnExperimentConfig learnConfig(const Invocation& inv) {
+    LearnExperimentConfig c;
+    c.experiment = inv.experiment == "track" ? "track" : "learn";
+    applySimulation(inv, c.sim);
+    c.gait = reportedGait(inv);
+    c.seed = inv.seed;
+    if (inv.sampleS)
+        c.sampleDtS = *inv.sampleS;
+    if (inv.mapFile)
+        c.mapFile = *inv.mapFile;
+    c.avoidance.enabled = !inv.noAvoidance;
+    if (c.experiment == "learn") {
+        c.durationS = inv.durationS.value_or(1500.0);
+        c.profile = ReferenceProfile::constant(inv.targetBlS.value_or(0.57));
+    } else {
+        c.durationS = inv.durationS.value_or(450.0);
+        c.frozen = true;
+        const std::vector<double> v = inv.profileBlS.value_or(std::vector<double>{0.71, 0.57, 0.71});
+        c.profile.startsS.clear();
+        c.profile.speedsBlS = v;
+        for (std::size_t k = 0; k < v.size(); ++k)
+            c.profile.startsS.push_back(c.durationS * double(k) / double(v.size()));
+    }
     if (c.sampleDtS < c.sim.world.dt)
         throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
     return c;

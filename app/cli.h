@@ -16,6 +16,7 @@ namespace hexafly {
 struct CpgExperimentConfig;
 struct GaitsExperimentConfig;
 struct WalkExperimentConfig;
+struct LearnExperimentConfig;
 }  // namespace hexafly
 
 namespace hexafly::cli {
@@ -46,6 +47,10 @@ struct Invocation {
     CellOutput output = CellOutput::Tanh;   ///< --output
     std::optional<std::string> robotFile;   ///< --robot
     std::optional<double> arenaSize;        ///< --arena (walls on)
+    std::optional<double> targetBlS;        ///< --target
+    std::optional<std::vector<double>> profileBlS;  ///< --profile V1,V2,...
+    std::optional<std::string> mapFile;     ///< --map
+    bool noAvoidance = false;               ///< --no-avoidance
 };
 
 /// Parses argv (without argv[0]). Throws UsageError.
@@ -61,5 +66,7 @@ PhasePair parsePhases(const std::string& text);
 CpgExperimentConfig cpgConfig(const Invocation& inv);
 GaitsExperimentConfig gaitsConfig(const Invocation& inv);
 WalkExperimentConfig walkConfig(const Invocation& inv);
+/// learn: the map learns; track: a frozen map (from --map, or the caller learns one first).
+LearnExperimentConfig learnConfig(const Invocation& inv);
 
 }  // namespace hexafly::cli

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "console_progress.h"
 #include "experiments/cpg_experiment.h"
+#include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
 
@@ -44,6 +45,37 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
             std::printf("  %s: %.3f BL/s, stance agreement %.3f, %s\n", gaitName(static_cast<Gait>(g)),
                         r.gaits[g].speedBlS, r.gaits[g].stanceAgreement, r.gaits[g].upright ? "upright" : "FELL");
         std::cout << "  summary: " << r.summaryFile << "\n";
+        return 0;
+    }
+    if (inv.experiment == "learn" || inv.experiment == "track") {
+        LearnExperimentConfig cfg = cli::learnConfig(inv);
+        if (cfg.experiment == "track" && !cfg.mapFile) {
+            // No map given: learn one first with learn's defaults, then track with it.
+            cli::Invocation learnInv = inv;
+            learnInv.experiment = "learn";
+            learnInv.durationS.reset();
+            LearnExperimentConfig lc = cli::learnConfig(learnInv);
+            ConsoleProgress lp("track: learning a map first", lc.durationS, show);
+            const auto learned = runLearnExperiment(lc, out, [&](double f, double t) { lp.update(f, t); });
+            lp.finish();
+            cfg.mapFile = learned.mapFile;
+        }
+        ConsoleProgress progress(cfg.experiment, cfg.durationS, show);
+        const auto r = runLearnExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+        progress.finish();
+        if (r.blewUp) {
+            std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
+            return 3;
+        }
+        std::printf("hexafly: %s done: %d iterations, final speed %.3f BL/s, mean |error| over the last 20 %.3f BL/s, "
+                    "%d avoidance events\n",
+                    cfg.experiment.c_str(), r.iterations, r.finalSpeedBlS, r.meanAbsErrorLast20, r.avoidanceEvents);
+        for (const auto& s : r.segments)
+            if (r.segments.size() > 1)
+                std::printf("  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s\n",
+                            s.targetBlS, s.meanSpeedLastThirdBlS,
+                            s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
+        std::cout << "  summary: " << r.summaryFile << "\n  map:     " << r.mapFile << "\n";
         return 0;
     }
     const WalkExperimentConfig cfg = cli::walkConfig(inv);

@@ -14,6 +14,9 @@ add_library(hexcore STATIC
   io/atomic_file.cpp
   io/output_dir.cpp
   experiments/cpg_experiment.cpp
+  learning/motor_map.cpp
+  learning/speed_learner.cpp
+  learning/avoidance_reflex.cpp
 )
 target_include_directories(hexcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE hexafly_options)

@@ -10,6 +10,7 @@ add_library(hexphys STATIC
   hexapod.cpp
   simulation.cpp
   experiments/walking_experiments.cpp
+  experiments/learning_experiments.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE PRIVATE PkgConfig::TINYXML2 hexafly_options)

@@ -82,7 +82,7 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     : m_config(config), m_seed(seed), m_controller(config.controller, seed) {
     validateSimulationConfig(config);
     ensureOdeForThisThread();
-    const RobotDescription desc = loadRobotDescription(config.robotFile, jointChannelNames());
+    m_description = loadRobotDescription(config.robotFile, jointChannelNames());
 
     // QuickStep reorders constraints with ODE's global generator: seed it for reproducibility.
     dRandSetSeed(static_cast<unsigned long>(seed));
@@ -104,12 +104,7 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     const auto warm = static_cast<std::int64_t>(std::llround(config.cpgWarmupS / h));
     for (std::int64_t i = 0; i < warm; ++i)
         m_controller.tick(h);
-    Pose start;
-    start.rot = Eigen::AngleAxisd(degToRad(config.startYawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    start.xyz = Eigen::Vector3d(config.startX, config.startY, 2.0);
-    m_robot = std::make_unique<Hexapod>(desc, m_world, m_robotSpace, start, m_controller.output().joints,
-                                        config.world.minPrincipalInertia);
-    m_robot->translate(Eigen::Vector3d(0, 0, config.dropHeight - m_robot->lowestPoint()));
+    buildRobot(config.startX, config.startY, config.startYawDeg);
 
     for (std::size_t i = 0; i < config.sensors.rayAnglesDeg.size(); ++i)
         m_rays.push_back(dCreateRay(nullptr, config.sensors.rayLength));
@@ -131,6 +126,23 @@ Simulation::~Simulation() {
     dSpaceDestroy(m_robotSpace);
     dSpaceDestroy(m_envSpace);
     dWorldDestroy(m_world);
+}
+
+void Simulation::buildRobot(double x, double y, double yawDeg) {
+    m_robot.reset();
+    Pose start;
+    start.rot = Eigen::AngleAxisd(degToRad(yawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    start.xyz = Eigen::Vector3d(x, y, 2.0);
+    m_robot = std::make_unique<Hexapod>(m_description, m_world, m_robotSpace, start, m_controller.output().joints,
+                                        m_config.world.minPrincipalInertia);
+    m_robot->translate(Eigen::Vector3d(0, 0, m_config.dropHeight - m_robot->lowestPoint()));
+}
+
+void Simulation::rightRobot() {
+    const Pose body = m_robot->rootPose();
+    const Eigen::Vector3d fwd = body.rot.col(0);
+    buildRobot(body.xyz.x(), body.xyz.y(), radToDeg(std::atan2(fwd.y(), fwd.x())));
+    updateSnapshot();
 }
 
 void Simulation::buildArena() {
@@ -225,8 +237,11 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
         dJointAttach(j, ba, bb);
     }
     sim->m_contactCount += n;
-    for (dGeomID g : {a, b}) {
-        const int leg = Hexapod::footLegOfGeom(g);
+    // Ground contact (the stepping diagram, and where adhesion acts) is a foot on the floor;
+    // a foot pushing against a wall or an obstacle's side collides but does not count.
+    const dGeomID floor = sim->m_envGeoms.front();
+    if (a == floor || b == floor) {
+        const int leg = Hexapod::footLegOfGeom(a == floor ? b : a);
         if (leg >= 0)
             sim->m_footContact[leg] = true;
     }

@@ -56,6 +56,10 @@ public:
     void step();
     /// Steps until time >= t (s).
     void runUntil(double t);
+    /// Puts a fallen robot back on its feet where it lies (same x, y and heading, the current
+    /// joint commands' posture, dropHeight above the floor, at rest). The experiment protocol's
+    /// "hand of the experimenter"; counted by the caller. The step counter is unchanged.
+    void rightRobot();
     /// Bare ODE stepping (collision, world step, contact cleanup) with the motors as they are:
     /// no sensors, controller, servo update, health check or snapshot. For benchmarks only;
     /// it does not advance the step counter.
@@ -82,10 +86,12 @@ private:
     void applyAdhesion();
     void checkHealth();
     void buildArena();
+    void buildRobot(double x, double y, double yawDeg);
     void updateSnapshot();
 
     SimulationConfig m_config;
     std::uint64_t m_seed;
+    RobotDescription m_description;
     CpgController m_controller;
     dWorldID m_world = nullptr;
     dSpaceID m_robotSpace = nullptr;

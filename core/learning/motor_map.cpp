@@ -1,0 +1,222 @@
+#include "learning/motor_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "io/atomic_file.h"
+
+namespace hexafly {
+
+namespace {
+double unitUniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+void need(bool ok, const std::string& what) {
+    if (!ok)
+        throw std::invalid_argument("motor map: " + what);
+}
+}  // namespace
+
+void validateMotorMapParams(const MotorMapParams& p) {
+    need(p.rows >= 1 && p.cols >= 1 && p.rows * p.cols <= 400, "lattice must have 1..400 neurons");
+    need(p.inputDim >= 1 && p.inputDim <= 8, "input dimension must be in [1, 8]");
+    need(p.outputDim >= 1 && p.outputDim <= 8, "output dimension must be in [1, 8]");
+    need(p.lambdaSigmaDeg >= 0 && p.lambdaClipDeg >= 0, "exploration sigma and clip must be >= 0");
+    need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
+         "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
+    need(p.rho > 0 && p.rho <= 1 && p.etaA >= 0 && p.etaA <= 1, "rho in (0, 1] and eta_a in [0, 1]");
+    need(p.sigma > 0, "neighbourhood sigma must be > 0");
+    need(p.aInit >= 0 && p.aThreshold >= 0, "search amplitudes must be >= 0");
+}
+
+MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(seed) {
+    validateMotorMapParams(p);
+    const int n = neurons();
+    for (int i = 0; i < n; ++i) {
+        Vec in(p.inputDim), out(p.outputDim);
+        for (int k = 0; k < p.inputDim; ++k)
+            in(k) = p.wInInitRange * (2.0 * unitUniform(m_rng) - 1.0);
+        for (int k = 0; k < p.outputDim; ++k)
+            out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
+        m_wIn.push_back(in);
+        m_wOut.push_back(out);
+    }
+    m_a.assign(n, p.aInit);
+    m_b.assign(n, p.bInit);
+    m_wins.assign(n, 0);
+}
+
+double MotorMap::gaussian() {
+    // Box-Muller on the map's own generator (bit-identical across standard libraries).
+    const double u1 = 1.0 - unitUniform(m_rng), u2 = unitUniform(m_rng);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+}
+
+int MotorMap::winner(const Vec& input) const {
+    if (input.size() != m_p.inputDim)
+        throw std::invalid_argument("motor map: input has " + std::to_string(input.size()) + " components, expected " +
+                                    std::to_string(m_p.inputDim));
+    int best = 0;
+    double bestD = (input - m_wIn[0]).squaredNorm();
+    for (int i = 1; i < neurons(); ++i) {
+        const double d = (input - m_wIn[i]).squaredNorm();
+        if (d < bestD) {
+            bestD = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+MotorMap::Action MotorMap::propose(const Vec& input) {
+    Action act;
+    act.winner = winner(input);
+    act.lambda = Vec::Zero(m_p.outputDim);
+    if (!m_frozen)
+        for (int k = 0; k < m_p.outputDim; ++k)
+            act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
+    act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;
+    return act;
+}
+
+double MotorMap::eta(double t) const { return m_p.etaFloor + m_p.etaAmp * std::exp(-m_p.etaRate * t); }
+
+double MotorMap::neighbourhood(int i, int q) const {
+    const double dr = double(i / m_p.cols - q / m_p.cols), dc = double(i % m_p.cols - q % m_p.cols);
+    return std::exp(-(dr * dr + dc * dc) / (2.0 * m_p.sigma * m_p.sigma));
+}
+
+bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
+    if (m_frozen)
+        return false;
+    const int q = action.winner;
+    if (q < 0 || q >= neurons())
+        throw std::invalid_argument("motor map: action has no valid winner");
+    ++m_wins[q];
+    const double e = eta(m_p.perNeuronTime ? double(m_wins[q] - 1) : double(m_t));
+    const bool improve = drf > m_b[q];
+    for (int i = 0; i < neurons(); ++i) {
+        const double xi = neighbourhood(i, q);
+        if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
+            m_wIn[i] += e * xi * (input - m_wIn[i]);
+            m_wOut[i] += e * xi * (action.increment - m_wOut[i]);
+        }
+        m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
+    }
+    m_b[q] += m_p.rho * (drf - m_b[q]);  // Eq. 5.10, every time q wins
+    ++m_t;
+    return improve;
+}
+
+void MotorMap::setWeights(int i, const Vec& wIn, const Vec& wOut) {
+    if (wIn.size() != m_p.inputDim || wOut.size() != m_p.outputDim)
+        throw std::invalid_argument("motor map: weight sizes do not match the map");
+    m_wIn[i] = wIn;
+    m_wOut[i] = wOut;
+}
+
+void MotorMap::save(const std::string& file) const {
+    nlohmann::ordered_json j;
+    j["format"] = "hexafly-motor-map";
+    j["version"] = 1;
+    const MotorMapParams& p = m_p;
+    j["params"] = {{"rows", p.rows},
+                   {"cols", p.cols},
+                   {"input_dim", p.inputDim},
+                   {"output_dim", p.outputDim},
+                   {"lambda_sigma_deg", p.lambdaSigmaDeg},
+                   {"lambda_clip_deg", p.lambdaClipDeg},
+                   {"eta_floor", p.etaFloor},
+                   {"eta_amp", p.etaAmp},
+                   {"eta_rate", p.etaRate},
+                   {"a_init", p.aInit},
+                   {"b_init", p.bInit},
+                   {"a_threshold", p.aThreshold},
+                   {"rho", p.rho},
+                   {"eta_a", p.etaA},
+                   {"sigma", p.sigma},
+                   {"per_neuron_time", p.perNeuronTime}};
+    j["learning_steps"] = m_t;
+    auto& ns = j["neurons"] = nlohmann::ordered_json::array();
+    for (int i = 0; i < neurons(); ++i) {
+        ns.push_back({{"w_in", std::vector<double>(m_wIn[i].data(), m_wIn[i].data() + m_wIn[i].size())},
+                      {"w_out", std::vector<double>(m_wOut[i].data(), m_wOut[i].data() + m_wOut[i].size())},
+                      {"a", m_a[i]},
+                      {"b", m_b[i]},
+                      {"wins", m_wins[i]}});
+    }
+    writeFileAtomically(file, j.dump(2) + "\n");
+}
+
+MotorMap MotorMap::load(const std::string& file) {
+    std::ifstream in(file);
+    if (!in)
+        throw std::runtime_error(file + ": cannot open the motor map file");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw std::runtime_error(file + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+    auto fail = [&](const std::string& what) -> void { throw std::runtime_error(file + ": " + what); };
+    if (!j.is_object() || j.value("format", "") != "hexafly-motor-map")
+        fail("not a hexafly motor map (field 'format' must be \"hexafly-motor-map\")");
+    if (j.value("version", 0) != 1)
+        fail("unsupported motor map version " + j.value("version", nlohmann::json(nullptr)).dump() + " (this build reads 1)");
+    MotorMapParams p;
+    try {
+        const auto& q = j.at("params");
+        p.rows = q.at("rows").get<int>();
+        p.cols = q.at("cols").get<int>();
+        p.inputDim = q.at("input_dim").get<int>();
+        p.outputDim = q.at("output_dim").get<int>();
+        p.lambdaSigmaDeg = q.value("lambda_sigma_deg", p.lambdaSigmaDeg);
+        p.lambdaClipDeg = q.value("lambda_clip_deg", p.lambdaClipDeg);
+        p.etaFloor = q.value("eta_floor", p.etaFloor);
+        p.etaAmp = q.value("eta_amp", p.etaAmp);
+        p.etaRate = q.value("eta_rate", p.etaRate);
+        p.aInit = q.value("a_init", p.aInit);
+        p.bInit = q.value("b_init", p.bInit);
+        p.aThreshold = q.value("a_threshold", p.aThreshold);
+        p.rho = q.value("rho", p.rho);
+        p.etaA = q.value("eta_a", p.etaA);
+        p.sigma = q.value("sigma", p.sigma);
+        p.perNeuronTime = q.value("per_neuron_time", p.perNeuronTime);
+    } catch (const nlohmann::json::exception& e) {
+        fail("bad 'params': " + std::string(e.what()));
+    }
+    MotorMap m(p, 0);
+    try {
+        validateMotorMapParams(p);
+        const auto& ns = j.at("neurons");
+        if (!ns.is_array() || int(ns.size()) != m.neurons())
+            fail("'neurons' must list " + std::to_string(m.neurons()) + " neurons (rows x cols)");
+        for (int i = 0; i < m.neurons(); ++i) {
+            const auto wi = ns[i].at("w_in").get<std::vector<double>>();
+            const auto wo = ns[i].at("w_out").get<std::vector<double>>();
+            if (int(wi.size()) != p.inputDim || int(wo.size()) != p.outputDim)
+                fail("neuron " + std::to_string(i) + ": w_in/w_out sizes do not match input_dim/output_dim");
+            for (double v : wi)
+                if (!std::isfinite(v))
+                    fail("neuron " + std::to_string(i) + ": non-finite weight");
+            for (double v : wo)
+                if (!std::isfinite(v))
+                    fail("neuron " + std::to_string(i) + ": non-finite weight");
+            m.m_wIn[i] = Eigen::Map<const Vec>(wi.data(), Eigen::Index(wi.size()));
+            m.m_wOut[i] = Eigen::Map<const Vec>(wo.data(), Eigen::Index(wo.size()));
+            m.m_a[i] = ns[i].at("a").get<double>();
+            m.m_b[i] = ns[i].at("b").get<double>();
+            m.m_wins[i] = ns[i].value("wins", 0);
+        }
+        m.m_t = j.value("learning_steps", std::int64_t(0));
+    } catch (const nlohmann::json::exception& e) {
+        fail(std::string("bad neuron data: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+        fail(e.what());
+    }
+    return m;
+}
+
+}  // namespace hexafly

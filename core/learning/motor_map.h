@@ -1,0 +1,99 @@
+// The Motor Map (paper §5.3, Eqs. 5.9-5.12, Table 5.2; SPEC §5): a Kohonen lattice whose
+// neurons carry input weights (the speed-error pattern they stand for) and output weights
+// (the phase increments they propose). Learning is reward-gated: a neighbourhood moves
+// towards the input and the tried action only when the reward improved by more than the
+// winner's running expectation b.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace hexafly {
+
+struct MotorMapParams {
+    int rows = 3, cols = 3;           ///< lattice size [paper: 3x3]
+    int inputDim = 1;                 ///< input vector size (1: speed error e in BL/s)
+    int outputDim = 2;                ///< increments of (phi2, phi3), deg
+    double lambdaSigmaDeg = 20.0;     ///< exploration noise: N(0, sigma^2) per component [SPEC proposal]
+    double lambdaClipDeg = 40.0;      ///< ... clipped to +-40 [paper Table 5.2]
+    double etaFloor = 0.2;            ///< eta = etaFloor + etaAmp exp(-etaRate t) [Eq. 5.12]
+    double etaAmp = 0.8;
+    double etaRate = 0.6;
+    double aInit = 0.8;               ///< initial search amplitude a_q [paper]
+    double bInit = 0.0;               ///< initial expected reward increase b_q [paper]
+    double aThreshold = 0.2;          ///< floor of the search amplitude, the "a" of Eq. 5.11 [paper]
+    double rho = 0.1;                 ///< b update rate, Eq. 5.10 [SPEC proposal]
+    double etaA = 0.05;               ///< a update rate, Eq. 5.11 [SPEC proposal]
+    double sigma = 0.5;               ///< neighbourhood width, lattice units [SPEC proposal]
+    double wInInitRange = 0.4;        ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
+    double wOutInitRangeDeg = 10.0;   ///< w_out ~ U(-r, r) deg [SPEC proposal]
+    bool perNeuronTime = false;       ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
+};
+
+/// Throws std::invalid_argument naming the parameter.
+void validateMotorMapParams(const MotorMapParams& p);
+
+class MotorMap {
+public:
+    using Vec = Eigen::VectorXd;
+
+    struct Action {
+        int winner = -1;
+        Vec lambda;     ///< exploration draw (deg); zero when frozen
+        Vec increment;  ///< A = w_out[q] + a[q] lambda (deg), Eq. 5.9
+    };
+
+    /// Weights drawn from the map's own generator, seeded here (no global RNG).
+    MotorMap(const MotorMapParams& p, std::uint64_t seed);
+
+    int neurons() const { return m_p.rows * m_p.cols; }
+    const MotorMapParams& params() const { return m_p; }
+
+    /// q = argmin_i |input - w_in[i]|.
+    int winner(const Vec& input) const;
+    /// The action for an input: explored (a[q] lambda added) unless frozen.
+    Action propose(const Vec& input);
+    /// One learning step after the action was tried: drf = R(after) - R(before).
+    /// Returns true when the weights moved (drf > b[q]). No-op when frozen.
+    bool learn(const Action& action, const Vec& input, double drf);
+
+    void setFrozen(bool f) { m_frozen = f; }
+    bool frozen() const { return m_frozen; }
+
+    /// Learning rate for a time t (Eq. 5.12).
+    double eta(double t) const;
+    /// Neighbourhood factor between neurons i and q (lattice distance, Gaussian).
+    double neighbourhood(int i, int q) const;
+
+    const Vec& wIn(int i) const { return m_wIn[i]; }
+    const Vec& wOut(int i) const { return m_wOut[i]; }
+    double a(int i) const { return m_a[i]; }
+    double b(int i) const { return m_b[i]; }
+    int wins(int i) const { return m_wins[i]; }
+    std::int64_t learningSteps() const { return m_t; }
+
+    void setWeights(int i, const Vec& wIn, const Vec& wOut);
+    void setAmplitude(int i, double a) { m_a[i] = a; }
+    void setExpectation(int i, double b) { m_b[i] = b; }
+
+    /// Saves to a JSON file atomically (format documented in docs/FORMATS.md).
+    void save(const std::string& file) const;
+    /// Loads a saved map. Throws std::runtime_error naming the file and the problem.
+    static MotorMap load(const std::string& file);
+
+private:
+    double gaussian();
+
+    MotorMapParams m_p;
+    std::mt19937_64 m_rng;
+    std::vector<Vec> m_wIn, m_wOut;
+    std::vector<double> m_a, m_b;
+    std::vector<int> m_wins;
+    std::int64_t m_t = 0;
+    bool m_frozen = false;
+};
+
+}  // namespace hexafly

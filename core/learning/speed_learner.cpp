@@ -1,0 +1,95 @@
+#include "learning/speed_learner.h"
+
+#include <stdexcept>
+
+namespace hexafly {
+
+double ReferenceProfile::at(double t) const {
+    double v = speedsBlS.empty() ? 0.0 : speedsBlS.front();
+    for (std::size_t k = 0; k < startsS.size() && k < speedsBlS.size(); ++k)
+        if (t >= startsS[k])
+            v = speedsBlS[k];
+    return v;
+}
+
+SpeedLearner::SpeedLearner(MotorMap* map, const SpeedProtocol& protocol, const ReferenceProfile& profile)
+    : m_map(map), m_protocol(protocol), m_profile(profile) {
+    if (!map)
+        throw std::invalid_argument("speed learner needs a motor map");
+    if (protocol.stepPeriodS <= 0 || protocol.settleCycles < 0 || protocol.measureCycles < 1 ||
+        protocol.bodyLengthMm <= 0)
+        throw std::invalid_argument("speed protocol: period and body length > 0, measure cycles >= 1");
+    if (profile.startsS.size() != profile.speedsBlS.size() || profile.startsS.empty())
+        throw std::invalid_argument("reference profile: one speed per segment start");
+    if (map->params().inputDim > 2)
+        throw std::invalid_argument("speed learner: the map's input is (e) or (e, v_ref): input_dim 1 or 2");
+}
+
+Eigen::VectorXd SpeedLearner::input(double error, double ref) const {
+    Eigen::VectorXd v(m_map->params().inputDim);
+    v(0) = error;
+    if (v.size() > 1)
+        v(1) = ref;
+    return v;
+}
+
+void SpeedLearner::startWindow(double t) {
+    m_inWindow = true;
+    m_measuring = false;
+    m_settleEnd = t + m_protocol.settleCycles * m_protocol.stepPeriodS;
+    m_measureEnd = m_settleEnd + m_protocol.measureCycles * m_protocol.stepPeriodS;
+}
+
+std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector2d& pos, bool inhibited) {
+    const double eps = 1e-9;
+    if (inhibited) {
+        if (m_inWindow && !m_wasInhibited)
+            ++m_discarded;  // the reflex interrupted this window: its measurement is lost
+        m_inWindow = false;
+        m_wasInhibited = true;
+        return std::nullopt;
+    }
+    if (m_wasInhibited || !m_inWindow) {
+        m_wasInhibited = false;
+        startWindow(t);  // redo settle + measure from scratch (SPEC §5.4)
+    }
+    if (!m_measuring && t >= m_settleEnd - eps) {
+        m_measuring = true;
+        m_start = pos;
+    }
+    if (!(m_measuring && t >= m_measureEnd - eps))
+        return std::nullopt;
+
+    // A window is complete: evaluate it.
+    const double duration = m_protocol.measureCycles * m_protocol.stepPeriodS;
+    LearnIteration it;
+    it.index = int(m_log.size());
+    it.tS = t;
+    it.speedBlS = (pos - m_start).norm() / duration / m_protocol.bodyLengthMm;
+    it.refBlS = m_profile.at(t);
+    it.error = it.speedBlS - it.refBlS;
+    it.reward = -it.error * it.error;
+    const Eigen::VectorXd in = input(it.error, it.refBlS);
+    if (m_havePending) {
+        it.drf = m_haveReward ? it.reward - m_reward : 0.0;
+        it.winner = m_pending.winner;
+        it.dphi2 = m_pending.increment(0);
+        it.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;
+        it.improved = m_map->learn(m_pending, m_lastInput, it.drf);
+    }
+    m_log.push_back(it);
+    m_reward = it.reward;
+    m_haveReward = true;
+    m_lastInput = in;
+
+    // Next action for the current input (explored while learning, greedy when frozen).
+    m_pending = m_map->propose(in);
+    m_havePending = true;
+    startWindow(t);
+    PhaseIncrement inc;
+    inc.dphi2 = m_pending.increment(0);
+    inc.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;
+    return inc;
+}
+
+}  // namespace hexafly

@@ -1,0 +1,79 @@
+// The speed-learning protocol (paper §5.4, SPEC §5.3-5.4) around a MotorMap, independent of
+// the plant: after every phase change settle one stepping cycle, then measure the body's
+// planar displacement over the next two; the error e = v - v_ref is the map's input, the
+// reward R = -e^2, and the map learns from DRF = R(after) - R(before). Windows interrupted by
+// the avoidance reflex are discarded; the next valid window is compared with the last valid R.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "cpg/gait.h"
+#include "learning/motor_map.h"
+
+namespace hexafly {
+
+/// A piecewise-constant reference speed: segment k holds speeds[k] from starts[k] (s) on.
+struct ReferenceProfile {
+    std::vector<double> startsS{0.0};
+    std::vector<double> speedsBlS{0.57};
+    double at(double t) const;
+    static ReferenceProfile constant(double v) { return {{0.0}, {v}}; }
+};
+
+struct SpeedProtocol {
+    double stepPeriodS = 1.5;   ///< s
+    int settleCycles = 1;       ///< cycles after a phase change before measuring [paper]
+    int measureCycles = 2;      ///< cycles measured [paper]
+    double bodyLengthMm = 2.5;  ///< speed unit
+};
+
+struct LearnIteration {
+    int index = 0;
+    double tS = 0;              ///< end of the measuring window
+    double speedBlS = 0;
+    double refBlS = 0;
+    double error = 0;           ///< v - v_ref
+    double reward = 0;          ///< -e^2
+    double drf = 0;             ///< reward change since the last valid window (0 for the first)
+    int winner = -1;            ///< neuron whose action led to this window (-1 for the first)
+    double dphi2 = 0, dphi3 = 0;  ///< that action, deg
+    bool improved = false;      ///< the map moved its weights
+};
+
+class SpeedLearner {
+public:
+    SpeedLearner(MotorMap* map, const SpeedProtocol& protocol, const ReferenceProfile& profile);
+
+    /// Call after every simulation step with the body's planar position (mm). inhibited: the
+    /// avoidance reflex is turning the robot. Returns the phase increment to apply now, when a
+    /// learning step (or, with frozen weights, a control step) starts a new window.
+    std::optional<PhaseIncrement> update(double tS, const Eigen::Vector2d& positionMm, bool inhibited);
+
+    const std::vector<LearnIteration>& iterations() const { return m_log; }
+    int discardedWindows() const { return m_discarded; }
+    const MotorMap& map() const { return *m_map; }
+
+private:
+    Eigen::VectorXd input(double error, double ref) const;
+    void startWindow(double t);
+
+    MotorMap* m_map;
+    SpeedProtocol m_protocol;
+    ReferenceProfile m_profile;
+    bool m_inWindow = false;
+    bool m_measuring = false;
+    bool m_wasInhibited = false;
+    double m_settleEnd = 0, m_measureEnd = 0;
+    Eigen::Vector2d m_start = Eigen::Vector2d::Zero();
+    bool m_haveReward = false;
+    double m_reward = 0;
+    Eigen::VectorXd m_lastInput;
+    MotorMap::Action m_pending;  ///< the action whose effect the current window measures
+    bool m_havePending = false;
+    int m_discarded = 0;
+    std::vector<LearnIteration> m_log;
+};
+
+}  // namespace hexafly
