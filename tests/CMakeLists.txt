@@ -18,6 +18,9 @@ hexafly_gtest(tst_core
   core/cpg/tst_phase_meter.cpp
   core/cpg/tst_cpg_controller.cpp
   core/io/tst_atomic_file.cpp
+  core/learning/tst_motor_map.cpp
+  core/learning/tst_speed_learner.cpp
+  core/learning/tst_avoidance_reflex.cpp
 )
 target_link_libraries(tst_core PRIVATE hexcore)
 

@@ -1,0 +1,33 @@
+// Tests for core/learning/avoidance_reflex.cpp (SPEC §3.6).
+#include <gtest/gtest.h>
+
+#include "learning/avoidance_reflex.h"
+
+using namespace hexafly;
+
+TEST(AvoidanceReflex, TurnsTowardsTheFreerSideForAtLeastTwoCycles) {
+    AvoidanceReflex r(AvoidanceParams{});
+    EXPECT_EQ(r.update(0.0, 10, 10, 10), 0);
+    EXPECT_EQ(r.update(0.1, 8, 3.0, 2.0), +1) << "left is freer: turn left";
+    EXPECT_EQ(r.events(), 1);
+    EXPECT_EQ(r.update(1.0, 10, 10, 10), +1) << "clear, but not yet for a cycle, nor 2 cycles of turning";
+    EXPECT_EQ(r.update(2.6, 10, 10, 10), +1) << "clear 1.6 s but turning only 2.5 s < 3 s";
+    EXPECT_EQ(r.update(3.2, 10, 10, 10), 0) << "turned >= 3 s and clear >= 1.5 s";
+    EXPECT_EQ(r.update(4.0, 1.0, 2.0, 9.0), -1) << "right is freer";
+    EXPECT_EQ(r.events(), 2);
+}
+
+TEST(AvoidanceReflex, ObstacleAgainRestartsTheClearTime) {
+    AvoidanceReflex r(AvoidanceParams{});
+    r.update(0.0, 9, 3, 2);
+    r.update(2.0, 9, 9, 9);
+    r.update(3.0, 9, 3, 9);  // seen again
+    EXPECT_EQ(r.update(3.4, 9, 9, 9), +1);
+    EXPECT_EQ(r.update(4.8, 9, 9, 9), +1);
+    EXPECT_EQ(r.update(5.0, 9, 9, 9), 0);
+    EXPECT_EQ(r.events(), 1);
+    AvoidanceParams off;
+    off.enabled = false;
+    AvoidanceReflex none(off);
+    EXPECT_EQ(none.update(0, 0, 0, 0), 0);
+}

@@ -1,0 +1,190 @@
+// Tests for core/learning/motor_map.cpp: initialisation, winner, exploration, the exact update
+// rules of Eqs. 5.9-5.12 and their gating, freezing, and the JSON file (SPEC §5.2-5.3, §5.5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "learning/motor_map.h"
+
+using namespace hexafly;
+namespace fs = std::filesystem;
+
+namespace {
+MotorMap::Vec v1(double x) { return MotorMap::Vec::Constant(1, x); }
+MotorMap::Vec v2(double x, double y) {
+    MotorMap::Vec v(2);
+    v << x, y;
+    return v;
+}
+fs::path tmp(const std::string& name) {
+    return fs::temp_directory_path() / ("hexafly-mm-" + name + "-" + std::to_string(::getpid()) + ".json");
+}
+}  // namespace
+
+TEST(MotorMap, InitialisationFollowsTable52AndTheSeed) {
+    MotorMap m(MotorMapParams{}, 5), same(MotorMapParams{}, 5), other(MotorMapParams{}, 6);
+    ASSERT_EQ(m.neurons(), 9);
+    bool differs = false;
+    for (int i = 0; i < 9; ++i) {
+        EXPECT_LE(std::fabs(m.wIn(i)(0)), 0.4);
+        EXPECT_LE(m.wOut(i).cwiseAbs().maxCoeff(), 10.0);
+        EXPECT_DOUBLE_EQ(m.a(i), 0.8);
+        EXPECT_DOUBLE_EQ(m.b(i), 0.0);
+        EXPECT_EQ(m.wIn(i), same.wIn(i));
+        differs = differs || m.wIn(i) != other.wIn(i);
+    }
+    EXPECT_TRUE(differs);
+}
+
+TEST(MotorMap, WinnerIsTheNearestInputWeight) {
+    MotorMap m(MotorMapParams{}, 1);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(i, -i));
+    EXPECT_EQ(m.winner(v1(-0.41)), 0);
+    EXPECT_EQ(m.winner(v1(0.02)), 4);
+    EXPECT_EQ(m.winner(v1(0.9)), 8);
+    EXPECT_THROW(m.winner(v2(0, 0)), std::invalid_argument);
+}
+
+TEST(MotorMap, ExplorationIsClippedGaussianScaledByA) {
+    MotorMap m(MotorMapParams{}, 3);
+    double sum2 = 0;
+    int n = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const auto act = m.propose(v1(0.1));
+        ASSERT_LE(act.lambda.cwiseAbs().maxCoeff(), 40.0);
+        EXPECT_LT((act.increment - (m.wOut(act.winner) + m.a(act.winner) * act.lambda)).norm(), 1e-12);
+        sum2 += act.lambda.squaredNorm();
+        n += 2;
+    }
+    EXPECT_NEAR(std::sqrt(sum2 / n), 20.0 * 0.98, 0.6);  // sigma 20, slightly less after clipping at 2 sigma
+    m.setFrozen(true);
+    const auto act = m.propose(v1(0.1));
+    EXPECT_EQ(act.lambda.norm(), 0.0);
+    EXPECT_EQ(act.increment, m.wOut(act.winner));
+}
+
+TEST(MotorMap, LearningRateAndNeighbourhood) {
+    MotorMap m(MotorMapParams{}, 1);
+    EXPECT_DOUBLE_EQ(m.eta(0), 1.0);
+    EXPECT_NEAR(m.eta(5), 0.2 + 0.8 * std::exp(-3.0), 1e-15);
+    EXPECT_NEAR(m.eta(1e6), 0.2, 1e-12);
+    EXPECT_DOUBLE_EQ(m.neighbourhood(4, 4), 1.0);
+    EXPECT_NEAR(m.neighbourhood(4, 1), std::exp(-2.0), 1e-15);  // edge neighbour, sigma 0.5
+    EXPECT_NEAR(m.neighbourhood(4, 0), std::exp(-4.0), 1e-15);  // diagonal
+    EXPECT_NEAR(m.neighbourhood(0, 8), std::exp(-16.0), 1e-15);
+}
+
+TEST(MotorMap, RewardedTrialMovesTheNeighbourhoodExactly) {
+    MotorMapParams p;
+    MotorMap m(p, 2);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(0.05 * i - 0.2), v2(1.0 * i, 2.0));
+    MotorMap before = m;
+    MotorMap::Action act;
+    act.winner = 4;
+    act.lambda = v2(10, -10);
+    act.increment = v2(-30, 12);
+    const MotorMap::Vec input = v1(0.3);
+    ASSERT_TRUE(m.learn(act, input, 0.01));  // drf 0.01 > b = 0
+    const double eta = 1.0;                  // t = 0
+    for (int i = 0; i < 9; ++i) {
+        const double xi = before.neighbourhood(i, 4);
+        EXPECT_NEAR(m.wIn(i)(0), before.wIn(i)(0) + eta * xi * (0.3 - before.wIn(i)(0)), 1e-14) << i;
+        EXPECT_NEAR((m.wOut(i) - (before.wOut(i) + eta * xi * (act.increment - before.wOut(i)))).norm(), 0, 1e-12);
+        EXPECT_NEAR(m.a(i), 0.8 + 0.05 * xi * (0.2 - 0.8), 1e-14) << "Eq. 5.11 on every trial";
+    }
+    EXPECT_NEAR(m.b(4), 0.1 * 0.01, 1e-15) << "Eq. 5.10";
+    EXPECT_DOUBLE_EQ(m.b(3), 0.0) << "only the winner's b moves";
+    EXPECT_EQ(m.learningSteps(), 1);
+}
+
+TEST(MotorMap, UnrewardedTrialKeepsTheWeightsButUpdatesAAndB) {
+    MotorMap m(MotorMapParams{}, 4);
+    m.setExpectation(2, 0.05);
+    const MotorMap before = m;
+    MotorMap::Action act;
+    act.winner = 2;
+    act.lambda = v2(1, 1);
+    act.increment = v2(5, 5);
+    EXPECT_FALSE(m.learn(act, v1(0.1), 0.04));  // 0.04 <= b = 0.05: gated off
+    for (int i = 0; i < 9; ++i) {
+        EXPECT_EQ(m.wIn(i), before.wIn(i));
+        EXPECT_EQ(m.wOut(i), before.wOut(i));
+        EXPECT_LT(m.a(i), before.a(i) + 1e-15);
+    }
+    EXPECT_NEAR(m.b(2), 0.05 + 0.1 * (0.04 - 0.05), 1e-15);
+    // The second step uses eta(1) = 0.2 + 0.8 e^-0.6.
+    MotorMap::Action good = act;
+    const MotorMap mid = m;
+    EXPECT_TRUE(m.learn(good, v1(0.1), 1.0));
+    EXPECT_NEAR(m.wIn(2)(0), mid.wIn(2)(0) + (0.2 + 0.8 * std::exp(-0.6)) * (0.1 - mid.wIn(2)(0)), 1e-14);
+}
+
+TEST(MotorMap, FrozenMapDoesNotLearn) {
+    MotorMap m(MotorMapParams{}, 4);
+    m.setFrozen(true);
+    const MotorMap before = m;
+    const auto act = m.propose(v1(0.2));
+    EXPECT_FALSE(m.learn(act, v1(0.2), 10.0));
+    for (int i = 0; i < 9; ++i) {
+        EXPECT_EQ(m.wIn(i), before.wIn(i));
+        EXPECT_EQ(m.a(i), before.a(i));
+        EXPECT_EQ(m.b(i), before.b(i));
+    }
+}
+
+TEST(MotorMap, SavesAndLoadsExactly) {
+    MotorMapParams p;
+    p.inputDim = 2;
+    MotorMap m(p, 9);
+    MotorMap::Action act = m.propose(v2(0.1, 0.57));
+    m.learn(act, v2(0.1, 0.57), 0.3);
+    const fs::path f = tmp("roundtrip");
+    m.save(f.string());
+    const MotorMap back = MotorMap::load(f.string());
+    EXPECT_EQ(back.params().inputDim, 2);
+    EXPECT_EQ(back.learningSteps(), 1);
+    for (int i = 0; i < 9; ++i) {
+        EXPECT_EQ(back.wIn(i), m.wIn(i));
+        EXPECT_EQ(back.wOut(i), m.wOut(i));
+        EXPECT_EQ(back.a(i), m.a(i));
+        EXPECT_EQ(back.b(i), m.b(i));
+    }
+    fs::remove(f);
+}
+
+TEST(MotorMap, CorruptOrIncompatibleFilesAreNamed) {
+    const fs::path f = tmp("bad");
+    auto expectLoadError = [&](const std::string& content, const std::string& needle) {
+        std::ofstream(f) << content;
+        try {
+            MotorMap::load(f.string());
+            ADD_FAILURE() << "accepted: " << content;
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+        }
+    };
+    expectLoadError("{ not json", "not valid JSON");
+    expectLoadError(R"({"format": "something-else", "version": 1})", "not a hexafly motor map");
+    expectLoadError(R"({"format": "hexafly-motor-map", "version": 7})", "unsupported motor map version 7");
+    MotorMap m(MotorMapParams{}, 1);
+    m.save(f.string());
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
+    j["neurons"].erase(j["neurons"].begin());
+    expectLoadError(j.dump(), "9 neurons");
+    j = nlohmann::json::parse(std::ifstream((m.save(f.string()), f)));
+    j["neurons"][3]["w_out"] = {1.0};
+    expectLoadError(j.dump(), "sizes do not match");
+    j["params"]["rows"] = "three";
+    expectLoadError(j.dump(), "bad 'params'");
+    expectLoadError("", "not valid JSON");
+    fs::remove(f);
+    EXPECT_THROW(MotorMap::load("/nonexistent/map.json"), std::runtime_error);
+    EXPECT_THROW(m.save("/proc/hexafly/map.json"), std::runtime_error);
+}

@@ -1,0 +1,110 @@
+// Tests for core/learning/speed_learner.cpp on a toy plant: the measurement protocol (settle one
+// cycle, measure two), window discarding under the reflex, DRF against the last valid reward,
+// and the frozen map's integral behaviour (SPEC §5.3-5.5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "learning/speed_learner.h"
+
+using namespace hexafly;
+
+namespace {
+/// Toy plant: speed depends monotonically on phi2 (BL/s), walks along x at that speed.
+struct ToyPlant {
+    PhasePair phases{270, 180};
+    double x = 0;  // mm
+    double speed() const { return 0.2 + 0.6 * phases.phi2 / 360.0; }
+    void step(double dt) { x += speed() * 2.5 * dt; }
+};
+}  // namespace
+
+TEST(SpeedLearner, WindowsFollowTheProtocol) {
+    MotorMap map(MotorMapParams{}, 1);
+    SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+    ToyPlant plant;
+    const double dt = 0.01;
+    std::vector<double> actionTimes;
+    for (int i = 1; i <= 1000; ++i) {  // 10 s
+        plant.step(dt);
+        if (const auto inc = l.update(i * dt, {plant.x, 0}, false))
+            actionTimes.push_back(i * dt);
+    }
+    ASSERT_EQ(l.iterations().size(), 2u);
+    // The first window opens at the first update (t = dt): settle 1.5 s, then measure 3 s.
+    EXPECT_NEAR(l.iterations()[0].tS, dt + 4.5, 1e-9);
+    EXPECT_NEAR(l.iterations()[1].tS, dt + 9.0, 1e-9);
+    EXPECT_NEAR(l.iterations()[0].speedBlS, 0.2 + 0.6 * 270.0 / 360.0, 1e-9) << "the plant did not change yet";
+    EXPECT_NEAR(l.iterations()[0].error, l.iterations()[0].speedBlS - 0.5, 1e-12);
+    EXPECT_NEAR(l.iterations()[0].reward, -std::pow(l.iterations()[0].error, 2), 1e-15);
+    EXPECT_EQ(actionTimes.size(), 2u);
+    EXPECT_EQ(l.iterations()[0].winner, -1) << "the first window only establishes R";
+    EXPECT_GE(l.iterations()[1].winner, 0);
+    EXPECT_EQ(map.learningSteps(), 1);
+}
+
+TEST(SpeedLearner, ReflexDiscardsTheWindowAndDrfUsesTheLastValidReward) {
+    MotorMap map(MotorMapParams{}, 2);
+    SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+    ToyPlant plant;
+    const double dt = 0.01;
+    int i = 0;
+    auto run = [&](double until, bool inhibited) {
+        for (; i * dt < until - 1e-9;) {
+            ++i;
+            plant.step(dt);
+            if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited))
+                plant.phases = applyIncrement(plant.phases, *inc);
+        }
+    };
+    run(4.52, false);  // first window (opens at t = dt, ends at dt + 4.5)
+    ASSERT_EQ(l.iterations().size(), 1u);
+    const double r0 = l.iterations()[0].reward;
+    run(6.0, false);  // halfway through the next window...
+    run(8.0, true);   // ...the reflex fires: the window is lost
+    EXPECT_EQ(l.discardedWindows(), 1);
+    EXPECT_EQ(l.iterations().size(), 1u);
+    run(8.0 + 4.5 + 0.02, false);  // settle + measure again from scratch, from t = 8.01
+    ASSERT_EQ(l.iterations().size(), 2u);
+    EXPECT_NEAR(l.iterations()[1].tS, 8.01 + 4.5, 1e-9);
+    EXPECT_NEAR(l.iterations()[1].drf, l.iterations()[1].reward - r0, 1e-15);
+}
+
+TEST(SpeedLearner, FrozenMapActsAsAnIntegralController) {
+    // A frozen map whose output opposes the error (w_out = -g w_in) integrates the error into
+    // the phases until the speed reaches the reference, whatever the start.
+    for (double start : {30.0, 300.0}) {
+        MotorMap map(MotorMapParams{}, 3);
+        for (int i = 0; i < 9; ++i) {
+            const double w = -0.4 + 0.1 * i;
+            MotorMap::Vec in = MotorMap::Vec::Constant(1, w), out(2);
+            out << -120.0 * w, 0.0;
+            map.setWeights(i, in, out);
+        }
+        map.setFrozen(true);
+        SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+        ToyPlant plant;
+        plant.phases.phi2 = start;
+        for (int i = 1; i <= 30000; ++i) {
+            plant.step(0.01);
+            if (const auto inc = l.update(i * 0.01, {plant.x, 0}, false))
+                plant.phases = applyIncrement(plant.phases, *inc);
+        }
+        // The winner-take-all map is quantised (neurons 0.1 BL/s apart): the neuron at w_in = 0
+        // proposes no increment, so the loop settles inside its +-0.05 BL/s dead band.
+        EXPECT_LT(std::fabs(l.iterations().back().error), 0.05) << "start " << start;
+        EXPECT_NEAR(plant.phases.phi2, 180.0, 30.0) << "v = 0.5 at phi2 = 180";
+        EXPECT_GT(std::fabs(plant.phases.phi2 - start), 90.0) << "it travelled";
+        EXPECT_EQ(map.learningSteps(), 0);
+    }
+}
+
+TEST(SpeedLearner, ReferenceProfileSegments) {
+    ReferenceProfile p{{0, 100, 200}, {0.71, 0.57, 0.71}};
+    EXPECT_DOUBLE_EQ(p.at(0), 0.71);
+    EXPECT_DOUBLE_EQ(p.at(150), 0.57);
+    EXPECT_DOUBLE_EQ(p.at(250), 0.71);
+    MotorMap map(MotorMapParams{}, 1);
+    EXPECT_THROW(SpeedLearner(&map, SpeedProtocol{}, ReferenceProfile{{0, 1}, {0.5}}), std::invalid_argument);
+    EXPECT_THROW(SpeedLearner(nullptr, SpeedProtocol{}, p), std::invalid_argument);
+}
