@@ -3,7 +3,9 @@ project(hexafly VERSION 0.1.0 LANGUAGES CXX)
 
 # hexafly: a workbench for CNN-CPG hexapod locomotion (see README.md).
 # Targets and their one-way dependencies (a lower layer never links an upper one):
-#   hexcore  (core/)     neural controller, experiments' logic   -> Eigen, nlohmann_json only
+#   hexcore  (core/)     neural controller, Motor Map, experiments' logic -> Eigen, nlohmann_json only
+#   hexphys  (physics/)  ODE robot and simulation                          -> hexcore, ODE, tinyxml2 (no Qt)
+#   hexplots (widgets/)  Qwt plot classes (figures and docks)              -> Qt5 Widgets, Qwt (no ODE, no OSG)
 #   hexafly  (app/)      the program: headless experiments (GUI once widgets/ lands)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -23,6 +25,8 @@ option(HEXAFLY_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 # -ffp-contract=off: no fused multiply-add contraction, so the same source gives the same
 # trajectory regardless of what the optimiser decides (determinism, see docs/ARCHITECTURE.md).
 add_library(hexafly_options INTERFACE)
+# Qt without the signals/slots/emit keywords (core uses "signals" as a plain name): Q_SIGNALS, Q_SLOTS, Q_EMIT.
+target_compile_definitions(hexafly_options INTERFACE QT_NO_KEYWORDS)
 target_compile_options(hexafly_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion -ffp-contract=off)
 if(HEXAFLY_WERROR)
@@ -36,9 +40,13 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(QWT REQUIRED IMPORTED_TARGET Qt5Qwt6)
 
 add_subdirectory(core)
 add_subdirectory(physics)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(HEXAFLY_BUILD_TESTS)

@@ -1,7 +1,7 @@
 # hexcli: the command-line layer (a library so the tests can exercise the parser directly).
-add_library(hexcli STATIC cli.cpp console_progress.cpp)
+add_library(hexcli STATIC cli.cpp console_progress.cpp learn_figures.cpp)
 target_include_directories(hexcli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcli PUBLIC hexcore hexphys PRIVATE hexafly_options)
+target_link_libraries(hexcli PUBLIC hexcore hexphys hexplots PRIVATE hexafly_options)
 
 add_executable(hexafly main.cpp)
 target_compile_definitions(hexafly PRIVATE HEXAFLY_VERSION="${PROJECT_VERSION}")

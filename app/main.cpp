@@ -1,7 +1,10 @@
 // hexafly: the program. With --headless EXPERIMENT it runs a scripted experiment and writes
 // its results; without it, it opens the workbench (not built yet: it says so and runs the
 // headless reproduction instead).
+#include <QApplication>
 #include <cstdio>
+#include <cstdlib>
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -9,6 +12,7 @@
 
 #include "cli.h"
 #include "console_progress.h"
+#include "learn_figures.h"
 #include "experiments/cpg_experiment.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
@@ -75,6 +79,8 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
                 std::printf("  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s\n",
                             s.targetBlS, s.meanSpeedLastThirdBlS,
                             s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
+        for (const std::string& f : writeLearnFigures(r, cfg, out.path().string()))
+            std::cout << "  figure:  " << out.file(std::filesystem::path(f).filename().string()).string() << "\n";
         std::cout << "  summary: " << r.summaryFile << "\n  map:     " << r.mapFile << "\n";
         return 0;
     }
@@ -130,6 +136,12 @@ int runHeadless(const cli::Invocation& inv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Headless runs draw their figures with Qwt offscreen: no display needed.
+    const bool headless = std::find(argv + 1, argv + argc, std::string("--headless")) != argv + argc ||
+                          (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"));
+    if (headless && !std::getenv("QT_QPA_PLATFORM"))
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    QApplication app(argc, argv);
     cli::Invocation inv;
     try {
         inv = cli::parse(std::vector<std::string>(argv + 1, argv + argc));

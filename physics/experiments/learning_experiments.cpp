@@ -58,6 +58,9 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     const std::int64_t steps = std::llround(cfg.durationS / dt);
     const auto sampleEvery = std::max<std::int64_t>(1, std::llround(cfg.sampleDtS / dt));
     const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
+    LearnHistory hist;
+    const std::int64_t windowStart = steps - std::llround(cfg.steppingWindowS / dt);
+    hist.steppingDt = dt;
     int side = 0;
     int falls = 0;
     double fallenSince = -1;
@@ -95,8 +98,26 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
         const std::size_t before = learner.iterations().size();
         if (const auto inc = learner.update(s.time, s.body.xyz.head<2>(), reflex.active()))
             sim.controller().addPhaseIncrement(*inc);
-        if (learner.iterations().size() != before)
+        if (learner.iterations().size() != before) {
             phaseLog.emplace_back(s.time, sim.controller().phases());
+            std::vector<double> wi, w2, w3;
+            for (int n = 0; n < map.neurons(); ++n) {
+                wi.push_back(map.wIn(n)(0));
+                w2.push_back(map.wOut(n)(0));
+                w3.push_back(map.wOut(n).size() > 1 ? map.wOut(n)(1) : 0.0);
+            }
+            hist.wIn.push_back(wi);
+            hist.wOut2.push_back(w2);
+            hist.wOut3.push_back(w3);
+            hist.phi2.push_back(sim.controller().phases().phi2);
+            hist.phi3.push_back(sim.controller().phases().phi3);
+        }
+        if (i > windowStart) {
+            if (hist.steppingContact.empty())
+                hist.steppingT0 = s.time;
+            hist.steppingContact.push_back(s.footContact);
+            hist.steppingCommanded.push_back(s.stanceCommanded);
+        }
         if (i % sampleEvery == 0) {
             ts << s.time << ',' << s.body.xyz.x() << ',' << s.body.xyz.y() << ',' << s.body.xyz.z() << ','
                << s.headingDeg << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ','
@@ -215,6 +236,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     writeFileAtomically(path, j.dump(2) + "\n");
     res.summaryFile = path.string();
     res.map = map;
+    hist.iterations = its;
+    res.history = std::move(hist);
     if (blowUp) {
         res.blewUp = true;
         res.message = *blowUp;

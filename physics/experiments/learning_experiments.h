@@ -28,6 +28,7 @@ struct LearnExperimentConfig {
     std::uint64_t seed = 1;
     double sampleDtS = 0.05;            ///< s between trajectory rows
     double rightingDelayS = 1.0;        ///< a robot fallen this long is put back on its feet
+    double steppingWindowS = 15.0;      ///< s of per-step contacts kept for the stepping diagram
 
     /// The paper's 60 mm walled arena, robot at its centre.
     static SimulationConfig learningSimulationConfig();
@@ -40,7 +41,20 @@ struct SegmentResult {
     std::optional<double> timeToBandS;  ///< from the segment start to the first |e| <= 0.05
 };
 
+/// Per-iteration state for figures (Figs. 5.4-5.6) and per-step contacts of the last stretch
+/// of the run (the stepping diagram, Fig. 5.7).
+struct LearnHistory {
+    std::vector<LearnIteration> iterations;
+    std::vector<std::vector<double>> wIn;   ///< [iteration][neuron] first input component
+    std::vector<std::vector<double>> wOut2; ///< [iteration][neuron] dphi2 output
+    std::vector<std::vector<double>> wOut3; ///< [iteration][neuron] dphi3 output
+    std::vector<double> phi2, phi3;         ///< phases after each iteration (deg)
+    double steppingT0 = 0, steppingDt = 0;
+    std::vector<std::array<bool, kLegCount>> steppingContact, steppingCommanded;
+};
+
 struct LearnResult {
+    LearnHistory history;
     int iterations = 0;
     double finalSpeedBlS = 0;           ///< mean of the last 5 measured iterations
     double meanAbsErrorLast20 = 0;      ///< BL/s, over the last 20 measured iterations

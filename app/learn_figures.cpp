@@ -1,0 +1,78 @@
+#include "learn_figures.h"
+
+#include <QDir>
+
+#include "plots/figure_export.h"
+#include "plots/stepping_diagram_plot.h"
+#include "plots/time_series_plot.h"
+
+namespace hexafly {
+
+std::vector<std::string> writeLearnFigures(const LearnResult& r, const LearnExperimentConfig& cfg, const std::string& dir) {
+    const LearnHistory& h = r.history;
+    const QString name = QString::fromStdString(cfg.experiment);
+    const QDir d(QString::fromStdString(dir));
+    std::vector<std::string> files;
+    auto write = [&](QwtPlot& plot, const QString& suffix) {
+        const QString f = d.filePath(name + "_" + suffix + ".png");
+        exportPlot(&plot, f);
+        files.push_back(f.toStdString());
+    };
+    QVector<double> t, v, ref, p2, p3;
+    for (std::size_t k = 0; k < h.iterations.size(); ++k) {
+        t.push_back(h.iterations[k].tS);
+        v.push_back(h.iterations[k].speedBlS);
+        ref.push_back(h.iterations[k].refBlS);
+        p2.push_back(h.phi2[k]);
+        p3.push_back(h.phi3[k]);
+    }
+    const int neurons = h.wIn.empty() ? 0 : int(h.wIn.front().size());
+    {
+        TimeSeriesPlot plot("Motor Map input weights (Fig. 5.4)");
+        for (int n = 0; n < neurons; ++n) {
+            QVector<double> w;
+            for (const auto& row : h.wIn)
+                w.push_back(row[n]);
+            plot.setSeries(QString("w_in %1").arg(n + 1), t, w, TimeSeriesPlot::paletteColor(n));
+        }
+        plot.setAxisTitles("time (s)", "input weight (speed error, BL/s)");
+        write(plot, "weights_in");
+    }
+    for (int c = 0; c < 2; ++c) {
+        TimeSeriesPlot plot(QString("Motor Map output weights: increment of %1 (Fig. 5.5)").arg(c == 0 ? "phi2" : "phi3"));
+        const auto& src = c == 0 ? h.wOut2 : h.wOut3;
+        for (int n = 0; n < neurons; ++n) {
+            QVector<double> w;
+            for (const auto& row : src)
+                w.push_back(row[n]);
+            plot.setSeries(QString("w_out %1").arg(n + 1), t, w, TimeSeriesPlot::paletteColor(n));
+        }
+        plot.setAxisTitles("time (s)", "output weight (deg)");
+        write(plot, c == 0 ? "weights_out_phi2" : "weights_out_phi3");
+    }
+    {
+        TimeSeriesPlot plot("Phases imposed by the Motor Map");
+        plot.setSeries("phi2 (L1-L2)", t, p2, TimeSeriesPlot::paletteColor(0), TimeSeriesPlot::Style::LineAndMarkers);
+        plot.setSeries("phi3 (L1-L3)", t, p3, TimeSeriesPlot::paletteColor(3), TimeSeriesPlot::Style::LineAndMarkers);
+        plot.setAxisScale(QwtPlot::yLeft, 0, 360, 60);
+        plot.setAxisTitles("time (s)", "phase (deg)");
+        write(plot, "phases");
+    }
+    {
+        TimeSeriesPlot plot(cfg.frozen ? "Speed and reference, frozen map (Fig. 5.8)" : "Speed and target (Fig. 5.6)");
+        plot.setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
+        if (cfg.profile.speedsBlS.size() == 1)
+            plot.addBand(cfg.profile.speedsBlS[0] - 0.05, cfg.profile.speedsBlS[0] + 0.05, QColor(255, 200, 200, 120));
+        plot.setSeries("measured speed", t, v, QColor(0, 0, 0), TimeSeriesPlot::Style::LineAndMarkers);
+        plot.setAxisTitles("time (s)", "speed (BL/s)");
+        write(plot, "speed");
+    }
+    if (!h.steppingContact.empty()) {
+        SteppingDiagramPlot plot("Stepping diagram, last seconds (Fig. 5.7): contact black, CPG stance grey");
+        plot.setContacts(h.steppingT0, h.steppingDt, h.steppingContact, &h.steppingCommanded);
+        write(plot, "stepping");
+    }
+    return files;
+}
+
+}  // namespace hexafly

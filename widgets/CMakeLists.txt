@@ -1,0 +1,10 @@
+# hexplots (widgets/plots/): Qwt plot classes shared by the headless figures and the
+# workbench's docks. Qt5 Widgets + Qwt; no OSG, no ODE.
+add_library(hexplots STATIC
+  plots/time_series_plot.cpp
+  plots/stepping_diagram_plot.cpp
+  plots/figure_export.cpp
+)
+target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)
+target_compile_definitions(hexplots PUBLIC QT_NO_KEYWORDS)

@@ -1,0 +1,92 @@
+#include "plots/time_series_plot.h"
+
+#include <QPen>
+#include <qwt_legend.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_shapeitem.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+namespace hexafly {
+
+TimeSeriesPlot::TimeSeriesPlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
+    QwtText t(title);
+    QFont f = t.font();
+    f.setPointSize(11);
+    f.setBold(true);
+    t.setFont(f);
+    setTitle(t);
+    setCanvasBackground(Qt::white);
+    setAutoReplot(false);
+    auto* grid = new QwtPlotGrid;
+    grid->setMajorPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
+    grid->attach(this);
+    insertLegend(new QwtLegend, QwtPlot::RightLegend);
+}
+
+QColor TimeSeriesPlot::paletteColor(int i) {
+    static const QColor colors[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+                                    QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75),
+                                    QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
+                                    QColor(23, 190, 207)};
+    return colors[i % 10];
+}
+
+QwtPlotCurve* TimeSeriesPlot::setSeries(const QString& name, const QVector<double>& x, const QVector<double>& y,
+                                        const QColor& color, Style style, Qt::PenStyle pen) {
+    QwtPlotCurve* curve = nullptr;
+    for (QwtPlotCurve* c : m_curves)
+        if (c->title().text() == name)
+            curve = c;
+    if (!curve) {
+        curve = new QwtPlotCurve(name);
+        curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        curve->attach(this);
+        m_curves.push_back(curve);
+    }
+    curve->setPen(QPen(color, 1.5, pen));
+    curve->setStyle(style == Style::Markers ? QwtPlotCurve::NoCurve
+                    : style == Style::Steps ? QwtPlotCurve::Steps
+                                            : QwtPlotCurve::Lines);
+    if (style == Style::Markers || style == Style::LineAndMarkers)
+        curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(color), QPen(color), QSize(5, 5)));
+    else
+        curve->setSymbol(nullptr);
+    curve->setSamples(x, y);
+    return curve;
+}
+
+void TimeSeriesPlot::addHorizontalLine(double y, const QString& label, const QColor& color) {
+    auto* m = new QwtPlotMarker(label);
+    m->setLineStyle(QwtPlotMarker::HLine);
+    m->setLinePen(QPen(color, 1.5, Qt::DashLine));
+    m->setYValue(y);
+    QwtText t(label);
+    t.setColor(color);
+    m->setLabel(t);
+    m->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m->setItemAttribute(QwtPlotItem::Legend, false);
+    m->attach(this);
+}
+
+void TimeSeriesPlot::addBand(double y0, double y1, const QColor& color) {
+    auto* band = new QwtPlotShapeItem("band");
+    QPainterPath path;
+    path.addRect(QRectF(QPointF(-1e9, y0), QPointF(1e9, y1)));
+    band->setShape(path);
+    band->setBrush(color);
+    band->setPen(QPen(Qt::NoPen));
+    band->setItemAttribute(QwtPlotItem::Legend, false);
+    band->setItemAttribute(QwtPlotItem::AutoScale, false);
+    band->setZ(-1);
+    band->attach(this);
+}
+
+void TimeSeriesPlot::setAxisTitles(const QString& x, const QString& y) {
+    setAxisTitle(QwtPlot::xBottom, x);
+    setAxisTitle(QwtPlot::yLeft, y);
+}
+
+}  // namespace hexafly
