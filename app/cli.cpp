@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <thread>
 #include <sstream>
 
 #include "experiments/cpg_experiment.h"
+#include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 
@@ -55,6 +57,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
             {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"landscape", {"--step", "--threads", "--dt", "--robot"}},
             {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
         };
         for (auto& [name, opts] : r)
@@ -67,7 +70,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
 }  // namespace
 
 const std::vector<std::string>& experimentNames() {
-    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track"};
+    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track", "landscape"};
     return names;
 }
 
@@ -106,6 +109,9 @@ Experiments:
              reference speed (Figs. 5.4-5.7), in the 60 mm walled arena with the avoidance
              reflex. Writes summary.json, learn.csv (per iteration), learn_trajectory.csv
              and learn_map.json (the learned map, reusable with --map).
+  landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
+             learning iteration (settle one cycle, measure two), in parallel threads.
+             Writes summary.json, landscape.csv and landscape.png.
   track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
              first learns one (learn's defaults) and tracks with that.
 
@@ -137,6 +143,8 @@ Options (the experiments that take them in brackets):
                        duration (default 0.71,0.57,0.71)               [track]
   --map FILE           a saved Motor Map (JSON) to start from (learn) or to track
                        with (track)                                   [learn, track]
+  --step DEG           grid spacing in degrees, dividing 360 (default 15) [landscape]
+  --threads N          worker threads, 1-64 (default: the machine's cores) [landscape]
   --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
   --phase-sign lag|lead  read phases as lags behind L1 (default) or, as Eq. 5.6
                        literally does, as leads                       [cpg]
@@ -174,7 +182,7 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.mode = Mode::Headless;
             inv.experiment = value(a);
             if (!experimentOptions().count(inv.experiment))
-                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk, learn, track)");
+                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk, learn, track, landscape)");
         } else if (a == "--gait") {
             const std::string g = value(a);
             inv.gait = parseGait(g);
@@ -239,6 +247,15 @@ Invocation parse(const std::vector<std::string>& args) {
             if (v.size() > 100)
                 throw UsageError("option --profile takes at most 100 speeds");
             inv.profileBlS = v;
+        } else if (a == "--step") {
+            inv.stepDeg = parsePositive(a, value(a), 180.0);
+            if (std::fabs(std::remainder(360.0, *inv.stepDeg)) > 1e-9)
+                throw UsageError("option --step must divide 360 degrees (e.g. 15, 30), got " + args[i]);
+        } else if (a == "--threads") {
+            const auto n = parseUnsigned(a, value(a));
+            if (n < 1 || n > 64)
+                throw UsageError("option --threads must be in [1, 64], got " + std::to_string(n));
+            inv.threads = int(n);
         } else if (a == "--map") {
             inv.mapFile = value(a);
         } else if (a == "--no-avoidance") {
@@ -342,6 +359,15 @@ WalkExperimentConfig walkConfig(const Invocation& inv) {
 }  // namespace hexafly::cli
 
 namespace hexafly::cli {
+
+LandscapeConfig landscapeConfig(const Invocation& inv) {
+    LandscapeConfig c;
+    applySimulation(inv, c.sim);
+    c.seed = inv.seed;
+    c.stepDeg = inv.stepDeg.value_or(15.0);
+    c.threads = inv.threads.value_or(int(std::max(1u, std::thread::hardware_concurrency())));
+    return c;
+}
 
 LearnExperimentConfig learnConfig(const Invocation& inv) {
     LearnExperimentConfig c;

@@ -17,6 +17,7 @@ struct CpgExperimentConfig;
 struct GaitsExperimentConfig;
 struct WalkExperimentConfig;
 struct LearnExperimentConfig;
+struct LandscapeConfig;
 }  // namespace hexafly
 
 namespace hexafly::cli {
@@ -51,6 +52,8 @@ struct Invocation {
     std::optional<std::vector<double>> profileBlS;  ///< --profile V1,V2,...
     std::optional<std::string> mapFile;     ///< --map
     bool noAvoidance = false;               ///< --no-avoidance
+    std::optional<double> stepDeg;          ///< --step (landscape)
+    std::optional<int> threads;             ///< --threads (landscape)
 };
 
 /// Parses argv (without argv[0]). Throws UsageError.
@@ -68,5 +71,6 @@ GaitsExperimentConfig gaitsConfig(const Invocation& inv);
 WalkExperimentConfig walkConfig(const Invocation& inv);
 /// learn: the map learns; track: a frozen map (from --map, or the caller learns one first).
 LearnExperimentConfig learnConfig(const Invocation& inv);
+LandscapeConfig landscapeConfig(const Invocation& inv);
 
 }  // namespace hexafly::cli

@@ -3,6 +3,7 @@
 // headless reproduction instead).
 #include <QApplication>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <algorithm>
 #include <exception>
@@ -14,7 +15,10 @@
 #include "console_progress.h"
 #include "learn_figures.h"
 #include "experiments/cpg_experiment.h"
+#include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
+#include "plots/figure_export.h"
+#include "plots/landscape_plot.h"
 #include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
 
@@ -49,6 +53,25 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
             std::printf("  %s: %.3f BL/s, stance agreement %.3f, %s\n", gaitName(static_cast<Gait>(g)),
                         r.gaits[g].speedBlS, r.gaits[g].stanceAgreement, r.gaits[g].upright ? "upright" : "FELL");
         std::cout << "  summary: " << r.summaryFile << "\n";
+        return 0;
+    }
+    if (inv.experiment == "landscape") {
+        const LandscapeConfig cfg = cli::landscapeConfig(inv);
+        ConsoleProgress progress("landscape", 1.0, show);
+        const auto r = runLandscapeExperiment(cfg, out, [&](double f, double) { progress.update(f, f); });
+        progress.finish();
+        LandscapePlot plot("Speed over the phase space (Fig. 5.10); grey: the robot fell");
+        QVector<double> v;
+        for (const auto& p : r.points)
+            v.push_back(p.upright ? p.speedBlS : std::nan(""));
+        plot.setGrid(r.n, cfg.stepDeg, v);
+        for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
+            plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
+        const auto png = out.file("landscape.png");
+        exportPlot(&plot, QString::fromStdString(png.string()), QSizeF(160, 130));
+        std::printf("hexafly: landscape done: %d points in %.1f s on %d threads\n", int(r.points.size()), r.wallS,
+                    cfg.threads);
+        std::cout << "  figure:  " << png.string() << "\n  summary: " << r.summaryFile << "\n";
         return 0;
     }
     if (inv.experiment == "learn" || inv.experiment == "track") {

@@ -11,7 +11,8 @@ add_library(hexphys STATIC
   simulation.cpp
   experiments/walking_experiments.cpp
   experiments/learning_experiments.cpp
+  experiments/landscape_experiment.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE PRIVATE PkgConfig::TINYXML2 hexafly_options)
+target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 hexafly_options)
 target_compile_definitions(hexphys PUBLIC HEXAFLY_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

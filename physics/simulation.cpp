@@ -3,11 +3,14 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <cmath>
 #include <sstream>
 
 #include "cnn/rotation.h"
 #include "ode_runtime.h"
+
+#include <ode/threading_impl.h>
 
 namespace hexafly {
 
@@ -85,8 +88,18 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     m_description = loadRobotDescription(config.robotFile, jointChannelNames());
 
     // QuickStep reorders constraints with ODE's global generator: seed it for reproducibility.
-    dRandSetSeed(static_cast<unsigned long>(seed));
+    // (It is process-global: simulations in parallel threads must use the exact stepper,
+    // which does not draw from it, to stay deterministic.)
+    {
+        static std::mutex odeRandMutex;
+        std::lock_guard<std::mutex> lock(odeRandMutex);
+        dRandSetSeed(static_cast<unsigned long>(seed));
+    }
     m_world = dWorldCreate();
+    // Each world gets its own (self-threaded) step threading implementation: ODE's default one
+    // is shared by all worlds and breaks when simulations step in parallel threads.
+    m_threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(m_world, dThreadingImplementationGetFunctions(m_threading), m_threading);
     dWorldSetGravity(m_world, 0, 0, -config.world.gravity);
     dWorldSetERP(m_world, config.world.erp);
     dWorldSetCFM(m_world, config.world.cfm);
@@ -125,7 +138,9 @@ Simulation::~Simulation() {
     dJointGroupDestroy(m_contacts);
     dSpaceDestroy(m_robotSpace);
     dSpaceDestroy(m_envSpace);
+    dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
     dWorldDestroy(m_world);
+    dThreadingFreeImplementation(m_threading);
 }
 
 void Simulation::buildRobot(double x, double y, double yawDeg) {
@@ -141,7 +156,14 @@ void Simulation::buildRobot(double x, double y, double yawDeg) {
 void Simulation::rightRobot() {
     const Pose body = m_robot->rootPose();
     const Eigen::Vector3d fwd = body.rot.col(0);
-    buildRobot(body.xyz.x(), body.xyz.y(), radToDeg(std::atan2(fwd.y(), fwd.x())));
+    // Keep the rebuilt robot clear of the walls: its legs span ~4 mm around the thorax.
+    double x = body.xyz.x(), y = body.xyz.y();
+    if (m_config.arena.walls) {
+        const double limit = std::max(0.0, m_config.arena.size / 2 - 4.0);
+        x = std::clamp(x, -limit, limit);
+        y = std::clamp(y, -limit, limit);
+    }
+    buildRobot(x, y, radToDeg(std::atan2(fwd.y(), fwd.x())));
     updateSnapshot();
 }
 

@@ -94,6 +94,7 @@ private:
     RobotDescription m_description;
     CpgController m_controller;
     dWorldID m_world = nullptr;
+    dThreadingImplementationID m_threading = nullptr;
     dSpaceID m_robotSpace = nullptr;
     dSpaceID m_envSpace = nullptr;
     dJointGroupID m_contacts = nullptr;

@@ -1,0 +1,96 @@
+#include "plots/landscape_plot.h"
+
+#include <QPen>
+#include <cmath>
+#include <qwt_color_map.h>
+#include <qwt_matrix_raster_data.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_spectrogram.h>
+#include <qwt_scale_widget.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+namespace hexafly {
+
+namespace {
+QwtLinearColorMap* speedColorMap() {
+    auto* m = new QwtLinearColorMap(QColor(30, 30, 120), QColor(250, 250, 60));
+    m->addColorStop(0.33, QColor(40, 120, 200));
+    m->addColorStop(0.66, QColor(60, 190, 120));
+    return m;
+}
+}  // namespace
+
+LandscapePlot::LandscapePlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
+    QwtText t(title);
+    QFont f = t.font();
+    f.setPointSize(11);
+    f.setBold(true);
+    t.setFont(f);
+    setTitle(t);
+    setAutoReplot(false);
+    setAxisTitle(QwtPlot::xBottom, "phi2 = lag of L2 behind L1 (deg)");
+    setAxisTitle(QwtPlot::yLeft, "phi3 = lag of L3 behind L1 (deg)");
+    setAxisScale(QwtPlot::xBottom, 0, 360, 60);
+    setAxisScale(QwtPlot::yLeft, 0, 360, 60);
+    setCanvasBackground(QColor(190, 190, 190));
+}
+
+void LandscapePlot::setGrid(int n, double stepDeg, const QVector<double>& values) {
+    // Raster rows run along phi3 (y), columns along phi2 (x): transpose the phi2-major input.
+    QVector<double> raster(n * n);
+    double lo = 1e300, hi = -1e300;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double v = values[i * n + j];
+            raster[j * n + i] = v;  // NaN (no data, the robot fell) stays transparent: canvas grey
+            if (std::isfinite(v)) {
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+            }
+        }
+    if (!(hi > lo))
+        hi = lo + 1.0;
+    auto* raster2 = new QwtMatrixRasterData;
+    raster2->setValueMatrix(raster, n);
+    raster2->setInterval(Qt::XAxis, QwtInterval(-stepDeg / 2, 360 - stepDeg / 2));
+    raster2->setInterval(Qt::YAxis, QwtInterval(-stepDeg / 2, 360 - stepDeg / 2));
+    raster2->setInterval(Qt::ZAxis, QwtInterval(lo, hi));
+    auto* spec = new QwtPlotSpectrogram("speed");
+    spec->setColorMap(speedColorMap());
+    spec->setData(raster2);
+    spec->attach(this);
+    setAxisScale(QwtPlot::xBottom, -stepDeg / 2, 360 - stepDeg / 2, 60);
+    setAxisScale(QwtPlot::yLeft, -stepDeg / 2, 360 - stepDeg / 2, 60);
+    QwtScaleWidget* bar = axisWidget(QwtPlot::yRight);
+    bar->setColorBarEnabled(true);
+    bar->setColorMap(QwtInterval(lo, hi), speedColorMap());
+    bar->setTitle("speed (BL/s)");
+    setAxisScale(QwtPlot::yRight, lo, hi);
+    enableAxis(QwtPlot::yRight);
+}
+
+void LandscapePlot::addMarker(double phi2, double phi3, const QString& label) {
+    auto* m = new QwtPlotMarker(label);
+    m->setValue(phi2, phi3);
+    m->setSymbol(new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(Qt::black), QSize(10, 10)));
+    QwtText t(label);
+    t.setColor(Qt::white);
+    QFont f = t.font();
+    f.setBold(true);
+    t.setFont(f);
+    m->setLabel(t);
+    m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    m->attach(this);
+}
+
+void LandscapePlot::setTrajectory(const QVector<double>& phi2, const QVector<double>& phi3) {
+    auto* c = new QwtPlotCurve("trajectory");
+    c->setStyle(QwtPlotCurve::NoCurve);
+    c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(Qt::red), QPen(Qt::black), QSize(5, 5)));
+    c->setSamples(phi2, phi3);
+    c->attach(this);
+}
+
+}  // namespace hexafly

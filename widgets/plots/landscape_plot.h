@@ -1,0 +1,20 @@
+// A colour map of speed over (phi2, phi3) (Fig. 5.10), with a colour bar, optional marker
+// points (the gait presets) and an optional phase trajectory overlaid.
+#pragma once
+
+#include <QString>
+#include <QVector>
+#include <qwt_plot.h>
+
+namespace hexafly {
+
+class LandscapePlot : public QwtPlot {
+public:
+    explicit LandscapePlot(const QString& title, QWidget* parent = nullptr);
+    /// values[i * n + j] = speed at phi2 = i * step, phi3 = j * step (NaN: fell / no data).
+    void setGrid(int n, double stepDeg, const QVector<double>& values);
+    void addMarker(double phi2, double phi3, const QString& label);
+    void setTrajectory(const QVector<double>& phi2, const QVector<double>& phi3);
+};
+
+}  // namespace hexafly
