@@ -73,6 +73,11 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "gaits", "--phases", "10,20"}, "does not apply to experiment 'gaits'"},
         {{"--headless", "walk", "--dt", "0.04"}, "at most 0.02 s"},
         {{"--headless", "gaits", "--cycles", "0"}, "[1, 100000]"},
+        {{"--headless", "learn", "--target", "0"}, "must be > 0"},
+        {{"--headless", "track", "--profile", "0.7,x"}, "not a finite number"},
+        {{"--headless", "landscape", "--step", "7"}, "must divide 360"},
+        {{"--headless", "landscape", "--threads", "0"}, "[1, 64]"},
+        {{"--headless", "learn", "--profile", "0.5"}, "does not apply to experiment 'learn'"},
         {{"--headless", "cpg", "--duration"}, "needs a value"},
         {{"--gait", "G1"}, "need --headless"},
     };
@@ -168,4 +173,66 @@ TEST(CliRun, GaitPresetsReadAsTable51) {
         EXPECT_LT(std::fabs(wrapDeg180(j["lags_deg"][legs[i]].get<double>() - expected[i])), 0.05) << legs[i];
     EXPECT_EQ(j["gait"], "G1");
     fs::remove_all(out);
+}
+
+TEST(CliRun, LearnWritesSummaryMapAndFigures) {
+    const fs::path out = scratch("learn");
+    const auto r = runHexafly("--headless learn --duration 20 --seed 2 --arena 200 --quiet --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream sin(out / "summary.json");
+    const auto j = nlohmann::json::parse(sin);
+    for (const char* key : {"target_bl_s", "iterations", "final_speed_bl_s", "mean_abs_error_last_20",
+                            "avoidance_events", "map_file"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["iterations"], 4);  // 20 s: windows end at 4.51, 9.01, 13.51, 18.01 s
+    for (const char* f : {"learn.csv", "learn_trajectory.csv", "learn_map.json", "learn_speed.png",
+                          "learn_weights_in.png", "learn_phases.png", "learn_stepping.png"})
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    // The saved map can be tracked with.
+    const fs::path out2 = scratch("track");
+    const auto t = runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --map " +
+                              (out / "learn_map.json").string() + " --out " + out2.string());
+    ASSERT_EQ(t.status, 0) << t.output;
+    std::ifstream tin(out2 / "summary.json");
+    const auto tj = nlohmann::json::parse(tin);
+    ASSERT_EQ(tj["segments"].size(), 2u);
+    EXPECT_EQ(tj["learning"], "frozen");
+    fs::remove_all(out);
+    fs::remove_all(out2);
+}
+
+TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
+    const fs::path out = scratch("badmap");
+    const fs::path map = fs::temp_directory_path() / "hexafly-cli-broken-map.json";
+    std::ofstream(map) << "{\"format\": \"hexafly-motor-map\", \"version\": 99}";
+    const auto r = runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find(map.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("version 99"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove(map);
+}
+
+TEST(CliRun, LandscapeDoesNotDependOnTheThreadCount) {
+    const fs::path a = scratch("land1"), b = scratch("land2");
+    ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 1 --quiet --out " + a.string()).status, 0);
+    ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 2 --quiet --out " + b.string()).status, 0);
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string ca = read(a / "landscape.csv");
+    EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), 17);  // header + 4 x 4 points
+    EXPECT_EQ(ca, read(b / "landscape.csv"));
+    EXPECT_TRUE(fs::exists(a / "landscape.png"));
+    fs::remove_all(a);
+    fs::remove_all(b);
+}
+
+TEST(CliRun, BadRobotFileIsNamed) {
+    const fs::path out = scratch("robot");
+    const auto r = runHexafly("--headless walk --duration 1 --quiet --robot /nonexistent/fly.urdf --out " + out.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("/nonexistent/fly.urdf"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
 }
