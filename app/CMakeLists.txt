@@ -5,4 +5,4 @@ target_link_libraries(hexcli PUBLIC hexcore hexphys hexplots PRIVATE hexafly_opt
 
 add_executable(hexafly main.cpp)
 target_compile_definitions(hexafly PRIVATE HEXAFLY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hexafly PRIVATE hexcli hexafly_options)
+target_link_libraries(hexafly PRIVATE hexcli hexgui hexafly_options)

@@ -2,6 +2,9 @@
 // its results; without it, it opens the workbench (not built yet: it says so and runs the
 // headless reproduction instead).
 #include <QApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +22,7 @@
 #include "experiments/learning_experiments.h"
 #include "plots/figure_export.h"
 #include "plots/landscape_plot.h"
+#include "workbench/main_window.h"
 #include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
 
@@ -121,6 +125,25 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
     return 0;
 }
 
+bool openGlAvailable() {
+    QOpenGLContext ctx;
+    if (!ctx.create())
+        return false;
+    QOffscreenSurface surface;
+    surface.create();
+    return ctx.makeCurrent(&surface);
+}
+
+int runGui(QApplication& app) {
+    const bool gl = openGlAvailable();
+    if (!gl)
+        std::cerr << "hexafly: no OpenGL context: the workbench opens without its 3D view\n";
+    MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 1, gl);
+    w.resize(1280, 800);
+    w.show();
+    return app.exec();
+}
+
 int runHeadless(const cli::Invocation& inv) {
     OutputDir out;
     try {
@@ -164,6 +187,12 @@ int main(int argc, char** argv) {
                           (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"));
     if (headless && !std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    // OSG is a fixed-function GL2 build: a compatibility context, set before any widget exists.
+    QSurfaceFormat fmt;
+    fmt.setDepthBufferSize(24);
+    fmt.setStencilBufferSize(8);
+    fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
+    QSurfaceFormat::setDefaultFormat(fmt);
     QApplication app(argc, argv);
     cli::Invocation inv;
     try {
@@ -177,11 +206,13 @@ int main(int argc, char** argv) {
     case cli::Mode::Version: std::cout << "hexafly " << HEXAFLY_VERSION << "\n"; return 0;
     case cli::Mode::Headless: return runHeadless(inv);
     case cli::Mode::Gui:
-        std::cerr << "hexafly: the interactive workbench is not built yet; running the headless "
-                     "reproduction (hexafly --headless gaits) instead\n";
-        inv.mode = cli::Mode::Headless;
-        inv.experiment = "gaits";
-        return runHeadless(inv);
+        if (headless) {
+            std::cerr << "hexafly: no display: running the headless reproduction (hexafly --headless gaits)\n";
+            inv.mode = cli::Mode::Headless;
+            inv.experiment = "gaits";
+            return runHeadless(inv);
+        }
+        return runGui(app);
     }
     return 0;
 }

@@ -9,3 +9,16 @@ add_library(hexplots STATIC
 target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)
 target_compile_definitions(hexplots PUBLIC QT_NO_KEYWORDS)
+
+# hexviz + workbench (widgets/scene, widgets/workbench): OSG inside a QOpenGLWidget, the
+# scene built from snapshots, the simulation worker thread and the main window.
+pkg_check_modules(OSG REQUIRED IMPORTED_TARGET openscenegraph-osgViewer openscenegraph-osgGA
+                  openscenegraph-osgDB openscenegraph-osgUtil openscenegraph-osg openthreads)
+add_library(hexgui STATIC
+  scene/osg_view_widget.cpp
+  scene/robot_scene.cpp
+  workbench/sim_worker.cpp
+  workbench/main_window.cpp
+)
+target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexgui PUBLIC hexplots hexphys Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

@@ -1,0 +1,80 @@
+// The workbench window: the 3D view in the centre, plots and controls in docks (layout kept
+// between runs), a status bar. Thin: it wires the SimWorker to the panels; the panels draw.
+#pragma once
+
+#include <QMainWindow>
+#include <deque>
+#include <memory>
+
+#include "workbench/sim_worker.h"
+
+class QLabel;
+class QSlider;
+class QTimer;
+class QComboBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QAction;
+
+namespace hexafly {
+
+class OsgViewWidget;
+class RobotScene;
+class TimeSeriesPlot;
+class SteppingDiagramPlot;
+
+class MainWindow : public QMainWindow {
+public:
+    /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
+    MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);
+    ~MainWindow() override;
+
+    SimWorker& worker() { return *m_worker; }
+    /// One GUI refresh: drain samples, update plots, scene and status (the 25 Hz timer calls it).
+    void refresh();
+    /// Buffered samples (for tests).
+    const std::deque<SimSample>& samples() const { return m_samples; }
+    SteppingDiagramPlot* steppingPlot() const { return m_stepping; }
+    TimeSeriesPlot* speedPlot() const { return m_speed; }
+    TimeSeriesPlot* cnnPlot() const { return m_cnn; }
+    OsgViewWidget* view() const { return m_view; }
+    void setPhasesFromUi(double phi2, double phi3);
+    void setGait(Gait g);
+    double bufferSeconds() const { return m_bufferS; }
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void buildActions();
+    void buildDocks();
+    void updatePlots();
+    void updateStatus();
+    void saveScreenshot();
+    void exportPlots();
+
+    std::unique_ptr<SimWorker> m_worker;
+    std::uint64_t m_seed;
+    std::unique_ptr<RobotScene> m_scene;
+    OsgViewWidget* m_view = nullptr;
+    QLabel* m_placeholder = nullptr;
+    TimeSeriesPlot* m_speed = nullptr;
+    TimeSeriesPlot* m_cnn = nullptr;
+    SteppingDiagramPlot* m_stepping = nullptr;
+    QSlider* m_phi2 = nullptr;
+    QSlider* m_phi3 = nullptr;
+    QLabel* m_phiLabel = nullptr;
+    QComboBox* m_rate = nullptr;
+    QDoubleSpinBox* m_period = nullptr;
+    QCheckBox* m_follow = nullptr;
+    QAction* m_play = nullptr;
+    QLabel* m_status = nullptr;
+    QTimer* m_timer = nullptr;
+    std::deque<SimSample> m_samples;
+    double m_bufferS = 20.0;      ///< seconds of samples kept for the plots
+    SimSnapshot m_last;
+    bool m_haveSnapshot = false;
+    bool m_updatingUi = false;
+};
+
+}  // namespace hexafly

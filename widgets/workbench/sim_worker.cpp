@@ -1,0 +1,223 @@
+#include "workbench/sim_worker.h"
+
+#include <chrono>
+
+#include "ode_runtime.h"
+
+namespace hexafly {
+
+namespace {
+constexpr std::size_t kMaxPendingSamples = 200000;  // ~30 min at 10 ms; beyond that, drop and count
+}
+
+SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed) : m_config(config), m_seed(seed) {
+    m_resetPending = true;
+    m_thread = std::thread([this] { run(); });
+}
+
+SimWorker::~SimWorker() {
+    m_stop = true;
+    m_wake.notify_all();
+    if (m_thread.joinable())
+        m_thread.join();
+}
+
+void SimWorker::setPaused(bool p) {
+    m_paused = p;
+    m_repace = true;
+    m_wake.notify_all();
+}
+
+void SimWorker::setRate(double r) {
+    m_rate = r;
+    m_repace = true;
+}
+
+void SimWorker::stepOnce(int n) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_stepsRequested += n;
+    }
+    m_wake.notify_all();
+}
+
+void SimWorker::post(std::function<void(Simulation&)> f) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_commands.push_back(std::move(f));
+    }
+    m_wake.notify_all();
+}
+
+void SimWorker::reset(const SimulationConfig& config, std::uint64_t seed) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_config = config;
+        m_seed = seed;
+        m_resetPending = true;
+        m_commands.clear();
+        m_error.clear();
+    }
+    m_wake.notify_all();
+}
+
+bool SimWorker::takeSnapshot(SimSnapshot* out) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (!m_snapshotNew)
+        return false;
+    *out = m_snapshot;
+    m_snapshotNew = false;
+    return true;
+}
+
+void SimWorker::drainSamples(std::vector<SimSample>* out) {
+    std::vector<SimSample> taken;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        taken.swap(m_samples);
+    }
+    out->insert(out->end(), taken.begin(), taken.end());
+}
+
+std::string SimWorker::error() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_error;
+}
+
+SimulationConfig SimWorker::config() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_config;
+}
+
+void SimWorker::rebuild() {
+    SimulationConfig c;
+    std::uint64_t seed;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        c = m_config;
+        seed = m_seed;
+        m_resetPending = false;
+        m_samples.clear();
+    }
+    try {
+        m_sim = std::make_unique<Simulation>(c, seed);
+    } catch (const std::exception& e) {
+        m_sim.reset();
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_error = e.what();
+        return;
+    }
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_snapshot = m_sim->snapshot();
+    m_snapshotNew = true;
+}
+
+// The worker loop, in this order: rebuild if a reset was posted; apply posted commands (a
+// step boundary); choose how many steps this batch takes (requested single steps when
+// paused; else enough to keep simulated time at rate x wall time, at most ~20 ms of work; as
+// many as fit in 20 ms at rate 0); step, recording one sample per step; publish the snapshot.
+void SimWorker::run() {
+    using Clock = std::chrono::steady_clock;
+    ensureOdeForThisThread();
+    Clock::time_point paceWall = Clock::now();
+    double paceSim = 0;
+    Clock::time_point rtfWall = Clock::now();
+    double rtfSim = 0;
+    while (!m_stop) {
+        bool resetNow;
+        std::vector<std::function<void(Simulation&)>> commands;
+        int requested;
+        {
+            std::unique_lock<std::mutex> lock(m_mutex);
+            if (m_paused && m_stepsRequested == 0 && m_commands.empty() && !m_resetPending)
+                m_wake.wait_for(lock, std::chrono::milliseconds(20));
+            resetNow = m_resetPending;
+            commands.swap(m_commands);
+            requested = m_stepsRequested;
+            m_stepsRequested = 0;
+        }
+        if (resetNow) {
+            rebuild();
+            m_repace = true;
+        }
+        if (!m_sim)
+            continue;
+        for (auto& f : commands)
+            f(*m_sim);
+        if (!commands.empty()) {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_snapshot = m_sim->snapshot();
+            m_snapshotNew = true;
+        }
+        const auto now = Clock::now();
+        if (m_repace) {
+            paceWall = now;
+            paceSim = m_sim->time();
+            m_repace = false;
+        }
+        const double dt = m_sim->dt();
+        std::int64_t steps = 0;
+        Clock::time_point deadline = now + std::chrono::milliseconds(20);
+        if (m_paused) {
+            steps = requested;
+            deadline = Clock::time_point::max();
+        } else if (m_rate.load() > 0) {
+            const double target = paceSim + m_rate.load() * std::chrono::duration<double>(now - paceWall).count();
+            steps = std::int64_t((target - m_sim->time()) / dt);
+            if (steps < 0)
+                steps = 0;
+        } else {
+            steps = std::numeric_limits<std::int64_t>::max();
+        }
+        std::vector<SimSample> batch;
+        std::int64_t done = 0;
+        for (; done < steps && Clock::now() < deadline; ++done) {
+            try {
+                m_sim->step();
+            } catch (const SimulationBlowUp& e) {
+                m_paused = true;
+                std::lock_guard<std::mutex> lock(m_mutex);
+                m_error = e.what();
+                break;
+            }
+            const SimSnapshot& s = m_sim->snapshot();
+            SimSample smp;
+            smp.t = s.time;
+            smp.contact = s.footContact;
+            smp.stanceCommanded = s.stanceCommanded;
+            for (int c = 0; c < kCommandCells; ++c)
+                smp.cellX1[c] = s.commandCells[c].x();
+            for (LegId leg : kAllLegs)
+                smp.legX1[legIndex(leg)] = m_sim->controller().coxaNeuronState(leg).x();
+            smp.x = s.body.xyz.x();
+            smp.y = s.body.xyz.y();
+            smp.phi2 = s.phi2;
+            smp.phi3 = s.phi3;
+            batch.push_back(smp);
+        }
+        if (!m_paused && m_rate.load() > 0 && done < steps)
+            m_repace = true;  // could not keep up: re-sync instead of spiralling
+        if (done > 0) {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_snapshot = m_sim->snapshot();
+            m_snapshotNew = true;
+            if (m_samples.size() + batch.size() > kMaxPendingSamples)
+                m_dropped += std::int64_t(batch.size());
+            else
+                m_samples.insert(m_samples.end(), batch.begin(), batch.end());
+        }
+        const double wallSpan = std::chrono::duration<double>(Clock::now() - rtfWall).count();
+        if (m_paused) {
+            rtfWall = Clock::now();
+            rtfSim = m_sim->time();
+        } else if (wallSpan >= 1.0) {
+            m_rtf = (m_sim->time() - rtfSim) / wallSpan;
+            rtfWall = Clock::now();
+            rtfSim = m_sim->time();
+        }
+        if (done == 0 && !m_paused)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+}
+
+}  // namespace hexafly

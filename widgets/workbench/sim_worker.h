@@ -1,0 +1,88 @@
+// The simulation in a worker thread: it owns ODE; the GUI posts commands, which are applied at
+// step boundaries, and reads snapshots and per-step samples at its own rate. Pacing follows
+// MuJoCo's simulate: simulated time tracks wall time times the rate, in batches that never
+// hold a lock while stepping. A slow GUI never stalls the simulation and vice versa.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "simulation.h"
+
+namespace hexafly {
+
+/// What the plots need from one step (copied by value across the thread boundary).
+struct SimSample {
+    double t = 0;
+    std::array<bool, kLegCount> contact{};
+    std::array<bool, kLegCount> stanceCommanded{};
+    std::array<double, kCommandCells> cellX1{};
+    std::array<double, kLegCount> legX1{};  ///< coxa motor neurons' x1
+    double x = 0, y = 0;                    ///< mm
+    double phi2 = 0, phi3 = 0;
+};
+
+class SimWorker {
+public:
+    SimWorker(const SimulationConfig& config, std::uint64_t seed);
+    ~SimWorker();
+    SimWorker(const SimWorker&) = delete;
+    SimWorker& operator=(const SimWorker&) = delete;
+
+    void setPaused(bool p);
+    bool paused() const { return m_paused; }
+    /// Simulated seconds per wall second; 0 runs as fast as possible.
+    void setRate(double r);
+    double rate() const { return m_rate; }
+    /// While paused: advance exactly n steps.
+    void stepOnce(int n = 1);
+    /// Runs f on the simulation at the next step boundary (worker thread).
+    void post(std::function<void(Simulation&)> f);
+    /// Rebuilds the simulation (at the next boundary) with a new configuration and seed.
+    void reset(const SimulationConfig& config, std::uint64_t seed);
+
+    /// Copies the newest snapshot if one was published since the last call.
+    bool takeSnapshot(SimSnapshot* out);
+    /// Moves the samples produced since the last call into out (appends).
+    void drainSamples(std::vector<SimSample>* out);
+    /// Measured simulated/wall time ratio over the last second of running.
+    double realTimeFactor() const { return m_rtf.load(); }
+    /// Set when the simulation blew up (it then pauses); empty otherwise.
+    std::string error() const;
+    SimulationConfig config() const;
+    std::int64_t droppedSamples() const { return m_dropped.load(); }
+
+private:
+    void run();
+    void rebuild();
+
+    mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
+    std::condition_variable m_wake;
+    std::vector<std::function<void(Simulation&)>> m_commands;
+    bool m_resetPending = false;
+    SimulationConfig m_config;
+    std::uint64_t m_seed;
+    SimSnapshot m_snapshot;
+    bool m_snapshotNew = false;
+    std::vector<SimSample> m_samples;
+    std::string m_error;
+    int m_stepsRequested = 0;
+
+    std::atomic<bool> m_stop{false};
+    std::atomic<bool> m_paused{true};
+    std::atomic<double> m_rate{1.0};
+    std::atomic<double> m_rtf{0.0};
+    std::atomic<bool> m_repace{true};
+    std::atomic<std::int64_t> m_dropped{0};
+    std::unique_ptr<Simulation> m_sim;  ///< worker thread only
+    std::thread m_thread;
+};
+
+}  // namespace hexafly
