@@ -215,7 +215,7 @@ void MainWindow::refresh() {
         m_samples.push_back(s);
     while (!m_samples.empty() && m_samples.back().t - m_samples.front().t > m_bufferS)
         m_samples.pop_front();
-    if (m_worker->takeSnapshot(&m_last)) {
+    if (m_worker->takeSnapshot(&m_last, &m_snapshotSeen)) {
         m_haveSnapshot = true;
         if (m_view && m_follow->isChecked())
             m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);  // keeps the orbit's angles

@@ -74,6 +74,7 @@ private:
     double m_bufferS = 20.0;      ///< seconds of samples kept for the plots
     SimSnapshot m_last;
     bool m_haveSnapshot = false;
+    std::uint64_t m_snapshotSeen = 0;
     bool m_updatingUi = false;
 };
 

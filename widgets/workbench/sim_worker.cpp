@@ -61,12 +61,12 @@ void SimWorker::reset(const SimulationConfig& config, std::uint64_t seed) {
     m_wake.notify_all();
 }
 
-bool SimWorker::takeSnapshot(SimSnapshot* out) {
+bool SimWorker::takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (!m_snapshotNew)
+    if (m_snapshotSeq == *seen)
         return false;
     *out = m_snapshot;
-    m_snapshotNew = false;
+    *seen = m_snapshotSeq;
     return true;
 }
 
@@ -109,7 +109,7 @@ void SimWorker::rebuild() {
     }
     std::lock_guard<std::mutex> lock(m_mutex);
     m_snapshot = m_sim->snapshot();
-    m_snapshotNew = true;
+    ++m_snapshotSeq;
 }
 
 // The worker loop, in this order: rebuild if a reset was posted; apply posted commands (a
@@ -147,7 +147,7 @@ void SimWorker::run() {
         if (!commands.empty()) {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();
-            m_snapshotNew = true;
+            ++m_snapshotSeq;
         }
         const auto now = Clock::now();
         if (m_repace) {
@@ -200,7 +200,7 @@ void SimWorker::run() {
         if (done > 0) {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();
-            m_snapshotNew = true;
+            ++m_snapshotSeq;
             if (m_samples.size() + batch.size() > kMaxPendingSamples)
                 m_dropped += std::int64_t(batch.size());
             else

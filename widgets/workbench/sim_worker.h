@@ -48,8 +48,9 @@ public:
     /// Rebuilds the simulation (at the next boundary) with a new configuration and seed.
     void reset(const SimulationConfig& config, std::uint64_t seed);
 
-    /// Copies the newest snapshot if one was published since the last call.
-    bool takeSnapshot(SimSnapshot* out);
+    /// Copies the newest snapshot if it is newer than *seen (each reader keeps its own
+    /// counter, so several readers never steal snapshots from each other); updates *seen.
+    bool takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const;
     /// Moves the samples produced since the last call into out (appends).
     void drainSamples(std::vector<SimSample>* out);
     /// Measured simulated/wall time ratio over the last second of running.
@@ -70,7 +71,7 @@ private:
     SimulationConfig m_config;
     std::uint64_t m_seed;
     SimSnapshot m_snapshot;
-    bool m_snapshotNew = false;
+    std::uint64_t m_snapshotSeq = 0;  ///< publications so far
     std::vector<SimSample> m_samples;
     std::string m_error;
     int m_stepsRequested = 0;
