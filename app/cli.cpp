@@ -56,7 +56,8 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"cpg", {"--gait", "--phases", "--duration", "--dt", "--phase-sign", "--output"}},
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
-            {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
+                       "--strict"}},
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
             {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
         };
@@ -145,6 +146,8 @@ Options (the experiments that take them in brackets):
                        with (track)                                   [learn, track]
   --step DEG           grid spacing in degrees, dividing 360 (default 15) [landscape]
   --threads N          worker threads, 1-64 (default: the machine's cores) [landscape]
+  --strict             learn only from true improvements, DRF > max(b, 0), instead of
+                       Eq. 5.12's DRF > b                             [learn]
   --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
   --phase-sign lag|lead  read phases as lags behind L1 (default) or, as Eq. 5.6
                        literally does, as leads                       [cpg]
@@ -258,6 +261,8 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.threads = int(n);
         } else if (a == "--map") {
             inv.mapFile = value(a);
+        } else if (a == "--strict") {
+            inv.strictImprovement = true;
         } else if (a == "--no-avoidance") {
             inv.noAvoidance = true;
         } else if (a == "--quiet") {
@@ -380,6 +385,7 @@ LearnExperimentConfig learnConfig(const Invocation& inv) {
     if (inv.mapFile)
         c.mapFile = *inv.mapFile;
     c.avoidance.enabled = !inv.noAvoidance;
+    c.map.strictImprovement = inv.strictImprovement;
     if (c.experiment == "learn") {
         c.durationS = inv.durationS.value_or(1500.0);
         c.profile = ReferenceProfile::constant(inv.targetBlS.value_or(0.57));

@@ -52,6 +52,7 @@ struct Invocation {
     std::optional<std::vector<double>> profileBlS;  ///< --profile V1,V2,...
     std::optional<std::string> mapFile;     ///< --map
     bool noAvoidance = false;               ///< --no-avoidance
+    bool strictImprovement = false;         ///< --strict
     std::optional<double> stepDeg;          ///< --step (landscape)
     std::optional<int> threads;             ///< --threads (landscape)
 };

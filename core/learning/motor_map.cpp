@@ -96,7 +96,7 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         throw std::invalid_argument("motor map: action has no valid winner");
     ++m_wins[q];
     const double e = eta(m_p.perNeuronTime ? double(m_wins[q] - 1) : double(m_t));
-    const bool improve = drf > m_b[q];
+    const bool improve = drf > (m_p.strictImprovement ? std::max(m_b[q], 0.0) : m_b[q]);
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
         if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
@@ -137,7 +137,8 @@ void MotorMap::save(const std::string& file) const {
                    {"rho", p.rho},
                    {"eta_a", p.etaA},
                    {"sigma", p.sigma},
-                   {"per_neuron_time", p.perNeuronTime}};
+                   {"per_neuron_time", p.perNeuronTime},
+                   {"strict_improvement", p.strictImprovement}};
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -184,6 +185,7 @@ MotorMap MotorMap::load(const std::string& file) {
         p.etaA = q.value("eta_a", p.etaA);
         p.sigma = q.value("sigma", p.sigma);
         p.perNeuronTime = q.value("per_neuron_time", p.perNeuronTime);
+        p.strictImprovement = q.value("strict_improvement", p.strictImprovement);
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));
     }

@@ -31,6 +31,9 @@ struct MotorMapParams {
     double wInInitRange = 0.4;        ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
     double wOutInitRangeDeg = 10.0;   ///< w_out ~ U(-r, r) deg [SPEC proposal]
     bool perNeuronTime = false;       ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
+    /// Learn only from true improvements: DRF > max(b_q, 0). Eq. 5.12 as printed uses DRF > b_q,
+    /// and b_q turns negative near the target, so slightly worse actions get learned (SPEC §5.5).
+    bool strictImprovement = false;
 };
 
 /// Throws std::invalid_argument naming the parameter.
