@@ -59,6 +59,8 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
                        "--strict"}},
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
+            {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"scenario", {}},
             {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
         };
         for (auto& [name, opts] : r)
@@ -71,7 +73,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
 }  // namespace
 
 const std::vector<std::string>& experimentNames() {
-    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track", "landscape"};
+    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track", "generalize", "landscape"};
     return names;
 }
 
@@ -113,6 +115,11 @@ Experiments:
   landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
              learning iteration (settle one cycle, measure two), in parallel threads.
              Writes summary.json, landscape.csv and landscape.png.
+  generalize the learned map (frozen) started from another gait, G2 by default, with
+             learn's target (Fig. 5.9); without --map it first learns one.
+  FILE.json  a scenario file (robot, arena and obstacles, controller, reference profile,
+             learning schedule, duration, seed; resources/scenarios/ has the built-in ones,
+             docs/FORMATS.md the format): hexafly --headless FILE.json [--out DIR]
   track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
              first learns one (learn's defaults) and tracks with that.
 
@@ -139,7 +146,7 @@ Options (the experiments that take them in brackets):
                                                          [gaits, walk, learn, track]
   --arena SIZE         walled square arena of SIZE mm (default: open floor for gaits
                        and walk, 60 mm for learn and track)  [gaits, walk, learn, track]
-  --target V           reference speed in BL/s, in (0, 5] (default 0.57)   [learn]
+  --target V           reference speed in BL/s, in (0, 5] (default 0.57) [learn, generalize]
   --profile V1,V2,...  reference speeds in BL/s, equal-length segments over the
                        duration (default 0.71,0.57,0.71)               [track]
   --map FILE           a saved Motor Map (JSON) to start from (learn) or to track
@@ -184,8 +191,13 @@ Invocation parse(const std::vector<std::string>& args) {
         if (a == "--headless") {
             inv.mode = Mode::Headless;
             inv.experiment = value(a);
-            if (!experimentOptions().count(inv.experiment))
-                throw UsageError("unknown experiment '" + inv.experiment + "' (known: cpg, gaits, walk, learn, track, landscape)");
+            if (inv.experiment.size() > 5 && inv.experiment.substr(inv.experiment.size() - 5) == ".json") {
+                inv.scenarioFile = inv.experiment;
+                inv.experiment = "scenario";
+            }
+            if (!experimentOptions().count(inv.experiment) || (inv.experiment == "scenario" && !inv.scenarioFile))
+                throw UsageError("unknown experiment '" + inv.experiment +
+                                 "' (known: cpg, gaits, walk, learn, track, generalize, landscape, or a scenario FILE.json)");
         } else if (a == "--gait") {
             const std::string g = value(a);
             inv.gait = parseGait(g);
@@ -376,7 +388,7 @@ LandscapeConfig landscapeConfig(const Invocation& inv) {
 
 LearnExperimentConfig learnConfig(const Invocation& inv) {
     LearnExperimentConfig c;
-    c.experiment = inv.experiment == "track" ? "track" : "learn";
+    c.experiment = inv.experiment == "track" || inv.experiment == "generalize" ? inv.experiment : "learn";
     applySimulation(inv, c.sim);
     c.gait = reportedGait(inv);
     c.seed = inv.seed;
@@ -389,6 +401,14 @@ LearnExperimentConfig learnConfig(const Invocation& inv) {
     if (c.experiment == "learn") {
         c.durationS = inv.durationS.value_or(1500.0);
         c.profile = ReferenceProfile::constant(inv.targetBlS.value_or(0.57));
+    } else if (c.experiment == "generalize") {
+        c.durationS = inv.durationS.value_or(450.0);
+        c.frozen = true;
+        c.profile = ReferenceProfile::constant(inv.targetBlS.value_or(0.57));
+        if (!inv.gait && !inv.phases) {
+            c.gait = Gait::G2;
+            c.sim.controller.phases = gaitPhases(Gait::G2);
+        }
     } else {
         c.durationS = inv.durationS.value_or(450.0);
         c.frozen = true;

@@ -55,6 +55,7 @@ struct Invocation {
     bool strictImprovement = false;         ///< --strict
     std::optional<double> stepDeg;          ///< --step (landscape)
     std::optional<int> threads;             ///< --threads (landscape)
+    std::optional<std::string> scenarioFile;  ///< --headless FILE.json
 };
 
 /// Parses argv (without argv[0]). Throws UsageError.

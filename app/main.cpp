@@ -12,6 +12,8 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include "cli.h"
@@ -20,6 +22,7 @@
 #include "experiments/cpg_experiment.h"
 #include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
+#include "experiments/scenario.h"
 #include "plots/figure_export.h"
 #include "plots/landscape_plot.h"
 #include "workbench/main_window.h"
@@ -33,6 +36,70 @@
 namespace {
 
 using namespace hexafly;
+
+// learn, track and generalize: a frozen map without a --map first learns one with learn's
+// defaults (same seed and robot), then runs with it.
+int runLearning(LearnExperimentConfig cfg, OutputDir& out, bool show) {
+    if (cfg.frozen && !cfg.mapFile) {
+        LearnExperimentConfig lc;
+        lc.sim = cfg.sim;
+        lc.sim.controller.phases = gaitPhases(Gait::G1);
+        lc.seed = cfg.seed;
+        lc.map = cfg.map;
+        lc.avoidance = cfg.avoidance;
+        ConsoleProgress lp(cfg.experiment + ": learning a map first", lc.durationS, show);
+        const auto learned = runLearnExperiment(lc, out, [&](double f, double t) { lp.update(f, t); });
+        lp.finish();
+        writeLearnFigures(learned, lc, out.path().string());
+        cfg.mapFile = learned.mapFile;
+    }
+    ConsoleProgress progress(cfg.experiment, cfg.durationS, show);
+    const auto r = runLearnExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+    progress.finish();
+    if (r.blewUp) {
+        std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
+        return 3;
+    }
+    std::printf("hexafly: %s done: %d iterations, final speed %.3f BL/s, mean |error| over the last 20 %.3f BL/s, "
+                "%d avoidance events, %d falls\n",
+                cfg.experiment.c_str(), r.iterations, r.finalSpeedBlS, r.meanAbsErrorLast20, r.avoidanceEvents, r.falls);
+    if (r.segments.size() > 1)
+        for (const auto& s : r.segments)
+            std::printf("  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s\n", s.targetBlS,
+                        s.meanSpeedLastThirdBlS, s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
+    for (const std::string& f : writeLearnFigures(r, cfg, out.path().string()))
+        std::cout << "  figure:  " << out.file(std::filesystem::path(f).filename().string()).string() << "\n";
+    std::cout << "  summary: " << r.summaryFile << "\n  map:     " << r.mapFile << "\n";
+    return 0;
+}
+
+int runScenario(const std::string& file, OutputDir& out, bool show) {
+    const Scenario s = loadScenario(file);
+    std::cout << "hexafly: scenario '" << s.name << "' (" << s.experiment << ") from " << file << "\n";
+    if (s.experiment == "learn" || s.experiment == "track" || s.experiment == "generalize")
+        return runLearning(learnConfigOf(s), out, show);
+    if (s.experiment == "gaits") {
+        GaitsExperimentConfig cfg;
+        cfg.sim = s.sim;
+        cfg.seed = s.seed;
+        cfg.cycles = s.cycles;
+        const auto r = runGaitsExperiment(cfg, out);
+        for (int g = 0; g < 3; ++g)
+            std::printf("  %s: %.3f BL/s\n", gaitName(static_cast<Gait>(g)), r.gaits[g].speedBlS);
+        std::cout << "  summary: " << r.summaryFile << "\n";
+        return 0;
+    }
+    WalkExperimentConfig cfg;
+    cfg.sim = s.sim;
+    cfg.seed = s.seed;
+    cfg.gait = s.gait;
+    cfg.durationS = s.durationS;
+    ConsoleProgress progress("walk", cfg.durationS, show);
+    const auto r = runWalkExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
+    progress.finish();
+    std::printf("hexafly: walk done: %.3f BL/s, %.1f BL\n", r.speedBlS, r.distanceBl);
+    return r.blewUp ? 3 : 0;
+}
 
 int runExperiment(const cli::Invocation& inv, OutputDir& out) {
     const bool show = !inv.quiet;
@@ -78,39 +145,10 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
         std::cout << "  figure:  " << png.string() << "\n  summary: " << r.summaryFile << "\n";
         return 0;
     }
-    if (inv.experiment == "learn" || inv.experiment == "track") {
-        LearnExperimentConfig cfg = cli::learnConfig(inv);
-        if (cfg.experiment == "track" && !cfg.mapFile) {
-            // No map given: learn one first with learn's defaults, then track with it.
-            cli::Invocation learnInv = inv;
-            learnInv.experiment = "learn";
-            learnInv.durationS.reset();
-            LearnExperimentConfig lc = cli::learnConfig(learnInv);
-            ConsoleProgress lp("track: learning a map first", lc.durationS, show);
-            const auto learned = runLearnExperiment(lc, out, [&](double f, double t) { lp.update(f, t); });
-            lp.finish();
-            cfg.mapFile = learned.mapFile;
-        }
-        ConsoleProgress progress(cfg.experiment, cfg.durationS, show);
-        const auto r = runLearnExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
-        progress.finish();
-        if (r.blewUp) {
-            std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
-            return 3;
-        }
-        std::printf("hexafly: %s done: %d iterations, final speed %.3f BL/s, mean |error| over the last 20 %.3f BL/s, "
-                    "%d avoidance events\n",
-                    cfg.experiment.c_str(), r.iterations, r.finalSpeedBlS, r.meanAbsErrorLast20, r.avoidanceEvents);
-        for (const auto& s : r.segments)
-            if (r.segments.size() > 1)
-                std::printf("  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s\n",
-                            s.targetBlS, s.meanSpeedLastThirdBlS,
-                            s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
-        for (const std::string& f : writeLearnFigures(r, cfg, out.path().string()))
-            std::cout << "  figure:  " << out.file(std::filesystem::path(f).filename().string()).string() << "\n";
-        std::cout << "  summary: " << r.summaryFile << "\n  map:     " << r.mapFile << "\n";
-        return 0;
-    }
+    if (inv.experiment == "learn" || inv.experiment == "track" || inv.experiment == "generalize")
+        return runLearning(cli::learnConfig(inv), out, show);
+    if (inv.experiment == "scenario")
+        return runScenario(*inv.scenarioFile, out, show);
     const WalkExperimentConfig cfg = cli::walkConfig(inv);
     ConsoleProgress progress("walk", cfg.durationS, show);
     const auto r = runWalkExperiment(cfg, out, [&](double f, double t) { progress.update(f, t); });
@@ -147,7 +185,8 @@ int runGui(QApplication& app) {
 int runHeadless(const cli::Invocation& inv) {
     OutputDir out;
     try {
-        out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.experiment));
+        const std::string label = inv.scenarioFile ? std::filesystem::path(*inv.scenarioFile).stem().string() : inv.experiment;
+        out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(label));
     } catch (const std::exception& e) {
         std::cerr << "hexafly: " << e.what() << "\n";
         return 2;
@@ -159,6 +198,10 @@ int runHeadless(const cli::Invocation& inv) {
     } catch (const cli::UsageError& e) {
         out.abandon();
         std::cerr << "hexafly: " << e.what() << "\n(see hexafly --help)\n";
+        return 2;
+    } catch (const ScenarioError& e) {
+        out.abandon();
+        std::cerr << "hexafly: bad scenario file: " << e.what() << "\n";
         return 2;
     } catch (const RobotFileError& e) {
         out.abandon();
@@ -187,6 +230,11 @@ int main(int argc, char** argv) {
                           (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"));
     if (headless && !std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    if (!std::getenv("XDG_RUNTIME_DIR")) {  // Qt wants one; a private folder of our own
+        const std::string dir = "/tmp/hexafly-runtime-" + std::to_string(::getuid());
+        ::mkdir(dir.c_str(), 0700);
+        setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+    }
     // OSG is a fixed-function GL2 build: a compatibility context, set before any widget exists.
     QSurfaceFormat fmt;
     fmt.setDepthBufferSize(24);

@@ -33,6 +33,7 @@ hexafly_gtest(tst_physics
   physics/tst_robot_description.cpp
   physics/tst_hexapod.cpp
   physics/tst_simulation.cpp
+  physics/tst_scenario.cpp
 )
 target_link_libraries(tst_physics PRIVATE hexphys)
 target_include_directories(tst_physics PRIVATE physics)

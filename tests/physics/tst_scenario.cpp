@@ -1,0 +1,65 @@
+// Tests for physics/experiments/scenario.cpp: the built-in scenarios load, and bad files are
+// rejected with the file and the field named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/scenario.h"
+
+using namespace hexafly;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scenarioDir() { return fs::path(defaultRobotFile()).parent_path().parent_path() / "scenarios"; }
+
+void expectError(const std::string& body, const std::string& needle) {
+    const fs::path f = fs::temp_directory_path() / ("hexafly-scenario-" + std::to_string(::getpid()) + ".json");
+    std::ofstream(f) << body;
+    try {
+        loadScenario(f.string());
+        ADD_FAILURE() << "accepted: " << body;
+    } catch (const ScenarioError& e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+    }
+    fs::remove(f);
+}
+const std::string head = R"("format": "hexafly-scenario", "version": 1, )";
+}  // namespace
+
+TEST(Scenario, BuiltInsLoad) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(scenarioDir())) {
+        if (e.path().extension() != ".json")
+            continue;
+        const Scenario s = loadScenario(e.path().string());
+        EXPECT_FALSE(s.experiment.empty()) << e.path();
+        ++n;
+    }
+    EXPECT_GE(n, 4);
+    const Scenario t = loadScenario((scenarioDir() / "track_paper.json").string());
+    EXPECT_TRUE(t.frozen);
+    ASSERT_EQ(t.profile.speedsBlS.size(), 3u);
+    EXPECT_DOUBLE_EQ(t.profile.startsS[1], 150);
+    const Scenario w = loadScenario((scenarioDir() / "walk_obstacles.json").string());
+    EXPECT_EQ(w.sim.arena.obstacles.size(), 2u);
+    EXPECT_TRUE(w.sim.arena.walls);
+    EXPECT_DOUBLE_EQ(w.sim.controller.phases.phi2, 180);
+}
+
+TEST(Scenario, ErrorsNameTheField) {
+    expectError("{", "not valid JSON");
+    expectError(R"({"format": "other", "version": 1, "experiment": "walk"})", "'format'");
+    expectError("{" + head + R"("experiment": "fly"})", "unknown experiment 'fly'");
+    expectError("{" + head + R"("experiment": "walk", "sed": 3})", "'sed': unknown field");
+    expectError("{" + head + R"("experiment": "walk", "dt_s": 0.5})", "'dt_s': must be in");
+    expectError("{" + head + R"("experiment": "walk", "controller": {"gait": "G7"}})", "'controller.gait'");
+    expectError("{" + head + R"("experiment": "walk", "controller": {"phases_deg": [10]}})", "'controller.phases_deg'");
+    expectError("{" + head + R"("experiment": "learn", "reference": {"speeds_bl_s": [-1]}})", "'reference.speeds_bl_s'");
+    expectError("{" + head +
+                    R"("experiment": "walk", "arena": {"walls": true, "obstacles": [{"x_mm": 0, "y_mm": 0, "size_x_mm": -2, "size_y_mm": 1}]}})",
+                "'arena.obstacles[0].size_x_mm'");
+    expectError("{" + head + R"("experiment": "walk", "robot": "nowhere/fly.urdf"})", "'robot': file 'nowhere/fly.urdf' not found");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"mode": "sometimes"}})", "'learning.mode'");
+}
