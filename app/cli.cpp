@@ -61,6 +61,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
             {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
             {"scenario", {}},
+            {"paper", {"--threads"}},
             {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
         };
         for (auto& [name, opts] : r)
@@ -73,7 +74,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
 }  // namespace
 
 const std::vector<std::string>& experimentNames() {
-    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track", "generalize", "landscape"};
+    static const std::vector<std::string> names{"cpg", "gaits", "walk", "learn", "track", "generalize", "landscape", "paper"};
     return names;
 }
 
@@ -117,6 +118,9 @@ Experiments:
              Writes summary.json, landscape.csv and landscape.png.
   generalize the learned map (frozen) started from another gait, G2 by default, with
              learn's target (Fig. 5.9); without --map it first learns one.
+  paper      all of the above in one report folder (gaits/, learn/, track/, generalize/,
+             landscape/) with index.html comparing each result with the paper's numbers.
+             This is what scripts/run.sh runs when there is no display (~2 min).
   FILE.json  a scenario file (robot, arena and obstacles, controller, reference profile,
              learning schedule, duration, seed; resources/scenarios/ has the built-in ones,
              docs/FORMATS.md the format): hexafly --headless FILE.json [--out DIR]
@@ -152,7 +156,7 @@ Options (the experiments that take them in brackets):
   --map FILE           a saved Motor Map (JSON) to start from (learn) or to track
                        with (track)                                   [learn, track]
   --step DEG           grid spacing in degrees, dividing 360 (default 15) [landscape]
-  --threads N          worker threads, 1-64 (default: the machine's cores) [landscape]
+  --threads N          worker threads, 1-64 (default: the machine's cores) [landscape, paper]
   --strict             learn only from true improvements, DRF > max(b, 0), instead of
                        Eq. 5.12's DRF > b                             [learn]
   --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
@@ -197,7 +201,7 @@ Invocation parse(const std::vector<std::string>& args) {
             }
             if (!experimentOptions().count(inv.experiment) || (inv.experiment == "scenario" && !inv.scenarioFile))
                 throw UsageError("unknown experiment '" + inv.experiment +
-                                 "' (known: cpg, gaits, walk, learn, track, generalize, landscape, or a scenario FILE.json)");
+                                 "' (known: cpg, gaits, walk, learn, track, generalize, landscape, paper, or a scenario FILE.json)");
         } else if (a == "--gait") {
             const std::string g = value(a);
             inv.gait = parseGait(g);

@@ -14,11 +14,13 @@
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <thread>
 #include <vector>
 
 #include "cli.h"
 #include "console_progress.h"
 #include "learn_figures.h"
+#include "paper_report.h"
 #include "experiments/cpg_experiment.h"
 #include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
@@ -147,6 +149,8 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
     }
     if (inv.experiment == "learn" || inv.experiment == "track" || inv.experiment == "generalize")
         return runLearning(cli::learnConfig(inv), out, show);
+    if (inv.experiment == "paper")
+        return runPaperReport(out, inv.seed, show, inv.threads.value_or(int(std::max(1u, std::thread::hardware_concurrency()))));
     if (inv.experiment == "scenario")
         return runScenario(*inv.scenarioFile, out, show);
     const WalkExperimentConfig cfg = cli::walkConfig(inv);
@@ -255,9 +259,9 @@ int main(int argc, char** argv) {
     case cli::Mode::Headless: return runHeadless(inv);
     case cli::Mode::Gui:
         if (headless) {
-            std::cerr << "hexafly: no display: running the headless reproduction (hexafly --headless gaits)\n";
+            std::cerr << "hexafly: no display: running the headless reproduction (hexafly --headless paper)\n";
             inv.mode = cli::Mode::Headless;
-            inv.experiment = "gaits";
+            inv.experiment = "paper";
             return runHeadless(inv);
         }
         return runGui(app);

@@ -8,5 +8,5 @@ BUILD_DIR=${HEXAFLY_BUILD_DIR:-build}
 if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
   exec "$BUILD_DIR/app/hexafly" "$@"
 else
-  exec "$BUILD_DIR/app/hexafly" --headless gaits "$@"
+  exec "$BUILD_DIR/app/hexafly" --headless paper "$@"
 fi
