@@ -13,6 +13,7 @@ add_library(hexphys STATIC
   experiments/learning_experiments.cpp
   experiments/landscape_experiment.cpp
   experiments/scenario.cpp
+  experiments/learning_session.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 hexafly_options)

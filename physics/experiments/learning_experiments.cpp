@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "experiments/learning_session.h"
 #include "io/atomic_file.h"
 
 namespace hexafly {
@@ -15,16 +16,6 @@ SimulationConfig LearnExperimentConfig::learningSimulationConfig() {
     return c;
 }
 
-namespace {
-
-void applyTurn(Simulation& sim, int side) {
-    for (LegId leg : kAllLegs) {
-        const bool flip = (side > 0 && isLeftLeg(leg)) || (side < 0 && !isLeftLeg(leg));
-        sim.controller().setCoxaGainSign(leg, flip ? -1.0 : 1.0);
-    }
-}
-
-}  // namespace
 
 LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress) {
     if (!std::isfinite(cfg.durationS) || cfg.durationS <= 0)
@@ -33,15 +24,11 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
         if (!std::isfinite(v) || v <= 0 || v > 5)
             throw std::invalid_argument("reference speeds must be in (0, 5] BL/s");
     Simulation sim(cfg.sim, cfg.seed);
-    MotorMap map = cfg.mapFile ? MotorMap::load(*cfg.mapFile) : MotorMap(cfg.map, cfg.seed ^ 0x9e3779b97f4a7c15ull);
-    map.setFrozen(cfg.frozen);
-    SpeedProtocol protocol = cfg.protocol;
-    protocol.stepPeriodS = sim.controller().stepPeriod();
-    protocol.bodyLengthMm = sim.bodyLength();
-    SpeedLearner learner(&map, protocol, cfg.profile);
-    AvoidanceParams ap = cfg.avoidance;
-    ap.stepPeriodS = protocol.stepPeriodS;
-    AvoidanceReflex reflex(ap);
+    MotorMap initial = cfg.mapFile ? MotorMap::load(*cfg.mapFile) : MotorMap(cfg.map, cfg.seed ^ 0x9e3779b97f4a7c15ull);
+    initial.setFrozen(cfg.frozen);
+    LearningSession session(sim, std::move(initial), cfg.profile, cfg.avoidance, cfg.rightingDelayS);
+    const MotorMap& map = session.map();
+    const SpeedLearner& learner = session.learner();
 
     const std::string name = cfg.experiment;
     AtomicFileWriter traj(out.file(name + "_trajectory.csv"));
@@ -61,9 +48,6 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     LearnHistory hist;
     const std::int64_t windowStart = steps - std::llround(cfg.steppingWindowS / dt);
     hist.steppingDt = dt;
-    int side = 0;
-    int falls = 0;
-    double fallenSince = -1;
     std::vector<std::pair<double, PhasePair>> phaseLog;  // phases after each iteration
     const auto wall0 = std::chrono::steady_clock::now();
     std::optional<std::string> blowUp;
@@ -74,32 +58,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
             blowUp = e.what();
             break;
         }
-        // A robot on its back for a whole second is put back on its feet where it lies; the
-        // learner still sees the time lost (no inhibition), so a gait that falls is punished.
-        if (!sim.snapshot().upright) {
-            if (fallenSince < 0)
-                fallenSince = sim.time();
-            else if (sim.time() - fallenSince >= cfg.rightingDelayS) {
-                sim.rightRobot();
-                ++falls;
-                fallenSince = -1;
-            }
-        } else {
-            fallenSince = -1;
-        }
-        const SimSnapshot& s = sim.snapshot();
-        // Rays are ordered as SensorConfig::rayAnglesDeg: -20 (right), 0 (front), +20 (left).
-        const auto& r = s.rayDistance;
-        const int newSide = r.size() >= 3 ? reflex.update(s.time, r[2], r[1], r[0]) : 0;
-        if (newSide != side) {
-            applyTurn(sim, newSide);
-            side = newSide;
-        }
-        const std::size_t before = learner.iterations().size();
-        if (const auto inc = learner.update(s.time, s.body.xyz.head<2>(), reflex.active()))
-            sim.controller().addPhaseIncrement(*inc);
-        if (learner.iterations().size() != before) {
-            phaseLog.emplace_back(s.time, sim.controller().phases());
+        if (session.afterStep()) {
+            phaseLog.emplace_back(sim.time(), sim.controller().phases());
             std::vector<double> wi, w2, w3;
             for (int n = 0; n < map.neurons(); ++n) {
                 wi.push_back(map.wIn(n)(0));
@@ -112,6 +72,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
             hist.phi2.push_back(sim.controller().phases().phi2);
             hist.phi3.push_back(sim.controller().phases().phi3);
         }
+        const SimSnapshot& s = sim.snapshot();
+        const int side = session.turningSide();
         if (i > windowStart) {
             if (hist.steppingContact.empty())
                 hist.steppingT0 = s.time;
@@ -151,8 +113,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
 
     LearnResult res;
     res.iterations = int(its.size());
-    res.avoidanceEvents = reflex.events();
-    res.falls = falls;
+    res.avoidanceEvents = session.reflex().events();
+    res.falls = session.falls();
     res.discardedWindows = learner.discardedWindows();
     const std::size_t n = its.size();
     auto meanOver = [&](std::size_t count, auto f) {
@@ -214,7 +176,7 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     j["within_band_0_05"] = std::fabs(res.finalSpeedBlS - cfg.profile.at(sim.time())) <= 0.05;
     j["avoidance_events"] = res.avoidanceEvents;
     j["discarded_windows"] = res.discardedWindows;
-    j["falls"] = falls;
+    j["falls"] = session.falls();
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["upright_at_end"] = sim.snapshot().upright;
     auto& segs = j["segments"] = nlohmann::ordered_json::array();

@@ -1,0 +1,73 @@
+#include "experiments/learning_session.h"
+
+namespace hexafly {
+
+namespace {
+AvoidanceParams withPeriod(AvoidanceParams p, double period) {
+    p.stepPeriodS = period;
+    return p;
+}
+}  // namespace
+
+LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceProfile& profile,
+                                 const AvoidanceParams& avoidance, double rightingDelayS)
+    : m_sim(sim), m_map(std::make_unique<MotorMap>(std::move(map))), m_profile(profile),
+      m_reflex(withPeriod(avoidance, sim.controller().stepPeriod())), m_rightingDelayS(rightingDelayS) {
+    m_protocol.stepPeriodS = sim.controller().stepPeriod();
+    m_protocol.bodyLengthMm = sim.bodyLength();
+    m_mode = m_map->frozen() ? Mode::Frozen : Mode::On;
+    rebuildLearner();
+}
+
+void LearningSession::rebuildLearner() { m_learner = std::make_unique<SpeedLearner>(m_map.get(), m_protocol, m_profile); }
+
+void LearningSession::setMode(Mode m) {
+    m_mode = m;
+    m_map->setFrozen(m != Mode::On);
+}
+
+void LearningSession::setReference(const ReferenceProfile& p) {
+    m_profile = p;
+    rebuildLearner();
+}
+
+void LearningSession::setMap(MotorMap map) {
+    *m_map = std::move(map);
+    m_map->setFrozen(m_mode != Mode::On);
+    rebuildLearner();
+}
+
+bool LearningSession::afterStep() {
+    // A robot on its back for a while is put back on its feet where it lies; the learner
+    // still sees the time lost (no inhibition), so a gait that falls is punished.
+    if (!m_sim.snapshot().upright) {
+        if (m_fallenSince < 0)
+            m_fallenSince = m_sim.time();
+        else if (m_sim.time() - m_fallenSince >= m_rightingDelayS) {
+            m_sim.rightRobot();
+            ++m_falls;
+            m_fallenSince = -1;
+        }
+    } else {
+        m_fallenSince = -1;
+    }
+    const SimSnapshot& s = m_sim.snapshot();
+    // Rays are ordered as SensorConfig::rayAnglesDeg: -20 (right), 0 (front), +20 (left).
+    const auto& r = s.rayDistance;
+    const int side = r.size() >= 3 ? m_reflex.update(s.time, r[2], r[1], r[0]) : 0;
+    if (side != m_side) {
+        for (LegId leg : kAllLegs) {
+            const bool flip = (side > 0 && isLeftLeg(leg)) || (side < 0 && !isLeftLeg(leg));
+            m_sim.controller().setCoxaGainSign(leg, flip ? -1.0 : 1.0);
+        }
+        m_side = side;
+    }
+    if (m_mode == Mode::Off)
+        return false;
+    const std::size_t before = m_learner->iterations().size();
+    if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active()))
+        m_sim.controller().addPhaseIncrement(*inc);
+    return m_learner->iterations().size() != before;
+}
+
+}  // namespace hexafly

@@ -1,0 +1,55 @@
+// Speed learning on a running simulation, one step at a time: the avoidance reflex (turns the
+// robot, inhibits learning), righting a fallen robot, and the Motor Map's protocol. Used by the
+// headless learn/track experiments and by the workbench's worker thread alike.
+#pragma once
+
+#include <memory>
+
+#include "learning/avoidance_reflex.h"
+#include "learning/motor_map.h"
+#include "learning/speed_learner.h"
+#include "simulation.h"
+
+namespace hexafly {
+
+class LearningSession {
+public:
+    enum class Mode { Off, On, Frozen };  ///< off: the phases are left alone (reflex still acts)
+
+    LearningSession(Simulation& sim, MotorMap map, const ReferenceProfile& profile, const AvoidanceParams& avoidance,
+                    double rightingDelayS = 1.0);
+
+    /// Call after every sim.step(). Returns true when a learning iteration completed.
+    bool afterStep();
+
+    void setMode(Mode m);
+    Mode mode() const { return m_mode; }
+    /// Replaces the reference profile (the learner restarts its current window).
+    void setReference(const ReferenceProfile& p);
+    /// Replaces the map (e.g. loaded from a file); keeps the mode.
+    void setMap(MotorMap map);
+
+    const MotorMap& map() const { return *m_map; }
+    const SpeedLearner& learner() const { return *m_learner; }
+    const AvoidanceReflex& reflex() const { return m_reflex; }
+    int turningSide() const { return m_side; }
+    int falls() const { return m_falls; }
+    const ReferenceProfile& reference() const { return m_profile; }
+
+private:
+    void rebuildLearner();
+
+    Simulation& m_sim;
+    std::unique_ptr<MotorMap> m_map;
+    std::unique_ptr<SpeedLearner> m_learner;
+    ReferenceProfile m_profile;
+    AvoidanceReflex m_reflex;
+    SpeedProtocol m_protocol;
+    Mode m_mode = Mode::On;
+    double m_rightingDelayS;
+    int m_side = 0;
+    int m_falls = 0;
+    double m_fallenSince = -1;
+};
+
+}  // namespace hexafly
