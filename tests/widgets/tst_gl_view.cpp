@@ -38,7 +38,7 @@ private Q_SLOTS:
                     ++robot;
             }
         QVERIFY2(robot > 200, qPrintable(QString("robot pixels: %1").arg(robot)));
-        QCOMPARE(w.findChildren<QDockWidget*>().size(), 4);
+        QCOMPARE(w.findChildren<QDockWidget*>().size(), 6);
         w.grab().save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
     }
 };

@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 #include "plots/figure_export.h"
 #include "plots/stepping_diagram_plot.h"
@@ -89,6 +90,27 @@ private Q_SLOTS:
             exportPlot(plot, dir.filePath(f));
             QVERIFY(QFileInfo(dir.filePath(f)).size() > 1000);
         }
+    }
+
+    void learningOnProducesIterationsAndMapPlots() {
+        MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 4, false);
+        w.worker().setPaused(true);
+        w.setLearning(1, 0.6);
+        w.worker().stepOnce(1000);  // 10 s: windows close at 4.5 and 9.0 s after the first step
+        QVERIFY(waitFor([&] {
+            w.refresh();
+            return w.learned().size() >= 2;
+        }));
+        QCOMPARE(int(w.learned().size()), 2);
+        QCOMPARE(w.learned()[1].it.refBlS, 0.6);
+        QVERIFY(w.learned()[1].winner >= 0);
+        QCOMPARE(w.mapInputPlot()->seriesCount(), 9);
+        // Off again: no further iterations.
+        w.setLearning(0, 0.6);
+        w.worker().stepOnce(600);
+        QTest::qWait(500);
+        w.refresh();
+        QCOMPARE(int(w.learned().size()), 2);
     }
 
     void runningAtRealTimeTracksTheClock() {

@@ -28,6 +28,9 @@
 #include "plots/time_series_plot.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "experiments/scenario.h"
+
+#include <future>
 
 #include <osg/Group>
 
@@ -117,9 +120,25 @@ void MainWindow::buildActions() {
             [this](int) { m_worker->setRate(m_rate->currentData().toDouble()); });
     tb->addWidget(new QLabel(" rate "));
     tb->addWidget(m_rate);
+    auto* faster = new QAction("Faster", this);
+    faster->setShortcuts({QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal)});
+    faster->setShortcutContext(Qt::ApplicationShortcut);
+    connect(faster, &QAction::triggered, this, [this] { m_rate->setCurrentIndex(std::min(m_rate->currentIndex() + 1, m_rate->count() - 1)); });
+    auto* slower = new QAction("Slower", this);
+    slower->setShortcut(QKeySequence(Qt::Key_Minus));
+    slower->setShortcutContext(Qt::ApplicationShortcut);
+    connect(slower, &QAction::triggered, this, [this] { m_rate->setCurrentIndex(std::max(m_rate->currentIndex() - 1, 0)); });
+    sim->addAction(faster);
+    sim->addAction(slower);
     QMenu* file = menuBar()->addMenu("&File");
     auto* shot = file->addAction("Save screenshot…", this, [this] { saveScreenshot(); });
     shot->setShortcut(QKeySequence("Ctrl+Shift+S"));
+    auto* open = file->addAction("Open scenario…", this, [this] { openScenario(); });
+    open->setShortcut(QKeySequence::Open);
+    file->addAction("Load Motor Map…", this, [this] { loadMap(); });
+    auto* save = file->addAction("Save Motor Map…", this, [this] { saveMap(); });
+    save->setShortcut(QKeySequence::Save);
+    file->addSeparator();
     auto* exp = file->addAction("Export plots…", this, [this] { exportPlots(); });
     exp->setShortcut(QKeySequence("Ctrl+E"));
     file->addSeparator();
@@ -172,8 +191,28 @@ void MainWindow::buildDocks() {
     m_period->setSuffix(" s");
     m_period->setValue(m_worker->config().controller.stepPeriodS);
     connect(m_period, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-            [this](double v) { m_worker->post([v](Simulation& s) { s.controller().setStepPeriod(v); }); });
+            [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); }); });
     form->addRow("stepping period", m_period);
+    m_learnMode = new QComboBox;
+    m_learnMode->addItems({"off", "learning", "frozen (test)"});
+    m_learnMode->setToolTip("Motor Map: off (phases as set), learning, or frozen weights (L cycles)");
+    auto* cycle = new QAction(this);
+    cycle->setShortcut(QKeySequence("L"));
+    cycle->setShortcutContext(Qt::ApplicationShortcut);
+    connect(cycle, &QAction::triggered, this, [this] { m_learnMode->setCurrentIndex((m_learnMode->currentIndex() + 1) % 3); });
+    addAction(cycle);
+    connect(m_learnMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { applyLearningUi(); });
+    form->addRow("Motor Map", m_learnMode);
+    m_target = new QSlider(Qt::Horizontal);
+    m_target->setRange(20, 120);  // hundredths of BL/s
+    m_target->setValue(57);
+    m_targetLabel = new QLabel("0.57 BL/s");
+    connect(m_target, &QSlider::valueChanged, this, [this](int v) {
+        m_targetLabel->setText(QString("%1 BL/s").arg(v / 100.0, 0, 'f', 2));
+        applyLearningUi();
+    });
+    form->addRow("reference speed", m_target);
+    form->addRow("", m_targetLabel);
     m_follow = new QCheckBox("camera follows the robot");
     m_follow->setChecked(true);
     form->addRow("", m_follow);
@@ -187,15 +226,112 @@ void MainWindow::buildDocks() {
     m_speed->setAxisScale(QwtPlot::yLeft, 0.0, 1.2);
     m_speed->setMinimumSize(300, 150);
     dock("Speed", "speedDock", m_speed, Qt::RightDockWidgetArea);
+    m_mapIn = new TimeSeriesPlot("Motor Map input weights (speed error, BL/s)");
+    m_mapIn->setAxisTitles("time (s)", "w_in");
+    m_mapIn->setMinimumSize(300, 150);
+    QDockWidget* mapInDock = dock("Motor Map: input weights", "mapInDock", m_mapIn, Qt::RightDockWidgetArea);
+    m_mapOut = new TimeSeriesPlot("Motor Map output weights (phi2 increment, deg)");
+    m_mapOut->setAxisTitles("time (s)", "w_out");
+    m_mapOut->setMinimumSize(300, 150);
+    QDockWidget* mapOutDock = dock("Motor Map: output weights", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
     m_cnn = new TimeSeriesPlot("CNN command cells x1");
     m_cnn->setAxisTitles("time (s)", "x1");
     m_cnn->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
     m_cnn->setMinimumSize(300, 150);
-    dock("CNN states", "cnnDock", m_cnn, Qt::RightDockWidgetArea);
+    QDockWidget* cnnDock = dock("CNN states", "cnnDock", m_cnn, Qt::RightDockWidgetArea);
+    tabifyDockWidget(cnnDock, mapInDock);  // one column on the right: speed above, tabs below
+    tabifyDockWidget(mapInDock, mapOutDock);
+    cnnDock->raise();
+}
+
+void MainWindow::setLearning(int mode, double targetBlS) {
+    m_updatingUi = true;
+    m_target->setValue(int(std::lround(targetBlS * 100)));
+    m_updatingUi = false;
+    m_learnMode->setCurrentIndex(mode);  // applies both
+    applyLearningUi();
+}
+
+void MainWindow::applyLearningUi() {
+    if (m_updatingUi)
+        return;
+    const int mode = m_learnMode->currentIndex();
+    const double target = m_target->value() / 100.0;
+    m_worker->post([mode, target](Simulation&, LearningSession& l) {
+        l.setReference(ReferenceProfile::constant(target));
+        l.setMode(mode == 0 ? LearningSession::Mode::Off : mode == 1 ? LearningSession::Mode::On : LearningSession::Mode::Frozen);
+    });
+}
+
+void MainWindow::openScenario() {
+    const QString f = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "hexafly scenario (*.json)");
+    if (f.isEmpty())
+        return;
+    try {
+        const Scenario s = loadScenario(f.toStdString());
+        m_samples.clear();
+        m_learned.clear();
+        m_worker->reset(s.sim, s.seed);
+        const bool learning = s.experiment == "learn" || s.experiment == "track" || s.experiment == "generalize";
+        std::optional<MotorMap> map;
+        if (s.mapFile)
+            map = MotorMap::load(*s.mapFile);
+        const ReferenceProfile profile = s.profile;
+        const bool frozen = s.frozen;
+        m_worker->post([learning, frozen, profile, map](Simulation&, LearningSession& l) {
+            if (map)
+                l.setMap(*map);
+            l.setReference(profile);
+            l.setMode(!learning ? LearningSession::Mode::Off : frozen ? LearningSession::Mode::Frozen : LearningSession::Mode::On);
+        });
+        m_updatingUi = true;
+        m_phi2->setValue(int(std::lround(s.sim.controller.phases.phi2)));
+        m_phi3->setValue(int(std::lround(s.sim.controller.phases.phi3)));
+        m_learnMode->setCurrentIndex(!learning ? 0 : frozen ? 2 : 1);
+        m_target->setValue(int(std::lround(profile.speedsBlS.front() * 100)));
+        m_updatingUi = false;
+        setWindowTitle("hexafly — " + QString::fromStdString(s.name));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Open scenario", e.what());
+    }
+}
+
+void MainWindow::loadMap() {
+    const QString f = QFileDialog::getOpenFileName(this, "Load Motor Map", QString(), "Motor Map (*.json)");
+    if (f.isEmpty())
+        return;
+    try {
+        const MotorMap map = MotorMap::load(f.toStdString());
+        m_worker->post([map](Simulation&, LearningSession& l) { l.setMap(map); });
+        m_learned.clear();
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Load Motor Map", e.what());
+    }
+}
+
+void MainWindow::saveMap() {
+    const QString f = QFileDialog::getSaveFileName(this, "Save Motor Map", "map.json", "Motor Map (*.json)");
+    if (f.isEmpty())
+        return;
+    auto result = std::make_shared<std::promise<std::string>>();
+    std::future<std::string> done = result->get_future();
+    const std::string file = f.toStdString();
+    m_worker->post([file, result](Simulation&, LearningSession& l) {
+        try {
+            l.map().save(file);  // atomic: a temporary file renamed into place
+            result->set_value("");
+        } catch (const std::exception& e) {
+            result->set_value(e.what());
+        }
+    });
+    if (done.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
+        QMessageBox::warning(this, "Save Motor Map", "The simulation did not answer in 5 s; is it stalled?");
+    else if (const std::string err = done.get(); !err.empty())
+        QMessageBox::warning(this, "Save Motor Map", QString::fromStdString(err));
 }
 
 void MainWindow::setPhasesFromUi(double phi2, double phi3) {
-    m_worker->post([phi2, phi3](Simulation& s) { s.controller().setPhases({phi2, phi3}); });
+    m_worker->post([phi2, phi3](Simulation& s, LearningSession&) { s.controller().setPhases({phi2, phi3}); });
     m_phiLabel->setText(QString("imposed (%1°, %2°)").arg(phi2).arg(phi3));
 }
 
@@ -211,6 +347,33 @@ void MainWindow::setGait(Gait g) {
 void MainWindow::refresh() {
     std::vector<SimSample> fresh;
     m_worker->drainSamples(&fresh);
+    std::vector<LearnSample> learned;
+    m_worker->drainLearning(&learned);
+    for (LearnSample& l : learned)
+        m_learned.push_back(std::move(l));
+    while (m_learned.size() > 2000)
+        m_learned.pop_front();
+    if (!learned.empty()) {
+        const int neurons = int(m_learned.back().wIn.size());
+        QVector<double> t;
+        std::vector<QVector<double>> win(neurons), wout(neurons);
+        for (const LearnSample& l : m_learned) {
+            t.push_back(l.it.tS);
+            for (int n = 0; n < neurons; ++n) {
+                win[n].push_back(l.wIn[n]);
+                wout[n].push_back(l.wOut2[n]);
+            }
+        }
+        for (int n = 0; n < neurons; ++n) {
+            m_mapIn->setSeries(QString("w_in %1").arg(n + 1), t, win[n], TimeSeriesPlot::paletteColor(n));
+            m_mapOut->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
+        }
+        m_mapIn->setTitle(QString("Motor Map input weights (iteration %1, winner %2)")
+                              .arg(m_learned.back().it.index)
+                              .arg(m_learned.back().winner + 1));
+        m_mapIn->replot();
+        m_mapOut->replot();
+    }
     for (const SimSample& s : fresh)
         m_samples.push_back(s);
     while (!m_samples.empty() && m_samples.back().t - m_samples.front().t > m_bufferS)
@@ -232,7 +395,7 @@ void MainWindow::updatePlots() {
         return;
     const double dt = m_samples.size() > 1 ? m_samples[1].t - m_samples[0].t : 0.01;
     std::vector<std::array<bool, 6>> contact, cmd;
-    QVector<double> t, v;
+    QVector<double> t, v, ref;
     std::array<QVector<double>, 6> cells;
     const double window = 2 * m_worker->config().controller.stepPeriodS;
     for (std::size_t k = 0; k < m_samples.size(); ++k) {
@@ -240,6 +403,7 @@ void MainWindow::updatePlots() {
         contact.push_back(s.contact);
         cmd.push_back(s.stanceCommanded);
         t.push_back(s.t);
+        ref.push_back(s.vRef);
         for (int c = 0; c < 6; ++c)
             cells[c].push_back(s.cellX1[3 + c]);
         // speed over the preceding window
@@ -249,12 +413,21 @@ void MainWindow::updatePlots() {
         const double span = s.t - m_samples[back].t;
         v.push_back(span > 0.5 * window ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / 2.5
                                         : std::nan(""));
+        if (!std::isfinite(v.back())) {  // not enough history yet: no point (Qwt draws NaN badly)
+            v.pop_back();
+            t.pop_back();
+            ref.pop_back();
+            for (int c = 0; c < 6; ++c)
+                cells[c].pop_back();
+        }
     }
     // Stepping diagram: the last 10 s.
     const std::size_t keep = std::min<std::size_t>(contact.size(), std::size_t(10.0 / dt));
     std::vector<std::array<bool, 6>> c10(contact.end() - long(keep), contact.end()), m10(cmd.end() - long(keep), cmd.end());
     m_stepping->setContacts(m_samples[m_samples.size() - keep].t, dt, c10, &m10);
     m_stepping->replot();
+    if (m_learnMode->currentIndex() != 0)
+        m_speed->setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Line, Qt::DashLine);
     m_speed->setSeries("speed", t, v, QColor(0, 0, 0));
     m_speed->replot();
     for (int c = 0; c < 6; ++c)
@@ -266,6 +439,9 @@ void MainWindow::updateStatus() {
     QString s = QString("t = %1 s   RTF %2   ").arg(m_last.time, 0, 'f', 2).arg(m_worker->realTimeFactor(), 0, 'f', 1);
     s += QString("phases (%1°, %2°)   ").arg(m_last.phi2, 0, 'f', 0).arg(m_last.phi3, 0, 'f', 0);
     s += m_worker->paused() ? "paused" : "running";
+    s += QString("   Motor Map: %1").arg(m_learnMode->currentText());
+    if (!m_learned.empty())
+        s += QString(" (iteration %1, last speed %2 BL/s)").arg(m_learned.back().it.index).arg(m_learned.back().it.speedBlS, 0, 'f', 3);
     if (!m_last.upright)
         s += "   FALLEN";
     const std::string err = m_worker->error();
@@ -293,6 +469,8 @@ void MainWindow::exportPlots() {
         exportPlot(m_stepping, dir + "/stepping.png");
         exportPlot(m_speed, dir + "/speed.png");
         exportPlot(m_cnn, dir + "/cnn.png");
+        exportPlot(m_mapIn, dir + "/motor_map_in.png");
+        exportPlot(m_mapOut, dir + "/motor_map_out.png");
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Export", e.what());
     }

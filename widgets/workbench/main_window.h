@@ -37,6 +37,10 @@ public:
     SteppingDiagramPlot* steppingPlot() const { return m_stepping; }
     TimeSeriesPlot* speedPlot() const { return m_speed; }
     TimeSeriesPlot* cnnPlot() const { return m_cnn; }
+    TimeSeriesPlot* mapInputPlot() const { return m_mapIn; }
+    const std::deque<LearnSample>& learned() const { return m_learned; }
+    /// Learning mode 0 off, 1 on, 2 frozen, and the target speed (BL/s), as the controls set them.
+    void setLearning(int mode, double targetBlS);
     OsgViewWidget* view() const { return m_view; }
     void setPhasesFromUi(double phi2, double phi3);
     void setGait(Gait g);
@@ -52,6 +56,10 @@ private:
     void updateStatus();
     void saveScreenshot();
     void exportPlots();
+    void openScenario();
+    void loadMap();
+    void saveMap();
+    void applyLearningUi();
 
     std::unique_ptr<SimWorker> m_worker;
     std::uint64_t m_seed;
@@ -67,6 +75,12 @@ private:
     QComboBox* m_rate = nullptr;
     QDoubleSpinBox* m_period = nullptr;
     QCheckBox* m_follow = nullptr;
+    QComboBox* m_learnMode = nullptr;
+    QSlider* m_target = nullptr;
+    QLabel* m_targetLabel = nullptr;
+    TimeSeriesPlot* m_mapIn = nullptr;
+    TimeSeriesPlot* m_mapOut = nullptr;
+    std::deque<LearnSample> m_learned;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
     QTimer* m_timer = nullptr;

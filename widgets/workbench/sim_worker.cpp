@@ -41,7 +41,7 @@ void SimWorker::stepOnce(int n) {
     m_wake.notify_all();
 }
 
-void SimWorker::post(std::function<void(Simulation&)> f) {
+void SimWorker::post(Command f) {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_commands.push_back(std::move(f));
@@ -84,6 +84,15 @@ std::string SimWorker::error() const {
     return m_error;
 }
 
+void SimWorker::drainLearning(std::vector<LearnSample>* out) {
+    std::vector<LearnSample> taken;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        taken.swap(m_learning);
+    }
+    out->insert(out->end(), taken.begin(), taken.end());
+}
+
 SimulationConfig SimWorker::config() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_config;
@@ -100,8 +109,14 @@ void SimWorker::rebuild() {
         m_samples.clear();
     }
     try {
+        m_session.reset();
         m_sim = std::make_unique<Simulation>(c, seed);
+        // Learning starts off: the workbench walks with the imposed phases until switched on.
+        m_session = std::make_unique<LearningSession>(*m_sim, MotorMap(MotorMapParams{}, seed ^ 0x9e3779b97f4a7c15ull),
+                                                      ReferenceProfile::constant(0.57), AvoidanceParams{});
+        m_session->setMode(LearningSession::Mode::Off);
     } catch (const std::exception& e) {
+        m_session.reset();
         m_sim.reset();
         std::lock_guard<std::mutex> lock(m_mutex);
         m_error = e.what();
@@ -125,7 +140,7 @@ void SimWorker::run() {
     double rtfSim = 0;
     while (!m_stop) {
         bool resetNow;
-        std::vector<std::function<void(Simulation&)>> commands;
+        std::vector<Command> commands;
         int requested;
         {
             std::unique_lock<std::mutex> lock(m_mutex);
@@ -143,7 +158,7 @@ void SimWorker::run() {
         if (!m_sim)
             continue;
         for (auto& f : commands)
-            f(*m_sim);
+            f(*m_sim, *m_session);
         if (!commands.empty()) {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();
@@ -170,6 +185,7 @@ void SimWorker::run() {
             steps = std::numeric_limits<std::int64_t>::max();
         }
         std::vector<SimSample> batch;
+        std::vector<LearnSample> learned;
         std::int64_t done = 0;
         for (; done < steps && Clock::now() < deadline; ++done) {
             try {
@@ -179,6 +195,18 @@ void SimWorker::run() {
                 std::lock_guard<std::mutex> lock(m_mutex);
                 m_error = e.what();
                 break;
+            }
+            if (m_session->afterStep()) {
+                LearnSample ls;
+                ls.it = m_session->learner().iterations().back();
+                const MotorMap& map = m_session->map();
+                for (int n = 0; n < map.neurons(); ++n) {
+                    ls.wIn.push_back(map.wIn(n)(0));
+                    ls.wOut2.push_back(map.wOut(n)(0));
+                    ls.wOut3.push_back(map.wOut(n).size() > 1 ? map.wOut(n)(1) : 0.0);
+                }
+                ls.winner = ls.it.winner;
+                learned.push_back(std::move(ls));
             }
             const SimSnapshot& s = m_sim->snapshot();
             SimSample smp;
@@ -193,6 +221,8 @@ void SimWorker::run() {
             smp.y = s.body.xyz.y();
             smp.phi2 = s.phi2;
             smp.phi3 = s.phi3;
+            smp.vRef = m_session->reference().at(s.time);
+            smp.turning = m_session->turningSide();
             batch.push_back(smp);
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
@@ -201,6 +231,7 @@ void SimWorker::run() {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();
             ++m_snapshotSeq;
+            m_learning.insert(m_learning.end(), learned.begin(), learned.end());
             if (m_samples.size() + batch.size() > kMaxPendingSamples)
                 m_dropped += std::int64_t(batch.size());
             else

@@ -14,9 +14,17 @@
 #include <thread>
 #include <vector>
 
+#include "experiments/learning_session.h"
 #include "simulation.h"
 
 namespace hexafly {
+
+/// One completed learning iteration, with the map's weights after it (for the Motor Map dock).
+struct LearnSample {
+    LearnIteration it;
+    std::vector<double> wIn, wOut2, wOut3;  ///< per neuron
+    int winner = -1;
+};
 
 /// What the plots need from one step (copied by value across the thread boundary).
 struct SimSample {
@@ -27,6 +35,8 @@ struct SimSample {
     std::array<double, kLegCount> legX1{};  ///< coxa motor neurons' x1
     double x = 0, y = 0;                    ///< mm
     double phi2 = 0, phi3 = 0;
+    double vRef = 0;                        ///< BL/s, the learning reference at this step
+    int turning = 0;                        ///< the reflex's turning side (0: walking)
 };
 
 class SimWorker {
@@ -43,8 +53,9 @@ public:
     double rate() const { return m_rate; }
     /// While paused: advance exactly n steps.
     void stepOnce(int n = 1);
-    /// Runs f on the simulation at the next step boundary (worker thread).
-    void post(std::function<void(Simulation&)> f);
+    using Command = std::function<void(Simulation&, LearningSession&)>;
+    /// Runs f on the simulation and its learning session at the next step boundary (worker thread).
+    void post(Command f);
     /// Rebuilds the simulation (at the next boundary) with a new configuration and seed.
     void reset(const SimulationConfig& config, std::uint64_t seed);
 
@@ -53,6 +64,8 @@ public:
     bool takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const;
     /// Moves the samples produced since the last call into out (appends).
     void drainSamples(std::vector<SimSample>* out);
+    /// Moves the learning iterations completed since the last call into out (appends).
+    void drainLearning(std::vector<LearnSample>* out);
     /// Measured simulated/wall time ratio over the last second of running.
     double realTimeFactor() const { return m_rtf.load(); }
     /// Set when the simulation blew up (it then pauses); empty otherwise.
@@ -66,7 +79,8 @@ private:
 
     mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
     std::condition_variable m_wake;
-    std::vector<std::function<void(Simulation&)>> m_commands;
+    std::vector<Command> m_commands;
+    std::vector<LearnSample> m_learning;
     bool m_resetPending = false;
     SimulationConfig m_config;
     std::uint64_t m_seed;
@@ -83,6 +97,7 @@ private:
     std::atomic<bool> m_repace{true};
     std::atomic<std::int64_t> m_dropped{0};
     std::unique_ptr<Simulation> m_sim;  ///< worker thread only
+    std::unique_ptr<LearningSession> m_session;  ///< worker thread only; rebuilt with the simulation
     std::thread m_thread;
 };
 
