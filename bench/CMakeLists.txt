@@ -1,3 +1,7 @@
 # Benchmarks (Google Benchmark). Run: build/bench/hexafly_bench --benchmark_repetitions=9
 add_executable(hexafly_bench bench_controller.cpp bench_simulation.cpp)
 target_link_libraries(hexafly_bench PRIVATE hexcore hexphys benchmark::benchmark hexafly_options)
+
+# GUI frame-rate measurement (a plain Qt program; run it under xvfb-run).
+add_executable(hexafly_bench_gui bench_gui.cpp)
+target_link_libraries(hexafly_bench_gui PRIVATE hexgui hexafly_options)

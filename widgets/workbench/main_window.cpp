@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -39,6 +40,8 @@ namespace hexafly {
 MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable)
     : m_worker(std::make_unique<SimWorker>(config, seed)), m_seed(seed) {
     setWindowTitle("hexafly — CNN-CPG hexapod workbench");
+    m_clock = new QElapsedTimer;
+    m_clock->start();
     if (glAvailable) {
         m_view = new OsgViewWidget;
         const RobotDescription desc = loadRobotDescription(config.robotFile, jointChannelNames());
@@ -46,6 +49,8 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
         m_view->setSceneData(m_scene->root());
         m_view->setHome(-6.0, -6.5, 4.5, -0.6, 0.0, 0.4);  // behind-left, above: floor and legs visible
         m_view->setFrameCallback([this] {
+            if (m_frameTimes.size() < 100000)
+                m_frameTimes.push_back(double(m_clock->nsecsElapsed()) * 1e-6);
             if (m_haveSnapshot && m_scene)
                 m_scene->update(m_last);
         });
@@ -65,13 +70,25 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     restoreGeometry(settings.value("geometry").toByteArray());
     restoreState(settings.value("state").toByteArray());
     m_timer = new QTimer(this);
-    m_timer->setInterval(40);  // 25 Hz: plots and the 3D view redraw at the GUI's rate, not per step
+    m_timer->setInterval(40);  // 25 Hz: the plots redraw at the GUI's rate from buffered samples, never per step
     connect(m_timer, &QTimer::timeout, this, [this] { refresh(); });
     m_timer->start();
+    if (m_view) {  // the 3D view runs at up to 60 Hz from the latest snapshot
+        auto* viewTimer = new QTimer(this);
+        viewTimer->setInterval(16);
+        connect(viewTimer, &QTimer::timeout, this, [this] {
+            takeLatestSnapshot();
+            m_view->update();
+        });
+        viewTimer->start();
+    }
     m_play->setChecked(true);  // the workbench opens running; Space pauses
 }
 
-MainWindow::~MainWindow() { m_worker.reset(); }
+MainWindow::~MainWindow() {
+    m_worker.reset();
+    delete m_clock;
+}
 
 void MainWindow::closeEvent(QCloseEvent* e) {
     QSettings settings("hexafly", "workbench");
@@ -345,6 +362,13 @@ void MainWindow::setGait(Gait g) {
 }
 
 void MainWindow::refresh() {
+    const double t0 = double(m_clock->nsecsElapsed()) * 1e-6;
+    refreshContents();
+    if (m_refreshDurations.size() < 100000)
+        m_refreshDurations.push_back(double(m_clock->nsecsElapsed()) * 1e-6 - t0);
+}
+
+void MainWindow::refreshContents() {
     std::vector<SimSample> fresh;
     m_worker->drainSamples(&fresh);
     std::vector<LearnSample> learned;
@@ -378,16 +402,18 @@ void MainWindow::refresh() {
         m_samples.push_back(s);
     while (!m_samples.empty() && m_samples.back().t - m_samples.front().t > m_bufferS)
         m_samples.pop_front();
+    takeLatestSnapshot();
+    if (!fresh.empty())
+        updatePlots();
+    updateStatus();
+}
+
+void MainWindow::takeLatestSnapshot() {
     if (m_worker->takeSnapshot(&m_last, &m_snapshotSeen)) {
         m_haveSnapshot = true;
         if (m_view && m_follow->isChecked())
             m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);  // keeps the orbit's angles
     }
-    if (!fresh.empty())
-        updatePlots();
-    updateStatus();
-    if (m_view)
-        m_view->update();
 }
 
 void MainWindow::updatePlots() {

@@ -15,6 +15,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QCheckBox;
 class QAction;
+class QElapsedTimer;
 
 namespace hexafly {
 
@@ -45,6 +46,10 @@ public:
     void setPhasesFromUi(double phi2, double phi3);
     void setGait(Gait g);
     double bufferSeconds() const { return m_bufferS; }
+    /// Wall-clock times (ms since the window opened) of the 3D view's frames and the durations
+    /// of the GUI refreshes (ms): for frame-rate measurements (bench/bench_gui.cpp).
+    const std::vector<double>& frameTimesMs() const { return m_frameTimes; }
+    const std::vector<double>& refreshDurationsMs() const { return m_refreshDurations; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -52,6 +57,8 @@ protected:
 private:
     void buildActions();
     void buildDocks();
+    void refreshContents();
+    void takeLatestSnapshot();
     void updatePlots();
     void updateStatus();
     void saveScreenshot();
@@ -81,6 +88,8 @@ private:
     TimeSeriesPlot* m_mapIn = nullptr;
     TimeSeriesPlot* m_mapOut = nullptr;
     std::deque<LearnSample> m_learned;
+    QElapsedTimer* m_clock = nullptr;
+    std::vector<double> m_frameTimes, m_refreshDurations;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
     QTimer* m_timer = nullptr;

@@ -1,0 +1,77 @@
+// GUI frame-rate and responsiveness measurement (run under xvfb-run at 1280x800):
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_bench_gui
+// 1. 10 s at 1x real time with every dock visible: the 3D view's frame intervals (median,
+//    p95 -> fps) and the GUI refresh durations.
+// 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+
+#include "experiments/learning_experiments.h"
+#include "workbench/main_window.h"
+
+using namespace hexafly;
+
+namespace {
+double percentile(std::vector<double> v, double p) {
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+void waitMs(int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms)
+        QApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    QSurfaceFormat fmt;
+    fmt.setDepthBufferSize(24);
+    fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
+    QSurfaceFormat::setDefaultFormat(fmt);
+    QApplication app(argc, argv);
+    MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 1, true);
+    w.resize(1280, 800);
+    w.show();
+    waitMs(2000);  // warm up: GL initialisation, first frames
+    w.worker().setRate(1.0);
+    const std::size_t f0 = w.frameTimesMs().size(), r0 = w.refreshDurationsMs().size();
+    waitMs(10000);
+    std::vector<double> intervals;
+    for (std::size_t k = f0 + 1; k < w.frameTimesMs().size(); ++k)
+        intervals.push_back(w.frameTimesMs()[k] - w.frameTimesMs()[k - 1]);
+    std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
+    const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
+    std::printf("1x real time, all docks, 1280x800: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
+                "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",
+                intervals.size(), med, 1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
+                w.worker().realTimeFactor());
+
+    w.worker().setRate(0.0);
+    std::vector<double> latency;
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < 5000) {
+        QElapsedTimer posted;
+        posted.start();
+        bool ran = false;
+        QTimer::singleShot(0, [&] {
+            latency.push_back(double(posted.nsecsElapsed()) * 1e-6);
+            ran = true;
+        });
+        while (!ran)
+            QApplication::processEvents(QEventLoop::AllEvents, 5);
+        waitMs(100);
+    }
+    std::printf("as fast as possible: measured RTF %.1f; event latency median %.1f ms, p95 %.1f ms, max %.1f ms\n",
+                w.worker().realTimeFactor(), percentile(latency, 0.5), percentile(latency, 0.95),
+                percentile(latency, 1.0));
+    return 0;
+}
