@@ -3,6 +3,7 @@
 #include <QDockWidget>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "experiments/learning_experiments.h"
@@ -40,6 +41,14 @@ private Q_SLOTS:
         QVERIFY2(robot > 200, qPrintable(QString("robot pixels: %1").arg(robot)));
         QCOMPARE(w.findChildren<QDockWidget*>().size(), 6);
         w.grab().save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
+        // Video recording: frames of the 3D view (PNG sequence without ffmpeg).
+        QTemporaryDir dir;
+        w.startRecording(dir.path());
+        QTest::qWait(600);
+        const int frames = w.stopRecording();
+        QVERIFY2(frames >= 5, qPrintable(QString("frames: %1").arg(frames)));
+        const int files = QDir(dir.path()).entryList({"*.png", "*.mp4"}, QDir::Files).size();
+        QVERIFY(files >= 1);
     }
 };
 

@@ -15,7 +15,10 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -158,6 +161,11 @@ void MainWindow::buildActions() {
     file->addSeparator();
     auto* exp = file->addAction("Export plots…", this, [this] { exportPlots(); });
     exp->setShortcut(QKeySequence("Ctrl+E"));
+    auto* record = file->addAction("Record video of the 3D view");
+    record->setCheckable(true);
+    record->setShortcut(QKeySequence("Ctrl+Shift+R"));
+    record->setEnabled(m_view != nullptr);
+    connect(record, &QAction::toggled, this, [this](bool on) { toggleRecording(on); });
     file->addSeparator();
     auto* quit = file->addAction("Quit", this, [this] { close(); });
     quit->setShortcut(QKeySequence::Quit);
@@ -210,6 +218,59 @@ void MainWindow::buildDocks() {
     connect(m_period, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
             [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); }); });
     form->addRow("stepping period", m_period);
+    auto* k = new QDoubleSpinBox;
+    k->setRange(0.1, 20.0);
+    k->setSingleStep(0.1);
+    k->setDecimals(3);
+    k->setValue(1.3 * computeStabilityBound(m_worker->config().controller.cell).kMin);
+    k->setToolTip(QString("coupling gain of the command network; the stability bound k_min is %1")
+                      .arg(computeStabilityBound(m_worker->config().controller.cell).kMin, 0, 'f', 3));
+    connect(k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+            [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setCouplingGain(v); }); });
+    form->addRow("coupling k", k);
+    // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
+    auto* legs = new QHBoxLayout;
+    for (LegId leg : {LegId::R1, LegId::L2, LegId::R2, LegId::L3, LegId::R3}) {
+        auto* spin = new QSpinBox;
+        spin->setRange(0, 359);
+        spin->setWrapping(true);
+        spin->setSuffix("°");
+        spin->setToolTip(QString("lag of %1 behind L1").arg(legName(leg)));
+        spin->setValue(int(std::lround(legLags(m_worker->config().controller.phases)[legIndex(leg)])));
+        connect(spin, QOverload<int>::of(&QSpinBox::valueChanged), this, [this, leg](int v) {
+            m_worker->post([leg, v](Simulation& s, LearningSession&) { s.controller().setLegLag(leg, v); });
+        });
+        auto* box = new QVBoxLayout;
+        box->addWidget(new QLabel(legName(leg)));
+        box->addWidget(spin);
+        legs->addLayout(box);
+    }
+    form->addRow("leg lags", legs);
+    auto* obstacles = new QCheckBox("obstacles in the arena (resets)");
+    connect(obstacles, &QCheckBox::toggled, this, [this](bool on) {
+        SimulationConfig c = m_worker->config();
+        c.arena.obstacles.clear();
+        if (on && c.arena.walls) {
+            c.arena.obstacles.push_back({12.0, 4.0, 4.0, 8.0, 3.0});
+            c.arena.obstacles.push_back({-10.0, -15.0, 6.0, 6.0, 3.0});
+        }
+        c.controller.phases = {double(m_phi2->value()), double(m_phi3->value())};
+        m_samples.clear();
+        m_worker->reset(c, m_seed);
+        if (m_view && m_scene) {
+            m_scene = std::make_unique<RobotScene>(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena);
+            m_view->setSceneData(m_scene->root());
+        }
+        applyLearningUi();
+    });
+    form->addRow("", obstacles);
+    auto* buffer = new QSpinBox;
+    buffer->setRange(5, 600);
+    buffer->setValue(int(m_bufferS));
+    buffer->setSuffix(" s");
+    buffer->setToolTip("how much history the plots keep");
+    connect(buffer, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int v) { m_bufferS = v; });
+    form->addRow("plot buffer", buffer);
     m_learnMode = new QComboBox;
     m_learnMode->addItems({"off", "learning", "frozen (test)"});
     m_learnMode->setToolTip("Motor Map: off (phases as set), learning, or frozen weights (L cycles)");
@@ -345,6 +406,63 @@ void MainWindow::saveMap() {
         QMessageBox::warning(this, "Save Motor Map", "The simulation did not answer in 5 s; is it stalled?");
     else if (const std::string err = done.get(); !err.empty())
         QMessageBox::warning(this, "Save Motor Map", QString::fromStdString(err));
+}
+
+// Video of the 3D view at 25 frames per second of wall time: piped to ffmpeg (H.264 MP4) when
+// it is installed, otherwise a numbered PNG sequence in the chosen folder.
+void MainWindow::toggleRecording(bool on) {
+    if (!on) {
+        const int n = stopRecording();
+        statusBar()->showMessage(QString("recorded %1 frames to %2").arg(n).arg(m_recordDir), 8000);
+        return;
+    }
+    const QString dir = QFileDialog::getExistingDirectory(this, "Record the 3D view into folder");
+    if (!dir.isEmpty())
+        startRecording(dir);
+}
+
+int MainWindow::stopRecording() {
+    if (m_recordTimer)
+        m_recordTimer->stop();
+    if (m_ffmpeg) {
+        m_ffmpeg->closeWriteChannel();
+        m_ffmpeg->waitForFinished(10000);
+        delete m_ffmpeg;
+        m_ffmpeg = nullptr;
+    }
+    return m_recordFrames;
+}
+
+void MainWindow::startRecording(const QString& dir) {
+    if (!m_view)
+        return;
+    m_recordDir = dir;
+    m_recordFrames = 0;
+    const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
+    if (!ffmpeg.isEmpty()) {
+        const QSize sz = m_view->size() * m_view->devicePixelRatioF();
+        m_ffmpeg = new QProcess(this);
+        m_ffmpeg->start(ffmpeg, {"-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
+                                 QString("%1x%2").arg(sz.width() & ~1).arg(sz.height() & ~1), "-r", "25", "-i", "-",
+                                 "-pix_fmt", "yuv420p", "-vcodec", "libx264", m_recordDir + "/hexafly.mp4"});
+    }
+    if (!m_recordTimer) {
+        m_recordTimer = new QTimer(this);
+        m_recordTimer->setInterval(40);
+        connect(m_recordTimer, &QTimer::timeout, this, [this] { recordFrame(); });
+    }
+    m_recordTimer->start();
+}
+
+void MainWindow::recordFrame() {
+    QImage img = m_view->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
+    if (m_ffmpeg && m_ffmpeg->state() == QProcess::Running) {
+        img = img.copy(0, 0, img.width() & ~1, img.height() & ~1);
+        m_ffmpeg->write(reinterpret_cast<const char*>(img.constBits()), img.sizeInBytes());
+    } else {
+        img.save(QString("%1/frame_%2.png").arg(m_recordDir).arg(m_recordFrames, 6, 10, QChar('0')));
+    }
+    ++m_recordFrames;
 }
 
 void MainWindow::setPhasesFromUi(double phi2, double phi3) {

@@ -16,6 +16,7 @@ class QDoubleSpinBox;
 class QCheckBox;
 class QAction;
 class QElapsedTimer;
+class QProcess;
 
 namespace hexafly {
 
@@ -67,6 +68,14 @@ private:
     void loadMap();
     void saveMap();
     void applyLearningUi();
+    void toggleRecording(bool on);
+public:
+    /// Starts recording the 3D view into dir (MP4 via ffmpeg if installed, else PNG frames);
+    /// stopRecording() ends it and returns the number of frames written.
+    void startRecording(const QString& dir);
+    int stopRecording();
+private:
+    void recordFrame();
 
     std::unique_ptr<SimWorker> m_worker;
     std::uint64_t m_seed;
@@ -88,6 +97,10 @@ private:
     TimeSeriesPlot* m_mapIn = nullptr;
     TimeSeriesPlot* m_mapOut = nullptr;
     std::deque<LearnSample> m_learned;
+    QTimer* m_recordTimer = nullptr;
+    QString m_recordDir;
+    int m_recordFrames = 0;
+    QProcess* m_ffmpeg = nullptr;
     QElapsedTimer* m_clock = nullptr;
     std::vector<double> m_frameTimes, m_refreshDurations;
     QAction* m_play = nullptr;
