@@ -20,6 +20,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTimer>
@@ -240,6 +241,7 @@ void MainWindow::buildDocks() {
         connect(spin, QOverload<int>::of(&QSpinBox::valueChanged), this, [this, leg](int v) {
             m_worker->post([leg, v](Simulation& s, LearningSession&) { s.controller().setLegLag(leg, v); });
         });
+        m_legLags.emplace_back(leg, spin);
         auto* box = new QVBoxLayout;
         box->addWidget(new QLabel(legName(leg)));
         box->addWidget(spin);
@@ -468,6 +470,11 @@ void MainWindow::recordFrame() {
 void MainWindow::setPhasesFromUi(double phi2, double phi3) {
     m_worker->post([phi2, phi3](Simulation& s, LearningSession&) { s.controller().setPhases({phi2, phi3}); });
     m_phiLabel->setText(QString("imposed (%1°, %2°)").arg(phi2).arg(phi3));
+    const auto lags = legLags({phi2, phi3});
+    for (auto& [leg, spin] : m_legLags) {  // show the per-leg lags the pair implies, without re-posting
+        const QSignalBlocker block(spin);
+        spin->setValue(int(std::lround(lags[legIndex(leg)])) % 360);
+    }
 }
 
 void MainWindow::setGait(Gait g) {

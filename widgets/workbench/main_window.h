@@ -17,6 +17,7 @@ class QCheckBox;
 class QAction;
 class QElapsedTimer;
 class QProcess;
+class QSpinBox;
 
 namespace hexafly {
 
@@ -92,6 +93,7 @@ private:
     QDoubleSpinBox* m_period = nullptr;
     QCheckBox* m_follow = nullptr;
     QComboBox* m_learnMode = nullptr;
+    std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
     QSlider* m_target = nullptr;
     QLabel* m_targetLabel = nullptr;
     TimeSeriesPlot* m_mapIn = nullptr;
