@@ -332,6 +332,10 @@ void applySimulation(const Invocation& inv, SimulationConfig& s) {
         s.arena.size = *inv.arenaSize;
     }
 }
+void requireSampleAtLeastStep(double sample, double dt) {
+    if (sample < dt)
+        throw UsageError("option --sample must be >= the physics step (" + std::to_string(dt) + " s)");
+}
 }  // namespace
 
 CpgExperimentConfig cpgConfig(const Invocation& inv) {
@@ -358,8 +362,7 @@ GaitsExperimentConfig gaitsConfig(const Invocation& inv) {
     if (inv.sampleS)
         c.sampleDtS = *inv.sampleS;
     c.seed = inv.seed;
-    if (c.sampleDtS < c.sim.world.dt)
-        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    requireSampleAtLeastStep(c.sampleDtS, c.sim.world.dt);
     return c;
 }
 
@@ -372,8 +375,7 @@ WalkExperimentConfig walkConfig(const Invocation& inv) {
     if (inv.sampleS)
         c.sampleDtS = *inv.sampleS;
     c.seed = inv.seed;
-    if (c.sampleDtS < c.sim.world.dt)
-        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    requireSampleAtLeastStep(c.sampleDtS, c.sim.world.dt);
     return c;
 }
 
@@ -422,8 +424,7 @@ LearnExperimentConfig learnConfig(const Invocation& inv) {
         for (std::size_t k = 0; k < v.size(); ++k)
             c.profile.startsS.push_back(c.durationS * double(k) / double(v.size()));
     }
-    if (c.sampleDtS < c.sim.world.dt)
-        throw UsageError("option --sample must be >= the physics step (" + std::to_string(c.sim.world.dt) + " s)");
+    requireSampleAtLeastStep(c.sampleDtS, c.sim.world.dt);
     return c;
 }
 

@@ -1,3 +1,4 @@
+#include "plots/plot_style.h"
 #include "plots/landscape_plot.h"
 
 #include <QPen>
@@ -23,13 +24,7 @@ QwtLinearColorMap* speedColorMap() {
 }  // namespace
 
 LandscapePlot::LandscapePlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
-    QwtText t(title);
-    QFont f = t.font();
-    f.setPointSize(11);
-    f.setBold(true);
-    t.setFont(f);
-    setTitle(t);
-    setAutoReplot(false);
+    applyPlotStyle(this, title);
     setAxisTitle(QwtPlot::xBottom, "phi2 = lag of L2 behind L1 (deg)");
     setAxisTitle(QwtPlot::yLeft, "phi3 = lag of L3 behind L1 (deg)");
     setAxisScale(QwtPlot::xBottom, 0, 360, 60);

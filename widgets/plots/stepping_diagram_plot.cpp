@@ -1,3 +1,4 @@
+#include "plots/plot_style.h"
 #include "plots/stepping_diagram_plot.h"
 
 #include <QPen>
@@ -56,14 +57,8 @@ void addBars(QwtPlot* plot, const QVector<QPointF>& iv, double y, int widthPx, c
 }  // namespace
 
 SteppingDiagramPlot::SteppingDiagramPlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
-    QwtText t(title);
-    QFont f = t.font();
-    f.setPointSize(11);
-    f.setBold(true);
-    t.setFont(f);
-    setTitle(t);
+    applyPlotStyle(this, title);
     setCanvasBackground(Qt::white);
-    setAutoReplot(false);
     setAxisScaleDraw(QwtPlot::yLeft, new LegScaleDraw);
     setAxisScale(QwtPlot::yLeft, -0.6, 5.6, 1.0);
     setAxisMaxMinor(QwtPlot::yLeft, 0);

@@ -1,3 +1,4 @@
+#include "plots/plot_style.h"
 #include "plots/time_series_plot.h"
 
 #include <QPen>
@@ -12,14 +13,8 @@
 namespace hexafly {
 
 TimeSeriesPlot::TimeSeriesPlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
-    QwtText t(title);
-    QFont f = t.font();
-    f.setPointSize(11);
-    f.setBold(true);
-    t.setFont(f);
-    setTitle(t);
+    applyPlotStyle(this, title);
     setCanvasBackground(Qt::white);
-    setAutoReplot(false);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
     grid->attach(this);
