@@ -57,7 +57,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
             {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
-                       "--strict"}},
+                       "--strict", "--explore"}},
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
             {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
             {"scenario", {}},
@@ -157,6 +157,8 @@ Options (the experiments that take them in brackets):
                        with (track)                                   [learn, track]
   --step DEG           grid spacing in degrees, dividing 360 (default 15) [landscape]
   --threads N          worker threads, 1-64 (default: the machine's cores) [landscape, paper]
+  --explore SIGMA      standard deviation of the exploration noise lambda, deg (default 20,
+                       clipped to +-40)                               [learn]
   --strict             learn only from true improvements, DRF > max(b, 0), instead of
                        Eq. 5.12's DRF > b                             [learn]
   --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
@@ -277,6 +279,8 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.threads = int(n);
         } else if (a == "--map") {
             inv.mapFile = value(a);
+        } else if (a == "--explore") {
+            inv.exploreSigmaDeg = parsePositive(a, value(a), 180.0);
         } else if (a == "--strict") {
             inv.strictImprovement = true;
         } else if (a == "--no-avoidance") {
@@ -404,6 +408,8 @@ LearnExperimentConfig learnConfig(const Invocation& inv) {
         c.mapFile = *inv.mapFile;
     c.avoidance.enabled = !inv.noAvoidance;
     c.map.strictImprovement = inv.strictImprovement;
+    if (inv.exploreSigmaDeg)
+        c.map.lambdaSigmaDeg = *inv.exploreSigmaDeg;
     if (c.experiment == "learn") {
         c.durationS = inv.durationS.value_or(1500.0);
         c.profile = ReferenceProfile::constant(inv.targetBlS.value_or(0.57));

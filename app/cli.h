@@ -53,6 +53,7 @@ struct Invocation {
     std::optional<std::string> mapFile;     ///< --map
     bool noAvoidance = false;               ///< --no-avoidance
     bool strictImprovement = false;         ///< --strict
+    std::optional<double> exploreSigmaDeg;  ///< --explore
     std::optional<double> stepDeg;          ///< --step (landscape)
     std::optional<int> threads;             ///< --threads (landscape)
     std::optional<std::string> scenarioFile;  ///< --headless FILE.json
