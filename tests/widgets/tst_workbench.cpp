@@ -90,6 +90,12 @@ private Q_SLOTS:
             exportPlot(plot, dir.filePath(f));
             QVERIFY(QFileInfo(dir.filePath(f)).size() > 1000);
         }
+        w.exportSamplesCsv(dir.filePath("samples.csv"));
+        QFile csv(dir.filePath("samples.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), int(w.samples().size()) + 1);
+        QVERIFY(lines[0].startsWith("t,x,y,phi2,phi3"));
     }
 
     void learningOnProducesIterationsAndMapPlots() {

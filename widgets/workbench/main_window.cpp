@@ -19,7 +19,9 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QSaveFile>
 #include <QSettings>
+#include <QTextStream>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
@@ -343,6 +345,35 @@ void MainWindow::applyLearningUi() {
     });
 }
 
+// The buffered samples behind the plots, as CSV (written atomically with QSaveFile).
+void MainWindow::exportSamplesCsv(const QString& file) const {
+    QSaveFile f(file);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Text))
+        throw std::runtime_error(file.toStdString() + ": cannot write");
+    QTextStream out(&f);
+    out.setRealNumberPrecision(9);
+    out << "t,x,y,phi2,phi3,v_ref,turning";
+    for (LegId leg : kAllLegs)
+        out << ',' << legName(leg) << ".contact";
+    for (LegId leg : kAllLegs)
+        out << ',' << legName(leg) << ".stance_cmd";
+    for (int c = 0; c < kCommandCells; ++c)
+        out << ',' << commandCellName(c) << ".x1";
+    out << '\n';
+    for (const SimSample& s : m_samples) {
+        out << s.t << ',' << s.x << ',' << s.y << ',' << s.phi2 << ',' << s.phi3 << ',' << s.vRef << ',' << s.turning;
+        for (bool b : s.contact)
+            out << ',' << (b ? 1 : 0);
+        for (bool b : s.stanceCommanded)
+            out << ',' << (b ? 1 : 0);
+        for (double x : s.cellX1)
+            out << ',' << x;
+        out << '\n';
+    }
+    if (!f.commit())
+        throw std::runtime_error(file.toStdString() + ": write failed");
+}
+
 void MainWindow::openScenario() {
     const QString f = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "hexafly scenario (*.json)");
     if (f.isEmpty())
@@ -622,6 +653,7 @@ void MainWindow::exportPlots() {
         exportPlot(m_cnn, dir + "/cnn.png");
         exportPlot(m_mapIn, dir + "/motor_map_in.png");
         exportPlot(m_mapOut, dir + "/motor_map_out.png");
+        exportSamplesCsv(dir + "/samples.csv");
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Export", e.what());
     }

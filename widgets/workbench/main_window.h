@@ -44,6 +44,8 @@ public:
     const std::deque<LearnSample>& learned() const { return m_learned; }
     /// Learning mode 0 off, 1 on, 2 frozen, and the target speed (BL/s), as the controls set them.
     void setLearning(int mode, double targetBlS);
+    /// The buffered samples behind the plots as CSV (atomic). Throws std::runtime_error.
+    void exportSamplesCsv(const QString& file) const;
     OsgViewWidget* view() const { return m_view; }
     void setPhasesFromUi(double phi2, double phi3);
     void setGait(Gait g);
@@ -64,7 +66,7 @@ private:
     void updatePlots();
     void updateStatus();
     void saveScreenshot();
-    void exportPlots();
+    void exportPlots();  // PNG and SVG of every plot and samples.csv
     void openScenario();
     void loadMap();
     void saveMap();
