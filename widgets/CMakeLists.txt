@@ -5,6 +5,7 @@ add_library(hexplots STATIC
   plots/stepping_diagram_plot.cpp
   plots/figure_export.cpp
   plots/landscape_plot.cpp
+  plots/motor_map_plot.cpp
 )
 target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)

@@ -8,6 +8,7 @@
 #include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 #include "plots/figure_export.h"
+#include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
 #include "workbench/main_window.h"
@@ -69,6 +70,7 @@ private Q_SLOTS:
         }));
         QVERIFY(w.speedPlot()->seriesCount() == 1);
         QVERIFY(w.cnnPlot()->seriesCount() == 6);
+        QVERIFY(w.phasePlot()->seriesCount() == 5);
         // Bars of L1 = the runs of recorded contact over the diagram's window.
         const auto bars = w.steppingPlot()->stanceIntervals(0);
         QVERIFY(!bars.isEmpty());
@@ -111,6 +113,7 @@ private Q_SLOTS:
         QCOMPARE(w.learned()[1].it.refBlS, 0.6);
         QVERIFY(w.learned()[1].winner >= 0);
         QCOMPARE(w.mapInputPlot()->seriesCount(), 9);
+        QCOMPARE(w.latticePlot()->drawnNeurons(), 9);
         // Off again: no further iterations.
         w.setLearning(0, 0.6);
         w.worker().stepOnce(600);

@@ -31,6 +31,7 @@
 #include <cmath>
 
 #include "plots/figure_export.h"
+#include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
 #include "scene/osg_view_widget.h"
@@ -321,8 +322,23 @@ void MainWindow::buildDocks() {
     m_cnn->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
     m_cnn->setMinimumSize(300, 150);
     QDockWidget* cnnDock = dock("CNN states", "cnnDock", m_cnn, Qt::RightDockWidgetArea);
+    m_lattice = new MotorMapPlot("Lattice (colour: w_in, arrow: w_out, ring: winner)");
+    m_lattice->setMinimumSize(300, 150);
+    QDockWidget* latticeDock = dock("Motor Map: lattice", "latticeDock", m_lattice, Qt::RightDockWidgetArea);
+    m_portrait = new TimeSeriesPlot("Phase portrait of L1's command cell (x1, x2)");
+    m_portrait->setAxisTitles("x1", "x2");
+    m_portrait->setMinimumSize(300, 150);
+    QDockWidget* portraitDock = dock("Phase portrait", "portraitDock", m_portrait, Qt::RightDockWidgetArea);
+    m_phases = new TimeSeriesPlot("Legs' lags behind L1 (deg)");
+    m_phases->setAxisTitles("time (s)", "lag (deg)");
+    m_phases->setAxisScale(QwtPlot::yLeft, 0, 360, 90);
+    m_phases->setMinimumSize(300, 150);
+    QDockWidget* phasesDock = dock("Leg phases", "phasesDock", m_phases, Qt::RightDockWidgetArea);
     tabifyDockWidget(cnnDock, mapInDock);  // one column on the right: speed above, tabs below
     tabifyDockWidget(mapInDock, mapOutDock);
+    tabifyDockWidget(mapOutDock, latticeDock);
+    tabifyDockWidget(latticeDock, portraitDock);
+    tabifyDockWidget(portraitDock, phasesDock);
     cnnDock->raise();
 }
 
@@ -553,6 +569,10 @@ void MainWindow::refreshContents() {
                               .arg(m_learned.back().winner + 1));
         m_mapIn->replot();
         m_mapOut->replot();
+        const LearnSample& last = m_learned.back();
+        const int side = int(std::lround(std::sqrt(double(neurons))));
+        m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
+        m_lattice->replot();
     }
     for (const SimSample& s : fresh)
         m_samples.push_back(s);
@@ -615,6 +635,32 @@ void MainWindow::updatePlots() {
     for (int c = 0; c < 6; ++c)
         m_cnn->setSeries(legName(kAllLegs[c]), t, cells[c], TimeSeriesPlot::paletteColor(c));
     m_cnn->replot();
+    // Phase portrait (last 3 s) and each leg's lag behind L1 from the command cells' angles.
+    QVector<double> px, py;
+    std::array<QVector<double>, 5> lags;
+    QVector<double> tl;
+    for (std::size_t k = 0; k < m_samples.size(); ++k) {
+        const SimSample& smp = m_samples[k];
+        if (smp.t >= m_samples.back().t - 3.0) {
+            px.push_back(smp.cellX1[3]);
+            py.push_back(smp.cellX2[3]);
+        }
+        if (k % 5 != 0)
+            continue;
+        tl.push_back(smp.t);
+        const double l1Angle = std::atan2(smp.cellX2[3], smp.cellX1[3]);
+        for (int j = 1; j < 6; ++j) {
+            double lag = (l1Angle - std::atan2(smp.cellX2[3 + j], smp.cellX1[3 + j])) * 180.0 / 3.14159265358979323846;
+            lag = std::fmod(lag + 720.0, 360.0);
+            lags[j - 1].push_back(lag);
+        }
+    }
+    m_portrait->setSeries("L1", px, py, TimeSeriesPlot::paletteColor(0));
+    m_portrait->replot();
+    for (int j = 1; j < 6; ++j)
+        m_phases->setSeries(legName(kAllLegs[j]), tl, lags[j - 1], TimeSeriesPlot::paletteColor(j),
+                            TimeSeriesPlot::Style::Markers);
+    m_phases->replot();
 }
 
 void MainWindow::updateStatus() {

@@ -25,6 +25,7 @@ class OsgViewWidget;
 class RobotScene;
 class TimeSeriesPlot;
 class SteppingDiagramPlot;
+class MotorMapPlot;
 
 class MainWindow : public QMainWindow {
 public:
@@ -41,6 +42,8 @@ public:
     TimeSeriesPlot* speedPlot() const { return m_speed; }
     TimeSeriesPlot* cnnPlot() const { return m_cnn; }
     TimeSeriesPlot* mapInputPlot() const { return m_mapIn; }
+    MotorMapPlot* latticePlot() const { return m_lattice; }
+    TimeSeriesPlot* phasePlot() const { return m_phases; }
     const std::deque<LearnSample>& learned() const { return m_learned; }
     /// Learning mode 0 off, 1 on, 2 frozen, and the target speed (BL/s), as the controls set them.
     void setLearning(int mode, double targetBlS);
@@ -100,6 +103,9 @@ private:
     QLabel* m_targetLabel = nullptr;
     TimeSeriesPlot* m_mapIn = nullptr;
     TimeSeriesPlot* m_mapOut = nullptr;
+    MotorMapPlot* m_lattice = nullptr;
+    TimeSeriesPlot* m_portrait = nullptr;
+    TimeSeriesPlot* m_phases = nullptr;
     std::deque<LearnSample> m_learned;
     QTimer* m_recordTimer = nullptr;
     QString m_recordDir;

@@ -213,8 +213,10 @@ void SimWorker::run() {
             smp.t = s.time;
             smp.contact = s.footContact;
             smp.stanceCommanded = s.stanceCommanded;
-            for (int c = 0; c < kCommandCells; ++c)
+            for (int c = 0; c < kCommandCells; ++c) {
                 smp.cellX1[c] = s.commandCells[c].x();
+                smp.cellX2[c] = s.commandCells[c].y();
+            }
             for (LegId leg : kAllLegs)
                 smp.legX1[legIndex(leg)] = m_sim->controller().coxaNeuronState(leg).x();
             smp.x = s.body.xyz.x();

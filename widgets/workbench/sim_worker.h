@@ -32,6 +32,7 @@ struct SimSample {
     std::array<bool, kLegCount> contact{};
     std::array<bool, kLegCount> stanceCommanded{};
     std::array<double, kCommandCells> cellX1{};
+    std::array<double, kCommandCells> cellX2{};
     std::array<double, kLegCount> legX1{};  ///< coxa motor neurons' x1
     double x = 0, y = 0;                    ///< mm
     double phi2 = 0, phi3 = 0;

@@ -1,0 +1,66 @@
+#include "plots/motor_map_plot.h"
+
+#include <QPen>
+#include <algorithm>
+#include <cmath>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+
+#include "plots/plot_style.h"
+
+namespace hexafly {
+
+namespace {
+// Blue for negative errors (too slow), white near zero, red for positive (too fast).
+QColor errorColor(double e, double range) {
+    const double u = std::clamp(e / range, -1.0, 1.0);
+    if (u < 0)
+        return QColor::fromRgbF(1.0 + u, 1.0 + u * 0.6, 1.0);
+    return QColor::fromRgbF(1.0, 1.0 - u * 0.6, 1.0 - u);
+}
+}  // namespace
+
+MotorMapPlot::MotorMapPlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
+    applyPlotStyle(this, title);
+    setCanvasBackground(Qt::white);
+    enableAxis(QwtPlot::xBottom, false);
+    enableAxis(QwtPlot::yLeft, false);
+}
+
+void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, const std::vector<double>& wOut2,
+                          const std::vector<double>& wOut3, int winner) {
+    detachItems(QwtPlotItem::Rtti_PlotMarker, true);
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    const int n = std::min<int>(rows * cols, int(wIn.size()));
+    double maxOut = 1e-9;
+    for (int i = 0; i < n; ++i)
+        maxOut = std::max(maxOut, std::hypot(wOut2[i], wOut3[i]));
+    for (int i = 0; i < n; ++i) {
+        const double x = i % cols, y = rows - 1 - i / cols;
+        auto* m = new QwtPlotMarker;
+        m->setValue(x, y);
+        m->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(errorColor(wIn[i], 0.4)),
+                                   QPen(i == winner ? Qt::black : QColor(120, 120, 120), i == winner ? 4 : 1),
+                                   QSize(26, 26)));
+        QwtText label(QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0));
+        QFont f = label.font();
+        f.setPointSize(6);
+        label.setFont(f);
+        m->setLabel(label);
+        m->setLabelAlignment(Qt::AlignBottom);
+        m->attach(this);
+        // Output weights as an arrow (dphi2 right, dphi3 up), longest = 0.4 lattice units.
+        const double s = 0.4 / maxOut;
+        auto* arrow = new QwtPlotCurve;
+        arrow->setPen(QPen(QColor(20, 20, 20), 2));
+        arrow->setSamples(QVector<double>{x, x + s * wOut2[i]}, QVector<double>{y, y + s * wOut3[i]});
+        arrow->attach(this);
+    }
+    m_drawn = n;
+    setAxisScale(QwtPlot::xBottom, -0.7, cols - 0.3);
+    setAxisScale(QwtPlot::yLeft, -0.8, rows - 0.3);
+}
+
+}  // namespace hexafly

@@ -1,0 +1,24 @@
+// The Motor Map's lattice: one disc per neuron at its lattice position, coloured by its input
+// weight (the speed error it stands for), an arrow for its output weights (dphi2, dphi3), and
+// the winner ringed.
+#pragma once
+
+#include <QString>
+#include <vector>
+#include <qwt_plot.h>
+
+namespace hexafly {
+
+class MotorMapPlot : public QwtPlot {
+public:
+    explicit MotorMapPlot(const QString& title, QWidget* parent = nullptr);
+    /// wIn/wOut2/wOut3 per neuron, row-major on a rows x cols lattice; winner -1 for none.
+    void setMap(int rows, int cols, const std::vector<double>& wIn, const std::vector<double>& wOut2,
+                const std::vector<double>& wOut3, int winner);
+    int drawnNeurons() const { return m_drawn; }
+
+private:
+    int m_drawn = 0;
+};
+
+}  // namespace hexafly
