@@ -127,7 +127,9 @@ void MainWindow::buildActions() {
         c.controller.phases = {double(m_phi2->value()), double(m_phi3->value())};
         c.controller.stepPeriodS = m_period->value();
         m_samples.clear();
+        m_learned.clear();
         m_worker->reset(c, m_seed);
+        applyLearningUi();  // the rebuilt session starts off: re-apply the chosen mode and target
     });
     for (QAction* a : {m_play, step, reset}) {
         tb->addAction(a);
