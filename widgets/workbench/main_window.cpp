@@ -519,6 +519,10 @@ void MainWindow::recordFrame() {
 void MainWindow::setPhasesFromUi(double phi2, double phi3) {
     m_worker->post([phi2, phi3](Simulation& s, LearningSession&) { s.controller().setPhases({phi2, phi3}); });
     m_phiLabel->setText(QString("imposed (%1°, %2°)").arg(phi2).arg(phi3));
+    showLegLags(phi2, phi3);
+}
+
+void MainWindow::showLegLags(double phi2, double phi3) {
     const auto lags = legLags({phi2, phi3});
     for (auto& [leg, spin] : m_legLags) {  // show the per-leg lags the pair implies, without re-posting
         const QSignalBlocker block(spin);
@@ -589,6 +593,15 @@ void MainWindow::refreshContents() {
 void MainWindow::takeLatestSnapshot() {
     if (m_worker->takeSnapshot(&m_last, &m_snapshotSeen)) {
         m_haveSnapshot = true;
+        // While the Motor Map acts, the phase controls show the phases it imposes.
+        if (m_learnMode->currentIndex() != 0 && !m_phi2->isSliderDown() && !m_phi3->isSliderDown()) {
+            m_updatingUi = true;
+            m_phi2->setValue(int(std::lround(m_last.phi2)) % 360);
+            m_phi3->setValue(int(std::lround(m_last.phi3)) % 360);
+            m_updatingUi = false;
+            showLegLags(m_last.phi2, m_last.phi3);
+            m_phiLabel->setText(QString("Motor Map: (%1°, %2°)").arg(m_last.phi2, 0, 'f', 1).arg(m_last.phi3, 0, 'f', 1));
+        }
         if (m_view && m_follow->isChecked())
             m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);  // keeps the orbit's angles
     }

@@ -66,6 +66,7 @@ private:
     void buildDocks();
     void refreshContents();
     void takeLatestSnapshot();
+    void showLegLags(double phi2, double phi3);
     void updatePlots();
     void updateStatus();
     void saveScreenshot();
