@@ -26,6 +26,8 @@ public:
     void addBand(double y0, double y1, const QColor& color);
     void setAxisTitles(const QString& x, const QString& y);
     int seriesCount() const { return int(m_curves.size()); }
+    /// Forgets the series (call after detaching the curves).
+    void clearSeries() { m_curves.clear(); }
     /// Distinct colours for n series (a qualitative palette).
     static QColor paletteColor(int i);
 

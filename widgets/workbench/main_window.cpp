@@ -319,11 +319,23 @@ void MainWindow::buildDocks() {
     m_mapOut->setAxisTitles("time (s)", "w_out");
     m_mapOut->setMinimumSize(300, 150);
     QDockWidget* mapOutDock = dock("Motor Map: output weights", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
-    m_cnn = new TimeSeriesPlot("CNN command cells x1");
+    m_cnn = new TimeSeriesPlot("CNN cells x1");
     m_cnn->setAxisTitles("time (s)", "x1");
     m_cnn->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
     m_cnn->setMinimumSize(300, 150);
-    QDockWidget* cnnDock = dock("CNN states", "cnnDock", m_cnn, Qt::RightDockWidgetArea);
+    auto* cnnPanel = new QWidget;
+    auto* cnnLayout = new QVBoxLayout(cnnPanel);
+    cnnLayout->setContentsMargins(0, 0, 0, 0);
+    m_cnnLayer = new QComboBox;
+    m_cnnLayer->addItems({"command cells (legs)", "command cells (backbone B1-B3)", "coxa motor neurons"});
+    connect(m_cnnLayer, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) {
+        m_cnn->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+        m_cnn->clearSeries();
+        updatePlots();
+    });
+    cnnLayout->addWidget(m_cnnLayer);
+    cnnLayout->addWidget(m_cnn);
+    QDockWidget* cnnDock = dock("CNN states", "cnnDock", cnnPanel, Qt::RightDockWidgetArea);
     m_lattice = new MotorMapPlot("Lattice (colour: w_in, arrow: w_out, ring: winner)");
     m_lattice->setMinimumSize(300, 150);
     QDockWidget* latticeDock = dock("Motor Map: lattice", "latticeDock", m_lattice, Qt::RightDockWidgetArea);
@@ -621,8 +633,9 @@ void MainWindow::updatePlots() {
         cmd.push_back(s.stanceCommanded);
         t.push_back(s.t);
         ref.push_back(s.vRef);
+        const int layer = m_cnnLayer->currentIndex();
         for (int c = 0; c < 6; ++c)
-            cells[c].push_back(s.cellX1[3 + c]);
+            cells[c].push_back(layer == 0 ? s.cellX1[3 + c] : layer == 1 ? (c < 3 ? s.cellX1[c] : std::nan("")) : s.legX1[c]);
         // speed over the preceding window
         std::size_t back = k;
         while (back > 0 && s.t - m_samples[back - 1].t <= window)
@@ -647,8 +660,9 @@ void MainWindow::updatePlots() {
         m_speed->setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Line, Qt::DashLine);
     m_speed->setSeries("speed", t, v, QColor(0, 0, 0));
     m_speed->replot();
-    for (int c = 0; c < 6; ++c)
-        m_cnn->setSeries(legName(kAllLegs[c]), t, cells[c], TimeSeriesPlot::paletteColor(c));
+    const int layer = m_cnnLayer->currentIndex();
+    for (int c = 0; c < (layer == 1 ? 3 : 6); ++c)
+        m_cnn->setSeries(layer == 1 ? commandCellName(c) : legName(kAllLegs[c]), t, cells[c], TimeSeriesPlot::paletteColor(c));
     m_cnn->replot();
     // Phase portrait (last 3 s) and each leg's lag behind L1 from the command cells' angles.
     QVector<double> px, py;

@@ -99,6 +99,7 @@ private:
     QDoubleSpinBox* m_period = nullptr;
     QCheckBox* m_follow = nullptr;
     QComboBox* m_learnMode = nullptr;
+    QComboBox* m_cnnLayer = nullptr;
     std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
     QSlider* m_target = nullptr;
     QLabel* m_targetLabel = nullptr;
