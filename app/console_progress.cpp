@@ -5,8 +5,8 @@
 
 namespace hexafly {
 
-ConsoleProgress::ConsoleProgress(std::string label, double totalSimS, bool enabled)
-    : m_label(std::move(label)), m_total(totalSimS), m_enabled(enabled), m_tty(::isatty(2) == 1),
+ConsoleProgress::ConsoleProgress(std::string label, double totalSimS, bool enabled, std::string unit)
+    : m_label(std::move(label)), m_unit(std::move(unit)), m_total(totalSimS), m_enabled(enabled), m_tty(::isatty(2) == 1),
       m_start(std::chrono::steady_clock::now()), m_lastPrint(m_start) {}
 
 void ConsoleProgress::update(double fraction, double simTimeS) {
@@ -21,14 +21,14 @@ void ConsoleProgress::update(double fraction, double simTimeS) {
     if (m_tty) {
         if (now - m_lastPrint < std::chrono::milliseconds(100) && fraction < 1.0)
             return;
-        std::fprintf(stderr, "\r%s: %5.1f%%  sim %.1f / %.1f s  ETA %.1f s   ", m_label.c_str(), 100.0 * fraction,
-                     simTimeS, m_total, eta);
+        std::fprintf(stderr, "\r%s: %5.1f%%  %.1f / %.1f %s  ETA %.1f s   ", m_label.c_str(), 100.0 * fraction,
+                     simTimeS, m_total, m_unit.c_str(), eta);
     } else {
         if (decile == m_lastDecile)
             return;
         m_lastDecile = decile;
-        std::fprintf(stderr, "%s: %3d%%  sim %.1f / %.1f s  ETA %.1f s\n", m_label.c_str(), decile * 10, simTimeS,
-                     m_total, eta);
+        std::fprintf(stderr, "%s: %3d%%  %.1f / %.1f %s  ETA %.1f s\n", m_label.c_str(), decile * 10, simTimeS,
+                     m_total, m_unit.c_str(), eta);
     }
     m_lastPrint = now;
 }

@@ -9,12 +9,14 @@ namespace hexafly {
 
 class ConsoleProgress {
 public:
-    ConsoleProgress(std::string label, double totalSimS, bool enabled);
+    /// unit: what the progress counts ("s" of simulated time, or e.g. "points").
+    ConsoleProgress(std::string label, double totalSimS, bool enabled, std::string unit = "s");
     void update(double fraction, double simTimeS);
     void finish();
 
 private:
     std::string m_label;
+    std::string m_unit;
     double m_total;
     bool m_enabled;
     bool m_tty;

@@ -130,8 +130,9 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
     }
     if (inv.experiment == "landscape") {
         const LandscapeConfig cfg = cli::landscapeConfig(inv);
-        ConsoleProgress progress("landscape", 1.0, show);
-        const auto r = runLandscapeExperiment(cfg, out, [&](double f, double) { progress.update(f, f); });
+        const double points = std::pow(360.0 / cfg.stepDeg, 2);
+        ConsoleProgress progress("landscape", points, show, "points");
+        const auto r = runLandscapeExperiment(cfg, out, [&](double f, double) { progress.update(f, f * points); });
         progress.finish();
         LandscapePlot plot("Speed over the phase space (Fig. 5.10); grey: the robot fell");
         QVector<double> v;

@@ -115,8 +115,9 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     LandscapeConfig sc;
     sc.seed = seed;
     sc.threads = threads;
-    ConsoleProgress sp("paper: landscape", 1.0, show);
-    const auto s = runLandscapeExperiment(sc, sOut, [&](double f, double) { sp.update(f, f); });
+    const double points = std::pow(360.0 / sc.stepDeg, 2);
+    ConsoleProgress sp("paper: landscape", points, show, "points");
+    const auto s = runLandscapeExperiment(sc, sOut, [&](double f, double) { sp.update(f, f * points); });
     sp.finish();
     LandscapePlot plot("Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell");
     QVector<double> v, p2, p3;
