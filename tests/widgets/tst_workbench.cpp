@@ -114,12 +114,22 @@ private Q_SLOTS:
         QVERIFY(w.learned()[1].winner >= 0);
         QCOMPARE(w.mapInputPlot()->seriesCount(), 9);
         QCOMPARE(w.latticePlot()->drawnNeurons(), 9);
+        // A profile preset starts now: 0.71 BL/s for its first 150 s.
+        w.setProfilePreset(1);
+        w.worker().stepOnce(500);
+        QVERIFY(waitFor([&] {
+            w.refresh();
+            return w.learned().size() >= 3;
+        }));
+        QCOMPARE(w.learned().back().it.refBlS, 0.71);
+        w.setProfilePreset(0);
+        const std::size_t before = w.learned().size();
         // Off again: no further iterations.
         w.setLearning(0, 0.6);
         w.worker().stepOnce(600);
         QTest::qWait(500);
         w.refresh();
-        QCOMPARE(int(w.learned().size()), 2);
+        QCOMPARE(w.learned().size(), before);
     }
 
     void runningAtRealTimeTracksTheClock() {

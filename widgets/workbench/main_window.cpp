@@ -298,6 +298,13 @@ void MainWindow::buildDocks() {
     });
     form->addRow("reference speed", m_target);
     form->addRow("", m_targetLabel);
+    m_profile = new QComboBox;
+    m_profile->addItem("constant (the slider)");
+    m_profile->addItem("0.71 → 0.57 → 0.71, 150 s each (Fig. 5.8)");
+    m_profile->addItem("0.89 → 0.46, 150 s each (Fig. 5.10)");
+    m_profile->setToolTip("reference-speed profile; a profile starts when chosen");
+    connect(m_profile, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { applyLearningUi(); });
+    form->addRow("reference profile", m_profile);
     m_follow = new QCheckBox("camera follows the robot");
     m_follow->setChecked(true);
     form->addRow("", m_follow);
@@ -364,13 +371,23 @@ void MainWindow::setLearning(int mode, double targetBlS) {
     applyLearningUi();
 }
 
+void MainWindow::setProfilePreset(int preset) { m_profile->setCurrentIndex(preset); }
+
 void MainWindow::applyLearningUi() {
     if (m_updatingUi)
         return;
     const int mode = m_learnMode->currentIndex();
     const double target = m_target->value() / 100.0;
-    m_worker->post([mode, target](Simulation&, LearningSession& l) {
-        l.setReference(ReferenceProfile::constant(target));
+    const int profile = m_profile->currentIndex();
+    m_worker->post([mode, target, profile](Simulation& s, LearningSession& l) {
+        // Profiles start now: segment starts are offset by the current simulated time.
+        const double t0 = s.time();
+        if (profile == 1)
+            l.setReference({{0.0, t0 + 150, t0 + 300}, {0.71, 0.57, 0.71}});
+        else if (profile == 2)
+            l.setReference({{0.0, t0 + 150}, {0.89, 0.46}});
+        else
+            l.setReference(ReferenceProfile::constant(target));
         l.setMode(mode == 0 ? LearningSession::Mode::Off : mode == 1 ? LearningSession::Mode::On : LearningSession::Mode::Frozen);
     });
 }

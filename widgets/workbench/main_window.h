@@ -47,6 +47,8 @@ public:
     const std::deque<LearnSample>& learned() const { return m_learned; }
     /// Learning mode 0 off, 1 on, 2 frozen, and the target speed (BL/s), as the controls set them.
     void setLearning(int mode, double targetBlS);
+    /// Reference profile preset: 0 constant (the slider), 1 0.71/0.57/0.71, 2 0.89/0.46 (150 s segments).
+    void setProfilePreset(int preset);
     /// The buffered samples behind the plots as CSV (atomic). Throws std::runtime_error.
     void exportSamplesCsv(const QString& file) const;
     OsgViewWidget* view() const { return m_view; }
@@ -100,6 +102,7 @@ private:
     QCheckBox* m_follow = nullptr;
     QComboBox* m_learnMode = nullptr;
     QComboBox* m_cnnLayer = nullptr;
+    QComboBox* m_profile = nullptr;
     std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
     QSlider* m_target = nullptr;
     QLabel* m_targetLabel = nullptr;
