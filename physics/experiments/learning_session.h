@@ -14,7 +14,8 @@ namespace hexafly {
 
 class LearningSession {
 public:
-    enum class Mode { Off, On, Frozen };  ///< off: the phases are left alone (reflex still acts)
+    /// Off: the phases are left alone (the reflex still acts). The order is the workbench combo's.
+    enum class Mode { Off, On, Frozen };
 
     LearningSession(Simulation& sim, MotorMap map, const ReferenceProfile& profile, const AvoidanceParams& avoidance,
                     double rightingDelayS = 1.0);

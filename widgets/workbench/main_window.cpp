@@ -177,6 +177,18 @@ void MainWindow::buildActions() {
     quit->setShortcut(QKeySequence::Quit);
 }
 
+namespace {
+TimeSeriesPlot* timePlot(const QString& title, const QString& xTitle, const QString& yTitle) {
+    auto* p = new TimeSeriesPlot(title);
+    p->setAxisTitles(xTitle, yTitle);
+    p->setMinimumSize(300, 150);
+    return p;
+}
+
+// The Motor Map combo box lists the modes in LearningSession::Mode's order.
+LearningSession::Mode modeOfIndex(int index) { return static_cast<LearningSession::Mode>(index); }
+}  // namespace
+
 void MainWindow::buildDocks() {
     setDockNestingEnabled(true);
     auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
@@ -313,23 +325,15 @@ void MainWindow::buildDocks() {
     m_stepping = new SteppingDiagramPlot("Stepping diagram (contact black, CPG stance grey)");
     m_stepping->setMinimumSize(300, 170);
     dock("Stepping diagram", "steppingDock", m_stepping, Qt::BottomDockWidgetArea);
-    m_speed = new TimeSeriesPlot("Speed (BL/s, over the last 2 cycles)");
-    m_speed->setAxisTitles("time (s)", "BL/s");
+    m_speed = timePlot("Speed (BL/s, over the last 2 cycles)", "time (s)", "BL/s");
     m_speed->setAxisScale(QwtPlot::yLeft, 0.0, 1.2);
-    m_speed->setMinimumSize(300, 150);
     dock("Speed", "speedDock", m_speed, Qt::RightDockWidgetArea);
-    m_mapIn = new TimeSeriesPlot("Motor Map input weights (speed error, BL/s)");
-    m_mapIn->setAxisTitles("time (s)", "w_in");
-    m_mapIn->setMinimumSize(300, 150);
+    m_mapIn = timePlot("Motor Map input weights (speed error, BL/s)", "time (s)", "w_in");
     QDockWidget* mapInDock = dock("Motor Map: input weights", "mapInDock", m_mapIn, Qt::RightDockWidgetArea);
-    m_mapOut = new TimeSeriesPlot("Motor Map output weights (phi2 increment, deg)");
-    m_mapOut->setAxisTitles("time (s)", "w_out");
-    m_mapOut->setMinimumSize(300, 150);
+    m_mapOut = timePlot("Motor Map output weights (phi2 increment, deg)", "time (s)", "w_out");
     QDockWidget* mapOutDock = dock("Motor Map: output weights", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
-    m_cnn = new TimeSeriesPlot("CNN cells x1");
-    m_cnn->setAxisTitles("time (s)", "x1");
+    m_cnn = timePlot("CNN cells x1", "time (s)", "x1");
     m_cnn->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
-    m_cnn->setMinimumSize(300, 150);
     auto* cnnPanel = new QWidget;
     auto* cnnLayout = new QVBoxLayout(cnnPanel);
     cnnLayout->setContentsMargins(0, 0, 0, 0);
@@ -346,14 +350,10 @@ void MainWindow::buildDocks() {
     m_lattice = new MotorMapPlot("Lattice (colour: w_in, arrow: w_out, ring: winner)");
     m_lattice->setMinimumSize(300, 150);
     QDockWidget* latticeDock = dock("Motor Map: lattice", "latticeDock", m_lattice, Qt::RightDockWidgetArea);
-    m_portrait = new TimeSeriesPlot("Phase portrait of L1's command cell (x1, x2)");
-    m_portrait->setAxisTitles("x1", "x2");
-    m_portrait->setMinimumSize(300, 150);
+    m_portrait = timePlot("Phase portrait of L1's command cell (x1, x2)", "x1", "x2");
     QDockWidget* portraitDock = dock("Phase portrait", "portraitDock", m_portrait, Qt::RightDockWidgetArea);
-    m_phases = new TimeSeriesPlot("Legs' lags behind L1 (deg)");
-    m_phases->setAxisTitles("time (s)", "lag (deg)");
+    m_phases = timePlot("Legs' lags behind L1 (deg)", "time (s)", "lag (deg)");
     m_phases->setAxisScale(QwtPlot::yLeft, 0, 360, 90);
-    m_phases->setMinimumSize(300, 150);
     QDockWidget* phasesDock = dock("Leg phases", "phasesDock", m_phases, Qt::RightDockWidgetArea);
     tabifyDockWidget(cnnDock, mapInDock);  // one column on the right: speed above, tabs below
     tabifyDockWidget(mapInDock, mapOutDock);
@@ -388,7 +388,7 @@ void MainWindow::applyLearningUi() {
             l.setReference({{0.0, t0 + 150}, {0.89, 0.46}});
         else
             l.setReference(ReferenceProfile::constant(target));
-        l.setMode(mode == 0 ? LearningSession::Mode::Off : mode == 1 ? LearningSession::Mode::On : LearningSession::Mode::Frozen);
+        l.setMode(modeOfIndex(mode));
     });
 }
 
@@ -435,17 +435,17 @@ void MainWindow::openScenario() {
         if (s.mapFile)
             map = MotorMap::load(*s.mapFile);
         const ReferenceProfile profile = s.profile;
-        const bool frozen = s.frozen;
-        m_worker->post([learning, frozen, profile, map](Simulation&, LearningSession& l) {
+        const int modeIndex = !learning ? 0 : s.frozen ? 2 : 1;
+        m_worker->post([modeIndex, profile, map](Simulation&, LearningSession& l) {
             if (map)
                 l.setMap(*map);
             l.setReference(profile);
-            l.setMode(!learning ? LearningSession::Mode::Off : frozen ? LearningSession::Mode::Frozen : LearningSession::Mode::On);
+            l.setMode(modeOfIndex(modeIndex));
         });
         m_updatingUi = true;
         m_phi2->setValue(int(std::lround(s.sim.controller.phases.phi2)));
         m_phi3->setValue(int(std::lround(s.sim.controller.phases.phi3)));
-        m_learnMode->setCurrentIndex(!learning ? 0 : frozen ? 2 : 1);
+        m_learnMode->setCurrentIndex(modeIndex);
         m_target->setValue(int(std::lround(profile.speedsBlS.front() * 100)));
         m_updatingUi = false;
         setWindowTitle("hexafly — " + QString::fromStdString(s.name));
