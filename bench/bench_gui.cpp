@@ -42,17 +42,24 @@ int main(int argc, char** argv) {
     w.show();
     waitMs(2000);  // warm up: GL initialisation, first frames
     w.worker().setRate(1.0);
-    const std::size_t f0 = w.frameTimesMs().size(), r0 = w.refreshDurationsMs().size();
-    waitMs(10000);
-    std::vector<double> intervals;
-    for (std::size_t k = f0 + 1; k < w.frameTimesMs().size(); ++k)
-        intervals.push_back(w.frameTimesMs()[k] - w.frameTimesMs()[k - 1]);
-    std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
-    const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
-    std::printf("1x real time, all docks, 1280x800: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
-                "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",
-                intervals.size(), med, 1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
-                w.worker().realTimeFactor());
+    // Two layouts: the default (right-hand plots tabbed: the 3D view and four plots drawn) and
+    // "Tile every plot" (the 3D view and all eight plots drawn at once).
+    for (const bool tiled : {false, true}) {
+        w.arrangePlots(tiled);
+        waitMs(1000);
+        const std::size_t f0 = w.frameTimesMs().size(), r0 = w.refreshDurationsMs().size();
+        waitMs(10000);
+        std::vector<double> intervals;
+        for (std::size_t k = f0 + 1; k < w.frameTimesMs().size(); ++k)
+            intervals.push_back(w.frameTimesMs()[k] - w.frameTimesMs()[k - 1]);
+        std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
+        const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
+        std::printf("1x real time, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
+                    "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",
+                    tiled ? "every plot tiled" : "plots tabbed (default)", w.width(), w.height(), intervals.size(),
+                    med, 1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
+                    w.worker().realTimeFactor());
+    }
 
     w.worker().setRate(0.0);
     std::vector<double> latency;

@@ -4,6 +4,7 @@ add_library(hexplots STATIC
   plots/time_series_plot.cpp
   plots/stepping_diagram_plot.cpp
   plots/figure_export.cpp
+  plots/plot_data.cpp
   plots/landscape_plot.cpp
   plots/motor_map_plot.cpp
 )
@@ -19,6 +20,7 @@ add_library(hexgui STATIC
   scene/osg_view_widget.cpp
   scene/robot_scene.cpp
   workbench/sim_worker.cpp
+  workbench/cnn_panel.cpp
   workbench/main_window.cpp
 )
 target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,7 +11,12 @@
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
+#include "plots/plot_data.h"
+#include "workbench/cnn_panel.h"
 #include "workbench/main_window.h"
+
+#include <QDockWidget>
+#include <qwt_plot_curve.h>
 
 using namespace hexafly;
 
@@ -130,6 +135,87 @@ private Q_SLOTS:
         QTest::qWait(500);
         w.refresh();
         QCOMPARE(w.learned().size(), before);
+    }
+
+    void cnnTracesAreSelectablePerCell() {
+        MainWindow w(defaultSimulationConfig(), 5, false);
+        w.worker().setPaused(true);
+        w.worker().stepOnce(300);
+        QVERIFY(waitFor([&] {
+            w.refresh();
+            return !w.samples().empty() && w.samples().back().t >= 2.999;
+        }));
+        CnnPanel* panel = w.cnnPanel();
+        QCOMPARE(panel->traceNames().size(), 9 + 6 + 4);  // command cells, coxa neurons, double cells (not hind)
+        QCOMPARE(w.cnnPlot()->seriesCount(), 6);
+        panel->setPreset(2);
+        QCOMPARE(panel->checkedTraces(), QStringList({"coxa L1", "coxa R1", "coxa L2", "coxa R2", "coxa L3", "coxa R3"}));
+        QCOMPARE(w.cnnPlot()->seriesCount(), 6);
+        panel->setCheckedTraces({"cmd B2", "double R2"});
+        QCOMPARE(w.cnnPlot()->seriesCount(), 2);
+        // The drawn values are the sampled cell states.
+        const auto curves = w.cnnPlot()->itemList(QwtPlotItem::Rtti_PlotCurve);
+        QCOMPARE(curves.size(), 2);
+        for (QwtPlotItem* item : curves) {
+            const auto* c = static_cast<QwtPlotCurve*>(item);
+            QCOMPARE(int(c->dataSize()), int(w.samples().size()));
+            const SimSample& last = w.samples().back();
+            const double expect = c->title().text() == "cmd B2" ? last.cellX1[1] : last.doubleX1[3];
+            QCOMPARE(c->sample(int(c->dataSize()) - 1).y(), expect);
+        }
+        panel->setPreset(4);  // L1 across the layers
+        QCOMPARE(panel->checkedTraces(), QStringList({"cmd L1", "coxa L1", "double L1"}));
+    }
+
+    void everyPlotExportsFiguresAndData() {
+        MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 4, false);
+        w.worker().setPaused(true);
+        w.setLearning(1, 0.6);
+        w.worker().stepOnce(500);
+        QVERIFY(waitFor([&] {
+            w.refresh();
+            return w.learned().size() >= 1;
+        }));
+        QTemporaryDir dir;
+        const QStringList files = w.exportAllPlots(dir.path());
+        QCOMPARE(files.size(), int(w.plots().size()) * 4 + 1);
+        for (const QString& f : files)
+            QVERIFY2(QFileInfo(dir.filePath(f)).size() > 100, qPrintable(f));
+        QVERIFY(QDir(dir.path()).entryList(QDir::Hidden | QDir::Files).filter(".tmp").isEmpty());  // no leftovers
+        // The stepping diagram's CSV holds one row per drawn stance bar.
+        int bars = 0;
+        for (int leg = 0; leg < 6; ++leg)
+            bars += w.steppingPlot()->stanceIntervals(leg).size();
+        QFile steps(dir.filePath("stepping.csv"));
+        QVERIFY(steps.open(QIODevice::ReadOnly));
+        QCOMPARE(QString::fromUtf8(steps.readAll()).split('\n', Qt::SkipEmptyParts).size(), bars + 1);
+        QFile lattice(dir.filePath("motor_map_lattice.csv"));
+        QVERIFY(lattice.open(QIODevice::ReadOnly));
+        const QStringList rows = QString::fromUtf8(lattice.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), 10);
+        QVERIFY(rows[0].startsWith("neuron,row,col,w_in"));
+        // A folder that cannot be written: a clear error naming the file, nothing written.
+        QVERIFY_EXCEPTION_THROWN(w.exportAllPlots("/nonexistent-dir"), std::runtime_error);
+        QVERIFY_EXCEPTION_THROWN(exportPlotData(w.speedPlot(), "/nonexistent-dir/speed.csv"), std::runtime_error);
+    }
+
+    void tiledLayoutShowsEveryPlot() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.arrangePlots(true);
+        QTest::qWait(50);
+        for (const auto& [plot, name] : w.plots()) {
+            QVERIFY2(plot->isVisible() && plot->visibleRegion().boundingRect().width() > 100, qPrintable(name));
+            auto* dock = qobject_cast<QDockWidget*>(plot->parentWidget()) ? qobject_cast<QDockWidget*>(plot->parentWidget())
+                                                                            : qobject_cast<QDockWidget*>(plot->parentWidget()->parentWidget());
+            QVERIFY2(dock && w.tabifiedDockWidgets(dock).isEmpty(), qPrintable(name));
+        }
+        QVERIFY2(w.width() <= 1280, qPrintable(QString("window %1 px wide").arg(w.width())));
+        w.arrangePlots(false);  // back to tabs: the CNN dock shares its tab group
+        QTest::qWait(50);
+        QVERIFY(!w.tabifiedDockWidgets(qobject_cast<QDockWidget*>(w.cnnPanel()->parentWidget())).isEmpty());
     }
 
     void runningAtRealTimeTracksTheClock() {

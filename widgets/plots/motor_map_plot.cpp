@@ -3,6 +3,7 @@
 #include <QPen>
 #include <algorithm>
 #include <cmath>
+#include <QWidget>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_symbol.h>
@@ -37,16 +38,24 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
     double maxOut = 1e-9;
     for (int i = 0; i < n; ++i)
         maxOut = std::max(maxOut, std::hypot(wOut2[i], wOut3[i]));
+    // Discs fill about 40 % of a lattice cell's smaller side on the canvas, so the lattice reads
+    // in a small dock and in a large figure alike.
+    const QSize canvasSize = canvas()->size();
+    const int disc = std::clamp(int(0.4 * std::min(canvasSize.width() / std::max(cols, 1),
+                                                     canvasSize.height() / std::max(rows, 1))), 12, 48);
     for (int i = 0; i < n; ++i) {
         const double x = i % cols, y = rows - 1 - i / cols;
         auto* m = new QwtPlotMarker;
         m->setValue(x, y);
         m->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(errorColor(wIn[i], 0.4)),
                                    QPen(i == winner ? Qt::black : QColor(120, 120, 120), i == winner ? 4 : 1),
-                                   QSize(26, 26)));
-        QwtText label(QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0));
+                                   QSize(disc, disc)));
+        // The numbers under the disc when a lattice cell has room for two lines, else the error only.
+        const bool roomy = canvasSize.height() / std::max(rows, 1) >= 64;
+        QwtText label(roomy ? QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0)
+                            : QString("e %1").arg(wIn[i], 0, 'f', 2));
         QFont f = label.font();
-        f.setPointSize(6);
+        f.setPointSize(disc >= 30 ? 8 : 7);
         label.setFont(f);
         m->setLabel(label);
         m->setLabelAlignment(Qt::AlignBottom);
@@ -59,6 +68,9 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
         arrow->attach(this);
     }
     m_drawn = n;
+    m_data = {rows, std::max(cols, 1), std::vector<double>(wIn.begin(), wIn.begin() + n),
+              std::vector<double>(wOut2.begin(), wOut2.begin() + n), std::vector<double>(wOut3.begin(), wOut3.begin() + n),
+              winner};
     setAxisScale(QwtPlot::xBottom, -0.7, cols - 0.3);
     setAxisScale(QwtPlot::yLeft, -0.8, rows - 0.3);
 }

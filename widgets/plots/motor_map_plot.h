@@ -16,9 +16,17 @@ public:
     void setMap(int rows, int cols, const std::vector<double>& wIn, const std::vector<double>& wOut2,
                 const std::vector<double>& wOut3, int winner);
     int drawnNeurons() const { return m_drawn; }
+    /// What setMap() last drew (for the CSV export).
+    struct Data {
+        int rows = 0, cols = 1;
+        std::vector<double> wIn, wOut2, wOut3;
+        int winner = -1;
+    };
+    const Data& data() const { return m_data; }
 
 private:
     int m_drawn = 0;
+    Data m_data;
 };
 
 }  // namespace hexafly

@@ -1,20 +1,36 @@
-// Shared look of hexafly's plots (title font, canvas), so figures and docks match.
+// Shared look of hexafly's plots (title font, canvas, plain axis numbers), so figures and docks
+// match.
 #pragma once
 
 #include <QString>
 #include <qwt_plot.h>
+#include <qwt_scale_draw.h>
 #include <qwt_text.h>
 
 namespace hexafly {
 
-inline void applyPlotStyle(QwtPlot* plot, const QString& title) {
+/// Axis labels as plain numbers: "1445", not the locale's "1,445" (which reads as a decimal).
+class PlainScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double v) const override { return QwtText(QString::number(v, 'g', 6)); }
+};
+
+/// Sets the title in the plots' title font.
+inline void setPlotTitle(QwtPlot* plot, const QString& title) {
     QwtText t(title);
     QFont f = t.font();
     f.setPointSize(11);
     f.setBold(true);
     t.setFont(f);
     plot->setTitle(t);
+}
+
+inline void applyPlotStyle(QwtPlot* plot, const QString& title) {
+    setPlotTitle(plot, title);
     plot->setAutoReplot(false);
+    plot->setAxisScaleDraw(QwtPlot::xBottom, new PlainScaleDraw);
+    plot->setAxisScaleDraw(QwtPlot::yLeft, new PlainScaleDraw);
+    plot->setAxisMaxMajor(QwtPlot::xBottom, 6);
 }
 
 }  // namespace hexafly

@@ -2,11 +2,14 @@
 #include "plots/time_series_plot.h"
 
 #include <QPen>
+#include <QResizeEvent>
+#include <algorithm>
 #include <qwt_legend.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_shapeitem.h>
+#include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
@@ -19,6 +22,8 @@ TimeSeriesPlot::TimeSeriesPlot(const QString& title, QWidget* parent) : QwtPlot(
     grid->setMajorPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
     grid->attach(this);
     insertLegend(new QwtLegend, QwtPlot::RightLegend);
+    // The x axis ends where the data end (a scrolling buffer), not at the next round tick.
+    axisScaleEngine(QwtPlot::xBottom)->setAttribute(QwtScaleEngine::Floating, true);
 }
 
 QColor TimeSeriesPlot::paletteColor(int i) {
@@ -53,6 +58,19 @@ QwtPlotCurve* TimeSeriesPlot::setSeries(const QString& name, const QVector<doubl
     return curve;
 }
 
+void TimeSeriesPlot::keepOnlySeries(const QStringList& keep) {
+    QVector<QwtPlotCurve*> kept;
+    for (QwtPlotCurve* c : m_curves) {
+        if (keep.contains(c->title().text())) {
+            kept.push_back(c);
+        } else {
+            c->detach();
+            delete c;
+        }
+    }
+    m_curves = kept;
+}
+
 void TimeSeriesPlot::addHorizontalLine(double y, const QString& label, const QColor& color) {
     auto* m = new QwtPlotMarker(label);
     m->setLineStyle(QwtPlotMarker::HLine);
@@ -77,6 +95,19 @@ void TimeSeriesPlot::addBand(double y0, double y1, const QColor& color) {
     band->setItemAttribute(QwtPlotItem::AutoScale, false);
     band->setZ(-1);
     band->attach(this);
+}
+
+void TimeSeriesPlot::resizeEvent(QResizeEvent* e) {
+    setAxisMaxMajor(QwtPlot::xBottom, std::clamp(canvas()->width() / 70, 2, 8));  // labels ~5 digits wide
+    setAxisMaxMajor(QwtPlot::yLeft, std::clamp(canvas()->height() / 30, 2, 8));
+    QwtPlot::resizeEvent(e);
+}
+
+void TimeSeriesPlot::setLegendVisible(bool on) {
+    if (!on)
+        insertLegend(nullptr);
+    else if (!legend())
+        insertLegend(new QwtLegend, QwtPlot::RightLegend);
 }
 
 void TimeSeriesPlot::setAxisTitles(const QString& x, const QString& y) {

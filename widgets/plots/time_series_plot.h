@@ -4,6 +4,7 @@
 
 #include <QColor>
 #include <QString>
+#include <QStringList>
 #include <QVector>
 #include <qwt_plot.h>
 
@@ -25,11 +26,18 @@ public:
     /// A shaded horizontal band [y0, y1] (e.g. the +-0.05 BL/s tolerance).
     void addBand(double y0, double y1, const QColor& color);
     void setAxisTitles(const QString& x, const QString& y);
+    /// Shows or hides the legend (on the right).
+    void setLegendVisible(bool on);
     int seriesCount() const { return int(m_curves.size()); }
     /// Forgets the series (call after detaching the curves).
     void clearSeries() { m_curves.clear(); }
+    /// Detaches and deletes every series whose name is not in keep.
+    void keepOnlySeries(const QStringList& keep);
     /// Distinct colours for n series (a qualitative palette).
     static QColor paletteColor(int i);
+
+protected:
+    void resizeEvent(QResizeEvent* e) override;  // fewer time ticks when narrow
 
 private:
     QVector<QwtPlotCurve*> m_curves;

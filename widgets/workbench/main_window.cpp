@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QShowEvent>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
@@ -11,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
@@ -20,6 +22,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QSaveFile>
+#include <QScrollArea>
 #include <QSettings>
 #include <QTextStream>
 #include <QSignalBlocker>
@@ -31,11 +34,14 @@
 #include <cmath>
 
 #include "plots/figure_export.h"
+#include "plots/plot_data.h"
+#include "plots/plot_style.h"
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "workbench/cnn_panel.h"
 #include "experiments/scenario.h"
 
 #include <future>
@@ -75,7 +81,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     statusBar()->addPermanentWidget(m_status, 1);
     QSettings settings("hexafly", "workbench");
     restoreGeometry(settings.value("geometry").toByteArray());
-    restoreState(settings.value("state").toByteArray());
+    m_layoutRestored = restoreState(settings.value("state").toByteArray());
     m_timer = new QTimer(this);
     m_timer->setInterval(40);  // 25 Hz: the plots redraw at the GUI's rate from buffered samples, never per step
     connect(m_timer, &QTimer::timeout, this, [this] { refresh(); });
@@ -95,6 +101,25 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
 MainWindow::~MainWindow() {
     m_worker.reset();
     delete m_clock;
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+    QMainWindow::showEvent(e);
+    if (!m_layoutRestored && !m_sized) {  // dock sizes only take once the window has its size
+        m_sized = true;
+        QTimer::singleShot(0, this, [this] { sizeDocks(false); });
+    }
+}
+
+void MainWindow::sizeDocks(bool tiled) {
+    resizeDocks({m_docks.controls}, {280}, Qt::Horizontal);
+    resizeDocks({m_docks.stepping}, {tiled ? 220 : 200}, Qt::Vertical);
+    if (!tiled) {
+        resizeDocks({m_docks.speed, m_docks.cnn}, {200, 320}, Qt::Vertical);
+    } else {
+        resizeDocks({m_docks.controls, m_docks.cnn, m_docks.mapIn}, {300, 320, 300}, Qt::Horizontal);
+        resizeDocks({m_docks.stepping, m_docks.speed}, {760, 500}, Qt::Horizontal);
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
@@ -175,13 +200,19 @@ void MainWindow::buildActions() {
     file->addSeparator();
     auto* quit = file->addAction("Quit", this, [this] { close(); });
     quit->setShortcut(QKeySequence::Quit);
+    m_viewMenu = menuBar()->addMenu("&View");
+    auto* tabbed = m_viewMenu->addAction("Tabbed plots (default layout)", this, [this] { arrangePlots(false); });
+    tabbed->setShortcut(QKeySequence("Ctrl+Shift+T"));
+    auto* tiled = m_viewMenu->addAction("Tile every plot", this, [this] { arrangePlots(true); });
+    tiled->setShortcut(QKeySequence("Ctrl+T"));
+    m_viewMenu->addSeparator();  // the docks' show/hide toggles follow (added in buildDocks)
 }
 
 namespace {
 TimeSeriesPlot* timePlot(const QString& title, const QString& xTitle, const QString& yTitle) {
     auto* p = new TimeSeriesPlot(title);
     p->setAxisTitles(xTitle, yTitle);
-    p->setMinimumSize(300, 150);
+    p->setMinimumSize(200, 120);
     return p;
 }
 
@@ -196,6 +227,7 @@ void MainWindow::buildDocks() {
         d->setObjectName(name);
         d->setWidget(w);
         addDockWidget(area, d);
+        m_viewMenu->addAction(d->toggleViewAction());
         return d;
     };
     // Controls.
@@ -247,7 +279,9 @@ void MainWindow::buildDocks() {
             [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setCouplingGain(v); }); });
     form->addRow("coupling k", k);
     // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
-    auto* legs = new QHBoxLayout;
+    auto* legs = new QGridLayout;
+    legs->setHorizontalSpacing(4);
+    int slot = 0;
     for (LegId leg : {LegId::R1, LegId::L2, LegId::R2, LegId::L3, LegId::R3}) {
         auto* spin = new QSpinBox;
         spin->setRange(0, 359);
@@ -259,10 +293,9 @@ void MainWindow::buildDocks() {
             m_worker->post([leg, v](Simulation& s, LearningSession&) { s.controller().setLegLag(leg, v); });
         });
         m_legLags.emplace_back(leg, spin);
-        auto* box = new QVBoxLayout;
-        box->addWidget(new QLabel(legName(leg)));
-        box->addWidget(spin);
-        legs->addLayout(box);
+        legs->addWidget(new QLabel(legName(leg)), slot / 3, 2 * (slot % 3), Qt::AlignRight);
+        legs->addWidget(spin, slot / 3, 2 * (slot % 3) + 1);
+        ++slot;
     }
     form->addRow("leg lags", legs);
     auto* obstacles = new QCheckBox("obstacles in the arena (resets)");
@@ -320,47 +353,82 @@ void MainWindow::buildDocks() {
     m_follow = new QCheckBox("camera follows the robot");
     m_follow->setChecked(true);
     form->addRow("", m_follow);
-    dock("Controls", "controlsDock", controls, Qt::LeftDockWidgetArea);
+    for (QComboBox* c : controls->findChildren<QComboBox*>()) {  // long entries must not widen the dock
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(12);
+    }
+    auto* scroll = new QScrollArea;  // a short screen scrolls the controls instead of growing the window
+    scroll->setWidget(controls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(240);
+    m_docks.controls = dock("Controls", "controlsDock", scroll, Qt::LeftDockWidgetArea);
 
     m_stepping = new SteppingDiagramPlot("Stepping diagram (contact black, CPG stance grey)");
-    m_stepping->setMinimumSize(300, 170);
-    dock("Stepping diagram", "steppingDock", m_stepping, Qt::BottomDockWidgetArea);
+    m_stepping->setMinimumSize(300, 190);  // six readable rows
+    m_docks.stepping = dock("Stepping diagram", "steppingDock", m_stepping, Qt::BottomDockWidgetArea);
     m_speed = timePlot("Speed (BL/s, over the last 2 cycles)", "time (s)", "BL/s");
     m_speed->setAxisScale(QwtPlot::yLeft, 0.0, 1.2);
-    dock("Speed", "speedDock", m_speed, Qt::RightDockWidgetArea);
-    m_mapIn = timePlot("Motor Map input weights (speed error, BL/s)", "time (s)", "w_in");
-    QDockWidget* mapInDock = dock("Motor Map: input weights", "mapInDock", m_mapIn, Qt::RightDockWidgetArea);
-    m_mapOut = timePlot("Motor Map output weights (phi2 increment, deg)", "time (s)", "w_out");
-    QDockWidget* mapOutDock = dock("Motor Map: output weights", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
-    m_cnn = timePlot("CNN cells x1", "time (s)", "x1");
-    m_cnn->setAxisScale(QwtPlot::yLeft, -1.2, 1.2);
-    auto* cnnPanel = new QWidget;
-    auto* cnnLayout = new QVBoxLayout(cnnPanel);
-    cnnLayout->setContentsMargins(0, 0, 0, 0);
-    m_cnnLayer = new QComboBox;
-    m_cnnLayer->addItems({"command cells (legs)", "command cells (backbone B1-B3)", "coxa motor neurons"});
-    connect(m_cnnLayer, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) {
-        m_cnn->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
-        m_cnn->clearSeries();
-        updatePlots();
-    });
-    cnnLayout->addWidget(m_cnnLayer);
-    cnnLayout->addWidget(m_cnn);
-    QDockWidget* cnnDock = dock("CNN states", "cnnDock", cnnPanel, Qt::RightDockWidgetArea);
-    m_lattice = new MotorMapPlot("Lattice (colour: w_in, arrow: w_out, ring: winner)");
-    m_lattice->setMinimumSize(300, 150);
-    QDockWidget* latticeDock = dock("Motor Map: lattice", "latticeDock", m_lattice, Qt::RightDockWidgetArea);
-    m_portrait = timePlot("Phase portrait of L1's command cell (x1, x2)", "x1", "x2");
-    QDockWidget* portraitDock = dock("Phase portrait", "portraitDock", m_portrait, Qt::RightDockWidgetArea);
-    m_phases = timePlot("Legs' lags behind L1 (deg)", "time (s)", "lag (deg)");
+    m_docks.speed = dock("Speed", "speedDock", m_speed, Qt::RightDockWidgetArea);
+    m_cnnPanel = new CnnPanel;
+    m_docks.cnn = dock("CNN", "cnnDock", m_cnnPanel, Qt::RightDockWidgetArea);
+    m_mapIn = timePlot("Input weights w_in (BL/s)", "time (s)", "w_in");
+    m_mapIn->setLegendVisible(false);  // one line per neuron; the lattice shows which is which
+    m_docks.mapIn = dock("w_in", "mapInDock", m_mapIn, Qt::RightDockWidgetArea);
+    m_mapOut = timePlot("Output weights w_out (Δφ2, deg)", "time (s)", "Δφ2 (deg)");
+    m_mapOut->setLegendVisible(false);
+    m_docks.mapOut = dock("w_out", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
+    m_lattice = new MotorMapPlot("Lattice");
+    m_lattice->setToolTip("one disc per neuron: colour its input weight (blue slower, red faster than the reference), "
+                          "arrow its output weights (Δφ2 right, Δφ3 up), ring the last winner");
+    m_lattice->setMinimumSize(200, 120);
+    m_docks.lattice = dock("Lattice", "latticeDock", m_lattice, Qt::RightDockWidgetArea);
+    m_portrait = timePlot("L1 command cell (x1, x2)", "x1", "x2");
+    m_portrait->setLegendVisible(false);
+    m_docks.portrait = dock("Portrait", "portraitDock", m_portrait, Qt::RightDockWidgetArea);
+    m_phases = timePlot("Lags behind L1 (deg)", "time (s)", "lag (deg)");
     m_phases->setAxisScale(QwtPlot::yLeft, 0, 360, 90);
-    QDockWidget* phasesDock = dock("Leg phases", "phasesDock", m_phases, Qt::RightDockWidgetArea);
-    tabifyDockWidget(cnnDock, mapInDock);  // one column on the right: speed above, tabs below
-    tabifyDockWidget(mapInDock, mapOutDock);
-    tabifyDockWidget(mapOutDock, latticeDock);
-    tabifyDockWidget(latticeDock, portraitDock);
-    tabifyDockWidget(portraitDock, phasesDock);
-    cnnDock->raise();
+    m_docks.phases = dock("Phases", "phasesDock", m_phases, Qt::RightDockWidgetArea);
+    for (const auto& [plot, name] : plots())
+        if (plot != m_cnnPanel->plot())  // the CNN panel adds its own
+            addExportMenu(plot, name);
+    arrangePlots(false);
+}
+
+void MainWindow::arrangePlots(bool tiled) {
+    const std::vector<QDockWidget*> right = {m_docks.cnn, m_docks.mapIn, m_docks.mapOut, m_docks.lattice,
+                                             m_docks.portrait, m_docks.phases};
+    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut,
+                           m_docks.lattice, m_docks.portrait, m_docks.phases}) {
+        removeDockWidget(d);  // out of any tab group
+        d->setFloating(false);
+    }
+    if (!tiled) {
+        // One column on the right: speed above, the other plots tabbed below; the stepping
+        // diagram along the bottom.
+        addDockWidget(Qt::BottomDockWidgetArea, m_docks.stepping);
+        addDockWidget(Qt::RightDockWidgetArea, m_docks.speed);
+        addDockWidget(Qt::RightDockWidgetArea, m_docks.cnn);
+        for (std::size_t i = 1; i < right.size(); ++i)
+            tabifyDockWidget(right[i - 1], right[i]);
+    } else {
+        // Every plot visible at once: stepping and speed along the bottom; two columns on the
+        // right (CNN, portrait, leg phases; the Motor Map's three views).
+        addDockWidget(Qt::BottomDockWidgetArea, m_docks.stepping);
+        splitDockWidget(m_docks.stepping, m_docks.speed, Qt::Horizontal);
+        addDockWidget(Qt::RightDockWidgetArea, m_docks.cnn);
+        splitDockWidget(m_docks.cnn, m_docks.mapIn, Qt::Horizontal);
+        splitDockWidget(m_docks.cnn, m_docks.portrait, Qt::Vertical);
+        splitDockWidget(m_docks.portrait, m_docks.phases, Qt::Vertical);
+        splitDockWidget(m_docks.mapIn, m_docks.mapOut, Qt::Vertical);
+        splitDockWidget(m_docks.mapOut, m_docks.lattice, Qt::Vertical);
+    }
+    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut,
+                           m_docks.lattice, m_docks.portrait, m_docks.phases})
+        d->show();
+    m_docks.cnn->raise();
+    if (isVisible())
+        sizeDocks(tiled);
 }
 
 void MainWindow::setLearning(int mode, double targetBlS) {
@@ -599,9 +667,9 @@ void MainWindow::refreshContents() {
             m_mapIn->setSeries(QString("w_in %1").arg(n + 1), t, win[n], TimeSeriesPlot::paletteColor(n));
             m_mapOut->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
         }
-        m_mapIn->setTitle(QString("Motor Map input weights (iteration %1, winner %2)")
-                              .arg(m_learned.back().it.index)
-                              .arg(m_learned.back().winner + 1));
+        setPlotTitle(m_lattice, QString("Lattice (iteration %1, winner %2)")
+                                    .arg(m_learned.back().it.index)
+                                    .arg(m_learned.back().winner + 1));
         m_mapIn->replot();
         m_mapOut->replot();
         const LearnSample& last = m_learned.back();
@@ -642,7 +710,6 @@ void MainWindow::updatePlots() {
     const double dt = m_samples.size() > 1 ? m_samples[1].t - m_samples[0].t : 0.01;
     std::vector<std::array<bool, 6>> contact, cmd;
     QVector<double> t, v, ref;
-    std::array<QVector<double>, 6> cells;
     const double window = 2 * m_worker->config().controller.stepPeriodS;
     for (std::size_t k = 0; k < m_samples.size(); ++k) {
         const SimSample& s = m_samples[k];
@@ -650,9 +717,6 @@ void MainWindow::updatePlots() {
         cmd.push_back(s.stanceCommanded);
         t.push_back(s.t);
         ref.push_back(s.vRef);
-        const int layer = m_cnnLayer->currentIndex();
-        for (int c = 0; c < 6; ++c)
-            cells[c].push_back(layer == 0 ? s.cellX1[3 + c] : layer == 1 ? (c < 3 ? s.cellX1[c] : std::nan("")) : s.legX1[c]);
         // speed over the preceding window
         std::size_t back = k;
         while (back > 0 && s.t - m_samples[back - 1].t <= window)
@@ -664,8 +728,6 @@ void MainWindow::updatePlots() {
             v.pop_back();
             t.pop_back();
             ref.pop_back();
-            for (int c = 0; c < 6; ++c)
-                cells[c].pop_back();
         }
     }
     // Stepping diagram: the last 10 s.
@@ -677,10 +739,7 @@ void MainWindow::updatePlots() {
         m_speed->setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Line, Qt::DashLine);
     m_speed->setSeries("speed", t, v, QColor(0, 0, 0));
     m_speed->replot();
-    const int layer = m_cnnLayer->currentIndex();
-    for (int c = 0; c < (layer == 1 ? 3 : 6); ++c)
-        m_cnn->setSeries(layer == 1 ? commandCellName(c) : legName(kAllLegs[c]), t, cells[c], TimeSeriesPlot::paletteColor(c));
-    m_cnn->replot();
+    m_cnnPanel->setSamples(m_samples);
     // Phase portrait (last 3 s) and each leg's lag behind L1 from the command cells' angles.
     QVector<double> px, py;
     std::array<QVector<double>, 5> lags;
@@ -732,20 +791,36 @@ void MainWindow::saveScreenshot() {
         QMessageBox::warning(this, "Screenshot", "Could not write " + f);
 }
 
+TimeSeriesPlot* MainWindow::cnnPlot() const { return m_cnnPanel->plot(); }
+
+std::vector<std::pair<QwtPlot*, QString>> MainWindow::plots() const {
+    return {{m_stepping, "stepping"},   {m_speed, "speed"},         {m_cnnPanel->plot(), "cnn"},
+            {m_portrait, "portrait"},   {m_phases, "leg_phases"},   {m_mapIn, "motor_map_in"},
+            {m_mapOut, "motor_map_out"}, {m_lattice, "motor_map_lattice"}};
+}
+
+QStringList MainWindow::exportAllPlots(const QString& dir) const {
+    QStringList written;
+    for (const auto& [plot, name] : plots()) {
+        for (const char* suffix : {".png", ".svg", ".pdf"}) {
+            exportPlot(plot, dir + "/" + name + suffix);
+            written << name + suffix;
+        }
+        exportPlotData(plot, dir + "/" + name + ".csv");
+        written << name + ".csv";
+    }
+    exportSamplesCsv(dir + "/samples.csv");
+    written << "samples.csv";
+    return written;
+}
+
 void MainWindow::exportPlots() {
-    const QString dir = QFileDialog::getExistingDirectory(this, "Export plots to folder");
+    const QString dir = QFileDialog::getExistingDirectory(this, "Export every plot (PNG, SVG, PDF, CSV) to folder");
     if (dir.isEmpty())
         return;
     try {
-        exportPlot(m_stepping, dir + "/stepping.svg");
-        exportPlot(m_speed, dir + "/speed.svg");
-        exportPlot(m_cnn, dir + "/cnn.svg");
-        exportPlot(m_stepping, dir + "/stepping.png");
-        exportPlot(m_speed, dir + "/speed.png");
-        exportPlot(m_cnn, dir + "/cnn.png");
-        exportPlot(m_mapIn, dir + "/motor_map_in.png");
-        exportPlot(m_mapOut, dir + "/motor_map_out.png");
-        exportSamplesCsv(dir + "/samples.csv");
+        const QStringList files = exportAllPlots(dir);
+        statusBar()->showMessage(QString("wrote %1 files to %2").arg(files.size()).arg(dir), 8000);
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Export", e.what());
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QStringList>
 #include <deque>
 #include <memory>
 
@@ -18,6 +19,9 @@ class QAction;
 class QElapsedTimer;
 class QProcess;
 class QSpinBox;
+class QwtPlot;
+class QDockWidget;
+class QMenu;
 
 namespace hexafly {
 
@@ -26,6 +30,7 @@ class RobotScene;
 class TimeSeriesPlot;
 class SteppingDiagramPlot;
 class MotorMapPlot;
+class CnnPanel;
 
 class MainWindow : public QMainWindow {
 public:
@@ -40,7 +45,8 @@ public:
     const std::deque<SimSample>& samples() const { return m_samples; }
     SteppingDiagramPlot* steppingPlot() const { return m_stepping; }
     TimeSeriesPlot* speedPlot() const { return m_speed; }
-    TimeSeriesPlot* cnnPlot() const { return m_cnn; }
+    TimeSeriesPlot* cnnPlot() const;
+    CnnPanel* cnnPanel() const { return m_cnnPanel; }
     TimeSeriesPlot* mapInputPlot() const { return m_mapIn; }
     MotorMapPlot* latticePlot() const { return m_lattice; }
     TimeSeriesPlot* phasePlot() const { return m_phases; }
@@ -51,6 +57,13 @@ public:
     void setProfilePreset(int preset);
     /// The buffered samples behind the plots as CSV (atomic). Throws std::runtime_error.
     void exportSamplesCsv(const QString& file) const;
+    /// Every plot as PNG, SVG and PDF plus its data as CSV, and samples.csv, into dir (atomic
+    /// files). Returns the file names written; throws std::runtime_error on the first failure.
+    QStringList exportAllPlots(const QString& dir) const;
+    /// The plots with the base names their exports use.
+    std::vector<std::pair<QwtPlot*, QString>> plots() const;
+    /// Dock arrangement: false the default (right-hand plots tabbed), true every plot visible.
+    void arrangePlots(bool tiled);
     OsgViewWidget* view() const { return m_view; }
     void setPhasesFromUi(double phi2, double phi3);
     void setGait(Gait g);
@@ -62,17 +75,19 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    void showEvent(QShowEvent* e) override;
 
 private:
     void buildActions();
     void buildDocks();
+    void sizeDocks(bool tiled);
     void refreshContents();
     void takeLatestSnapshot();
     void showLegLags(double phi2, double phi3);
     void updatePlots();
     void updateStatus();
     void saveScreenshot();
-    void exportPlots();  // PNG and SVG of every plot and samples.csv
+    void exportPlots();  // asks for a folder, then exportAllPlots()
     void openScenario();
     void loadMap();
     void saveMap();
@@ -92,7 +107,7 @@ private:
     OsgViewWidget* m_view = nullptr;
     QLabel* m_placeholder = nullptr;
     TimeSeriesPlot* m_speed = nullptr;
-    TimeSeriesPlot* m_cnn = nullptr;
+    CnnPanel* m_cnnPanel = nullptr;
     SteppingDiagramPlot* m_stepping = nullptr;
     QSlider* m_phi2 = nullptr;
     QSlider* m_phi3 = nullptr;
@@ -101,7 +116,6 @@ private:
     QDoubleSpinBox* m_period = nullptr;
     QCheckBox* m_follow = nullptr;
     QComboBox* m_learnMode = nullptr;
-    QComboBox* m_cnnLayer = nullptr;
     QComboBox* m_profile = nullptr;
     std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
     QSlider* m_target = nullptr;
@@ -118,6 +132,12 @@ private:
     QProcess* m_ffmpeg = nullptr;
     QElapsedTimer* m_clock = nullptr;
     std::vector<double> m_frameTimes, m_refreshDurations;
+    struct Docks {
+        QDockWidget *controls = nullptr, *stepping = nullptr, *speed = nullptr, *cnn = nullptr, *mapIn = nullptr,
+                    *mapOut = nullptr, *lattice = nullptr, *portrait = nullptr, *phases = nullptr;
+    } m_docks;
+    QMenu* m_viewMenu = nullptr;
+    bool m_layoutRestored = false, m_sized = false;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
     QTimer* m_timer = nullptr;

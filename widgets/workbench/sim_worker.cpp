@@ -1,5 +1,7 @@
 #include "workbench/sim_worker.h"
 
+#include <cmath>
+
 #include <chrono>
 
 #include "ode_runtime.h"
@@ -217,8 +219,11 @@ void SimWorker::run() {
                 smp.cellX1[c] = s.commandCells[c].x();
                 smp.cellX2[c] = s.commandCells[c].y();
             }
-            for (LegId leg : kAllLegs)
-                smp.legX1[legIndex(leg)] = m_sim->controller().coxaNeuronState(leg).x();
+            for (LegId leg : kAllLegs) {
+                const CpgController& c = m_sim->controller();
+                smp.legX1[legIndex(leg)] = c.coxaNeuronState(leg).x();
+                smp.doubleX1[legIndex(leg)] = c.hasDoubleCell(leg) ? c.doubleCellState(leg).x() : std::nan("");
+            }
             smp.x = s.body.xyz.x();
             smp.y = s.body.xyz.y();
             smp.phi2 = s.phi2;

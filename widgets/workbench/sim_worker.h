@@ -34,6 +34,7 @@ struct SimSample {
     std::array<double, kCommandCells> cellX1{};
     std::array<double, kCommandCells> cellX2{};
     std::array<double, kLegCount> legX1{};  ///< coxa motor neurons' x1
+    std::array<double, kLegCount> doubleX1{};  ///< double-frequency cells' x1 (NaN for hind legs)
     double x = 0, y = 0;                    ///< mm
     double phi2 = 0, phi3 = 0;
     double vRef = 0;                        ///< BL/s, the learning reference at this step
