@@ -38,6 +38,31 @@ double parsePositive(const std::string& option, const std::string& text, double 
     return v;
 }
 
+// "P2LO:P2HI,P3LO:P3HI" (degrees) or "off".
+PhaseBox parsePhaseBox(const std::string& option, const std::string& text) {
+    PhaseBox box;
+    if (text == "off")
+        return box;
+    const auto comma = text.find(',');
+    auto range = [&](const std::string& part, const char* name) {
+        const auto colon = part.find(':');
+        if (colon == std::string::npos)
+            throw UsageError("option " + option + ": " + name + " range '" + part + "' is not LO:HI");
+        return PhaseRange{parseNumber(option, part.substr(0, colon)), parseNumber(option, part.substr(colon + 1))};
+    };
+    if (comma == std::string::npos)
+        throw UsageError("option " + option + " needs PHI2LO:PHI2HI,PHI3LO:PHI3HI or off, got '" + text + "'");
+    box.enabled = true;
+    box.phi2 = range(text.substr(0, comma), "phi2");
+    box.phi3 = range(text.substr(comma + 1), "phi3");
+    try {
+        validatePhaseBox(box);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("option " + option + ": " + e.what());
+    }
+    return box;
+}
+
 std::uint64_t parseUnsigned(const std::string& option, const std::string& text) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
         throw UsageError("option " + option + " needs a non-negative integer, got '" + text + "'");
@@ -57,12 +82,14 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
             {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
-                       "--strict", "--explore"}},
+                       "--strict", "--explore", "--phase-box"}},
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
-            {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
+                            "--phase-box"}},
             {"scenario", {}},
             {"paper", {"--threads"}},
-            {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance"}},
+            {"track", {"--gait", "--profile", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
+                       "--phase-box"}},
         };
         for (auto& [name, opts] : r)
             opts.insert(common.begin(), common.end());
@@ -161,6 +188,10 @@ Options (the experiments that take them in brackets):
                        clipped to +-40)                               [learn]
   --strict             learn only from true improvements, DRF > max(b, 0), instead of
                        Eq. 5.12's DRF > b                             [learn]
+  --phase-box P2LO:P2HI,P3LO:P3HI | off
+                       confine the phases the map imposes to a box (degrees; HI may
+                       pass 360 to wrap), or leave them free (default: see README,
+                       "Speed learning")                  [learn, track, generalize]
   --no-avoidance       switch the wall-avoidance reflex off            [learn, track]
   --phase-sign lag|lead  read phases as lags behind L1 (default) or, as Eq. 5.6
                        literally does, as leads                       [cpg]
@@ -283,6 +314,8 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.exploreSigmaDeg = parsePositive(a, value(a), 180.0);
         } else if (a == "--strict") {
             inv.strictImprovement = true;
+        } else if (a == "--phase-box") {
+            inv.phaseBox = parsePhaseBox(a, value(a));
         } else if (a == "--no-avoidance") {
             inv.noAvoidance = true;
         } else if (a == "--quiet") {
@@ -408,6 +441,8 @@ LearnExperimentConfig learnConfig(const Invocation& inv) {
         c.mapFile = *inv.mapFile;
     c.avoidance.enabled = !inv.noAvoidance;
     c.map.strictImprovement = inv.strictImprovement;
+    if (inv.phaseBox)
+        c.phaseBox = *inv.phaseBox;
     if (inv.exploreSigmaDeg)
         c.map.lambdaSigmaDeg = *inv.exploreSigmaDeg;
     if (c.experiment == "learn") {

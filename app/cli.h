@@ -11,6 +11,7 @@
 
 #include "cnn/cell.h"
 #include "cpg/gait.h"
+#include "learning/phase_box.h"
 
 namespace hexafly {
 struct CpgExperimentConfig;
@@ -54,6 +55,7 @@ struct Invocation {
     bool noAvoidance = false;               ///< --no-avoidance
     bool strictImprovement = false;         ///< --strict
     std::optional<double> exploreSigmaDeg;  ///< --explore
+    std::optional<PhaseBox> phaseBox;       ///< --phase-box
     std::optional<double> stepDeg;          ///< --step (landscape)
     std::optional<int> threads;             ///< --threads (landscape)
     std::optional<std::string> scenarioFile;  ///< --headless FILE.json

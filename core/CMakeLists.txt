@@ -17,6 +17,7 @@ add_library(hexcore STATIC
   learning/motor_map.cpp
   learning/speed_learner.cpp
   learning/avoidance_reflex.cpp
+  learning/phase_box.cpp
 )
 target_include_directories(hexcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE hexafly_options)

@@ -153,7 +153,7 @@ void Simulation::buildRobot(double x, double y, double yawDeg) {
     m_robot->translate(Eigen::Vector3d(0, 0, m_config.dropHeight - m_robot->lowestPoint()));
 }
 
-void Simulation::rightRobot() {
+void Simulation::rightRobot(bool faceCentre) {
     const Pose body = m_robot->rootPose();
     const Eigen::Vector3d fwd = body.rot.col(0);
     // Keep the rebuilt robot clear of the walls: its legs span ~4 mm around the thorax.
@@ -163,7 +163,9 @@ void Simulation::rightRobot() {
         x = std::clamp(x, -limit, limit);
         y = std::clamp(y, -limit, limit);
     }
-    buildRobot(x, y, radToDeg(std::atan2(fwd.y(), fwd.x())));
+    const bool centred = std::hypot(x, y) < 1e-6;
+    const double heading = faceCentre && !centred ? std::atan2(-y, -x) : std::atan2(fwd.y(), fwd.x());
+    buildRobot(x, y, radToDeg(heading));
     updateSnapshot();
 }
 
@@ -266,11 +268,14 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
         const int leg = Hexapod::footLegOfGeom(a == floor ? b : a);
         if (leg >= 0)
             sim->m_footContact[leg] = true;
+    } else {
+        sim->m_obstacleContact = true;  // a wall or an obstacle (every pair is robot-environment)
     }
 }
 
 void Simulation::collide() {
     m_footContact.fill(false);
+    m_obstacleContact = false;
     m_contactCount = 0;
     dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
                    &Simulation::nearCallback);
@@ -354,6 +359,7 @@ void Simulation::updateSnapshot() {
     s.phi2 = m_controller.phases().phi2;
     s.phi3 = m_controller.phases().phi3;
     s.contactCount = m_contactCount;
+    s.obstacleContact = m_obstacleContact;
 }
 
 }  // namespace hexafly

@@ -59,7 +59,8 @@ public:
     /// Puts a fallen robot back on its feet where it lies (same x, y and heading, the current
     /// joint commands' posture, dropHeight above the floor, at rest). The experiment protocol's
     /// "hand of the experimenter"; counted by the caller. The step counter is unchanged.
-    void rightRobot();
+    /// faceCentre: turned to face the arena's centre instead (freeing a robot wedged at a wall).
+    void rightRobot(bool faceCentre = false);
     /// Bare ODE stepping (collision, world step, contact cleanup) with the motors as they are:
     /// no sensors, controller, servo update, health check or snapshot. For benchmarks only;
     /// it does not advance the step counter.
@@ -105,6 +106,7 @@ private:
     bool m_stopped = false;
     std::array<bool, kLegCount> m_footContact{};
     int m_contactCount = 0;
+    bool m_obstacleContact = false;
     double m_softErp = 0, m_softCfm = 0;
     SimSnapshot m_snapshot;
     StepProfile m_profile;

@@ -2,7 +2,11 @@
 // closer than the trigger distance, turn on the spot (the coxa gain of one side's legs is
 // flipped, so they protract in stance and the body yaws) towards the freer side, until the
 // ray has been clear for an extra cycle and at least the minimum turning time has passed.
-// While it acts, Motor Map learning is inhibited.
+// A turn that does not clear the way within stuckCycles (the robot is wedged, e.g. in a
+// corner) gives way to backing up for backUpCycles (both sides' coxae flipped: the robot
+// walks backwards), then a turn to the other side [PROPOSAL] (by default it turns the other way
+// at once: backing up into a corner can jam the legs). While it acts, Motor Map learning is
+// inhibited.
 #pragma once
 
 namespace hexafly {
@@ -11,6 +15,8 @@ struct AvoidanceParams {
     double triggerDistanceMm = 3.75;  ///< 1.5 BL [SPEC proposal]
     double minTurnCycles = 2.0;       ///< turn at least this long [SPEC proposal]
     double clearCycles = 1.0;         ///< ...and until the front ray is clear this long
+    double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [PROPOSAL]
+    double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [PROPOSAL]
     double stepPeriodS = 1.5;
     bool enabled = true;
 };
@@ -19,18 +25,25 @@ class AvoidanceReflex {
 public:
     explicit AvoidanceReflex(const AvoidanceParams& p) : m_p(p) {}
 
+    static constexpr int kBackUp = 2;
     /// Rays: left (+20 deg), front, right (-20 deg) distances in mm. Returns the turning side:
-    /// +1 turn left (flip the left legs), -1 turn right, 0 walk normally.
+    /// +1 turn left (flip the left legs), -1 turn right, kBackUp back up (flip all), 0 walk normally.
     int update(double tS, double leftMm, double frontMm, double rightMm);
 
     bool active() const { return m_side != 0; }
     int side() const { return m_side; }
     int events() const { return m_events; }
+    /// Times a blocked turn had to back up or turn the other way.
+    int escapes() const { return m_escapes; }
+    /// Ends the current manoeuvre (e.g. after the robot was moved): walk normally.
+    void cancel() { m_side = 0; }
 
 private:
     AvoidanceParams m_p;
     int m_side = 0;
     int m_events = 0;
+    int m_escapes = 0;
+    int m_nextSide = 0;       ///< the side to turn to after backing up
     double m_since = 0;
     double m_clearSince = -1;
 };

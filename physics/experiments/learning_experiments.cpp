@@ -16,6 +16,14 @@ SimulationConfig LearnExperimentConfig::learningSimulationConfig() {
     return c;
 }
 
+PhaseBox LearnExperimentConfig::defaultPhaseBox() {
+    PhaseBox b;
+    b.enabled = false;
+    b.phi2 = {225.0, 345.0};
+    b.phi3 = {135.0, 285.0};
+    return b;
+}
+
 
 LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress) {
     if (!std::isfinite(cfg.durationS) || cfg.durationS <= 0)
@@ -27,6 +35,7 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     MotorMap initial = cfg.mapFile ? MotorMap::load(*cfg.mapFile) : MotorMap(cfg.map, cfg.seed ^ 0x9e3779b97f4a7c15ull);
     initial.setFrozen(cfg.frozen);
     LearningSession session(sim, std::move(initial), cfg.profile, cfg.avoidance, cfg.rightingDelayS);
+    session.setPhaseBox(cfg.phaseBox);
     const MotorMap& map = session.map();
     const SpeedLearner& learner = session.learner();
 
@@ -114,6 +123,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     LearnResult res;
     res.iterations = int(its.size());
     res.avoidanceEvents = session.reflex().events();
+    res.reflexEscapes = session.reflex().escapes();
+    res.rescues = session.rescues();
     res.falls = session.falls();
     res.discardedWindows = learner.discardedWindows();
     const std::size_t n = its.size();
@@ -175,6 +186,8 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     j["mean_abs_error_last_20"] = res.meanAbsErrorLast20;
     j["within_band_0_05"] = std::fabs(res.finalSpeedBlS - cfg.profile.at(sim.time())) <= 0.05;
     j["avoidance_events"] = res.avoidanceEvents;
+    j["reflex_escapes"] = res.reflexEscapes;
+    j["rescues"] = res.rescues;
     j["discarded_windows"] = res.discardedWindows;
     j["falls"] = session.falls();
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};

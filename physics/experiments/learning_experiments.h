@@ -10,6 +10,7 @@
 #include "experiments/walking_experiments.h"
 #include "learning/avoidance_reflex.h"
 #include "learning/motor_map.h"
+#include "learning/phase_box.h"
 #include "learning/speed_learner.h"
 
 namespace hexafly {
@@ -22,6 +23,7 @@ struct LearnExperimentConfig {
     bool frozen = false;                ///< test phase: act with w_out, no exploration, no learning
     ReferenceProfile profile = ReferenceProfile::constant(0.57);
     AvoidanceParams avoidance;
+    PhaseBox phaseBox = defaultPhaseBox();  ///< where the map may take the phases
     SpeedProtocol protocol;             ///< step period and body length are taken from the simulation
     std::optional<Gait> gait = Gait::G1;
     double durationS = 1500.0;
@@ -32,6 +34,8 @@ struct LearnExperimentConfig {
 
     /// The paper's 60 mm walled arena, robot at its centre.
     static SimulationConfig learningSimulationConfig();
+    /// The default confinement of the learned phases (see docs/ARCHITECTURE.md, "Speed learning").
+    static PhaseBox defaultPhaseBox();
 };
 
 struct SegmentResult {
@@ -59,6 +63,8 @@ struct LearnResult {
     double finalSpeedBlS = 0;           ///< mean of the last 5 measured iterations
     double meanAbsErrorLast20 = 0;      ///< BL/s, over the last 20 measured iterations
     int avoidanceEvents = 0;
+    int reflexEscapes = 0;              ///< blocked turns that turned the other way
+    int rescues = 0;                    ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
     int falls = 0;                      ///< times the robot was put back on its feet
     std::vector<SegmentResult> segments;

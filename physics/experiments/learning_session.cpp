@@ -37,6 +37,11 @@ void LearningSession::setMap(MotorMap map) {
     rebuildLearner();
 }
 
+void LearningSession::setPhaseBox(const PhaseBox& box) {
+    validatePhaseBox(box);
+    m_box = box;
+}
+
 bool LearningSession::afterStep() {
     // A robot on its back for a while is put back on its feet where it lies; the learner
     // still sees the time lost (no inhibition), so a gait that falls is punished.
@@ -54,10 +59,20 @@ bool LearningSession::afterStep() {
     const SimSnapshot& s = m_sim.snapshot();
     // Rays are ordered as SensorConfig::rayAnglesDeg: -20 (right), 0 (front), +20 (left).
     const auto& r = s.rayDistance;
-    const int side = r.size() >= 3 ? m_reflex.update(s.time, r[2], r[1], r[0]) : 0;
+    int side = r.size() >= 3 ? m_reflex.update(s.time, r[2], r[1], r[0]) : 0;
+    if (m_side == 0 && side != 0)
+        m_escapesAtTurnStart = m_reflex.escapes();
+    if (side != 0 && m_reflex.escapes() - m_escapesAtTurnStart >= 2) {
+        // Turning either way is blocked: the robot is wedged. Lift it, face it to the centre.
+        m_sim.rightRobot(true);
+        m_reflex.cancel();
+        ++m_rescues;
+        side = 0;
+    }
     if (side != m_side) {
         for (LegId leg : kAllLegs) {
-            const bool flip = (side > 0 && isLeftLeg(leg)) || (side < 0 && !isLeftLeg(leg));
+            const bool flip = side == AvoidanceReflex::kBackUp || (side == 1 && isLeftLeg(leg)) ||
+                              (side == -1 && !isLeftLeg(leg));
             m_sim.controller().setCoxaGainSign(leg, flip ? -1.0 : 1.0);
         }
         m_side = side;
@@ -65,8 +80,15 @@ bool LearningSession::afterStep() {
     if (m_mode == Mode::Off)
         return false;
     const std::size_t before = m_learner->iterations().size();
-    if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active()))
-        m_sim.controller().addPhaseIncrement(*inc);
+    if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active())) {
+        CpgController& c = m_sim.controller();
+        c.addPhaseIncrement(*inc);
+        if (m_box.enabled) {
+            const PhasePair p = c.phases(), q = m_box.confine(p);
+            if (q.phi2 != p.phi2 || q.phi3 != p.phi3)
+                c.setPhases(q);
+        }
+    }
     return m_learner->iterations().size() != before;
 }
 

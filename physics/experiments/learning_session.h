@@ -7,6 +7,7 @@
 
 #include "learning/avoidance_reflex.h"
 #include "learning/motor_map.h"
+#include "learning/phase_box.h"
 #include "learning/speed_learner.h"
 #include "simulation.h"
 
@@ -29,12 +30,18 @@ public:
     void setReference(const ReferenceProfile& p);
     /// Replaces the map (e.g. loaded from a file); keeps the mode.
     void setMap(MotorMap map);
+    /// Confines the phases the map imposes (disabled box: unconfined). Throws std::invalid_argument.
+    void setPhaseBox(const PhaseBox& box);
+    const PhaseBox& phaseBox() const { return m_box; }
 
     const MotorMap& map() const { return *m_map; }
     const SpeedLearner& learner() const { return *m_learner; }
     const AvoidanceReflex& reflex() const { return m_reflex; }
     int turningSide() const { return m_side; }
     int falls() const { return m_falls; }
+    /// Times a robot wedged at a wall (two blocked turns in one manoeuvre) was lifted, turned to
+    /// face the arena's centre and put down where it was (like righting a fallen robot).
+    int rescues() const { return m_rescues; }
     const ReferenceProfile& reference() const { return m_profile; }
 
 private:
@@ -48,8 +55,11 @@ private:
     SpeedProtocol m_protocol;
     Mode m_mode = Mode::On;
     double m_rightingDelayS;
+    PhaseBox m_box;
     int m_side = 0;
     int m_falls = 0;
+    int m_rescues = 0;
+    int m_escapesAtTurnStart = 0;
     double m_fallenSince = -1;
 };
 

@@ -31,3 +31,25 @@ TEST(AvoidanceReflex, ObstacleAgainRestartsTheClearTime) {
     AvoidanceReflex none(off);
     EXPECT_EQ(none.update(0, 0, 0, 0), 0);
 }
+
+TEST(AvoidanceReflex, AWedgedTurnBacksUpThenTurnsTheOtherWay) {
+    AvoidanceReflex r(AvoidanceParams{});  // stuck after 6 cycles (9 s), back up 2 cycles (3 s)
+    EXPECT_EQ(r.update(0.0, 3, 2, 1), +1);
+    for (double t = 0.5; t < 9.0; t += 0.5)
+        ASSERT_EQ(r.update(t, 3, 2, 1), +1) << "still blocked at " << t << " s, still turning";
+    EXPECT_EQ(r.update(9.0, 3, 2, 1), AvoidanceReflex::kBackUp) << "blocked for 6 cycles: back up";
+    EXPECT_EQ(r.escapes(), 1);
+    EXPECT_EQ(r.update(11.9, 3, 2, 1), AvoidanceReflex::kBackUp);
+    EXPECT_EQ(r.update(12.0, 3, 2, 1), -1) << "after 2 cycles backing: the other side";
+    EXPECT_EQ(r.events(), 1) << "one obstacle encounter";
+    EXPECT_EQ(r.update(13.0, 9, 9, 9), -1);
+    EXPECT_EQ(r.update(15.0, 9, 9, 9), 0) << "turned 2 cycles, clear 1 cycle: walk on";
+}
+
+TEST(AvoidanceReflex, ATurnThatClearsInTimeNeverBacksUp) {
+    AvoidanceReflex r(AvoidanceParams{});
+    r.update(0.0, 3, 2, 1);
+    EXPECT_EQ(r.update(8.0, 9, 9, 9), +1);
+    EXPECT_EQ(r.update(9.5, 9, 9, 9), 0);
+    EXPECT_EQ(r.escapes(), 0);
+}

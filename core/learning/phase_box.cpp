@@ -1,0 +1,49 @@
+#include "learning/phase_box.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hexafly {
+
+namespace {
+double wrap360(double a) {
+    double r = std::fmod(a, 360.0);
+    if (r < 0)
+        r += 360.0;
+    return r >= 360.0 ? 0.0 : r;
+}
+
+void checkRange(const PhaseRange& r, const char* name) {
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo < 0 || r.lo >= 360 || r.hi <= r.lo || r.hi >= r.lo + 360)
+        throw std::invalid_argument(std::string("phase box: ") + name + " range [" + std::to_string(r.lo) + ", " +
+                                    std::to_string(r.hi) + "] must have 0 <= lo < 360 and lo < hi < lo + 360");
+}
+}  // namespace
+
+bool PhaseRange::contains(double phi) const { return wrap360(phi - lo) <= hi - lo + 1e-9; }
+
+double PhaseRange::confine(double phi) const {
+    const double d = wrap360(phi - lo);  // how far past lo, going up
+    const double width = hi - lo;
+    if (d <= width)
+        return wrap360(phi);
+    return (d - width <= 360.0 - d) ? wrap360(hi) : wrap360(lo);  // the nearer edge
+}
+
+PhasePair PhaseBox::confine(const PhasePair& p) const {
+    if (!enabled)
+        return p;
+    return {phi2.confine(p.phi2), phi3.confine(p.phi3)};
+}
+
+bool PhaseBox::contains(const PhasePair& p) const { return !enabled || (phi2.contains(p.phi2) && phi3.contains(p.phi3)); }
+
+void validatePhaseBox(const PhaseBox& box) {
+    if (!box.enabled)
+        return;
+    checkRange(box.phi2, "phi2");
+    checkRange(box.phi3, "phi3");
+}
+
+}  // namespace hexafly
