@@ -31,6 +31,23 @@ double PhaseRange::confine(double phi) const {
     return (d - width <= 360.0 - d) ? wrap360(hi) : wrap360(lo);  // the nearer edge
 }
 
+double PhaseRange::reflect(double phi) const {
+    const double d = wrap360(phi - lo);
+    const double width = hi - lo;
+    if (d <= width)
+        return wrap360(phi);
+    const double pastHi = d - width, pastLo = 360.0 - d;
+    if (pastHi <= pastLo)
+        return wrap360(hi - std::min(pastHi, width));
+    return wrap360(lo + std::min(pastLo, width));
+}
+
+PhasePair PhaseBox::reflect(const PhasePair& p) const {
+    if (!enabled)
+        return p;
+    return {phi2.reflect(p.phi2), phi3.reflect(p.phi3)};
+}
+
 PhasePair PhaseBox::confine(const PhasePair& p) const {
     if (!enabled)
         return p;

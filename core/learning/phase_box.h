@@ -1,6 +1,7 @@
 // An optional confinement of the Motor Map's phases (φ2, φ3) to a box of the torus
 // [PROPOSAL; SPEC §5.5 confines the synthetic landscape's phases the same way]. The map still
-// acts by increments; a phase pushed past an edge stops at it. Each range is [lo, hi] in degrees
+// acts by increments; a phase pushed past an edge is reflected back inside (or, with
+// confine(), stops at the edge). Each range is [lo, hi] in degrees
 // with 0 <= lo < 360 and lo < hi < lo + 360 (hi may pass 360 to wrap through 0).
 #pragma once
 
@@ -13,12 +14,16 @@ struct PhaseRange {
     bool contains(double phiDeg) const;
     /// phi if inside, else the nearer edge (wrapped to [0, 360)).
     double confine(double phiDeg) const;
+    /// phi if inside, else mirrored back inside at the nearer edge (an overshoot o past an edge
+    /// lands o inside it; at most the range's width).
+    double reflect(double phiDeg) const;
 };
 
 struct PhaseBox {
     bool enabled = false;
     PhaseRange phi2, phi3;
     PhasePair confine(const PhasePair& p) const;
+    PhasePair reflect(const PhasePair& p) const;
     bool contains(const PhasePair& p) const;
 };
 

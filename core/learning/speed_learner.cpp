@@ -92,4 +92,12 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
     return inc;
 }
 
+void SpeedLearner::setAppliedIncrement(const PhaseIncrement& applied) {
+    if (!m_havePending)
+        throw std::logic_error("speed learner: no pending action to replace");
+    m_pending.increment(0) = applied.dphi2;
+    if (m_pending.increment.size() > 1)
+        m_pending.increment(1) = applied.dphi3;
+}
+
 }  // namespace hexafly

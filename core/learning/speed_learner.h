@@ -51,6 +51,10 @@ public:
     /// learning step (or, with frozen weights, a control step) starts a new window.
     std::optional<PhaseIncrement> update(double tS, const Eigen::Vector2d& positionMm, bool inhibited);
 
+    /// The increment the plant actually applied in place of the one update() returned (e.g.
+    /// after a phase box reflected it): the map learns, and the log records, the applied one.
+    void setAppliedIncrement(const PhaseIncrement& applied);
+
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
     const MotorMap& map() const { return *m_map; }

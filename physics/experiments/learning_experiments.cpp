@@ -17,8 +17,11 @@ SimulationConfig LearnExperimentConfig::learningSimulationConfig() {
 }
 
 PhaseBox LearnExperimentConfig::defaultPhaseBox() {
+    // Around G1, where the measured landscape (landscape.csv, 15-degree grid) falls monotonically
+    // from ~0.85 to ~0.4 BL/s with phi3 and holds no fall point; G2's neighbourhood, where the
+    // robot falls, lies outside. Measured in README "Speed learning".
     PhaseBox b;
-    b.enabled = false;
+    b.enabled = true;
     b.phi2 = {225.0, 345.0};
     b.phi3 = {135.0, 285.0};
     return b;

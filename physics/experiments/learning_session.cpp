@@ -1,5 +1,7 @@
 #include "experiments/learning_session.h"
 
+#include <cmath>
+
 namespace hexafly {
 
 namespace {
@@ -82,11 +84,16 @@ bool LearningSession::afterStep() {
     const std::size_t before = m_learner->iterations().size();
     if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active())) {
         CpgController& c = m_sim.controller();
+        const PhasePair from = c.phases();
         c.addPhaseIncrement(*inc);
         if (m_box.enabled) {
-            const PhasePair p = c.phases(), q = m_box.confine(p);
-            if (q.phi2 != p.phi2 || q.phi3 != p.phi3)
+            const PhasePair p = c.phases(), q = m_box.reflect(p);
+            if (q.phi2 != p.phi2 || q.phi3 != p.phi3) {
                 c.setPhases(q);
+                // The map learns the increment that was applied, not the one that left the box.
+                auto signedDiff = [](double a, double b) { return std::remainder(a - b, 360.0); };
+                m_learner->setAppliedIncrement({signedDiff(q.phi2, from.phi2), signedDiff(q.phi3, from.phi3)});
+            }
         }
     }
     return m_learner->iterations().size() != before;

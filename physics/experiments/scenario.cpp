@@ -183,7 +183,7 @@ Scenario loadScenario(const std::string& file) {
         }
         if (j.contains("learning")) {
             const json& l = j["learning"];
-            r.onlyKeys(l, "learning", {"mode", "map", "strict", "avoidance"});
+            r.onlyKeys(l, "learning", {"mode", "map", "strict", "avoidance", "phase_box"});
             if (l.contains("mode")) {
                 const std::string m = r.text(l, "mode", "learning");
                 if (m != "on" && m != "frozen")
@@ -196,6 +196,31 @@ Scenario loadScenario(const std::string& file) {
                 s.strict = r.flag(l, "strict", "learning");
             if (l.contains("avoidance"))
                 s.avoidance = r.flag(l, "avoidance", "learning");
+            if (l.contains("phase_box")) {
+                const json& b = l["phase_box"];
+                if (b.is_boolean() && !b.get<bool>()) {
+                    s.phaseBox.enabled = false;
+                } else if (b.is_object()) {
+                    r.onlyKeys(b, "learning.phase_box", {"phi2", "phi3"});
+                    auto range = [&](const char* key) {
+                        const std::string f = std::string("learning.phase_box.") + key;
+                        if (!b.contains(key) || !b[key].is_array() || b[key].size() != 2 || !b[key][0].is_number() ||
+                            !b[key][1].is_number())
+                            r.fail(f, "must be [lo, hi] in degrees");
+                        return PhaseRange{b[key][0].get<double>(), b[key][1].get<double>()};
+                    };
+                    s.phaseBox.enabled = true;
+                    s.phaseBox.phi2 = range("phi2");
+                    s.phaseBox.phi3 = range("phi3");
+                    try {
+                        validatePhaseBox(s.phaseBox);
+                    } catch (const std::invalid_argument& e) {
+                        r.fail("learning.phase_box", e.what());
+                    }
+                } else {
+                    r.fail("learning.phase_box", "must be false or {\"phi2\": [lo, hi], \"phi3\": [lo, hi]}");
+                }
+            }
         }
         if (s.experiment == "track" || s.experiment == "generalize")
             s.frozen = true;
@@ -228,6 +253,7 @@ LearnExperimentConfig learnConfigOf(const Scenario& s) {
     c.mapFile = s.mapFile;
     c.map.strictImprovement = s.strict;
     c.avoidance.enabled = s.avoidance;
+    c.phaseBox = s.phaseBox;
     return c;
 }
 

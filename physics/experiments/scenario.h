@@ -31,6 +31,7 @@ struct Scenario {
     std::optional<std::string> mapFile;
     bool strict = false;
     bool avoidance = true;
+    PhaseBox phaseBox = LearnExperimentConfig::defaultPhaseBox();  ///< learning.phase_box
 };
 
 /// Reads and checks a scenario. Relative paths (robot, map) are resolved against the

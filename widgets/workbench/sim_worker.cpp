@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "experiments/learning_experiments.h"
 #include "ode_runtime.h"
 
 namespace hexafly {
@@ -117,6 +118,7 @@ void SimWorker::rebuild() {
         m_session = std::make_unique<LearningSession>(*m_sim, MotorMap(MotorMapParams{}, seed ^ 0x9e3779b97f4a7c15ull),
                                                       ReferenceProfile::constant(0.57), AvoidanceParams{});
         m_session->setMode(LearningSession::Mode::Off);
+        m_session->setPhaseBox(LearnExperimentConfig::defaultPhaseBox());
     } catch (const std::exception& e) {
         m_session.reset();
         m_sim.reset();

@@ -32,8 +32,24 @@ TEST(AvoidanceReflex, ObstacleAgainRestartsTheClearTime) {
     EXPECT_EQ(none.update(0, 0, 0, 0), 0);
 }
 
-TEST(AvoidanceReflex, AWedgedTurnBacksUpThenTurnsTheOtherWay) {
-    AvoidanceReflex r(AvoidanceParams{});  // stuck after 6 cycles (9 s), back up 2 cycles (3 s)
+TEST(AvoidanceReflex, AWedgedTurnTurnsTheOtherWay) {
+    AvoidanceReflex r(AvoidanceParams{});  // stuck after 6 cycles (9 s); by default no backing up
+    EXPECT_EQ(r.update(0.0, 3, 2, 1), +1);
+    EXPECT_EQ(r.update(8.9, 3, 2, 1), +1);
+    EXPECT_EQ(r.update(9.0, 3, 2, 1), -1) << "blocked for 6 cycles: the other way";
+    EXPECT_EQ(r.escapes(), 1);
+    EXPECT_EQ(r.update(17.9, 3, 2, 1), -1);
+    EXPECT_EQ(r.update(18.0, 3, 2, 1), +1) << "blocked 6 cycles again";
+    EXPECT_EQ(r.escapes(), 2);
+    EXPECT_EQ(r.events(), 1);
+    r.cancel();
+    EXPECT_EQ(r.update(18.1, 9, 9, 9), 0) << "cancelled: walks on";
+}
+
+TEST(AvoidanceReflex, AWedgedTurnCanBackUpFirst) {
+    AvoidanceParams p;
+    p.backUpCycles = 2.0;  // back up 2 cycles (3 s), then turn the other way
+    AvoidanceReflex r(p);
     EXPECT_EQ(r.update(0.0, 3, 2, 1), +1);
     for (double t = 0.5; t < 9.0; t += 0.5)
         ASSERT_EQ(r.update(t, 3, 2, 1), +1) << "still blocked at " << t << " s, still turning";

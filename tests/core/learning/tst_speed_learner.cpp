@@ -108,3 +108,46 @@ TEST(SpeedLearner, ReferenceProfileSegments) {
     EXPECT_THROW(SpeedLearner(&map, SpeedProtocol{}, ReferenceProfile{{0, 1}, {0.5}}), std::invalid_argument);
     EXPECT_THROW(SpeedLearner(nullptr, SpeedProtocol{}, p), std::invalid_argument);
 }
+
+TEST(SpeedLearner, TheMapLearnsTheIncrementThePlantApplied) {
+    // Every output weight starts at +30 deg on phi2; the plant can only apply +5 deg (as a phase
+    // box reflecting the rest would). An improving trial moves w_out towards +5, not +30.
+    MotorMapParams p;
+    p.lambdaSigmaDeg = 0;  // no exploration: the proposal is w_out exactly
+    MotorMap map(p, 4);
+    for (int i = 0; i < 9; ++i) {
+        MotorMap::Vec in = MotorMap::Vec::Constant(1, -0.4 + 0.1 * i), out(2);
+        out << 30.0, 0.0;
+        map.setWeights(i, in, out);
+    }
+    SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.9));  // toy speed < 0.8: raise phi2
+    ToyPlant plant;
+    plant.phases.phi2 = 100;
+    int q = -1;
+    MotorMap::Vec before;
+    for (int i = 1; i <= 1000 && l.iterations().size() < 2; ++i) {
+        plant.step(0.01);
+        if (const auto inc = l.update(i * 0.01, {plant.x, 0}, false)) {
+            if (q < 0) {
+                EXPECT_DOUBLE_EQ(inc->dphi2, 30.0) << "the first proposal is w_out";
+            }
+            const PhaseIncrement applied{5.0, 0.0};
+            l.setAppliedIncrement(applied);
+            plant.phases = applyIncrement(plant.phases, applied);
+            if (q < 0) {  // the first action: proposed by the winner for the first window's error
+                q = map.winner(MotorMap::Vec::Constant(1, l.iterations().back().error));
+                before = map.wOut(q);
+            }
+        }
+    }
+    ASSERT_EQ(l.iterations().size(), 2u);
+    const LearnIteration& it = l.iterations()[1];
+    EXPECT_DOUBLE_EQ(it.dphi2, 5.0) << "the log records the applied increment";
+    ASSERT_TRUE(it.improved) << "faster towards 0.9: an improvement";
+    const double eta = map.eta(0);
+    EXPECT_NEAR(map.wOut(q)(0), before(0) + eta * (5.0 - before(0)), 1e-9);
+    EXPECT_LT(map.wOut(q)(0), 30.0);
+    MotorMap fresh(p, 5);
+    SpeedLearner idle(&fresh, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+    EXPECT_THROW(idle.setAppliedIncrement({1, 1}), std::logic_error) << "nothing proposed yet";
+}
