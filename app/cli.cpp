@@ -82,7 +82,7 @@ const std::map<std::string, std::set<std::string>>& experimentOptions() {
             {"gaits", {"--cycles", "--dt", "--robot", "--arena"}},
             {"walk", {"--gait", "--phases", "--duration", "--dt", "--robot", "--arena"}},
             {"learn", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
-                       "--strict", "--explore", "--phase-box"}},
+                       "--gate", "--explore", "--phase-box"}},
             {"landscape", {"--step", "--threads", "--dt", "--robot"}},
             {"generalize", {"--gait", "--target", "--duration", "--dt", "--robot", "--arena", "--map", "--no-avoidance",
                             "--phase-box"}},
@@ -121,8 +121,8 @@ std::string helpText() {
     return R"(hexafly - a workbench for CNN-CPG hexapod locomotion
 
 Usage:
-  hexafly                          open the workbench (until the GUI lands: runs the
-                                   headless reproduction and says so)
+  hexafly                          open the workbench (without a display: says so and
+                                   runs the headless reproduction, --headless paper)
   hexafly --headless EXPERIMENT [options]
   hexafly --help | --version
 
@@ -186,8 +186,9 @@ Options (the experiments that take them in brackets):
   --threads N          worker threads, 1-64 (default: the machine's cores) [landscape, paper]
   --explore SIGMA      standard deviation of the exploration noise lambda, deg (default 20,
                        clipped to +-40)                               [learn]
-  --strict             learn only from true improvements, DRF > max(b, 0), instead of
-                       Eq. 5.12's DRF > b                             [learn]
+  --gate strict|paper  when the map learns from a trial: strict (default) only from
+                       true improvements, DRF > max(b, 0); paper: Eq. 5.12 as printed,
+                       DRF > b (b turns negative, so worse trials are learned) [learn]
   --phase-box P2LO:P2HI,P3LO:P3HI | off
                        confine the phases the map imposes to a box (degrees; HI may
                        pass 360 to wrap), or leave them free (default: see README,
@@ -312,8 +313,11 @@ Invocation parse(const std::vector<std::string>& args) {
             inv.mapFile = value(a);
         } else if (a == "--explore") {
             inv.exploreSigmaDeg = parsePositive(a, value(a), 180.0);
-        } else if (a == "--strict") {
-            inv.strictImprovement = true;
+        } else if (a == "--gate") {
+            const std::string g = value(a);
+            if (g != "strict" && g != "paper")
+                throw UsageError("option --gate must be strict or paper, got '" + g + "'");
+            inv.strictImprovement = g == "strict";
         } else if (a == "--phase-box") {
             inv.phaseBox = parsePhaseBox(a, value(a));
         } else if (a == "--no-avoidance") {

@@ -11,6 +11,7 @@
 
 #include "cnn/cell.h"
 #include "cpg/gait.h"
+#include "learning/motor_map.h"
 #include "learning/phase_box.h"
 
 namespace hexafly {
@@ -53,7 +54,7 @@ struct Invocation {
     std::optional<std::vector<double>> profileBlS;  ///< --profile V1,V2,...
     std::optional<std::string> mapFile;     ///< --map
     bool noAvoidance = false;               ///< --no-avoidance
-    bool strictImprovement = false;         ///< --strict
+    bool strictImprovement = MotorMapParams{}.strictImprovement;  ///< --gate strict|paper
     std::optional<double> exploreSigmaDeg;  ///< --explore
     std::optional<PhaseBox> phaseBox;       ///< --phase-box
     std::optional<double> stepDeg;          ///< --step (landscape)

@@ -31,9 +31,10 @@ struct MotorMapParams {
     double wInInitRange = 0.4;        ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
     double wOutInitRangeDeg = 10.0;   ///< w_out ~ U(-r, r) deg [SPEC proposal]
     bool perNeuronTime = false;       ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
-    /// Learn only from true improvements: DRF > max(b_q, 0). Eq. 5.12 as printed uses DRF > b_q,
-    /// and b_q turns negative near the target, so slightly worse actions get learned (SPEC §5.5).
-    bool strictImprovement = false;
+    /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
+    /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
+    /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).
+    bool strictImprovement = true;
 };
 
 /// Throws std::invalid_argument naming the parameter.

@@ -127,6 +127,7 @@ LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out,
     res.iterations = int(its.size());
     res.avoidanceEvents = session.reflex().events();
     res.reflexEscapes = session.reflex().escapes();
+    res.wallTimeS = wall;
     res.rescues = session.rescues();
     res.falls = session.falls();
     res.discardedWindows = learner.discardedWindows();

@@ -63,6 +63,7 @@ struct LearnResult {
     double finalSpeedBlS = 0;           ///< mean of the last 5 measured iterations
     double meanAbsErrorLast20 = 0;      ///< BL/s, over the last 20 measured iterations
     int avoidanceEvents = 0;
+    double wallTimeS = 0;               ///< wall time of the stepping loop
     int reflexEscapes = 0;              ///< blocked turns that turned the other way
     int rescues = 0;                    ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;

@@ -29,7 +29,7 @@ struct Scenario {
     ReferenceProfile profile = ReferenceProfile::constant(0.57);
     bool frozen = false;
     std::optional<std::string> mapFile;
-    bool strict = false;
+    bool strict = MotorMapParams{}.strictImprovement;  ///< learning.strict
     bool avoidance = true;
     PhaseBox phaseBox = LearnExperimentConfig::defaultPhaseBox();  ///< learning.phase_box
 };

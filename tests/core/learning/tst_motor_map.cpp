@@ -188,3 +188,25 @@ TEST(MotorMap, CorruptOrIncompatibleFilesAreNamed) {
     EXPECT_THROW(MotorMap::load("/nonexistent/map.json"), std::runtime_error);
     EXPECT_THROW(m.save("/proc/hexafly/map.json"), std::runtime_error);
 }
+
+TEST(MotorMap, TheStrictGateRefusesWorseTrialsThatThePaperGateLearns) {
+    // b_q < 0 (the winner's recent trials made things worse): a trial with DRF = -0.001 passes
+    // Eq. 5.12's DRF > b_q but not the default DRF > max(b_q, 0).
+    for (const bool strict : {true, false}) {
+        MotorMapParams p;
+        p.strictImprovement = strict;
+        p.lambdaSigmaDeg = 0;
+        MotorMap map(p, 7);
+        for (int i = 0; i < map.neurons(); ++i)
+            map.setExpectation(i, -0.01);
+        const MotorMap::Vec in = MotorMap::Vec::Constant(1, 0.05);
+        MotorMap::Action a = map.propose(in);
+        a.increment(0) += 10.0;  // a different action than w_out, so learning would move it
+        const MotorMap::Vec before = map.wOut(a.winner);
+        const bool moved = map.learn(a, in, -0.001);
+        EXPECT_EQ(moved, !strict) << (strict ? "strict" : "paper");
+        EXPECT_EQ(map.wOut(a.winner) == before, strict);
+        EXPECT_NEAR(map.b(a.winner), -0.01 + p.rho * (-0.001 + 0.01), 1e-15) << "b is updated either way";
+    }
+    EXPECT_TRUE(MotorMapParams{}.strictImprovement) << "the strict gate is the default";
+}
