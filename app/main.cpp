@@ -141,6 +141,8 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
         plot.setGrid(r.n, cfg.stepDeg, v);
         for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
             plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
+        if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
+            plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
         const auto png = out.file("landscape.png");
         exportPlot(&plot, QString::fromStdString(png.string()), QSizeF(160, 130));
         std::printf("hexafly: landscape done: %d points in %.1f s on %d threads\n", int(r.points.size()), r.wallS,

@@ -137,6 +137,8 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     plot.setTrajectory(p2, p3);
     for (Gait gg : {Gait::G1, Gait::G2, Gait::G3})
         plot.addMarker(gaitPhases(gg).phi2, gaitPhases(gg).phi3, gaitName(gg));
+    if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
+        plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
     exportPlot(&plot, QString::fromStdString((sOut.path() / "landscape.png").string()), QSizeF(160, 130));
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
          << fmt(lo) << "&ndash;" << fmt(hi) << " BL/s over the 15&deg; grid (" << s.points.size()

@@ -6,6 +6,8 @@
 #include <qwt_color_map.h>
 #include <qwt_matrix_raster_data.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_shapeitem.h>
+#include <QPainterPath>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_spectrogram.h>
 #include <qwt_scale_widget.h>
@@ -77,6 +79,24 @@ void LandscapePlot::addMarker(double phi2, double phi3, const QString& label) {
     t.setFont(f);
     m->setLabel(t);
     m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    m->attach(this);
+}
+
+void LandscapePlot::addBox(double phi2Lo, double phi2Hi, double phi3Lo, double phi3Hi, const QString& label) {
+    auto* box = new QwtPlotShapeItem(label);
+    QPainterPath path;
+    path.addRect(QRectF(QPointF(phi2Lo, phi3Lo), QPointF(phi2Hi, phi3Hi)));
+    box->setShape(path);
+    box->setPen(QPen(Qt::white, 2, Qt::DashLine));
+    box->setBrush(Qt::NoBrush);
+    box->setItemAttribute(QwtPlotItem::AutoScale, false);
+    box->attach(this);
+    auto* m = new QwtPlotMarker(label);
+    m->setValue(phi2Lo, phi3Hi);
+    QwtText t(label);
+    t.setColor(Qt::white);
+    m->setLabel(t);
+    m->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
     m->attach(this);
 }
 

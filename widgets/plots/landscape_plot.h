@@ -15,6 +15,9 @@ public:
     void setGrid(int n, double stepDeg, const QVector<double>& values);
     void addMarker(double phi2, double phi3, const QString& label);
     void setTrajectory(const QVector<double>& phi2, const QVector<double>& phi3);
+    /// Outlines the rectangle [phi2Lo, phi2Hi] x [phi3Lo, phi3Hi] (degrees, inside 0..360), e.g.
+    /// the Motor Map's phase box.
+    void addBox(double phi2Lo, double phi2Hi, double phi3Lo, double phi3Hi, const QString& label);
 };
 
 }  // namespace hexafly
