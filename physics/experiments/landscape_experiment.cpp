@@ -74,7 +74,7 @@ LandscapeResult runLandscapeExperiment(const LandscapeConfig& cfg, OutputDir& ou
     int fell = 0;
     for (const LandscapePoint& p : r.points) {
         csv.stream() << p.phi2 << ',' << p.phi3 << ',' << p.speedBlS << ',' << (p.upright ? 1 : 0) << '\n';
-        if (std::isfinite(p.speedBlS)) {
+        if (p.upright && std::isfinite(p.speedBlS)) {  // a fallen point's speed is not its gait's
             best = std::max(best, p.speedBlS);
             worst = std::min(worst, p.speedBlS);
         }
