@@ -98,9 +98,13 @@ void TimeSeriesPlot::addBand(double y0, double y1, const QColor& color) {
 }
 
 void TimeSeriesPlot::resizeEvent(QResizeEvent* e) {
-    setAxisMaxMajor(QwtPlot::xBottom, std::clamp(canvas()->width() / 70, 2, 8));  // labels ~5 digits wide
-    setAxisMaxMajor(QwtPlot::yLeft, std::clamp(canvas()->height() / 30, 2, 8));
-    QwtPlot::resizeEvent(e);
+    QwtPlot::resizeEvent(e);  // lays out the canvas for the new size first
+    const int x = std::clamp(canvas()->width() / 70, 2, 8), y = std::clamp(canvas()->height() / 28, 3, 8);
+    if (x != axisMaxMajor(QwtPlot::xBottom) || y != axisMaxMajor(QwtPlot::yLeft)) {
+        setAxisMaxMajor(QwtPlot::xBottom, x);  // labels ~5 digits wide
+        setAxisMaxMajor(QwtPlot::yLeft, y);
+        replot();
+    }
 }
 
 void TimeSeriesPlot::setLegendVisible(bool on) {

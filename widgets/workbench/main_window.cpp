@@ -23,6 +23,7 @@
 #include <QStandardPaths>
 #include <QSaveFile>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTextStream>
 #include <QSignalBlocker>
@@ -112,12 +113,15 @@ void MainWindow::showEvent(QShowEvent* e) {
 }
 
 void MainWindow::sizeDocks(bool tiled) {
-    resizeDocks({m_docks.controls}, {280}, Qt::Horizontal);
+    // The controls at their natural width (no horizontal scrolling) unless every plot is tiled.
+    auto* scroll = static_cast<QScrollArea*>(m_docks.controls->widget());
+    const int natural = scroll->widget()->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4;
+    resizeDocks({m_docks.controls}, {tiled ? std::min(natural, 300) : natural}, Qt::Horizontal);
     resizeDocks({m_docks.stepping}, {tiled ? 220 : 200}, Qt::Vertical);
     if (!tiled) {
         resizeDocks({m_docks.speed, m_docks.cnn}, {200, 320}, Qt::Vertical);
     } else {
-        resizeDocks({m_docks.controls, m_docks.cnn, m_docks.mapIn}, {300, 320, 300}, Qt::Horizontal);
+        resizeDocks({m_docks.cnn, m_docks.mapIn}, {320, 300}, Qt::Horizontal);
         resizeDocks({m_docks.stepping, m_docks.speed}, {760, 500}, Qt::Horizontal);
     }
 }
