@@ -35,6 +35,7 @@ hexafly_gtest(tst_physics
   physics/tst_hexapod.cpp
   physics/tst_simulation.cpp
   physics/tst_scenario.cpp
+  physics/experiments/tst_learning_session.cpp
 )
 target_link_libraries(tst_physics PRIVATE hexphys)
 target_include_directories(tst_physics PRIVATE physics)

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "experiments/cpg_experiment.h"
+#include "experiments/learning_experiments.h"
 #include "cnn/rotation.h"
 
 using namespace hexafly;
@@ -55,6 +56,21 @@ TEST(CliParse, GaitAndPhases) {
     EXPECT_FALSE(cfg.gait);
 }
 
+TEST(CliParse, LearningGateAndPhaseBox) {
+    const LearnExperimentConfig d = cli::learnConfig(cli::parse({"--headless", "learn"}));
+    EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";
+    EXPECT_TRUE(d.phaseBox.enabled) << "the phase box is on by default";
+    const LearnExperimentConfig p =
+        cli::learnConfig(cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off"}));
+    EXPECT_FALSE(p.map.strictImprovement);
+    EXPECT_FALSE(p.phaseBox.enabled);
+    const LearnExperimentConfig b = cli::learnConfig(cli::parse({"--headless", "track", "--phase-box", "330:390,100:200"}));
+    EXPECT_TRUE(b.phaseBox.enabled);
+    EXPECT_DOUBLE_EQ(b.phaseBox.phi2.lo, 330);
+    EXPECT_DOUBLE_EQ(b.phaseBox.phi2.hi, 390);
+    EXPECT_DOUBLE_EQ(b.phaseBox.phi3.hi, 200);
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--headless", "cpg", "--gait", "G4"}, "unknown gait 'G4'"},
@@ -80,6 +96,11 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "learn", "--profile", "0.5"}, "does not apply to experiment 'learn'"},
         {{"--headless", "cpg", "--duration"}, "needs a value"},
         {{"--gait", "G1"}, "need --headless"},
+        {{"--headless", "learn", "--gate", "loose"}, "strict or paper"},
+        {{"--headless", "learn", "--phase-box", "200:100,0:90"}, "phi2 range"},
+        {{"--headless", "learn", "--phase-box", "10:20"}, "PHI2LO:PHI2HI,PHI3LO:PHI3HI"},
+        {{"--headless", "learn", "--phase-box", "10-20,30:40"}, "is not LO:HI"},
+        {{"--headless", "walk", "--phase-box", "off"}, "does not apply to experiment 'walk'"},
     };
     for (const auto& [args, needle] : cases) {
         try {

@@ -62,4 +62,27 @@ TEST(Scenario, ErrorsNameTheField) {
                 "'arena.obstacles[0].size_x_mm'");
     expectError("{" + head + R"("experiment": "walk", "robot": "nowhere/fly.urdf"})", "'robot': file 'nowhere/fly.urdf' not found");
     expectError("{" + head + R"("experiment": "learn", "learning": {"mode": "sometimes"}})", "'learning.mode'");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": true}})", "'learning.phase_box'");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
+                "'learning.phase_box.phi2'");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10, 20], "phi3": [50, 40]}}})",
+                "phi3 range");
+}
+
+TEST(Scenario, PhaseBoxAndGate) {
+    const fs::path f = fs::temp_directory_path() / ("hexafly-scenario-box-" + std::to_string(::getpid()) + ".json");
+    std::ofstream(f) << "{" + head +
+                            R"("experiment": "learn", "learning": {"strict": false, "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+    const LearnExperimentConfig c = learnConfigOf(loadScenario(f.string()));
+    EXPECT_FALSE(c.map.strictImprovement);
+    EXPECT_TRUE(c.phaseBox.enabled);
+    EXPECT_DOUBLE_EQ(c.phaseBox.phi2.lo, 200);
+    EXPECT_DOUBLE_EQ(c.phaseBox.phi3.hi, 250);
+    std::ofstream(f) << "{" + head + R"("experiment": "learn", "learning": {"phase_box": false}})";
+    EXPECT_FALSE(learnConfigOf(loadScenario(f.string())).phaseBox.enabled);
+    std::ofstream(f) << "{" + head + R"("experiment": "learn"})";
+    const LearnExperimentConfig d = learnConfigOf(loadScenario(f.string()));
+    EXPECT_TRUE(d.phaseBox.enabled) << "defaults as on the command line";
+    EXPECT_TRUE(d.map.strictImprovement);
+    fs::remove(f);
 }

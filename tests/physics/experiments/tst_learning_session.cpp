@@ -1,0 +1,76 @@
+// Tests for physics/experiments/learning_session.cpp on the real robot: the Motor Map's phases
+// stay in the phase box (a start outside it is brought in), the map learns the increment that
+// was applied, and a robot wedged at a wall is rescued.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "experiments/learning_experiments.h"
+#include "experiments/learning_session.h"
+
+using namespace hexafly;
+
+TEST(LearningSession, PhasesStayInTheBoxAndTheMapLearnsWhatWasApplied) {
+    LearnExperimentConfig cfg;
+    SimulationConfig sc = cfg.sim;
+    sc.controller.phases = gaitPhases(Gait::G2);  // (240, 120): below the box's phi3 range
+    Simulation sim(sc, 3);
+    LearningSession session(sim, MotorMap(cfg.map, 3), ReferenceProfile::constant(0.57), cfg.avoidance);
+    const PhaseBox box = LearnExperimentConfig::defaultPhaseBox();
+    session.setPhaseBox(box);
+    ASSERT_FALSE(box.contains(sim.controller().phases()));
+    std::vector<PhasePair> after;  // phases right after each iteration's action
+    while (sim.time() < 120.0) {
+        sim.step();
+        if (session.afterStep()) {
+            const PhasePair p = sim.controller().phases();
+            ASSERT_TRUE(box.contains(p)) << "phases (" << p.phi2 << ", " << p.phi3 << ") at " << sim.time() << " s";
+            after.push_back(p);
+        }
+    }
+    const auto& its = session.learner().iterations();
+    ASSERT_GE(its.size(), 10u);
+    ASSERT_EQ(its.size(), after.size());
+    // Iteration k+1 logs (and the map learned) the increment applied after iteration k: the
+    // phase change it caused, reflections included.
+    for (std::size_t k = 1; k + 1 < its.size(); ++k) {
+        EXPECT_NEAR(its[k + 1].dphi2, std::remainder(after[k].phi2 - after[k - 1].phi2, 360.0), 1e-9) << k;
+        EXPECT_NEAR(its[k + 1].dphi3, std::remainder(after[k].phi3 - after[k - 1].phi3, 360.0), 1e-9) << k;
+    }
+}
+
+TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
+    LearnExperimentConfig cfg;
+    Simulation sim(cfg.sim, 1);
+    LearningSession session(sim, MotorMap(cfg.map, 1), ReferenceProfile::constant(0.57), cfg.avoidance);
+    PhaseBox bad = LearnExperimentConfig::defaultPhaseBox();
+    bad.phi2 = {300, 200};
+    EXPECT_THROW(session.setPhaseBox(bad), std::invalid_argument);
+    EXPECT_TRUE(session.phaseBox().enabled == false) << "a rejected box leaves the old one";
+    session.setPhaseBox(LearnExperimentConfig::defaultPhaseBox());
+    EXPECT_TRUE(session.phaseBox().enabled);
+}
+
+TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
+    // A 9 mm arena: the head rays see a wall whichever way the robot turns, so each turn is
+    // blocked; after turning one way and the other, the robot is lifted and faced to the centre.
+    LearnExperimentConfig cfg;
+    SimulationConfig sc = cfg.sim;
+    sc.arena.size = 9.0;
+    sc.startX = 0.4;
+    sc.startY = 0.3;
+    sc.startYawDeg = 45.0;
+    Simulation sim(sc, 2);
+    LearningSession session(sim, MotorMap(cfg.map, 2), ReferenceProfile::constant(0.57), cfg.avoidance);
+    session.setMode(LearningSession::Mode::Off);
+    while (sim.time() < 120.0 && session.rescues() == 0) {
+        sim.step();
+        session.afterStep();
+    }
+    ASSERT_GE(session.rescues(), 1) << "reflex escapes: " << session.reflex().escapes();
+    EXPECT_GE(session.reflex().escapes(), 2);
+    const SimSnapshot& s = sim.snapshot();
+    const double toCentre = std::atan2(-s.body.xyz.y(), -s.body.xyz.x()) * 180.0 / 3.14159265358979323846;
+    EXPECT_NEAR(std::remainder(s.headingDeg - toCentre, 360.0), 0.0, 5.0) << "faces the centre after the rescue";
+    EXPECT_FALSE(session.reflex().active());
+}
