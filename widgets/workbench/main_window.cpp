@@ -376,10 +376,10 @@ void MainWindow::buildDocks() {
     m_docks.speed = dock("Speed", "speedDock", m_speed, Qt::RightDockWidgetArea);
     m_cnnPanel = new CnnPanel;
     m_docks.cnn = dock("CNN", "cnnDock", m_cnnPanel, Qt::RightDockWidgetArea);
-    m_mapIn = timePlot("Input weights w_in (BL/s)", "time (s)", "w_in");
+    m_mapIn = timePlot("Input weights (BL/s)", "time (s)", "w_in");
     m_mapIn->setLegendVisible(false);  // one line per neuron; the lattice shows which is which
     m_docks.mapIn = dock("w_in", "mapInDock", m_mapIn, Qt::RightDockWidgetArea);
-    m_mapOut = timePlot("Output weights w_out (Δφ2, deg)", "time (s)", "Δφ2 (deg)");
+    m_mapOut = timePlot("Output weights, Δφ2", "time (s)", "Δφ2 (deg)");
     m_mapOut->setLegendVisible(false);
     m_docks.mapOut = dock("w_out", "mapOutDock", m_mapOut, Qt::RightDockWidgetArea);
     m_lattice = new MotorMapPlot("Lattice");
