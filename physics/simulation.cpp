@@ -268,14 +268,11 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
         const int leg = Hexapod::footLegOfGeom(a == floor ? b : a);
         if (leg >= 0)
             sim->m_footContact[leg] = true;
-    } else {
-        sim->m_obstacleContact = true;  // a wall or an obstacle (every pair is robot-environment)
     }
 }
 
 void Simulation::collide() {
     m_footContact.fill(false);
-    m_obstacleContact = false;
     m_contactCount = 0;
     dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
                    &Simulation::nearCallback);
@@ -359,7 +356,6 @@ void Simulation::updateSnapshot() {
     s.phi2 = m_controller.phases().phi2;
     s.phi3 = m_controller.phases().phi3;
     s.contactCount = m_contactCount;
-    s.obstacleContact = m_obstacleContact;
 }
 
 }  // namespace hexafly

@@ -106,7 +106,6 @@ private:
     bool m_stopped = false;
     std::array<bool, kLegCount> m_footContact{};
     int m_contactCount = 0;
-    bool m_obstacleContact = false;
     double m_softErp = 0, m_softCfm = 0;
     SimSnapshot m_snapshot;
     StepProfile m_profile;

@@ -32,7 +32,6 @@ struct SimSnapshot {
     std::array<Vec2, kCommandCells> commandCells{};
     double phi2 = 0, phi3 = 0;              ///< deg, current phases
     int contactCount = 0;                   ///< contact joints this step
-    bool obstacleContact = false;           ///< some part of the robot touches a wall or an obstacle
 };
 
 }  // namespace hexafly
