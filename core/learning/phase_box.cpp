@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 namespace hexafly {
@@ -15,9 +16,12 @@ double wrap360(double a) {
 }
 
 void checkRange(const PhaseRange& r, const char* name) {
-    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo < 0 || r.lo >= 360 || r.hi <= r.lo || r.hi >= r.lo + 360)
-        throw std::invalid_argument(std::string("phase box: ") + name + " range [" + std::to_string(r.lo) + ", " +
-                                    std::to_string(r.hi) + "] must have 0 <= lo < 360 and lo < hi < lo + 360");
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo < 0 || r.lo >= 360 || r.hi <= r.lo || r.hi >= r.lo + 360) {
+        std::ostringstream m;
+        m << "phase box: " << name << " range [" << r.lo << ", " << r.hi
+          << "] must have 0 <= lo < 360 and lo < hi < lo + 360";
+        throw std::invalid_argument(m.str());
+    }
 }
 }  // namespace
 
