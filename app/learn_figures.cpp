@@ -1,8 +1,10 @@
 #include "learn_figures.h"
 
 #include <QDir>
+#include <cmath>
 
 #include "plots/figure_export.h"
+#include "plots/landscape_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
 
@@ -73,6 +75,23 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const LearnExpe
         write(plot, "stepping");
     }
     return files;
+}
+
+void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
+                          const std::vector<double>& trajectoryPhi2, const std::vector<double>& trajectoryPhi3) {
+    LandscapePlot plot(title);
+    QVector<double> v;
+    for (const LandscapePoint& p : r.points)
+        v.push_back(p.upright ? p.speedBlS : std::nan(""));
+    plot.setGrid(r.n, stepDeg, v);
+    if (!trajectoryPhi2.empty() && trajectoryPhi2.size() == trajectoryPhi3.size())
+        plot.setTrajectory(QVector<double>(trajectoryPhi2.begin(), trajectoryPhi2.end()),
+                           QVector<double>(trajectoryPhi3.begin(), trajectoryPhi3.end()));
+    for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
+        plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
+    if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
+        plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
+    exportPlot(&plot, QString::fromStdString(file), QSizeF(160, 130));
 }
 
 }  // namespace hexafly

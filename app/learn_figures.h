@@ -2,14 +2,22 @@
 // the Qwt plot classes the workbench uses and written with QwtPlotRenderer (no display).
 #pragma once
 
+#include <QString>
 #include <string>
 #include <vector>
 
+#include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
 
 namespace hexafly {
 
 /// Writes <name>_*.png into dir; returns the files written. Needs a QApplication.
 std::vector<std::string> writeLearnFigures(const LearnResult& r, const LearnExperimentConfig& cfg, const std::string& dir);
+
+/// Writes the speed landscape (Fig. 5.10) as a colour map to file: fallen points grey, the gait
+/// presets marked, the Motor Map's default phase box outlined and, when given (equal sizes),
+/// a phase trajectory overlaid. Needs a QApplication.
+void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
+                          const std::vector<double>& trajectoryPhi2 = {}, const std::vector<double>& trajectoryPhi3 = {});
 
 }  // namespace hexafly

@@ -26,7 +26,6 @@
 #include "experiments/learning_experiments.h"
 #include "experiments/scenario.h"
 #include "plots/figure_export.h"
-#include "plots/landscape_plot.h"
 #include "workbench/main_window.h"
 #include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
@@ -134,17 +133,8 @@ int runExperiment(const cli::Invocation& inv, OutputDir& out) {
         ConsoleProgress progress("landscape", points, show, "points");
         const auto r = runLandscapeExperiment(cfg, out, [&](double f, double) { progress.update(f, f * points); });
         progress.finish();
-        LandscapePlot plot("Speed over the phase space (Fig. 5.10); grey: the robot fell");
-        QVector<double> v;
-        for (const auto& p : r.points)
-            v.push_back(p.upright ? p.speedBlS : std::nan(""));
-        plot.setGrid(r.n, cfg.stepDeg, v);
-        for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
-            plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
-        if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
-            plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
         const auto png = out.file("landscape.png");
-        exportPlot(&plot, QString::fromStdString(png.string()), QSizeF(160, 130));
+        writeLandscapeFigure(r, cfg.stepDeg, "Speed over the phase space (Fig. 5.10); grey: the robot fell", png.string());
         std::printf("hexafly: landscape done: %d points in %.1f s on %d threads\n", int(r.points.size()), r.wallS,
                     cfg.threads);
         std::cout << "  figure:  " << png.string() << "\n  summary: " << r.summaryFile << "\n";

@@ -14,7 +14,6 @@
 #include "io/atomic_file.h"
 #include "learn_figures.h"
 #include "plots/figure_export.h"
-#include "plots/landscape_plot.h"
 
 namespace hexafly {
 
@@ -119,27 +118,14 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     ConsoleProgress sp("paper: landscape", points, show, "points");
     const auto s = runLandscapeExperiment(sc, sOut, [&](double f, double) { sp.update(f, f * points); });
     sp.finish();
-    LandscapePlot plot("Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell");
-    QVector<double> v, p2, p3;
     double lo = 1e9, hi = -1;
-    for (const auto& p : s.points) {
-        v.push_back(p.upright ? p.speedBlS : std::nan(""));
+    for (const auto& p : s.points)
         if (p.upright && std::isfinite(p.speedBlS)) {
             lo = std::min(lo, p.speedBlS);
             hi = std::max(hi, p.speedBlS);
         }
-    }
-    plot.setGrid(s.n, sc.stepDeg, v);
-    for (std::size_t k = 0; k < t.history.phi2.size(); ++k) {
-        p2.push_back(t.history.phi2[k]);
-        p3.push_back(t.history.phi3[k]);
-    }
-    plot.setTrajectory(p2, p3);
-    for (Gait gg : {Gait::G1, Gait::G2, Gait::G3})
-        plot.addMarker(gaitPhases(gg).phi2, gaitPhases(gg).phi3, gaitName(gg));
-    if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
-        plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
-    exportPlot(&plot, QString::fromStdString((sOut.path() / "landscape.png").string()), QSizeF(160, 130));
+    writeLandscapeFigure(s, sc.stepDeg, "Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell",
+                         (sOut.path() / "landscape.png").string(), t.history.phi2, t.history.phi3);
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
          << fmt(lo) << "&ndash;" << fmt(hi) << " BL/s over the 15&deg; grid (" << s.points.size()
          << " points, " << fmt(s.wallS, 1) << " s on " << threads << " threads).</p>\n" << img("landscape/landscape.png");

@@ -29,8 +29,6 @@ public:
     /// Shows or hides the legend (on the right).
     void setLegendVisible(bool on);
     int seriesCount() const { return int(m_curves.size()); }
-    /// Forgets the series (call after detaching the curves).
-    void clearSeries() { m_curves.clear(); }
     /// Detaches and deletes every series whose name is not in keep.
     void keepOnlySeries(const QStringList& keep);
     /// Distinct colours for n series (a qualitative palette).
