@@ -1,26 +1,18 @@
-// Command-line interface of the hexafly program: parsing into plain option values, checks of
-// which options each experiment takes, and every error reported as a message that names the
-// offending option or value.
+// Command-line interface of the hexafly program. The experiment parameters' options are
+// generated from the parameter registry (physics/experiments/experiment_params.h): every
+// registered parameter is `--set NAME=VALUE`, and those with a short name also `--NAME VALUE`.
+// Every error is a UsageError whose message names the option or value.
 #pragma once
 
+#include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "cnn/cell.h"
-#include "cpg/gait.h"
-#include "learning/motor_map.h"
-#include "learning/phase_box.h"
-
-namespace hexafly {
-struct CpgExperimentConfig;
-struct GaitsExperimentConfig;
-struct WalkExperimentConfig;
-struct LearnExperimentConfig;
-struct LandscapeConfig;
-}  // namespace hexafly
+#include "experiments/experiment_spec.h"
+#include "experiments/landscape_experiment.h"
 
 namespace hexafly::cli {
 
@@ -30,53 +22,44 @@ struct UsageError : std::runtime_error {
 };
 
 enum class Mode { Help, Version, Gui, Headless };
+/// What a headless run does: one experiment (from its name or a scenario file), the paper
+/// report, a study over seeds and parameters, or a merge of shard folders.
+enum class Command { Experiment, Paper, Study, Merge };
 
-/// The experiments the program knows, in --help order.
-const std::vector<std::string>& experimentNames();
+/// --vary NAME=V1,V2,...: the name as given (a dotted name or a short option name) and its values.
+struct Vary {
+    std::string name;           ///< as the user wrote it (the study.csv column)
+    std::string param;          ///< the dotted name it sets
+    std::vector<nlohmann::json> values;
+    std::vector<std::string> texts;  ///< the values as written
+};
 
 struct Invocation {
     Mode mode = Mode::Gui;
-    std::string experiment;                 ///< headless experiment name
-    std::set<std::string> given;            ///< options present on the command line
-    std::optional<std::string> outDir;      ///< --out
-    bool quiet = false;                     ///< --quiet
-    std::uint64_t seed = 1;                 ///< --seed
-    std::optional<double> durationS;        ///< --duration
-    std::optional<int> cycles;              ///< --cycles
-    std::optional<Gait> gait;               ///< --gait
-    std::optional<PhasePair> phases;        ///< --phases (overrides --gait)
-    std::optional<double> k, periodS, dtS, sampleS;
-    int phaseSign = -1;                     ///< --phase-sign
-    CellOutput output = CellOutput::Tanh;   ///< --output
-    std::optional<std::string> robotFile;   ///< --robot
-    std::optional<double> arenaSize;        ///< --arena (walls on)
-    std::optional<double> targetBlS;        ///< --target
-    std::optional<std::vector<double>> profileBlS;  ///< --profile V1,V2,...
-    std::optional<std::string> mapFile;     ///< --map
-    bool noAvoidance = false;               ///< --no-avoidance
-    bool strictImprovement = MotorMapParams{}.strictImprovement;  ///< --gate strict|paper
-    std::optional<double> exploreSigmaDeg;  ///< --explore
-    std::optional<PhaseBox> phaseBox;       ///< --phase-box
-    std::optional<double> stepDeg;          ///< --step (landscape)
-    std::optional<int> threads;             ///< --threads (landscape)
-    std::optional<std::string> scenarioFile;  ///< --headless FILE.json
+    Command command = Command::Experiment;
+    ExperimentKind kind = ExperimentKind::Walk;
+    std::string label;                        ///< output folder label: experiment or scenario name
+    std::optional<std::string> scenarioFile;  ///< the experiment came from FILE.json
+    std::map<std::string, nlohmann::json> values;  ///< every parameter given (scenario, then options)
+    ExperimentSpec spec;                      ///< forKind(kind) with `values` applied
+    std::optional<std::string> outDir;        ///< --out
+    bool quiet = false;                       ///< --quiet
+    std::optional<int> threads;               ///< --threads
+    Shard shard;                              ///< --shard I/N
+    std::vector<std::uint64_t> seeds;         ///< study: --seeds A-B[,C...]
+    std::vector<Vary> vary;                   ///< study: --vary
+    std::vector<std::string> mergeInputs;     ///< merge: the shard folders
 };
 
-/// Parses argv (without argv[0]). Throws UsageError.
+/// Parses argv (without argv[0]). Throws UsageError (also for scenario files that fail).
 Invocation parse(const std::vector<std::string>& args);
 
-/// The text printed by --help.
+/// The text printed by --help, generated from the registry.
 std::string helpText();
 
-/// Parses "PHI2,PHI3" (degrees, each in [0, 360)). Throws UsageError.
-PhasePair parsePhases(const std::string& text);
-
-/// Experiment configurations from an invocation (defaults where an option is absent).
-CpgExperimentConfig cpgConfig(const Invocation& inv);
-GaitsExperimentConfig gaitsConfig(const Invocation& inv);
-WalkExperimentConfig walkConfig(const Invocation& inv);
-/// learn: the map learns; track: a frozen map (from --map, or the caller learns one first).
-LearnExperimentConfig learnConfig(const Invocation& inv);
-LandscapeConfig landscapeConfig(const Invocation& inv);
+/// Parses "A-B" or "A,B,C" or "A-B,C" (integers >= 0). Throws UsageError.
+std::vector<std::uint64_t> parseSeeds(const std::string& text);
+/// Parses "I/N" with 1 <= I <= N <= 10000. Throws UsageError.
+Shard parseShard(const std::string& text);
 
 }  // namespace hexafly::cli

@@ -10,9 +10,9 @@
 
 namespace hexafly {
 
-std::vector<std::string> writeLearnFigures(const LearnResult& r, const LearnExperimentConfig& cfg, const std::string& dir) {
+std::vector<std::string> writeLearnFigures(const LearnResult& r, const ExperimentSpec& cfg, const std::string& dir) {
     const LearnHistory& h = r.history;
-    const QString name = QString::fromStdString(cfg.experiment);
+    const QString name = QString(experimentName(cfg.kind));
     const QDir d(QString::fromStdString(dir));
     std::vector<std::string> files;
     auto write = [&](QwtPlot& plot, const QString& suffix) {
@@ -89,7 +89,7 @@ void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QStrin
                            QVector<double>(trajectoryPhi3.begin(), trajectoryPhi3.end()));
     for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
         plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
-    if (const PhaseBox box = LearnExperimentConfig::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
+    if (const PhaseBox box = ExperimentSpec::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
         plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
     exportPlot(&plot, QString::fromStdString(file), QSizeF(160, 130));
 }

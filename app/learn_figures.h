@@ -12,7 +12,7 @@
 namespace hexafly {
 
 /// Writes <name>_*.png into dir; returns the files written. Needs a QApplication.
-std::vector<std::string> writeLearnFigures(const LearnResult& r, const LearnExperimentConfig& cfg, const std::string& dir);
+std::vector<std::string> writeLearnFigures(const LearnResult& r, const ExperimentSpec& cfg, const std::string& dir);
 
 /// Writes the speed landscape (Fig. 5.10) as a colour map to file: fallen points grey, the gait
 /// presets marked, the Motor Map's default phase box outlined and, when given (equal sizes),

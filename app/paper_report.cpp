@@ -8,9 +8,7 @@
 #include <sstream>
 
 #include "console_progress.h"
-#include "experiments/landscape_experiment.h"
-#include "experiments/learning_experiments.h"
-#include "experiments/walking_experiments.h"
+#include "experiments/run_experiment.h"
 #include "io/atomic_file.h"
 #include "learn_figures.h"
 #include "plots/figure_export.h"
@@ -29,21 +27,27 @@ std::string fmt(double v, int digits = 3) {
 std::string img(const std::string& path) { return "<img src=\"" + path + "\" width=\"640\">\n"; }
 }  // namespace
 
-int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
-    const std::filesystem::path root = out.path();
-    std::ostringstream html;
-    html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>hexafly: the paper's experiments</title>"
-            "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}table{border-collapse:collapse}"
-            "td,th{border:1px solid #aaa;padding:4px 10px;text-align:right}th{background:#eee}</style></head><body>\n"
-            "<h1>hexafly: reproduction of Arena, Arena &amp; Patan&egrave;, speed control on a CNN-CPG hexapod</h1>\n"
-            "<p>Seed " << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
+namespace {
 
-    // 1. Gaits (Table 5.1 speeds).
-    OutputDir gOut;
-    gOut.prepare(root / "gaits");
-    GaitsExperimentConfig gc;
-    gc.seed = seed;
-    const auto g = runGaitsExperiment(gc, gOut);
+// One experiment of the report in its own sub-folder, with its figures.
+ExperimentRun runPart(ExperimentSpec spec, const std::filesystem::path& dir, ProgressSink& progress, int threads = 1) {
+    OutputDir out;
+    out.prepare(dir);
+    RunOptions opt;
+    opt.threads = threads;
+    const ExperimentRun r = runExperiment(spec, out, progress, opt);
+    if (r.learn)
+        writeLearnFigures(*r.learn, spec, dir.string());
+    return r;
+}
+
+ExperimentSpec specFor(ExperimentKind k, std::uint64_t seed) {
+    ExperimentSpec s = ExperimentSpec::forKind(k);
+    s.seed = seed;
+    return s;
+}
+
+void gaitsSection(std::ostringstream& html, const GaitsResult& g) {
     const double paper[3] = {0.60, 0.73, 0.77};
     html << "<h2>Gait speeds (Table 5.1)</h2><table><tr><th>gait</th><th>paper (BL/s)</th><th>hexafly (BL/s)</th>"
             "<th>stance agreement</th><th>upright</th></tr>\n";
@@ -52,16 +56,9 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
              << fmt(g.gaits[k].speedBlS) << "</td><td>" << fmt(g.gaits[k].stanceAgreement) << "</td><td>"
              << (g.gaits[k].upright ? "yes" : "no") << "</td></tr>\n";
     html << "</table><p><a href=\"gaits/summary.json\">gaits/summary.json</a></p>\n";
+}
 
-    // 2. Learning (Figs. 5.4-5.7).
-    OutputDir lOut;
-    lOut.prepare(root / "learn");
-    LearnExperimentConfig lc;
-    lc.seed = seed;
-    ConsoleProgress lp("paper: learn", lc.durationS, show);
-    const auto l = runLearnExperiment(lc, lOut, [&](double f, double t) { lp.update(f, t); });
-    lp.finish();
-    writeLearnFigures(l, lc, lOut.path().string());
+void learnSection(std::ostringstream& html, const LearnResult& l) {
     html << "<h2>Learning 0.57 BL/s from G1 (Figs. 5.4&ndash;5.7)</h2><table><tr><th></th><th>paper</th><th>hexafly</th></tr>"
          << "<tr><td>iterations in 1500 s</td><td>200&ndash;300</td><td>" << l.iterations << "</td></tr>"
          << "<tr><td>final speed (BL/s)</td><td>&asymp; 0.57</td><td>" << fmt(l.finalSpeedBlS) << "</td></tr>"
@@ -70,70 +67,58 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
          << "<tr><td>falls (robot put back on its feet)</td><td>&mdash;</td><td>" << l.falls << "</td></tr></table>\n"
          << img("learn/learn_speed.png") << img("learn/learn_weights_in.png") << img("learn/learn_weights_out_phi2.png")
          << img("learn/learn_phases.png") << img("learn/learn_stepping.png");
+}
 
-    // 3. Tracking with the frozen map (Fig. 5.8).
-    OutputDir tOut;
-    tOut.prepare(root / "track");
-    LearnExperimentConfig tc;
-    tc.experiment = "track";
-    tc.seed = seed;
-    tc.frozen = true;
-    tc.mapFile = l.mapFile;
-    tc.durationS = 450;
-    tc.profile = {{0, 150, 300}, {0.71, 0.57, 0.71}};
-    ConsoleProgress tp("paper: track", tc.durationS, show);
-    const auto t = runLearnExperiment(tc, tOut, [&](double f, double s) { tp.update(f, s); });
-    tp.finish();
-    writeLearnFigures(t, tc, tOut.path().string());
+void trackSection(std::ostringstream& html, const LearnResult& t) {
     html << "<h2>Tracking 0.71 &rarr; 0.57 &rarr; 0.71 BL/s with the frozen map (Fig. 5.8)</h2><table><tr><th>target</th>"
             "<th>mean speed, last third</th><th>time to &plusmn;0.05 band (s)</th></tr>\n";
     for (const auto& s : t.segments)
         html << "<tr><td>" << fmt(s.targetBlS, 2) << "</td><td>" << fmt(s.meanSpeedLastThirdBlS) << "</td><td>"
              << (s.timeToBandS ? fmt(*s.timeToBandS, 1) : std::string("never")) << "</td></tr>\n";
     html << "</table>\n" << img("track/track_speed.png") << img("track/track_phases.png");
+}
 
-    // 4. Generalisation from G2 (Fig. 5.9).
-    OutputDir zOut;
-    zOut.prepare(root / "generalize");
-    LearnExperimentConfig zc = tc;
-    zc.experiment = "generalize";
-    zc.profile = ReferenceProfile::constant(0.57);
-    zc.gait = Gait::G2;
-    zc.sim.controller.phases = gaitPhases(Gait::G2);
-    ConsoleProgress zp("paper: generalize", zc.durationS, show);
-    const auto z = runLearnExperiment(zc, zOut, [&](double f, double s) { zp.update(f, s); });
-    zp.finish();
-    writeLearnFigures(z, zc, zOut.path().string());
-    html << "<h2>Generalisation: the learned map started from G2 (Fig. 5.9)</h2><p>final speed " << fmt(z.finalSpeedBlS)
-         << " BL/s (target 0.57), mean |error| over the last 20 iterations " << fmt(z.meanAbsErrorLast20) << " BL/s.</p>\n"
-         << img("generalize/generalize_speed.png");
+}  // namespace
 
-    // 5. Landscape with the tracking trajectory (Fig. 5.10).
-    OutputDir sOut;
-    sOut.prepare(root / "landscape");
-    LandscapeConfig sc;
-    sc.seed = seed;
-    sc.threads = threads;
-    const double points = std::pow(360.0 / sc.stepDeg, 2);
-    ConsoleProgress sp("paper: landscape", points, show, "points");
-    const auto s = runLandscapeExperiment(sc, sOut, [&](double f, double) { sp.update(f, f * points); });
-    sp.finish();
-    double lo = 1e9, hi = -1;
-    for (const auto& p : s.points)
-        if (p.upright && std::isfinite(p.speedBlS)) {
-            lo = std::min(lo, p.speedBlS);
-            hi = std::max(hi, p.speedBlS);
-        }
-    writeLandscapeFigure(s, sc.stepDeg, "Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell",
-                         (sOut.path() / "landscape.png").string(), t.history.phi2, t.history.phi3);
+int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
+    const std::filesystem::path root = out.path();
+    ConsoleProgress progress(show);
+    std::ostringstream html;
+    html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>hexafly: the paper's experiments</title>"
+            "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}table{border-collapse:collapse}"
+            "td,th{border:1px solid #aaa;padding:4px 10px;text-align:right}th{background:#eee}</style></head><body>\n"
+            "<h1>hexafly: reproduction of Arena, Arena &amp; Patan&egrave;, speed control on a CNN-CPG hexapod</h1>\n"
+            "<p>Seed " << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
+    gaitsSection(html, *runPart(specFor(ExperimentKind::Gaits, seed), root / "gaits", progress).gaits);
+    const ExperimentRun l = runPart(specFor(ExperimentKind::Learn, seed), root / "learn", progress);
+    learnSection(html, *l.learn);
+
+    ExperimentSpec tc = specFor(ExperimentKind::Track, seed);
+    tc.mapFile = l.learn->mapFile;
+    const ExperimentRun t = runPart(tc, root / "track", progress);
+    trackSection(html, *t.learn);
+
+    ExperimentSpec zc = specFor(ExperimentKind::Generalize, seed);
+    zc.mapFile = l.learn->mapFile;
+    const ExperimentRun z = runPart(zc, root / "generalize", progress);
+    html << "<h2>Generalisation: the learned map started from G2 (Fig. 5.9)</h2><p>final speed "
+         << fmt(z.learn->finalSpeedBlS) << " BL/s (target 0.57), mean |error| over the last 20 iterations "
+         << fmt(z.learn->meanAbsErrorLast20) << " BL/s.</p>\n" << img("generalize/generalize_speed.png");
+
+    const ExperimentSpec sc = specFor(ExperimentKind::Landscape, seed);
+    const ExperimentRun s = runPart(sc, root / "landscape", progress, threads);
+    writeLandscapeFigure(*s.landscape, sc.landscapeStepDeg,
+                         "Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell",
+                         (root / "landscape" / "landscape.png").string(), t.learn->history.phi2, t.learn->history.phi3);
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
-         << fmt(lo) << "&ndash;" << fmt(hi) << " BL/s over the 15&deg; grid (" << s.points.size()
-         << " points, " << fmt(s.wallS, 1) << " s on " << threads << " threads).</p>\n" << img("landscape/landscape.png");
+         << fmt(s.record.value("min_speed_bl_s")) << "&ndash;" << fmt(s.record.value("max_speed_bl_s"))
+         << " BL/s over the 15&deg; grid (" << s.landscape->points.size() << " points, " << fmt(s.record.wallTimeS, 1)
+         << " s on " << threads << " threads).</p>\n" << img("landscape/landscape.png");
     html << "</body></html>\n";
     const auto index = out.file("index.html");
     writeFileAtomically(index, html.str());
     std::cout << "hexafly: paper report: " << index.string() << "\n";
-    return (l.blewUp || t.blewUp || z.blewUp) ? 3 : 0;
+    return (l.record.blewUp || t.record.blewUp || z.record.blewUp) ? 3 : 0;
 }
 
 }  // namespace hexafly

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
     QSurfaceFormat::setDefaultFormat(fmt);
     QApplication app(argc, argv);
-    MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 1, true);
+    MainWindow w(learningSimulationConfig(), 1, true);
     w.resize(1280, 800);
     w.show();
     waitMs(2000);  // warm up: GL initialisation, first frames

@@ -19,13 +19,13 @@ double runOnce(std::uint64_t seed, int* iterations) {
     std::filesystem::remove_all(dir);
     OutputDir out;
     out.prepare(dir);
-    LearnExperimentConfig cfg;
+    ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     cfg.seed = seed;
     const LearnResult r = runLearnExperiment(cfg, out);
     std::filesystem::remove_all(dir);
     *iterations = r.iterations;
     // runLearnExperiment measures the stepping loop; summary.json holds it too.
-    return r.wallTimeS;
+    return r.run.wallTimeS;
 }
 
 double median(std::vector<double> v) {

@@ -14,6 +14,9 @@ add_library(hexcore STATIC
   io/atomic_file.cpp
   io/output_dir.cpp
   experiments/cpg_experiment.cpp
+  experiments/experiment_kind.cpp
+  params/param.cpp
+  params/signals.cpp
   learning/motor_map.cpp
   learning/speed_learner.cpp
   learning/avoidance_reflex.cpp

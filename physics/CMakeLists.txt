@@ -9,6 +9,16 @@ add_library(hexphys STATIC
   ode_runtime.cpp
   hexapod.cpp
   simulation.cpp
+  derived.cpp
+  experiments/experiment_spec.cpp
+  experiments/experiment_params.cpp
+  experiments/experiment_params_more.cpp
+  experiments/run_record.cpp
+  experiments/run_experiment.cpp
+  experiments/study.cpp
+  experiments/study_files.cpp
+  experiments/study_stats.cpp
+  experiments/merge_results.cpp
   experiments/walking_experiments.cpp
   experiments/learning_experiments.cpp
   experiments/landscape_experiment.cpp

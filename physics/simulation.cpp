@@ -333,6 +333,7 @@ void Simulation::updateSnapshot() {
     SimSnapshot& s = m_snapshot;
     s.step = m_step;
     s.time = time();
+    s.bodyLengthMm = m_robot->bodyLength();
     s.body = m_robot->rootPose();
     s.bodyVelocity = m_robot->rootVelocity();
     const Eigen::Matrix3d& r = s.body.rot;

@@ -12,7 +12,7 @@
 #include "cpg/cpg_controller.h"
 #include "hexapod.h"
 #include "snapshot.h"
-#include "world_config.h"
+#include "simulation_config.h"
 
 namespace hexafly {
 
@@ -29,20 +29,8 @@ struct SimulationBlowUp : std::runtime_error {
     std::int64_t step;
 };
 
-struct SimulationConfig {
-    std::string robotFile;          ///< robot description (URDF); required
-    WorldConfig world;
-    ArenaConfig arena;
-    SensorConfig sensors;
-    ControllerConfig controller;
-    double cpgWarmupS = 12.0;       ///< s of controller-only run before the robot moves (phase locking)
-    double startX = 0, startY = 0;  ///< mm, body start position
-    double startYawDeg = 0;         ///< deg, body start heading
-    double dropHeight = 0.002;      ///< mm between the robot's lowest point and the floor at start
-};
 
-/// Checks a configuration; throws std::invalid_argument naming the field.
-void validateSimulationConfig(const SimulationConfig& c);
+
 
 class Simulation {
 public:

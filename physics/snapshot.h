@@ -17,6 +17,7 @@ namespace hexafly {
 struct SimSnapshot {
     std::int64_t step = 0;                  ///< physics steps done
     double time = 0;                        ///< s, = step * dt
+    double bodyLengthMm = 0;                ///< the robot's own body length (the BL of speeds)
     Pose body;                              ///< root link frame in the world (mm)
     Eigen::Vector3d bodyVelocity = Eigen::Vector3d::Zero();  ///< mm/s
     double headingDeg = 0;                  ///< yaw of the body's x axis, deg

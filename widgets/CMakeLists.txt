@@ -7,6 +7,7 @@ add_library(hexplots STATIC
   plots/plot_data.cpp
   plots/landscape_plot.cpp
   plots/motor_map_plot.cpp
+  plots/box_plot.cpp
 )
 target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)

@@ -8,6 +8,7 @@
 #include "cnn/rotation.h"
 #include "cpg/cpg_controller.h"
 #include "io/atomic_file.h"
+#include "params/signals.h"
 
 namespace hexafly {
 
@@ -15,8 +16,8 @@ namespace {
 void validate(const CpgExperimentConfig& c) {
     if (!std::isfinite(c.durationS) || c.durationS <= 0.0)
         throw std::invalid_argument("duration must be a finite number of seconds > 0");
-    if (!std::isfinite(c.dtS) || c.dtS <= 0.0 || c.dtS > 0.05)
-        throw std::invalid_argument("dt must be in (0, 0.05] s");
+    if (!std::isfinite(c.dtS) || c.dtS <= 0.0 || c.dtS > 0.02)
+        throw std::invalid_argument("dt must be in (0, 0.02] s");
     if (!std::isfinite(c.sampleDtS) || c.sampleDtS < c.dtS)
         throw std::invalid_argument("CSV sample interval must be >= dt");
 }
@@ -29,14 +30,14 @@ CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& 
     AtomicFileWriter csv(out.file("cpg.csv"));
     std::ostream& os = csv.stream();
     os.precision(9);
-    os << "t";
+    CsvColumns cols;
+    cols.add("t");
     for (int c = 0; c < kCommandCells; ++c)
-        os << ',' << commandCellName(c) << ".x1," << commandCellName(c) << ".x2";
+        cols.add(std::string(commandCellName(c)) + ".x1").add(std::string(commandCellName(c)) + ".x2");
     for (LegId leg : kAllLegs)
-        os << ',' << legName(leg) << ".coxa," << legName(leg) << ".femur," << legName(leg) << ".tibia";
-    for (LegId leg : kAllLegs)
-        os << ',' << legName(leg) << ".stance_cmd";
-    os << '\n';
+        for (const char* j : {".coxa", ".femur", ".tibia"})
+            cols.add(legName(leg) + std::string(j));
+    os << cols.perLeg("LEG.stance_cmd").header();
     auto writeRow = [&]() {
         os << ctl.time();
         for (int c = 0; c < kCommandCells; ++c)
@@ -68,18 +69,9 @@ CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& 
     CpgExperimentResult result;
     result.csvFile = csv.target().string();
     const auto imposed = legLags(ctl.phases());
-    nlohmann::ordered_json j;
-    j["experiment"] = "cpg";
-    j["seed"] = cfg.seed;
-    j["sim_time_s"] = ctl.time();
-    j["wall_time_s"] = wall;
-    if (wall > 0)
-        j["real_time_factor"] = ctl.time() / wall;
-    else
-        j["real_time_factor"] = nullptr;
-    j["dt_s"] = cfg.dtS;
-    if (cfg.gait)
-        j["gait"] = gaitName(*cfg.gait);
+    result.simTimeS = ctl.time();
+    result.wallTimeS = wall;
+    nlohmann::ordered_json& j = result.results;
     j["phases_deg"] = {{"phi2", ctl.phases().phi2}, {"phi3", ctl.phases().phi3}};
     j["phase_sign"] = ctl.network().phaseSign();
     j["cell_period_model"] = ctl.cycle().period;
@@ -122,9 +114,6 @@ CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& 
         j["warnings"].push_back("run too short to measure lags: need at least " +
                                 std::to_string(ctl.phaseMeter().cyclesToAverage() + 1) + " stepping cycles");
     j["files"] = {{"csv", "cpg.csv"}};
-    const auto summaryPath = out.file("summary.json");
-    writeFileAtomically(summaryPath, j.dump(2) + "\n");
-    result.summaryFile = summaryPath.string();
     return result;
 }
 

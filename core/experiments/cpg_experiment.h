@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -12,26 +13,27 @@
 
 namespace hexafly {
 
+/// Filled from an ExperimentSpec (physics/experiments/experiment_spec.h holds the defaults).
 struct CpgExperimentConfig {
     ControllerConfig controller;
-    std::optional<Gait> gait;   ///< the preset the phases came from, if any (reporting only)
-    double durationS = 30.0;    ///< s of simulated time
-    double dtS = 0.001;         ///< s, controller tick (the physics step of later experiments)
-    double sampleDtS = 0.01;    ///< s between CSV rows
-    std::uint64_t seed = 1;
+    double durationS = 0;       ///< s of simulated time
+    double dtS = 0;             ///< s, controller tick
+    double sampleDtS = 0;       ///< s between CSV rows
+    std::uint64_t seed = 0;
 };
 
 /// Called now and then with the fraction done and the simulated time (s).
 using ProgressFn = std::function<void(double fraction, double simTimeS)>;
 
 struct CpgExperimentResult {
-    std::string summaryFile;
+    nlohmann::ordered_json results;  ///< the experiment's summary fields (the caller writes summary.json)
+    double simTimeS = 0, wallTimeS = 0;
     std::string csvFile;
     double maxLagErrorDeg = 0;  ///< worst |measured - imposed| over the legs (circular)
     bool lagsMeasured = false;
 };
 
-/// Runs the experiment, writing summary.json and cpg.csv into out (atomically).
+/// Runs the experiment, writing cpg.csv into out (atomically).
 /// Throws std::invalid_argument / std::runtime_error with a clear message on bad input.
 CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& out,
                                      const ProgressFn& progress = {});

@@ -31,6 +31,7 @@ public:
     int update(double tS, double leftMm, double frontMm, double rightMm);
 
     bool active() const { return m_side != 0; }
+    const AvoidanceParams& params() const { return m_p; }
     int side() const { return m_side; }
     int events() const { return m_events; }
     /// Times a blocked turn had to back up or turn the other way.

@@ -14,10 +14,13 @@
 
 namespace hexafly {
 
+/// The reference speed of the paper's learning experiments (Figs. 5.4-5.7), BL/s.
+inline constexpr double kPaperReferenceBlS = 0.57;
+
 /// A piecewise-constant reference speed: segment k holds speeds[k] from starts[k] (s) on.
 struct ReferenceProfile {
     std::vector<double> startsS{0.0};
-    std::vector<double> speedsBlS{0.57};
+    std::vector<double> speedsBlS{kPaperReferenceBlS};
     double at(double t) const;
     static ReferenceProfile constant(double v) { return {{0.0}, {v}}; }
 };

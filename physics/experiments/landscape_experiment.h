@@ -1,38 +1,46 @@
 // The search-space map of Fig. 5.10: the robot's speed over a grid of (phi2, phi3), each
 // point measured by the learning protocol (phases imposed, settle one cycle, measure two) on
 // a fresh simulation. Points are independent and run in parallel threads; the result does not
-// depend on the thread count (each point has its own simulation and seed).
+// depend on the thread count (each point has its own simulation and seed). A shard I/N
+// measures only the points k with k mod N = I - 1 (merge_results.h joins shards).
 #pragma once
 
 #include <vector>
 
+#include "experiments/run_record.h"
 #include "experiments/walking_experiments.h"
 
 namespace hexafly {
 
-struct LandscapeConfig {
-    SimulationConfig sim = defaultSimulationConfig();
-    double stepDeg = 15.0;      ///< grid spacing, divides 360
-    int threads = 1;
-    std::uint64_t seed = 1;
+/// The I-th of N disjoint slices of a set of runs or points (1 <= index <= count).
+struct Shard {
+    int index = 1, count = 1;
+    bool whole() const { return count == 1; }
+    bool owns(std::size_t k) const { return int(k % std::size_t(count)) == index - 1; }
 };
 
 struct LandscapePoint {
     double phi2 = 0, phi3 = 0;  ///< deg
     double speedBlS = 0;
     bool upright = true;        ///< stayed upright during settle + measure
+    bool blewUp = false;        ///< the point's simulation blew up (speed NaN, counted as fallen)
 };
 
 struct LandscapeResult {
+    RunRecord run;
     int n = 0;                  ///< points per axis
-    std::vector<LandscapePoint> points;  ///< phi2-major order
-    double wallS = 0;
-    std::string summaryFile;
+    std::vector<LandscapePoint> points;  ///< phi2-major order; a shard holds only its own
 };
 
-LandscapeResult runLandscapeExperiment(const LandscapeConfig& cfg, OutputDir& out, const ProgressFn& progress = {});
+LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
+                                       int threads = 1, const Shard& shard = {});
 
 /// One point (exposed for tests): speed over two cycles after one settling cycle.
 LandscapePoint measureLandscapePoint(const SimulationConfig& sim, const PhasePair& p, std::uint64_t seed);
+
+/// landscape.csv's header and rows (points in the given order).
+void writeLandscapeCsv(const std::vector<LandscapePoint>& points, const std::filesystem::path& file);
+/// Fills run.results and run.metrics from the points (speed range over upright points, falls).
+void summariseLandscape(LandscapeResult& r, double stepDeg);
 
 }  // namespace hexafly

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "experiments/run_record.h"
 #include "experiments/walking_experiments.h"
 #include "learning/avoidance_reflex.h"
 #include "learning/motor_map.h"
@@ -15,28 +16,7 @@
 
 namespace hexafly {
 
-struct LearnExperimentConfig {
-    std::string experiment = "learn";   ///< "learn" or "track" (names the files and summary)
-    SimulationConfig sim = learningSimulationConfig();
-    MotorMapParams map;
-    std::optional<std::string> mapFile; ///< start from a saved map instead of a fresh one
-    bool frozen = false;                ///< test phase: act with w_out, no exploration, no learning
-    ReferenceProfile profile = ReferenceProfile::constant(0.57);
-    AvoidanceParams avoidance;
-    PhaseBox phaseBox = defaultPhaseBox();  ///< where the map may take the phases
-    SpeedProtocol protocol;             ///< step period and body length are taken from the simulation
-    std::optional<Gait> gait = Gait::G1;
-    double durationS = 1500.0;
-    std::uint64_t seed = 1;
-    double sampleDtS = 0.05;            ///< s between trajectory rows
-    double rightingDelayS = 1.0;        ///< a robot fallen this long is put back on its feet
-    double steppingWindowS = 15.0;      ///< s of per-step contacts kept for the stepping diagram
 
-    /// The paper's 60 mm walled arena, robot at its centre.
-    static SimulationConfig learningSimulationConfig();
-    /// The default confinement of the learned phases (see docs/ARCHITECTURE.md, "Speed learning").
-    static PhaseBox defaultPhaseBox();
-};
 
 struct SegmentResult {
     double targetBlS = 0;
@@ -58,24 +38,26 @@ struct LearnHistory {
 };
 
 struct LearnResult {
+    RunRecord run;
     LearnHistory history;
     int iterations = 0;
     double finalSpeedBlS = 0;           ///< mean of the last 5 measured iterations
     double meanAbsErrorLast20 = 0;      ///< BL/s, over the last 20 measured iterations
     int avoidanceEvents = 0;
-    double wallTimeS = 0;               ///< wall time of the stepping loop
     int reflexEscapes = 0;              ///< blocked turns that turned the other way
     int rescues = 0;                    ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
     int falls = 0;                      ///< times the robot was put back on its feet
     std::vector<SegmentResult> segments;
     std::string mapFile;
-    std::string summaryFile;
     MotorMap map{MotorMapParams{}, 0};
-    bool blewUp = false;
-    std::string message;                ///< what stopped the run early
 };
 
-LearnResult runLearnExperiment(const LearnExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress = {});
+/// learn, track or generalize as spec.kind says; the map starts fresh from the seed, or from
+/// spec.mapFile. The files are named after the kind (learn.csv, track_map.json, ...).
+LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {});
+
+/// Neurons that won at least `times` learning steps.
+int neuronsWinning(const MotorMap& map, int times);
 
 }  // namespace hexafly

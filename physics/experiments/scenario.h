@@ -1,14 +1,16 @@
 // Scenario files: an experiment described in JSON (robot, arena and obstacles, controller,
 // start gait or phases, reference-speed profile, learning schedule, duration, seed), run by
-// `hexafly --headless FILE.json` and opened by the workbench. Format: docs/FORMATS.md.
+// `hexafly --headless FILE.json`, by studies and opened by the workbench. Every field but the
+// header (format, version, name, description, experiment) is a registered parameter, nested
+// by its dotted name: {"controller": {"step_period_s": 1.5}}. Format: docs/FORMATS.md.
 #pragma once
 
-#include <optional>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
-#include "experiments/learning_experiments.h"
-#include "experiments/walking_experiments.h"
+#include "experiments/experiment_spec.h"
 
 namespace hexafly {
 
@@ -20,25 +22,20 @@ struct ScenarioError : std::runtime_error {
 struct Scenario {
     std::string file;
     std::string name;
-    std::string experiment;        ///< walk, gaits, learn, track, generalize
-    SimulationConfig sim;
-    std::optional<Gait> gait;
-    std::uint64_t seed = 1;
-    double durationS = 0;          ///< 0: the experiment's default
-    int cycles = 8;                ///< gaits
-    ReferenceProfile profile = ReferenceProfile::constant(0.57);
-    bool frozen = false;
-    std::optional<std::string> mapFile;
-    bool strict = MotorMapParams{}.strictImprovement;  ///< learning.strict
-    bool avoidance = true;
-    PhaseBox phaseBox = LearnExperimentConfig::defaultPhaseBox();  ///< learning.phase_box
+    std::string description;
+    ExperimentKind kind = ExperimentKind::Walk;
+    /// The file's parameters by dotted name (files resolved), checked against the registry.
+    std::map<std::string, nlohmann::json> values;
+    /// The experiment's defaults with the file's values applied.
+    ExperimentSpec spec;
 };
 
 /// Reads and checks a scenario. Relative paths (robot, map) are resolved against the
 /// scenario's folder, then against the resources folder.
 Scenario loadScenario(const std::string& file);
 
-/// The learn/track configuration of a scenario.
-LearnExperimentConfig learnConfigOf(const Scenario& s);
+/// values with `top` laid over them (a gait given on top drops phases given below it).
+std::map<std::string, nlohmann::json> overlayParams(std::map<std::string, nlohmann::json> base,
+                                                    const std::map<std::string, nlohmann::json>& top);
 
 }  // namespace hexafly

@@ -1,29 +1,14 @@
 #include "experiments/walking_experiments.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <nlohmann/json.hpp>
 
 #include "cnn/rotation.h"
+#include "derived.h"
 #include "io/atomic_file.h"
+#include "params/signals.h"
 
 namespace hexafly {
-
-std::string defaultRobotFile() {
-    if (const char* env = std::getenv("HEXAFLY_RESOURCES"))
-        return std::string(env) + "/robots/drosophila.urdf";
-    return std::string(HEXAFLY_RESOURCE_DIR) + "/robots/drosophila.urdf";
-}
-
-SimulationConfig defaultSimulationConfig() {
-    SimulationConfig c;
-    c.robotFile = defaultRobotFile();
-    // Long headless walks run on an open floor: obstacle avoidance is not part of them.
-    c.arena.walls = false;
-    c.arena.size = 10000.0;
-    return c;
-}
 
 void TrajectoryHash::add(const SimSnapshot& s) {
     auto mix = [&](double v) {
@@ -48,19 +33,26 @@ std::string TrajectoryHash::hex() const {
     return buf;
 }
 
+nlohmann::ordered_json modelSummary(const Simulation& sim) {
+    const SimulationConfig& c = sim.config();
+    return {{"body_length_mm", sim.bodyLength()},
+            {"stepper", c.world.stepper == Stepper::Exact ? "dWorldStep" : "dWorldQuickStep"},
+            {"k", sim.controller().couplingGain()},
+            {"k_min", sim.controller().bound().kMin}};
+}
+
 namespace {
 
-void writeCsvHeader(std::ostream& os, bool withGait) {
+std::string csvHeader(bool withGait) {
+    CsvColumns c;
     if (withGait)
-        os << "gait,";
-    os << "t,x,y,z,heading_deg,roll_deg,pitch_deg";
-    for (LegId leg : kAllLegs)
-        os << ',' << legName(leg) << ".contact";
-    for (LegId leg : kAllLegs)
-        os << ',' << legName(leg) << ".stance_cmd";
+        c.add("gait");
+    for (const char* n : {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg"})
+        c.add(n);
+    c.perLeg("LEG.contact").perLeg("LEG.stance_cmd");
     for (const std::string& ch : jointChannelNames())
-        os << ',' << ch;
-    os << '\n';
+        c.add(ch);
+    return c.header();
 }
 
 void writeCsvRow(std::ostream& os, const SimSnapshot& s, const char* gait) {
@@ -84,145 +76,145 @@ nlohmann::ordered_json legObject(const std::array<double, kLegCount>& v) {
     return j;
 }
 
-void addTiming(nlohmann::ordered_json& j, double simTime, double wall) {
-    j["sim_time_s"] = simTime;
-    j["wall_time_s"] = wall;
-    if (wall > 0)
-        j["real_time_factor"] = simTime / wall;
-    else
-        j["real_time_factor"] = nullptr;
+// One gait from rest: settle one cycle, measure `cycles`. A blow-up propagates.
+GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream& csv, const std::function<void(double, double)>& tick) {
+    SimulationConfig sc = spec.sim;
+    sc.controller.phases = gaitPhases(gait);
+    Simulation sim(sc, spec.seed);
+    const double period = sim.controller().stepPeriod(), dt = sc.world.dt;
+    const auto sampleEvery = std::max<std::int64_t>(1, std::llround(spec.sampleDtS / dt));
+    const std::int64_t settle = std::llround(period / dt), total = settle + std::llround(spec.cycles * period / dt);
+    GaitMeasurement m;
+    TrajectoryHash hash;
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+    double heading0 = 0, t0 = 0, agree = 0;
+    std::array<double, kLegCount> contactSteps{};
+    for (std::int64_t i = 1; i <= total; ++i) {
+        sim.step();
+        const SimSnapshot& s = sim.snapshot();
+        hash.add(s);
+        if (i % sampleEvery == 0)
+            writeCsvRow(csv, s, gaitName(gait));
+        if (i == settle) {
+            p0 = s.body.xyz;
+            heading0 = s.headingDeg;
+            t0 = s.time;
+        } else if (i > settle) {
+            for (int j = 0; j < kLegCount; ++j) {
+                contactSteps[j] += s.footContact[j] ? 1 : 0;
+                agree += s.footContact[j] == s.stanceCommanded[j] ? 1 : 0;
+            }
+            m.upright = m.upright && s.upright;
+            m.maxAbsPitchDeg = std::max(m.maxAbsPitchDeg, std::fabs(s.pitchDeg));
+            m.maxAbsRollDeg = std::max(m.maxAbsRollDeg, std::fabs(s.rollDeg));
+        }
+        if (tick && i % 50 == 0)
+            tick(double(i) / double(total), s.time);
+    }
+    const SimSnapshot& s = sim.snapshot();
+    m.speedBlS = planarSpeedBlS(p0, s.body.xyz, s.time - t0, sim.bodyLength());
+    for (int j = 0; j < kLegCount; ++j)
+        m.dutyFactor[j] = contactSteps[j] / double(total - settle);
+    m.stanceAgreement = agree / double(kLegCount * (total - settle));
+    m.headingChangeDeg = wrapDeg180(s.headingDeg - heading0);
+    m.trajectoryHash = hash.hex();
+    return m;
 }
 
-nlohmann::ordered_json simulationSettings(const Simulation& sim) {
-    const SimulationConfig& c = sim.config();
-    nlohmann::ordered_json j;
-    j["robot_file"] = c.robotFile;
-    j["body_length_mm"] = sim.bodyLength();
-    j["dt_s"] = c.world.dt;
-    j["stepper"] = c.world.stepper == Stepper::Exact ? "dWorldStep" : "dWorldQuickStep";
-    j["step_period_s"] = sim.controller().stepPeriod();
-    j["k"] = sim.controller().couplingGain();
-    j["k_min"] = sim.controller().bound().kMin;
-    j["friction"] = c.world.contact.friction;
-    j["adhesion_nN"] = c.world.adhesion.enabled ? c.world.adhesion.force : 0.0;
-    j["arena"] = c.arena.walls ? nlohmann::ordered_json{{"size_mm", c.arena.size}, {"walls", true}}
-                               : nlohmann::ordered_json{{"walls", false}};
-    return j;
+nlohmann::ordered_json gaitJson(const GaitMeasurement& m, Gait gait) {
+    const PhasePair p = gaitPhases(gait);
+    return {{"phases_deg", {{"phi2", p.phi2}, {"phi3", p.phi3}}},
+            {"speed_bl_s", m.speedBlS},
+            {"duty_factor", legObject(m.dutyFactor)},
+            {"stance_agreement", m.stanceAgreement},
+            {"upright", m.upright},
+            {"heading_change_deg", m.headingChangeDeg},
+            {"max_abs_pitch_deg", m.maxAbsPitchDeg},
+            {"max_abs_roll_deg", m.maxAbsRollDeg},
+            {"trajectory_hash", m.trajectoryHash}};
+}
+
+void gaitMetrics(RunRecord& r, const GaitMeasurement& m, const std::string& g) {
+    const auto& d = m.dutyFactor;
+    double mean = 0;
+    for (double v : d)
+        mean += v / kLegCount;
+    r.metric(g + ".speed_bl_s", m.speedBlS);
+    r.metric(g + ".duty_factor", mean);
+    r.metric(g + ".duty_front", 0.5 * (d[legIndex(LegId::L1)] + d[legIndex(LegId::R1)]));
+    r.metric(g + ".duty_middle", 0.5 * (d[legIndex(LegId::L2)] + d[legIndex(LegId::R2)]));
+    r.metric(g + ".duty_hind", 0.5 * (d[legIndex(LegId::L3)] + d[legIndex(LegId::R3)]));
+    r.metric(g + ".stance_agreement", m.stanceAgreement);
+    r.metric(g + ".upright", m.upright ? 1 : 0);
 }
 
 }  // namespace
 
-GaitsResult runGaitsExperiment(const GaitsExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress) {
-    if (cfg.cycles < 1 || cfg.cycles > 100000)
-        throw std::invalid_argument("cycles must be in [1, 100000]");
-    validateSimulationConfig(cfg.sim);
+GaitsResult runGaitsExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress) {
+    validateSimulationConfig(spec.sim);
+    spec.validate();
     AtomicFileWriter csv(out.file("gaits.csv"));
     csv.stream().precision(9);
-    writeCsvHeader(csv.stream(), true);
-
+    csv.stream() << csvHeader(true);
     GaitsResult result;
-    nlohmann::ordered_json summary, gaitsJ;
-    summary["experiment"] = "gaits";
-    summary["seed"] = cfg.seed;
-    summary["cycles"] = cfg.cycles;
-    double simTotal = 0;
-    const auto wall0 = std::chrono::steady_clock::now();
-    std::string hashes;
-    for (int gi = 0; gi < 3; ++gi) {
+    RunRecord& r = result.run;
+    const auto wall0 = steadyNowNs();
+    nlohmann::ordered_json gaitsJ = nlohmann::ordered_json::object();
+    int gi = 0;
+    bool upright = true;
+    for (; gi < 3 && !r.blewUp; ++gi) {
         const Gait gait = static_cast<Gait>(gi);
-        SimulationConfig sc = cfg.sim;
-        sc.controller.phases = gaitPhases(gait);
-        Simulation sim(sc, cfg.seed);
-        const double period = sim.controller().stepPeriod();
-        const auto sampleEvery = std::max<std::int64_t>(1, std::llround(cfg.sampleDtS / sc.world.dt));
-        const std::int64_t settleSteps = std::llround(period / sc.world.dt);
-        const std::int64_t measureSteps = std::llround(cfg.cycles * period / sc.world.dt);
-        GaitMeasurement m;
-        TrajectoryHash hash;
-        Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
-        double heading0 = 0, t0 = 0;
-        std::array<double, kLegCount> contactSteps{};
-        double agree = 0;
-        for (std::int64_t i = 1; i <= settleSteps + measureSteps; ++i) {
-            sim.step();
-            const SimSnapshot& s = sim.snapshot();
-            hash.add(s);
-            if (i % sampleEvery == 0)
-                writeCsvRow(csv.stream(), s, gaitName(gait));
-            if (i == settleSteps) {
-                p0 = s.body.xyz;
-                heading0 = s.headingDeg;
-                t0 = s.time;
-            } else if (i > settleSteps) {
-                for (int j = 0; j < kLegCount; ++j) {
-                    contactSteps[j] += s.footContact[j] ? 1 : 0;
-                    agree += s.footContact[j] == s.stanceCommanded[j] ? 1 : 0;
-                }
-                m.upright = m.upright && s.upright;
-                m.maxAbsPitchDeg = std::max(m.maxAbsPitchDeg, std::fabs(s.pitchDeg));
-                m.maxAbsRollDeg = std::max(m.maxAbsRollDeg, std::fabs(s.rollDeg));
-            }
-            if (progress && i % 50 == 0)
-                progress((gi + double(i) / double(settleSteps + measureSteps)) / 3.0, simTotal + s.time);
+        double lastT = 0;
+        auto tick = [&](double f, double t) {
+            lastT = t;
+            if (progress)
+                progress((gi + f) / 3.0, r.simTimeS + t);
+        };
+        try {
+            result.gaits[gi] = measureGait(spec, gait, csv.stream(), tick);
+        } catch (const SimulationBlowUp& e) {
+            r.markBlowUp(e, lastT);
+            break;
         }
-        const SimSnapshot& s = sim.snapshot();
-        m.speedBlS = (s.body.xyz - p0).head<2>().norm() / (s.time - t0) / sim.bodyLength();
-        for (int j = 0; j < kLegCount; ++j)
-            m.dutyFactor[j] = contactSteps[j] / double(measureSteps);
-        m.stanceAgreement = agree / double(kLegCount * measureSteps);
-        m.headingChangeDeg = wrapDeg180(s.headingDeg - heading0);
-        simTotal += s.time;
-        result.gaits[gi] = m;
-
-        nlohmann::ordered_json g;
-        g["phases_deg"] = {{"phi2", sc.controller.phases.phi2}, {"phi3", sc.controller.phases.phi3}};
-        g["speed_bl_s"] = m.speedBlS;
-        g["duty_factor"] = legObject(m.dutyFactor);
-        g["stance_agreement"] = m.stanceAgreement;
-        g["upright"] = m.upright;
-        g["heading_change_deg"] = m.headingChangeDeg;
-        g["max_abs_pitch_deg"] = m.maxAbsPitchDeg;
-        g["max_abs_roll_deg"] = m.maxAbsRollDeg;
-        g["trajectory_hash"] = hash.hex();
-        gaitsJ[gaitName(gait)] = g;
-        if (gi == 2)
-            summary["settings"] = simulationSettings(sim);
+        r.simTimeS += (spec.cycles + 1) * spec.sim.controller.stepPeriodS;
+        gaitsJ[gaitName(gait)] = gaitJson(result.gaits[gi], gait);
+        upright = upright && result.gaits[gi].upright;
     }
     csv.commit();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    addTiming(summary, simTotal, wall);
-    summary["gaits"] = gaitsJ;
+    r.wallTimeS = secondsSince(wall0);
+    for (int k = 0; k < 3; ++k)
+        gaitMetrics(r, k < gi ? result.gaits[k] : GaitMeasurement{std::nan(""), {}, std::nan(""), false}, gaitName(Gait(k)));
+    r.metric("upright", upright && !r.blewUp ? 1 : 0);
     const auto& g = result.gaits;
-    summary["speed_order"] = g[0].speedBlS < g[1].speedBlS && g[1].speedBlS < g[2].speedBlS ? "G1 < G2 < G3"
-                                                                                              : "not G1 < G2 < G3";
-    summary["paper_speeds_bl_s"] = {{"G1", 0.60}, {"G2", 0.73}, {"G3", 0.77}};
-    summary["files"] = {{"csv", "gaits.csv"}};
-    const auto path = out.file("summary.json");
-    writeFileAtomically(path, summary.dump(2) + "\n");
-    result.summaryFile = path.string();
+    r.results["gaits"] = gaitsJ;
+    r.results["speed_order"] = g[0].speedBlS < g[1].speedBlS && g[1].speedBlS < g[2].speedBlS ? "G1 < G2 < G3"
+                                                                                            : "not G1 < G2 < G3";
+    r.results["paper_speeds_bl_s"] = {{"G1", 0.60}, {"G2", 0.73}, {"G3", 0.77}};
+    r.results["files"] = {{"csv", "gaits.csv"}};
+    writeSummary(spec, r, out);
     return result;
 }
 
-WalkResult runWalkExperiment(const WalkExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress) {
-    if (!std::isfinite(cfg.durationS) || cfg.durationS <= 0)
-        throw std::invalid_argument("duration must be a finite number of seconds > 0");
-    Simulation sim(cfg.sim, cfg.seed);
-    const double dt = cfg.sim.world.dt;
+WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress) {
+    spec.validate();
+    Simulation sim(spec.sim, spec.seed);
+    const double dt = spec.sim.world.dt;
     AtomicFileWriter csv(out.file("walk.csv"));
     csv.stream().precision(9);
-    writeCsvHeader(csv.stream(), false);
+    csv.stream() << csvHeader(false);
     writeCsvRow(csv.stream(), sim.snapshot(), nullptr);
 
-    WalkResult r;
+    WalkResult w;
+    RunRecord& r = w.run;
     TrajectoryHash hash;
-    const auto sampleEvery = std::max<std::int64_t>(1, std::llround(cfg.sampleDtS / dt));
-    const std::int64_t steps = std::llround(cfg.durationS / dt);
+    const auto sampleEvery = std::max<std::int64_t>(1, std::llround(spec.sampleDtS / dt));
+    const std::int64_t steps = std::llround(spec.durationS / dt);
     const std::int64_t settleSteps = std::min<std::int64_t>(steps, std::llround(sim.controller().stepPeriod() / dt));
     const Eigen::Vector3d start = sim.snapshot().body.xyz;
     Eigen::Vector3d p0 = start, prev = start;
     double t0 = 0, path = 0;
     const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
-    const auto wall0 = std::chrono::steady_clock::now();
+    const auto wall0 = steadyNowNs();
     try {
         for (std::int64_t i = 1; i <= steps; ++i) {
             sim.step();
@@ -230,7 +222,7 @@ WalkResult runWalkExperiment(const WalkExperimentConfig& cfg, OutputDir& out, co
             hash.add(s);
             path += (s.body.xyz - prev).head<2>().norm();
             prev = s.body.xyz;
-            r.upright = r.upright && s.upright;
+            w.upright = w.upright && s.upright;
             if (i == settleSteps) {
                 p0 = s.body.xyz;
                 t0 = s.time;
@@ -241,43 +233,34 @@ WalkResult runWalkExperiment(const WalkExperimentConfig& cfg, OutputDir& out, co
                 progress(double(i) / double(steps), s.time);
         }
     } catch (const SimulationBlowUp& e) {
-        r.blewUp = true;
-        r.message = e.what();
+        r.markBlowUp(e, sim.time());
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    r.wallTimeS = secondsSince(wall0);
     csv.commit();
     const SimSnapshot& s = sim.snapshot();
     const double bl = sim.bodyLength();
-    r.distanceBl = (s.body.xyz - start).head<2>().norm() / bl;
-    r.speedBlS = s.time > t0 ? (s.body.xyz - p0).head<2>().norm() / (s.time - t0) / bl : 0.0;
-
-    nlohmann::ordered_json j;
-    j["experiment"] = "walk";
-    j["status"] = r.blewUp ? "blew_up" : "ok";
-    if (r.blewUp) {
-        j["blow_up_step"] = sim.stepCount();
-        j["message"] = r.message;
-    }
-    j["seed"] = cfg.seed;
-    addTiming(j, s.time, wall);
-    if (cfg.gait)
-        j["gait"] = gaitName(*cfg.gait);
+    r.simTimeS = s.time;
+    w.distanceBl = (s.body.xyz - start).head<2>().norm() / bl;
+    w.speedBlS = s.time > t0 ? planarSpeedBlS(p0, s.body.xyz, s.time - t0, bl) : 0.0;
+    w.trajectoryHash = hash.hex();
+    r.metric("speed_bl_s", w.speedBlS);
+    r.metric("distance_bl", w.distanceBl);
+    r.metric("upright", w.upright ? 1 : 0);
+    auto& j = r.results;
+    j["model"] = modelSummary(sim);
     j["phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
-    j["speed_bl_s"] = r.speedBlS;
+    j["speed_bl_s"] = w.speedBlS;
     j["speed_window"] = "planar displacement from the end of the first stepping cycle to the end of the run";
-    j["distance_bl"] = r.distanceBl;
+    j["distance_bl"] = w.distanceBl;
     j["path_length_bl"] = path / bl;
-    j["upright"] = r.upright;
+    j["upright"] = w.upright;
     j["final_position_mm"] = {s.body.xyz.x(), s.body.xyz.y(), s.body.xyz.z()};
     j["final_heading_deg"] = s.headingDeg;
     j["steps"] = sim.stepCount();
-    j["trajectory_hash"] = hash.hex();
-    j["settings"] = simulationSettings(sim);
+    j["trajectory_hash"] = w.trajectoryHash;
     j["files"] = {{"csv", "walk.csv"}};
-    const auto path2 = out.file("summary.json");
-    writeFileAtomically(path2, j.dump(2) + "\n");
-    r.summaryFile = path2.string();
-    return r;
+    writeSummary(spec, r, out);
+    return w;
 }
 
 }  // namespace hexafly

@@ -4,27 +4,13 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
 #include "experiments/cpg_experiment.h"
-#include "io/output_dir.h"
+#include "experiments/run_record.h"
 #include "simulation.h"
 
 namespace hexafly {
-
-/// Default robot description, shipped in resources/robots/.
-std::string defaultRobotFile();
-
-/// A simulation configuration with hexafly's defaults and the default robot.
-SimulationConfig defaultSimulationConfig();
-
-struct GaitsExperimentConfig {
-    SimulationConfig sim = defaultSimulationConfig();
-    int cycles = 8;             ///< stepping cycles measured per gait, after one settling cycle
-    std::uint64_t seed = 1;
-    double sampleDtS = 0.02;    ///< s between CSV rows
-};
 
 struct GaitMeasurement {
     double speedBlS = 0;        ///< planar displacement over the measured cycles / time / BL
@@ -33,33 +19,26 @@ struct GaitMeasurement {
     bool upright = true;        ///< body z axis within 60 deg of vertical throughout
     double headingChangeDeg = 0;
     double maxAbsPitchDeg = 0, maxAbsRollDeg = 0;
+    std::string trajectoryHash;
 };
 
 struct GaitsResult {
+    RunRecord run;
     std::array<GaitMeasurement, 3> gaits;
-    std::string summaryFile;
 };
 
-GaitsResult runGaitsExperiment(const GaitsExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress = {});
-
-struct WalkExperimentConfig {
-    SimulationConfig sim = defaultSimulationConfig();
-    std::optional<Gait> gait = Gait::G1;  ///< the preset the phases came from, if any (reporting)
-    double durationS = 60.0;
-    std::uint64_t seed = 1;
-    double sampleDtS = 0.05;
-};
+/// spec.kind must be Gaits (spec.sim's phases are replaced by each preset's).
+GaitsResult runGaitsExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {});
 
 struct WalkResult {
+    RunRecord run;
     double speedBlS = 0;
     double distanceBl = 0;
     bool upright = true;
-    bool blewUp = false;
-    std::string message;        ///< what stopped a run early
-    std::string summaryFile;
+    std::string trajectoryHash;
 };
 
-WalkResult runWalkExperiment(const WalkExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress = {});
+WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {});
 
 /// FNV-1a hash of the body pose and joint angles, updated every step (determinism checks).
 class TrajectoryHash {
@@ -71,5 +50,8 @@ public:
 private:
     std::uint64_t m_hash = 1469598103934665603ull;
 };
+
+/// The simulation's model quantities for a summary: body length, k and k_min, stepper.
+nlohmann::ordered_json modelSummary(const Simulation& sim);
 
 }  // namespace hexafly

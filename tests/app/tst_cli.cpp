@@ -9,8 +9,7 @@
 #include <sys/wait.h>
 
 #include "cli.h"
-#include "experiments/cpg_experiment.h"
-#include "experiments/learning_experiments.h"
+#include "experiments/experiment_params.h"
 #include "cnn/rotation.h"
 
 using namespace hexafly;
@@ -44,63 +43,100 @@ fs::path scratch(const std::string& name) {
 TEST(CliParse, GaitAndPhases) {
     auto inv = cli::parse({"--headless", "cpg", "--gait", "G3"});
     EXPECT_EQ(inv.mode, cli::Mode::Headless);
-    auto cfg = cli::cpgConfig(inv);
-    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi2, 180);
-    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi3, 0);
-    inv = cli::parse({"--headless", "cpg", "--phases", "200,100", "--duration", "12.5", "--seed", "9"});
-    cfg = cli::cpgConfig(inv);
-    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi2, 200);
-    EXPECT_DOUBLE_EQ(cfg.controller.phases.phi3, 100);
-    EXPECT_DOUBLE_EQ(cfg.durationS, 12.5);
-    EXPECT_EQ(cfg.seed, 9u);
-    EXPECT_FALSE(cfg.gait);
+    EXPECT_DOUBLE_EQ(inv.spec.sim.controller.phases.phi2, 180);
+    EXPECT_DOUBLE_EQ(inv.spec.sim.controller.phases.phi3, 0);
+    inv = cli::parse({"--headless", "cpg", "--phases", "200,100", "--duration", "12.5", "--seed", "9", "--gait", "G2"});
+    EXPECT_DOUBLE_EQ(inv.spec.sim.controller.phases.phi2, 200) << "phases override a gait given anywhere";
+    EXPECT_DOUBLE_EQ(inv.spec.sim.controller.phases.phi3, 100);
+    EXPECT_DOUBLE_EQ(inv.spec.durationS, 12.5);
+    EXPECT_EQ(inv.spec.seed, 9u);
+    EXPECT_FALSE(inv.spec.gait);
 }
 
 TEST(CliParse, LearningGateAndPhaseBox) {
-    const LearnExperimentConfig d = cli::learnConfig(cli::parse({"--headless", "learn"}));
+    const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
     EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";
     EXPECT_TRUE(d.phaseBox.enabled) << "the phase box is on by default";
-    const LearnExperimentConfig p =
-        cli::learnConfig(cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off"}));
+    const ExperimentSpec p = cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off"}).spec;
     EXPECT_FALSE(p.map.strictImprovement);
     EXPECT_FALSE(p.phaseBox.enabled);
-    const LearnExperimentConfig b = cli::learnConfig(cli::parse({"--headless", "track", "--phase-box", "330:390,100:200"}));
+    const ExperimentSpec b = cli::parse({"--headless", "track", "--phase-box", "330:390,100:200"}).spec;
     EXPECT_TRUE(b.phaseBox.enabled);
     EXPECT_DOUBLE_EQ(b.phaseBox.phi2.lo, 330);
     EXPECT_DOUBLE_EQ(b.phaseBox.phi2.hi, 390);
     EXPECT_DOUBLE_EQ(b.phaseBox.phi3.hi, 200);
 }
 
+TEST(CliParse, SetReachesAnyRegisteredParameterAndShortFormsAgree) {
+    const ExperimentSpec a = cli::parse({"--headless", "learn", "--target", "0.46", "--period", "1.2"}).spec;
+    const ExperimentSpec b =
+        cli::parse({"--headless", "learn", "--set", "reference.speeds_bl_s=0.46", "--set", "controller.step_period_s=1.2"}).spec;
+    EXPECT_EQ(settingsOf(a), settingsOf(b));
+    EXPECT_DOUBLE_EQ(a.profile.speedsBlS.at(0), 0.46);
+    const ExperimentSpec f = cli::parse({"--headless", "walk", "--set", "physics.friction=0.5", "--set",
+                                         "physics.adhesion_nN=0"}).spec;
+    EXPECT_DOUBLE_EQ(f.sim.world.contact.friction, 0.5);
+    EXPECT_FALSE(f.sim.world.adhesion.enabled);
+}
+
+TEST(CliParse, StudiesTakeSeedsVariesAndShards) {
+    const auto inv = cli::parse({"--headless", "study", "learn", "--seeds", "1-3,7", "--vary", "target=0.46,0.57",
+                                 "--vary", "gate=strict,paper", "--shard", "2/3", "--duration", "30"});
+    EXPECT_EQ(inv.command, cli::Command::Study);
+    EXPECT_EQ(inv.kind, ExperimentKind::Learn);
+    EXPECT_EQ(inv.seeds, (std::vector<std::uint64_t>{1, 2, 3, 7}));
+    ASSERT_EQ(inv.vary.size(), 2u);
+    EXPECT_EQ(inv.vary[0].param, "reference.speeds_bl_s");
+    EXPECT_EQ(inv.vary[0].texts, (std::vector<std::string>{"0.46", "0.57"}));
+    EXPECT_EQ(inv.vary[1].param, "learning.gate");
+    EXPECT_EQ(inv.shard.index, 2);
+    EXPECT_EQ(inv.shard.count, 3);
+    EXPECT_DOUBLE_EQ(inv.spec.durationS, 30);
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-        {{"--headless", "cpg", "--gait", "G4"}, "unknown gait 'G4'"},
-        {{"--headless", "cpg", "--phases", "200"}, "two angles"},
+        {{"--headless", "cpg", "--gait", "G4"}, "G1|G2|G3"},
+        {{"--headless", "cpg", "--phases", "200"}, "2 values"},
         {{"--headless", "cpg", "--phases", "200,abc"}, "not a finite number"},
         {{"--headless", "cpg", "--phases", "200,360"}, "[0, 360)"},
         {{"--headless", "cpg", "--phases", "-5,100"}, "[0, 360)"},
-        {{"--headless", "cpg", "--phases", "1,2,3"}, "two angles"},
-        {{"--headless", "cpg", "--duration", "-3"}, "must be > 0"},
+        {{"--headless", "cpg", "--phases", "1,2,3"}, "2 values"},
+        {{"--headless", "cpg", "--duration", "-3"}, "option --duration: must be in (0, "},
         {{"--headless", "cpg", "--duration", "nan"}, "not a finite number"},
         {{"--headless", "cpg", "--seed", "-1"}, "non-negative integer"},
-        {{"--headless", "cpg", "--k", "0"}, "must be > 0"},
+        {{"--headless", "cpg", "--k", "0"}, "[0.1, 20]"},
         {{"--headless", "cpg", "--frobnicate"}, "unknown option '--frobnicate'"},
         {{"--headless", "walkies"}, "unknown experiment 'walkies'"},
         {{"--headless", "cpg", "--cycles", "3"}, "does not apply to experiment 'cpg'"},
         {{"--headless", "gaits", "--phases", "10,20"}, "does not apply to experiment 'gaits'"},
-        {{"--headless", "walk", "--dt", "0.04"}, "at most 0.02 s"},
+        {{"--headless", "walk", "--dt", "0.04"}, "(0, 0.02] s"},
+        {{"--headless", "walk", "--dt", "0.01", "--sample", "0.001"}, ">= the time step"},
         {{"--headless", "gaits", "--cycles", "0"}, "[1, 100000]"},
-        {{"--headless", "learn", "--target", "0"}, "must be > 0"},
+        {{"--headless", "learn", "--target", "0"}, "[0.05, 2]"},
+        {{"--headless", "learn", "--target", "0.5,0.6"}, "takes one speed"},
         {{"--headless", "track", "--profile", "0.7,x"}, "not a finite number"},
         {{"--headless", "landscape", "--step", "7"}, "must divide 360"},
         {{"--headless", "landscape", "--threads", "0"}, "[1, 64]"},
-        {{"--headless", "learn", "--profile", "0.5"}, "does not apply to experiment 'learn'"},
+        {{"--headless", "walk", "--threads", "2"}, "does not apply to experiment 'walk'"},
         {{"--headless", "cpg", "--duration"}, "needs a value"},
         {{"--gait", "G1"}, "need --headless"},
-        {{"--headless", "learn", "--gate", "loose"}, "strict or paper"},
+        {{"--headless", "learn", "--gate", "loose"}, "strict|paper"},
         {{"--headless", "learn", "--phase-box", "200:100,0:90"}, "phi2 range"},
         {{"--headless", "learn", "--phase-box", "10:20"}, "PHI2LO:PHI2HI,PHI3LO:PHI3HI"},
         {{"--headless", "learn", "--phase-box", "10-20,30:40"}, "is not LO:HI"},
         {{"--headless", "walk", "--phase-box", "off"}, "does not apply to experiment 'walk'"},
+        {{"--headless", "walk", "--set", "physics.frictoin=1"}, "unknown parameter 'physics.frictoin'"},
+        {{"--headless", "walk", "--set", "controller.step_period_s=0.1"}, "[0.3, 10] s"},
+        {{"--headless", "walk", "--seeds", "1-3"}, "does not apply to a single run"},
+        {{"--headless", "study", "walk"}, "needs --seeds"},
+        {{"--headless", "study", "walk", "--seeds", "3-1"}, "must go up"},
+        {{"--headless", "study", "walk", "--seeds", "1-2", "--shard", "3/2"}, "[1, 2]"},
+        {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "periodd=1,2"}, "unknown parameter 'periodd'"},
+        {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "period=1.5,0.1"}, "[0.3, 10] s"},
+        {{"--headless", "track", "--set", "learning.mode=on"}, "frozen"},
+        {{"--headless", "track", "--duration", "100", "--set", "reference.starts_s=0,50,120"}, "not before the end"},
+        {{"--headless", "merge", "a"}, "needs shard folders and --out"},
     };
     for (const auto& [args, needle] : cases) {
         try {
@@ -115,10 +151,20 @@ TEST(CliParse, BadValuesNameTheProblem) {
 TEST(CliRun, HelpDocumentsEveryOption) {
     const auto r = runHexafly("--help");
     EXPECT_EQ(r.status, 0);
-    for (const char* opt : {"--headless", "--gait", "--phases", "--duration", "--seed", "--out", "--k", "--period",
-                            "--dt", "--sample", "--phase-sign", "--output", "--quiet", "--cycles", "--robot",
-                            "--arena", "gaits", "walk", "cpg"})
+    for (const char* opt : {"--headless", "--out", "--quiet", "--threads", "--seeds", "--vary", "--shard", "--set",
+                            "--target", "study", "merge", "paper"})
         EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+    int listed = 0;
+    for (const ExperimentParam& p : experimentParams()) {  // every registered parameter, with its range
+        EXPECT_NE(r.output.find(" " + p.info.name + "\n"), std::string::npos) << p.info.name;
+        if (!p.info.cli.empty())
+            EXPECT_NE(r.output.find("--" + p.info.cli + " "), std::string::npos) << p.info.cli;
+        EXPECT_NE(r.output.find(p.info.rangeText()), std::string::npos) << p.info.name;
+        ++listed;
+    }
+    EXPECT_GE(listed, 30);
+    for (ExperimentKind k : allExperimentKinds())
+        EXPECT_NE(r.output.find(std::string("  ") + experimentName(k) + " "), std::string::npos) << experimentName(k);
 }
 
 TEST(CliRun, ErrorsExitNonZeroAndLeaveNothing) {
@@ -152,9 +198,11 @@ TEST(CliRun, CpgRunWritesSummaryAndSeries) {
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << "prints where the results are";
     std::ifstream sin(out / "summary.json");
     const auto j = nlohmann::json::parse(sin);
-    for (const char* key : {"experiment", "seed", "sim_time_s", "wall_time_s", "real_time_factor", "cell_period_model",
-                            "step_period_s", "lambda1", "sup_lambda_max", "k_min", "k", "lags_deg"})
+    for (const char* key : {"experiment", "seed", "status", "timing", "settings", "cell_period_model", "step_period_s",
+                            "lambda1", "sup_lambda_max", "k_min", "k", "lags_deg"})
         EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor"})
+        EXPECT_TRUE(j["timing"].contains(key)) << key;
     EXPECT_EQ(j["experiment"], "cpg");
     EXPECT_EQ(j["seed"], 3);
     EXPECT_GT(j["k"].get<double>(), j["k_min"].get<double>());
@@ -192,7 +240,7 @@ TEST(CliRun, GaitPresetsReadAsTable51) {
     const char* legs[6] = {"L1", "R1", "L2", "R2", "L3", "R3"};
     for (int i = 0; i < 6; ++i)
         EXPECT_LT(std::fabs(wrapDeg180(j["lags_deg"][legs[i]].get<double>() - expected[i])), 0.05) << legs[i];
-    EXPECT_EQ(j["gait"], "G1");
+    EXPECT_EQ(j["settings"]["controller.gait"], "G1");
     fs::remove_all(out);
 }
 
@@ -202,7 +250,8 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     ASSERT_EQ(r.status, 0) << r.output;
     std::ifstream sin(out / "summary.json");
     const auto j = nlohmann::json::parse(sin);
-    for (const char* key : {"target_bl_s", "iterations", "final_speed_bl_s", "mean_abs_error_last_20",
+    EXPECT_EQ(j["settings"]["reference.speeds_bl_s"], nlohmann::json::array({0.57}));
+    for (const char* key : {"iterations", "final_speed_bl_s", "mean_abs_error_last_20",
                             "avoidance_events", "map_file"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["iterations"], 4);  // 20 s: windows end at 4.51, 9.01, 13.51, 18.01 s
@@ -217,7 +266,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     std::ifstream tin(out2 / "summary.json");
     const auto tj = nlohmann::json::parse(tin);
     ASSERT_EQ(tj["segments"].size(), 2u);
-    EXPECT_EQ(tj["learning"], "frozen");
+    EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
     fs::remove_all(out);
     fs::remove_all(out2);
 }
@@ -256,4 +305,97 @@ TEST(CliRun, BadRobotFileIsNamed) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("/nonexistent/fly.urdf"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
+}
+
+namespace {
+std::string readFile(const fs::path& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+// summary.json without its timing block (wall times differ from run to run).
+nlohmann::json summaryWithoutTiming(const fs::path& dir) {
+    auto j = nlohmann::json::parse(readFile(dir / "summary.json"));
+    j.erase("timing");
+    return j;
+}
+}  // namespace
+
+TEST(CliRun, ACommandLineAndItsScenarioGiveTheSameRun) {
+    const fs::path d = scratch("same");
+    fs::create_directories(d);
+    struct Case {
+        std::string args, scenario;
+    };
+    const std::vector<Case> cases{
+        {"walk --duration 3 --seed 4 --phases 240,120 --period 1.2 --set physics.friction=0.8",
+         R"({"format": "hexafly-scenario", "version": 1, "experiment": "walk", "seed": 4, "duration_s": 3,
+             "controller": {"phases_deg": [240, 120], "step_period_s": 1.2}, "physics": {"friction": 0.8}})"},
+        {"learn --duration 12 --seed 2 --target 0.5 --gate paper --phase-box off --no-avoidance",
+         R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn", "seed": 2, "duration_s": 12,
+             "reference": {"speeds_bl_s": [0.5]}, "learning": {"gate": "paper", "phase_box": false, "avoidance": false}})"},
+    };
+    int k = 0;
+    for (const Case& c : cases) {
+        const fs::path file = d / ("s" + std::to_string(k) + ".json");
+        std::ofstream(file) << c.scenario;
+        const fs::path a = d / ("cli" + std::to_string(k)), b = d / ("file" + std::to_string(k));
+        ASSERT_EQ(runHexafly("--headless " + c.args + " --quiet --out " + a.string()).status, 0) << c.args;
+        ASSERT_EQ(runHexafly("--headless " + file.string() + " --quiet --out " + b.string()).status, 0) << c.scenario;
+        const std::string kind = c.args.substr(0, c.args.find(' '));
+        EXPECT_EQ(cli::parse({"--headless", file.string()}).spec.seed, 4u - 2u * k);
+        EXPECT_EQ(summaryWithoutTiming(a), summaryWithoutTiming(b)) << c.args;
+        EXPECT_EQ(readFile(a / (kind + ".csv")), readFile(b / (kind + ".csv")));
+        ++k;
+    }
+    fs::remove_all(d);
+}
+
+TEST(CliRun, StudyTableDoesNotDependOnThreadsAndMergedShardsEqualOneProcess) {
+    const fs::path d = scratch("study");
+    const std::string study = "--headless study gaits --cycles 1 --seeds 1-3 --vary period=1.5,1.2 --quiet ";
+    ASSERT_EQ(runHexafly(study + "--threads 1 --out " + (d / "one").string()).status, 0);
+    ASSERT_EQ(runHexafly(study + "--threads 2 --out " + (d / "two").string()).status, 0);
+    ASSERT_EQ(runHexafly(study + "--shard 2/2 --out " + (d / "s2").string()).status, 0);
+    // Incomplete shard sets are refused with a clear message and exit status 2.
+    auto r = runHexafly("--headless merge " + (d / "s2").string() + " --out " + (d / "m").string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("shard 1/2 is missing"), std::string::npos) << r.output;
+    ASSERT_EQ(runHexafly(study + "--shard 1/2 --out " + (d / "s1").string()).status, 0);
+    r = runHexafly("--headless merge " + (d / "s1").string() + " " + (d / "s2").string() + " --out " + (d / "m").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string csv = readFile(d / "one" / "study.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // header + 2 conditions x 3 seeds
+    EXPECT_EQ(csv.rfind("period,seed,status,G1.speed_bl_s", 0), 0u) << csv.substr(0, 80);
+    EXPECT_EQ(csv, readFile(d / "two" / "study.csv"));
+    EXPECT_EQ(csv, readFile(d / "m" / "study.csv"));
+    EXPECT_EQ(summaryWithoutTiming(d / "one"), summaryWithoutTiming(d / "m"));
+    const auto j = summaryWithoutTiming(d / "one");
+    ASSERT_EQ(j["conditions"].size(), 2u);
+    const auto& g1 = j["conditions"][0]["metrics"]["G1.speed_bl_s"];
+    EXPECT_EQ(g1["n"], 3);
+    EXPECT_LE(g1["ci95"][0].get<double>(), g1["mean"].get<double>());
+    EXPECT_TRUE(fs::exists(d / "m" / "runs" / "period=1.2" / "seed-3" / "summary.json"));
+    EXPECT_TRUE(fs::exists(d / "m" / "figures" / "box_G1.speed_bl_s.png"));
+    // A shard of another study is refused.
+    ASSERT_EQ(runHexafly("--headless study gaits --cycles 2 --seeds 1-3 --vary period=1.5,1.2 --quiet --shard 1/2 --out " +
+                         (d / "x1").string()).status, 0);
+    r = runHexafly("--headless merge " + (d / "x1").string() + " " + (d / "s2").string() + " --out " + (d / "m2").string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("belongs to another study"), std::string::npos) << r.output;
+    fs::remove_all(d);
+}
+
+TEST(CliRun, MergedLandscapeShardsEqualOneProcess) {
+    const fs::path d = scratch("lshard");
+    const std::string base = "--headless landscape --step 90 --quiet --threads 1 ";
+    ASSERT_EQ(runHexafly(base + "--out " + (d / "one").string()).status, 0);
+    for (int i = 1; i <= 3; ++i)
+        ASSERT_EQ(runHexafly(base + "--shard " + std::to_string(i) + "/3 --out " + (d / ("s" + std::to_string(i))).string()).status, 0);
+    const auto r = runHexafly("--headless merge " + (d / "s3").string() + " " + (d / "s1").string() + " " +
+                              (d / "s2").string() + " --out " + (d / "m").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(readFile(d / "one" / "landscape.csv"), readFile(d / "m" / "landscape.csv"));
+    auto a = summaryWithoutTiming(d / "one"), b = summaryWithoutTiming(d / "m");
+    EXPECT_EQ(a, b);
+    fs::remove_all(d);
 }

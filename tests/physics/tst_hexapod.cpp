@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cpg/leg_kinematics.h"
+#include "experiments/experiment_spec.h"
 #include "experiments/walking_experiments.h"
 
 using namespace hexafly;

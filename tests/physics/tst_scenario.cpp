@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
 
 using namespace hexafly;
@@ -34,24 +35,27 @@ TEST(Scenario, BuiltInsLoad) {
         if (e.path().extension() != ".json")
             continue;
         const Scenario s = loadScenario(e.path().string());
-        EXPECT_FALSE(s.experiment.empty()) << e.path();
+        EXPECT_FALSE(s.values.empty()) << e.path();
+        EXPECT_EQ(s.spec.kind, s.kind) << e.path();
         ++n;
     }
     EXPECT_GE(n, 4);
     const Scenario t = loadScenario((scenarioDir() / "track_paper.json").string());
-    EXPECT_TRUE(t.frozen);
-    ASSERT_EQ(t.profile.speedsBlS.size(), 3u);
-    EXPECT_DOUBLE_EQ(t.profile.startsS[1], 150);
+    EXPECT_EQ(t.kind, ExperimentKind::Track);
+    EXPECT_TRUE(t.spec.frozen);
+    ASSERT_EQ(t.spec.profile.speedsBlS.size(), 3u);
+    EXPECT_DOUBLE_EQ(t.spec.referenceProfile().startsS[1], 150);
     const Scenario w = loadScenario((scenarioDir() / "walk_obstacles.json").string());
-    EXPECT_EQ(w.sim.arena.obstacles.size(), 2u);
-    EXPECT_TRUE(w.sim.arena.walls);
-    EXPECT_DOUBLE_EQ(w.sim.controller.phases.phi2, 180);
+    EXPECT_EQ(w.spec.sim.arena.obstacles.size(), 2u);
+    EXPECT_TRUE(w.spec.sim.arena.walls);
+    EXPECT_DOUBLE_EQ(w.spec.sim.controller.phases.phi2, 180);
+    EXPECT_DOUBLE_EQ(w.spec.durationS, 30);
 }
 
 TEST(Scenario, ErrorsNameTheField) {
     expectError("{", "not valid JSON");
     expectError(R"({"format": "other", "version": 1, "experiment": "walk"})", "'format'");
-    expectError("{" + head + R"("experiment": "fly"})", "unknown experiment 'fly'");
+    expectError("{" + head + R"("experiment": "fly"})", "'experiment': must be one of");
     expectError("{" + head + R"("experiment": "walk", "sed": 3})", "'sed': unknown field");
     expectError("{" + head + R"("experiment": "walk", "dt_s": 0.5})", "'dt_s': must be in");
     expectError("{" + head + R"("experiment": "walk", "controller": {"gait": "G7"}})", "'controller.gait'");
@@ -59,12 +63,16 @@ TEST(Scenario, ErrorsNameTheField) {
     expectError("{" + head + R"("experiment": "learn", "reference": {"speeds_bl_s": [-1]}})", "'reference.speeds_bl_s'");
     expectError("{" + head +
                     R"("experiment": "walk", "arena": {"walls": true, "obstacles": [{"x_mm": 0, "y_mm": 0, "size_x_mm": -2, "size_y_mm": 1}]}})",
-                "'arena.obstacles[0].size_x_mm'");
+                "'arena.obstacles': [0].size_x_mm must be in");
     expectError("{" + head + R"("experiment": "walk", "robot": "nowhere/fly.urdf"})", "'robot': file 'nowhere/fly.urdf' not found");
     expectError("{" + head + R"("experiment": "learn", "learning": {"mode": "sometimes"}})", "'learning.mode'");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": true}})", "'learning.phase_box'");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
-                "'learning.phase_box.phi2'");
+                "'learning.phase_box': must be false or");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"strict": true}})", "renamed");
+    expectError("{" + head + R"("experiment": "track", "duration_s": 100, "reference": {"speeds_bl_s": [0.6, 0.7], "starts_s": [0, 150]}})",
+                "not before the end of the run");
+    expectError("{" + head + R"("experiment": "walk", "arena": 5})", "'arena': must be an object");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10, 20], "phi3": [50, 40]}}})",
                 "phi3 range");
 }
@@ -72,17 +80,18 @@ TEST(Scenario, ErrorsNameTheField) {
 TEST(Scenario, PhaseBoxAndGate) {
     const fs::path f = fs::temp_directory_path() / ("hexafly-scenario-box-" + std::to_string(::getpid()) + ".json");
     std::ofstream(f) << "{" + head +
-                            R"("experiment": "learn", "learning": {"strict": false, "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
-    const LearnExperimentConfig c = learnConfigOf(loadScenario(f.string()));
+                            R"("experiment": "learn", "learning": {"gate": "paper", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+    const ExperimentSpec c = loadScenario(f.string()).spec;
     EXPECT_FALSE(c.map.strictImprovement);
     EXPECT_TRUE(c.phaseBox.enabled);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi2.lo, 200);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi3.hi, 250);
     std::ofstream(f) << "{" + head + R"("experiment": "learn", "learning": {"phase_box": false}})";
-    EXPECT_FALSE(learnConfigOf(loadScenario(f.string())).phaseBox.enabled);
+    EXPECT_FALSE(loadScenario(f.string()).spec.phaseBox.enabled);
     std::ofstream(f) << "{" + head + R"("experiment": "learn"})";
-    const LearnExperimentConfig d = learnConfigOf(loadScenario(f.string()));
+    const ExperimentSpec d = loadScenario(f.string()).spec;
     EXPECT_TRUE(d.phaseBox.enabled) << "defaults as on the command line";
     EXPECT_TRUE(d.map.strictImprovement);
+    EXPECT_EQ(settingsOf(d), settingsOf(ExperimentSpec::forKind(ExperimentKind::Learn)));
     fs::remove(f);
 }

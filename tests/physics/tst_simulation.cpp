@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/experiment_spec.h"
 #include "experiments/walking_experiments.h"
 
 using namespace hexafly;
@@ -141,7 +142,7 @@ TEST(Gaits, SpeedsOrderG1BelowG2BelowG3) {
     const fs::path d = scratch("gaits");
     OutputDir out;
     out.prepare(d);
-    GaitsExperimentConfig cfg;
+    ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Gaits);
     cfg.cycles = 8;
     const GaitsResult r = runGaitsExperiment(cfg, out);
     for (const auto& g : r.gaits) {

@@ -22,7 +22,7 @@ private Q_SLOTS:
         if (!probe.create() || !probe.makeCurrent(&surface))
             QSKIP("no OpenGL context (run under xvfb-run)");
         probe.doneCurrent();
-        MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 1, true);
+        MainWindow w(learningSimulationConfig(), 1, true);
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));

@@ -106,7 +106,7 @@ private Q_SLOTS:
     }
 
     void learningOnProducesIterationsAndMapPlots() {
-        MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 4, false);
+        MainWindow w(learningSimulationConfig(), 4, false);
         w.worker().setPaused(true);
         w.setLearning(1, 0.6);
         w.worker().stepOnce(1000);  // 10 s: windows close at 4.5 and 9.0 s after the first step
@@ -168,7 +168,7 @@ private Q_SLOTS:
     }
 
     void everyPlotExportsFiguresAndData() {
-        MainWindow w(LearnExperimentConfig::learningSimulationConfig(), 4, false);
+        MainWindow w(learningSimulationConfig(), 4, false);
         w.worker().setPaused(true);
         w.setLearning(1, 0.6);
         w.worker().stepOnce(500);

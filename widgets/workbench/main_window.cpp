@@ -1,5 +1,8 @@
 #include "workbench/main_window.h"
 
+#include "experiments/experiment_params.h"
+#include "experiments/scenario.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -43,7 +46,7 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/cnn_panel.h"
-#include "experiments/scenario.h"
+
 
 #include <future>
 
@@ -265,7 +268,10 @@ void MainWindow::buildDocks() {
     form->addRow("φ3 (L1→L3 lag)", m_phi3);
     form->addRow("", m_phiLabel);
     m_period = new QDoubleSpinBox;
-    m_period->setRange(0.3, 10.0);
+    const ParamInfo& period = paramInfo("controller.step_period_s");
+    m_period->setObjectName("period");
+    m_period->setRange(period.lo, period.hi);
+    m_period->setToolTip(QString::fromStdString(period.description + ", " + period.rangeText()));
     m_period->setSingleStep(0.1);
     m_period->setSuffix(" s");
     m_period->setValue(m_worker->config().controller.stepPeriodS);
@@ -273,7 +279,9 @@ void MainWindow::buildDocks() {
             [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); }); });
     form->addRow("stepping period", m_period);
     auto* k = new QDoubleSpinBox;
-    k->setRange(0.1, 20.0);
+    const ParamInfo& kInfo = paramInfo("controller.k");
+    k->setObjectName("k");
+    k->setRange(kInfo.lo, kInfo.hi);
     k->setSingleStep(0.1);
     k->setDecimals(3);
     k->setValue(1.3 * computeStabilityBound(m_worker->config().controller.cell).kMin);
@@ -338,9 +346,12 @@ void MainWindow::buildDocks() {
     connect(m_learnMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { applyLearningUi(); });
     form->addRow("Motor Map", m_learnMode);
     m_target = new QSlider(Qt::Horizontal);
-    m_target->setRange(20, 120);  // hundredths of BL/s
-    m_target->setValue(57);
-    m_targetLabel = new QLabel("0.57 BL/s");
+    const ParamInfo& speeds = paramInfo("reference.speeds_bl_s");
+    m_target->setObjectName("target");
+    m_target->setRange(int(std::lround(speeds.lo * 100)), int(std::lround(speeds.hi * 100)));  // hundredths of BL/s
+    m_target->setToolTip(QString::fromStdString("reference speed, " + speeds.rangeText()));
+    m_target->setValue(int(std::lround(kPaperReferenceBlS * 100)));
+    m_targetLabel = new QLabel(QString("%1 BL/s").arg(kPaperReferenceBlS, 0, 'f', 2));
     connect(m_target, &QSlider::valueChanged, this, [this](int v) {
         m_targetLabel->setText(QString("%1 BL/s").arg(v / 100.0, 0, 'f', 2));
         applyLearningUi();
@@ -498,32 +509,33 @@ void MainWindow::openScenario() {
     if (f.isEmpty())
         return;
     try {
-        const Scenario s = loadScenario(f.toStdString());
-        m_samples.clear();
-        m_learned.clear();
-        m_worker->reset(s.sim, s.seed);
-        const bool learning = s.experiment == "learn" || s.experiment == "track" || s.experiment == "generalize";
-        std::optional<MotorMap> map;
-        if (s.mapFile)
-            map = MotorMap::load(*s.mapFile);
-        const ReferenceProfile profile = s.profile;
-        const int modeIndex = !learning ? 0 : s.frozen ? 2 : 1;
-        m_worker->post([modeIndex, profile, map](Simulation&, LearningSession& l) {
-            if (map)
-                l.setMap(*map);
-            l.setReference(profile);
-            l.setMode(modeOfIndex(modeIndex));
-        });
-        m_updatingUi = true;
-        m_phi2->setValue(int(std::lround(s.sim.controller.phases.phi2)));
-        m_phi3->setValue(int(std::lround(s.sim.controller.phases.phi3)));
-        m_learnMode->setCurrentIndex(modeIndex);
-        m_target->setValue(int(std::lround(profile.speedsBlS.front() * 100)));
-        m_updatingUi = false;
-        setWindowTitle("hexafly — " + QString::fromStdString(s.name));
+        openScenarioFile(f);
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Open scenario", e.what());
     }
+}
+
+// The scenario's spec, as the headless run builds it, rebuilds the simulation and its session.
+void MainWindow::openScenarioFile(const QString& file) {
+    const Scenario s = loadScenario(file.toStdString());
+    const bool learning = isLearningKind(s.kind);
+    const int modeIndex = !learning ? 0 : s.spec.frozen ? 2 : 1;
+    m_samples.clear();
+    m_learned.clear();
+    m_seed = s.spec.seed;
+    m_worker->reset(s.spec, modeOfIndex(modeIndex));
+    if (m_view && m_scene) {
+        m_scene = std::make_unique<RobotScene>(loadRobotDescription(s.spec.sim.robotFile, jointChannelNames()), s.spec.sim.arena);
+        m_view->setSceneData(m_scene->root());
+    }
+    m_updatingUi = true;
+    m_phi2->setValue(int(std::lround(s.spec.sim.controller.phases.phi2)));
+    m_phi3->setValue(int(std::lround(s.spec.sim.controller.phases.phi3)));
+    m_learnMode->setCurrentIndex(modeIndex);
+    m_target->setValue(int(std::lround(s.spec.profile.speedsBlS.front() * 100)));
+    m_profile->setCurrentIndex(0);
+    m_updatingUi = false;
+    setWindowTitle("hexafly — " + QString::fromStdString(s.name));
 }
 
 void MainWindow::loadMap() {
@@ -726,7 +738,7 @@ void MainWindow::updatePlots() {
         while (back > 0 && s.t - m_samples[back - 1].t <= window)
             --back;
         const double span = s.t - m_samples[back].t;
-        v.push_back(span > 0.5 * window ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / 2.5
+        v.push_back(span > 0.5 * window ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / m_last.bodyLengthMm
                                         : std::nan(""));
         if (!std::isfinite(v.back())) {  // not enough history yet: no point (Qwt draws NaN badly)
             v.pop_back();

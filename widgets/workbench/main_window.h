@@ -34,6 +34,8 @@ class CnnPanel;
 
 class MainWindow : public QMainWindow {
 public:
+    /// Opens a scenario file as the headless run reads it (throws ScenarioError, RobotFileError, ...).
+    void openScenarioFile(const QString& file);
     /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
     MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);
     ~MainWindow() override;

@@ -13,7 +13,9 @@ namespace {
 constexpr std::size_t kMaxPendingSamples = 200000;  // ~30 min at 10 ms; beyond that, drop and count
 }
 
-SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed) : m_config(config), m_seed(seed) {
+SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed) : m_spec(ExperimentSpec::forKind(ExperimentKind::Learn)) {
+    m_spec.sim = config;
+    m_spec.seed = seed;
     m_resetPending = true;
     m_thread = std::thread([this] { run(); });
 }
@@ -55,8 +57,20 @@ void SimWorker::post(Command f) {
 void SimWorker::reset(const SimulationConfig& config, std::uint64_t seed) {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_config = config;
-        m_seed = seed;
+        m_spec.sim = config;
+        m_spec.seed = seed;
+        m_resetPending = true;
+        m_commands.clear();
+        m_error.clear();
+    }
+    m_wake.notify_all();
+}
+
+void SimWorker::reset(const ExperimentSpec& spec, LearningSession::Mode mode) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_spec = spec;
+        m_startMode = mode;
         m_resetPending = true;
         m_commands.clear();
         m_error.clear();
@@ -98,27 +112,33 @@ void SimWorker::drainLearning(std::vector<LearnSample>* out) {
 
 SimulationConfig SimWorker::config() const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    return m_config;
+    return m_spec.sim;
+}
+
+ExperimentSpec SimWorker::spec() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_spec;
 }
 
 void SimWorker::rebuild() {
-    SimulationConfig c;
-    std::uint64_t seed;
+    ExperimentSpec spec;
+    LearningSession::Mode mode;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        c = m_config;
-        seed = m_seed;
+        spec = m_spec;
+        mode = m_startMode;
         m_resetPending = false;
         m_samples.clear();
     }
     try {
         m_session.reset();
-        m_sim = std::make_unique<Simulation>(c, seed);
-        // Learning starts off: the workbench walks with the imposed phases until switched on.
-        m_session = std::make_unique<LearningSession>(*m_sim, MotorMap(MotorMapParams{}, seed ^ 0x9e3779b97f4a7c15ull),
-                                                      ReferenceProfile::constant(0.57), AvoidanceParams{});
-        m_session->setMode(LearningSession::Mode::Off);
-        m_session->setPhaseBox(LearnExperimentConfig::defaultPhaseBox());
+        m_sim = std::make_unique<Simulation>(spec.sim, spec.seed);
+        // As runLearnExperiment builds it; the mode is the workbench's (off until switched on).
+        MotorMap map = spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
+        m_session = std::make_unique<LearningSession>(*m_sim, std::move(map), spec.referenceProfile(), spec.avoidance,
+                                                      spec.rightingDelayS);
+        m_session->setMode(mode);
+        m_session->setPhaseBox(spec.phaseBox);
     } catch (const std::exception& e) {
         m_session.reset();
         m_sim.reset();

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "experiments/experiment_spec.h"
 #include "experiments/learning_session.h"
 #include "simulation.h"
 
@@ -58,8 +59,12 @@ public:
     using Command = std::function<void(Simulation&, LearningSession&)>;
     /// Runs f on the simulation and its learning session at the next step boundary (worker thread).
     void post(Command f);
-    /// Rebuilds the simulation (at the next boundary) with a new configuration and seed.
+    /// Rebuilds the simulation (at the next boundary) with a new configuration and seed; the
+    /// learning settings stay.
     void reset(const SimulationConfig& config, std::uint64_t seed);
+    /// Rebuilds the simulation and its learning session from an experiment spec (robot, world,
+    /// seed, Motor Map parameters or file, reference profile, reflex, phase box), in `mode`.
+    void reset(const ExperimentSpec& spec, LearningSession::Mode mode);
 
     /// Copies the newest snapshot if it is newer than *seen (each reader keeps its own
     /// counter, so several readers never steal snapshots from each other); updates *seen.
@@ -73,6 +78,8 @@ public:
     /// Set when the simulation blew up (it then pauses); empty otherwise.
     std::string error() const;
     SimulationConfig config() const;
+    /// The spec the simulation and its session were (or will be) built from.
+    ExperimentSpec spec() const;
     std::int64_t droppedSamples() const { return m_dropped.load(); }
 
 private:
@@ -84,8 +91,8 @@ private:
     std::vector<Command> m_commands;
     std::vector<LearnSample> m_learning;
     bool m_resetPending = false;
-    SimulationConfig m_config;
-    std::uint64_t m_seed;
+    ExperimentSpec m_spec;       ///< sim and seed, and the learning session's settings
+    LearningSession::Mode m_startMode = LearningSession::Mode::Off;
     SimSnapshot m_snapshot;
     std::uint64_t m_snapshotSeq = 0;  ///< publications so far
     std::vector<SimSample> m_samples;

@@ -11,12 +11,12 @@
 using namespace hexafly;
 
 TEST(LearningSession, PhasesStayInTheBoxAndTheMapLearnsWhatWasApplied) {
-    LearnExperimentConfig cfg;
+    ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     SimulationConfig sc = cfg.sim;
     sc.controller.phases = gaitPhases(Gait::G2);  // (240, 120): below the box's phi3 range
     Simulation sim(sc, 3);
     LearningSession session(sim, MotorMap(cfg.map, 3), ReferenceProfile::constant(0.57), cfg.avoidance);
-    const PhaseBox box = LearnExperimentConfig::defaultPhaseBox();
+    const PhaseBox box = ExperimentSpec::defaultPhaseBox();
     session.setPhaseBox(box);
     ASSERT_FALSE(box.contains(sim.controller().phases()));
     std::vector<PhasePair> after;  // phases right after each iteration's action
@@ -40,21 +40,21 @@ TEST(LearningSession, PhasesStayInTheBoxAndTheMapLearnsWhatWasApplied) {
 }
 
 TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
-    LearnExperimentConfig cfg;
+    ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     Simulation sim(cfg.sim, 1);
     LearningSession session(sim, MotorMap(cfg.map, 1), ReferenceProfile::constant(0.57), cfg.avoidance);
-    PhaseBox bad = LearnExperimentConfig::defaultPhaseBox();
+    PhaseBox bad = ExperimentSpec::defaultPhaseBox();
     bad.phi2 = {300, 200};
     EXPECT_THROW(session.setPhaseBox(bad), std::invalid_argument);
     EXPECT_TRUE(session.phaseBox().enabled == false) << "a rejected box leaves the old one";
-    session.setPhaseBox(LearnExperimentConfig::defaultPhaseBox());
+    session.setPhaseBox(ExperimentSpec::defaultPhaseBox());
     EXPECT_TRUE(session.phaseBox().enabled);
 }
 
 TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
     // A 9 mm arena: the head rays see a wall whichever way the robot turns, so each turn is
     // blocked; after turning one way and the other, the robot is lifted and faced to the centre.
-    LearnExperimentConfig cfg;
+    ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     SimulationConfig sc = cfg.sim;
     sc.arena.size = 9.0;
     sc.startX = 0.4;

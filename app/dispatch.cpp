@@ -1,0 +1,178 @@
+#include "dispatch.h"
+
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "console_progress.h"
+#include "experiments/merge_results.h"
+#include "experiments/run_experiment.h"
+#include "experiments/scenario.h"
+#include "experiments/study.h"
+#include "learn_figures.h"
+#include "paper_report.h"
+#include "robot_description.h"
+#include "study_figures.h"
+
+namespace hexafly {
+
+namespace {
+
+int defaultThreads() { return int(std::max(1u, std::thread::hardware_concurrency())); }
+
+void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
+    const RunRecord& r = run.record;
+    std::printf("hexafly: %s %s", experimentName(spec.kind), r.blewUp ? "stopped early" : "done");
+    if (run.gaits)
+        for (int g = 0; g < 3; ++g)
+            std::printf("\n  %s: %.3f BL/s, stance agreement %.3f, %s", gaitName(Gait(g)), run.gaits->gaits[g].speedBlS,
+                        run.gaits->gaits[g].stanceAgreement, run.gaits->gaits[g].upright ? "upright" : "FELL");
+    if (run.walk)
+        std::printf(": %.3f BL/s, %.1f BL, %s", run.walk->speedBlS, run.walk->distanceBl,
+                    run.walk->upright ? "upright throughout" : "FELL at some point");
+    if (run.cpg && run.cpg->lagsMeasured)
+        std::printf("\n  worst lag error vs imposed phases: %.3f deg", run.cpg->maxLagErrorDeg);
+    if (run.learn) {
+        const LearnResult& l = *run.learn;
+        std::printf(": %d iterations, final speed %.3f BL/s, mean |error| over the last 20 %.3f BL/s, %d avoidance "
+                    "events, %d falls",
+                    l.iterations, l.finalSpeedBlS, l.meanAbsErrorLast20, l.avoidanceEvents, l.falls);
+        if (l.segments.size() > 1)
+            for (const auto& s : l.segments)
+                std::printf("\n  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s", s.targetBlS,
+                            s.meanSpeedLastThirdBlS, s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
+    }
+    if (run.landscape)
+        std::printf(": %d points in %.1f s", int(run.landscape->points.size()), r.wallTimeS);
+    std::printf("\n");
+    if (r.blewUp)
+        std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
+    std::cout << "  summary: " << r.summaryFile << "\n";
+}
+
+void drawFigures(const ExperimentSpec& spec, const ExperimentRun& run, const std::filesystem::path& dir, bool print) {
+    std::vector<std::string> files;
+    if (run.preLearn)
+        writeLearnFigures(*run.preLearn, *run.preLearnSpec, dir.string());
+    if (run.learn)
+        files = writeLearnFigures(*run.learn, spec, dir.string());
+    if (run.landscape) {
+        const auto png = dir / "landscape.png";
+        writeLandscapeFigure(*run.landscape, spec.landscapeStepDeg,
+                             "Speed over the phase space (Fig. 5.10); grey: the robot fell", png.string());
+        files.push_back(png.string());
+    }
+    if (print)
+        for (const std::string& f : files)
+            std::cout << "  figure:  " << f << "\n";
+}
+
+int runOne(const cli::Invocation& inv, OutputDir& out) {
+    if (inv.scenarioFile)
+        std::cout << "hexafly: scenario " << inv.label << " (" << experimentName(inv.kind) << ") from " << *inv.scenarioFile
+                  << "\n";
+    ConsoleProgress progress(!inv.quiet);
+    RunOptions opt;
+    opt.threads = inv.threads.value_or(defaultThreads());
+    opt.shard = inv.shard;
+    const ExperimentRun run = runExperiment(inv.spec, out, progress, opt);
+    drawFigures(inv.spec, run, out.path(), true);
+    printRecord(inv.spec, run);
+    if (run.learn)
+        std::cout << "  map:     " << run.learn->mapFile << "\n";
+    return run.record.blewUp ? 3 : 0;
+}
+
+StudyDefinition studyOf(const cli::Invocation& inv) {
+    StudyDefinition d;
+    d.kind = inv.kind;
+    d.base = inv.values;
+    d.seeds = inv.seeds;
+    for (const cli::Vary& v : inv.vary)
+        d.factors.push_back({v.name, v.param, v.values, v.texts});
+    return d;
+}
+
+int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
+    const StudyDefinition def = studyOf(inv);
+    ConsoleProgress progress(!inv.quiet);
+    const int threads = inv.threads.value_or(defaultThreads());
+    const StudyResult r = runStudy(def, out.path(), threads, inv.shard, progress);
+    int ok = 0, blew = 0;
+    for (const StudyRow& row : r.rows) {
+        ok += row.status == "ok";
+        blew += row.status == "blew_up";
+    }
+    std::printf("hexafly: study %s: %zu runs (%d ok, %d blew up, %zu failed) in %.1f s on %d threads\n",
+                experimentName(def.kind), r.rows.size(), ok, blew, r.rows.size() - ok - blew, r.wallTimeS, threads);
+    if (inv.shard.whole())
+        writeStudyFigures(def, out.path());
+    std::cout << "  table:   " << (out.path() / "study.csv").string() << "\n  summary: " << (out.path() / "summary.json").string()
+              << "\n";
+    return r.rows.size() == std::size_t(ok) ? 0 : blew ? 3 : 1;
+}
+
+int runMerge(const cli::Invocation& inv) {
+    std::vector<std::filesystem::path> in(inv.mergeInputs.begin(), inv.mergeInputs.end());
+    const MergeResult m = mergeShards(in, *inv.outDir);
+    if (m.study) {
+        writeStudyFigures(m.definition, *inv.outDir);
+        std::cout << "hexafly: merged " << in.size() << " shards of a study of " << m.definition.runCount() << " runs\n";
+    } else {
+        writeLandscapeFigure(*m.landscape, m.landscapeSpec->landscapeStepDeg,
+                             "Speed over the phase space (Fig. 5.10); grey: the robot fell",
+                             (std::filesystem::path(*inv.outDir) / "landscape.png").string());
+        std::cout << "hexafly: merged " << in.size() << " shards of a landscape of " << m.landscape->points.size()
+                  << " points\n";
+    }
+    return 0;
+}
+
+int run(const cli::Invocation& inv, OutputDir& out) {
+    switch (inv.command) {
+    case cli::Command::Experiment: return runOne(inv, out);
+    case cli::Command::Study: return runStudyCommand(inv, out);
+    case cli::Command::Paper: return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()));
+    case cli::Command::Merge: return runMerge(inv);
+    }
+    return 1;
+}
+
+int fail(OutputDir& out, const std::string& what, int status) {
+    out.abandon();
+    std::cerr << "hexafly: " << what << "\n";
+    return status;
+}
+
+}  // namespace
+
+int runHeadless(const cli::Invocation& inv) {
+    OutputDir out;
+    if (inv.command != cli::Command::Merge) {
+        try {
+            out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label));
+        } catch (const std::exception& e) {
+            std::cerr << "hexafly: " << e.what() << "\n";
+            return 2;
+        }
+    }
+    try {
+        const int status = run(inv, out);
+        std::cout << "results are in " << (inv.command == cli::Command::Merge ? *inv.outDir : out.path().string()) << "\n";
+        return status;
+    } catch (const cli::UsageError& e) {
+        return fail(out, std::string(e.what()) + "\n(see hexafly --help)", 2);
+    } catch (const ScenarioError& e) {
+        return fail(out, std::string("bad scenario file: ") + e.what(), 2);
+    } catch (const RobotFileError& e) {
+        return fail(out, std::string("bad robot file: ") + e.what(), 2);
+    } catch (const MergeError& e) {
+        return fail(out, std::string("cannot merge: ") + e.what(), 2);
+    } catch (const std::invalid_argument& e) {
+        return fail(out, e.what(), 2);
+    } catch (const std::exception& e) {
+        return fail(out, std::string("run failed: ") + e.what(), 1);
+    }
+}
+
+}  // namespace hexafly

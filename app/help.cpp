@@ -1,0 +1,148 @@
+// --help, generated: the experiments, then every registered parameter with its range,
+// defaults and the experiments that take it, then the run options.
+#include <algorithm>
+#include <sstream>
+
+#include "cli.h"
+#include "experiments/experiment_params.h"
+
+namespace hexafly::cli {
+
+namespace {
+
+const char* kHead = R"(hexafly - a workbench for CNN-CPG hexapod locomotion
+
+Usage:
+  hexafly                          open the workbench (without a display: says so and
+                                   runs the headless reproduction, --headless paper)
+  hexafly --headless EXPERIMENT [options]
+  hexafly --headless FILE.json [options]      a scenario file; options override it
+  hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
+  hexafly --headless merge DIR... --out DIR
+  hexafly --help | --version
+
+Experiments:
+  cpg        the CNN central pattern generator alone (no robot): every command cell's
+             state, every leg's joint commands, each leg's measured lag behind L1.
+             Writes summary.json and cpg.csv.
+  gaits      the ODE robot walks G1, G2 and G3 from rest, each for N stepping cycles after
+             one settling cycle: speed (BL/s), duty factors, stance agreement, upright.
+             Writes summary.json and gaits.csv.
+  walk       one long walk with a gait or phase pair. Writes summary.json and walk.csv.
+  learn      the Motor Map learns the phase increments that make the robot walk at a
+             reference speed (Figs. 5.4-5.7), in the 60 mm walled arena with the avoidance
+             reflex. Writes summary.json, learn.csv (per iteration), learn_trajectory.csv,
+             learn_map.json (reusable with --map) and figures.
+  track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
+             first learns one (learn's defaults) and tracks with that.
+  generalize the frozen map started from another gait, G2 by default (Fig. 5.9); without
+             --map it first learns one.
+  landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
+             learning iteration (settle one cycle, measure two), in parallel threads.
+             Writes summary.json, landscape.csv and landscape.png.
+  paper      all of the above in one report folder with index.html comparing each result
+             with the paper's numbers. What scripts/run.sh runs without a display.
+  study      runs an experiment for every seed x combination of varied values; writes
+             study.csv (a row per run), summary.json (mean, sd, se, median, quartiles and
+             95% CI per condition), figures, and every run's folder under runs/.
+  merge      joins the folders of a study's (or landscape's) --shard runs into what one
+             process writes.
+
+Parameters (--NAME VALUE, or --set NAME=VALUE for any of them; experiments in brackets):
+)";
+
+const char* kTail = R"(
+Run options:
+  --target V           short for --profile V: one reference speed in BL/s  [learn, track, generalize]
+  --out DIR            output folder, created if missing
+                       (default results/EXPERIMENT-YYYYmmdd-HHMMSS)
+  --threads N          worker threads, 1-64 (default: the machine's cores); results do not
+                       depend on it                            [landscape, study, paper]
+  --seeds A-B[,C...]   study: the seeds, e.g. 1-10 or 1,4,7
+  --vary NAME=V1,V2    study: values of a parameter (dotted or short name, or target);
+                       list-valued parameters separate their values with ';'. Repeat
+                       --vary for a factorial design (every combination).
+  --shard I/N          run only the I-th of N disjoint slices of a study's runs or of a
+                       landscape's points; join the folders with merge
+  --quiet              no progress lines on stderr
+
+Exit status: 0 success, 1 run failed, 2 bad command line or input file,
+3 the simulation blew up (its results up to that step are written).
+)";
+
+std::string shownDefault(const nlohmann::json& v) {
+    std::string s = formatParamValue(v);
+    const auto res = s.find("/resources/");
+    if (res != std::string::npos)
+        s = s.substr(res + 1);
+    return s;
+}
+
+// "default 1.5", or the most common default with the exceptions: "default 0.01 (cpg 0.001)".
+std::string defaults(const ExperimentParam& p) {
+    std::vector<std::pair<std::string, std::string>> per;
+    for (ExperimentKind k : allExperimentKinds())
+        if (paramAppliesTo(p, k))
+            per.emplace_back(experimentName(k), shownDefault(p.get(ExperimentSpec::forKind(k))));
+    auto show = [&](const std::string& v) { return v == "null" ? p.info.nullMeaning : v; };
+    std::string common;
+    std::size_t best = 0;
+    for (const auto& d : per) {
+        const auto n = std::size_t(std::count_if(per.begin(), per.end(), [&](const auto& e) { return e.second == d.second; }));
+        if (n > best) {
+            best = n;
+            common = d.second;
+        }
+    }
+    std::string s = "default " + show(common), others;
+    for (const auto& [kind, v] : per)
+        if (v != common)
+            others += (others.empty() ? "" : ", ") + kind + " " + show(v);
+    return others.empty() ? s : s + " (" + others + ")";
+}
+
+std::string metavar(const ParamInfo& p) {
+    switch (p.type) {
+    case ParamType::Integer: return "N";
+    case ParamType::Choice: return p.rangeText();
+    case ParamType::Text: return "FILE";
+    case ParamType::Reals: return p.count == 2 ? "A,B" : "V1,V2,...";
+    default: return "V";
+    }
+}
+
+std::string kinds(const ExperimentParam& p) {
+    if (p.appliesTo == kAllKinds)
+        return "";
+    std::string s;
+    for (ExperimentKind k : allExperimentKinds())
+        if (paramAppliesTo(p, k))
+            s += (s.empty() ? "" : ", ") + std::string(experimentName(k));
+    return "  [" + s + "]";
+}
+
+std::string optionText(const ExperimentParam& p) {
+    std::string s = "  ";
+    if (!p.info.cli.empty())
+        s += "--" + p.info.cli + " " + metavar(p.info) + ", ";
+    if (!p.info.cliOff.empty())
+        s += "--" + p.info.cliOff + ", ";
+    return s + p.info.name;
+}
+
+}  // namespace
+
+std::string helpText() {
+    std::ostringstream h;
+    h << kHead;
+    for (const ExperimentParam& p : experimentParams()) {
+        h << optionText(p) << "\n      " << p.info.description << ".\n      " << p.info.rangeText();
+        if (p.info.nullable)
+            h << " or null (" << p.info.nullMeaning << ")";
+        h << "; " << defaults(p) << kinds(p) << "\n";
+    }
+    h << kTail;
+    return h.str();
+}
+
+}  // namespace hexafly::cli

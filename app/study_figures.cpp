@@ -1,0 +1,150 @@
+#include "study_figures.h"
+
+#include <QColor>
+#include <QPen>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_series_data.h>
+
+#include "experiments/merge_results.h"
+#include "plots/box_plot.h"
+#include "plots/figure_export.h"
+#include "plots/time_series_plot.h"
+
+namespace hexafly {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Table {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    int column(const std::string& name) const {
+        const auto it = std::find(header.begin(), header.end(), name);
+        return it == header.end() ? -1 : int(it - header.begin());
+    }
+};
+
+Table readTable(const fs::path& file) {
+    Table t;
+    std::ifstream in(file);
+    std::string line;
+    if (std::getline(in, line))
+        t.header = splitCsvLine(line);
+    while (std::getline(in, line))
+        t.rows.push_back(splitCsvLine(line));
+    return t;
+}
+
+double number(const std::string& s) { return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr); }
+
+std::string conditionLabel(const StudyDefinition& def, std::size_t c) {
+    const fs::path run = def.runFolder(c * def.seeds.size());
+    return run.parent_path().filename().string();
+}
+
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    const double h = (double(v.size()) - 1) * q;
+    const auto lo = std::size_t(std::floor(h));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (h - double(lo)) * (v[hi] - v[lo]);
+}
+
+// Every seed's speed per iteration, and the median / IQR of the seeds' 30-s bin means.
+std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::path& dir) {
+    const double bin = 30.0;
+    TimeSeriesPlot plot(QString("Learning curves, %1 (%2 seeds): median and interquartile band")
+                            .arg(QString::fromStdString(conditionLabel(def, c)))
+                            .arg(def.seeds.size()));
+    std::map<long, std::vector<double>> bins;
+    QVector<double> refT, refV;
+    for (std::size_t s = 0; s < def.seeds.size(); ++s) {
+        const fs::path csv = dir / def.runFolder(c * def.seeds.size() + s) / (std::string(experimentName(def.kind)) + ".csv");
+        const Table t = readTable(csv);
+        const int ct = t.column("t"), cv = t.column("speed_bl_s"), cr = t.column("v_ref");
+        if (ct < 0 || cv < 0)
+            continue;
+        QVector<double> x, y;
+        std::map<long, std::pair<double, int>> mine;
+        for (const auto& row : t.rows) {
+            x.push_back(number(row[ct]));
+            y.push_back(number(row[cv]));
+            auto& m = mine[long(x.back() / bin)];
+            m.first += y.back();
+            ++m.second;
+            if (s == 0 && cr >= 0) {
+                refT.push_back(x.back());
+                refV.push_back(number(row[cr]));
+            }
+        }
+        for (const auto& [b, m] : mine)
+            bins[b].push_back(m.first / m.second);
+        plot.setSeries(QString("seed %1").arg(def.seeds[s]), x, y, QColor(150, 150, 150, 110));
+    }
+    QVector<double> mt, med;
+    QVector<QwtIntervalSample> band;
+    for (const auto& [b, v] : bins) {
+        const double t = (double(b) + 0.5) * bin;
+        mt.push_back(t);
+        med.push_back(quantile(v, 0.5));
+        band.push_back(QwtIntervalSample(t, quantile(v, 0.25), quantile(v, 0.75)));
+    }
+    auto* iqr = new QwtPlotIntervalCurve("interquartile band");
+    iqr->setSamples(band);
+    iqr->setPen(QPen(Qt::NoPen));
+    iqr->setBrush(QColor(31, 119, 180, 90));
+    iqr->attach(&plot);
+    plot.setSeries("median (30-s bins)", mt, med, QColor(31, 119, 180), TimeSeriesPlot::Style::Line);
+    if (!refT.isEmpty())
+        plot.setSeries("reference", refT, refV, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
+    plot.setLegendVisible(false);
+    plot.setAxisTitles("time (s)", "speed (BL/s)");
+    const fs::path file = dir / "figures" / ("curve_" + conditionLabel(def, c) + ".png");
+    exportPlot(&plot, QString::fromStdString(file.string()));
+    return file.string();
+}
+
+std::string boxPlot(const StudyDefinition& def, const Table& t, int col, const fs::path& dir) {
+    const std::string name = t.header[col];
+    QStringList labels;
+    QVector<QVector<double>> groups(int(def.conditionCount()));
+    for (std::size_t c = 0; c < def.conditionCount(); ++c)
+        labels << QString::fromStdString(conditionLabel(def, c));
+    const std::size_t nf = def.factors.size();
+    for (const auto& row : t.rows) {
+        std::size_t cond = 0;
+        for (std::size_t i = 0; i < nf; ++i) {
+            const auto& texts = def.factors[i].texts;
+            cond = cond * texts.size() + std::size_t(std::find(texts.begin(), texts.end(), row[i]) - texts.begin());
+        }
+        if (cond < def.conditionCount() && col < int(row.size()))
+            groups[int(cond)].push_back(number(row[col]));
+    }
+    BoxPlot plot(QString("%1 (%2 seeds per box)").arg(QString::fromStdString(name)).arg(def.seeds.size()));
+    plot.setGroups(labels, groups);
+    plot.setAxisTitle(QString::fromStdString(name));
+    const fs::path file = dir / "figures" / ("box_" + name + ".png");
+    exportPlot(&plot, QString::fromStdString(file.string()), QSizeF(std::max(130.0, 35.0 * labels.size()), 95));
+    return file.string();
+}
+
+}  // namespace
+
+std::vector<std::string> writeStudyFigures(const StudyDefinition& def, const fs::path& dir) {
+    fs::create_directories(dir / "figures");
+    std::vector<std::string> files;
+    if (isLearningKind(def.kind))
+        for (std::size_t c = 0; c < def.conditionCount(); ++c)
+            files.push_back(learningCurve(def, c, dir));
+    const Table t = readTable(dir / "study.csv");
+    for (int col = int(def.factors.size()) + 2; col < int(t.header.size()); ++col)
+        files.push_back(boxPlot(def, t, col, dir));
+    return files;
+}
+
+}  // namespace hexafly

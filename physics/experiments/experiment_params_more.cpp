@@ -1,0 +1,145 @@
+// The registry's physics.* and the Motor Map experiments' reference.* and learning.* entries.
+#include <cmath>
+#include <stdexcept>
+
+#include "experiments/param_builders.h"
+
+namespace hexafly::params_detail {
+
+namespace {
+
+constexpr std::uint32_t kNotCpg = kRobotKinds;
+
+json phaseBoxJson(const PhaseBox& b) {
+    if (!b.enabled)
+        return false;
+    return json{{"phi2", {b.phi2.lo, b.phi2.hi}}, {"phi3", {b.phi3.lo, b.phi3.hi}}};
+}
+
+PhaseBox phaseBoxOf(const json& v) {
+    PhaseBox b;
+    if (v.is_boolean() && !v.get<bool>())
+        return b;
+    if (!v.is_object() || v.size() != 2 || !v.contains("phi2") || !v.contains("phi3"))
+        throw std::invalid_argument(R"(must be false or {"phi2": [lo, hi], "phi3": [lo, hi]} in degrees)");
+    auto rangeOf = [](const json& r, const char* name) {
+        if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+            throw std::invalid_argument(std::string(name) + " must be [lo, hi] in degrees, got " + r.dump());
+        return PhaseRange{r[0].get<double>(), r[1].get<double>()};
+    };
+    b.enabled = true;
+    b.phi2 = rangeOf(v["phi2"], "phi2");
+    b.phi3 = rangeOf(v["phi3"], "phi3");
+    validatePhaseBox(b);
+    return b;
+}
+
+// Command line: "P2LO:P2HI,P3LO:P3HI" (degrees) or "off".
+json phaseBoxText(const std::string& text) {
+    if (text == "off" || text == "false")
+        return false;
+    const auto comma = text.find(',');
+    auto part = [&](const std::string& s) {
+        const auto colon = s.find(':');
+        char* e1 = nullptr;
+        char* e2 = nullptr;
+        if (colon != std::string::npos) {
+            const std::string lo = s.substr(0, colon), hi = s.substr(colon + 1);
+            const double a = std::strtod(lo.c_str(), &e1), b = std::strtod(hi.c_str(), &e2);
+            if (!lo.empty() && !hi.empty() && *e1 == 0 && *e2 == 0)
+                return json{a, b};
+        }
+        throw std::invalid_argument("range '" + s + "' is not LO:HI in degrees");
+    };
+    if (comma == std::string::npos)
+        throw std::invalid_argument("needs PHI2LO:PHI2HI,PHI3LO:PHI3HI or off, got '" + text + "'");
+    return json{{"phi2", part(text.substr(0, comma))}, {"phi3", part(text.substr(comma + 1))}};
+}
+
+}  // namespace
+
+void addPhysicsParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
+    r.push_back(plain<double>(range(info("physics.friction", "", "", T::Real, "Coulomb friction coefficient of every contact"), 0, 10),
+                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.friction; }));
+    r.push_back(plain<double>(range(info("physics.contact_stiffness", "", "nN/mm", T::Real, "contact spring stiffness"), 1e3, 1e8),
+                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.stiffness; }));
+    r.push_back(plain<double>(range(info("physics.contact_damping", "", "mg/s", T::Real, "contact damping"), 0, 1e6), kNotCpg,
+                              [](auto& s) -> auto& { return s.sim.world.contact.damping; }));
+    r.push_back({range(info("physics.adhesion_nN", "", "nN", T::Real,
+                            "tarsal adhesion per foot in commanded stance (0: none)"),
+                       0, 1e6),
+                 kNotCpg,
+                 [](const ExperimentSpec& s) {
+                     return json(s.sim.world.adhesion.enabled ? s.sim.world.adhesion.force : 0.0);
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.sim.world.adhesion.force = v.get<double>();
+                     s.sim.world.adhesion.enabled = v.get<double>() > 0;
+                 }});
+    r.push_back(plain<double>(range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
+                                         "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
+                                    1, 1000),
+                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.gain; }));
+    r.push_back(plain<double>(range(info("physics.torque_scale", "", "", T::Real, "multiplies every joint's effort limit"), 0.01, 100),
+                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.torqueScale; }));
+}
+
+void addLearningParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
+    {
+        ParamInfo p = range(info("reference.speeds_bl_s", "profile", "BL/s", T::Reals,
+                                 "reference speeds, one per segment (--target V: one speed)"),
+                            0.05, 2);
+        r.push_back(plain<std::vector<double>>(p, kLearningKinds, [](auto& s) -> auto& { return s.profile.speedsBlS; }));
+    }
+    {
+        ParamInfo p = range(info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);
+        p.nullable = true;
+        p.nullMeaning = "equal segments over the duration";
+        r.push_back({p, kLearningKinds,
+                     [](const ExperimentSpec& s) { return s.profile.startsS.empty() ? json(nullptr) : json(s.profile.startsS); },
+                     [](ExperimentSpec& s, const json& v) {
+                         s.profile.startsS = v.is_null() ? std::vector<double>{} : v.get<std::vector<double>>();
+                     }});
+    }
+    r.push_back({choices(info("learning.mode", "", "", T::Choice, "the map learns (on) or acts with frozen weights"),
+                         {"on", "frozen"}),
+                 kLearningKinds, [](const ExperimentSpec& s) { return json(s.frozen ? "frozen" : "on"); },
+                 [](ExperimentSpec& s, const json& v) { s.frozen = v == "frozen"; }});
+    {
+        ParamInfo p = info("learning.map", "map", "", T::Text, "a saved Motor Map (JSON) to start from or to act with");
+        p.isFile = true;
+        p.nullable = true;
+        p.nullMeaning = "a fresh map; track and generalize learn one first";
+        r.push_back({p, kLearningKinds, [](const ExperimentSpec& s) { return s.mapFile ? json(*s.mapFile) : json(nullptr); },
+                     [](ExperimentSpec& s, const json& v) {
+                         s.mapFile = v.is_null() ? std::nullopt : std::optional<std::string>(v.get<std::string>());
+                     }});
+    }
+    r.push_back({choices(info("learning.gate", "gate", "", T::Choice,
+                              "learn from a trial: strict, only when DRF > max(b, 0); paper, Eq. 5.12 as printed, DRF > b"),
+                         {"strict", "paper"}),
+                 kLearningKinds, [](const ExperimentSpec& s) { return json(s.map.strictImprovement ? "strict" : "paper"); },
+                 [](ExperimentSpec& s, const json& v) { s.map.strictImprovement = v == "strict"; }});
+    {
+        ParamInfo p = info("learning.avoidance", "", "", T::Bool, "the wall and obstacle avoidance reflex");
+        p.cliOff = "no-avoidance";
+        r.push_back(plain<bool>(p, kLearningKinds, [](auto& s) -> auto& { return s.avoidance.enabled; }));
+    }
+    r.push_back(plain<double>(range(info("learning.explore_deg", "explore", "deg", T::Real,
+                                         "standard deviation of the exploration noise lambda (clipped to +-40)"),
+                                    0, 180, true),
+                              kLearningKinds, [](auto& s) -> auto& { return s.map.lambdaSigmaDeg; }));
+    {
+        ParamInfo p = info("learning.phase_box", "phase-box", "deg", T::Json,
+                           "confine the map's phases to {phi2: [lo, hi], phi3: [lo, hi]} (hi may pass 360), or false "
+                           "(command line: P2LO:P2HI,P3LO:P3HI or off)");
+        p.parseText = phaseBoxText;
+        p.check = [](const json& v) { phaseBoxOf(v); };
+        r.push_back({p, kLearningKinds, [](const ExperimentSpec& s) { return phaseBoxJson(s.phaseBox); },
+                     [](ExperimentSpec& s, const json& v) { s.phaseBox = phaseBoxOf(v); }});
+    }
+}
+
+}  // namespace hexafly::params_detail

@@ -1,0 +1,110 @@
+#include "experiments/experiment_spec.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "params/param.h"
+
+namespace hexafly {
+
+std::string defaultRobotFile() {
+    if (const char* env = std::getenv("HEXAFLY_RESOURCES"))
+        return std::string(env) + "/robots/drosophila.urdf";
+    return std::string(HEXAFLY_RESOURCE_DIR) + "/robots/drosophila.urdf";
+}
+
+SimulationConfig learningSimulationConfig() {
+    SimulationConfig c;
+    c.robotFile = defaultRobotFile();
+    c.arena.walls = true;
+    c.arena.size = 60.0;
+    return c;
+}
+
+SimulationConfig defaultSimulationConfig() { return ExperimentSpec::forKind(ExperimentKind::Walk).sim; }
+
+PhaseBox ExperimentSpec::defaultPhaseBox() {
+    // Around G1, where the measured landscape (landscape.csv, 15-degree grid) falls monotonically
+    // from ~0.85 to ~0.4 BL/s with phi3 and holds no fall point; G2's neighbourhood, where the
+    // robot falls, lies outside. Measured in README "Speed learning".
+    PhaseBox b;
+    b.enabled = true;
+    b.phi2 = {225.0, 345.0};
+    b.phi3 = {135.0, 285.0};
+    return b;
+}
+
+ExperimentSpec ExperimentSpec::forKind(ExperimentKind kind) {
+    ExperimentSpec s;
+    s.kind = kind;
+    s.sim = learningSimulationConfig();
+    if (!isLearningKind(kind)) {  // long headless walks run on an open floor, without avoidance
+        s.sim.arena.walls = false;
+        s.sim.arena.size = 10000.0;
+    }
+    switch (kind) {
+    case ExperimentKind::Cpg:
+        s.durationS = 30.0;
+        s.sim.world.dt = 0.001;  // the controller tick
+        s.sampleDtS = 0.01;
+        break;
+    case ExperimentKind::Gaits: s.sampleDtS = 0.02; break;
+    case ExperimentKind::Walk:
+    case ExperimentKind::Landscape: break;
+    case ExperimentKind::Learn: s.durationS = 1500.0; break;
+    case ExperimentKind::Track:
+        s.durationS = 450.0;
+        s.frozen = true;
+        s.profile = {{}, {0.71, 0.57, 0.71}};  // Fig. 5.8
+        break;
+    case ExperimentKind::Generalize:
+        s.durationS = 450.0;
+        s.frozen = true;
+        s.gait = Gait::G2;  // Fig. 5.9
+        s.sim.controller.phases = gaitPhases(Gait::G2);
+        break;
+    }
+    return s;
+}
+
+ReferenceProfile ExperimentSpec::referenceProfile() const {
+    ReferenceProfile p = profile;
+    if (p.startsS.empty())
+        for (std::size_t k = 0; k < p.speedsBlS.size(); ++k)
+            p.startsS.push_back(durationS * double(k) / double(p.speedsBlS.size()));
+    return p;
+}
+
+void ExperimentSpec::validate() const {
+    if (sampleDtS < sim.world.dt)
+        throw ParamError("sample_s", "the sample interval must be >= the time step dt_s (" + formatExact(sim.world.dt) +
+                                         " s), got " + formatExact(sampleDtS));
+    if (kind == ExperimentKind::Landscape && std::fabs(std::remainder(360.0, landscapeStepDeg)) > 1e-9)
+        throw ParamError("landscape.step_deg", "must divide 360 degrees (e.g. 15, 30), got " + formatExact(landscapeStepDeg));
+    if (!isLearningKind(kind))
+        return;
+    if ((kind == ExperimentKind::Track || kind == ExperimentKind::Generalize) && !frozen)
+        throw ParamError("learning.mode", std::string(experimentName(kind)) + " acts with a frozen map: mode must be frozen");
+    if (!profile.startsS.empty()) {
+        if (profile.startsS.size() != profile.speedsBlS.size())
+            throw ParamError("reference.starts_s", "needs one start time per speed (" +
+                                                       std::to_string(profile.speedsBlS.size()) + "), got " +
+                                                       std::to_string(profile.startsS.size()));
+        if (profile.startsS.front() != 0)
+            throw ParamError("reference.starts_s", "the first segment must start at 0 s");
+        for (std::size_t k = 1; k < profile.startsS.size(); ++k)
+            if (!(profile.startsS[k] > profile.startsS[k - 1]))
+                throw ParamError("reference.starts_s", "start times must increase");
+        if (profile.startsS.back() >= durationS)
+            throw ParamError("reference.starts_s", "the last segment starts at " + formatExact(profile.startsS.back()) +
+                                                       " s, not before the end of the run (duration_s " +
+                                                       formatExact(durationS) + " s)");
+    }
+    try {
+        validatePhaseBox(phaseBox);
+    } catch (const std::invalid_argument& e) {
+        throw ParamError("learning.phase_box", e.what());
+    }
+}
+
+}  // namespace hexafly

@@ -1,0 +1,62 @@
+// One experiment, fully specified: its kind and every parameter it runs with. The defaults
+// live here and in ExperimentSpec::forKind (the per-kind ones) and nowhere else; the command
+// line, scenario files, the paper report, studies and the workbench only override them
+// through the parameter registry (experiment_params.h). runExperiment() runs any spec.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "experiments/experiment_kind.h"
+#include "learning/avoidance_reflex.h"
+#include "learning/motor_map.h"
+#include "learning/phase_box.h"
+#include "learning/speed_learner.h"
+#include "simulation_config.h"
+
+namespace hexafly {
+
+/// Default robot description, shipped in resources/robots/.
+std::string defaultRobotFile();
+
+struct ExperimentSpec {
+    ExperimentKind kind = ExperimentKind::Walk;
+    std::uint64_t seed = 1;
+    double durationS = 60.0;            ///< s of simulated time (cpg, walk, learn, track, generalize)
+    double sampleDtS = 0.05;            ///< s between time-series CSV rows
+    int cycles = 8;                     ///< gaits: stepping cycles measured per gait, after one settling cycle
+    SimulationConfig sim;               ///< robot, world, arena, controller (cpg: the controller and dt only)
+    std::optional<Gait> gait = Gait::G1;  ///< the preset the start phases came from (none: phases given)
+
+    // The Motor Map experiments (learn, track, generalize).
+    MotorMapParams map;
+    std::optional<std::string> mapFile; ///< start from (learn) or act with (track, generalize) a saved map
+    bool frozen = false;                ///< test phase: act with w_out, no exploration, no learning
+    /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
+    ReferenceProfile profile{{}, {kPaperReferenceBlS}};
+    AvoidanceParams avoidance;
+    PhaseBox phaseBox = defaultPhaseBox();
+    double rightingDelayS = 1.0;        ///< a robot fallen this long is put back on its feet
+    double steppingWindowS = 15.0;      ///< s of per-step contacts kept for the stepping diagram
+
+    double landscapeStepDeg = 15.0;     ///< landscape: grid spacing, divides 360
+
+    /// The defaults of an experiment kind (durations, arena, start gait, frozen map, profile).
+    static ExperimentSpec forKind(ExperimentKind kind);
+    /// The default confinement of the learned phases (README, "Speed learning").
+    static PhaseBox defaultPhaseBox();
+
+    /// The reference profile with its segment starts (equal segments when none were given).
+    ReferenceProfile referenceProfile() const;
+    /// Cross-field checks (sample >= dt, segment starts inside the duration, ...); throws
+    /// ParamError naming the field.
+    void validate() const;
+};
+
+/// The paper's 60 mm walled arena, robot at its centre (learning experiments, the workbench).
+SimulationConfig learningSimulationConfig();
+/// The open floor of walk and gaits: ExperimentSpec::forKind(Walk).sim.
+SimulationConfig defaultSimulationConfig();
+
+}  // namespace hexafly

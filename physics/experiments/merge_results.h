@@ -1,0 +1,35 @@
+// Joins the folders of a sharded study or landscape (--shard I/N) into exactly what one
+// process writes: study.csv / landscape.csv byte for byte, the same statistics, and the runs'
+// folders. Refuses incomplete or mismatched shard sets.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "experiments/landscape_experiment.h"
+#include "experiments/study.h"
+
+namespace hexafly {
+
+/// A shard set that cannot be merged; the message names the folder and the reason.
+struct MergeError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct MergeResult {
+    bool study = false;                  ///< a study (else a landscape)
+    StudyDefinition definition;          ///< study
+    std::optional<LandscapeResult> landscape;
+    std::optional<ExperimentSpec> landscapeSpec;
+};
+
+MergeResult mergeShards(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
+
+/// shard.json of a landscape shard.
+void writeLandscapeShardFile(const ExperimentSpec& spec, const Shard& shard, const std::filesystem::path& dir);
+
+/// Splits one CSV line (fields with commas are double-quoted).
+std::vector<std::string> splitCsvLine(const std::string& line);
+
+}  // namespace hexafly

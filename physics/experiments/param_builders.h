@@ -1,0 +1,51 @@
+// Internal to the parameter registry (experiment_params*.cpp): small builders for its table.
+#pragma once
+
+#include <vector>
+
+#include "experiments/experiment_params.h"
+
+namespace hexafly::params_detail {
+
+using nlohmann::json;
+
+inline ParamInfo info(std::string name, std::string cli, std::string unit, ParamType type, std::string description) {
+    ParamInfo p;
+    p.name = std::move(name);
+    p.cli = std::move(cli);
+    p.unit = std::move(unit);
+    p.type = type;
+    p.description = std::move(description);
+    return p;
+}
+
+inline ParamInfo range(ParamInfo p, double lo, double hi, bool loOpen = false, bool hiOpen = false) {
+    p.lo = lo;
+    p.hi = hi;
+    p.loOpen = loOpen;
+    p.hiOpen = hiOpen;
+    return p;
+}
+
+inline ParamInfo choices(ParamInfo p, std::vector<std::string> c) {
+    p.choices = std::move(c);
+    return p;
+}
+
+// A parameter stored in one field of the spec; `field` is a generic lambda returning a
+// reference to it (const or not, as the spec is).
+template <class T, class F>
+ExperimentParam plain(ParamInfo p, std::uint32_t mask, F field) {
+    return {std::move(p), mask, [field](const ExperimentSpec& s) { return json(field(s)); },
+            [field](ExperimentSpec& s, const json& v) { field(s) = v.get<T>(); }};
+}
+
+
+constexpr std::uint32_t kTimed = kindBit(ExperimentKind::Cpg) | kindBit(ExperimentKind::Walk) | kLearningKinds;
+
+/// The physical model's parameters (contacts, adhesion, servos): physics.*.
+void addPhysicsParams(std::vector<ExperimentParam>& r);
+/// The Motor Map experiments' parameters: reference.*, learning.*.
+void addLearningParams(std::vector<ExperimentParam>& r);
+
+}  // namespace hexafly::params_detail

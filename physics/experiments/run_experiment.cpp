@@ -1,0 +1,92 @@
+#include "experiments/run_experiment.h"
+
+#include <cmath>
+
+namespace hexafly {
+
+namespace {
+
+ProgressFn stage(ProgressSink& p, const std::string& label, double total, const std::string& unit = "s") {
+    p.begin(label, total, unit);
+    return [&p](double f, double v) { p.update(f, v); };
+}
+
+CpgExperimentConfig cpgConfigOf(const ExperimentSpec& s) {
+    CpgExperimentConfig c;
+    c.controller = s.sim.controller;
+    c.durationS = s.durationS;
+    c.dtS = s.sim.world.dt;
+    c.sampleDtS = s.sampleDtS;
+    c.seed = s.seed;
+    return c;
+}
+
+void runCpg(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, ExperimentRun& run) {
+    spec.validate();
+    run.cpg = runCpgExperiment(cpgConfigOf(spec), out, stage(p, "cpg", spec.durationS));
+    p.end();
+    RunRecord& r = run.record;
+    r.simTimeS = run.cpg->simTimeS;
+    r.wallTimeS = run.cpg->wallTimeS;
+    r.results = run.cpg->results;
+    r.metric("max_lag_error_deg", run.cpg->lagsMeasured ? run.cpg->maxLagErrorDeg : std::nan(""));
+    writeSummary(spec, r, out);
+}
+
+}  // namespace
+
+ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
+    ExperimentSpec l = ExperimentSpec::forKind(ExperimentKind::Learn);
+    l.sim = frozen.sim;
+    l.sim.controller.phases = gaitPhases(Gait::G1);
+    l.seed = frozen.seed;
+    l.map = frozen.map;
+    l.avoidance = frozen.avoidance;
+    l.phaseBox = frozen.phaseBox;
+    l.sampleDtS = frozen.sampleDtS;
+    return l;
+}
+
+ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, const RunOptions& opt) {
+    ExperimentRun run;
+    const std::string name = experimentName(spec.kind);
+    switch (spec.kind) {
+    case ExperimentKind::Cpg: runCpg(spec, out, p, run); break;
+    case ExperimentKind::Gaits:
+        run.gaits = runGaitsExperiment(spec, out, stage(p, name, 3 * (spec.cycles + 1) * spec.sim.controller.stepPeriodS));
+        run.record = run.gaits->run;
+        break;
+    case ExperimentKind::Walk:
+        run.walk = runWalkExperiment(spec, out, stage(p, name, spec.durationS));
+        run.record = run.walk->run;
+        break;
+    case ExperimentKind::Landscape: {
+        const double points = std::pow(360.0 / spec.landscapeStepDeg, 2) / opt.shard.count;
+        run.landscape = runLandscapeExperiment(spec, out, stage(p, name, points, "points"), opt.threads, opt.shard);
+        run.record = run.landscape->run;
+        break;
+    }
+    case ExperimentKind::Learn:
+    case ExperimentKind::Track:
+    case ExperimentKind::Generalize: {
+        ExperimentSpec s = spec;
+        if (s.frozen && !s.mapFile) {
+            run.preLearnSpec = preLearningSpec(spec);
+            run.preLearn = runLearnExperiment(*run.preLearnSpec, out, stage(p, name + ": learning a map first", run.preLearnSpec->durationS));
+            p.end();
+            if (run.preLearn->run.blewUp) {
+                run.record = run.preLearn->run;
+                return run;
+            }
+            s.mapFile = run.preLearn->mapFile;
+        }
+        run.learn = runLearnExperiment(s, out, stage(p, name, s.durationS));
+        run.record = run.learn->run;
+        break;
+    }
+    }
+    p.end();
+    return run;
+}
+
+}  // namespace hexafly

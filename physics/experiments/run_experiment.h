@@ -1,0 +1,40 @@
+// One function runs any experiment spec (whatever started it: the command line, a scenario
+// file, a study, the paper report). It writes the run's files and summary.json into `out`
+// and returns the common record with the experiment's detailed result for figures.
+#pragma once
+
+#include <optional>
+
+#include "experiments/cpg_experiment.h"
+#include "experiments/landscape_experiment.h"
+#include "experiments/learning_experiments.h"
+#include "experiments/progress.h"
+#include "experiments/walking_experiments.h"
+
+namespace hexafly {
+
+struct RunOptions {
+    int threads = 1;   ///< landscape's worker threads (results do not depend on it)
+    Shard shard;       ///< landscape: the slice of the grid to measure
+};
+
+struct ExperimentRun {
+    RunRecord record;  ///< the main run's (for track/generalize without a map: not the pre-learning's)
+    std::optional<CpgExperimentResult> cpg;
+    std::optional<GaitsResult> gaits;
+    std::optional<WalkResult> walk;
+    std::optional<LearnResult> learn;
+    std::optional<LearnResult> preLearn;   ///< the map learned first when a frozen run had none
+    std::optional<ExperimentSpec> preLearnSpec;
+    std::optional<LandscapeResult> landscape;
+};
+
+/// Runs spec into out. A frozen run (track, generalize) without spec.mapFile first learns a
+/// map with learn's defaults (same seed, robot, gate and box) into the same folder.
+/// Throws on bad input (ParamError, RobotFileError, ...); a blow-up is a record, not a throw.
+ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& progress, const RunOptions& opt = {});
+
+/// The learn spec a frozen run without a map learns its map with.
+ExperimentSpec preLearningSpec(const ExperimentSpec& frozen);
+
+}  // namespace hexafly

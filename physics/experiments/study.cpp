@@ -1,0 +1,162 @@
+#include "experiments/study.h"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "experiments/experiment_params.h"
+#include "experiments/scenario.h"
+#include "io/atomic_file.h"
+
+namespace hexafly {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::size_t StudyDefinition::conditionCount() const {
+    std::size_t n = 1;
+    for (const StudyFactor& f : factors)
+        n *= f.values.size();
+    return n;
+}
+
+std::vector<std::size_t> StudyDefinition::levels(std::size_t c) const {
+    std::vector<std::size_t> l(factors.size());
+    for (std::size_t i = factors.size(); i-- > 0;) {
+        l[i] = c % factors[i].values.size();
+        c /= factors[i].values.size();
+    }
+    return l;
+}
+
+ExperimentSpec StudyDefinition::runSpec(std::size_t k) const {
+    const auto l = levels(k / seeds.size());
+    std::map<std::string, json> top;
+    for (std::size_t i = 0; i < factors.size(); ++i)
+        top[factors[i].param] = factors[i].values[l[i]];
+    top["seed"] = seeds[k % seeds.size()];
+    ExperimentSpec s = ExperimentSpec::forKind(kind);
+    applyParams(s, overlayParams(base, top));
+    return s;
+}
+
+fs::path StudyDefinition::runFolder(std::size_t k) const {
+    std::string label;
+    const auto l = levels(k / seeds.size());
+    for (std::size_t i = 0; i < factors.size(); ++i)
+        label += (label.empty() ? "" : "_") + factors[i].column + "=" + factors[i].texts[l[i]];
+    if (label.empty())
+        label = "base";
+    for (char& c : label)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '=' && c != '-' && c != '_')
+            c = '_';
+    return fs::path("runs") / label / ("seed-" + std::to_string(seeds[k % seeds.size()]));
+}
+
+nlohmann::ordered_json StudyDefinition::toJson() const {
+    nlohmann::ordered_json j;
+    j["experiment"] = experimentName(kind);
+    j["base"] = nlohmann::ordered_json::object();
+    for (const auto& [k, v] : base)
+        j["base"][k] = v;
+    j["seeds"] = seeds;
+    j["factors"] = nlohmann::ordered_json::array();
+    for (const StudyFactor& f : factors)
+        j["factors"].push_back({{"name", f.column}, {"param", f.param}, {"values", f.values}, {"texts", f.texts}});
+    return j;
+}
+
+StudyDefinition StudyDefinition::fromJson(const json& j) {
+    StudyDefinition d;
+    const auto kind = parseExperimentKind(j.at("experiment").get<std::string>());
+    if (!kind)
+        throw std::invalid_argument("unknown experiment " + j.at("experiment").dump());
+    d.kind = *kind;
+    for (auto it = j.at("base").begin(); it != j.at("base").end(); ++it)
+        d.base[it.key()] = it.value();
+    d.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+    for (const json& f : j.at("factors"))
+        d.factors.push_back({f.at("name").get<std::string>(), f.at("param").get<std::string>(),
+                             f.at("values").get<std::vector<json>>(), f.at("texts").get<std::vector<std::string>>()});
+    return d;
+}
+
+namespace {
+
+StudyRow rowOf(std::size_t k, const RunRecord& r) {
+    StudyRow row;
+    row.run = k;
+    row.status = r.status();
+    for (const auto& [name, v] : r.metrics)
+        row.cells.emplace_back(name, std::isfinite(v) ? formatExact(v) : "");
+    return row;
+}
+
+StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, const RunHook& hook) {
+    const ExperimentSpec spec = def.runSpec(k);
+    OutputDir out;
+    out.prepare(dir / def.runFolder(k));
+    SilentProgress quiet;
+    try {
+        const ExperimentRun run = runExperiment(spec, out, quiet);
+        if (hook)
+            hook(spec, run, out.path());
+        return rowOf(k, run.record);
+    } catch (const std::exception& e) {
+        // A run that cannot run (e.g. its robot file vanished) is a failed row, with the reason.
+        writeFileAtomically(out.path() / "error.txt", std::string(e.what()) + "\n");
+        StudyRow row;
+        row.run = k;
+        row.status = "failed";
+        return row;
+    }
+}
+
+}  // namespace
+
+StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int threads, const Shard& shard,
+                     ProgressSink& progress, const RunHook& hook) {
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < def.runCount(); ++k)
+        if (shard.owns(k))
+            mine.push_back(k);
+    for (std::size_t k : mine)  // every run's spec is valid before any runs
+        def.runSpec(k);
+    StudyResult res;
+    res.rows.resize(mine.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<int> done{0};
+    std::mutex lock;
+    progress.begin(std::string("study ") + experimentName(def.kind), double(mine.size()), "runs");
+    const auto wall0 = steadyNowNs();
+    auto worker = [&]() {
+        for (std::size_t i = next++; i < mine.size(); i = next++) {
+            res.rows[i] = runOne(def, mine[i], dir, hook);
+            const int d = ++done;
+            std::lock_guard<std::mutex> g(lock);
+            progress.update(double(d) / double(mine.size()), d);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(threads, int(mine.size())); ++t)
+        pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool)
+        t.join();
+    progress.end();
+    res.wallTimeS = secondsSince(wall0);
+    writeStudyFiles(def, res.rows, dir, shard, res.wallTimeS);
+    return res;
+}
+
+std::vector<std::string> metricColumns(const std::vector<StudyRow>& rows) {
+    std::vector<std::string> cols;
+    for (const StudyRow& r : rows)
+        for (const auto& [name, text] : r.cells)
+            if (std::find(cols.begin(), cols.end(), name) == cols.end())
+                cols.push_back(name);
+    return cols;
+}
+
+}  // namespace hexafly

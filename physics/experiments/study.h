@@ -1,0 +1,75 @@
+// Studies: one experiment run for every seed x combination of varied parameter values, on a
+// pool of threads (each run single-threaded, so results do not depend on the thread count).
+// Writes study.csv (a row per run, in run order), summary.json (statistics per condition) and
+// every run's own folder under runs/. A shard I/N runs only the runs k with k mod N = I - 1 and
+// records itself in shard.json; merge_results.h joins shard folders.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/landscape_experiment.h"
+#include "experiments/progress.h"
+#include "experiments/run_experiment.h"
+
+namespace hexafly {
+
+struct StudyFactor {
+    std::string column;                 ///< the name as given (study.csv column, condition key)
+    std::string param;                  ///< the registered parameter it sets
+    std::vector<nlohmann::json> values;
+    std::vector<std::string> texts;     ///< the values as written (study.csv cells)
+};
+
+struct StudyDefinition {
+    ExperimentKind kind = ExperimentKind::Learn;
+    std::map<std::string, nlohmann::json> base;  ///< parameters shared by every run
+    std::vector<std::uint64_t> seeds;
+    std::vector<StudyFactor> factors;   ///< every combination of their values is a condition
+
+    std::size_t conditionCount() const;
+    std::size_t runCount() const { return conditionCount() * seeds.size(); }
+    /// The values of condition c's factors (mixed radix, the last factor fastest).
+    std::vector<std::size_t> levels(std::size_t c) const;
+    /// The spec of run k (condition k / seeds, seed k % seeds). Throws ParamError.
+    ExperimentSpec runSpec(std::size_t k) const;
+    /// runs/<factor=value_...|base>/seed-<seed>
+    std::filesystem::path runFolder(std::size_t k) const;
+    /// Everything that defines the study (shards of one study have equal definitions).
+    nlohmann::ordered_json toJson() const;
+    static StudyDefinition fromJson(const nlohmann::json& j);
+};
+
+/// One row of study.csv.
+struct StudyRow {
+    std::size_t run = 0;
+    std::string status;                 ///< ok, blew_up or failed
+    std::vector<std::pair<std::string, std::string>> cells;  ///< metric name -> exact text ("" = NaN)
+};
+
+struct StudyResult {
+    std::vector<StudyRow> rows;         ///< in run order (a shard: its own runs)
+    double wallTimeS = 0;
+};
+
+/// Called after each run in the run's own folder (e.g. to draw its figures); may be empty.
+using RunHook = std::function<void(const ExperimentSpec&, const ExperimentRun&, const std::filesystem::path& dir)>;
+
+StudyResult runStudy(const StudyDefinition& def, const std::filesystem::path& dir, int threads, const Shard& shard,
+                     ProgressSink& progress, const RunHook& hook = {});
+
+/// study.csv, summary.json (and shard.json for a shard) from the rows, into dir.
+void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::filesystem::path& dir,
+                     const Shard& shard, double wallTimeS);
+
+/// The metric columns of the rows: every name, in order of first appearance in run order.
+std::vector<std::string> metricColumns(const std::vector<StudyRow>& rows);
+
+/// Runs with mean_abs_error_last_20 at most this are "in band" (learning studies).
+inline constexpr double kInBandBlS = 0.05;
+
+}  // namespace hexafly

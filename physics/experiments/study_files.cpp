@@ -1,0 +1,150 @@
+// A study's files: study.csv, summary.json (statistics per condition, comparisons) and, for
+// a shard, shard.json. Computed from the rows' exact texts, so a merge of shards writes the
+// same bytes and the same statistics as one process.
+#include <cmath>
+#include <cstdlib>
+
+#include "experiments/study.h"
+#include "experiments/study_stats.h"
+#include "io/atomic_file.h"
+
+namespace hexafly {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+double cellValue(const StudyRow& r, const std::string& name) {
+    for (const auto& [n, text] : r.cells)
+        if (n == name)
+            return text.empty() ? std::nan("") : std::strtod(text.c_str(), nullptr);
+    return std::nan("");
+}
+
+void writeCsv(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::vector<std::string>& cols,
+              const fs::path& file) {
+    std::string s;
+    for (const StudyFactor& f : def.factors)
+        s += f.column + ",";
+    s += "seed,status";
+    for (const std::string& c : cols)
+        s += "," + c;
+    s += "\n";
+    for (const StudyRow& r : rows) {
+        const auto l = def.levels(r.run / def.seeds.size());
+        for (std::size_t i = 0; i < def.factors.size(); ++i) {
+            const std::string& t = def.factors[i].texts[l[i]];
+            s += (t.find(',') != std::string::npos ? "\"" + t + "\"" : t) + ",";
+        }
+        s += std::to_string(def.seeds[r.run % def.seeds.size()]) + "," + r.status;
+        for (const std::string& c : cols) {
+            std::string cell;
+            for (const auto& [n, text] : r.cells)
+                if (n == c)
+                    cell = text;
+            s += "," + cell;
+        }
+        s += "\n";
+    }
+    writeFileAtomically(file, s);
+}
+
+// G2 - G1 and G3 - G2, paired by seed: is each gap beyond twice its standard error?
+ojson gaitGaps(const std::vector<const StudyRow*>& rows) {
+    ojson g = ojson::object();
+    for (auto [hi, lo] : {std::pair<const char*, const char*>{"G2", "G1"}, {"G3", "G2"}}) {
+        std::vector<double> d;
+        for (const StudyRow* r : rows)
+            d.push_back(cellValue(*r, std::string(hi) + ".speed_bl_s") - cellValue(*r, std::string(lo) + ".speed_bl_s"));
+        const Describe s = describe(d);
+        ojson j = toJson(s);
+        j["beyond_2se"] = s.n > 1 && std::fabs(s.mean) > 2 * s.se;
+        g[std::string(hi) + "-" + lo] = j;
+    }
+    return g;
+}
+
+ojson conditionJson(const StudyDefinition& def, std::size_t c, const std::vector<const StudyRow*>& rows,
+                    const std::vector<std::string>& cols) {
+    ojson j;
+    const auto l = def.levels(c);
+    j["params"] = ojson::object();
+    for (std::size_t i = 0; i < def.factors.size(); ++i)
+        j["params"][def.factors[i].column] = def.factors[i].texts[l[i]];
+    j["n"] = rows.size();
+    int ok = 0, blew = 0, failed = 0;
+    for (const StudyRow* r : rows) {
+        ok += r->status == "ok";
+        blew += r->status == "blew_up";
+        failed += r->status == "failed";
+    }
+    j["status"] = {{"ok", ok}, {"blew_up", blew}, {"failed", failed}};
+    j["metrics"] = ojson::object();
+    for (const std::string& m : cols) {
+        std::vector<double> v;
+        for (const StudyRow* r : rows)
+            v.push_back(cellValue(*r, m));
+        j["metrics"][m] = toJson(describe(v));
+    }
+    if (isLearningKind(def.kind)) {
+        int in = 0;
+        for (const StudyRow* r : rows)
+            in += cellValue(*r, "mean_abs_error_last_20") <= kInBandBlS ? 1 : 0;
+        j["in_band"] = in;
+        j["in_band_fraction"] = rows.empty() ? ojson(nullptr) : ojson(double(in) / double(rows.size()));
+    }
+    if (def.kind == ExperimentKind::Gaits)
+        j["gaps"] = gaitGaps(rows);
+    return j;
+}
+
+// Each condition's in-band count against the first condition's (Fisher's exact test).
+ojson comparisons(const ojson& conds) {
+    ojson out = ojson::array();
+    if (conds.size() < 2 || !conds[0].contains("in_band"))
+        return out;
+    const int a = conds[0]["in_band"], na = conds[0]["n"];
+    for (std::size_t c = 1; c < conds.size(); ++c) {
+        const int b = conds[c]["in_band"], nb = conds[c]["n"];
+        out.push_back({{"condition", conds[c]["params"]},
+                       {"against", conds[0]["params"]},
+                       {"in_band", {b, nb}},
+                       {"reference_in_band", {a, na}},
+                       {"fisher_exact_p", fisherExactTwoSided(a, na - a, b, nb - b)}});
+    }
+    return out;
+}
+
+}  // namespace
+
+void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& rows, const fs::path& dir,
+                     const Shard& shard, double wallTimeS) {
+    const std::vector<std::string> cols = metricColumns(rows);
+    writeCsv(def, rows, cols, dir / "study.csv");
+    ojson j;
+    j["study"] = def.toJson();
+    j["runs"] = def.runCount();
+    j["runs_here"] = rows.size();
+    j["shard"] = shard.whole() ? ojson(nullptr) : ojson{{"index", shard.index}, {"count", shard.count}};
+    j["in_band_rule"] = "mean_abs_error_last_20 <= 0.05 BL/s";
+    auto& conds = j["conditions"] = ojson::array();
+    for (std::size_t c = 0; c < def.conditionCount(); ++c) {
+        std::vector<const StudyRow*> in;
+        for (const StudyRow& r : rows)
+            if (r.run / def.seeds.size() == c)
+                in.push_back(&r);
+        if (!in.empty())
+            conds.push_back(conditionJson(def, c, in, cols));
+    }
+    j["comparisons"] = comparisons(conds);
+    j["timing"] = {{"wall_time_s", wallTimeS}};
+    writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+    if (!shard.whole()) {
+        ojson s{{"format", "hexafly-shard"}, {"version", 1}, {"what", "study"}, {"index", shard.index},
+                {"count", shard.count}, {"study", def.toJson()}};
+        writeFileAtomically(dir / "shard.json", s.dump(2) + "\n");
+    }
+}
+
+}  // namespace hexafly

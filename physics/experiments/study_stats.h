@@ -1,0 +1,25 @@
+// Descriptive statistics of a study's runs: mean, sample standard deviation, standard error,
+// median and quartiles (linear interpolation, R's type 7), and the 95% confidence interval of
+// the mean from Student's t. Fisher's exact test compares two in-band counts.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace hexafly {
+
+struct Describe {
+    int n = 0;
+    double mean = 0, sd = 0, se = 0, median = 0, q25 = 0, q75 = 0, ciLo = 0, ciHi = 0;
+};
+
+/// Over the finite values, in the given order (sums in that order: deterministic).
+Describe describe(const std::vector<double>& values);
+nlohmann::ordered_json toJson(const Describe& d);
+
+/// The 0.975 quantile of Student's t with df degrees of freedom.
+double tQuantile975(int df);
+/// Two-sided p of Fisher's exact test on the 2x2 table [[a, b], [c, d]].
+double fisherExactTwoSided(int a, int b, int c, int d);
+
+}  // namespace hexafly
