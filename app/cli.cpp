@@ -18,8 +18,8 @@ bool endsWith(const std::string& s, const std::string& tail) {
 
 std::uint64_t parseCount(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
-        throw UsageError("option " + option + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                         "], got '" + text + "'");
+        throw UsageError("option " + option + " needs an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got '" + text + "'");
     const std::uint64_t v = std::strtoull(text.c_str(), nullptr, 10);
     if (v < lo || v > hi)
         throw UsageError("option " + option + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
@@ -30,9 +30,9 @@ std::uint64_t parseCount(const std::string& option, const std::string& text, std
 // The state of one parse: where each parameter's value came from (for messages).
 struct Parser {
     Invocation inv;
-    std::map<std::string, json> given;       // parameters from options, by dotted name
-    std::map<std::string, std::string> from; // dotted name -> the option that set it
-    std::vector<std::string> runOptions;     // non-parameter options seen (for applicability)
+    std::map<std::string, json> given;        // parameters from options, by dotted name
+    std::map<std::string, std::string> from;  // dotted name -> the option that set it
+    std::vector<std::string> runOptions;      // non-parameter options seen (for applicability)
 
     std::string originOf(const std::string& param) const {
         const auto it = from.find(param);
@@ -109,7 +109,8 @@ void Parser::addVary(const std::string& text) {
 
 void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     if (i + 1 >= args.size())
-        throw UsageError("option --headless needs an experiment (" + experimentNameList() + ", paper, study, merge) or FILE.json");
+        throw UsageError("option --headless needs an experiment (" + experimentNameList() +
+                         ", paper, study, merge) or FILE.json");
     inv.mode = Mode::Headless;
     std::string what = args[++i];
     if (what == "paper") {
@@ -207,7 +208,8 @@ void Parser::finish() {
         if (o == "--shard" && !study && !(inv.command == Command::Experiment && inv.kind == ExperimentKind::Landscape))
             refuse(o, "this command (studies and landscape take it)");
         if (o == "--threads" && inv.command == Command::Experiment && inv.kind != ExperimentKind::Landscape)
-            refuse(o, std::string("experiment '") + experimentName(inv.kind) + "' (landscape, study and paper take it)");
+            refuse(o,
+                   std::string("experiment '") + experimentName(inv.kind) + "' (landscape, study and paper take it)");
     }
     if (inv.command == Command::Merge) {
         if (!given.empty())

@@ -28,8 +28,8 @@ enum class Command { Experiment, Paper, Study, Merge };
 
 /// --vary NAME=V1,V2,...: the name as given (a dotted name or a short option name) and its values.
 struct Vary {
-    std::string name;           ///< as the user wrote it (the study.csv column)
-    std::string param;          ///< the dotted name it sets
+    std::string name;   ///< as the user wrote it (the study.csv column)
+    std::string param;  ///< the dotted name it sets
     std::vector<nlohmann::json> values;
     std::vector<std::string> texts;  ///< the values as written
 };
@@ -38,17 +38,17 @@ struct Invocation {
     Mode mode = Mode::Gui;
     Command command = Command::Experiment;
     ExperimentKind kind = ExperimentKind::Walk;
-    std::string label;                        ///< output folder label: experiment or scenario name
-    std::optional<std::string> scenarioFile;  ///< the experiment came from FILE.json
+    std::string label;                             ///< output folder label: experiment or scenario name
+    std::optional<std::string> scenarioFile;       ///< the experiment came from FILE.json
     std::map<std::string, nlohmann::json> values;  ///< every parameter given (scenario, then options)
-    ExperimentSpec spec;                      ///< forKind(kind) with `values` applied
-    std::optional<std::string> outDir;        ///< --out
-    bool quiet = false;                       ///< --quiet
-    std::optional<int> threads;               ///< --threads
-    Shard shard;                              ///< --shard I/N
-    std::vector<std::uint64_t> seeds;         ///< study: --seeds A-B[,C...]
-    std::vector<Vary> vary;                   ///< study: --vary
-    std::vector<std::string> mergeInputs;     ///< merge: the shard folders
+    ExperimentSpec spec;                           ///< forKind(kind) with `values` applied
+    std::optional<std::string> outDir;             ///< --out
+    bool quiet = false;                            ///< --quiet
+    std::optional<int> threads;                    ///< --threads
+    Shard shard;                                   ///< --shard I/N
+    std::vector<std::uint64_t> seeds;              ///< study: --seeds A-B[,C...]
+    std::vector<Vary> vary;                        ///< study: --vary
+    std::vector<std::string> mergeInputs;          ///< merge: the shard folders
 };
 
 /// Parses argv (without argv[0]). Throws UsageError (also for scenario files that fail).

@@ -18,7 +18,9 @@ namespace hexafly {
 
 namespace {
 
-int defaultThreads() { return int(std::max(1u, std::thread::hardware_concurrency())); }
+int defaultThreads() {
+    return int(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
     const RunRecord& r = run.record;
@@ -39,8 +41,9 @@ void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
                     l.iterations, l.finalSpeedBlS, l.meanAbsErrorLast20, l.avoidanceEvents, l.falls);
         if (l.segments.size() > 1)
             for (const auto& s : l.segments)
-                std::printf("\n  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s", s.targetBlS,
-                            s.meanSpeedLastThirdBlS, s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
+                std::printf("\n  segment %.2f BL/s: mean speed over its last third %.3f BL/s, time to band %s",
+                            s.targetBlS, s.meanSpeedLastThirdBlS,
+                            s.timeToBandS ? (std::to_string(*s.timeToBandS) + " s").c_str() : "never");
     }
     if (run.landscape)
         std::printf(": %d points in %.1f s", int(run.landscape->points.size()), r.wallTimeS);
@@ -69,8 +72,8 @@ void drawFigures(const ExperimentSpec& spec, const ExperimentRun& run, const std
 
 int runOne(const cli::Invocation& inv, OutputDir& out) {
     if (inv.scenarioFile)
-        std::cout << "hexafly: scenario " << inv.label << " (" << experimentName(inv.kind) << ") from " << *inv.scenarioFile
-                  << "\n";
+        std::cout << "hexafly: scenario " << inv.label << " (" << experimentName(inv.kind) << ") from "
+                  << *inv.scenarioFile << "\n";
     ConsoleProgress progress(!inv.quiet);
     RunOptions opt;
     opt.threads = inv.threads.value_or(defaultThreads());
@@ -107,8 +110,8 @@ int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
                 experimentName(def.kind), r.rows.size(), ok, blew, r.rows.size() - ok - blew, r.wallTimeS, threads);
     if (inv.shard.whole())
         writeStudyFigures(def, out.path());
-    std::cout << "  table:   " << (out.path() / "study.csv").string() << "\n  summary: " << (out.path() / "summary.json").string()
-              << "\n";
+    std::cout << "  table:   " << (out.path() / "study.csv").string()
+              << "\n  summary: " << (out.path() / "summary.json").string() << "\n";
     return r.rows.size() == std::size_t(ok) ? 0 : blew ? 3 : 1;
 }
 
@@ -117,7 +120,8 @@ int runMerge(const cli::Invocation& inv) {
     const MergeResult m = mergeShards(in, *inv.outDir);
     if (m.study) {
         writeStudyFigures(m.definition, *inv.outDir);
-        std::cout << "hexafly: merged " << in.size() << " shards of a study of " << m.definition.runCount() << " runs\n";
+        std::cout << "hexafly: merged " << in.size() << " shards of a study of " << m.definition.runCount()
+                  << " runs\n";
     } else {
         writeLandscapeFigure(*m.landscape, m.landscapeSpec->landscapeStepDeg,
                              "Speed over the phase space (Fig. 5.10); grey: the robot fell",
@@ -132,7 +136,8 @@ int run(const cli::Invocation& inv, OutputDir& out) {
     switch (inv.command) {
     case cli::Command::Experiment: return runOne(inv, out);
     case cli::Command::Study: return runStudyCommand(inv, out);
-    case cli::Command::Paper: return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()));
+    case cli::Command::Paper:
+        return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()));
     case cli::Command::Merge: return runMerge(inv);
     }
     return 1;
@@ -158,7 +163,8 @@ int runHeadless(const cli::Invocation& inv) {
     }
     try {
         const int status = run(inv, out);
-        std::cout << "results are in " << (inv.command == cli::Command::Merge ? *inv.outDir : out.path().string()) << "\n";
+        std::cout << "results are in " << (inv.command == cli::Command::Merge ? *inv.outDir : out.path().string())
+                  << "\n";
         return status;
     } catch (const cli::UsageError& e) {
         return fail(out, std::string(e.what()) + "\n(see hexafly --help)", 2);

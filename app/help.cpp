@@ -88,7 +88,8 @@ std::string defaults(const ExperimentParam& p) {
     std::string common;
     std::size_t best = 0;
     for (const auto& d : per) {
-        const auto n = std::size_t(std::count_if(per.begin(), per.end(), [&](const auto& e) { return e.second == d.second; }));
+        const auto n =
+            std::size_t(std::count_if(per.begin(), per.end(), [&](const auto& e) { return e.second == d.second; }));
         if (n > best) {
             best = n;
             common = d.second;

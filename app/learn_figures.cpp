@@ -41,7 +41,8 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
         write(plot, "weights_in");
     }
     for (int c = 0; c < 2; ++c) {
-        TimeSeriesPlot plot(QString("Motor Map output weights: increment of %1 (Fig. 5.5)").arg(c == 0 ? "phi2" : "phi3"));
+        TimeSeriesPlot plot(
+            QString("Motor Map output weights: increment of %1 (Fig. 5.5)").arg(c == 0 ? "phi2" : "phi3"));
         const auto& src = c == 0 ? h.wOut2 : h.wOut3;
         for (int n = 0; n < neurons; ++n) {
             QVector<double> w;

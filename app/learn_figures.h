@@ -18,6 +18,7 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
 /// presets marked, the Motor Map's default phase box outlined and, when given (equal sizes),
 /// a phase trajectory overlaid. Needs a QApplication.
 void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
-                          const std::vector<double>& trajectoryPhi2 = {}, const std::vector<double>& trajectoryPhi3 = {});
+                          const std::vector<double>& trajectoryPhi2 = {},
+                          const std::vector<double>& trajectoryPhi3 = {});
 
 }  // namespace hexafly

@@ -24,7 +24,9 @@ std::string fmt(double v, int digits = 3) {
     return b;
 }
 
-std::string img(const std::string& path) { return "<img src=\"" + path + "\" width=\"640\">\n"; }
+std::string img(const std::string& path) {
+    return "<img src=\"" + path + "\" width=\"640\">\n";
+}
 }  // namespace
 
 namespace {
@@ -59,7 +61,8 @@ void gaitsSection(std::ostringstream& html, const GaitsResult& g) {
 }
 
 void learnSection(std::ostringstream& html, const LearnResult& l) {
-    html << "<h2>Learning 0.57 BL/s from G1 (Figs. 5.4&ndash;5.7)</h2><table><tr><th></th><th>paper</th><th>hexafly</th></tr>"
+    html << "<h2>Learning 0.57 BL/s from G1 (Figs. "
+            "5.4&ndash;5.7)</h2><table><tr><th></th><th>paper</th><th>hexafly</th></tr>"
          << "<tr><td>iterations in 1500 s</td><td>200&ndash;300</td><td>" << l.iterations << "</td></tr>"
          << "<tr><td>final speed (BL/s)</td><td>&asymp; 0.57</td><td>" << fmt(l.finalSpeedBlS) << "</td></tr>"
          << "<tr><td>mean |error| last 20 iterations (BL/s)</td><td>&mdash;</td><td>" << fmt(l.meanAbsErrorLast20)
@@ -70,7 +73,8 @@ void learnSection(std::ostringstream& html, const LearnResult& l) {
 }
 
 void trackSection(std::ostringstream& html, const LearnResult& t) {
-    html << "<h2>Tracking 0.71 &rarr; 0.57 &rarr; 0.71 BL/s with the frozen map (Fig. 5.8)</h2><table><tr><th>target</th>"
+    html << "<h2>Tracking 0.71 &rarr; 0.57 &rarr; 0.71 BL/s with the frozen map (Fig. "
+            "5.8)</h2><table><tr><th>target</th>"
             "<th>mean speed, last third</th><th>time to &plusmn;0.05 band (s)</th></tr>\n";
     for (const auto& s : t.segments)
         html << "<tr><td>" << fmt(s.targetBlS, 2) << "</td><td>" << fmt(s.meanSpeedLastThirdBlS) << "</td><td>"
@@ -88,7 +92,8 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
             "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}table{border-collapse:collapse}"
             "td,th{border:1px solid #aaa;padding:4px 10px;text-align:right}th{background:#eee}</style></head><body>\n"
             "<h1>hexafly: reproduction of Arena, Arena &amp; Patan&egrave;, speed control on a CNN-CPG hexapod</h1>\n"
-            "<p>Seed " << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
+            "<p>Seed "
+         << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
     gaitsSection(html, *runPart(specFor(ExperimentKind::Gaits, seed), root / "gaits", progress).gaits);
     const ExperimentRun l = runPart(specFor(ExperimentKind::Learn, seed), root / "learn", progress);
     learnSection(html, *l.learn);
@@ -103,7 +108,8 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     const ExperimentRun z = runPart(zc, root / "generalize", progress);
     html << "<h2>Generalisation: the learned map started from G2 (Fig. 5.9)</h2><p>final speed "
          << fmt(z.learn->finalSpeedBlS) << " BL/s (target 0.57), mean |error| over the last 20 iterations "
-         << fmt(z.learn->meanAbsErrorLast20) << " BL/s.</p>\n" << img("generalize/generalize_speed.png");
+         << fmt(z.learn->meanAbsErrorLast20) << " BL/s.</p>\n"
+         << img("generalize/generalize_speed.png");
 
     const ExperimentSpec sc = specFor(ExperimentKind::Landscape, seed);
     const ExperimentRun s = runPart(sc, root / "landscape", progress, threads);
@@ -113,7 +119,8 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
          << fmt(s.record.value("min_speed_bl_s")) << "&ndash;" << fmt(s.record.value("max_speed_bl_s"))
          << " BL/s over the 15&deg; grid (" << s.landscape->points.size() << " points, " << fmt(s.record.wallTimeS, 1)
-         << " s on " << threads << " threads).</p>\n" << img("landscape/landscape.png");
+         << " s on " << threads << " threads).</p>\n"
+         << img("landscape/landscape.png");
     html << "</body></html>\n";
     const auto index = out.file("index.html");
     writeFileAtomically(index, html.str());

@@ -40,7 +40,9 @@ Table readTable(const fs::path& file) {
     return t;
 }
 
-double number(const std::string& s) { return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr); }
+double number(const std::string& s) {
+    return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr);
+}
 
 std::string conditionLabel(const StudyDefinition& def, std::size_t c) {
     const fs::path run = def.runFolder(c * def.seeds.size());
@@ -64,7 +66,8 @@ std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::p
     std::map<long, std::vector<double>> bins;
     QVector<double> refT, refV;
     for (std::size_t s = 0; s < def.seeds.size(); ++s) {
-        const fs::path csv = dir / def.runFolder(c * def.seeds.size() + s) / (std::string(experimentName(def.kind)) + ".csv");
+        const fs::path csv =
+            dir / def.runFolder(c * def.seeds.size() + s) / (std::string(experimentName(def.kind)) + ".csv");
         const Table t = readTable(csv);
         const int ct = t.column("t"), cv = t.column("speed_bl_s"), cr = t.column("v_ref");
         if (ct < 0 || cv < 0)

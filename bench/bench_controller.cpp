@@ -45,5 +45,3 @@ static void BM_SetPhasesRebuildsLaplacian(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_SetPhasesRebuildsLaplacian);
-
-

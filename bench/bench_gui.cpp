@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
         const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
         std::printf("1x real time, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
                     "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",
-                    tiled ? "every plot tiled" : "plots tabbed (default)", w.width(), w.height(), intervals.size(),
-                    med, 1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
+                    tiled ? "every plot tiled" : "plots tabbed (default)", w.width(), w.height(), intervals.size(), med,
+                    1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
                     w.worker().realTimeFactor());
     }
 

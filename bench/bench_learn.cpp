@@ -54,9 +54,10 @@ int main(int argc, char** argv) {
         std::printf("seed %d: %.1f s wall (%d iterations)\n", s, w, its);
         std::fflush(stdout);
     }
-    std::printf("learn 1500 s: seed 1 median %.1f s (min %.1f, max %.1f) over %d runs; all runs median %.1f s, max %.1f s; "
-                "target <= 30 s\n",
-                median(same), *std::min_element(same.begin(), same.end()), *std::max_element(same.begin(), same.end()),
-                runs, median(all), *std::max_element(all.begin(), all.end()));
+    std::printf(
+        "learn 1500 s: seed 1 median %.1f s (min %.1f, max %.1f) over %d runs; all runs median %.1f s, max %.1f s; "
+        "target <= 30 s\n",
+        median(same), *std::min_element(same.begin(), same.end()), *std::max_element(same.begin(), same.end()), runs,
+        median(all), *std::max_element(all.begin(), all.end()));
     return 0;
 }

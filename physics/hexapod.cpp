@@ -12,7 +12,9 @@ namespace hexafly {
 
 namespace {
 // Geom user data: 0 for plain robot geoms, 1 + leg index for feet.
-void* footTag(int leg) { return reinterpret_cast<void*>(static_cast<std::intptr_t>(1 + leg)); }
+void* footTag(int leg) {
+    return reinterpret_cast<void*>(static_cast<std::intptr_t>(1 + leg));
+}
 
 void toOde(const Eigen::Matrix3d& r, dMatrix3 out) {
     for (int i = 0; i < 3; ++i) {
@@ -64,15 +66,27 @@ double commandOf(const std::array<JointCommand, kLegCount>& cmds, int channel) {
 Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, const Pose& rootPose,
                  const std::array<JointCommand, kLegCount>& initialCommands, double minPrincipalInertia)
     : m_desc(d) {
-    // Initial joint angles from the commands (joints without a command stay at 0).
+    const std::vector<Pose> linkWorld = initialPosture(rootPose, initialCommands);
+    createBodies(linkWorld, world, space, minPrincipalInertia);
+    createJoints(linkWorld, world);
+    findFeet();
+    for (int c = 0; c < kJointChannels; ++c)
+        m_targetDeg[c] = radToDeg(m_angleOffset[m_channelJoint[c]]) + d.joints[m_channelJoint[c]].zeroDeg;
+}
+
+// Initial joint angles from the commands (joints without a command stay at 0), and every
+// link's frame in that posture.
+std::vector<Pose> Hexapod::initialPosture(const Pose& rootPose,
+                                          const std::array<JointCommand, kLegCount>& initialCommands) {
+    const RobotDescription& d = m_desc;
     const auto& channels = jointChannelNames();
     m_angleOffset.assign(d.joints.size(), 0.0);
     for (std::size_t k = 0; k < d.joints.size(); ++k) {
         const auto it = std::find(channels.begin(), channels.end(), d.joints[k].command);
         if (it != channels.end())
-            m_angleOffset[k] = std::clamp(degToRad(commandOf(initialCommands, int(it - channels.begin())) -
-                                                   d.joints[k].zeroDeg),
-                                          d.joints[k].lower, d.joints[k].upper);
+            m_angleOffset[k] =
+                std::clamp(degToRad(commandOf(initialCommands, int(it - channels.begin())) - d.joints[k].zeroDeg),
+                           d.joints[k].lower, d.joints[k].upper);
     }
     // Link frames in that posture, root first (joints are ordered parents before children).
     std::vector<Pose> linkWorld(d.links.size());
@@ -83,7 +97,12 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
         turn.rot = Eigen::AngleAxisd(m_angleOffset[k], j.axis).toRotationMatrix();
         linkWorld[d.linkIndex(j.child)] = linkWorld[d.linkIndex(j.parent)] * j.origin * turn;
     }
+    return linkWorld;
+}
 
+void Hexapod::createBodies(const std::vector<Pose>& linkWorld, dWorldID world, dSpaceID space,
+                           double minPrincipalInertia) {
+    const RobotDescription& d = m_desc;
     for (std::size_t i = 0; i < d.links.size(); ++i) {
         const LinkDescription& l = d.links[i];
         const Pose com = linkWorld[i] * l.inertialOrigin;
@@ -117,7 +136,11 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
             m_geoms.push_back(g);
         }
     }
+}
 
+void Hexapod::createJoints(const std::vector<Pose>& linkWorld, dWorldID world) {
+    const RobotDescription& d = m_desc;
+    const auto& channels = jointChannelNames();
     m_channelJoint.fill(-1);
     for (std::size_t k = 0; k < d.joints.size(); ++k) {
         const JointDescription& j = d.joints[k];
@@ -139,8 +162,11 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
         if (it != channels.end())
             m_channelJoint[it - channels.begin()] = int(k);
     }
+}
 
-    // Feet: the collision shape named "foot" on the link driven by "<leg>.tibia".
+// Feet: the collision shape named "foot" on the link driven by "<leg>.tibia".
+void Hexapod::findFeet() {
+    const RobotDescription& d = m_desc;
     for (LegId leg : kAllLegs) {
         const int ch = 3 * legIndex(leg) + 2;
         const std::string& tibiaLink = d.joints[m_channelJoint[ch]].child;
@@ -159,8 +185,6 @@ Hexapod::Hexapod(const RobotDescription& d, dWorldID world, dSpaceID space, cons
             throw RobotFileError(d.file + ": link '" + tibiaLink + "' (driven by " + legName(leg) +
                                  ".tibia) needs a <collision name=\"foot\"> for the contact sensor");
     }
-    for (int c = 0; c < kJointChannels; ++c)
-        m_targetDeg[c] = radToDeg(m_angleOffset[m_channelJoint[c]]) + d.joints[m_channelJoint[c]].zeroDeg;
 }
 
 Hexapod::~Hexapod() {
@@ -189,7 +213,9 @@ Eigen::Vector3d Hexapod::rootAngularVelocity() const {
     return {v[0], v[1], v[2]};
 }
 
-double Hexapod::jointAngle(int k) const { return dJointGetHingeAngle(m_joints[k]) + m_angleOffset[k]; }
+double Hexapod::jointAngle(int k) const {
+    return dJointGetHingeAngle(m_joints[k]) + m_angleOffset[k];
+}
 
 double Hexapod::channelAngleDeg(int channel) const {
     const int k = m_channelJoint[channel];

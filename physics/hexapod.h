@@ -64,12 +64,17 @@ public:
     double lowestPoint() const;
 
 private:
+    std::vector<Pose> initialPosture(const Pose& rootPose, const std::array<JointCommand, kLegCount>& initialCommands);
+    void createBodies(const std::vector<Pose>& linkWorld, dWorldID world, dSpaceID space, double minPrincipalInertia);
+    void createJoints(const std::vector<Pose>& linkWorld, dWorldID world);
+    void findFeet();
+
     RobotDescription m_desc;
     std::vector<dBodyID> m_bodies;
     std::vector<Pose> m_comInLink;  ///< inertial frame in the link frame, per link
     std::vector<dGeomID> m_geoms;
-    std::vector<dJointID> m_joints;                  ///< per description joint
-    std::vector<double> m_angleOffset;               ///< rad: q = ODE hinge angle + offset (built posed)
+    std::vector<dJointID> m_joints;                    ///< per description joint
+    std::vector<double> m_angleOffset;                 ///< rad: q = ODE hinge angle + offset (built posed)
     std::array<int, kJointChannels> m_channelJoint{};  ///< description joint per channel
     std::array<double, kJointChannels> m_targetDeg{};
     std::array<double, kJointChannels> m_prevTargetRad{};

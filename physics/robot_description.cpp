@@ -211,6 +211,51 @@ private:
     std::string m_file;
 };
 
+// Exactly one root, put first; joints ordered parents before children (the links form a tree).
+void orderAsTree(RobotDescription& d, const std::set<std::string>& children, const Reader& r, const XMLElement* robot) {
+    std::vector<std::string> roots;
+    for (const auto& l : d.links)
+        if (!children.count(l.name))
+            roots.push_back(l.name);
+    if (roots.size() != 1)
+        r.fail(robot, "the links must form one tree with a single root; roots found: " + std::to_string(roots.size()));
+    const int rootIndex = d.linkIndex(roots[0]);
+    std::rotate(d.links.begin(), d.links.begin() + rootIndex, d.links.begin() + rootIndex + 1);
+    std::set<std::string> placed{roots[0]};
+    std::vector<JointDescription> ordered;
+    while (ordered.size() < d.joints.size()) {
+        bool progress = false;
+        for (const auto& j : d.joints)
+            if (placed.count(j.parent) && !placed.count(j.child)) {
+                placed.insert(j.child);
+                ordered.push_back(j);
+                progress = true;
+            }
+        if (!progress)
+            r.fail(robot, "the joints contain a cycle");
+    }
+    d.joints = std::move(ordered);
+}
+
+// Every command a joint carries is one the controller drives, and every one it drives is mapped.
+void checkCommands(const RobotDescription& d, const std::set<std::string>& commands,
+                   const std::vector<std::string>& requiredCommands) {
+    for (const auto& cmd : commands) {
+        if (std::find(requiredCommands.begin(), requiredCommands.end(), cmd) == requiredCommands.end()) {
+            const auto it = std::find_if(d.joints.begin(), d.joints.end(),
+                                         [&](const JointDescription& j) { return j.command == cmd; });
+            std::ostringstream s;
+            s << d.file << ":" << it->line << ": joint '" << it->name << "': unknown command '" << cmd
+              << "' (the controller drives L1..R3 .coxa/.femur/.tibia)";
+            throw RobotFileError(s.str());
+        }
+    }
+    for (const auto& req : requiredCommands)
+        if (!commands.count(req))
+            throw RobotFileError(d.file + ": no joint is driven by controller command '" + req +
+                                 "' (add <hexafly:command name=\"" + req + "\" zero_deg=...> to a joint)");
+}
+
 }  // namespace
 
 RobotDescription loadRobotDescription(const std::string& file, const std::vector<std::string>& requiredCommands) {
@@ -238,7 +283,8 @@ RobotDescription loadRobotDescription(const std::string& file, const std::vector
     for (const XMLElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
         LinkDescription l = r.link(e);
         if (!linkLine.emplace(l.name, l.line).second)
-            r.fail(e, "link '" + l.name + "' is defined twice (first on line " + std::to_string(linkLine[l.name]) + ")");
+            r.fail(e,
+                   "link '" + l.name + "' is defined twice (first on line " + std::to_string(linkLine[l.name]) + ")");
         d.links.push_back(std::move(l));
     }
     if (d.links.empty())
@@ -260,44 +306,8 @@ RobotDescription loadRobotDescription(const std::string& file, const std::vector
             r.fail(e, ctx + ": command '" + j.command + "' is mapped to two joints");
         d.joints.push_back(std::move(j));
     }
-    // Exactly one root; put it first. Parents must be reachable from it (a tree).
-    std::vector<std::string> roots;
-    for (const auto& l : d.links)
-        if (!children.count(l.name))
-            roots.push_back(l.name);
-    if (roots.size() != 1)
-        r.fail(robot, "the links must form one tree with a single root; roots found: " + std::to_string(roots.size()));
-    const int rootIndex = d.linkIndex(roots[0]);
-    std::rotate(d.links.begin(), d.links.begin() + rootIndex, d.links.begin() + rootIndex + 1);
-    std::set<std::string> placed{roots[0]};
-    std::vector<JointDescription> ordered;
-    while (ordered.size() < d.joints.size()) {
-        bool progress = false;
-        for (const auto& j : d.joints)
-            if (placed.count(j.parent) && !placed.count(j.child)) {
-                placed.insert(j.child);
-                ordered.push_back(j);
-                progress = true;
-            }
-        if (!progress)
-            r.fail(robot, "the joints contain a cycle");
-    }
-    d.joints = std::move(ordered);
-
-    for (const auto& cmd : commands) {
-        if (std::find(requiredCommands.begin(), requiredCommands.end(), cmd) == requiredCommands.end()) {
-            const auto it = std::find_if(d.joints.begin(), d.joints.end(),
-                                         [&](const JointDescription& j) { return j.command == cmd; });
-            std::ostringstream s;
-            s << file << ":" << it->line << ": joint '" << it->name << "': unknown command '" << cmd
-              << "' (the controller drives L1..R3 .coxa/.femur/.tibia)";
-            throw RobotFileError(s.str());
-        }
-    }
-    for (const auto& req : requiredCommands)
-        if (!commands.count(req))
-            throw RobotFileError(file + ": no joint is driven by controller command '" + req +
-                                 "' (add <hexafly:command name=\"" + req + "\" zero_deg=...> to a joint)");
+    orderAsTree(d, children, r, robot);
+    checkCommands(d, commands, requiredCommands);
     return d;
 }
 

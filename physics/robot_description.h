@@ -28,17 +28,17 @@ enum class ShapeType { Sphere, Capsule, Cylinder, Box, Mesh };
 struct Shape {
     std::string name;
     ShapeType type = ShapeType::Sphere;
-    Pose origin;                                 ///< in the link frame
-    double radius = 0;                           ///< sphere, capsule, cylinder
-    double length = 0;                           ///< capsule (cylinder part), cylinder; along local y
+    Pose origin;                                     ///< in the link frame
+    double radius = 0;                               ///< sphere, capsule, cylinder
+    double length = 0;                               ///< capsule (cylinder part), cylinder; along local y
     Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box
-    std::string mesh;                            ///< mesh file (visual only)
+    std::string mesh;                                ///< mesh file (visual only)
 };
 
 struct LinkDescription {
     std::string name;
     double mass = 0;
-    Pose inertialOrigin;                         ///< COM and principal frame, in the link frame
+    Pose inertialOrigin;                                ///< COM and principal frame, in the link frame
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, in the inertial frame
     std::vector<Shape> visuals;
     std::vector<Shape> collisions;
@@ -48,22 +48,22 @@ struct LinkDescription {
 struct JointDescription {
     std::string name;
     std::string parent, child;
-    Pose origin;                                 ///< child link frame at q = 0, in the parent frame
+    Pose origin;                                      ///< child link frame at q = 0, in the parent frame
     Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit, in the joint (child) frame
-    double lower = 0, upper = 0;                 ///< rad
-    double effort = 0;                           ///< max torque (servo FMax)
-    double velocity = 0;                         ///< rad/s, servo speed limit
-    std::string command;                         ///< controller channel, e.g. "L1.femur"
-    double zeroDeg = 0;                          ///< q = command - zeroDeg
+    double lower = 0, upper = 0;                      ///< rad
+    double effort = 0;                                ///< max torque (servo FMax)
+    double velocity = 0;                              ///< rad/s, servo speed limit
+    std::string command;                              ///< controller channel, e.g. "L1.femur"
+    double zeroDeg = 0;                               ///< q = command - zeroDeg
     int line = 0;
 };
 
 struct RobotDescription {
     std::string file;
     std::string name;
-    double bodyLength = 0;                       ///< length unit; speeds are reported in BL/s
-    std::vector<LinkDescription> links;          ///< links[0] is the root
-    std::vector<JointDescription> joints;        ///< in file order; parents before children
+    double bodyLength = 0;                 ///< length unit; speeds are reported in BL/s
+    std::vector<LinkDescription> links;    ///< links[0] is the root
+    std::vector<JointDescription> joints;  ///< in file order; parents before children
 
     const LinkDescription* link(const std::string& n) const;
     int linkIndex(const std::string& n) const;

@@ -15,8 +15,7 @@
 namespace hexafly {
 
 namespace {
-template <typename T>
-std::string str(T v) {
+template <typename T> std::string str(T v) {
     std::ostringstream s;
     s << v;
     return s.str();
@@ -69,7 +68,8 @@ void validateSimulationConfig(const SimulationConfig& c) {
     for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
         const Obstacle& o = a.obstacles[i];
         const std::string f = "arena.obstacles[" + str(i) + "]";
-        require(o.sizeX > 0 && o.sizeY > 0 && o.height > 0, f + ".size", "> 0 mm", std::min({o.sizeX, o.sizeY, o.height}));
+        require(o.sizeX > 0 && o.sizeY > 0 && o.height > 0, f + ".size", "> 0 mm",
+                std::min({o.sizeX, o.sizeY, o.height}));
         require(std::fabs(o.x) < a.size / 2 && std::fabs(o.y) < a.size / 2, f + " position", "inside the arena",
                 std::max(std::fabs(o.x), std::fabs(o.y)));
     }
@@ -104,8 +104,8 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     dWorldSetERP(m_world, config.world.erp);
     dWorldSetCFM(m_world, config.world.cfm);
     dWorldSetQuickStepNumIterations(m_world, config.world.quickIterations);
-    dWorldSetContactSurfaceLayer(m_world, 0.001);        // mm
-    dWorldSetContactMaxCorrectingVel(m_world, 50.0);     // mm/s
+    dWorldSetContactSurfaceLayer(m_world, 0.001);     // mm
+    dWorldSetContactMaxCorrectingVel(m_world, 50.0);  // mm/s
     m_robotSpace = dSimpleSpaceCreate(nullptr);
     m_envSpace = dSimpleSpaceCreate(nullptr);
     m_contacts = dJointGroupCreate(0);

@@ -29,9 +29,6 @@ struct SimulationBlowUp : std::runtime_error {
     std::int64_t step;
 };
 
-
-
-
 class Simulation {
 public:
     /// Loads the robot file (RobotFileError), builds world and arena, warms the CPG up.

@@ -11,7 +11,7 @@
 namespace hexafly {
 
 struct SimulationConfig {
-    std::string robotFile;          ///< robot description (URDF); required
+    std::string robotFile;  ///< robot description (URDF); required
     WorldConfig world;
     ArenaConfig arena;
     SensorConfig sensors;

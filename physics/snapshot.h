@@ -15,24 +15,24 @@
 namespace hexafly {
 
 struct SimSnapshot {
-    std::int64_t step = 0;                  ///< physics steps done
-    double time = 0;                        ///< s, = step * dt
-    double bodyLengthMm = 0;                ///< the robot's own body length (the BL of speeds)
-    Pose body;                              ///< root link frame in the world (mm)
+    std::int64_t step = 0;                                   ///< physics steps done
+    double time = 0;                                         ///< s, = step * dt
+    double bodyLengthMm = 0;                                 ///< the robot's own body length (the BL of speeds)
+    Pose body;                                               ///< root link frame in the world (mm)
     Eigen::Vector3d bodyVelocity = Eigen::Vector3d::Zero();  ///< mm/s
-    double headingDeg = 0;                  ///< yaw of the body's x axis, deg
+    double headingDeg = 0;                                   ///< yaw of the body's x axis, deg
     double rollDeg = 0, pitchDeg = 0;
-    bool upright = true;                    ///< body z axis within 60 deg of vertical
-    std::vector<Pose> links;                ///< every link frame, description order
-    std::array<bool, kLegCount> footContact{};       ///< measured: foot touches the environment
-    std::array<bool, kLegCount> stanceCommanded{};   ///< CPG: coxa neuron retracting
+    bool upright = true;                            ///< body z axis within 60 deg of vertical
+    std::vector<Pose> links;                        ///< every link frame, description order
+    std::array<bool, kLegCount> footContact{};      ///< measured: foot touches the environment
+    std::array<bool, kLegCount> stanceCommanded{};  ///< CPG: coxa neuron retracting
     std::array<Eigen::Vector3d, kLegCount> footPosition{};
-    std::array<double, kJointChannels> jointAngleDeg{};   ///< controller convention
+    std::array<double, kJointChannels> jointAngleDeg{};  ///< controller convention
     std::array<double, kJointChannels> jointTargetDeg{};
-    std::vector<double> rayDistance;        ///< mm, per head ray; the ray length when clear
+    std::vector<double> rayDistance;  ///< mm, per head ray; the ray length when clear
     std::array<Vec2, kCommandCells> commandCells{};
-    double phi2 = 0, phi3 = 0;              ///< deg, current phases
-    int contactCount = 0;                   ///< contact joints this step
+    double phi2 = 0, phi3 = 0;  ///< deg, current phases
+    int contactCount = 0;       ///< contact joints this step
 };
 
 }  // namespace hexafly

@@ -14,9 +14,9 @@ enum class Stepper {
 };
 
 struct ContactParams {
-    double stiffness = 4.0e5;    ///< mg/s^2 (= nN/mm): foot sinks ~8 um under a third of the weight
-    double damping = 1.5e3;      ///< mg/s, about critical for a third of the robot's mass
-    double friction = 1.0;       ///< Coulomb coefficient (friction pyramid, dContactApprox1)
+    double stiffness = 4.0e5;  ///< mg/s^2 (= nN/mm): foot sinks ~8 um under a third of the weight
+    double damping = 1.5e3;    ///< mg/s, about critical for a third of the robot's mass
+    double friction = 1.0;     ///< Coulomb coefficient (friction pyramid, dContactApprox1)
     /// If > 0: friction is a fixed force limit per contact point (nN) instead of mu * normal
     /// force, so adhesion holds feet down without adding grip.
     double frictionForceLimit = 0.0;
@@ -24,9 +24,9 @@ struct ContactParams {
 };
 
 struct ServoParams {
-    double gain = 60.0;          ///< 1/s: joint velocity = gain * (target - angle) + feed-forward
-    bool feedForward = true;     ///< add the target's own rate of change
-    double torqueScale = 1.0;    ///< multiplies every joint's effort limit from the robot file
+    double gain = 60.0;        ///< 1/s: joint velocity = gain * (target - angle) + feed-forward
+    bool feedForward = true;   ///< add the target's own rate of change
+    double torqueScale = 1.0;  ///< multiplies every joint's effort limit from the robot file
 };
 
 /// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): while a foot touches the
@@ -35,16 +35,16 @@ struct ServoParams {
 /// (its support triangle spans ~0.7 mm along the body, the stride is 1.8 mm).
 struct AdhesionParams {
     bool enabled = true;
-    double force = 1.0e4;            ///< nN per foot (~ the robot's weight, 9810 nN)
+    double force = 1.0e4;  ///< nN per foot (~ the robot's weight, 9810 nN)
 };
 
 struct WorldConfig {
-    double dt = 0.01;                ///< s, fixed physics step (the controller ticks with it); see README "Solver and step"
-    double gravity = 9810.0;         ///< mm/s^2
+    double dt = 0.01;         ///< s, fixed physics step (the controller ticks with it); see README "Solver and step"
+    double gravity = 9810.0;  ///< mm/s^2
     Stepper stepper = Stepper::Exact;
-    int quickIterations = 20;        ///< dWorldQuickStep iterations
-    double erp = 0.2;                ///< joint error reduction
-    double cfm = 1e-9;               ///< joint constraint force mixing
+    int quickIterations = 20;  ///< dWorldQuickStep iterations
+    double erp = 0.2;          ///< joint error reduction
+    double cfm = 1e-9;         ///< joint constraint force mixing
     ContactParams contact;
     ServoParams servo;
     AdhesionParams adhesion;
@@ -52,27 +52,27 @@ struct WorldConfig {
     /// segments have axial moments ~1e5 times smaller than the body's, which the iterative
     /// solver cannot handle; raising them changes the slow (1.5 s period) motion very little.
     double minPrincipalInertia = 0.0;
-    double maxLinearSpeed = 1000.0;  ///< mm/s: a body faster than this means the simulation blew up
-    double maxAngularSpeed = 3000.0; ///< rad/s, same for rotation
+    double maxLinearSpeed = 1000.0;   ///< mm/s: a body faster than this means the simulation blew up
+    double maxAngularSpeed = 3000.0;  ///< rad/s, same for rotation
 };
 
 /// An axis-aligned box obstacle standing on the floor.
 struct Obstacle {
-    double x = 0, y = 0;             ///< mm, centre on the floor
-    double sizeX = 5, sizeY = 5;     ///< mm
-    double height = 3;               ///< mm
+    double x = 0, y = 0;          ///< mm, centre on the floor
+    double sizeX = 5, sizeY = 5;  ///< mm
+    double height = 3;            ///< mm
 };
 
 struct ArenaConfig {
-    double size = 60.0;              ///< mm, side of the square floor bounded by walls (24 BL)
-    double wallHeight = 3.0;         ///< mm
-    double wallThickness = 1.0;      ///< mm
-    bool walls = true;               ///< false: an open floor (long walks without avoidance)
+    double size = 60.0;          ///< mm, side of the square floor bounded by walls (24 BL)
+    double wallHeight = 3.0;     ///< mm
+    double wallThickness = 1.0;  ///< mm
+    bool walls = true;           ///< false: an open floor (long walks without avoidance)
     std::vector<Obstacle> obstacles;
 };
 
 struct SensorConfig {
-    double rayLength = 15.0;                         ///< mm, range of the head distance rays
+    double rayLength = 15.0;                             ///< mm, range of the head distance rays
     std::vector<double> rayAnglesDeg{-20.0, 0.0, 20.0};  ///< ray directions from the heading
 };
 

@@ -36,6 +36,7 @@ hexafly_gtest(tst_physics
   physics/tst_simulation.cpp
   physics/tst_scenario.cpp
   physics/experiments/tst_learning_session.cpp
+  physics/tst_determinism.cpp
 )
 target_link_libraries(tst_physics PRIVATE hexphys)
 target_include_directories(tst_physics PRIVATE physics)
@@ -53,3 +54,9 @@ set_tests_properties(tst_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offsc
 add_test(NAME tst_gl_view COMMAND tst_gl_view)
 set_tests_properties(tst_gl_view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LP_NUM_THREADS=2"
                      LABELS gl SKIP_REGULAR_EXPRESSION "SKIP   :" TIMEOUT 300)
+
+# The sources match .clang-format (scripts/format.sh formats them).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+endif()

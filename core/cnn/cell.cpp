@@ -29,7 +29,9 @@ Mat2 cellTemplate(const CellParams& p) {
     return a;
 }
 
-Vec2 cellField(const CellParams& p, const Vec2& x) { return cellField(p, cellTemplate(p), x); }
+Vec2 cellField(const CellParams& p, const Vec2& x) {
+    return cellField(p, cellTemplate(p), x);
+}
 
 Mat2 cellJacobian(const CellParams& p, const Vec2& x) {
     const Mat2 a = cellTemplate(p);

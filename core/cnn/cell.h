@@ -18,12 +18,12 @@ enum class CellOutput {
 
 /// Parameters of one cell (all dimensionless). Defaults are the paper's.
 struct CellParams {
-    double mu = 0.23;   ///< self-feedback excess: A11 = A22 = 1 + mu
-    double eps = 0.0;   ///< asymmetry of the self-feedback
-    double s1 = 1.0;    ///< cross coupling x2 -> x1 (enters as -s1)
-    double s2 = 1.0;    ///< cross coupling x1 -> x2
-    double i1 = 0.0;    ///< bias of x1
-    double i2 = 0.0;    ///< bias of x2
+    double mu = 0.23;  ///< self-feedback excess: A11 = A22 = 1 + mu
+    double eps = 0.0;  ///< asymmetry of the self-feedback
+    double s1 = 1.0;   ///< cross coupling x2 -> x1 (enters as -s1)
+    double s2 = 1.0;   ///< cross coupling x1 -> x2
+    double i1 = 0.0;   ///< bias of x1
+    double i2 = 0.0;   ///< bias of x2
     CellOutput output = CellOutput::Tanh;
 };
 

@@ -9,8 +9,12 @@ namespace hexafly {
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline double degToRad(double deg) { return deg * kPi / 180.0; }
-inline double radToDeg(double rad) { return rad * 180.0 / kPi; }
+inline double degToRad(double deg) {
+    return deg * kPi / 180.0;
+}
+inline double radToDeg(double rad) {
+    return rad * 180.0 / kPi;
+}
 
 /// Wraps an angle in degrees into [0, 360).
 inline double wrapDeg360(double deg) {

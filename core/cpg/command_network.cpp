@@ -13,16 +13,20 @@ const char* commandCellName(int cell) {
     return names[cell];
 }
 
-int commandCellOfLeg(LegId leg) { return 3 + legIndex(leg); }
+int commandCellOfLeg(LegId leg) {
+    return 3 + legIndex(leg);
+}
 
 const std::array<TreeEdge, kTreeEdges>& commandTreeEdges() {
     // Backbone first, then one edge per leg in kAllLegs order (L1 R1 L2 R2 L3 R3).
-    static const std::array<TreeEdge, kTreeEdges> edges{{{0, 1}, {1, 2}, {0, 3}, {0, 4}, {1, 5}, {1, 6},
-                                                         {2, 7}, {2, 8}}};
+    static const std::array<TreeEdge, kTreeEdges> edges{
+        {{0, 1}, {1, 2}, {0, 3}, {0, 4}, {1, 5}, {1, 6}, {2, 7}, {2, 8}}};
     return edges;
 }
 
-int edgeOfLeg(LegId leg) { return 2 + legIndex(leg); }
+int edgeOfLeg(LegId leg) {
+    return 2 + legIndex(leg);
+}
 
 GraphLaplacian commandGraphLaplacian() {
     GraphLaplacian l = GraphLaplacian::Zero();

@@ -9,7 +9,9 @@ namespace hexafly {
 namespace {
 /// Uniform double in [0, 1) from 53 random bits: identical on every standard library
 /// (std::uniform_real_distribution is not specified bit for bit).
-double unitUniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+double unitUniform(std::mt19937_64& rng) {
+    return double(rng() >> 11) * 0x1.0p-53;
+}
 }  // namespace
 
 CpgController::CpgController(const ControllerConfig& config, std::uint64_t seed)
@@ -87,9 +89,13 @@ void CpgController::setStepPeriod(double seconds) {
     m_timeScale = m_cycle.period / seconds;
 }
 
-void CpgController::setLegConnected(LegId leg, bool connected) { m_connected[legIndex(leg)] = connected; }
+void CpgController::setLegConnected(LegId leg, bool connected) {
+    m_connected[legIndex(leg)] = connected;
+}
 
-void CpgController::setCoxaGainSign(LegId leg, double sign) { m_coxaSign[legIndex(leg)] = sign < 0 ? -1.0 : 1.0; }
+void CpgController::setCoxaGainSign(LegId leg, double sign) {
+    m_coxaSign[legIndex(leg)] = sign < 0 ? -1.0 : 1.0;
+}
 
 void CpgController::derivative(const State& x, State* dx) const {
     // Command network (model time), then scaled to seconds below.
@@ -105,7 +111,8 @@ void CpgController::derivative(const State& x, State* dx) const {
             fc += m_config.motorCoupling * (x.segment<2>(2 * commandCellOfLeg(leg)) - xc);
         dx->segment<2>(kCoxaOffset + 2 * j) = fc;
         if (hasDoubleCell(leg))  // free cell at twice the frequency
-            dx->segment<2>(kDoubleOffset + 2 * j) = 2.0 * cellField(cell, m_template, x.segment<2>(kDoubleOffset + 2 * j));
+            dx->segment<2>(kDoubleOffset + 2 * j) =
+                2.0 * cellField(cell, m_template, x.segment<2>(kDoubleOffset + 2 * j));
         else
             dx->segment<2>(kDoubleOffset + 2 * j).setZero();
     }

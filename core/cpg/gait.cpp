@@ -34,8 +34,7 @@ PhasePair applyIncrement(const PhasePair& p, const PhaseIncrement& inc) {
 }
 
 std::array<double, kLegCount> legLags(const PhasePair& p) {
-    return {0.0, 180.0, wrapDeg360(p.phi2), wrapDeg360(p.phi2 - 180.0), wrapDeg360(p.phi3),
-            wrapDeg360(p.phi3 + 180.0)};
+    return {0.0, 180.0, wrapDeg360(p.phi2), wrapDeg360(p.phi2 - 180.0), wrapDeg360(p.phi3), wrapDeg360(p.phi3 + 180.0)};
 }
 
 }  // namespace hexafly

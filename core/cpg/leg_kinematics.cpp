@@ -30,8 +30,8 @@ Eigen::Vector3d footPosition(const LegGeometry& g, const LegAngles& a, bool left
     const double af = degToRad(a.alphaF);
     const double at = af - degToRad(a.kappa);
     const double as = at + degToRad(g.tarsusBendDeg);
-    const double reach = g.coxaLength * std::cos(ac) + g.femurLength * std::cos(af) +
-                         g.tibiaLength * std::cos(at) + g.tarsusLength * std::cos(as);
+    const double reach = g.coxaLength * std::cos(ac) + g.femurLength * std::cos(af) + g.tibiaLength * std::cos(at) +
+                         g.tarsusLength * std::cos(as);
     const double height = g.baseHeight + g.coxaLength * std::sin(ac) + g.femurLength * std::sin(af) +
                           g.tibiaLength * std::sin(at) + g.tarsusLength * std::sin(as);
     const double psi = degToRad(a.psi);

@@ -41,8 +41,8 @@ LegPrimitive designLegPrimitive(LegType type, const PrimitiveDesign& d, Primitiv
     auto strideOf = [&](double a) { return ld.stanceLine * (std::tan(psi0 + a) - std::tan(psi0 - a)); };
     double lo = 0, hi = degToRad(85.0) - std::fabs(psi0);
     if (hi <= 0 || strideOf(hi) < d.stride)
-        throw std::invalid_argument("primitive design: stride " + std::to_string(d.stride) + " mm is out of reach for the " +
-                                    name + " leg");
+        throw std::invalid_argument("primitive design: stride " + std::to_string(d.stride) +
+                                    " mm is out of reach for the " + name + " leg");
     for (int i = 0; i < 100; ++i) {
         const double mid = 0.5 * (lo + hi);
         (strideOf(mid) < d.stride ? lo : hi) = mid;
@@ -59,8 +59,9 @@ LegPrimitive designLegPrimitive(LegType type, const PrimitiveDesign& d, Primitiv
         const double psi = psi0 + amp * std::cos(th);
         const auto ik = legPlaneInverseKinematics(g, ld.stanceLine / std::cos(psi), radToDeg(psi));
         if (!ik)
-            throw std::invalid_argument("primitive design: the " + name + " leg cannot reach its stance line at psi = " +
-                                        std::to_string(radToDeg(psi)) + " deg");
+            throw std::invalid_argument("primitive design: the " + name +
+                                        " leg cannot reach its stance line at psi = " + std::to_string(radToDeg(psi)) +
+                                        " deg");
         basis(i, 0) = 1.0;
         basis(i, 1) = std::cos(th);
         basis(i, 2) = hind ? std::sin(th) : std::cos(2 * th);

@@ -26,8 +26,8 @@ struct LegDesign {
 /// phase (front, middle) and 44 deg (hind) past AEP and PEP, so successive support sets
 /// overlap and the fly-proportioned robot does not tip back onto its abdomen.
 struct PrimitiveDesign {
-    double stride = 1.65;      ///< mm, foot travel relative to the body during stance (all legs)
-    double liftDeg = 20.0;     ///< deg of femur elevation at mid-swing
+    double stride = 1.65;   ///< mm, foot travel relative to the body during stance (all legs)
+    double liftDeg = 20.0;  ///< deg of femur elevation at mid-swing
     std::array<LegDesign, 3> legs{{{0.9, 10.0, 0.3}, {1.3, 0.0, 0.3}, {1.4, -15.0, 0.7}}};  ///< front, middle, hind
     std::array<LegGeometry, 3> geometry{defaultLegGeometry(LegType::Front), defaultLegGeometry(LegType::Middle),
                                         defaultLegGeometry(LegType::Hind)};

@@ -67,6 +67,8 @@ constexpr double kCoxaLinkElevationDeg = -60.0;
 LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign = 1.0);
 JointCommand toJointCommand(const LegAngles& a);
 /// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, SPEC §3.5).
-inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) { return s.c2 > -prim.swingGate; }
+inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) {
+    return s.c2 > -prim.swingGate;
+}
 
 }  // namespace hexafly

@@ -21,6 +21,55 @@ void validate(const CpgExperimentConfig& c) {
     if (!std::isfinite(c.sampleDtS) || c.sampleDtS < c.dtS)
         throw std::invalid_argument("CSV sample interval must be >= dt");
 }
+
+// The controller's constants, the stability bound and the measured lags.
+void summarise(const CpgController& ctl, CpgExperimentResult& result) {
+    const auto imposed = legLags(ctl.phases());
+    nlohmann::ordered_json& j = result.results;
+    j["phases_deg"] = {{"phi2", ctl.phases().phi2}, {"phi3", ctl.phases().phi3}};
+    j["phase_sign"] = ctl.network().phaseSign();
+    j["cell_period_model"] = ctl.cycle().period;
+    j["cell_x1_amplitude"] = ctl.cycle().x1Amplitude;
+    j["cell_output_amplitude"] = ctl.cycle().outputAmplitude;
+    j["step_period_s"] = ctl.stepPeriod();
+    j["time_scale_per_s"] = ctl.cycle().period / ctl.stepPeriod();
+    j["lambda1"] = ctl.bound().lambda1;
+    j["sup_lambda_max"] = ctl.bound().supLambdaMax;
+    j["k_min"] = ctl.bound().kMin;
+    j["k"] = ctl.couplingGain();
+    j["k_above_bound"] = ctl.couplingGain() > ctl.bound().kMin;
+    nlohmann::ordered_json imposedJ, lagsJ;
+    for (LegId leg : kAllLegs)
+        imposedJ[legName(leg)] = imposed[legIndex(leg)];
+    j["lags_imposed_deg"] = imposedJ;
+    if (auto lags = ctl.phaseMeter().lagsDeg()) {
+        double worst = 0;
+        for (LegId leg : kAllLegs) {
+            // Reported to 0.001 deg; a lag that rounds to 360 is 0.
+            double v = std::round((*lags)[legIndex(leg)] * 1000.0) / 1000.0;
+            if (v >= 360.0)
+                v -= 360.0;
+            lagsJ[legName(leg)] = v;
+            worst = std::max(worst, std::fabs(wrapDeg180((*lags)[legIndex(leg)] - imposed[legIndex(leg)])));
+        }
+        result.lagsMeasured = true;
+        result.maxLagErrorDeg = worst;
+        j["lags_deg"] = lagsJ;
+        j["max_lag_error_deg"] = worst;
+        j["lag_cycles_averaged"] = ctl.phaseMeter().cyclesToAverage();
+    } else {
+        j["lags_deg"] = nullptr;
+        j["max_lag_error_deg"] = nullptr;
+    }
+    if (auto period = ctl.phaseMeter().periodS())
+        j["step_period_measured_s"] = *period;
+    j["warnings"] = ctl.warnings();
+    if (!result.lagsMeasured)
+        j["warnings"].push_back("run too short to measure lags: need at least " +
+                                std::to_string(ctl.phaseMeter().cyclesToAverage() + 1) + " stepping cycles");
+    j["files"] = {{"csv", "cpg.csv"}};
+}
+
 }  // namespace
 
 CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress) {
@@ -68,52 +117,9 @@ CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& 
 
     CpgExperimentResult result;
     result.csvFile = csv.target().string();
-    const auto imposed = legLags(ctl.phases());
     result.simTimeS = ctl.time();
     result.wallTimeS = wall;
-    nlohmann::ordered_json& j = result.results;
-    j["phases_deg"] = {{"phi2", ctl.phases().phi2}, {"phi3", ctl.phases().phi3}};
-    j["phase_sign"] = ctl.network().phaseSign();
-    j["cell_period_model"] = ctl.cycle().period;
-    j["cell_x1_amplitude"] = ctl.cycle().x1Amplitude;
-    j["cell_output_amplitude"] = ctl.cycle().outputAmplitude;
-    j["step_period_s"] = ctl.stepPeriod();
-    j["time_scale_per_s"] = ctl.cycle().period / ctl.stepPeriod();
-    j["lambda1"] = ctl.bound().lambda1;
-    j["sup_lambda_max"] = ctl.bound().supLambdaMax;
-    j["k_min"] = ctl.bound().kMin;
-    j["k"] = ctl.couplingGain();
-    j["k_above_bound"] = ctl.couplingGain() > ctl.bound().kMin;
-    nlohmann::ordered_json imposedJ, lagsJ;
-    for (LegId leg : kAllLegs)
-        imposedJ[legName(leg)] = imposed[legIndex(leg)];
-    j["lags_imposed_deg"] = imposedJ;
-    if (auto lags = ctl.phaseMeter().lagsDeg()) {
-        double worst = 0;
-        for (LegId leg : kAllLegs) {
-            // Reported to 0.001 deg; a lag that rounds to 360 is 0.
-            double v = std::round((*lags)[legIndex(leg)] * 1000.0) / 1000.0;
-            if (v >= 360.0)
-                v -= 360.0;
-            lagsJ[legName(leg)] = v;
-            worst = std::max(worst, std::fabs(wrapDeg180((*lags)[legIndex(leg)] - imposed[legIndex(leg)])));
-        }
-        result.lagsMeasured = true;
-        result.maxLagErrorDeg = worst;
-        j["lags_deg"] = lagsJ;
-        j["max_lag_error_deg"] = worst;
-        j["lag_cycles_averaged"] = ctl.phaseMeter().cyclesToAverage();
-    } else {
-        j["lags_deg"] = nullptr;
-        j["max_lag_error_deg"] = nullptr;
-    }
-    if (auto period = ctl.phaseMeter().periodS())
-        j["step_period_measured_s"] = *period;
-    j["warnings"] = ctl.warnings();
-    if (!result.lagsMeasured)
-        j["warnings"].push_back("run too short to measure lags: need at least " +
-                                std::to_string(ctl.phaseMeter().cyclesToAverage() + 1) + " stepping cycles");
-    j["files"] = {{"csv", "cpg.csv"}};
+    summarise(ctl, result);
     return result;
 }
 

@@ -16,9 +16,9 @@ namespace hexafly {
 /// Filled from an ExperimentSpec (physics/experiments/experiment_spec.h holds the defaults).
 struct CpgExperimentConfig {
     ControllerConfig controller;
-    double durationS = 0;       ///< s of simulated time
-    double dtS = 0;             ///< s, controller tick
-    double sampleDtS = 0;       ///< s between CSV rows
+    double durationS = 0;  ///< s of simulated time
+    double dtS = 0;        ///< s, controller tick
+    double sampleDtS = 0;  ///< s between CSV rows
     std::uint64_t seed = 0;
 };
 
@@ -35,7 +35,6 @@ struct CpgExperimentResult {
 
 /// Runs the experiment, writing cpg.csv into out (atomically).
 /// Throws std::invalid_argument / std::runtime_error with a clear message on bad input.
-CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& out,
-                                     const ProgressFn& progress = {});
+CpgExperimentResult runCpgExperiment(const CpgExperimentConfig& cfg, OutputDir& out, const ProgressFn& progress = {});
 
 }  // namespace hexafly

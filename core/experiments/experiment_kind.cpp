@@ -3,9 +3,9 @@
 namespace hexafly {
 
 const std::vector<ExperimentKind>& allExperimentKinds() {
-    static const std::vector<ExperimentKind> k{ExperimentKind::Cpg,   ExperimentKind::Gaits,      ExperimentKind::Walk,
-                                               ExperimentKind::Learn, ExperimentKind::Track,      ExperimentKind::Generalize,
-                                               ExperimentKind::Landscape};
+    static const std::vector<ExperimentKind> k{
+        ExperimentKind::Cpg,   ExperimentKind::Gaits,      ExperimentKind::Walk,     ExperimentKind::Learn,
+        ExperimentKind::Track, ExperimentKind::Generalize, ExperimentKind::Landscape};
     return k;
 }
 
@@ -36,7 +36,11 @@ std::string experimentNameList() {
     return s;
 }
 
-bool isLearningKind(ExperimentKind k) { return (kindBit(k) & kLearningKinds) != 0; }
-bool isRobotKind(ExperimentKind k) { return k != ExperimentKind::Cpg; }
+bool isLearningKind(ExperimentKind k) {
+    return (kindBit(k) & kLearningKinds) != 0;
+}
+bool isRobotKind(ExperimentKind k) {
+    return k != ExperimentKind::Cpg;
+}
 
 }  // namespace hexafly

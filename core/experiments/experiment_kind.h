@@ -23,7 +23,9 @@ bool isLearningKind(ExperimentKind k);
 /// Everything but cpg: the ODE robot walks.
 bool isRobotKind(ExperimentKind k);
 
-constexpr std::uint32_t kindBit(ExperimentKind k) { return 1u << static_cast<int>(k); }
+constexpr std::uint32_t kindBit(ExperimentKind k) {
+    return 1u << static_cast<int>(k);
+}
 constexpr std::uint32_t kAllKinds = (1u << 7) - 1;
 constexpr std::uint32_t kLearningKinds =
     kindBit(ExperimentKind::Learn) | kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize);

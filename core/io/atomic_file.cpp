@@ -7,8 +7,7 @@
 namespace hexafly {
 
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : m_target(std::move(target)) {
-    m_temp = m_target.parent_path() /
-             ("." + m_target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+    m_temp = m_target.parent_path() / ("." + m_target.filename().string() + ".tmp-" + std::to_string(::getpid()));
     m_out.open(m_temp, std::ios::binary | std::ios::trunc);
     if (!m_out)
         throw std::runtime_error("cannot write " + m_target.string() + " (cannot create " + m_temp.string() + ")");

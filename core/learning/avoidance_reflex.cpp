@@ -32,7 +32,8 @@ int AvoidanceReflex::update(double t, double left, double front, double right) {
         }
         return m_side;
     }
-    if (t - m_since >= m_p.minTurnCycles * period && m_clearSince >= 0 && t - m_clearSince >= m_p.clearCycles * period) {
+    if (t - m_since >= m_p.minTurnCycles * period && m_clearSince >= 0 &&
+        t - m_clearSince >= m_p.clearCycles * period) {
         m_side = 0;
     } else if (m_p.stuckCycles > 0 && t - m_since >= m_p.stuckCycles * period && m_clearSince < 0) {
         m_nextSide = -m_side;  // wedged: back up (if configured), then try the other side

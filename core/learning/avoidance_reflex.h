@@ -44,7 +44,7 @@ private:
     int m_side = 0;
     int m_events = 0;
     int m_escapes = 0;
-    int m_nextSide = 0;       ///< the side to turn to after backing up
+    int m_nextSide = 0;  ///< the side to turn to after backing up
     double m_since = 0;
     double m_clearSince = -1;
 };

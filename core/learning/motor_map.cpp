@@ -11,7 +11,9 @@
 namespace hexafly {
 
 namespace {
-double unitUniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+double unitUniform(std::mt19937_64& rng) {
+    return double(rng() >> 11) * 0x1.0p-53;
+}
 
 void need(bool ok, const std::string& what) {
     if (!ok)
@@ -81,7 +83,9 @@ MotorMap::Action MotorMap::propose(const Vec& input) {
     return act;
 }
 
-double MotorMap::eta(double t) const { return m_p.etaFloor + m_p.etaAmp * std::exp(-m_p.etaRate * t); }
+double MotorMap::eta(double t) const {
+    return m_p.etaFloor + m_p.etaAmp * std::exp(-m_p.etaRate * t);
+}
 
 double MotorMap::neighbourhood(int i, int q) const {
     const double dr = double(i / m_p.cols - q / m_p.cols), dc = double(i % m_p.cols - q % m_p.cols);
@@ -165,7 +169,8 @@ MotorMap MotorMap::load(const std::string& file) {
     if (!j.is_object() || j.value("format", "") != "hexafly-motor-map")
         fail("not a hexafly motor map (field 'format' must be \"hexafly-motor-map\")");
     if (j.value("version", 0) != 1)
-        fail("unsupported motor map version " + j.value("version", nlohmann::json(nullptr)).dump() + " (this build reads 1)");
+        fail("unsupported motor map version " + j.value("version", nlohmann::json(nullptr)).dump() +
+             " (this build reads 1)");
     MotorMapParams p;
     try {
         const auto& q = j.at("params");

@@ -14,23 +14,23 @@
 namespace hexafly {
 
 struct MotorMapParams {
-    int rows = 3, cols = 3;           ///< lattice size [paper: 3x3]
-    int inputDim = 1;                 ///< input vector size (1: speed error e in BL/s)
-    int outputDim = 2;                ///< increments of (phi2, phi3), deg
-    double lambdaSigmaDeg = 20.0;     ///< exploration noise: N(0, sigma^2) per component [SPEC proposal]
-    double lambdaClipDeg = 40.0;      ///< ... clipped to +-40 [paper Table 5.2]
-    double etaFloor = 0.2;            ///< eta = etaFloor + etaAmp exp(-etaRate t) [Eq. 5.12]
+    int rows = 3, cols = 3;        ///< lattice size [paper: 3x3]
+    int inputDim = 1;              ///< input vector size (1: speed error e in BL/s)
+    int outputDim = 2;             ///< increments of (phi2, phi3), deg
+    double lambdaSigmaDeg = 20.0;  ///< exploration noise: N(0, sigma^2) per component [SPEC proposal]
+    double lambdaClipDeg = 40.0;   ///< ... clipped to +-40 [paper Table 5.2]
+    double etaFloor = 0.2;         ///< eta = etaFloor + etaAmp exp(-etaRate t) [Eq. 5.12]
     double etaAmp = 0.8;
     double etaRate = 0.6;
-    double aInit = 0.8;               ///< initial search amplitude a_q [paper]
-    double bInit = 0.0;               ///< initial expected reward increase b_q [paper]
-    double aThreshold = 0.2;          ///< floor of the search amplitude, the "a" of Eq. 5.11 [paper]
-    double rho = 0.1;                 ///< b update rate, Eq. 5.10 [SPEC proposal]
-    double etaA = 0.05;               ///< a update rate, Eq. 5.11 [SPEC proposal]
-    double sigma = 0.5;               ///< neighbourhood width, lattice units [SPEC proposal]
-    double wInInitRange = 0.4;        ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
-    double wOutInitRangeDeg = 10.0;   ///< w_out ~ U(-r, r) deg [SPEC proposal]
-    bool perNeuronTime = false;       ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
+    double aInit = 0.8;              ///< initial search amplitude a_q [paper]
+    double bInit = 0.0;              ///< initial expected reward increase b_q [paper]
+    double aThreshold = 0.2;         ///< floor of the search amplitude, the "a" of Eq. 5.11 [paper]
+    double rho = 0.1;                ///< b update rate, Eq. 5.10 [SPEC proposal]
+    double etaA = 0.05;              ///< a update rate, Eq. 5.11 [SPEC proposal]
+    double sigma = 0.5;              ///< neighbourhood width, lattice units [SPEC proposal]
+    double wInInitRange = 0.4;       ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
+    double wOutInitRangeDeg = 10.0;  ///< w_out ~ U(-r, r) deg [SPEC proposal]
+    bool perNeuronTime = false;      ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
     /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
     /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).

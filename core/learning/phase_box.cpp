@@ -25,7 +25,9 @@ void checkRange(const PhaseRange& r, const char* name) {
 }
 }  // namespace
 
-bool PhaseRange::contains(double phi) const { return wrap360(phi - lo) <= hi - lo + 1e-9; }
+bool PhaseRange::contains(double phi) const {
+    return wrap360(phi - lo) <= hi - lo + 1e-9;
+}
 
 double PhaseRange::confine(double phi) const {
     const double d = wrap360(phi - lo);  // how far past lo, going up
@@ -58,7 +60,9 @@ PhasePair PhaseBox::confine(const PhasePair& p) const {
     return {phi2.confine(p.phi2), phi3.confine(p.phi3)};
 }
 
-bool PhaseBox::contains(const PhasePair& p) const { return !enabled || (phi2.contains(p.phi2) && phi3.contains(p.phi3)); }
+bool PhaseBox::contains(const PhasePair& p) const {
+    return !enabled || (phi2.contains(p.phi2) && phi3.contains(p.phi3));
+}
 
 void validatePhaseBox(const PhaseBox& box) {
     if (!box.enabled)

@@ -34,15 +34,15 @@ struct SpeedProtocol {
 
 struct LearnIteration {
     int index = 0;
-    double tS = 0;              ///< end of the measuring window
+    double tS = 0;  ///< end of the measuring window
     double speedBlS = 0;
     double refBlS = 0;
-    double error = 0;           ///< v - v_ref
-    double reward = 0;          ///< -e^2
-    double drf = 0;             ///< reward change since the last valid window (0 for the first)
-    int winner = -1;            ///< neuron whose action led to this window (-1 for the first)
+    double error = 0;             ///< v - v_ref
+    double reward = 0;            ///< -e^2
+    double drf = 0;               ///< reward change since the last valid window (0 for the first)
+    int winner = -1;              ///< neuron whose action led to this window (-1 for the first)
     double dphi2 = 0, dphi3 = 0;  ///< that action, deg
-    bool improved = false;      ///< the map moved its weights
+    bool improved = false;        ///< the map moved its weights
 };
 
 class SpeedLearner {

@@ -26,7 +26,9 @@ std::string number(double v) {
     return s.str();
 }
 
-std::string unitSuffix(const ParamInfo& p) { return p.unit.empty() ? "" : " " + p.unit; }
+std::string unitSuffix(const ParamInfo& p) {
+    return p.unit.empty() ? "" : " " + p.unit;
+}
 
 std::string interval(const ParamInfo& p) {
     return std::string(p.loOpen ? "(" : "[") + number(p.lo) + ", " + number(p.hi) + (p.hiOpen ? ")" : "]");
@@ -40,7 +42,9 @@ bool inRange(const ParamInfo& p, double v) {
     return p.hiOpen ? v < p.hi : v <= p.hi;
 }
 
-[[noreturn]] void fail(const ParamInfo& p, const std::string& what) { throw ParamError(p.name, what); }
+[[noreturn]] void fail(const ParamInfo& p, const std::string& what) {
+    throw ParamError(p.name, what);
+}
 
 void checkNumber(const ParamInfo& p, const json& v, const char* what) {
     if (!v.is_number())

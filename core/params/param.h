@@ -33,18 +33,18 @@ enum class ParamType {
 };
 
 struct ParamInfo {
-    std::string name;         ///< dotted name, as in scenario files
-    std::string cli;          ///< short command-line name (--cli VALUE); empty: only --set
-    std::string unit;         ///< "s", "BL/s", "deg", "" for none
+    std::string name;  ///< dotted name, as in scenario files
+    std::string cli;   ///< short command-line name (--cli VALUE); empty: only --set
+    std::string unit;  ///< "s", "BL/s", "deg", "" for none
     ParamType type = ParamType::Real;
     double lo = 0, hi = 0;
     bool loOpen = false, hiOpen = false;
     std::vector<std::string> choices;
-    std::size_t count = 0;    ///< Reals: exact length (0: any from 1 to maxCount)
+    std::size_t count = 0;  ///< Reals: exact length (0: any from 1 to maxCount)
     std::size_t maxCount = 100;
-    bool nullable = false;    ///< null is a value (meaning given in nullMeaning)
-    bool isFile = false;      ///< Text: a file name (scenario files resolve it beside themselves)
-    std::string cliOff;       ///< Bool: a flag that sets false (e.g. "no-avoidance"); cli sets true
+    bool nullable = false;  ///< null is a value (meaning given in nullMeaning)
+    bool isFile = false;    ///< Text: a file name (scenario files resolve it beside themselves)
+    std::string cliOff;     ///< Bool: a flag that sets false (e.g. "no-avoidance"); cli sets true
     std::string nullMeaning;
     std::string description;  ///< one line
     /// Json: parses command-line text (default: the text as JSON) and checks a JSON value.
@@ -66,8 +66,7 @@ std::string formatExact(double v);
 
 /// A parameter bound to the fields of a specification type Spec: how to read it from a spec
 /// and write a checked value into one. `appliesTo` is a bit mask of the spec's kinds.
-template <class Spec>
-struct BoundParam {
+template <class Spec> struct BoundParam {
     ParamInfo info;
     std::uint32_t appliesTo = ~0u;
     std::function<nlohmann::json(const Spec&)> get;

@@ -9,8 +9,8 @@
 namespace hexafly {
 
 struct SignalInfo {
-    std::string name;         ///< column name, or a pattern with LEG, JOINT or CELL
-    std::string unit;         ///< "s", "mm", "deg", "BL/s", "0/1", ""
+    std::string name;  ///< column name, or a pattern with LEG, JOINT or CELL
+    std::string unit;  ///< "s", "mm", "deg", "BL/s", "0/1", ""
     std::string description;
 };
 

@@ -14,7 +14,8 @@ namespace {
 json obstaclesJson(const std::vector<Obstacle>& obs) {
     json a = json::array();
     for (const Obstacle& o : obs)
-        a.push_back({{"x_mm", o.x}, {"y_mm", o.y}, {"size_x_mm", o.sizeX}, {"size_y_mm", o.sizeY}, {"height_mm", o.height}});
+        a.push_back(
+            {{"x_mm", o.x}, {"y_mm", o.y}, {"size_x_mm", o.sizeX}, {"size_y_mm", o.sizeY}, {"height_mm", o.height}});
     return a;
 }
 
@@ -39,8 +40,8 @@ std::vector<Obstacle> obstaclesOf(const json& v) {
             }
             const json& x = o[key];
             if (!x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < lo || x.get<double>() > hi)
-                throw std::invalid_argument(at + "." + key + " must be in [" + formatExact(lo) + ", " + formatExact(hi) +
-                                            "] mm, got " + x.dump());
+                throw std::invalid_argument(at + "." + key + " must be in [" + formatExact(lo) + ", " +
+                                            formatExact(hi) + "] mm, got " + x.dump());
             return x.get<double>();
         };
         Obstacle ob;
@@ -54,45 +55,59 @@ std::vector<Obstacle> obstaclesOf(const json& v) {
     return out;
 }
 
-
 constexpr std::uint32_t kSampled = kTimed | kindBit(ExperimentKind::Gaits);
 constexpr std::uint32_t kStartPhases = kTimed | kindBit(ExperimentKind::Walk);
 constexpr std::uint32_t kCpgOnly = kindBit(ExperimentKind::Cpg);
 
-std::vector<ExperimentParam> buildRegistry() {
-    std::vector<ExperimentParam> r;
+// seed, duration, step, sampling, cycles, robot.
+void addRunParams(std::vector<ExperimentParam>& r) {
     auto add = [&](ExperimentParam p) { r.push_back(std::move(p)); };
     using T = ParamType;
 
-    add(plain<std::uint64_t>(range(info("seed", "seed", "", T::Integer, "seed of the random initial states and of the Motor Map"), 0, 9e15),
-                             kAllKinds, [](auto& s) -> auto& { return s.seed; }));
-    add(plain<double>(range(info("duration_s", "duration", "s", T::Real, "simulated time"), 0, 1e6, true), kTimed,
-                      [](auto& s) -> auto& { return s.durationS; }));
-    add(plain<double>(range(info("dt_s", "dt", "s", T::Real,
-                                 "time step: the physics step (the controller ticks with it); cpg: the controller tick"),
-                            0, 0.02, true),
-                      kAllKinds, [](auto& s) -> auto& { return s.sim.world.dt; }));
-    add(plain<double>(range(info("sample_s", "sample", "s", T::Real, "interval between time-series CSV rows, >= dt_s"), 0, 1000, true),
-                      kSampled, [](auto& s) -> auto& { return s.sampleDtS; }));
-    add(plain<int>(range(info("cycles", "cycles", "", T::Integer, "stepping cycles measured per gait, after one settling cycle"), 1, 1e5),
-                   kindBit(ExperimentKind::Gaits), [](auto& s) -> auto& { return s.cycles; }));
+    add(plain<std::uint64_t>(
+        range(info("seed", "seed", "", T::Integer, "seed of the random initial states and of the Motor Map"), 0, 9e15),
+        kAllKinds, [](auto& s) -> auto& { return s.seed; }));
+    add(plain<double>(
+        range(info("duration_s", "duration", "s", T::Real, "simulated time"), 0, 1e6, true), kTimed,
+        [](auto& s) -> auto& { return s.durationS; }));
+    add(plain<double>(
+        range(info("dt_s", "dt", "s", T::Real,
+                   "time step: the physics step (the controller ticks with it); cpg: the controller tick"),
+              0, 0.02, true),
+        kAllKinds, [](auto& s) -> auto& { return s.sim.world.dt; }));
+    add(plain<double>(
+        range(info("sample_s", "sample", "s", T::Real, "interval between time-series CSV rows, >= dt_s"), 0, 1000,
+              true),
+        kSampled, [](auto& s) -> auto& { return s.sampleDtS; }));
+    add(plain<int>(
+        range(info("cycles", "cycles", "", T::Integer, "stepping cycles measured per gait, after one settling cycle"),
+              1, 1e5),
+        kindBit(ExperimentKind::Gaits), [](auto& s) -> auto& { return s.cycles; }));
     {
         ParamInfo p = info("robot", "robot", "", T::Text, "robot description (URDF)");
         p.isFile = true;
-        add(plain<std::string>(p, kRobotKinds, [](auto& s) -> auto& { return s.sim.robotFile; }));
+        add(plain<std::string>(
+            p, kRobotKinds, [](auto& s) -> auto& { return s.sim.robotFile; }));
     }
+}
 
-    // Arena: --arena SIZE switches the walls on (the size is applied before the walls flag).
-    add({range(info("arena.size_mm", "arena", "mm", T::Real, "side of the square arena; --arena also raises its walls"), 5, 1e4),
+// Arena: --arena SIZE switches the walls on (the size is applied before the walls flag).
+void addArenaParams(std::vector<ExperimentParam>& r) {
+    auto add = [&](ExperimentParam p) { r.push_back(std::move(p)); };
+    using T = ParamType;
+    add({range(info("arena.size_mm", "arena", "mm", T::Real, "side of the square arena; --arena also raises its walls"),
+               5, 1e4),
          kRobotKinds, [](const ExperimentSpec& s) { return json(s.sim.arena.size); },
          [](ExperimentSpec& s, const json& v) {
              s.sim.arena.size = v.get<double>();
              s.sim.arena.walls = true;
          }});
-    add(plain<bool>(info("arena.walls", "", "", T::Bool, "a walled square arena (false: an open floor)"), kRobotKinds,
-                    [](auto& s) -> auto& { return s.sim.arena.walls; }));
-    add(plain<double>(range(info("arena.wall_height_mm", "", "mm", T::Real, "height of the arena's walls"), 0.1, 100), kRobotKinds,
-                      [](auto& s) -> auto& { return s.sim.arena.wallHeight; }));
+    add(plain<bool>(
+        info("arena.walls", "", "", T::Bool, "a walled square arena (false: an open floor)"), kRobotKinds,
+        [](auto& s) -> auto& { return s.sim.arena.walls; }));
+    add(plain<double>(
+        range(info("arena.wall_height_mm", "", "mm", T::Real, "height of the arena's walls"), 0.1, 100), kRobotKinds,
+        [](auto& s) -> auto& { return s.sim.arena.wallHeight; }));
     {
         ParamInfo p = info("arena.obstacles", "", "mm", T::Json,
                            "boxes on the floor: [{x_mm, y_mm, size_x_mm, size_y_mm, height_mm (3)}, ...]");
@@ -100,8 +115,12 @@ std::vector<ExperimentParam> buildRegistry() {
         add({p, kRobotKinds, [](const ExperimentSpec& s) { return obstaclesJson(s.sim.arena.obstacles); },
              [](ExperimentSpec& s, const json& v) { s.sim.arena.obstacles = obstaclesOf(v); }});
     }
+}
 
-    // Controller. The gait preset is applied before the phases, so phases override it.
+// Controller. The gait preset is applied before the phases, so phases override it.
+void addControllerParams(std::vector<ExperimentParam>& r) {
+    auto add = [&](ExperimentParam p) { r.push_back(std::move(p)); };
+    using T = ParamType;
     {
         ParamInfo p = choices(info("controller.gait", "gait", "", T::Choice,
                                    "start gait of Table 5.1: G1 = 270,180, G2 = 240,120, G3 (tripod) = 180,0"),
@@ -121,7 +140,9 @@ std::vector<ExperimentParam> buildRegistry() {
                             0, 360, false, true);
         p.count = 2;
         add({p, kStartPhases,
-             [](const ExperimentSpec& s) { return json{s.sim.controller.phases.phi2, s.sim.controller.phases.phi3}; },
+             [](const ExperimentSpec& s) {
+                 return json{s.sim.controller.phases.phi2, s.sim.controller.phases.phi3};
+             },
              [](ExperimentSpec& s, const json& v) {
                  const PhasePair p2{v[0].get<double>(), v[1].get<double>()};
                  const PhasePair now = s.sim.controller.phases;
@@ -130,8 +151,9 @@ std::vector<ExperimentParam> buildRegistry() {
                  s.sim.controller.phases = p2;
              }});
     }
-    add(plain<double>(range(info("controller.step_period_s", "period", "s", T::Real, "stepping period"), 0.3, 10), kAllKinds,
-                      [](auto& s) -> auto& { return s.sim.controller.stepPeriodS; }));
+    add(plain<double>(
+        range(info("controller.step_period_s", "period", "s", T::Real, "stepping period"), 0.3, 10), kAllKinds,
+        [](auto& s) -> auto& { return s.sim.controller.stepPeriodS; }));
     {
         ParamInfo p = range(info("controller.k", "k", "", T::Real,
                                  "coupling gain of the command network (below the bound k_min it runs with a warning)"),
@@ -152,18 +174,26 @@ std::vector<ExperimentParam> buildRegistry() {
     add({choices(info("controller.output", "output", "", T::Choice, "cell output function (pwl: the original CNN's)"),
                  {"tanh", "pwl"}),
          kCpgOnly,
-         [](const ExperimentSpec& s) { return json(s.sim.controller.cell.output == CellOutput::Tanh ? "tanh" : "pwl"); },
+         [](const ExperimentSpec& s) {
+             return json(s.sim.controller.cell.output == CellOutput::Tanh ? "tanh" : "pwl");
+         },
          [](ExperimentSpec& s, const json& v) {
              s.sim.controller.cell.output = v == "tanh" ? CellOutput::Tanh : CellOutput::PiecewiseLinear;
          }});
+}
 
+std::vector<ExperimentParam> buildRegistry() {
+    std::vector<ExperimentParam> r;
+    addRunParams(r);
+    addArenaParams(r);
+    addControllerParams(r);
     addPhysicsParams(r);
     addLearningParams(r);
-
-    {
-        ParamInfo p = range(info("landscape.step_deg", "step", "deg", T::Real, "grid spacing of the landscape, divides 360"), 0, 180, true);
-        add(plain<double>(p, kindBit(ExperimentKind::Landscape), [](auto& s) -> auto& { return s.landscapeStepDeg; }));
-    }
+    ParamInfo p =
+        range(info("landscape.step_deg", "step", "deg", ParamType::Real, "grid spacing of the landscape, divides 360"),
+              0, 180, true);
+    r.push_back(plain<double>(
+        p, kindBit(ExperimentKind::Landscape), [](auto& s) -> auto& { return s.landscapeStepDeg; }));
     return r;
 }
 
@@ -188,7 +218,9 @@ const ParamInfo& paramInfo(const std::string& name) {
     throw std::logic_error("no registered parameter '" + name + "'");
 }
 
-bool paramAppliesTo(const ExperimentParam& p, ExperimentKind k) { return (p.appliesTo & kindBit(k)) != 0; }
+bool paramAppliesTo(const ExperimentParam& p, ExperimentKind k) {
+    return (p.appliesTo & kindBit(k)) != 0;
+}
 
 void applyParams(ExperimentSpec& spec, const std::map<std::string, json>& values) {
     for (const auto& [name, v] : values) {

@@ -60,29 +60,32 @@ json phaseBoxText(const std::string& text) {
 
 void addPhysicsParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
-    r.push_back(plain<double>(range(info("physics.friction", "", "", T::Real, "Coulomb friction coefficient of every contact"), 0, 10),
-                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.friction; }));
-    r.push_back(plain<double>(range(info("physics.contact_stiffness", "", "nN/mm", T::Real, "contact spring stiffness"), 1e3, 1e8),
-                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.stiffness; }));
-    r.push_back(plain<double>(range(info("physics.contact_damping", "", "mg/s", T::Real, "contact damping"), 0, 1e6), kNotCpg,
-                              [](auto& s) -> auto& { return s.sim.world.contact.damping; }));
-    r.push_back({range(info("physics.adhesion_nN", "", "nN", T::Real,
-                            "tarsal adhesion per foot in commanded stance (0: none)"),
-                       0, 1e6),
-                 kNotCpg,
-                 [](const ExperimentSpec& s) {
-                     return json(s.sim.world.adhesion.enabled ? s.sim.world.adhesion.force : 0.0);
-                 },
-                 [](ExperimentSpec& s, const json& v) {
-                     s.sim.world.adhesion.force = v.get<double>();
-                     s.sim.world.adhesion.enabled = v.get<double>() > 0;
-                 }});
-    r.push_back(plain<double>(range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
-                                         "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
-                                    1, 1000),
-                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.gain; }));
-    r.push_back(plain<double>(range(info("physics.torque_scale", "", "", T::Real, "multiplies every joint's effort limit"), 0.01, 100),
-                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.torqueScale; }));
+    r.push_back(plain<double>(
+        range(info("physics.friction", "", "", T::Real, "Coulomb friction coefficient of every contact"), 0, 10),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.friction; }));
+    r.push_back(plain<double>(
+        range(info("physics.contact_stiffness", "", "nN/mm", T::Real, "contact spring stiffness"), 1e3, 1e8), kNotCpg,
+        [](auto& s) -> auto& { return s.sim.world.contact.stiffness; }));
+    r.push_back(plain<double>(
+        range(info("physics.contact_damping", "", "mg/s", T::Real, "contact damping"), 0, 1e6), kNotCpg,
+        [](auto& s) -> auto& { return s.sim.world.contact.damping; }));
+    r.push_back(
+        {range(info("physics.adhesion_nN", "", "nN", T::Real, "tarsal adhesion per foot in commanded stance (0: none)"),
+               0, 1e6),
+         kNotCpg,
+         [](const ExperimentSpec& s) { return json(s.sim.world.adhesion.enabled ? s.sim.world.adhesion.force : 0.0); },
+         [](ExperimentSpec& s, const json& v) {
+             s.sim.world.adhesion.force = v.get<double>();
+             s.sim.world.adhesion.enabled = v.get<double>() > 0;
+         }});
+    r.push_back(plain<double>(
+        range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
+                   "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
+              1, 1000),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.gain; }));
+    r.push_back(plain<double>(
+        range(info("physics.torque_scale", "", "", T::Real, "multiplies every joint's effort limit"), 0.01, 100),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.torqueScale; }));
 }
 
 void addLearningParams(std::vector<ExperimentParam>& r) {
@@ -91,14 +94,18 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
         ParamInfo p = range(info("reference.speeds_bl_s", "profile", "BL/s", T::Reals,
                                  "reference speeds, one per segment (--target V: one speed)"),
                             0.05, 2);
-        r.push_back(plain<std::vector<double>>(p, kLearningKinds, [](auto& s) -> auto& { return s.profile.speedsBlS; }));
+        r.push_back(plain<std::vector<double>>(
+            p, kLearningKinds, [](auto& s) -> auto& { return s.profile.speedsBlS; }));
     }
     {
-        ParamInfo p = range(info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);
+        ParamInfo p = range(
+            info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);
         p.nullable = true;
         p.nullMeaning = "equal segments over the duration";
         r.push_back({p, kLearningKinds,
-                     [](const ExperimentSpec& s) { return s.profile.startsS.empty() ? json(nullptr) : json(s.profile.startsS); },
+                     [](const ExperimentSpec& s) {
+                         return s.profile.startsS.empty() ? json(nullptr) : json(s.profile.startsS);
+                     },
                      [](ExperimentSpec& s, const json& v) {
                          s.profile.startsS = v.is_null() ? std::vector<double>{} : v.get<std::vector<double>>();
                      }});
@@ -112,25 +119,29 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
         p.isFile = true;
         p.nullable = true;
         p.nullMeaning = "a fresh map; track and generalize learn one first";
-        r.push_back({p, kLearningKinds, [](const ExperimentSpec& s) { return s.mapFile ? json(*s.mapFile) : json(nullptr); },
+        r.push_back({p, kLearningKinds,
+                     [](const ExperimentSpec& s) { return s.mapFile ? json(*s.mapFile) : json(nullptr); },
                      [](ExperimentSpec& s, const json& v) {
                          s.mapFile = v.is_null() ? std::nullopt : std::optional<std::string>(v.get<std::string>());
                      }});
     }
-    r.push_back({choices(info("learning.gate", "gate", "", T::Choice,
-                              "learn from a trial: strict, only when DRF > max(b, 0); paper, Eq. 5.12 as printed, DRF > b"),
-                         {"strict", "paper"}),
-                 kLearningKinds, [](const ExperimentSpec& s) { return json(s.map.strictImprovement ? "strict" : "paper"); },
-                 [](ExperimentSpec& s, const json& v) { s.map.strictImprovement = v == "strict"; }});
+    r.push_back(
+        {choices(info("learning.gate", "gate", "", T::Choice,
+                      "learn from a trial: strict, only when DRF > max(b, 0); paper, Eq. 5.12 as printed, DRF > b"),
+                 {"strict", "paper"}),
+         kLearningKinds, [](const ExperimentSpec& s) { return json(s.map.strictImprovement ? "strict" : "paper"); },
+         [](ExperimentSpec& s, const json& v) { s.map.strictImprovement = v == "strict"; }});
     {
         ParamInfo p = info("learning.avoidance", "", "", T::Bool, "the wall and obstacle avoidance reflex");
         p.cliOff = "no-avoidance";
-        r.push_back(plain<bool>(p, kLearningKinds, [](auto& s) -> auto& { return s.avoidance.enabled; }));
+        r.push_back(plain<bool>(
+            p, kLearningKinds, [](auto& s) -> auto& { return s.avoidance.enabled; }));
     }
-    r.push_back(plain<double>(range(info("learning.explore_deg", "explore", "deg", T::Real,
-                                         "standard deviation of the exploration noise lambda (clipped to +-40)"),
-                                    0, 180, true),
-                              kLearningKinds, [](auto& s) -> auto& { return s.map.lambdaSigmaDeg; }));
+    r.push_back(plain<double>(
+        range(info("learning.explore_deg", "explore", "deg", T::Real,
+                   "standard deviation of the exploration noise lambda (clipped to +-40)"),
+              0, 180, true),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.lambdaSigmaDeg; }));
     {
         ParamInfo p = info("learning.phase_box", "phase-box", "deg", T::Json,
                            "confine the map's phases to {phi2: [lo, hi], phi3: [lo, hi]} (hi may pass 360), or false "

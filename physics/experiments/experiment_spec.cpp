@@ -21,7 +21,9 @@ SimulationConfig learningSimulationConfig() {
     return c;
 }
 
-SimulationConfig defaultSimulationConfig() { return ExperimentSpec::forKind(ExperimentKind::Walk).sim; }
+SimulationConfig defaultSimulationConfig() {
+    return ExperimentSpec::forKind(ExperimentKind::Walk).sim;
+}
 
 PhaseBox ExperimentSpec::defaultPhaseBox() {
     // Around G1, where the measured landscape (landscape.csv, 15-degree grid) falls monotonically
@@ -80,11 +82,13 @@ void ExperimentSpec::validate() const {
         throw ParamError("sample_s", "the sample interval must be >= the time step dt_s (" + formatExact(sim.world.dt) +
                                          " s), got " + formatExact(sampleDtS));
     if (kind == ExperimentKind::Landscape && std::fabs(std::remainder(360.0, landscapeStepDeg)) > 1e-9)
-        throw ParamError("landscape.step_deg", "must divide 360 degrees (e.g. 15, 30), got " + formatExact(landscapeStepDeg));
+        throw ParamError("landscape.step_deg",
+                         "must divide 360 degrees (e.g. 15, 30), got " + formatExact(landscapeStepDeg));
     if (!isLearningKind(kind))
         return;
     if ((kind == ExperimentKind::Track || kind == ExperimentKind::Generalize) && !frozen)
-        throw ParamError("learning.mode", std::string(experimentName(kind)) + " acts with a frozen map: mode must be frozen");
+        throw ParamError("learning.mode",
+                         std::string(experimentName(kind)) + " acts with a frozen map: mode must be frozen");
     if (!profile.startsS.empty()) {
         if (profile.startsS.size() != profile.speedsBlS.size())
             throw ParamError("reference.starts_s", "needs one start time per speed (" +

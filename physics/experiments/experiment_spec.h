@@ -23,24 +23,24 @@ std::string defaultRobotFile();
 struct ExperimentSpec {
     ExperimentKind kind = ExperimentKind::Walk;
     std::uint64_t seed = 1;
-    double durationS = 60.0;            ///< s of simulated time (cpg, walk, learn, track, generalize)
-    double sampleDtS = 0.05;            ///< s between time-series CSV rows
-    int cycles = 8;                     ///< gaits: stepping cycles measured per gait, after one settling cycle
-    SimulationConfig sim;               ///< robot, world, arena, controller (cpg: the controller and dt only)
+    double durationS = 60.0;              ///< s of simulated time (cpg, walk, learn, track, generalize)
+    double sampleDtS = 0.05;              ///< s between time-series CSV rows
+    int cycles = 8;                       ///< gaits: stepping cycles measured per gait, after one settling cycle
+    SimulationConfig sim;                 ///< robot, world, arena, controller (cpg: the controller and dt only)
     std::optional<Gait> gait = Gait::G1;  ///< the preset the start phases came from (none: phases given)
 
     // The Motor Map experiments (learn, track, generalize).
     MotorMapParams map;
-    std::optional<std::string> mapFile; ///< start from (learn) or act with (track, generalize) a saved map
-    bool frozen = false;                ///< test phase: act with w_out, no exploration, no learning
+    std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
+    bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     AvoidanceParams avoidance;
     PhaseBox phaseBox = defaultPhaseBox();
-    double rightingDelayS = 1.0;        ///< a robot fallen this long is put back on its feet
-    double steppingWindowS = 15.0;      ///< s of per-step contacts kept for the stepping diagram
+    double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet
+    double steppingWindowS = 15.0;  ///< s of per-step contacts kept for the stepping diagram
 
-    double landscapeStepDeg = 15.0;     ///< landscape: grid spacing, divides 360
+    double landscapeStepDeg = 15.0;  ///< landscape: grid spacing, divides 360
 
     /// The defaults of an experiment kind (durations, arena, start gait, frozen map, profile).
     static ExperimentSpec forKind(ExperimentKind kind);

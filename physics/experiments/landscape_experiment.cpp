@@ -77,8 +77,8 @@ void summariseLandscape(LandscapeResult& r, double stepDeg) {
     j["files"] = {{"csv", "landscape.csv"}};
 }
 
-LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress, int threads,
-                                       const Shard& shard) {
+LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress,
+                                       int threads, const Shard& shard) {
     spec.validate();
     if (threads < 1 || threads > 64)
         throw std::invalid_argument("threads must be in [1, 64]");

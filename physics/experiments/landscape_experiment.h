@@ -22,13 +22,13 @@ struct Shard {
 struct LandscapePoint {
     double phi2 = 0, phi3 = 0;  ///< deg
     double speedBlS = 0;
-    bool upright = true;        ///< stayed upright during settle + measure
-    bool blewUp = false;        ///< the point's simulation blew up (speed NaN, counted as fallen)
+    bool upright = true;  ///< stayed upright during settle + measure
+    bool blewUp = false;  ///< the point's simulation blew up (speed NaN, counted as fallen)
 };
 
 struct LandscapeResult {
     RunRecord run;
-    int n = 0;                  ///< points per axis
+    int n = 0;                           ///< points per axis
     std::vector<LandscapePoint> points;  ///< phi2-major order; a shard holds only its own
 };
 

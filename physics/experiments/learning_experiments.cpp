@@ -20,8 +20,8 @@ public:
           m_windowStart(steps - std::llround(spec.steppingWindowS / spec.sim.world.dt)) {
         m_traj.stream().precision(9);
         CsvColumns c;
-        for (const char* n : {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg", "upright", "phi2", "phi3",
-                              "v_ref", "reflex"})
+        for (const char* n :
+             {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg", "upright", "phi2", "phi3", "v_ref", "reflex"})
             c.add(n);
         m_traj.stream() << c.perLeg("LEG.contact").perLeg("LEG.stance_cmd").header();
         m_hist.steppingDt = spec.sim.world.dt;
@@ -55,8 +55,8 @@ public:
         std::ostream& ts = m_traj.stream();
         const PhasePair p = sim.controller().phases();
         ts << s.time << ',' << s.body.xyz.x() << ',' << s.body.xyz.y() << ',' << s.body.xyz.z() << ',' << s.headingDeg
-           << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ',' << p.phi2 << ',' << p.phi3 << ','
-           << m_profile.at(s.time) << ',' << reflexSide;
+           << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ',' << p.phi2 << ',' << p.phi3
+           << ',' << m_profile.at(s.time) << ',' << reflexSide;
         for (bool c : s.footContact)
             ts << ',' << (c ? 1 : 0);
         for (bool c : s.stanceCommanded)
@@ -77,7 +77,8 @@ private:
 };
 
 // Per-iteration log with the phases after each iteration (Figs. 5.4-5.5).
-void writeIterationsCsv(const std::vector<LearnIteration>& its, const LearnHistory& h, const std::filesystem::path& file) {
+void writeIterationsCsv(const std::vector<LearnIteration>& its, const LearnHistory& h,
+                        const std::filesystem::path& file) {
     AtomicFileWriter csv(file);
     std::ostream& os = csv.stream();
     os.precision(9);
@@ -135,8 +136,7 @@ nlohmann::ordered_json orNull(const std::optional<double>& v) {
     return v && std::isfinite(*v) ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
-void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const LearningSession& session, const Simulation& sim,
-                     const std::string& name) {
+void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulation& sim, const std::string& name) {
     RunRecord& r = res.run;
     r.metric("final_speed_bl_s", res.finalSpeedBlS);
     r.metric("mean_abs_error_last_20", res.meanAbsErrorLast20);
@@ -176,7 +176,6 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Learnin
                         {"time_to_band_s", orNull(s.timeToBandS)}});
     j["map_file"] = name + "_map.json";
     j["files"] = {{"iterations_csv", name + ".csv"}, {"trajectory_csv", name + "_trajectory.csv"}};
-    (void)session;
 }
 
 }  // namespace
@@ -194,7 +193,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     spec.validate();
     const ReferenceProfile profile = spec.referenceProfile();
     Simulation sim(spec.sim, spec.seed);
-    MotorMap initial = spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
+    MotorMap initial =
+        spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
     initial.setFrozen(spec.frozen);
     LearningSession session(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
     session.setPhaseBox(spec.phaseBox);
@@ -238,7 +238,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     const auto mapPath = out.file(name + "_map.json");
     res.map.save(mapPath.string());
     res.mapFile = mapPath.string();
-    fillLearnRecord(res, spec, session, sim, name);
+    fillLearnRecord(res, spec, sim, name);
     writeSummary(spec, res.run, out);
     return res;
 }

@@ -16,8 +16,6 @@
 
 namespace hexafly {
 
-
-
 struct SegmentResult {
     double targetBlS = 0;
     double startS = 0, endS = 0;
@@ -29,10 +27,10 @@ struct SegmentResult {
 /// of the run (the stepping diagram, Fig. 5.7).
 struct LearnHistory {
     std::vector<LearnIteration> iterations;
-    std::vector<std::vector<double>> wIn;   ///< [iteration][neuron] first input component
-    std::vector<std::vector<double>> wOut2; ///< [iteration][neuron] dphi2 output
-    std::vector<std::vector<double>> wOut3; ///< [iteration][neuron] dphi3 output
-    std::vector<double> phi2, phi3;         ///< phases after each iteration (deg)
+    std::vector<std::vector<double>> wIn;    ///< [iteration][neuron] first input component
+    std::vector<std::vector<double>> wOut2;  ///< [iteration][neuron] dphi2 output
+    std::vector<std::vector<double>> wOut3;  ///< [iteration][neuron] dphi3 output
+    std::vector<double> phi2, phi3;          ///< phases after each iteration (deg)
     double steppingT0 = 0, steppingDt = 0;
     std::vector<std::array<bool, kLegCount>> steppingContact, steppingCommanded;
 };
@@ -41,13 +39,13 @@ struct LearnResult {
     RunRecord run;
     LearnHistory history;
     int iterations = 0;
-    double finalSpeedBlS = 0;           ///< mean of the last 5 measured iterations
-    double meanAbsErrorLast20 = 0;      ///< BL/s, over the last 20 measured iterations
+    double finalSpeedBlS = 0;       ///< mean of the last 5 measured iterations
+    double meanAbsErrorLast20 = 0;  ///< BL/s, over the last 20 measured iterations
     int avoidanceEvents = 0;
-    int reflexEscapes = 0;              ///< blocked turns that turned the other way
-    int rescues = 0;                    ///< wedged robots lifted and turned to the centre
+    int reflexEscapes = 0;  ///< blocked turns that turned the other way
+    int rescues = 0;        ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
-    int falls = 0;                      ///< times the robot was put back on its feet
+    int falls = 0;  ///< times the robot was put back on its feet
     std::vector<SegmentResult> segments;
     std::string mapFile;
     MotorMap map{MotorMapParams{}, 0};

@@ -21,7 +21,9 @@ LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceP
     rebuildLearner();
 }
 
-void LearningSession::rebuildLearner() { m_learner = std::make_unique<SpeedLearner>(m_map.get(), m_protocol, m_profile); }
+void LearningSession::rebuildLearner() {
+    m_learner = std::make_unique<SpeedLearner>(m_map.get(), m_protocol, m_profile);
+}
 
 void LearningSession::setMode(Mode m) {
     m_mode = m;
@@ -73,8 +75,8 @@ bool LearningSession::afterStep() {
     }
     if (side != m_side) {
         for (LegId leg : kAllLegs) {
-            const bool flip = side == AvoidanceReflex::kBackUp || (side == 1 && isLeftLeg(leg)) ||
-                              (side == -1 && !isLeftLeg(leg));
+            const bool flip =
+                side == AvoidanceReflex::kBackUp || (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
             m_sim.controller().setCoxaGainSign(leg, flip ? -1.0 : 1.0);
         }
         m_side = side;

@@ -28,8 +28,8 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 }
 
 void writeLandscapeShardFile(const ExperimentSpec& spec, const Shard& shard, const fs::path& dir) {
-    nlohmann::ordered_json s{{"format", "hexafly-shard"}, {"version", 1}, {"what", "landscape"}, {"index", shard.index},
-                             {"count", shard.count}, {"settings", settingsOf(spec)}};
+    nlohmann::ordered_json s{{"format", "hexafly-shard"}, {"version", 1},         {"what", "landscape"},
+                             {"index", shard.index},      {"count", shard.count}, {"settings", settingsOf(spec)}};
     writeFileAtomically(dir / "shard.json", s.dump(2) + "\n");
 }
 
@@ -73,8 +73,9 @@ std::vector<ShardFolder> readShards(const std::vector<fs::path>& inputs) {
     for (const ShardFolder& s : shards) {
         for (const char* key : {"what", "count", "study", "settings"})
             if (s.meta.value(key, json()) != first.value(key, json()))
-                throw MergeError(s.dir.string() + ": belongs to another " + (first["what"] == "study" ? "study" : "landscape") +
-                                 " than " + shards.front().dir.string() + " (its '" + key + "' differs)");
+                throw MergeError(s.dir.string() + ": belongs to another " +
+                                 (first["what"] == "study" ? "study" : "landscape") + " than " +
+                                 shards.front().dir.string() + " (its '" + key + "' differs)");
         if (!seen.insert(s.meta["index"].get<int>()).second)
             throw MergeError(s.dir.string() + ": shard " + s.meta["index"].dump() + " is given twice");
     }
@@ -93,8 +94,8 @@ void copyRuns(const fs::path& from, const fs::path& to) {
 }
 
 // Rebuilds a row's run index from its factor texts and seed.
-StudyRow parseRow(const StudyDefinition& def, const std::vector<std::string>& header, const std::vector<std::string>& cells,
-                  const fs::path& file) {
+StudyRow parseRow(const StudyDefinition& def, const std::vector<std::string>& header,
+                  const std::vector<std::string>& cells, const fs::path& file) {
     if (cells.size() != header.size())
         throw MergeError(file.string() + ": a row has " + std::to_string(cells.size()) + " cells, the header " +
                          std::to_string(header.size()));
@@ -165,13 +166,16 @@ MergeResult mergeLandscape(const std::vector<ShardFolder>& shards, const fs::pat
         for (std::size_t k = 1; k < lines.size(); ++k) {
             const auto c = splitCsvLine(lines[k]);
             if (c.size() != 4)
-                throw MergeError((s.dir / "landscape.csv").string() + ": row " + std::to_string(k) + " is not phi2,phi3,speed,upright");
+                throw MergeError((s.dir / "landscape.csv").string() + ": row " + std::to_string(k) +
+                                 " is not phi2,phi3,speed,upright");
             LandscapePoint p{std::strtod(c[0].c_str(), nullptr), std::strtod(c[1].c_str(), nullptr),
                              c[2] == "nan" ? std::nan("") : std::strtod(c[2].c_str(), nullptr), c[3] == "1", false};
             p.blewUp = std::isnan(p.speedBlS);
-            const long key = std::lround(p.phi2 / spec.landscapeStepDeg) * n + std::lround(p.phi3 / spec.landscapeStepDeg);
+            const long key =
+                std::lround(p.phi2 / spec.landscapeStepDeg) * n + std::lround(p.phi3 / spec.landscapeStepDeg);
             if (!points.emplace(key, std::make_pair(lines[k], p)).second)
-                throw MergeError((s.dir / "landscape.csv").string() + ": point " + c[0] + "," + c[1] + " appears twice");
+                throw MergeError((s.dir / "landscape.csv").string() + ": point " + c[0] + "," + c[1] +
+                                 " appears twice");
         }
     }
     if (points.size() != std::size_t(n) * std::size_t(n))

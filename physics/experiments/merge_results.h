@@ -18,8 +18,8 @@ struct MergeError : std::runtime_error {
 };
 
 struct MergeResult {
-    bool study = false;                  ///< a study (else a landscape)
-    StudyDefinition definition;          ///< study
+    bool study = false;          ///< a study (else a landscape)
+    StudyDefinition definition;  ///< study
     std::optional<LandscapeResult> landscape;
     std::optional<ExperimentSpec> landscapeSpec;
 };

@@ -34,12 +34,10 @@ inline ParamInfo choices(ParamInfo p, std::vector<std::string> c) {
 
 // A parameter stored in one field of the spec; `field` is a generic lambda returning a
 // reference to it (const or not, as the spec is).
-template <class T, class F>
-ExperimentParam plain(ParamInfo p, std::uint32_t mask, F field) {
+template <class T, class F> ExperimentParam plain(ParamInfo p, std::uint32_t mask, F field) {
     return {std::move(p), mask, [field](const ExperimentSpec& s) { return json(field(s)); },
             [field](ExperimentSpec& s, const json& v) { field(s) = v.get<T>(); }};
 }
-
 
 constexpr std::uint32_t kTimed = kindBit(ExperimentKind::Cpg) | kindBit(ExperimentKind::Walk) | kLearningKinds;
 

@@ -53,7 +53,8 @@ ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, Progress
     switch (spec.kind) {
     case ExperimentKind::Cpg: runCpg(spec, out, p, run); break;
     case ExperimentKind::Gaits:
-        run.gaits = runGaitsExperiment(spec, out, stage(p, name, 3 * (spec.cycles + 1) * spec.sim.controller.stepPeriodS));
+        run.gaits =
+            runGaitsExperiment(spec, out, stage(p, name, 3 * (spec.cycles + 1) * spec.sim.controller.stepPeriodS));
         run.record = run.gaits->run;
         break;
     case ExperimentKind::Walk:
@@ -72,7 +73,8 @@ ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, Progress
         ExperimentSpec s = spec;
         if (s.frozen && !s.mapFile) {
             run.preLearnSpec = preLearningSpec(spec);
-            run.preLearn = runLearnExperiment(*run.preLearnSpec, out, stage(p, name + ": learning a map first", run.preLearnSpec->durationS));
+            run.preLearn = runLearnExperiment(*run.preLearnSpec, out,
+                                              stage(p, name + ": learning a map first", run.preLearnSpec->durationS));
             p.end();
             if (run.preLearn->run.blewUp) {
                 run.record = run.preLearn->run;

@@ -14,8 +14,8 @@
 namespace hexafly {
 
 struct RunOptions {
-    int threads = 1;   ///< landscape's worker threads (results do not depend on it)
-    Shard shard;       ///< landscape: the slice of the grid to measure
+    int threads = 1;  ///< landscape's worker threads (results do not depend on it)
+    Shard shard;      ///< landscape: the slice of the grid to measure
 };
 
 struct ExperimentRun {
@@ -24,7 +24,7 @@ struct ExperimentRun {
     std::optional<GaitsResult> gaits;
     std::optional<WalkResult> walk;
     std::optional<LearnResult> learn;
-    std::optional<LearnResult> preLearn;   ///< the map learned first when a frozen run had none
+    std::optional<LearnResult> preLearn;  ///< the map learned first when a frozen run had none
     std::optional<ExperimentSpec> preLearnSpec;
     std::optional<LandscapeResult> landscape;
 };
@@ -32,7 +32,8 @@ struct ExperimentRun {
 /// Runs spec into out. A frozen run (track, generalize) without spec.mapFile first learns a
 /// map with learn's defaults (same seed, robot, gate and box) into the same folder.
 /// Throws on bad input (ParamError, RobotFileError, ...); a blow-up is a record, not a throw.
-ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& progress, const RunOptions& opt = {});
+ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& progress,
+                            const RunOptions& opt = {});
 
 /// The learn spec a frozen run without a map learns its map with.
 ExperimentSpec preLearningSpec(const ExperimentSpec& frozen);

@@ -44,9 +44,12 @@ void writeSummary(const ExperimentSpec& spec, RunRecord& r, OutputDir& out) {
 }
 
 std::int64_t steadyNowNs() {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
-double secondsSince(std::int64_t startNs) { return double(steadyNowNs() - startNs) * 1e-9; }
+double secondsSince(std::int64_t startNs) {
+    return double(steadyNowNs() - startNs) * 1e-9;
+}
 
 }  // namespace hexafly

@@ -22,8 +22,8 @@ struct RunRecord {
     bool blewUp = false;
     std::int64_t blowUpStep = 0;
     double blowUpTimeS = 0;
-    std::string message;             ///< what stopped the run early
-    double simTimeS = 0;             ///< simulated seconds run
+    std::string message;  ///< what stopped the run early
+    double simTimeS = 0;  ///< simulated seconds run
     double wallTimeS = 0;
     nlohmann::ordered_json results = nlohmann::ordered_json::object();  ///< the experiment's own fields
     /// Scalar results in a fixed order: the columns of study.csv (NaN: not measured).

@@ -99,7 +99,8 @@ Scenario loadScenario(const std::string& file) {
     s.description = j.value("description", "");
     const auto kind = parseExperimentKind(j.value("experiment", ""));
     if (!kind || *kind == ExperimentKind::Landscape || *kind == ExperimentKind::Cpg)
-        r.fail("experiment", "must be one of walk, gaits, learn, track, generalize, got " + j.value("experiment", json()).dump());
+        r.fail("experiment",
+               "must be one of walk, gaits, learn, track, generalize, got " + j.value("experiment", json()).dump());
     s.kind = *kind;
     for (const char* key : {"format", "version", "name", "description", "experiment"})
         j.erase(key);

@@ -19,17 +19,17 @@
 namespace hexafly {
 
 struct StudyFactor {
-    std::string column;                 ///< the name as given (study.csv column, condition key)
-    std::string param;                  ///< the registered parameter it sets
+    std::string column;  ///< the name as given (study.csv column, condition key)
+    std::string param;   ///< the registered parameter it sets
     std::vector<nlohmann::json> values;
-    std::vector<std::string> texts;     ///< the values as written (study.csv cells)
+    std::vector<std::string> texts;  ///< the values as written (study.csv cells)
 };
 
 struct StudyDefinition {
     ExperimentKind kind = ExperimentKind::Learn;
     std::map<std::string, nlohmann::json> base;  ///< parameters shared by every run
     std::vector<std::uint64_t> seeds;
-    std::vector<StudyFactor> factors;   ///< every combination of their values is a condition
+    std::vector<StudyFactor> factors;  ///< every combination of their values is a condition
 
     std::size_t conditionCount() const;
     std::size_t runCount() const { return conditionCount() * seeds.size(); }
@@ -47,12 +47,12 @@ struct StudyDefinition {
 /// One row of study.csv.
 struct StudyRow {
     std::size_t run = 0;
-    std::string status;                 ///< ok, blew_up or failed
+    std::string status;                                      ///< ok, blew_up or failed
     std::vector<std::pair<std::string, std::string>> cells;  ///< metric name -> exact text ("" = NaN)
 };
 
 struct StudyResult {
-    std::vector<StudyRow> rows;         ///< in run order (a shard: its own runs)
+    std::vector<StudyRow> rows;  ///< in run order (a shard: its own runs)
     double wallTimeS = 0;
 };
 

@@ -56,7 +56,8 @@ ojson gaitGaps(const std::vector<const StudyRow*>& rows) {
     for (auto [hi, lo] : {std::pair<const char*, const char*>{"G2", "G1"}, {"G3", "G2"}}) {
         std::vector<double> d;
         for (const StudyRow* r : rows)
-            d.push_back(cellValue(*r, std::string(hi) + ".speed_bl_s") - cellValue(*r, std::string(lo) + ".speed_bl_s"));
+            d.push_back(cellValue(*r, std::string(hi) + ".speed_bl_s") -
+                        cellValue(*r, std::string(lo) + ".speed_bl_s"));
         const Describe s = describe(d);
         ojson j = toJson(s);
         j["beyond_2se"] = s.n > 1 && std::fabs(s.mean) > 2 * s.se;
@@ -141,8 +142,8 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
     j["timing"] = {{"wall_time_s", wallTimeS}};
     writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
     if (!shard.whole()) {
-        ojson s{{"format", "hexafly-shard"}, {"version", 1}, {"what", "study"}, {"index", shard.index},
-                {"count", shard.count}, {"study", def.toJson()}};
+        ojson s{{"format", "hexafly-shard"}, {"version", 1},         {"what", "study"},
+                {"index", shard.index},      {"count", shard.count}, {"study", def.toJson()}};
         writeFileAtomically(dir / "shard.json", s.dump(2) + "\n");
     }
 }

@@ -57,13 +57,21 @@ Describe describe(const std::vector<double>& values) {
 
 nlohmann::ordered_json toJson(const Describe& d) {
     auto num = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); };
-    return {{"n", d.n},          {"mean", num(d.mean)}, {"sd", num(d.sd)},   {"se", num(d.se)},
-            {"median", num(d.median)}, {"q25", num(d.q25)}, {"q75", num(d.q75)}, {"ci95", {num(d.ciLo), num(d.ciHi)}}};
+    return {{"n", d.n},
+            {"mean", num(d.mean)},
+            {"sd", num(d.sd)},
+            {"se", num(d.se)},
+            {"median", num(d.median)},
+            {"q25", num(d.q25)},
+            {"q75", num(d.q75)},
+            {"ci95", {num(d.ciLo), num(d.ciHi)}}};
 }
 
 double fisherExactTwoSided(int a, int b, int c, int d) {
     const int row1 = a + b, row2 = c + d, col1 = a + c, n = a + b + c + d;
-    auto logChoose = [](int nn, int k) { return std::lgamma(nn + 1.0) - std::lgamma(k + 1.0) - std::lgamma(nn - k + 1.0); };
+    auto logChoose = [](int nn, int k) {
+        return std::lgamma(nn + 1.0) - std::lgamma(k + 1.0) - std::lgamma(nn - k + 1.0);
+    };
     auto logP = [&](int x) { return logChoose(row1, x) + logChoose(row2, col1 - x) - logChoose(n, col1); };
     const double observed = logP(a);
     double p = 0;

@@ -77,7 +77,8 @@ nlohmann::ordered_json legObject(const std::array<double, kLegCount>& v) {
 }
 
 // One gait from rest: settle one cycle, measure `cycles`. A blow-up propagates.
-GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream& csv, const std::function<void(double, double)>& tick) {
+GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream& csv,
+                            const std::function<void(double, double)>& tick) {
     SimulationConfig sc = spec.sim;
     sc.controller.phases = gaitPhases(gait);
     Simulation sim(sc, spec.seed);
@@ -182,13 +183,17 @@ GaitsResult runGaitsExperiment(const ExperimentSpec& spec, OutputDir& out, const
     }
     csv.commit();
     r.wallTimeS = secondsSince(wall0);
+    GaitMeasurement unmeasured;  // the gaits a blow-up left out
+    unmeasured.speedBlS = unmeasured.stanceAgreement = std::nan("");
+    unmeasured.dutyFactor.fill(std::nan(""));
+    unmeasured.upright = false;
     for (int k = 0; k < 3; ++k)
-        gaitMetrics(r, k < gi ? result.gaits[k] : GaitMeasurement{std::nan(""), {}, std::nan(""), false}, gaitName(Gait(k)));
+        gaitMetrics(r, k < gi ? result.gaits[k] : unmeasured, gaitName(Gait(k)));
     r.metric("upright", upright && !r.blewUp ? 1 : 0);
     const auto& g = result.gaits;
     r.results["gaits"] = gaitsJ;
-    r.results["speed_order"] = g[0].speedBlS < g[1].speedBlS && g[1].speedBlS < g[2].speedBlS ? "G1 < G2 < G3"
-                                                                                            : "not G1 < G2 < G3";
+    r.results["speed_order"] =
+        g[0].speedBlS < g[1].speedBlS && g[1].speedBlS < g[2].speedBlS ? "G1 < G2 < G3" : "not G1 < G2 < G3";
     r.results["paper_speeds_bl_s"] = {{"G1", 0.60}, {"G2", 0.73}, {"G3", 0.77}};
     r.results["files"] = {{"csv", "gaits.csv"}};
     writeSummary(spec, r, out);

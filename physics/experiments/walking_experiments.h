@@ -13,10 +13,10 @@
 namespace hexafly {
 
 struct GaitMeasurement {
-    double speedBlS = 0;        ///< planar displacement over the measured cycles / time / BL
+    double speedBlS = 0;                         ///< planar displacement over the measured cycles / time / BL
     std::array<double, kLegCount> dutyFactor{};  ///< fraction of time in ground contact
-    double stanceAgreement = 0; ///< fraction of (leg, step) samples with contact == commanded stance
-    bool upright = true;        ///< body z axis within 60 deg of vertical throughout
+    double stanceAgreement = 0;                  ///< fraction of (leg, step) samples with contact == commanded stance
+    bool upright = true;                         ///< body z axis within 60 deg of vertical throughout
     double headingChangeDeg = 0;
     double maxAbsPitchDeg = 0, maxAbsRollDeg = 0;
     std::string trajectoryHash;

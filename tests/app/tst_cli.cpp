@@ -69,12 +69,13 @@ TEST(CliParse, LearningGateAndPhaseBox) {
 
 TEST(CliParse, SetReachesAnyRegisteredParameterAndShortFormsAgree) {
     const ExperimentSpec a = cli::parse({"--headless", "learn", "--target", "0.46", "--period", "1.2"}).spec;
-    const ExperimentSpec b =
-        cli::parse({"--headless", "learn", "--set", "reference.speeds_bl_s=0.46", "--set", "controller.step_period_s=1.2"}).spec;
+    const ExperimentSpec b = cli::parse({"--headless", "learn", "--set", "reference.speeds_bl_s=0.46", "--set",
+                                         "controller.step_period_s=1.2"})
+                                 .spec;
     EXPECT_EQ(settingsOf(a), settingsOf(b));
     EXPECT_DOUBLE_EQ(a.profile.speedsBlS.at(0), 0.46);
-    const ExperimentSpec f = cli::parse({"--headless", "walk", "--set", "physics.friction=0.5", "--set",
-                                         "physics.adhesion_nN=0"}).spec;
+    const ExperimentSpec f =
+        cli::parse({"--headless", "walk", "--set", "physics.friction=0.5", "--set", "physics.adhesion_nN=0"}).spec;
     EXPECT_DOUBLE_EQ(f.sim.world.contact.friction, 0.5);
     EXPECT_FALSE(f.sim.world.adhesion.enabled);
 }
@@ -157,8 +158,9 @@ TEST(CliRun, HelpDocumentsEveryOption) {
     int listed = 0;
     for (const ExperimentParam& p : experimentParams()) {  // every registered parameter, with its range
         EXPECT_NE(r.output.find(" " + p.info.name + "\n"), std::string::npos) << p.info.name;
-        if (!p.info.cli.empty())
+        if (!p.info.cli.empty()) {
             EXPECT_NE(r.output.find("--" + p.info.cli + " "), std::string::npos) << p.info.cli;
+        }
         EXPECT_NE(r.output.find(p.info.rangeText()), std::string::npos) << p.info.name;
         ++listed;
     }
@@ -251,8 +253,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     std::ifstream sin(out / "summary.json");
     const auto j = nlohmann::json::parse(sin);
     EXPECT_EQ(j["settings"]["reference.speeds_bl_s"], nlohmann::json::array({0.57}));
-    for (const char* key : {"iterations", "final_speed_bl_s", "mean_abs_error_last_20",
-                            "avoidance_events", "map_file"})
+    for (const char* key : {"iterations", "final_speed_bl_s", "mean_abs_error_last_20", "avoidance_events", "map_file"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["iterations"], 4);  // 20 s: windows end at 4.51, 9.01, 13.51, 18.01 s
     for (const char* f : {"learn.csv", "learn_trajectory.csv", "learn_map.json", "learn_speed.png",
@@ -275,7 +276,8 @@ TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
     const fs::path out = scratch("badmap");
     const fs::path map = fs::temp_directory_path() / "hexafly-cli-broken-map.json";
     std::ofstream(map) << "{\"format\": \"hexafly-motor-map\", \"version\": 99}";
-    const auto r = runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
+    const auto r =
+        runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find(map.string()), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("version 99"), std::string::npos) << r.output;
@@ -301,7 +303,8 @@ TEST(CliRun, LandscapeDoesNotDependOnTheThreadCount) {
 
 TEST(CliRun, BadRobotFileIsNamed) {
     const fs::path out = scratch("robot");
-    const auto r = runHexafly("--headless walk --duration 1 --quiet --robot /nonexistent/fly.urdf --out " + out.string());
+    const auto r =
+        runHexafly("--headless walk --duration 1 --quiet --robot /nonexistent/fly.urdf --out " + out.string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("/nonexistent/fly.urdf"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
@@ -361,7 +364,8 @@ TEST(CliRun, StudyTableDoesNotDependOnThreadsAndMergedShardsEqualOneProcess) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("shard 1/2 is missing"), std::string::npos) << r.output;
     ASSERT_EQ(runHexafly(study + "--shard 1/2 --out " + (d / "s1").string()).status, 0);
-    r = runHexafly("--headless merge " + (d / "s1").string() + " " + (d / "s2").string() + " --out " + (d / "m").string());
+    r = runHexafly("--headless merge " + (d / "s1").string() + " " + (d / "s2").string() + " --out " +
+                   (d / "m").string());
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string csv = readFile(d / "one" / "study.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // header + 2 conditions x 3 seeds
@@ -377,9 +381,13 @@ TEST(CliRun, StudyTableDoesNotDependOnThreadsAndMergedShardsEqualOneProcess) {
     EXPECT_TRUE(fs::exists(d / "m" / "runs" / "period=1.2" / "seed-3" / "summary.json"));
     EXPECT_TRUE(fs::exists(d / "m" / "figures" / "box_G1.speed_bl_s.png"));
     // A shard of another study is refused.
-    ASSERT_EQ(runHexafly("--headless study gaits --cycles 2 --seeds 1-3 --vary period=1.5,1.2 --quiet --shard 1/2 --out " +
-                         (d / "x1").string()).status, 0);
-    r = runHexafly("--headless merge " + (d / "x1").string() + " " + (d / "s2").string() + " --out " + (d / "m2").string());
+    ASSERT_EQ(
+        runHexafly("--headless study gaits --cycles 2 --seeds 1-3 --vary period=1.5,1.2 --quiet --shard 1/2 --out " +
+                   (d / "x1").string())
+            .status,
+        0);
+    r = runHexafly("--headless merge " + (d / "x1").string() + " " + (d / "s2").string() + " --out " +
+                   (d / "m2").string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("belongs to another study"), std::string::npos) << r.output;
     fs::remove_all(d);
@@ -390,7 +398,10 @@ TEST(CliRun, MergedLandscapeShardsEqualOneProcess) {
     const std::string base = "--headless landscape --step 90 --quiet --threads 1 ";
     ASSERT_EQ(runHexafly(base + "--out " + (d / "one").string()).status, 0);
     for (int i = 1; i <= 3; ++i)
-        ASSERT_EQ(runHexafly(base + "--shard " + std::to_string(i) + "/3 --out " + (d / ("s" + std::to_string(i))).string()).status, 0);
+        ASSERT_EQ(
+            runHexafly(base + "--shard " + std::to_string(i) + "/3 --out " + (d / ("s" + std::to_string(i))).string())
+                .status,
+            0);
     const auto r = runHexafly("--headless merge " + (d / "s3").string() + " " + (d / "s1").string() + " " +
                               (d / "s2").string() + " --out " + (d / "m").string());
     ASSERT_EQ(r.status, 0) << r.output;

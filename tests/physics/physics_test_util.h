@@ -25,8 +25,8 @@ inline std::string robotVariant(const std::string& name, const std::string& from
     if (pos == std::string::npos)
         throw std::runtime_error("robotVariant: '" + from + "' not in the robot file");
     text.replace(pos, from.size(), to);
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("hexafly-robot-" + name + "-" + std::to_string(::getpid()) + ".urdf");
+    const auto path =
+        std::filesystem::temp_directory_path() / ("hexafly-robot-" + name + "-" + std::to_string(::getpid()) + ".urdf");
     std::ofstream(path) << text;
     return path.string();
 }

@@ -10,7 +10,9 @@ using namespace hexafly;
 using hexafly::testing::robotVariant;
 
 namespace {
-RobotDescription load(const std::string& f) { return loadRobotDescription(f, jointChannelNames()); }
+RobotDescription load(const std::string& f) {
+    return loadRobotDescription(f, jointChannelNames());
+}
 
 void expectError(const std::string& file, const std::string& needle) {
     try {
@@ -76,7 +78,8 @@ TEST(RobotDescription, StructuralErrors) {
     expectError(robotVariant("parent", "<parent link=\"body\"/><child link=\"L1_coxa\"/>",
                              "<parent link=\"thorax\"/><child link=\"L1_coxa\"/>"),
                 "unknown parent link 'thorax'");
-    expectError(robotVariant("geom", "<sphere radius=\"0.25\"/>", "<torus radius=\"0.25\"/>"), "unknown geometry <torus>");
+    expectError(robotVariant("geom", "<sphere radius=\"0.25\"/>", "<torus radius=\"0.25\"/>"),
+                "unknown geometry <torus>");
     expectError(robotVariant("limit", "lower=\"-1.01788\"", "lower=\"2.5\""), "limits need");
     expectError(robotVariant("num", "<mass value=\"0.91\"/>", "<mass value=\"heavy\"/>"), "not a finite number");
     expectError(robotVariant("type", "type=\"revolute\"", "type=\"prismatic\""), "not supported");

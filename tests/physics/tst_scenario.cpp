@@ -12,7 +12,9 @@ using namespace hexafly;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scenarioDir() { return fs::path(defaultRobotFile()).parent_path().parent_path() / "scenarios"; }
+fs::path scenarioDir() {
+    return fs::path(defaultRobotFile()).parent_path().parent_path() / "scenarios";
+}
 
 void expectError(const std::string& body, const std::string& needle) {
     const fs::path f = fs::temp_directory_path() / ("hexafly-scenario-" + std::to_string(::getpid()) + ".json");
@@ -60,27 +62,34 @@ TEST(Scenario, ErrorsNameTheField) {
     expectError("{" + head + R"("experiment": "walk", "dt_s": 0.5})", "'dt_s': must be in");
     expectError("{" + head + R"("experiment": "walk", "controller": {"gait": "G7"}})", "'controller.gait'");
     expectError("{" + head + R"("experiment": "walk", "controller": {"phases_deg": [10]}})", "'controller.phases_deg'");
-    expectError("{" + head + R"("experiment": "learn", "reference": {"speeds_bl_s": [-1]}})", "'reference.speeds_bl_s'");
-    expectError("{" + head +
-                    R"("experiment": "walk", "arena": {"walls": true, "obstacles": [{"x_mm": 0, "y_mm": 0, "size_x_mm": -2, "size_y_mm": 1}]}})",
-                "'arena.obstacles': [0].size_x_mm must be in");
-    expectError("{" + head + R"("experiment": "walk", "robot": "nowhere/fly.urdf"})", "'robot': file 'nowhere/fly.urdf' not found");
+    expectError("{" + head + R"("experiment": "learn", "reference": {"speeds_bl_s": [-1]}})",
+                "'reference.speeds_bl_s'");
+    expectError(
+        "{" + head +
+            R"("experiment": "walk", "arena": {"walls": true, "obstacles": [{"x_mm": 0, "y_mm": 0, "size_x_mm": -2, "size_y_mm": 1}]}})",
+        "'arena.obstacles': [0].size_x_mm must be in");
+    expectError("{" + head + R"("experiment": "walk", "robot": "nowhere/fly.urdf"})",
+                "'robot': file 'nowhere/fly.urdf' not found");
     expectError("{" + head + R"("experiment": "learn", "learning": {"mode": "sometimes"}})", "'learning.mode'");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": true}})", "'learning.phase_box'");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
                 "'learning.phase_box': must be false or");
     expectError("{" + head + R"("experiment": "learn", "learning": {"strict": true}})", "renamed");
-    expectError("{" + head + R"("experiment": "track", "duration_s": 100, "reference": {"speeds_bl_s": [0.6, 0.7], "starts_s": [0, 150]}})",
-                "not before the end of the run");
+    expectError(
+        "{" + head +
+            R"("experiment": "track", "duration_s": 100, "reference": {"speeds_bl_s": [0.6, 0.7], "starts_s": [0, 150]}})",
+        "not before the end of the run");
     expectError("{" + head + R"("experiment": "walk", "arena": 5})", "'arena': must be an object");
-    expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10, 20], "phi3": [50, 40]}}})",
+    expectError("{" + head +
+                    R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10, 20], "phi3": [50, 40]}}})",
                 "phi3 range");
 }
 
 TEST(Scenario, PhaseBoxAndGate) {
     const fs::path f = fs::temp_directory_path() / ("hexafly-scenario-box-" + std::to_string(::getpid()) + ".json");
-    std::ofstream(f) << "{" + head +
-                            R"("experiment": "learn", "learning": {"gate": "paper", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+    std::ofstream(f)
+        << "{" + head +
+               R"("experiment": "learn", "learning": {"gate": "paper", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
     const ExperimentSpec c = loadScenario(f.string()).spec;
     EXPECT_FALSE(c.map.strictImprovement);
     EXPECT_TRUE(c.phaseBox.enabled);

@@ -5,7 +5,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
+#include "experiments/scenario.h"
 #include "experiments/walking_experiments.h"
 #include "plots/figure_export.h"
 #include "plots/motor_map_plot.h"
@@ -16,6 +18,9 @@
 #include "workbench/main_window.h"
 
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QSlider>
+#include <fstream>
 #include <qwt_plot_curve.h>
 
 using namespace hexafly;
@@ -137,6 +142,73 @@ private Q_SLOTS:
         QCOMPARE(w.learned().size(), before);
     }
 
+    void openingAScenarioAppliesWhatTheHeadlessRunApplies() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("s.json");
+        std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
+            "seed": 7, "controller": {"phases_deg": [250, 200], "step_period_s": 1.2}, "physics": {"friction": 0.8},
+            "arena": {"size_mm": 50, "obstacles": [{"x_mm": 10, "y_mm": 0, "size_x_mm": 3, "size_y_mm": 3}]},
+            "reference": {"speeds_bl_s": [0.5]},
+            "learning": {"gate": "paper", "avoidance": false, "explore_deg": 12,
+                         "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+        const Scenario sc = loadScenario(file.toStdString());
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        w.openScenarioFile(file);
+        QCOMPARE(QString::fromStdString(settingsOf(w.worker().spec()).dump()),
+                 QString::fromStdString(settingsOf(sc.spec).dump()));
+        struct Seen {
+            bool strict = true, avoidance = true, box = false;
+            double sigma = 0, ref = 0, friction = 0, period = 0, boxLo = 0;
+            std::uint64_t seed = 0;
+            LearningSession::Mode mode = LearningSession::Mode::Off;
+        };
+        auto seen = std::make_shared<Seen>();
+        auto done = std::make_shared<std::atomic<bool>>(false);
+        w.worker().post([seen, done](Simulation& s, LearningSession& l) {
+            seen->strict = l.map().params().strictImprovement;
+            seen->sigma = l.map().params().lambdaSigmaDeg;
+            seen->avoidance = l.reflex().params().enabled;
+            seen->box = l.phaseBox().enabled;
+            seen->boxLo = l.phaseBox().phi2.lo;
+            seen->ref = l.reference().speedsBlS.at(0);
+            seen->mode = l.mode();
+            seen->friction = s.config().world.contact.friction;
+            seen->period = s.controller().stepPeriod();
+            seen->seed = s.seed();
+            *done = true;
+        });
+        w.worker().stepOnce(1);
+        QVERIFY(waitFor([&] { return done->load(); }));
+        QVERIFY(!seen->strict);
+        QCOMPARE(seen->sigma, 12.0);
+        QVERIFY(!seen->avoidance);
+        QVERIFY(seen->box);
+        QCOMPARE(seen->boxLo, 200.0);
+        QCOMPARE(seen->ref, 0.5);
+        QVERIFY(seen->mode == LearningSession::Mode::On);
+        QCOMPARE(seen->friction, 0.8);
+        QCOMPARE(seen->period, 1.2);
+        QCOMPARE(seen->seed, std::uint64_t(7));
+        QCOMPARE(w.worker().config().arena.obstacles.size(), std::size_t(1));
+    }
+
+    void controlRangesAreTheRegistrys() {
+        MainWindow w(learningSimulationConfig(), 1, false);
+        for (const auto& [object, param] :
+             {std::pair<const char*, const char*>{"period", "controller.step_period_s"}, {"k", "controller.k"}}) {
+            auto* spin = w.findChild<QDoubleSpinBox*>(object);
+            QVERIFY2(spin, object);
+            QCOMPARE(spin->minimum(), paramInfo(param).lo);
+            QCOMPARE(spin->maximum(), paramInfo(param).hi);
+        }
+        auto* target = w.findChild<QSlider*>("target");
+        QVERIFY(target);
+        QCOMPARE(target->minimum(), int(std::lround(paramInfo("reference.speeds_bl_s").lo * 100)));
+        QCOMPARE(target->maximum(), int(std::lround(paramInfo("reference.speeds_bl_s").hi * 100)));
+        QCOMPARE(target->value(), int(std::lround(kPaperReferenceBlS * 100)));
+    }
+
     void cnnTracesAreSelectablePerCell() {
         MainWindow w(defaultSimulationConfig(), 5, false);
         w.worker().setPaused(true);
@@ -149,7 +221,8 @@ private Q_SLOTS:
         QCOMPARE(panel->traceNames().size(), 9 + 6 + 4);  // command cells, coxa neurons, double cells (not hind)
         QCOMPARE(w.cnnPlot()->seriesCount(), 6);
         panel->setPreset(2);
-        QCOMPARE(panel->checkedTraces(), QStringList({"coxa L1", "coxa R1", "coxa L2", "coxa R2", "coxa L3", "coxa R3"}));
+        QCOMPARE(panel->checkedTraces(),
+                 QStringList({"coxa L1", "coxa R1", "coxa L2", "coxa R2", "coxa L3", "coxa R3"}));
         QCOMPARE(w.cnnPlot()->seriesCount(), 6);
         panel->setCheckedTraces({"cmd B2", "double R2"});
         QCOMPARE(w.cnnPlot()->seriesCount(), 2);
@@ -208,8 +281,9 @@ private Q_SLOTS:
         QTest::qWait(50);
         for (const auto& [plot, name] : w.plots()) {
             QVERIFY2(plot->isVisible() && plot->visibleRegion().boundingRect().width() > 100, qPrintable(name));
-            auto* dock = qobject_cast<QDockWidget*>(plot->parentWidget()) ? qobject_cast<QDockWidget*>(plot->parentWidget())
-                                                                            : qobject_cast<QDockWidget*>(plot->parentWidget()->parentWidget());
+            auto* dock = qobject_cast<QDockWidget*>(plot->parentWidget())
+                             ? qobject_cast<QDockWidget*>(plot->parentWidget())
+                             : qobject_cast<QDockWidget*>(plot->parentWidget()->parentWidget());
             QVERIFY2(dock && w.tabifiedDockWidgets(dock).isEmpty(), qPrintable(name));
         }
         QVERIFY2(w.width() <= 1280, qPrintable(QString("window %1 px wide").arg(w.width())));

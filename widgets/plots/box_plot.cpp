@@ -115,6 +115,8 @@ void BoxPlot::setGroups(const QStringList& labels, const QVector<QVector<double>
     replot();
 }
 
-void BoxPlot::setAxisTitle(const QString& y) { QwtPlot::setAxisTitle(QwtPlot::yLeft, y); }
+void BoxPlot::setAxisTitle(const QString& y) {
+    QwtPlot::setAxisTitle(QwtPlot::yLeft, y);
+}
 
 }  // namespace hexafly

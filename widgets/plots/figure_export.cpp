@@ -15,8 +15,8 @@ void exportPlot(QwtPlot* plot, const QString& file, QSizeF sizeMm, int dpi) {
     const QString suffix = info.suffix().toLower();
     if (suffix != "png" && suffix != "svg" && suffix != "pdf")
         throw std::runtime_error(file.toStdString() + ": figures are written as .png, .svg or .pdf");
-    const QString temp = info.dir().filePath("." + info.completeBaseName() + ".tmp-" + QString::number(::getpid()) +
-                                             "." + suffix);
+    const QString temp =
+        info.dir().filePath("." + info.completeBaseName() + ".tmp-" + QString::number(::getpid()) + "." + suffix);
     plot->replot();
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);

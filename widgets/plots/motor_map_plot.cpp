@@ -41,8 +41,8 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
     // Discs fill about 40 % of a lattice cell's smaller side on the canvas, so the lattice reads
     // in a small dock and in a large figure alike.
     const QSize canvasSize = canvas()->size();
-    const int disc = std::clamp(int(0.4 * std::min(canvasSize.width() / std::max(cols, 1),
-                                                     canvasSize.height() / std::max(rows, 1))), 12, 48);
+    const int disc = std::clamp(
+        int(0.4 * std::min(canvasSize.width() / std::max(cols, 1), canvasSize.height() / std::max(rows, 1))), 12, 48);
     for (int i = 0; i < n; ++i) {
         const double x = i % cols, y = rows - 1 - i / cols;
         auto* m = new QwtPlotMarker;
@@ -52,8 +52,9 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
                                    QSize(disc, disc)));
         // The numbers under the disc when a lattice cell has room for two lines, else the error only.
         const bool roomy = canvasSize.height() / std::max(rows, 1) >= 64;
-        QwtText label(roomy ? QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0)
-                            : QString("e %1").arg(wIn[i], 0, 'f', 2));
+        QwtText label(
+            roomy ? QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0)
+                  : QString("e %1").arg(wIn[i], 0, 'f', 2));
         QFont f = label.font();
         f.setPointSize(disc >= 30 ? 8 : 7);
         label.setFont(f);
@@ -68,8 +69,11 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
         arrow->attach(this);
     }
     m_drawn = n;
-    m_data = {rows, std::max(cols, 1), std::vector<double>(wIn.begin(), wIn.begin() + n),
-              std::vector<double>(wOut2.begin(), wOut2.begin() + n), std::vector<double>(wOut3.begin(), wOut3.begin() + n),
+    m_data = {rows,
+              std::max(cols, 1),
+              std::vector<double>(wIn.begin(), wIn.begin() + n),
+              std::vector<double>(wOut2.begin(), wOut2.begin() + n),
+              std::vector<double>(wOut3.begin(), wOut3.begin() + n),
               winner};
     setAxisScale(QwtPlot::xBottom, -0.7, cols - 0.3);
     setAxisScale(QwtPlot::yLeft, -0.8, rows - 0.3);

@@ -79,9 +79,9 @@ void addExportMenu(QwtPlot* plot, const QString& baseName) {
         try {
             if (chosen == figure) {
                 QString filter = "PNG image (*.png)";
-                const QString f = QFileDialog::getSaveFileName(plot, "Export figure", baseName + ".png",
-                                                               "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)",
-                                                               &filter);
+                const QString f = QFileDialog::getSaveFileName(
+                    plot, "Export figure", baseName + ".png",
+                    "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)", &filter);
                 if (!f.isEmpty())
                     exportPlot(plot, f);
             } else if (chosen == data) {

@@ -11,7 +11,9 @@ namespace hexafly {
 
 namespace {
 // Row of each leg from the top: L1 L2 L3 R1 R2 R3, as in the paper's stepping diagrams.
-int rowOfLeg(int leg) { return (leg % 2 == 0) ? leg / 2 : 3 + leg / 2; }
+int rowOfLeg(int leg) {
+    return (leg % 2 == 0) ? leg / 2 : 3 + leg / 2;
+}
 const char* kRowNames[6] = {"L1", "L2", "L3", "R1", "R2", "R3"};
 
 class LegScaleDraw : public QwtScaleDraw {

@@ -52,9 +52,13 @@ void OsgViewWidget::setSceneData(osg::Node* node) {
     m_manipulator->home(0.0);
 }
 
-void OsgViewWidget::setLookAtCentre(double x, double y, double z) { m_manipulator->setCenter(osg::Vec3d(x, y, z)); }
+void OsgViewWidget::setLookAtCentre(double x, double y, double z) {
+    m_manipulator->setCenter(osg::Vec3d(x, y, z));
+}
 
-void OsgViewWidget::setCameraDistance(double d) { m_manipulator->setDistance(d); }
+void OsgViewWidget::setCameraDistance(double d) {
+    m_manipulator->setDistance(d);
+}
 
 void OsgViewWidget::setHome(double ex, double ey, double ez, double cx, double cy, double cz) {
     m_manipulator->setHomePosition(osg::Vec3d(ex, ey, ez), osg::Vec3d(cx, cy, cz), osg::Vec3d(0, 0, 1));
@@ -103,7 +107,7 @@ void OsgViewWidget::mouseMoveEvent(QMouseEvent* e) {
 
 void OsgViewWidget::wheelEvent(QWheelEvent* e) {
     m_window->getEventQueue()->mouseScroll(e->angleDelta().y() > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                                                                    : osgGA::GUIEventAdapter::SCROLL_DOWN);
+                                                                   : osgGA::GUIEventAdapter::SCROLL_DOWN);
     update();
 }
 

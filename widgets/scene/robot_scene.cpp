@@ -30,7 +30,9 @@ osg::ref_ptr<osg::Node> shapeNode(const Shape& s, const osg::Vec4& color) {
     case ShapeType::Sphere: shape = new osg::Sphere(osg::Vec3(), float(s.radius)); break;
     case ShapeType::Capsule: shape = new osg::Capsule(osg::Vec3(), float(s.radius), float(s.length)); break;
     case ShapeType::Cylinder: shape = new osg::Cylinder(osg::Vec3(), float(s.radius), float(s.length)); break;
-    case ShapeType::Box: shape = new osg::Box(osg::Vec3(), float(s.size.x()), float(s.size.y()), float(s.size.z())); break;
+    case ShapeType::Box:
+        shape = new osg::Box(osg::Vec3(), float(s.size.x()), float(s.size.y()), float(s.size.z()));
+        break;
     case ShapeType::Mesh: return nullptr;  // meshes: not drawn yet (primitives carry the geometry)
     }
     auto* hints = new osg::TessellationHints;
@@ -45,7 +47,8 @@ osg::ref_ptr<osg::Node> shapeNode(const Shape& s, const osg::Vec4& color) {
 }
 
 osg::ref_ptr<osg::Node> box(double x, double y, double z, double sx, double sy, double sz, const osg::Vec4& color) {
-    auto* d = new osg::ShapeDrawable(new osg::Box(osg::Vec3(float(x), float(y), float(z)), float(sx), float(sy), float(sz)));
+    auto* d =
+        new osg::ShapeDrawable(new osg::Box(osg::Vec3(float(x), float(y), float(z)), float(sx), float(sy), float(sz)));
     d->setColor(color);
     auto* g = new osg::Geode;
     g->addDrawable(d);
@@ -102,13 +105,16 @@ RobotScene::RobotScene(const RobotDescription& robot, const ArenaConfig& arena) 
 
 RobotScene::~RobotScene() = default;
 
-osg::Group* RobotScene::root() const { return m_root.get(); }
+osg::Group* RobotScene::root() const {
+    return m_root.get();
+}
 
 void RobotScene::update(const SimSnapshot& s) {
     for (std::size_t i = 0; i < m_links.size() && i < s.links.size(); ++i)
         m_links[i]->setMatrix(toOsg(s.links[i]));
     for (int j = 0; j < kLegCount; ++j) {
-        m_markers[j]->setMatrix(osg::Matrix::translate(float(s.footPosition[j].x()), float(s.footPosition[j].y()), 0.0f));
+        m_markers[j]->setMatrix(
+            osg::Matrix::translate(float(s.footPosition[j].x()), float(s.footPosition[j].y()), 0.0f));
         m_markerSwitches[j]->setValue(0, s.footContact[j]);
     }
 }

@@ -2,6 +2,7 @@
 
 #include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
+#include "params/signals.h"
 
 #include <QAction>
 #include <QApplication>
@@ -46,7 +47,6 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/cnn_panel.h"
-
 
 #include <future>
 
@@ -181,11 +181,13 @@ void MainWindow::buildActions() {
     auto* faster = new QAction("Faster", this);
     faster->setShortcuts({QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal)});
     faster->setShortcutContext(Qt::ApplicationShortcut);
-    connect(faster, &QAction::triggered, this, [this] { m_rate->setCurrentIndex(std::min(m_rate->currentIndex() + 1, m_rate->count() - 1)); });
+    connect(faster, &QAction::triggered, this,
+            [this] { m_rate->setCurrentIndex(std::min(m_rate->currentIndex() + 1, m_rate->count() - 1)); });
     auto* slower = new QAction("Slower", this);
     slower->setShortcut(QKeySequence(Qt::Key_Minus));
     slower->setShortcutContext(Qt::ApplicationShortcut);
-    connect(slower, &QAction::triggered, this, [this] { m_rate->setCurrentIndex(std::max(m_rate->currentIndex() - 1, 0)); });
+    connect(slower, &QAction::triggered, this,
+            [this] { m_rate->setCurrentIndex(std::max(m_rate->currentIndex() - 1, 0)); });
     sim->addAction(faster);
     sim->addAction(slower);
     QMenu* file = menuBar()->addMenu("&File");
@@ -224,7 +226,9 @@ TimeSeriesPlot* timePlot(const QString& title, const QString& xTitle, const QStr
 }
 
 // The Motor Map combo box lists the modes in LearningSession::Mode's order.
-LearningSession::Mode modeOfIndex(int index) { return static_cast<LearningSession::Mode>(index); }
+LearningSession::Mode modeOfIndex(int index) {
+    return static_cast<LearningSession::Mode>(index);
+}
 }  // namespace
 
 void MainWindow::buildDocks() {
@@ -275,8 +279,9 @@ void MainWindow::buildDocks() {
     m_period->setSingleStep(0.1);
     m_period->setSuffix(" s");
     m_period->setValue(m_worker->config().controller.stepPeriodS);
-    connect(m_period, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-            [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); }); });
+    connect(m_period, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+        m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); });
+    });
     form->addRow("stepping period", m_period);
     auto* k = new QDoubleSpinBox;
     const ParamInfo& kInfo = paramInfo("controller.k");
@@ -287,8 +292,9 @@ void MainWindow::buildDocks() {
     k->setValue(1.3 * computeStabilityBound(m_worker->config().controller.cell).kMin);
     k->setToolTip(QString("coupling gain of the command network; the stability bound k_min is %1")
                       .arg(computeStabilityBound(m_worker->config().controller.cell).kMin, 0, 'f', 3));
-    connect(k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-            [this](double v) { m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setCouplingGain(v); }); });
+    connect(k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+        m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setCouplingGain(v); });
+    });
     form->addRow("coupling k", k);
     // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
     auto* legs = new QGridLayout;
@@ -341,7 +347,8 @@ void MainWindow::buildDocks() {
     auto* cycle = new QAction(this);
     cycle->setShortcut(QKeySequence("L"));
     cycle->setShortcutContext(Qt::ApplicationShortcut);
-    connect(cycle, &QAction::triggered, this, [this] { m_learnMode->setCurrentIndex((m_learnMode->currentIndex() + 1) % 3); });
+    connect(cycle, &QAction::triggered, this,
+            [this] { m_learnMode->setCurrentIndex((m_learnMode->currentIndex() + 1) % 3); });
     addAction(cycle);
     connect(m_learnMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { applyLearningUi(); });
     form->addRow("Motor Map", m_learnMode);
@@ -411,10 +418,10 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::arrangePlots(bool tiled) {
-    const std::vector<QDockWidget*> right = {m_docks.cnn, m_docks.mapIn, m_docks.mapOut, m_docks.lattice,
-                                             m_docks.portrait, m_docks.phases};
-    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut,
-                           m_docks.lattice, m_docks.portrait, m_docks.phases}) {
+    const std::vector<QDockWidget*> right = {m_docks.cnn,     m_docks.mapIn,    m_docks.mapOut,
+                                             m_docks.lattice, m_docks.portrait, m_docks.phases};
+    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut, m_docks.lattice,
+                           m_docks.portrait, m_docks.phases}) {
         removeDockWidget(d);  // out of any tab group
         d->setFloating(false);
     }
@@ -438,8 +445,8 @@ void MainWindow::arrangePlots(bool tiled) {
         splitDockWidget(m_docks.mapIn, m_docks.mapOut, Qt::Vertical);
         splitDockWidget(m_docks.mapOut, m_docks.lattice, Qt::Vertical);
     }
-    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut,
-                           m_docks.lattice, m_docks.portrait, m_docks.phases})
+    for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut, m_docks.lattice,
+                           m_docks.portrait, m_docks.phases})
         d->show();
     m_docks.cnn->raise();
     if (isVisible())
@@ -454,7 +461,9 @@ void MainWindow::setLearning(int mode, double targetBlS) {
     applyLearningUi();
 }
 
-void MainWindow::setProfilePreset(int preset) { m_profile->setCurrentIndex(preset); }
+void MainWindow::setProfilePreset(int preset) {
+    m_profile->setCurrentIndex(preset);
+}
 
 void MainWindow::applyLearningUi() {
     if (m_updatingUi)
@@ -482,14 +491,13 @@ void MainWindow::exportSamplesCsv(const QString& file) const {
         throw std::runtime_error(file.toStdString() + ": cannot write");
     QTextStream out(&f);
     out.setRealNumberPrecision(9);
-    out << "t,x,y,phi2,phi3,v_ref,turning";
-    for (LegId leg : kAllLegs)
-        out << ',' << legName(leg) << ".contact";
-    for (LegId leg : kAllLegs)
-        out << ',' << legName(leg) << ".stance_cmd";
+    CsvColumns cols;
+    for (const char* n : {"t", "x", "y", "phi2", "phi3", "v_ref", "reflex"})
+        cols.add(n);
+    cols.perLeg("LEG.contact").perLeg("LEG.stance_cmd");
     for (int c = 0; c < kCommandCells; ++c)
-        out << ',' << commandCellName(c) << ".x1";
-    out << '\n';
+        cols.add(std::string(commandCellName(c)) + ".x1");
+    out << QString::fromStdString(cols.header());
     for (const SimSample& s : m_samples) {
         out << s.t << ',' << s.x << ',' << s.y << ',' << s.phi2 << ',' << s.phi3 << ',' << s.vRef << ',' << s.turning;
         for (bool b : s.contact)
@@ -525,7 +533,8 @@ void MainWindow::openScenarioFile(const QString& file) {
     m_seed = s.spec.seed;
     m_worker->reset(s.spec, modeOfIndex(modeIndex));
     if (m_view && m_scene) {
-        m_scene = std::make_unique<RobotScene>(loadRobotDescription(s.spec.sim.robotFile, jointChannelNames()), s.spec.sim.arena);
+        m_scene = std::make_unique<RobotScene>(loadRobotDescription(s.spec.sim.robotFile, jointChannelNames()),
+                                               s.spec.sim.arena);
         m_view->setSceneData(m_scene->root());
     }
     m_updatingUi = true;
@@ -713,7 +722,8 @@ void MainWindow::takeLatestSnapshot() {
             m_phi3->setValue(int(std::lround(m_last.phi3)) % 360);
             m_updatingUi = false;
             showLegLags(m_last.phi2, m_last.phi3);
-            m_phiLabel->setText(QString("Motor Map: (%1°, %2°)").arg(m_last.phi2, 0, 'f', 1).arg(m_last.phi3, 0, 'f', 1));
+            m_phiLabel->setText(
+                QString("Motor Map: (%1°, %2°)").arg(m_last.phi2, 0, 'f', 1).arg(m_last.phi3, 0, 'f', 1));
         }
         if (m_view && m_follow->isChecked())
             m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);  // keeps the orbit's angles
@@ -738,8 +748,9 @@ void MainWindow::updatePlots() {
         while (back > 0 && s.t - m_samples[back - 1].t <= window)
             --back;
         const double span = s.t - m_samples[back].t;
-        v.push_back(span > 0.5 * window ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / m_last.bodyLengthMm
-                                        : std::nan(""));
+        v.push_back(span > 0.5 * window
+                        ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / m_last.bodyLengthMm
+                        : std::nan(""));
         if (!std::isfinite(v.back())) {  // not enough history yet: no point (Qwt draws NaN badly)
             v.pop_back();
             t.pop_back();
@@ -748,7 +759,8 @@ void MainWindow::updatePlots() {
     }
     // Stepping diagram: the last 10 s.
     const std::size_t keep = std::min<std::size_t>(contact.size(), std::size_t(10.0 / dt));
-    std::vector<std::array<bool, 6>> c10(contact.end() - long(keep), contact.end()), m10(cmd.end() - long(keep), cmd.end());
+    std::vector<std::array<bool, 6>> c10(contact.end() - long(keep), contact.end()),
+        m10(cmd.end() - long(keep), cmd.end());
     m_stepping->setContacts(m_samples[m_samples.size() - keep].t, dt, c10, &m10);
     m_stepping->replot();
     if (m_learnMode->currentIndex() != 0)
@@ -790,7 +802,9 @@ void MainWindow::updateStatus() {
     s += m_worker->paused() ? "paused" : "running";
     s += QString("   Motor Map: %1").arg(m_learnMode->currentText());
     if (!m_learned.empty())
-        s += QString(" (iteration %1, last speed %2 BL/s)").arg(m_learned.back().it.index).arg(m_learned.back().it.speedBlS, 0, 'f', 3);
+        s += QString(" (iteration %1, last speed %2 BL/s)")
+                 .arg(m_learned.back().it.index)
+                 .arg(m_learned.back().it.speedBlS, 0, 'f', 3);
     if (!m_last.upright)
         s += "   FALLEN";
     const std::string err = m_worker->error();
@@ -807,11 +821,14 @@ void MainWindow::saveScreenshot() {
         QMessageBox::warning(this, "Screenshot", "Could not write " + f);
 }
 
-TimeSeriesPlot* MainWindow::cnnPlot() const { return m_cnnPanel->plot(); }
+TimeSeriesPlot* MainWindow::cnnPlot() const {
+    return m_cnnPanel->plot();
+}
 
 std::vector<std::pair<QwtPlot*, QString>> MainWindow::plots() const {
-    return {{m_stepping, "stepping"},   {m_speed, "speed"},         {m_cnnPanel->plot(), "cnn"},
-            {m_portrait, "portrait"},   {m_phases, "leg_phases"},   {m_mapIn, "motor_map_in"},
+    return {{m_stepping, "stepping"},    {m_speed, "speed"},
+            {m_cnnPanel->plot(), "cnn"}, {m_portrait, "portrait"},
+            {m_phases, "leg_phases"},    {m_mapIn, "motor_map_in"},
             {m_mapOut, "motor_map_out"}, {m_lattice, "motor_map_lattice"}};
 }
 

@@ -95,11 +95,13 @@ private:
     void saveMap();
     void applyLearningUi();
     void toggleRecording(bool on);
+
 public:
     /// Starts recording the 3D view into dir (MP4 via ffmpeg if installed, else PNG frames);
     /// stopRecording() ends it and returns the number of frames written.
     void startRecording(const QString& dir);
     int stopRecording();
+
 private:
     void recordFrame();
 
@@ -144,7 +146,7 @@ private:
     QLabel* m_status = nullptr;
     QTimer* m_timer = nullptr;
     std::deque<SimSample> m_samples;
-    double m_bufferS = 20.0;      ///< seconds of samples kept for the plots
+    double m_bufferS = 20.0;  ///< seconds of samples kept for the plots
     SimSnapshot m_last;
     bool m_haveSnapshot = false;
     std::uint64_t m_snapshotSeen = 0;

@@ -13,7 +13,8 @@ namespace {
 constexpr std::size_t kMaxPendingSamples = 200000;  // ~30 min at 10 ms; beyond that, drop and count
 }
 
-SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed) : m_spec(ExperimentSpec::forKind(ExperimentKind::Learn)) {
+SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed)
+    : m_spec(ExperimentSpec::forKind(ExperimentKind::Learn)) {
     m_spec.sim = config;
     m_spec.seed = seed;
     m_resetPending = true;
@@ -134,7 +135,8 @@ void SimWorker::rebuild() {
         m_session.reset();
         m_sim = std::make_unique<Simulation>(spec.sim, spec.seed);
         // As runLearnExperiment builds it; the mode is the workbench's (off until switched on).
-        MotorMap map = spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
+        MotorMap map =
+            spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
         m_session = std::make_unique<LearningSession>(*m_sim, std::move(map), spec.referenceProfile(), spec.avoidance,
                                                       spec.rightingDelayS);
         m_session->setMode(mode);

@@ -34,12 +34,12 @@ struct SimSample {
     std::array<bool, kLegCount> stanceCommanded{};
     std::array<double, kCommandCells> cellX1{};
     std::array<double, kCommandCells> cellX2{};
-    std::array<double, kLegCount> legX1{};  ///< coxa motor neurons' x1
+    std::array<double, kLegCount> legX1{};     ///< coxa motor neurons' x1
     std::array<double, kLegCount> doubleX1{};  ///< double-frequency cells' x1 (NaN for hind legs)
-    double x = 0, y = 0;                    ///< mm
+    double x = 0, y = 0;                       ///< mm
     double phi2 = 0, phi3 = 0;
-    double vRef = 0;                        ///< BL/s, the learning reference at this step
-    int turning = 0;                        ///< the reflex's turning side (0: walking)
+    double vRef = 0;  ///< BL/s, the learning reference at this step
+    int turning = 0;  ///< the reflex's turning side (0: walking)
 };
 
 class SimWorker {
@@ -91,7 +91,7 @@ private:
     std::vector<Command> m_commands;
     std::vector<LearnSample> m_learning;
     bool m_resetPending = false;
-    ExperimentSpec m_spec;       ///< sim and seed, and the learning session's settings
+    ExperimentSpec m_spec;  ///< sim and seed, and the learning session's settings
     LearningSession::Mode m_startMode = LearningSession::Mode::Off;
     SimSnapshot m_snapshot;
     std::uint64_t m_snapshotSeq = 0;  ///< publications so far
@@ -105,7 +105,7 @@ private:
     std::atomic<double> m_rtf{0.0};
     std::atomic<bool> m_repace{true};
     std::atomic<std::int64_t> m_dropped{0};
-    std::unique_ptr<Simulation> m_sim;  ///< worker thread only
+    std::unique_ptr<Simulation> m_sim;           ///< worker thread only
     std::unique_ptr<LearningSession> m_session;  ///< worker thread only; rebuilt with the simulation
     std::thread m_thread;
 };

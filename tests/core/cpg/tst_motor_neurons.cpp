@@ -16,7 +16,9 @@ void run(CpgController& c, double seconds) {
     for (int i = 0; i < int(std::lround(seconds / kDt)); ++i)
         c.tick(kDt);
 }
-double geometricDeg(const Vec2& x) { return radToDeg(std::atan2(x.y(), x.x())); }
+double geometricDeg(const Vec2& x) {
+    return radToDeg(std::atan2(x.y(), x.x()));
+}
 }  // namespace
 
 TEST(MotorNeurons, CoxaNeuronLocksToItsCommandCell) {

@@ -46,15 +46,16 @@ std::array<LegTrace, kLegCount> traceLegs(Gait gait, const PrimitiveDesign& desi
 
 TEST(Primitives, StanceFootStaysOnTheGroundWithTheDesignStride) {
     for (const PrimitiveDesign& design : {PrimitiveDesign{}, specPrimitiveDesign()})
-    for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
-        const auto t = traceLegs(g, design);
-        for (LegId leg : kAllLegs) {
-            const LegTrace& lt = t[legIndex(leg)];
-            EXPECT_LT(lt.maxStanceHeight, 0.02) << gaitName(g) << " " << legName(leg);
-            EXPECT_NEAR(lt.maxX - lt.minX, design.stride, 0.03 * design.stride) << gaitName(g) << " " << legName(leg) << " stride";
-            EXPECT_GT(lt.maxSwingHeight, 0.25) << gaitName(g) << " " << legName(leg) << " swing clearance";
+        for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
+            const auto t = traceLegs(g, design);
+            for (LegId leg : kAllLegs) {
+                const LegTrace& lt = t[legIndex(leg)];
+                EXPECT_LT(lt.maxStanceHeight, 0.02) << gaitName(g) << " " << legName(leg);
+                EXPECT_NEAR(lt.maxX - lt.minX, design.stride, 0.03 * design.stride)
+                    << gaitName(g) << " " << legName(leg) << " stride";
+                EXPECT_GT(lt.maxSwingHeight, 0.25) << gaitName(g) << " " << legName(leg) << " swing clearance";
+            }
         }
-    }
 }
 
 TEST(Primitives, StanceLinesAndExtremePositionsMatchTheSpec) {

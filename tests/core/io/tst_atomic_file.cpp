@@ -16,7 +16,9 @@ fs::path freshDir(const std::string& name) {
     fs::remove_all(d);
     return d;
 }
-std::size_t entries(const fs::path& d) { return std::distance(fs::directory_iterator(d), fs::directory_iterator()); }
+std::size_t entries(const fs::path& d) {
+    return std::distance(fs::directory_iterator(d), fs::directory_iterator());
+}
 }  // namespace
 
 TEST(AtomicFile, UncommittedWriteLeavesNothing) {

@@ -14,7 +14,9 @@ using namespace hexafly;
 namespace fs = std::filesystem;
 
 namespace {
-MotorMap::Vec v1(double x) { return MotorMap::Vec::Constant(1, x); }
+MotorMap::Vec v1(double x) {
+    return MotorMap::Vec::Constant(1, x);
+}
 MotorMap::Vec v2(double x, double y) {
     MotorMap::Vec v(2);
     v << x, y;

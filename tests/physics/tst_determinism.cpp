@@ -1,0 +1,42 @@
+// The golden determinism test: the trajectory hash of a fixed short walk (every body pose and
+// joint angle of every step, bit for bit) is compared with a stored value. It changes only
+// when the physics, the controller or the robot changes; then update kGolden deliberately and
+// say why in the commit. A change here that nobody intended means lost reproducibility.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "experiments/experiment_spec.h"
+#include "experiments/walking_experiments.h"
+
+using namespace hexafly;
+namespace fs = std::filesystem;
+
+namespace {
+struct Golden {
+    Gait gait;
+    const char* hash;
+};
+// 3 s from rest (after the 12 s CPG warm-up), seed 1, dt 0.01 s, open floor, default robot.
+constexpr Golden kGolden[] = {{Gait::G1, "36c92b317b720b1e"}, {Gait::G3, "767c47f54dee3dd0"}};
+
+std::string walkHash(Gait g) {
+    ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Walk);
+    spec.durationS = 3.0;
+    spec.seed = 1;
+    spec.gait = g;
+    spec.sim.controller.phases = gaitPhases(g);
+    const fs::path d = fs::temp_directory_path() / ("hexafly-golden-" + std::to_string(::getpid()));
+    OutputDir out;
+    out.prepare(d);
+    const WalkResult r = runWalkExperiment(spec, out);
+    fs::remove_all(d);
+    return r.trajectoryHash;
+}
+}  // namespace
+
+TEST(Determinism, AFixedWalkHasTheGoldenTrajectoryHash) {
+    for (const Golden& g : kGolden)
+        EXPECT_EQ(walkHash(g.gait), g.hash) << gaitName(g.gait)
+                                            << ": the trajectory changed; if intended, update kGolden and say why";
+}
