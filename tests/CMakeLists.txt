@@ -60,3 +60,7 @@ find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 endif()
+
+# scripts/study_parallel.sh: shards run by GNU parallel and merged equal one process.
+add_test(NAME study_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_study_parallel.sh $<TARGET_FILE:hexafly>)
+set_tests_properties(study_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

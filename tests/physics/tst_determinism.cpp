@@ -37,6 +37,6 @@ std::string walkHash(Gait g) {
 
 TEST(Determinism, AFixedWalkHasTheGoldenTrajectoryHash) {
     for (const Golden& g : kGolden)
-        EXPECT_EQ(walkHash(g.gait), g.hash) << gaitName(g.gait)
-                                            << ": the trajectory changed; if intended, update kGolden and say why";
+        EXPECT_EQ(walkHash(g.gait), g.hash)
+            << gaitName(g.gait) << ": the trajectory changed; if intended, update kGolden and say why";
 }

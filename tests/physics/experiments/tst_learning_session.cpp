@@ -49,6 +49,23 @@ TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
     EXPECT_TRUE(session.phaseBox().enabled == false) << "a rejected box leaves the old one";
     session.setPhaseBox(ExperimentSpec::defaultPhaseBox());
     EXPECT_TRUE(session.phaseBox().enabled);
+    session.setPhaseBox(PhaseBox{});
+    EXPECT_FALSE(session.phaseBox().enabled);
+    // Switched off, a start far outside the default box (the tripod, phi3 = 0) stays outside
+    // after the map's first increment (the box would have reflected it inside).
+    SimulationConfig sc = cfg.sim;
+    sc.controller.phases = gaitPhases(Gait::G3);
+    Simulation free(sc, 2);
+    LearningSession open(free, MotorMap(cfg.map, 2), ReferenceProfile::constant(0.57), cfg.avoidance);
+    open.setPhaseBox(PhaseBox{});
+    int iterations = 0;
+    for (int i = 0; i < 2000 && iterations < 2; ++i) {
+        free.step();
+        iterations += open.afterStep() ? 1 : 0;
+    }
+    ASSERT_EQ(iterations, 2);
+    EXPECT_FALSE(ExperimentSpec::defaultPhaseBox().contains(free.controller().phases()))
+        << free.controller().phases().phi2 << ", " << free.controller().phases().phi3;
 }
 
 TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
