@@ -474,9 +474,12 @@ void MainWindow::applyLearningUi() {
     m_worker->post([mode, target, profile](Simulation& s, LearningSession& l) {
         // Profiles start now: segment starts are offset by the current simulated time.
         const double t0 = s.time();
-        if (profile == 1)
-            l.setReference({{0.0, t0 + 150, t0 + 300}, {0.71, 0.57, 0.71}});
-        else if (profile == 2)
+        if (profile == 1) {  // the track experiment's profile (Fig. 5.8), 150 s a segment
+            ReferenceProfile p{{0.0}, ExperimentSpec::forKind(ExperimentKind::Track).profile.speedsBlS};
+            for (std::size_t k = 1; k < p.speedsBlS.size(); ++k)
+                p.startsS.push_back(t0 + 150.0 * double(k));
+            l.setReference(p);
+        } else if (profile == 2)
             l.setReference({{0.0, t0 + 150}, {0.89, 0.46}});
         else
             l.setReference(ReferenceProfile::constant(target));
