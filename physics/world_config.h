@@ -27,6 +27,12 @@ struct ServoParams {
     double gain = 60.0;        ///< 1/s: joint velocity = gain * (target - angle) + feed-forward
     bool feedForward = true;   ///< add the target's own rate of change
     double torqueScale = 1.0;  ///< multiplies every joint's effort limit from the robot file
+    /// nN*mm*s/rad. 0: the motor is a hard velocity constraint (up to the effort limit), i.e.
+    /// an infinitely stiff servo. > 0: the motor row is softened (ODE's CFM = 1/damping), so the
+    /// joint torque is damping x (commanded - actual velocity): with the commanded velocity
+    /// gain x error + feed-forward, a PD servo of stiffness gain x damping (nN*mm/rad) and this
+    /// damping, integrated implicitly (stable at any step) [PROPOSAL: a compliant leg].
+    double damping = 0.0;
 };
 
 /// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): while a foot touches the

@@ -187,6 +187,7 @@ std::vector<ExperimentParam> buildRegistry() {
     addRunParams(r);
     addArenaParams(r);
     addControllerParams(r);
+    addDesignParams(r);
     addPhysicsParams(r);
     addLearningParams(r);
     ParamInfo p =

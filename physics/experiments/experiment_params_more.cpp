@@ -86,6 +86,49 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
     r.push_back(plain<double>(
         range(info("physics.torque_scale", "", "", T::Real, "multiplies every joint's effort limit"), 0.01, 100),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.torqueScale; }));
+    r.push_back(plain<double>(
+        range(info("physics.servo_damping", "", "nN*mm*s/rad", T::Real,
+                   "joint servo damping (0: infinitely stiff velocity servo; > 0: PD servo of "
+                   "stiffness servo_gain x damping)"),
+              0, 1e8),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.damping; }));
+    r.push_back(plain<bool>(
+        info("physics.servo_feed_forward", "", "", T::Bool,
+             "joint servos add the target's own rate of change to the commanded velocity"),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.feedForward; }));
+    r.push_back(plain<double>(
+        range(info("physics.friction_force_limit_nN", "", "nN", T::Real,
+                   "if > 0: friction per contact point is this fixed force instead of "
+                   "friction x normal force (adhesion then holds feet down without adding grip)"),
+              0, 1e6),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.frictionForceLimit; }));
+}
+
+void addDesignParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
+    auto refit = [](ExperimentSpec& s) { s.sim.controller.primitives = designLegPrimitives(s.design); };
+    r.push_back({range(info("controller.stride_mm", "", "mm", T::Real,
+                            "foot travel relative to the body during stance the primitives are fitted for (all legs)"),
+                       0.2, 3),
+                 kAllKinds, [](const ExperimentSpec& s) { return json(s.design.stride); },
+                 [refit](ExperimentSpec& s, const json& v) {
+                     s.design.stride = v.get<double>();
+                     refit(s);
+                 }});
+    ParamInfo gates = range(info("controller.swing_gates", "", "", T::Reals,
+                                 "front, middle, hind: how far past AEP/PEP a foot stays down, as the double cell's "
+                                 "-x2 threshold (0: SPEC's [-yC2]+)"),
+                            0, 1, false, true);
+    gates.count = 3;
+    r.push_back({gates, kAllKinds,
+                 [](const ExperimentSpec& s) {
+                     return json{s.design.legs[0].swingGate, s.design.legs[1].swingGate, s.design.legs[2].swingGate};
+                 },
+                 [refit](ExperimentSpec& s, const json& v) {
+                     for (int k = 0; k < 3; ++k)
+                         s.design.legs[k].swingGate = v[k].get<double>();
+                     refit(s);
+                 }});
 }
 
 void addLearningParams(std::vector<ExperimentParam>& r) {

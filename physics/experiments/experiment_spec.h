@@ -13,6 +13,7 @@
 #include "learning/motor_map.h"
 #include "learning/phase_box.h"
 #include "learning/speed_learner.h"
+#include "cpg/primitive_design.h"
 #include "simulation_config.h"
 
 namespace hexafly {
@@ -28,6 +29,9 @@ struct ExperimentSpec {
     int cycles = 8;                       ///< gaits: stepping cycles measured per gait, after one settling cycle
     SimulationConfig sim;                 ///< robot, world, arena, controller (cpg: the controller and dt only)
     std::optional<Gait> gait = Gait::G1;  ///< the preset the start phases came from (none: phases given)
+    /// What the legs' primitives are fitted for (stride, swing gates); sim.controller.primitives
+    /// are designLegPrimitives(design) and are refitted when a design parameter is set.
+    PrimitiveDesign design;
 
     // The Motor Map experiments (learn, track, generalize).
     MotorMapParams map;

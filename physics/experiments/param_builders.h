@@ -43,6 +43,8 @@ constexpr std::uint32_t kTimed = kindBit(ExperimentKind::Cpg) | kindBit(Experime
 
 /// The physical model's parameters (contacts, adhesion, servos): physics.*.
 void addPhysicsParams(std::vector<ExperimentParam>& r);
+/// The legs' primitive design (stride, swing gates): controller.*.
+void addDesignParams(std::vector<ExperimentParam>& r);
 /// The Motor Map experiments' parameters: reference.*, learning.*.
 void addLearningParams(std::vector<ExperimentParam>& r);
 
