@@ -172,6 +172,8 @@ int runHeadless(const cli::Invocation& inv) {
         return fail(out, std::string("bad scenario file: ") + e.what(), 2);
     } catch (const RobotFileError& e) {
         return fail(out, std::string("bad robot file: ") + e.what(), 2);
+    } catch (const MotorMapFileError& e) {
+        return fail(out, std::string("bad Motor Map file: ") + e.what(), 2);
     } catch (const MergeError& e) {
         return fail(out, std::string("cannot merge: ") + e.what(), 2);
     } catch (const std::invalid_argument& e) {

@@ -34,6 +34,9 @@ Eigen::Matrix3d rpyToMatrix(double roll, double pitch, double yaw) {
 
 namespace {
 
+constexpr double kMaxMagnitude = 1e12;  // any number in a robot file
+constexpr double kMaxCoordinate = 1e4;  // mm or rad: positions, orientations, axes, sizes
+
 class Reader {
 public:
     explicit Reader(std::string file) : m_file(std::move(file)) {}
@@ -60,6 +63,8 @@ public:
         const double v = std::strtod(text.c_str(), &end);
         if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
             fail(e, ctx + ": <" + e->Name() + " " + name + "> is not a finite number: '" + text + "'");
+        if (std::fabs(v) > kMaxMagnitude)  // mm, mg, s: nothing a robot needs is this large
+            fail(e, ctx + ": <" + e->Name() + " " + name + "> = " + text + " is out of range (|value| <= 1e12)");
         return v;
     }
 
@@ -77,6 +82,9 @@ public:
         std::string extra;
         if (!(in >> r.x() >> r.y() >> r.z()) || (in >> extra) || !r.allFinite())
             fail(e, ctx + ": <" + e->Name() + " " + name + "> needs three finite numbers, got '" + v + "'");
+        // Positions (mm), angles (rad), axes and sizes: a bound that keeps ODE's geometry finite.
+        if (r.cwiseAbs().maxCoeff() > kMaxCoordinate)
+            fail(e, ctx + ": <" + e->Name() + " " + name + "> = '" + v + "' is out of range (each |value| <= 1e4)");
         return r;
     }
 
@@ -97,6 +105,15 @@ public:
         return v;
     }
 
+    // A shape's size: > 0 and at most 1e4 mm.
+    double length(const XMLElement* e, const char* name, const std::string& ctx) const {
+        const double v = positive(e, name, ctx);
+        if (v > kMaxCoordinate)
+            fail(e,
+                 ctx + ": <" + e->Name() + " " + name + "> = " + attr(e, name, ctx) + " mm is out of range (<= 1e4)");
+        return v;
+    }
+
     Shape shape(const XMLElement* e, const std::string& ctx) const {
         Shape s;
         if (const char* n = e->Attribute("name"))
@@ -109,15 +126,15 @@ public:
         const std::string kind = k->Name();
         if (kind == "sphere") {
             s.type = ShapeType::Sphere;
-            s.radius = positive(k, "radius", ctx);
+            s.radius = length(k, "radius", ctx);
         } else if (kind == "capsule") {
             s.type = ShapeType::Capsule;
-            s.radius = positive(k, "radius", ctx);
-            s.length = positive(k, "length", ctx);
+            s.radius = length(k, "radius", ctx);
+            s.length = length(k, "length", ctx);
         } else if (kind == "cylinder") {
             s.type = ShapeType::Cylinder;
-            s.radius = positive(k, "radius", ctx);
-            s.length = positive(k, "length", ctx);
+            s.radius = length(k, "radius", ctx);
+            s.length = length(k, "length", ctx);
         } else if (kind == "box") {
             s.type = ShapeType::Box;
             s.size = vec3(k, "size", Eigen::Vector3d::Zero(), ctx);

@@ -207,12 +207,18 @@ void Simulation::step() {
     m_controller.tick(h);
     m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
     const auto t1 = Clock::now();
-    collide();
-    applyAdhesion();
-    if (m_config.world.stepper == Stepper::Exact)
-        dWorldStep(m_world, h);
-    else
-        dWorldQuickStep(m_world, h);
+    try {
+        collide();
+        applyAdhesion();
+        if (m_config.world.stepper == Stepper::Exact)
+            dWorldStep(m_world, h);
+        else
+            dWorldQuickStep(m_world, h);
+    } catch (const OdeError& e) {  // an internal failure is a blow-up: stop, and say where
+        dJointGroupEmpty(m_contacts);
+        m_stopped = true;
+        throw SimulationBlowUp(m_step, std::string(e.what()) + " at step " + str(m_step));
+    }
     dJointGroupEmpty(m_contacts);
     const auto t2 = Clock::now();
     ++m_step;

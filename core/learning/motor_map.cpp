@@ -22,7 +22,8 @@ void need(bool ok, const std::string& what) {
 }  // namespace
 
 void validateMotorMapParams(const MotorMapParams& p) {
-    need(p.rows >= 1 && p.cols >= 1 && p.rows * p.cols <= 400, "lattice must have 1..400 neurons");
+    need(p.rows >= 1 && p.cols >= 1 && p.rows <= 400 && p.cols <= 400 && p.rows * p.cols <= 400,
+         "lattice must have 1..400 neurons");
     need(p.inputDim >= 1 && p.inputDim <= 8, "input dimension must be in [1, 8]");
     need(p.outputDim >= 1 && p.outputDim <= 8, "output dimension must be in [1, 8]");
     need(p.lambdaSigmaDeg >= 0 && p.lambdaClipDeg >= 0, "exploration sigma and clip must be >= 0");
@@ -158,15 +159,25 @@ void MotorMap::save(const std::string& file) const {
 MotorMap MotorMap::load(const std::string& file) {
     std::ifstream in(file);
     if (!in)
-        throw std::runtime_error(file + ": cannot open the motor map file");
+        throw MotorMapFileError(file + ": cannot open the motor map file");
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(in);
     } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(file + ": not valid JSON (" + std::string(e.what()) + ")");
+        throw MotorMapFileError(file + ": not valid JSON (" + std::string(e.what()) + ")");
     }
-    auto fail = [&](const std::string& what) -> void { throw std::runtime_error(file + ": " + what); };
-    if (!j.is_object() || j.value("format", "") != "hexafly-motor-map")
+    try {
+        return fromJson(j, file);
+    } catch (const MotorMapFileError&) {
+        throw;
+    } catch (const std::exception& e) {  // a wrong type anywhere (a string where a weight belongs)
+        throw MotorMapFileError(file + ": " + e.what());
+    }
+}
+
+MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
+    auto fail = [&](const std::string& what) -> void { throw MotorMapFileError(file + ": " + what); };
+    if (!j.is_object() || j.value("format", nlohmann::json()) != "hexafly-motor-map")
         fail("not a hexafly motor map (field 'format' must be \"hexafly-motor-map\")");
     if (j.value("version", 0) != 1)
         fail("unsupported motor map version " + j.value("version", nlohmann::json(nullptr)).dump() +
@@ -194,9 +205,13 @@ MotorMap MotorMap::load(const std::string& file) {
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));
     }
+    try {
+        validateMotorMapParams(p);  // before anything is allocated for rows x cols neurons
+    } catch (const std::invalid_argument& e) {
+        fail(std::string("bad 'params': ") + e.what());
+    }
     MotorMap m(p, 0);
     try {
-        validateMotorMapParams(p);
         const auto& ns = j.at("neurons");
         if (!ns.is_array() || int(ns.size()) != m.neurons())
             fail("'neurons' must list " + std::to_string(m.neurons()) + " neurons (rows x cols)");
@@ -215,6 +230,8 @@ MotorMap MotorMap::load(const std::string& file) {
             m.m_wOut[i] = Eigen::Map<const Vec>(wo.data(), Eigen::Index(wo.size()));
             m.m_a[i] = ns[i].at("a").get<double>();
             m.m_b[i] = ns[i].at("b").get<double>();
+            if (!std::isfinite(m.m_a[i]) || !std::isfinite(m.m_b[i]) || m.m_a[i] < 0)
+                fail("neuron " + std::to_string(i) + ": 'a' must be finite and >= 0, 'b' finite");
             m.m_wins[i] = ns[i].value("wins", 0);
         }
         m.m_t = j.value("learning_steps", std::int64_t(0));

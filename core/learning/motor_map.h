@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,11 @@ struct MotorMapParams {
 
 /// Throws std::invalid_argument naming the parameter.
 void validateMotorMapParams(const MotorMapParams& p);
+
+/// A Motor Map file that cannot be read: the message names the file and the problem.
+struct MotorMapFileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 class MotorMap {
 public:
@@ -85,10 +92,11 @@ public:
 
     /// Saves to a JSON file atomically (format documented in docs/FORMATS.md).
     void save(const std::string& file) const;
-    /// Loads a saved map. Throws std::runtime_error naming the file and the problem.
+    /// Loads a saved map. Throws MotorMapFileError naming the file and the problem.
     static MotorMap load(const std::string& file);
 
 private:
+    static MotorMap fromJson(const nlohmann::json& j, const std::string& file);
     double gaussian();
 
     MotorMapParams m_p;

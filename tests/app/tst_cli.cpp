@@ -291,10 +291,25 @@ TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
     std::ofstream(map) << "{\"format\": \"hexafly-motor-map\", \"version\": 99}";
     const auto r =
         runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
-    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.status, 2) << "a bad input file";
     EXPECT_NE(r.output.find(map.string()), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("version 99"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
+    // Truncated JSON, a string where a weight belongs, an absurd lattice: exit 2, file named.
+    const std::string head = R"({"format": "hexafly-motor-map", "version": 1, "params": {"rows": )";
+    for (
+        const std::string& body :
+        {std::string(R"({"format": "hexafly-motor-map", "vers)"),
+         head +
+             R"(1, "cols": 1, "input_dim": 1, "output_dim": 2}, "neurons": [{"w_in": ["x"], "w_out": [1, 2], "a": 0.5, "b": 0}]})",
+         head + R"(2147483647, "cols": 2, "input_dim": 1, "output_dim": 2}, "neurons": []})"}) {
+        std::ofstream(map) << body;
+        const auto b =
+            runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
+        EXPECT_EQ(b.status, 2) << body << "\n" << b.output;
+        EXPECT_NE(b.output.find(map.string()), std::string::npos) << b.output;
+        EXPECT_FALSE(fs::exists(out));
+    }
     fs::remove(map);
 }
 

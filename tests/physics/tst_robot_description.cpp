@@ -6,6 +6,13 @@
 #include "physics_test_util.h"
 #include "robot_description.h"
 
+#include <fstream>
+#include <ode/ode.h>
+#include <tuple>
+
+#include "experiments/experiment_spec.h"
+#include "ode_runtime.h"
+
 using namespace hexafly;
 using hexafly::testing::robotVariant;
 
@@ -83,4 +90,41 @@ TEST(RobotDescription, StructuralErrors) {
     expectError(robotVariant("limit", "lower=\"-1.01788\"", "lower=\"2.5\""), "limits need");
     expectError(robotVariant("num", "<mass value=\"0.91\"/>", "<mass value=\"heavy\"/>"), "not a finite number");
     expectError(robotVariant("type", "type=\"revolute\"", "type=\"prismatic\""), "not supported");
+}
+
+namespace fs = std::filesystem;
+
+TEST(RobotDescription, HugeNumbersAreRefusedBeforeTheyReachOde) {
+    // Mutations that once aborted the program inside ODE (dxNormalize3/4 assertions).
+    const std::string text = [] {
+        std::ifstream in(defaultRobotFile());
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    const fs::path f = fs::temp_directory_path() / ("hexafly-huge-" + std::to_string(::getpid()) + ".urdf");
+    for (const auto& [from, to, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"<inertial><origin xyz=\"", "<inertial><origin xyz=\"1e308 ", "<origin xyz> = '1e308"},
+             {"<axis xyz=\"", "<axis xyz=\"1e308 ", "<axis xyz> = '1e308"},
+             {"<mass value=\"", "<mass value=\"1e300", "out of range"}}) {
+        std::string mutated = text;
+        const auto at = mutated.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        // Replace the first number after `from` with the huge one.
+        const auto end = mutated.find_first_of(" \"", at + from.size());
+        mutated.replace(at, end - at, to.substr(0, to.size() - (to.back() == ' ' ? 1 : 0)));
+        std::ofstream(f) << mutated;
+        try {
+            loadRobotDescription(f.string(), jointChannelNames());
+            ADD_FAILURE() << "accepted " << to;
+        } catch (const RobotFileError& e) {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+        }
+    }
+    fs::remove(f);
+}
+
+TEST(OdeRuntime, OdeAssertionsThrowInsteadOfAborting) {
+    ensureOdeForThisThread();
+    EXPECT_THROW(dDebug(1, "forced by a test"), OdeError);
+    EXPECT_THROW(dError(2, "forced by a test"), OdeError);
 }

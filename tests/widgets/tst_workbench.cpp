@@ -193,6 +193,19 @@ private Q_SLOTS:
         QCOMPARE(w.worker().config().arena.obstacles.size(), std::size_t(1));
     }
 
+    void aThrowingCommandIsReportedAndTheSimulationGoesOn() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        w.worker().post([](Simulation&, LearningSession&) { throw std::runtime_error("deliberate"); });
+        w.worker().stepOnce(3);
+        SimSnapshot s;
+        std::uint64_t seen = 0;
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 3; }));
+        QVERIFY(QString::fromStdString(w.worker().error()).contains("deliberate"));
+        w.worker().stepOnce(2);
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 5; }));
+    }
+
     void controlRangesAreTheRegistrys() {
         MainWindow w(learningSimulationConfig(), 1, false);
         for (const auto& [object, param] :

@@ -183,8 +183,14 @@ void SimWorker::run() {
         }
         if (!m_sim)
             continue;
-        for (auto& f : commands)
-            f(*m_sim, *m_session);
+        for (auto& f : commands) {
+            try {  // a command that throws is reported; the simulation goes on
+                f(*m_sim, *m_session);
+            } catch (const std::exception& e) {
+                std::lock_guard<std::mutex> lock(m_mutex);
+                m_error = std::string("a command failed: ") + e.what();
+            }
+        }
         if (!commands.empty()) {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();

@@ -75,7 +75,8 @@ public:
     void drainLearning(std::vector<LearnSample>* out);
     /// Measured simulated/wall time ratio over the last second of running.
     double realTimeFactor() const { return m_rtf.load(); }
-    /// Set when the simulation blew up (it then pauses); empty otherwise.
+    /// Set when the simulation blew up (it then pauses) or a posted command threw (the
+    /// simulation goes on); empty otherwise.
     std::string error() const;
     SimulationConfig config() const;
     /// The spec the simulation and its session were (or will be) built from.
