@@ -4,11 +4,17 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <vector>
 
 namespace hexafly {
 
 /// Planar (x, y) speed between two body positions (mm) over `seconds`, in BL/s.
 double planarSpeedBlS(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double seconds, double bodyLengthMm);
+
+/// Signed distance (mm) from a point (the centre of mass's ground projection) to the edge of
+/// the convex hull of the support points: positive inside, negative outside (also for fewer
+/// than three points, whose "polygon" has no inside). -inf without support points.
+double staticStabilityMargin(const std::vector<Eigen::Vector2d>& support, const Eigen::Vector2d& point);
 
 /// The planar speed over the last `windowS` seconds of a stream of body positions, in BL/s.
 class WindowedSpeed {

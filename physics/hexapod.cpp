@@ -249,6 +249,17 @@ int Hexapod::footLegOfGeom(dGeomID g) {
     return tag >= 1 && tag <= kLegCount ? int(tag - 1) : -1;
 }
 
+Eigen::Vector3d Hexapod::centreOfMass() const {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (dBodyID b : m_bodies) {
+        dMass m;
+        dBodyGetMass(b, &m);
+        const dReal* p = dBodyGetPosition(b);  // ODE bodies sit at their centres of mass
+        c += m.mass * Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    return c / m_totalMass;
+}
+
 Eigen::Vector3d Hexapod::footPosition(LegId leg) const {
     const dReal* p = dGeomGetPosition(m_feet[legIndex(leg)]);
     return {p[0], p[1], p[2]};

@@ -32,6 +32,8 @@ public:
 
     const RobotDescription& description() const { return m_desc; }
     double totalMass() const { return m_totalMass; }
+    /// The whole robot's centre of mass, world frame (mm).
+    Eigen::Vector3d centreOfMass() const;
     double bodyLength() const { return m_desc.bodyLength; }
 
     /// World pose of a link's frame (not its centre of mass).

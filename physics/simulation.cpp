@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cnn/rotation.h"
+#include "derived.h"
 #include "ode_runtime.h"
 
 #include <ode/threading_impl.h>
@@ -354,6 +355,12 @@ void Simulation::updateSnapshot() {
     s.stanceCommanded = m_controller.output().stance;
     for (LegId leg : kAllLegs)
         s.footPosition[legIndex(leg)] = m_robot->footPosition(leg);
+    s.centreOfMass = m_robot->centreOfMass();
+    std::vector<Eigen::Vector2d> support;
+    for (LegId leg : kAllLegs)
+        if (s.footContact[legIndex(leg)])
+            support.push_back(s.footPosition[legIndex(leg)].head<2>());
+    s.stabilityMarginMm = staticStabilityMargin(support, s.centreOfMass.head<2>());
     for (int c = 0; c < kJointChannels; ++c) {
         s.jointAngleDeg[c] = m_robot->channelAngleDeg(c);
         s.jointTargetDeg[c] = m_robot->channelTargetDeg(c);

@@ -22,11 +22,15 @@ struct SimSnapshot {
     Eigen::Vector3d bodyVelocity = Eigen::Vector3d::Zero();  ///< mm/s
     double headingDeg = 0;                                   ///< yaw of the body's x axis, deg
     double rollDeg = 0, pitchDeg = 0;
-    bool upright = true;                            ///< body z axis within 60 deg of vertical
-    std::vector<Pose> links;                        ///< every link frame, description order
-    std::array<bool, kLegCount> footContact{};      ///< measured: foot touches the environment
-    std::array<bool, kLegCount> stanceCommanded{};  ///< CPG: coxa neuron retracting
-    std::array<Eigen::Vector3d, kLegCount> footPosition{};
+    bool upright = true;                                     ///< body z axis within 60 deg of vertical
+    std::vector<Pose> links;                                 ///< every link frame, description order
+    std::array<bool, kLegCount> footContact{};               ///< measured: foot touches the environment
+    std::array<bool, kLegCount> stanceCommanded{};           ///< CPG: coxa neuron retracting
+    std::array<Eigen::Vector3d, kLegCount> footPosition{};   ///< world frame, mm
+    Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero();  ///< whole robot, world frame, mm
+    /// Static stability margin (mm): distance from the centre of mass's ground projection to
+    /// the nearest edge of the support polygon of the feet in contact; negative outside it.
+    double stabilityMarginMm = 0;
     std::array<double, kJointChannels> jointAngleDeg{};  ///< controller convention
     std::array<double, kJointChannels> jointTargetDeg{};
     std::vector<double> rayDistance;  ///< mm, per head ray; the ray length when clear

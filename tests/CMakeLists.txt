@@ -37,6 +37,7 @@ hexafly_gtest(tst_physics
   physics/tst_scenario.cpp
   physics/experiments/tst_learning_session.cpp
   physics/tst_determinism.cpp
+  physics/tst_derived.cpp
 )
 target_link_libraries(tst_physics PRIVATE hexphys)
 target_include_directories(tst_physics PRIVATE physics)

@@ -47,11 +47,13 @@ std::string csvHeader(bool withGait) {
     CsvColumns c;
     if (withGait)
         c.add("gait");
-    for (const char* n : {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg"})
+    for (const char* n :
+         {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg", "com_x", "com_y", "stability_margin_mm"})
         c.add(n);
     c.perLeg("LEG.contact").perLeg("LEG.stance_cmd");
     for (const std::string& ch : jointChannelNames())
         c.add(ch);
+    c.perLeg("LEG.foot_x").perLeg("LEG.foot_y").perLeg("LEG.foot_z");
     return c.header();
 }
 
@@ -59,13 +61,20 @@ void writeCsvRow(std::ostream& os, const SimSnapshot& s, const char* gait) {
     if (gait)
         os << gait << ',';
     os << s.time << ',' << s.body.xyz.x() << ',' << s.body.xyz.y() << ',' << s.body.xyz.z() << ',' << s.headingDeg
-       << ',' << s.rollDeg << ',' << s.pitchDeg;
+       << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << s.centreOfMass.x() << ',' << s.centreOfMass.y() << ','
+       << s.stabilityMarginMm;
     for (bool c : s.footContact)
         os << ',' << (c ? 1 : 0);
     for (bool c : s.stanceCommanded)
         os << ',' << (c ? 1 : 0);
     for (double q : s.jointAngleDeg)
         os << ',' << q;
+    std::array<Eigen::Vector3d, kLegCount> inBody;
+    for (int j = 0; j < kLegCount; ++j)
+        inBody[j] = s.body.rot.transpose() * (s.footPosition[j] - s.body.xyz);
+    for (int axis = 0; axis < 3; ++axis)
+        for (const Eigen::Vector3d& f : inBody)
+            os << ',' << f(axis);
     os << '\n';
 }
 
@@ -106,6 +115,8 @@ GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream&
                 agree += s.footContact[j] == s.stanceCommanded[j] ? 1 : 0;
             }
             m.upright = m.upright && s.upright;
+            m.minMarginMm = std::min(m.minMarginMm, s.stabilityMarginMm);
+            m.meanMarginMm += s.stabilityMarginMm / double(total - settle);
             m.maxAbsPitchDeg = std::max(m.maxAbsPitchDeg, std::fabs(s.pitchDeg));
             m.maxAbsRollDeg = std::max(m.maxAbsRollDeg, std::fabs(s.rollDeg));
         }
@@ -132,6 +143,8 @@ nlohmann::ordered_json gaitJson(const GaitMeasurement& m, Gait gait) {
             {"heading_change_deg", m.headingChangeDeg},
             {"max_abs_pitch_deg", m.maxAbsPitchDeg},
             {"max_abs_roll_deg", m.maxAbsRollDeg},
+            {"stability_margin_min_mm", m.minMarginMm},
+            {"stability_margin_mean_mm", m.meanMarginMm},
             {"trajectory_hash", m.trajectoryHash}};
 }
 
@@ -146,6 +159,8 @@ void gaitMetrics(RunRecord& r, const GaitMeasurement& m, const std::string& g) {
     r.metric(g + ".duty_middle", 0.5 * (d[legIndex(LegId::L2)] + d[legIndex(LegId::R2)]));
     r.metric(g + ".duty_hind", 0.5 * (d[legIndex(LegId::L3)] + d[legIndex(LegId::R3)]));
     r.metric(g + ".stance_agreement", m.stanceAgreement);
+    r.metric(g + ".stability_margin_min_mm", m.minMarginMm);
+    r.metric(g + ".stability_margin_mean_mm", m.meanMarginMm);
     r.metric(g + ".upright", m.upright ? 1 : 0);
 }
 
@@ -187,6 +202,7 @@ GaitsResult runGaitsExperiment(const ExperimentSpec& spec, OutputDir& out, const
     unmeasured.speedBlS = unmeasured.stanceAgreement = std::nan("");
     unmeasured.dutyFactor.fill(std::nan(""));
     unmeasured.upright = false;
+    unmeasured.minMarginMm = unmeasured.meanMarginMm = std::nan("");
     for (int k = 0; k < 3; ++k)
         gaitMetrics(r, k < gi ? result.gaits[k] : unmeasured, gaitName(Gait(k)));
     r.metric("upright", upright && !r.blewUp ? 1 : 0);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "experiments/cpg_experiment.h"
@@ -19,6 +20,9 @@ struct GaitMeasurement {
     bool upright = true;                         ///< body z axis within 60 deg of vertical throughout
     double headingChangeDeg = 0;
     double maxAbsPitchDeg = 0, maxAbsRollDeg = 0;
+    /// Static stability margin over the measured cycles (mm; < 0: the centre of mass was
+    /// outside the support polygon of the feet in contact).
+    double minMarginMm = std::numeric_limits<double>::infinity(), meanMarginMm = 0;
     std::string trajectoryHash;
 };
 

@@ -1,5 +1,6 @@
 #include "workbench/main_window.h"
 
+#include "derived.h"
 #include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
 #include "params/signals.h"
@@ -739,21 +740,15 @@ void MainWindow::updatePlots() {
     const double dt = m_samples.size() > 1 ? m_samples[1].t - m_samples[0].t : 0.01;
     std::vector<std::array<bool, 6>> contact, cmd;
     QVector<double> t, v, ref;
-    const double window = 2 * m_worker->config().controller.stepPeriodS;
+    // The speed over the preceding two cycles, in the robot's own body lengths (physics/derived.h).
+    WindowedSpeed speed(2 * m_worker->config().controller.stepPeriodS, m_last.bodyLengthMm);
     for (std::size_t k = 0; k < m_samples.size(); ++k) {
         const SimSample& s = m_samples[k];
         contact.push_back(s.contact);
         cmd.push_back(s.stanceCommanded);
         t.push_back(s.t);
         ref.push_back(s.vRef);
-        // speed over the preceding window
-        std::size_t back = k;
-        while (back > 0 && s.t - m_samples[back - 1].t <= window)
-            --back;
-        const double span = s.t - m_samples[back].t;
-        v.push_back(span > 0.5 * window
-                        ? std::hypot(s.x - m_samples[back].x, s.y - m_samples[back].y) / span / m_last.bodyLengthMm
-                        : std::nan(""));
+        v.push_back(speed.add(s.t, s.x, s.y));
         if (!std::isfinite(v.back())) {  // not enough history yet: no point (Qwt draws NaN badly)
             v.pop_back();
             t.pop_back();
