@@ -59,7 +59,9 @@ void drawFigures(const ExperimentSpec& spec, const ExperimentRun& run, const std
         writeLearnFigures(*run.preLearn, *run.preLearnSpec, dir.string());
     if (run.learn)
         files = writeLearnFigures(*run.learn, spec, dir.string());
-    if (run.landscape) {
+    if (run.landscape &&
+        run.landscape->points.size() == std::size_t(run.landscape->n) * std::size_t(run.landscape->n)) {
+        // (a shard holds part of the grid: merge draws the figure)
         const auto png = dir / "landscape.png";
         writeLandscapeFigure(*run.landscape, spec.landscapeStepDeg,
                              "Speed over the phase space (Fig. 5.10); grey: the robot fell", png.string());

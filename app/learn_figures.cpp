@@ -80,6 +80,9 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
 
 void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
                           const std::vector<double>& trajectoryPhi2, const std::vector<double>& trajectoryPhi3) {
+    if (r.points.size() != std::size_t(r.n) * std::size_t(r.n))
+        throw std::invalid_argument("landscape figure: " + std::to_string(r.points.size()) + " points, the grid has " +
+                                    std::to_string(r.n * r.n));
     LandscapePlot plot(title);
     QVector<double> v;
     for (const LandscapePoint& p : r.points)

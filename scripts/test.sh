@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
 # The whole test suite: set up, build, run every CTest test. Tests labelled "gl" need an X
 # server with OpenGL and run under xvfb-run; the others run with no display at all.
+#
+#   bash scripts/test.sh              the suite on the release build (./build)
+#   bash scripts/test.sh --sanitize   the suite built with AddressSanitizer + UndefinedBehavior-
+#                                     Sanitizer in ./build-asan; leaks inside system libraries are
+#                                     suppressed by tests/sanitizers/lsan.supp (each one named there)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+if [[ ${1:-} == --sanitize ]]; then
+  export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-asan}
+  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_SANITIZE=ON -DHEXAFLY_BUILD_BENCH=OFF"
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+fi
 bash scripts/setup.sh
 BUILD_DIR=${HEXAFLY_BUILD_DIR:-build}
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}

@@ -434,6 +434,8 @@ TEST(CliRun, MergedLandscapeShardsEqualOneProcess) {
                               (d / "s2").string() + " --out " + (d / "m").string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(readFile(d / "one" / "landscape.csv"), readFile(d / "m" / "landscape.csv"));
+    EXPECT_FALSE(fs::exists(d / "s1" / "landscape.png")) << "a shard holds part of the grid";
+    EXPECT_TRUE(fs::exists(d / "m" / "landscape.png"));
     auto a = summaryWithoutTiming(d / "one"), b = summaryWithoutTiming(d / "m");
     EXPECT_EQ(a, b);
     fs::remove_all(d);
