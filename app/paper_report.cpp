@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "console_progress.h"
+#include "fig52.h"
 #include "experiments/run_experiment.h"
 #include "io/atomic_file.h"
 #include "learn_figures.h"
@@ -60,6 +61,16 @@ void gaitsSection(std::ostringstream& html, const GaitsResult& g) {
     html << "</table><p><a href=\"gaits/summary.json\">gaits/summary.json</a></p>\n";
 }
 
+void fig52Section(std::ostringstream& html, const Fig52Numbers& n) {
+    html << "<h2>Leg kinematics while walking (Fig. 5.2)</h2><p>Measured on the robot in G1 (last two cycles): "
+            "front leg (L1) coxa "
+         << fmt(n.coxaMinDeg, 1) << "&ndash;" << fmt(n.coxaMaxDeg, 1) << "&deg;, femur " << fmt(n.femurMinDeg, 1)
+         << "&ndash;" << fmt(n.femurMaxDeg, 1) << "&deg;, tibia " << fmt(n.tibiaMinDeg, 1) << "&ndash;"
+         << fmt(n.tibiaMaxDeg, 1) << "&deg; (controller convention); hind leg (L3) AEP " << fmt(n.hindAepMm, 2)
+         << " mm, PEP " << fmt(n.hindPepMm, 2) << " mm along the body (" << n.hindSteps << " steps).</p>\n"
+         << img("gaits/fig_5_2_front_joints.png") << img("gaits/fig_5_2_hind_loop.png");
+}
+
 void learnSection(std::ostringstream& html, const LearnResult& l) {
     html << "<h2>Learning 0.57 BL/s from G1 (Figs. "
             "5.4&ndash;5.7)</h2><table><tr><th></th><th>paper</th><th>hexafly</th></tr>"
@@ -95,6 +106,7 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
             "<p>Seed "
          << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
     gaitsSection(html, *runPart(specFor(ExperimentKind::Gaits, seed), root / "gaits", progress).gaits);
+    fig52Section(html, writeFig52(root / "gaits" / "gaits.csv", root / "gaits"));
     const ExperimentRun l = runPart(specFor(ExperimentKind::Learn, seed), root / "learn", progress);
     learnSection(html, *l.learn);
 
