@@ -3,11 +3,10 @@
 #include <QColor>
 #include <QVector>
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
-#include "experiments/merge_results.h"
+#include "io/csv.h"
 #include "plots/figure_export.h"
 #include "plots/time_series_plot.h"
 
@@ -21,18 +20,15 @@ struct Series {
 
 // The G1 rows of gaits.csv, by column.
 Series readG1(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::string line;
-    if (!std::getline(in, line))
+    const CsvTable table = readCsvTable(file);
+    if (table.header.empty())
         throw std::runtime_error(file.string() + ": empty or missing");
-    const auto header = splitCsvLine(line);
     Series s;
-    while (std::getline(in, line)) {
-        const auto cells = splitCsvLine(line);
-        if (cells.size() != header.size() || cells[0] != "G1")
+    for (const auto& cells : table.rows) {
+        if (cells.size() != table.header.size() || cells[0] != "G1")
             continue;
-        for (std::size_t k = 1; k < header.size(); ++k)
-            s.col[header[k]].push_back(std::strtod(cells[k].c_str(), nullptr));
+        for (std::size_t k = 1; k < table.header.size(); ++k)
+            s.col[table.header[k]].push_back(std::strtod(cells[k].c_str(), nullptr));
     }
     for (const char* need : {"t", "L1.coxa", "L1.femur", "L1.tibia", "L3.foot_x", "L3.foot_z", "L3.contact"})
         if (!s.col.count(need) || s.col[need].isEmpty())

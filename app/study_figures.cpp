@@ -4,12 +4,12 @@
 #include <QPen>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_series_data.h>
 
-#include "experiments/merge_results.h"
+#include "experiments/study_stats.h"
+#include "io/csv.h"
 #include "plots/box_plot.h"
 #include "plots/figure_export.h"
 #include "plots/time_series_plot.h"
@@ -20,25 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Table {
-    std::vector<std::string> header;
-    std::vector<std::vector<std::string>> rows;
-    int column(const std::string& name) const {
-        const auto it = std::find(header.begin(), header.end(), name);
-        return it == header.end() ? -1 : int(it - header.begin());
-    }
-};
-
-Table readTable(const fs::path& file) {
-    Table t;
-    std::ifstream in(file);
-    std::string line;
-    if (std::getline(in, line))
-        t.header = splitCsvLine(line);
-    while (std::getline(in, line))
-        t.rows.push_back(splitCsvLine(line));
-    return t;
-}
+using Table = CsvTable;
 
 double number(const std::string& s) {
     return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr);
@@ -47,14 +29,6 @@ double number(const std::string& s) {
 std::string conditionLabel(const StudyDefinition& def, std::size_t c) {
     const fs::path run = def.runFolder(c * def.seeds.size());
     return run.parent_path().filename().string();
-}
-
-double quantile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    const double h = (double(v.size()) - 1) * q;
-    const auto lo = std::size_t(std::floor(h));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (h - double(lo)) * (v[hi] - v[lo]);
 }
 
 // Every seed's speed per iteration, and the median / IQR of the seeds' 30-s bin means.
@@ -68,7 +42,7 @@ std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::p
     for (std::size_t s = 0; s < def.seeds.size(); ++s) {
         const fs::path csv =
             dir / def.runFolder(c * def.seeds.size() + s) / (std::string(experimentName(def.kind)) + ".csv");
-        const Table t = readTable(csv);
+        const Table t = readCsvTable(csv);
         const int ct = t.column("t"), cv = t.column("speed_bl_s"), cr = t.column("v_ref");
         if (ct < 0 || cv < 0)
             continue;
@@ -93,9 +67,10 @@ std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::p
     QVector<QwtIntervalSample> band;
     for (const auto& [b, v] : bins) {
         const double t = (double(b) + 0.5) * bin;
+        const Describe d = describe(v);
         mt.push_back(t);
-        med.push_back(quantile(v, 0.5));
-        band.push_back(QwtIntervalSample(t, quantile(v, 0.25), quantile(v, 0.75)));
+        med.push_back(d.median);
+        band.push_back(QwtIntervalSample(t, d.q25, d.q75));
     }
     auto* iqr = new QwtPlotIntervalCurve("interquartile band");
     iqr->setSamples(band);
@@ -144,7 +119,7 @@ std::vector<std::string> writeStudyFigures(const StudyDefinition& def, const fs:
     if (isLearningKind(def.kind))
         for (std::size_t c = 0; c < def.conditionCount(); ++c)
             files.push_back(learningCurve(def, c, dir));
-    const Table t = readTable(dir / "study.csv");
+    const Table t = readCsvTable(dir / "study.csv");
     for (int col = int(def.factors.size()) + 2; col < int(t.header.size()); ++col)
         files.push_back(boxPlot(def, t, col, dir));
     return files;

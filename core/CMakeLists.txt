@@ -13,6 +13,7 @@ add_library(hexcore STATIC
   cpg/cpg_controller.cpp
   io/atomic_file.cpp
   io/output_dir.cpp
+  io/csv.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp

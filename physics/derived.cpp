@@ -1,6 +1,8 @@
 #include "derived.h"
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -24,32 +26,37 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 }
 }  // namespace
 
-double staticStabilityMargin(const std::vector<Eigen::Vector2d>& support, const Eigen::Vector2d& point) {
-    if (support.empty())
+double staticStabilityMargin(const Eigen::Vector2d* support, std::size_t n, const Eigen::Vector2d& point) {
+    if (n == 0)
         return -std::numeric_limits<double>::infinity();
-    // Convex hull (Andrew's monotone chain), counter-clockwise.
-    std::vector<Eigen::Vector2d> pts = support, hull;
-    std::sort(pts.begin(), pts.end(),
+    if (n > kMaxSupportPoints)
+        throw std::invalid_argument("staticStabilityMargin: more than 16 support points");
+    // Convex hull (Andrew's monotone chain), counter-clockwise, in fixed-size arrays.
+    std::array<Eigen::Vector2d, kMaxSupportPoints> pts;
+    std::copy(support, support + n, pts.begin());
+    std::sort(pts.begin(), pts.begin() + long(n),
               [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    std::array<Eigen::Vector2d, 2 * kMaxSupportPoints + 1> hull;
+    std::size_t h = 0;
     for (int pass = 0; pass < 2; ++pass) {
-        const std::size_t start = hull.size();
-        for (const Eigen::Vector2d& p : pts) {
-            while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0)
-                hull.pop_back();
-            hull.push_back(p);
+        const std::size_t start = h;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d& p = pass == 0 ? pts[k] : pts[n - 1 - k];
+            while (h >= start + 2 && cross(hull[h - 2], hull[h - 1], p) <= 0)
+                --h;
+            hull[h++] = p;
         }
-        hull.pop_back();
-        std::reverse(pts.begin(), pts.end());
+        --h;  // the last point starts the other chain
     }
-    if (hull.empty())
-        hull.push_back(pts.front());
+    if (h == 0)
+        hull[h++] = pts[0];
     double d = std::numeric_limits<double>::infinity();
-    bool inside = hull.size() >= 3;
-    for (std::size_t i = 0; i < hull.size(); ++i) {
+    bool inside = h >= 3;
+    for (std::size_t i = 0; i < h; ++i) {
         const Eigen::Vector2d& a = hull[i];
-        const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+        const Eigen::Vector2d& b = hull[(i + 1) % h];
         d = std::min(d, segmentDistance(a, b, point));
-        if (hull.size() >= 3 && cross(a, b, point) < 0)
+        if (h >= 3 && cross(a, b, point) < 0)
             inside = false;
     }
     return inside ? d : -d;

@@ -13,8 +13,13 @@ double planarSpeedBlS(const Eigen::Vector3d& from, const Eigen::Vector3d& to, do
 
 /// Signed distance (mm) from a point (the centre of mass's ground projection) to the edge of
 /// the convex hull of the support points: positive inside, negative outside (also for fewer
-/// than three points, whose "polygon" has no inside). -inf without support points.
-double staticStabilityMargin(const std::vector<Eigen::Vector2d>& support, const Eigen::Vector2d& point);
+/// than three points, whose "polygon" has no inside). -inf without support points. At most
+/// kMaxSupportPoints points (no allocation: it runs in every simulation step).
+double staticStabilityMargin(const Eigen::Vector2d* support, std::size_t n, const Eigen::Vector2d& point);
+inline double staticStabilityMargin(const std::vector<Eigen::Vector2d>& support, const Eigen::Vector2d& point) {
+    return staticStabilityMargin(support.data(), support.size(), point);
+}
+inline constexpr std::size_t kMaxSupportPoints = 16;
 
 /// The planar speed over the last `windowS` seconds of a stream of body positions, in BL/s.
 class WindowedSpeed {

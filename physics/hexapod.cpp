@@ -122,6 +122,7 @@ void Hexapod::createBodies(const std::vector<Pose>& linkWorld, dWorldID world, d
                            inertia(0, 2), inertia(1, 2));
         dBodySetMass(b, &m);
         m_totalMass += l.mass;
+        m_linkMass.push_back(l.mass);
         m_bodies.push_back(b);
         m_comInLink.push_back(l.inertialOrigin);
         for (const Shape& s : l.collisions) {
@@ -251,11 +252,9 @@ int Hexapod::footLegOfGeom(dGeomID g) {
 
 Eigen::Vector3d Hexapod::centreOfMass() const {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (dBodyID b : m_bodies) {
-        dMass m;
-        dBodyGetMass(b, &m);
-        const dReal* p = dBodyGetPosition(b);  // ODE bodies sit at their centres of mass
-        c += m.mass * Eigen::Vector3d(p[0], p[1], p[2]);
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+        const dReal* p = dBodyGetPosition(m_bodies[i]);  // ODE bodies sit at their centres of mass
+        c += m_linkMass[i] * Eigen::Vector3d(p[0], p[1], p[2]);
     }
     return c / m_totalMass;
 }

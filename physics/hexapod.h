@@ -83,6 +83,7 @@ private:
     bool m_hasPrevTarget = false;
     std::array<dGeomID, kLegCount> m_feet{};
     double m_totalMass = 0;
+    std::vector<double> m_linkMass;  ///< mg, per link (body) in description order
 };
 
 }  // namespace hexafly

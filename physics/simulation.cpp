@@ -356,11 +356,12 @@ void Simulation::updateSnapshot() {
     for (LegId leg : kAllLegs)
         s.footPosition[legIndex(leg)] = m_robot->footPosition(leg);
     s.centreOfMass = m_robot->centreOfMass();
-    std::vector<Eigen::Vector2d> support;
+    std::array<Eigen::Vector2d, kLegCount> support;
+    std::size_t n = 0;
     for (LegId leg : kAllLegs)
         if (s.footContact[legIndex(leg)])
-            support.push_back(s.footPosition[legIndex(leg)].head<2>());
-    s.stabilityMarginMm = staticStabilityMargin(support, s.centreOfMass.head<2>());
+            support[n++] = s.footPosition[legIndex(leg)].head<2>();
+    s.stabilityMarginMm = staticStabilityMargin(support.data(), n, s.centreOfMass.head<2>());
     for (int c = 0; c < kJointChannels; ++c) {
         s.jointAngleDeg[c] = m_robot->channelAngleDeg(c);
         s.jointTargetDeg[c] = m_robot->channelTargetDeg(c);

@@ -13,20 +13,6 @@ namespace hexafly {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (char c : line) {
-        if (c == '"')
-            quoted = !quoted;
-        else if (c == ',' && !quoted)
-            out.emplace_back();
-        else
-            out.back() += c;
-    }
-    return out;
-}
-
 void writeLandscapeShardFile(const ExperimentSpec& spec, const Shard& shard, const fs::path& dir) {
     nlohmann::ordered_json s{{"format", "hexafly-shard"}, {"version", 1},         {"what", "landscape"},
                              {"index", shard.index},      {"count", shard.count}, {"settings", settingsOf(spec)}};

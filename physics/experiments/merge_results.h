@@ -9,6 +9,7 @@
 
 #include "experiments/landscape_experiment.h"
 #include "experiments/study.h"
+#include "io/csv.h"
 
 namespace hexafly {
 
@@ -28,8 +29,5 @@ MergeResult mergeShards(const std::vector<std::filesystem::path>& inputs, const 
 
 /// shard.json of a landscape shard.
 void writeLandscapeShardFile(const ExperimentSpec& spec, const Shard& shard, const std::filesystem::path& dir);
-
-/// Splits one CSV line (fields with commas are double-quoted).
-std::vector<std::string> splitCsvLine(const std::string& line);
 
 }  // namespace hexafly

@@ -24,7 +24,6 @@ CpgExperimentConfig cpgConfigOf(const ExperimentSpec& s) {
 void runCpg(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, ExperimentRun& run) {
     spec.validate();
     run.cpg = runCpgExperiment(cpgConfigOf(spec), out, stage(p, "cpg", spec.durationS));
-    p.end();
     RunRecord& r = run.record;
     r.simTimeS = run.cpg->simTimeS;
     r.wallTimeS = run.cpg->wallTimeS;

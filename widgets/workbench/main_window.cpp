@@ -328,10 +328,7 @@ void MainWindow::buildDocks() {
         c.controller.phases = {double(m_phi2->value()), double(m_phi3->value())};
         m_samples.clear();
         m_worker->reset(c, m_seed);
-        if (m_view && m_scene) {
-            m_scene = std::make_unique<RobotScene>(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena);
-            m_view->setSceneData(m_scene->root());
-        }
+        rebuildScene(c);
         applyLearningUi();
     });
     form->addRow("", obstacles);
@@ -516,6 +513,14 @@ void MainWindow::exportSamplesCsv(const QString& file) const {
         throw std::runtime_error(file.toStdString() + ": write failed");
 }
 
+// The 3D scene for a new robot or arena (nothing without an OpenGL view).
+void MainWindow::rebuildScene(const SimulationConfig& c) {
+    if (!m_view || !m_scene)
+        return;
+    m_scene = std::make_unique<RobotScene>(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena);
+    m_view->setSceneData(m_scene->root());
+}
+
 void MainWindow::openScenario() {
     const QString f = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "hexafly scenario (*.json)");
     if (f.isEmpty())
@@ -536,11 +541,7 @@ void MainWindow::openScenarioFile(const QString& file) {
     m_learned.clear();
     m_seed = s.spec.seed;
     m_worker->reset(s.spec, modeOfIndex(modeIndex));
-    if (m_view && m_scene) {
-        m_scene = std::make_unique<RobotScene>(loadRobotDescription(s.spec.sim.robotFile, jointChannelNames()),
-                                               s.spec.sim.arena);
-        m_view->setSceneData(m_scene->root());
-    }
+    rebuildScene(s.spec.sim);
     m_updatingUi = true;
     m_phi2->setValue(int(std::lround(s.spec.sim.controller.phases.phi2)));
     m_phi3->setValue(int(std::lround(s.spec.sim.controller.phases.phi3)));

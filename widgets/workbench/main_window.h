@@ -80,6 +80,7 @@ protected:
     void showEvent(QShowEvent* e) override;
 
 private:
+    void rebuildScene(const SimulationConfig& c);
     void buildActions();
     void buildDocks();
     void sizeDocks(bool tiled);
