@@ -291,7 +291,10 @@ void Simulation::applyAdhesion() {
         return;
     for (LegId leg : kAllLegs) {
         const int j = legIndex(leg);
-        if (m_footContact[j] && m_controller.output().stance[j])
+        const bool held = a.when == AdhesionParams::When::Stance
+                              ? m_controller.output().stance[j]
+                              : m_controller.output().signals[j].c2 > 0.0;  // power stroke
+        if (m_footContact[j] && held)
             m_robot->addFootForce(leg, Eigen::Vector3d(0, 0, -a.force));
     }
 }

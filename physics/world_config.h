@@ -35,13 +35,24 @@ struct ServoParams {
     double damping = 0.0;
 };
 
-/// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): while a foot touches the
-/// ground and its leg is commanded in stance, a force pulls the foot onto the surface. Flies
-/// hold on with claws and pulvilli; without it a fly-proportioned tripod is statically unstable
-/// (its support triangle spans ~0.7 mm along the body, the stride is 1.8 mm).
+/// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): a force pulls a foot that
+/// touches the ground onto the surface while its leg pushes. Flies hold on with claws and
+/// pulvilli; without it a fly-proportioned tripod is statically unstable (its support triangle
+/// spans ~0.7 mm along the body, the stride is 1.5 mm). Flies release a pad by peeling it off
+/// before the leg lifts; by default the pull ends when the power stroke ends (the motor neuron's
+/// stance half-cycle, yC2 > 0), so a foot the swing gate still keeps down after PEP, or already
+/// puts down before AEP, bears weight and friction but is not held: it slides where the legs
+/// that are held push against it. This release is what makes gaits differ in speed (README,
+/// "Gait speeds"): with the pull over the whole commanded stance the robot walks kinematically.
 struct AdhesionParams {
+    /// When the pull acts on a foot that touches the ground.
+    enum class When {
+        Stance,       ///< whenever the leg is commanded in stance (swing gate closed)
+        PowerStroke,  ///< only during the power stroke (yC2 > 0): released at PEP, before lift-off
+    };
     bool enabled = true;
-    double force = 1.0e4;  ///< nN per foot (~ the robot's weight, 9810 nN)
+    double force = 2.0e4;  ///< nN per foot (~ 2x the robot's weight, 9810 nN)
+    When when = When::PowerStroke;
 };
 
 struct WorldConfig {

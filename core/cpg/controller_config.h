@@ -23,7 +23,7 @@ struct ControllerConfig {
     double impulseGain = 1.0;                 ///< beta of the impulsive reset of the double-frequency cells [§3.3]
     double maxModelStep = 0.01;               ///< model time units, largest RK4 sub-step [§1 numerics]
     double initialStateRange = 1.0;           ///< initial states uniform in [-r, r] from the controller's seed
-    /// front, middle, hind [§3.4]; fitted for PrimitiveDesign's defaults (stride 1.65 mm, swing gates)
+    /// front, middle, hind [§3.4]; fitted for PrimitiveDesign's defaults (stride 1.5 mm, swing gates)
     std::array<LegPrimitive, 3> primitives = designLegPrimitives(PrimitiveDesign{});
 };
 

@@ -95,8 +95,7 @@ LegPrimitive designLegPrimitive(LegType type, const PrimitiveDesign& d, Primitiv
 PrimitiveDesign specPrimitiveDesign() {
     PrimitiveDesign d;
     d.stride = 1.8;
-    for (LegDesign& l : d.legs)
-        l.swingGate = 0.0;
+    d.legs = {{{0.9, 10.0, 0.0}, {1.3, 0.0, 0.0}, {1.4, -15.0, 0.0}}};
     return d;
 }
 

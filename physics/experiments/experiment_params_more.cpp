@@ -70,7 +70,8 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
         range(info("physics.contact_damping", "", "mg/s", T::Real, "contact damping"), 0, 1e6), kNotCpg,
         [](auto& s) -> auto& { return s.sim.world.contact.damping; }));
     r.push_back(
-        {range(info("physics.adhesion_nN", "", "nN", T::Real, "tarsal adhesion per foot in commanded stance (0: none)"),
+        {range(info("physics.adhesion_nN", "", "nN", T::Real,
+                    "tarsal adhesion per foot touching the ground (0: none; when: physics.adhesion_when)"),
                0, 1e6),
          kNotCpg,
          [](const ExperimentSpec& s) { return json(s.sim.world.adhesion.enabled ? s.sim.world.adhesion.force : 0.0); },
@@ -78,6 +79,18 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
              s.sim.world.adhesion.force = v.get<double>();
              s.sim.world.adhesion.enabled = v.get<double>() > 0;
          }});
+    r.push_back({choices(info("physics.adhesion_when", "", "", T::Choice,
+                              "when adhesion holds a touching foot: the whole commanded stance, or only the "
+                              "power stroke (released at PEP, before the swing gate lifts the foot)"),
+                         {"stance", "power_stroke"}),
+                 kNotCpg,
+                 [](const ExperimentSpec& s) {
+                     return json(s.sim.world.adhesion.when == AdhesionParams::When::Stance ? "stance" : "power_stroke");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.sim.world.adhesion.when =
+                         v == "stance" ? AdhesionParams::When::Stance : AdhesionParams::When::PowerStroke;
+                 }});
     r.push_back(plain<double>(
         range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
                    "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
@@ -115,20 +128,32 @@ void addDesignParams(std::vector<ExperimentParam>& r) {
                      s.design.stride = v.get<double>();
                      refit(s);
                  }});
-    ParamInfo gates = range(info("controller.swing_gates", "", "", T::Reals,
-                                 "front, middle, hind: how far past AEP/PEP a foot stays down, as the double cell's "
-                                 "-x2 threshold (0: SPEC's [-yC2]+)"),
-                            0, 1, false, true);
-    gates.count = 3;
-    r.push_back({gates, kAllKinds,
-                 [](const ExperimentSpec& s) {
-                     return json{s.design.legs[0].swingGate, s.design.legs[1].swingGate, s.design.legs[2].swingGate};
-                 },
-                 [refit](ExperimentSpec& s, const json& v) {
-                     for (int k = 0; k < 3; ++k)
-                         s.design.legs[k].swingGate = v[k].get<double>();
-                     refit(s);
-                 }});
+    // One value per leg type (front, middle, hind) of the primitive design, refitted when set.
+    auto perLeg = [&r, refit](ParamInfo p, double LegDesign::*field) {
+        p.count = 3;
+        r.push_back({p, kAllKinds,
+                     [field](const ExperimentSpec& s) {
+                         return json{s.design.legs[0].*field, s.design.legs[1].*field, s.design.legs[2].*field};
+                     },
+                     [field, refit](ExperimentSpec& s, const json& v) {
+                         for (int k = 0; k < 3; ++k)
+                             s.design.legs[k].*field = v[k].get<double>();
+                         refit(s);
+                     }});
+    };
+    perLeg(range(info("controller.swing_gates", "", "", T::Reals,
+                      "front, middle, hind: how far past AEP/PEP a foot stays down, as the double cell's "
+                      "-x2 threshold (0: SPEC's [-yC2]+)"),
+                 0, 1, false, true),
+           &LegDesign::swingGate);
+    perLeg(range(info("controller.coxa_offsets_deg", "", "deg", T::Reals,
+                      "front, middle, hind: coxa yaw at mid-stance (> 0 puts the stance forward)"),
+                 -60, 60),
+           &LegDesign::coxaOffsetDeg);
+    perLeg(range(info("controller.stance_lines_mm", "", "mm", T::Reals,
+                      "front, middle, hind: lateral distance of the stance line from the coxa base"),
+                 0.2, 3),
+           &LegDesign::stanceLine);
 }
 
 void addLearningParams(std::vector<ExperimentParam>& r) {

@@ -18,7 +18,7 @@ struct Golden {
     const char* hash;
 };
 // 3 s from rest (after the 12 s CPG warm-up), seed 1, dt 0.01 s, open floor, default robot.
-constexpr Golden kGolden[] = {{Gait::G1, "36c92b317b720b1e"}, {Gait::G3, "767c47f54dee3dd0"}};
+constexpr Golden kGolden[] = {{Gait::G1, "d6bf8c20e6c29458"}, {Gait::G3, "5a0c0a5d24270463"}};
 
 std::string walkHash(Gait g) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Walk);

@@ -169,8 +169,8 @@ TEST(Gaits, SpeedsOrderG1BelowG2BelowG3) {
 
 TEST(Gaits, ThePhaseLandscapeIsNotFlat) {
     const double tripod = speedOf(gaitPhases(Gait::G3));
-    const double slow = speedOf({30, 30});
-    const double fast = speedOf({150, 300});
+    const double slow = speedOf({45, 90});    // the landscape's slow basin (0.45 BL/s)
+    const double fast = speedOf({135, 225});  // its fastest region (0.93 BL/s)
     EXPECT_GT(tripod - slow, 0.2) << "BL/s";
     EXPECT_GT(fast - tripod, 0.05) << "BL/s";
 }

@@ -71,14 +71,15 @@ TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
 TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
     // A 9 mm arena: the head rays see a wall whichever way the robot turns, so each turn is
     // blocked; after turning one way and the other, the robot is lifted and faced to the centre.
+    // (Seed 3: with some seeds a turn clears the corner in time and no rescue is needed.)
     ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     SimulationConfig sc = cfg.sim;
     sc.arena.size = 9.0;
     sc.startX = 0.4;
     sc.startY = 0.3;
     sc.startYawDeg = 45.0;
-    Simulation sim(sc, 2);
-    LearningSession session(sim, MotorMap(cfg.map, 2), ReferenceProfile::constant(0.57), cfg.avoidance);
+    Simulation sim(sc, 3);
+    LearningSession session(sim, MotorMap(cfg.map, 3), ReferenceProfile::constant(0.57), cfg.avoidance);
     session.setMode(LearningSession::Mode::Off);
     while (sim.time() < 120.0 && session.rescues() == 0) {
         sim.step();
