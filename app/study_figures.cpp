@@ -8,10 +8,12 @@
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_series_data.h>
 
+#include "cpg/gait.h"
 #include "experiments/study_stats.h"
 #include "io/csv.h"
 #include "plots/box_plot.h"
 #include "plots/figure_export.h"
+#include "plots/landscape_plot.h"
 #include "plots/time_series_plot.h"
 
 namespace hexafly {
@@ -111,6 +113,40 @@ std::string boxPlot(const StudyDefinition& def, const Table& t, int col, const f
     return file.string();
 }
 
+// A landscape study's condition: the mean speed over the seeds (grey: fell in some seed) and
+// the per-point standard deviation, from landscape_<condition>.csv.
+std::vector<std::string> landscapeFigures(const StudyDefinition& def, std::size_t c, const fs::path& dir) {
+    const std::string label = conditionLabel(def, c);
+    const Table t = readCsvTable(dir / ("landscape_" + label + ".csv"));
+    const int cs = t.column("seeds"), cu = t.column("upright_seeds"), cm = t.column("speed_mean_bl_s"),
+              cd = t.column("speed_sd_bl_s");
+    const int n = int(std::lround(std::sqrt(double(t.rows.size()))));
+    if (cs < 0 || cu < 0 || cm < 0 || cd < 0 || n < 2 || std::size_t(n) * std::size_t(n) != t.rows.size())
+        return {};
+    QVector<double> mean, sd;
+    for (const auto& row : t.rows) {
+        const bool upright = row[cs] == row[cu];
+        mean.push_back(upright ? number(row[cm]) : std::nan(""));
+        sd.push_back(upright ? number(row[cd]) : std::nan(""));
+    }
+    std::vector<std::string> files;
+    auto draw = [&](const QString& what, const QVector<double>& v, const std::string& name) {
+        LandscapePlot plot(QString("%1 over %2 seeds (%3; grey: fell)")
+                               .arg(what)
+                               .arg(def.seeds.size())
+                               .arg(QString::fromStdString(label)));
+        plot.setGrid(n, 360.0 / n, v);
+        for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
+            plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
+        const fs::path file = dir / "figures" / (name + "_" + label + ".png");
+        exportPlot(&plot, QString::fromStdString(file.string()), QSizeF(160, 130));
+        files.push_back(file.string());
+    };
+    draw("Speed (BL/s), mean", mean, "landscape_mean");
+    draw("Speed SD (BL/s)", sd, "landscape_sd");
+    return files;
+}
+
 }  // namespace
 
 std::vector<std::string> writeStudyFigures(const StudyDefinition& def, const fs::path& dir) {
@@ -119,6 +155,10 @@ std::vector<std::string> writeStudyFigures(const StudyDefinition& def, const fs:
     if (isLearningKind(def.kind))
         for (std::size_t c = 0; c < def.conditionCount(); ++c)
             files.push_back(learningCurve(def, c, dir));
+    if (def.kind == ExperimentKind::Landscape)
+        for (std::size_t c = 0; c < def.conditionCount(); ++c)
+            for (const std::string& f : landscapeFigures(def, c, dir))
+                files.push_back(f);
     const Table t = readCsvTable(dir / "study.csv");
     for (int col = int(def.factors.size()) + 2; col < int(t.header.size()); ++col)
         files.push_back(boxPlot(def, t, col, dir));

@@ -22,6 +22,7 @@ add_library(hexphys STATIC
   experiments/walking_experiments.cpp
   experiments/learning_experiments.cpp
   experiments/landscape_experiment.cpp
+  experiments/landscape_seeds.cpp
   experiments/scenario.cpp
   experiments/learning_session.cpp
 )

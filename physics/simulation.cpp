@@ -287,6 +287,7 @@ void Simulation::collide() {
 
 void Simulation::applyAdhesion() {
     const AdhesionParams& a = m_config.world.adhesion;
+    m_footHeld.fill(false);
     if (!a.enabled)
         return;
     for (LegId leg : kAllLegs) {
@@ -294,8 +295,10 @@ void Simulation::applyAdhesion() {
         const bool held = a.when == AdhesionParams::When::Stance
                               ? m_controller.output().stance[j]
                               : m_controller.output().signals[j].c2 > 0.0;  // power stroke
-        if (m_footContact[j] && held)
+        if (m_footContact[j] && held) {
             m_robot->addFootForce(leg, Eigen::Vector3d(0, 0, -a.force));
+            m_footHeld[j] = true;
+        }
     }
 }
 
@@ -355,6 +358,7 @@ void Simulation::updateSnapshot() {
     for (int i = 0; i < m_robot->linkCount(); ++i)
         s.links[i] = m_robot->linkPose(i);
     s.footContact = m_footContact;
+    s.footHeld = m_footHeld;
     s.stanceCommanded = m_controller.output().stance;
     for (LegId leg : kAllLegs)
         s.footPosition[legIndex(leg)] = m_robot->footPosition(leg);

@@ -90,6 +90,7 @@ private:
     std::int64_t m_step = 0;
     bool m_stopped = false;
     std::array<bool, kLegCount> m_footContact{};
+    std::array<bool, kLegCount> m_footHeld{};  ///< adhesion pulled the foot this step
     int m_contactCount = 0;
     double m_softErp = 0, m_softCfm = 0;
     SimSnapshot m_snapshot;

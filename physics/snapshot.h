@@ -26,6 +26,7 @@ struct SimSnapshot {
     std::vector<Pose> links;                                 ///< every link frame, description order
     std::array<bool, kLegCount> footContact{};               ///< measured: foot touches the environment
     std::array<bool, kLegCount> stanceCommanded{};           ///< CPG: coxa neuron retracting
+    std::array<bool, kLegCount> footHeld{};                  ///< tarsal adhesion pulled the foot in the last step
     std::array<Eigen::Vector3d, kLegCount> footPosition{};   ///< world frame, mm
     Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero();  ///< whole robot, world frame, mm
     /// Static stability margin (mm): distance from the centre of mass's ground projection to

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "experiments/landscape_seeds.h"
 #include "experiments/study.h"
 #include "experiments/study_stats.h"
 #include "io/atomic_file.h"
@@ -100,6 +101,20 @@ ojson conditionJson(const StudyDefinition& def, std::size_t c, const std::vector
     return j;
 }
 
+// A landscape condition: every point over the seeds (landscape_<condition>.csv) and its summary.
+ojson landscapeOverSeeds(const StudyDefinition& def, std::size_t c, const fs::path& dir) {
+    try {
+        const LandscapeSeedTable t = combineLandscapeSeeds(def, c, dir);
+        const std::string label = def.runFolder(c * def.seeds.size()).parent_path().filename().string();
+        writeLandscapeSeedCsv(t, dir / ("landscape_" + label + ".csv"));
+        ojson j = landscapeSeedSummary(t);
+        j["csv"] = "landscape_" + label + ".csv";
+        return j;
+    } catch (const std::exception& e) {
+        return {{"error", e.what()}};
+    }
+}
+
 // Each condition's in-band count against the first condition's (Fisher's exact test).
 ojson comparisons(const ojson& conds) {
     ojson out = ojson::array();
@@ -135,8 +150,12 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
         for (const StudyRow& r : rows)
             if (r.run / def.seeds.size() == c)
                 in.push_back(&r);
-        if (!in.empty())
-            conds.push_back(conditionJson(def, c, in, cols));
+        if (in.empty())
+            continue;
+        ojson cj = conditionJson(def, c, in, cols);
+        if (def.kind == ExperimentKind::Landscape && shard.whole())
+            cj["landscape"] = landscapeOverSeeds(def, c, dir);
+        conds.push_back(cj);
     }
     j["comparisons"] = comparisons(conds);
     j["timing"] = {{"wall_time_s", wallTimeS}};

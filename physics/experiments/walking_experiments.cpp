@@ -99,6 +99,8 @@ GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream&
     Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
     double heading0 = 0, t0 = 0, agree = 0;
     std::array<double, kLegCount> contactSteps{};
+    std::array<Eigen::Vector3d, kLegCount> lastFoot{};
+    std::array<bool, kLegCount> lastContact{};
     for (std::int64_t i = 1; i <= total; ++i) {
         sim.step();
         const SimSnapshot& s = sim.snapshot();
@@ -113,12 +115,19 @@ GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream&
             for (int j = 0; j < kLegCount; ++j) {
                 contactSteps[j] += s.footContact[j] ? 1 : 0;
                 agree += s.footContact[j] == s.stanceCommanded[j] ? 1 : 0;
+                if (s.footContact[j] && lastContact[j])  // a foot on the ground that moved slid
+                    (s.footHeld[j] ? m.slipHeldMm : m.slipReleasedMm) +=
+                        (s.footPosition[j] - lastFoot[j]).head<2>().norm();
             }
             m.upright = m.upright && s.upright;
             m.minMarginMm = std::min(m.minMarginMm, s.stabilityMarginMm);
             m.meanMarginMm += s.stabilityMarginMm / double(total - settle);
             m.maxAbsPitchDeg = std::max(m.maxAbsPitchDeg, std::fabs(s.pitchDeg));
             m.maxAbsRollDeg = std::max(m.maxAbsRollDeg, std::fabs(s.rollDeg));
+        }
+        for (int j = 0; j < kLegCount; ++j) {
+            lastFoot[j] = s.footPosition[j];
+            lastContact[j] = s.footContact[j];
         }
         if (tick && i % 50 == 0)
             tick(double(i) / double(total), s.time);
@@ -128,6 +137,8 @@ GaitMeasurement measureGait(const ExperimentSpec& spec, Gait gait, std::ostream&
     for (int j = 0; j < kLegCount; ++j)
         m.dutyFactor[j] = contactSteps[j] / double(total - settle);
     m.stanceAgreement = agree / double(kLegCount * (total - settle));
+    m.slipHeldMm /= spec.cycles;
+    m.slipReleasedMm /= spec.cycles;
     m.headingChangeDeg = wrapDeg180(s.headingDeg - heading0);
     m.trajectoryHash = hash.hex();
     return m;
@@ -145,6 +156,8 @@ nlohmann::ordered_json gaitJson(const GaitMeasurement& m, Gait gait) {
             {"max_abs_roll_deg", m.maxAbsRollDeg},
             {"stability_margin_min_mm", m.minMarginMm},
             {"stability_margin_mean_mm", m.meanMarginMm},
+            {"slip_held_mm_per_cycle", m.slipHeldMm},
+            {"slip_released_mm_per_cycle", m.slipReleasedMm},
             {"trajectory_hash", m.trajectoryHash}};
 }
 
@@ -161,6 +174,8 @@ void gaitMetrics(RunRecord& r, const GaitMeasurement& m, const std::string& g) {
     r.metric(g + ".stance_agreement", m.stanceAgreement);
     r.metric(g + ".stability_margin_min_mm", m.minMarginMm);
     r.metric(g + ".stability_margin_mean_mm", m.meanMarginMm);
+    r.metric(g + ".slip_held_mm_per_cycle", m.slipHeldMm);
+    r.metric(g + ".slip_released_mm_per_cycle", m.slipReleasedMm);
     r.metric(g + ".upright", m.upright ? 1 : 0);
 }
 
@@ -203,6 +218,7 @@ GaitsResult runGaitsExperiment(const ExperimentSpec& spec, OutputDir& out, const
     unmeasured.dutyFactor.fill(std::nan(""));
     unmeasured.upright = false;
     unmeasured.minMarginMm = unmeasured.meanMarginMm = std::nan("");
+    unmeasured.slipHeldMm = unmeasured.slipReleasedMm = std::nan("");
     for (int k = 0; k < 3; ++k)
         gaitMetrics(r, k < gi ? result.gaits[k] : unmeasured, gaitName(Gait(k)));
     r.metric("upright", upright && !r.blewUp ? 1 : 0);

@@ -23,6 +23,9 @@ struct GaitMeasurement {
     /// Static stability margin over the measured cycles (mm; < 0: the centre of mass was
     /// outside the support polygon of the feet in contact).
     double minMarginMm = std::numeric_limits<double>::infinity(), meanMarginMm = 0;
+    /// Horizontal distance the feet slid on the ground per cycle (all six feet, mm): while the
+    /// adhesion held them, and while they touched without being held (swing-gate overlap).
+    double slipHeldMm = 0, slipReleasedMm = 0;
     std::string trajectoryHash;
 };
 

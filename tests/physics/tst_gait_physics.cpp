@@ -1,0 +1,129 @@
+// The gaits issue's physics as tests: the gait speeds' order over seeds, no fall near the
+// Table 5.1 gaits, and each ablation switch of the README's table doing what the table says.
+// Short runs (4 cycles after the settling one); the 10-seed figures are in the README.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "cpg/gait.h"
+#include "experiments/experiment_params.h"
+#include "experiments/experiment_spec.h"
+#include "experiments/landscape_experiment.h"
+#include "experiments/walking_experiments.h"
+
+using namespace hexafly;
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+struct Speeds {
+    std::array<GaitMeasurement, 3> g;
+    double v(int k) const { return g[k].speedBlS; }
+};
+
+Speeds gaitsWith(const std::map<std::string, json>& params, std::uint64_t seed = 1) {
+    ExperimentSpec s = ExperimentSpec::forKind(ExperimentKind::Gaits);
+    s.seed = seed;
+    s.cycles = 4;
+    applyParams(s, params);
+    const fs::path d = fs::temp_directory_path() / ("hexafly-gaitphys-" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    OutputDir out;
+    out.prepare(d);
+    const GaitsResult r = runGaitsExperiment(s, out);
+    fs::remove_all(d);
+    return {r.gaits};
+}
+
+double heldSlip(const Speeds& s, int k) {
+    return s.g[k].slipHeldMm;
+}
+
+}  // namespace
+
+TEST(GaitPhysics, OrderAndRatioHoldOverThreeSeeds) {
+    const double paper[3] = {0.60, 0.73, 0.77};
+    for (std::uint64_t seed : {1, 2, 3}) {
+        const Speeds s = gaitsWith({}, seed);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_TRUE(s.g[k].upright) << "seed " << seed << " gait " << k;
+            EXPECT_NEAR(s.v(k), paper[k], 0.08) << "seed " << seed << " gait " << k << ": Table 5.1 +- 0.08 BL/s";
+        }
+        EXPECT_GT(s.v(1) - s.v(0), 0.03) << "seed " << seed << ": G2 faster than G1";
+        EXPECT_GT(s.v(2) - s.v(1), 0.03) << "seed " << seed << ": G3 faster than G2";
+        EXPECT_LE(s.v(0) / s.v(2), 0.85) << "seed " << seed;
+    }
+}
+
+TEST(GaitPhysics, NoPhasePairWithin30DegOfAGaitFalls) {
+    const SimulationConfig sim = ExperimentSpec::forKind(ExperimentKind::Landscape).sim;
+    for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
+        for (double d2 = -30; d2 <= 30; d2 += 15)
+            for (double d3 = -30; d3 <= 30; d3 += 15) {
+                const PhasePair p = applyIncrement(gaitPhases(g), {d2, d3});
+                const LandscapePoint pt = measureLandscapePoint(sim, p, 1);
+                EXPECT_TRUE(pt.upright) << gaitName(g) << " + (" << d2 << ", " << d3 << ")";
+            }
+}
+
+TEST(GaitPhysics, TheTripodsHeldFeetSlideLeast) {
+    // The mechanism: stance feet at different points of their stance push at different
+    // velocities; in G1 and G2 the held feet slide against each other, the tripod's agree.
+    const Speeds s = gaitsWith({});
+    EXPECT_LT(heldSlip(s, 2), 0.6 * heldSlip(s, 0));
+    EXPECT_LT(heldSlip(s, 2), 0.6 * heldSlip(s, 1));
+}
+
+TEST(GaitPhysics, AdhesionOverTheWholeStanceLosesTheOrder) {
+    // Feet the swing gate keeps down after PEP stay glued while their coxa swings forward.
+    const Speeds s = gaitsWith({{"physics.adhesion_when", "stance"}});
+    const Speeds base = gaitsWith({});
+    EXPECT_LT(s.v(1), s.v(0)) << "G2 falls below G1";
+    EXPECT_GT(heldSlip(s, 1), 1.3 * heldSlip(base, 1));
+}
+
+TEST(GaitPhysics, WithoutAdhesionTheTripodFalls) {
+    const Speeds s = gaitsWith({{"physics.adhesion_nN", 0.0}});
+    EXPECT_TRUE(s.g[0].upright);
+    EXPECT_FALSE(s.g[2].upright) << "the tripod's support triangle is shorter than its stride";
+    EXPECT_DOUBLE_EQ(heldSlip(s, 0), 0.0) << "nothing is held";
+}
+
+TEST(GaitPhysics, WithoutSwingGatesTheDutyFactorDropsToAHalf) {
+    const Speeds off = gaitsWith({{"controller.swing_gates", json::array({0.0, 0.0, 0.0})}});
+    const Speeds on = gaitsWith({});
+    for (int k = 0; k < 3; ++k) {
+        double dOff = 0, dOn = 0;
+        for (int j = 0; j < kLegCount; ++j) {
+            dOff += off.g[k].dutyFactor[j] / kLegCount;
+            dOn += on.g[k].dutyFactor[j] / kLegCount;
+        }
+        EXPECT_LT(dOff, 0.58) << "gait " << k;
+        EXPECT_GT(dOn, 0.62) << "gait " << k;
+    }
+}
+
+TEST(GaitPhysics, WithoutFrictionTheRobotPaddlesOnTheSpot) {
+    const Speeds s = gaitsWith({{"physics.friction", 0.0}});
+    const Speeds base = gaitsWith({});
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_LT(s.v(k), 0.01) << "gait " << k;
+        EXPECT_GT(heldSlip(s, k), 1.5 * heldSlip(base, k)) << "gait " << k;
+    }
+}
+
+TEST(GaitPhysics, ServoGainAndFrictionChangeSpeedsButNotTheOrder) {
+    const Speeds base = gaitsWith({});
+    for (const auto& [name, value] : std::vector<std::pair<std::string, json>>{{"physics.servo_gain_per_s", 30.0},
+                                                                              {"physics.servo_gain_per_s", 120.0},
+                                                                              {"physics.friction", 0.5}}) {
+        const Speeds s = gaitsWith({{name, value}});
+        EXPECT_NE(s.v(0), base.v(0)) << name << " = " << value << " changes the walk";
+        EXPECT_LT(s.v(0), s.v(1)) << name << " = " << value;
+        EXPECT_LT(s.v(1), s.v(2)) << name << " = " << value;
+    }
+}
