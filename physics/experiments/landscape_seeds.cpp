@@ -48,8 +48,8 @@ LandscapeSeedTable combineLandscapeSeeds(const StudyDefinition& def, std::size_t
             t.points.resize(csv.rows.size());
             speeds.resize(csv.rows.size());
         } else if (csv.rows.size() != t.points.size()) {
-            throw std::runtime_error(file.string() + ": " + std::to_string(csv.rows.size()) + " points, the first seed has " +
-                                     std::to_string(t.points.size()));
+            throw std::runtime_error(file.string() + ": " + std::to_string(csv.rows.size()) +
+                                     " points, the first seed has " + std::to_string(t.points.size()));
         }
         for (std::size_t i = 0; i < csv.rows.size(); ++i) {
             const auto& row = csv.rows[i];
@@ -111,8 +111,9 @@ nlohmann::ordered_json landscapeSeedSummary(const LandscapeSeedTable& t) {
     }
     const Describe m = describe(means), s = describe(sds);
     auto opt = [](bool ok, double v) { return ok ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-    const auto [lo, hi] = means.empty() ? std::pair{0.0, 0.0} : std::pair{*std::min_element(means.begin(), means.end()),
-                                                                         *std::max_element(means.begin(), means.end())};
+    const auto [lo, hi] = means.empty() ? std::pair{0.0, 0.0}
+                                        : std::pair{*std::min_element(means.begin(), means.end()),
+                                                    *std::max_element(means.begin(), means.end())};
     return {{"points", t.points.size()},
             {"step_deg", t.stepDeg},
             {"points_fallen", fallen},

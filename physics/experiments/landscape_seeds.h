@@ -21,7 +21,7 @@ struct LandscapeSeedPoint {
 };
 
 struct LandscapeSeedTable {
-    int n = 0;        ///< points per axis
+    int n = 0;  ///< points per axis
     double stepDeg = 0;
     std::vector<LandscapeSeedPoint> points;  ///< phi2-major, as landscape.csv
 };

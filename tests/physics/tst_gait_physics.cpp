@@ -118,9 +118,8 @@ TEST(GaitPhysics, WithoutFrictionTheRobotPaddlesOnTheSpot) {
 
 TEST(GaitPhysics, ServoGainAndFrictionChangeSpeedsButNotTheOrder) {
     const Speeds base = gaitsWith({});
-    for (const auto& [name, value] : std::vector<std::pair<std::string, json>>{{"physics.servo_gain_per_s", 30.0},
-                                                                              {"physics.servo_gain_per_s", 120.0},
-                                                                              {"physics.friction", 0.5}}) {
+    for (const auto& [name, value] : std::vector<std::pair<std::string, json>>{
+             {"physics.servo_gain_per_s", 30.0}, {"physics.servo_gain_per_s", 120.0}, {"physics.friction", 0.5}}) {
         const Speeds s = gaitsWith({{name, value}});
         EXPECT_NE(s.v(0), base.v(0)) << name << " = " << value << " changes the walk";
         EXPECT_LT(s.v(0), s.v(1)) << name << " = " << value;

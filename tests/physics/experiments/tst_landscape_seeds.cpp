@@ -72,9 +72,9 @@ TEST(LandscapeSeeds, AMissingSeedTableIsNamed) {
 
 TEST(LandscapeSeeds, FallsNearTheGaitsAreListed) {
     LandscapeSeedTable t;
-    t.points = {{270, 150, 2, 1, 0.5, std::nan("")},   // 30 deg from G1: near
-                {90, 90, 2, 1, 0.5, std::nan("")},     // far from every gait
-                {180, 0, 2, 2, 0.77, 0.01}};           // G3, upright
+    t.points = {{270, 150, 2, 1, 0.5, std::nan("")},  // 30 deg from G1: near
+                {90, 90, 2, 1, 0.5, std::nan("")},    // far from every gait
+                {180, 0, 2, 2, 0.77, 0.01}};          // G3, upright
     const auto s = landscapeSeedSummary(t);
     EXPECT_EQ(s["points_fallen"], 2);
     ASSERT_EQ(s["fallen_near_gaits"].size(), 1u);
