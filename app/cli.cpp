@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 
@@ -83,8 +84,11 @@ void Parser::addVary(const std::string& text) {
     if (!p)
         throw UsageError("option --vary: unknown parameter '" + v.name + "' (hexafly --help lists them)");
     v.param = p->info.name;
-    // List-valued parameters separate their values with ';', scalars with ','.
-    const bool list = !target && (p->info.type == ParamType::Reals || p->info.type == ParamType::Json);
+    // List-valued parameters (and choices spelt with a comma) separate their values with ';',
+    // scalars with ','.
+    const bool commaChoice = std::any_of(p->info.choices.begin(), p->info.choices.end(),
+                                         [](const std::string& c) { return c.find(',') != std::string::npos; });
+    const bool list = !target && (p->info.type == ParamType::Reals || p->info.type == ParamType::Json || commaChoice);
     const char sep = list ? ';' : ',';
     const std::string values = text.substr(eq + 1);
     std::size_t start = 0;

@@ -27,6 +27,7 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.inputDim >= 1 && p.inputDim <= 8, "input dimension must be in [1, 8]");
     need(p.outputDim >= 1 && p.outputDim <= 8, "output dimension must be in [1, 8]");
     need(p.lambdaSigmaDeg >= 0 && p.lambdaClipDeg >= 0, "exploration sigma and clip must be >= 0");
+    need(p.errorScaleBlS > 0 && p.errorScaleBlS <= 10, "error scale must be in (0, 10] BL/s");
     need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
          "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
     need(p.rho > 0 && p.rho <= 1 && p.etaA >= 0 && p.etaA <= 1, "rho in (0, 1] and eta_a in [0, 1]");
@@ -81,6 +82,10 @@ MotorMap::Action MotorMap::propose(const Vec& input) {
         for (int k = 0; k < m_p.outputDim; ++k)
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
     act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;
+    if (m_p.errorScaledSteps) {
+        act.scale = std::min(1.0, std::fabs(input(0)) / m_p.errorScaleBlS);
+        act.increment *= act.scale;
+    }
     return act;
 }
 
@@ -106,7 +111,8 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         const double xi = neighbourhood(i, q);
         if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             m_wIn[i] += e * xi * (input - m_wIn[i]);
-            m_wOut[i] += e * xi * (action.increment - m_wOut[i]);
+            const Vec tried = action.scale > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
+            m_wOut[i] += e * xi * (tried - m_wOut[i]);
         }
         m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
     }
@@ -143,7 +149,9 @@ void MotorMap::save(const std::string& file) const {
                    {"eta_a", p.etaA},
                    {"sigma", p.sigma},
                    {"per_neuron_time", p.perNeuronTime},
-                   {"strict_improvement", p.strictImprovement}};
+                   {"strict_improvement", p.strictImprovement},
+                   {"error_scaled_steps", p.errorScaledSteps},
+                   {"error_scale_bl_s", p.errorScaleBlS}};
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -202,6 +210,8 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.sigma = q.value("sigma", p.sigma);
         p.perNeuronTime = q.value("per_neuron_time", p.perNeuronTime);
         p.strictImprovement = q.value("strict_improvement", p.strictImprovement);
+        p.errorScaledSteps = q.value("error_scaled_steps", p.errorScaledSteps);
+        p.errorScaleBlS = q.value("error_scale_bl_s", p.errorScaleBlS);
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));
     }

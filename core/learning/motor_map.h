@@ -37,6 +37,11 @@ struct MotorMapParams {
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
     /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).
     bool strictImprovement = true;
+    /// false: Eq. 5.9 as printed. true [PROPOSAL, README "Speed learning"]: the increment is
+    /// scaled by s = min(1, |e| / errorScaleBlS), so the map's outputs are directions and the
+    /// error sets the step: a robot in band stays, one far off searches widely.
+    bool errorScaledSteps = false;
+    double errorScaleBlS = 0.1;  ///< BL/s, the error at which steps reach their full size
 };
 
 /// Throws std::invalid_argument naming the parameter.
@@ -53,8 +58,9 @@ public:
 
     struct Action {
         int winner = -1;
-        Vec lambda;     ///< exploration draw (deg); zero when frozen
-        Vec increment;  ///< A = w_out[q] + a[q] lambda (deg), Eq. 5.9
+        Vec lambda;          ///< exploration draw (deg); zero when frozen
+        Vec increment;       ///< A = s (w_out[q] + a[q] lambda) (deg), Eq. 5.9 (s = 1 unless errorScaledSteps)
+        double scale = 1.0;  ///< s, the step's scale (errorScaledSteps); the map learns increment / s
     };
 
     /// Weights drawn from the map's own generator, seeded here (no global RNG).

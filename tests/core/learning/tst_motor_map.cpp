@@ -212,3 +212,28 @@ TEST(MotorMap, TheStrictGateRefusesWorseTrialsThatThePaperGateLearns) {
     }
     EXPECT_TRUE(MotorMapParams{}.strictImprovement) << "the strict gate is the default";
 }
+
+TEST(MotorMap, ErrorScaledStepsScaleTheIncrementAndLearnTheDirection) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.errorScaleBlS = 0.1;
+    MotorMap m(p, 2);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(10, -20));
+    m.setFrozen(true);
+    const MotorMap::Action near = m.propose(v1(0.02));  // winner 4 (w_in 0), |e| = 0.02
+    EXPECT_DOUBLE_EQ(near.scale, 0.2);
+    EXPECT_NEAR(near.increment(0), 2.0, 1e-12);
+    EXPECT_NEAR(near.increment(1), -4.0, 1e-12);
+    EXPECT_DOUBLE_EQ(m.propose(v1(0.0)).increment.norm(), 0.0) << "on target: no step";
+    EXPECT_DOUBLE_EQ(m.propose(v1(-0.35)).scale, 1.0) << "far off: full step";
+    // Learning moves w_out towards the unscaled direction, not the shortened step.
+    m.setFrozen(false);
+    MotorMap::Action act = m.propose(v1(0.05));
+    act.lambda.setZero();
+    act.increment = v2(15, 5) * act.scale;
+    ASSERT_TRUE(m.learn(act, v1(0.05), 1.0));
+    const double e = m.eta(0);
+    EXPECT_NEAR(m.wOut(act.winner)(0), 10 + e * (15 - 10), 1e-9);
+    EXPECT_NEAR(m.wOut(act.winner)(1), -20 + e * (5 + 20), 1e-9);
+}

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/learning_session.h"
 
@@ -91,4 +92,22 @@ TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
     const double toCentre = std::atan2(-s.body.xyz.y(), -s.body.xyz.x()) * 180.0 / 3.14159265358979323846;
     EXPECT_NEAR(std::remainder(s.headingDeg - toCentre, 360.0), 0.0, 5.0) << "faces the centre after the rescue";
     EXPECT_FALSE(session.reflex().active());
+}
+
+TEST(LearningSession, TheMapInputIsSelectable) {
+    ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+    EXPECT_EQ(spec.map.inputDim, 1) << "the paper's map: the speed error alone";
+    applyParams(spec, {{"learning.map_input", "error,reference"}});
+    EXPECT_EQ(spec.map.inputDim, 2);
+    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,reference");
+    // A (e, v_ref) map runs the learning protocol: each window's input carries the reference.
+    Simulation sim(spec.sim, 1);
+    LearningSession session(sim, MotorMap(spec.map, 1), ReferenceProfile::constant(0.57), spec.avoidance);
+    int iterations = 0;
+    for (int i = 0; i < 2000 && iterations < 3; ++i) {
+        sim.step();
+        iterations += session.afterStep() ? 1 : 0;
+    }
+    ASSERT_EQ(iterations, 3);
+    EXPECT_THROW(applyParams(spec, {{"learning.map_input", "reference"}}), ParamError);
 }
