@@ -233,6 +233,11 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                  kLearningKinds,
                  [](const ExperimentSpec& s) { return json(s.map.errorScaledSteps ? "error" : "paper"); },
                  [](ExperimentSpec& s, const json& v) { s.map.errorScaledSteps = v == "error"; }});
+    r.push_back(plain<double>(
+        range(info("learning.step_error_scale_bl_s", "", "BL/s", T::Real,
+                   "with learning.steps=error: the error at which steps reach full size"),
+              0, 10, true),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.errorScaleBlS; }));
 }
 
 }  // namespace hexafly::params_detail
