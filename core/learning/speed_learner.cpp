@@ -1,5 +1,6 @@
 #include "learning/speed_learner.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace hexafly {
@@ -21,15 +22,25 @@ SpeedLearner::SpeedLearner(MotorMap* map, const SpeedProtocol& protocol, const R
         throw std::invalid_argument("speed protocol: period and body length > 0, measure cycles >= 1");
     if (profile.startsS.size() != profile.speedsBlS.size() || profile.startsS.empty())
         throw std::invalid_argument("reference profile: one speed per segment start");
-    if (map->params().inputDim > 2)
-        throw std::invalid_argument("speed learner: the map's input is (e) or (e, v_ref): input_dim 1 or 2");
+    const int dim = map->params().inputDim;
+    if (dim != 1 && dim != 2 && dim != 5)
+        throw std::invalid_argument(
+            "speed learner: the map's input is (e), (e, v_ref) or (e and the phases): input_dim 1, 2 or 5");
 }
 
 Eigen::VectorXd SpeedLearner::input(double error, double ref) const {
     Eigen::VectorXd v(m_map->params().inputDim);
     v(0) = error;
-    if (v.size() > 1)
+    if (v.size() == 2)
         v(1) = ref;
+    if (v.size() == 5) {
+        const double a2 = m_phases.phi2 * 3.14159265358979323846 / 180.0,
+                     a3 = m_phases.phi3 * 3.14159265358979323846 / 180.0;
+        v(1) = kPhaseInputScale * std::cos(a2);
+        v(2) = kPhaseInputScale * std::sin(a2);
+        v(3) = kPhaseInputScale * std::cos(a3);
+        v(4) = kPhaseInputScale * std::sin(a3);
+    }
     return v;
 }
 

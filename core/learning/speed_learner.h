@@ -16,6 +16,9 @@ namespace hexafly {
 
 /// The reference speed of the paper's learning experiments (Figs. 5.4-5.7), BL/s.
 inline constexpr double kPaperReferenceBlS = 0.57;
+/// A map with the phases in its input weighs them on the circle with this scale (BL/s-like
+/// units): 90 deg apart on one phase count as 0.14, i.e. as a 0.14 BL/s difference in error.
+inline constexpr double kPhaseInputScale = 0.1;
 
 /// A piecewise-constant reference speed: segment k holds speeds[k] from starts[k] (s) on.
 struct ReferenceProfile {
@@ -57,6 +60,9 @@ public:
     /// The increment the plant actually applied in place of the one update() returned (e.g.
     /// after a phase box reflected it): the map learns, and the log records, the applied one.
     void setAppliedIncrement(const PhaseIncrement& applied);
+    /// The plant's current phases (deg), for a map whose input includes them (input_dim 5:
+    /// e, then s cos phi2, s sin phi2, s cos phi3, s sin phi3 with s = kPhaseInputScale).
+    void setPhases(const PhasePair& p) { m_phases = p; }
 
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
@@ -77,6 +83,7 @@ private:
     bool m_haveReward = false;
     double m_reward = 0;
     Eigen::VectorXd m_lastInput;
+    PhasePair m_phases{};
     MotorMap::Action m_pending;  ///< the action whose effect the current window measures
     bool m_havePending = false;
     int m_discarded = 0;

@@ -219,13 +219,19 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
         r.push_back({p, kLearningKinds, [](const ExperimentSpec& s) { return phaseBoxJson(s.phaseBox); },
                      [](ExperimentSpec& s, const json& v) { s.phaseBox = phaseBoxOf(v); }});
     }
-    r.push_back({choices(info("learning.map_input", "map-input", "", T::Choice,
-                              "the map's input: the speed error e, or (e, v_ref) so that one map can serve several "
-                              "references"),
-                         {"error", "error,reference"}),
-                 kLearningKinds,
-                 [](const ExperimentSpec& s) { return json(s.map.inputDim == 1 ? "error" : "error,reference"); },
-                 [](ExperimentSpec& s, const json& v) { s.map.inputDim = v == "error" ? 1 : 2; }});
+    r.push_back(
+        {choices(info("learning.map_input", "map-input", "", T::Choice,
+                      "the map's input: the speed error e; (e, v_ref) so that one map can serve several "
+                      "references; or e and the phases (on the circle), so that the map's direction can "
+                      "depend on where the robot is"),
+                 {"error", "error,reference", "error,phases"}),
+         kLearningKinds,
+         [](const ExperimentSpec& s) {
+             return json(s.map.inputDim == 1 ? "error" : s.map.inputDim == 2 ? "error,reference" : "error,phases");
+         },
+         [](ExperimentSpec& s, const json& v) { s.map.inputDim = v == "error"             ? 1
+                                                                 : v == "error,reference" ? 2
+                                                                                          : 5; }});
     r.push_back({choices(info("learning.steps", "steps", "", T::Choice,
                               "phase increments as printed (paper), or scaled by min(1, |e| / 0.1 BL/s) (error): "
                               "the map's outputs become directions and the error sets the step"),

@@ -84,6 +84,7 @@ bool LearningSession::afterStep() {
     if (m_mode == Mode::Off)
         return false;
     const std::size_t before = m_learner->iterations().size();
+    m_learner->setPhases(m_sim.controller().phases());
     if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active())) {
         CpgController& c = m_sim.controller();
         const PhasePair from = c.phases();

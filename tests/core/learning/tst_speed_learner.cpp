@@ -151,3 +151,28 @@ TEST(SpeedLearner, TheMapLearnsTheIncrementThePlantApplied) {
     SpeedLearner idle(&fresh, SpeedProtocol{}, ReferenceProfile::constant(0.5));
     EXPECT_THROW(idle.setAppliedIncrement({1, 1}), std::logic_error) << "nothing proposed yet";
 }
+
+TEST(SpeedLearner, APhaseInputMapSeesWhereTheRobotIs) {
+    MotorMapParams p;
+    p.inputDim = 5;
+    MotorMap map(p, 1);
+    for (int i = 0; i < map.neurons(); ++i) {  // neuron i stands for phi2 = 40 i deg, e = 0
+        const double a = 40.0 * i * 3.14159265358979323846 / 180.0;
+        MotorMap::Vec w(5);
+        w << 0, kPhaseInputScale * std::cos(a), kPhaseInputScale * std::sin(a), kPhaseInputScale, 0;
+        map.setWeights(i, w, MotorMap::Vec::Constant(2, double(i)));
+    }
+    map.setFrozen(true);
+    SpeedProtocol proto;
+    proto.stepPeriodS = 1.0;
+    SpeedLearner learner(&map, proto, ReferenceProfile::constant(0.0));
+    learner.setPhases({80.0, 0.0});  // nearest: neuron 2 (80 deg)
+    std::optional<PhaseIncrement> inc;
+    for (double t = 0; t <= 3.0 + 1e-9 && !inc; t += 0.01)
+        inc = learner.update(t, Eigen::Vector2d::Zero(), false);
+    ASSERT_TRUE(inc.has_value());
+    EXPECT_DOUBLE_EQ(inc->dphi2, 2.0) << "the winner is the neuron of the robot's phases";
+    p.inputDim = 3;
+    MotorMap bad(p, 1);
+    EXPECT_THROW(SpeedLearner(&bad, proto, ReferenceProfile::constant(0.0)), std::invalid_argument);
+}

@@ -110,4 +110,15 @@ TEST(LearningSession, TheMapInputIsSelectable) {
     }
     ASSERT_EQ(iterations, 3);
     EXPECT_THROW(applyParams(spec, {{"learning.map_input", "reference"}}), ParamError);
+    // e and the phases: a 5-D input (e, then cos/sin of phi2 and phi3, scaled).
+    applyParams(spec, {{"learning.map_input", "error,phases"}});
+    EXPECT_EQ(spec.map.inputDim, 5);
+    Simulation sim5(spec.sim, 1);
+    LearningSession s5(sim5, MotorMap(spec.map, 1), ReferenceProfile::constant(0.57), spec.avoidance);
+    iterations = 0;
+    for (int i = 0; i < 2000 && iterations < 3; ++i) {
+        sim5.step();
+        iterations += s5.afterStep() ? 1 : 0;
+    }
+    EXPECT_EQ(iterations, 3);
 }
