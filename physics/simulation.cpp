@@ -195,7 +195,7 @@ void Simulation::buildArena() {
 //   2. controller: one CPG tick of dt;
 //   3. motors: servo velocities from the joint commands;
 //   4. collision: robot against the environment (floor, walls, obstacles) -> contact joints;
-//      foot contact flags; tarsal adhesion on the feet that touch and are commanded in stance;
+//      foot contact flags; tarsal adhesion on the feet that touch in their power stroke;
 //   5. physics: one world step of dt, then the contact joints are dropped;
 //   6. step counter, health check (NaN, runaway), snapshot.
 void Simulation::step() {

@@ -44,6 +44,12 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
             in(k) = p.wInInitRange * (2.0 * unitUniform(m_rng) - 1.0);
         for (int k = 0; k < p.outputDim; ++k)
             out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
+        if (p.tiledAngleRadius > 0 && p.inputDim == 5) {  // neuron (row, col) at (phi2, phi3) of its tile
+            const double a2 = 2.0 * 3.14159265358979323846 * ((i % p.cols) + 0.5) / p.cols;
+            const double a3 = 2.0 * 3.14159265358979323846 * ((i / p.cols) + 0.5) / p.rows;
+            in.tail<4>() << std::cos(a2), std::sin(a2), std::cos(a3), std::sin(a3);
+            in.tail<4>() *= p.tiledAngleRadius;
+        }
         m_wIn.push_back(in);
         m_wOut.push_back(out);
     }
@@ -83,7 +89,8 @@ MotorMap::Action MotorMap::propose(const Vec& input) {
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
     act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;
     if (m_p.errorScaledSteps) {
-        act.scale = std::min(1.0, std::fabs(input(0)) / m_p.errorScaleBlS);
+        const double r = input(0) / m_p.errorScaleBlS;
+        act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
         act.increment *= act.scale;
     }
     return act;
@@ -111,7 +118,7 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         const double xi = neighbourhood(i, q);
         if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             m_wIn[i] += e * xi * (input - m_wIn[i]);
-            const Vec tried = action.scale > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
+            const Vec tried = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
             m_wOut[i] += e * xi * (tried - m_wOut[i]);
         }
         m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
@@ -151,7 +158,9 @@ void MotorMap::save(const std::string& file) const {
                    {"per_neuron_time", p.perNeuronTime},
                    {"strict_improvement", p.strictImprovement},
                    {"error_scaled_steps", p.errorScaledSteps},
-                   {"error_scale_bl_s", p.errorScaleBlS}};
+                   {"error_scale_bl_s", p.errorScaleBlS},
+                   {"signed_steps", p.signedSteps},
+                   {"tiled_angle_radius", p.tiledAngleRadius}};
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -212,6 +221,8 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.strictImprovement = q.value("strict_improvement", p.strictImprovement);
         p.errorScaledSteps = q.value("error_scaled_steps", p.errorScaledSteps);
         p.errorScaleBlS = q.value("error_scale_bl_s", p.errorScaleBlS);
+        p.signedSteps = q.value("signed_steps", p.signedSteps);
+        p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));
     }

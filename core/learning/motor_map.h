@@ -42,6 +42,12 @@ struct MotorMapParams {
     /// error sets the step: a robot in band stays, one far off searches widely.
     bool errorScaledSteps = false;
     double errorScaleBlS = 0.1;  ///< BL/s, the error at which steps reach their full size
+    /// With errorScaledSteps: s = clamp(e / errorScaleBlS, -1, 1) instead of |e|: the sign of
+    /// the error turns the step round, so one neuron's direction serves both signs.
+    bool signedSteps = false;
+    /// input_dim 5 only: inputs 1-4 are two angles on circles of this radius (phi2, phi3);
+    /// a fresh map tiles the torus with its lattice instead of drawing them at random.
+    double tiledAngleRadius = 0.0;
 };
 
 /// Throws std::invalid_argument naming the parameter.

@@ -229,16 +229,23 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
          [](const ExperimentSpec& s) {
              return json(s.map.inputDim == 1 ? "error" : s.map.inputDim == 2 ? "error,reference" : "error,phases");
          },
-         [](ExperimentSpec& s, const json& v) { s.map.inputDim = v == "error"             ? 1
-                                                                 : v == "error,reference" ? 2
-                                                                                          : 5; }});
+         [](ExperimentSpec& s, const json& v) {
+             s.map.inputDim = v == "error" ? 1 : v == "error,reference" ? 2 : 5;
+             s.map.tiledAngleRadius = s.map.inputDim == 5 ? kPhaseInputScale : 0.0;
+         }});
     r.push_back({choices(info("learning.steps", "steps", "", T::Choice,
-                              "phase increments as printed (paper), or scaled by min(1, |e| / 0.1 BL/s) (error): "
-                              "the map's outputs become directions and the error sets the step"),
-                         {"paper", "error"}),
+                              "phase increments as printed (paper); scaled by min(1, |e| / scale) (error): the map's "
+                              "outputs become directions and the error sets the step; or by clamp(e / scale, -1, 1) "
+                              "(signed_error): the error's sign turns the step round"),
+                         {"paper", "error", "signed_error"}),
                  kLearningKinds,
-                 [](const ExperimentSpec& s) { return json(s.map.errorScaledSteps ? "error" : "paper"); },
-                 [](ExperimentSpec& s, const json& v) { s.map.errorScaledSteps = v == "error"; }});
+                 [](const ExperimentSpec& s) {
+                     return json(!s.map.errorScaledSteps ? "paper" : s.map.signedSteps ? "signed_error" : "error");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.map.errorScaledSteps = v != "paper";
+                     s.map.signedSteps = v == "signed_error";
+                 }});
     r.push_back(plain<double>(
         range(info("learning.step_error_scale_bl_s", "", "BL/s", T::Real,
                    "with learning.steps=error: the error at which steps reach full size"),

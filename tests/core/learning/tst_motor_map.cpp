@@ -237,3 +237,37 @@ TEST(MotorMap, ErrorScaledStepsScaleTheIncrementAndLearnTheDirection) {
     EXPECT_NEAR(m.wOut(act.winner)(0), 10 + e * (15 - 10), 1e-9);
     EXPECT_NEAR(m.wOut(act.winner)(1), -20 + e * (5 + 20), 1e-9);
 }
+
+TEST(MotorMap, SignedStepsTurnRoundAndATiledMapCoversTheTorus) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.signedSteps = true;
+    p.errorScaleBlS = 0.1;
+    MotorMap m(p, 4);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(0.0), v2(10, -20));
+    m.setFrozen(true);
+    const MotorMap::Action slow = m.propose(v1(-0.05));
+    EXPECT_DOUBLE_EQ(slow.scale, -0.5);
+    EXPECT_NEAR(slow.increment(0), -5.0, 1e-12) << "too slow: the step is turned round";
+    EXPECT_DOUBLE_EQ(m.propose(v1(0.3)).scale, 1.0);
+    m.setFrozen(false);
+    MotorMap::Action act = m.propose(v1(-0.05));
+    act.lambda.setZero();
+    act.increment = v2(-6, 1) * -1.0 * 0.5;  // tried direction (6, -1), turned round and halved
+    act.scale = -0.5;
+    ASSERT_TRUE(m.learn(act, v1(-0.05), 1.0));
+    EXPECT_NEAR(m.wOut(act.winner)(0), 10 + m.eta(0) * (-6 - 10), 1e-9);
+
+    MotorMapParams t;
+    t.inputDim = 5;
+    t.tiledAngleRadius = 0.1;
+    const MotorMap tiled(t, 1);
+    const double c60 = 0.1 * std::cos(3.14159265358979323846 / 3), s60 = 0.1 * std::sin(3.14159265358979323846 / 3);
+    EXPECT_NEAR(tiled.wIn(0)(1), c60, 1e-12);  // neuron (0, 0): phi2 = phi3 = 60 deg
+    EXPECT_NEAR(tiled.wIn(0)(2), s60, 1e-12);
+    EXPECT_NEAR(tiled.wIn(0)(3), c60, 1e-12);
+    EXPECT_NEAR(tiled.wIn(4)(1), -0.1, 1e-12);  // neuron (1, 1): 180 deg
+    EXPECT_NEAR(tiled.wIn(5)(1), c60, 1e-12);   // neuron (1, 2): phi2 = 300 deg
+    EXPECT_NEAR(tiled.wIn(5)(2), -s60, 1e-12);
+}
