@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "cnn/rotation.h"
 #include "io/atomic_file.h"
 
 namespace hexafly {
@@ -45,8 +46,8 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
         for (int k = 0; k < p.outputDim; ++k)
             out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
         if (p.tiledAngleRadius > 0 && p.inputDim == 5) {  // neuron (row, col) at (phi2, phi3) of its tile
-            const double a2 = 2.0 * 3.14159265358979323846 * ((i % p.cols) + 0.5) / p.cols;
-            const double a3 = 2.0 * 3.14159265358979323846 * ((i / p.cols) + 0.5) / p.rows;
+            const double a2 = 2.0 * kPi * ((i % p.cols) + 0.5) / p.cols;
+            const double a3 = 2.0 * kPi * ((i / p.cols) + 0.5) / p.rows;
             in.tail<4>() << std::cos(a2), std::sin(a2), std::cos(a3), std::sin(a3);
             in.tail<4>() *= p.tiledAngleRadius;
         }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cnn/rotation.h"
+
 namespace hexafly {
 
 double ReferenceProfile::at(double t) const {
@@ -34,8 +36,7 @@ Eigen::VectorXd SpeedLearner::input(double error, double ref) const {
     if (v.size() == 2)
         v(1) = ref;
     if (v.size() == 5) {
-        const double a2 = m_phases.phi2 * 3.14159265358979323846 / 180.0,
-                     a3 = m_phases.phi3 * 3.14159265358979323846 / 180.0;
+        const double a2 = degToRad(m_phases.phi2), a3 = degToRad(m_phases.phi3);
         v(1) = kPhaseInputScale * std::cos(a2);
         v(2) = kPhaseInputScale * std::sin(a2);
         v(3) = kPhaseInputScale * std::cos(a3);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cnn/rotation.h"
 #include "cpg/gait.h"
 #include "experiments/study_stats.h"
 #include "io/atomic_file.h"
@@ -17,16 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double torusDistanceDeg(double a, double b) {
-    const double d = std::fmod(std::fabs(a - b), 360.0);
-    return std::min(d, 360.0 - d);
-}
-
 bool nearAGait(const LandscapeSeedPoint& p) {
     for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
         const PhasePair q = gaitPhases(g);
-        if (torusDistanceDeg(p.phi2, q.phi2) <= kNearGaitDeg + 1e-9 &&
-            torusDistanceDeg(p.phi3, q.phi3) <= kNearGaitDeg + 1e-9)
+        if (std::fabs(wrapDeg180(p.phi2 - q.phi2)) <= kNearGaitDeg + 1e-9 &&
+            std::fabs(wrapDeg180(p.phi3 - q.phi3)) <= kNearGaitDeg + 1e-9)
             return true;
     }
     return false;
