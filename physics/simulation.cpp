@@ -128,6 +128,7 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     m_softCfm = 1.0 / (h * kp + kd);
     readSensors();
     updateSnapshot();
+    m_lastHealthyBody = m_snapshot.body;
 }
 
 Simulation::~Simulation() {
@@ -141,7 +142,22 @@ Simulation::~Simulation() {
     dSpaceDestroy(m_envSpace);
     dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
     dWorldDestroy(m_world);
-    dThreadingFreeImplementation(m_threading);
+    freeThreading();
+}
+
+void Simulation::freeThreading() noexcept {
+    // After an ODE error inside a step the implementation's job list is left mid-step, and
+    // ODE asserts in its destructor (which ends the process, whatever the handler does):
+    // that implementation is abandoned (a few hundred bytes per fault) instead.
+    if (!m_odeFault)
+        dThreadingFreeImplementation(m_threading);
+    m_threading = nullptr;
+}
+
+void Simulation::replaceThreading() {
+    freeThreading();
+    m_threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(m_world, dThreadingImplementationGetFunctions(m_threading), m_threading);
 }
 
 void Simulation::buildRobot(double x, double y, double yawDeg) {
@@ -155,7 +171,21 @@ void Simulation::buildRobot(double x, double y, double yawDeg) {
 }
 
 void Simulation::rightRobot(bool faceCentre) {
-    const Pose body = m_robot->rootPose();
+    placeRobotUpright(m_robot->rootPose(), faceCentre);
+}
+
+void Simulation::recoverFromBlowUp() {
+    if (!m_stopped)
+        throw std::logic_error("recoverFromBlowUp: the simulation has not blown up");
+    dJointGroupEmpty(m_contacts);
+    if (m_odeFault)
+        replaceThreading();
+    m_stopped = false;
+    m_odeFault = false;
+    placeRobotUpright(m_lastHealthyBody, false);
+}
+
+void Simulation::placeRobotUpright(const Pose& body, bool faceCentre) {
     const Eigen::Vector3d fwd = body.rot.col(0);
     // Keep the rebuilt robot clear of the walls: its legs span ~4 mm around the thorax.
     double x = body.xyz.x(), y = body.xyz.y();
@@ -218,6 +248,7 @@ void Simulation::step() {
     } catch (const OdeError& e) {  // an internal failure is a blow-up: stop, and say where
         dJointGroupEmpty(m_contacts);
         m_stopped = true;
+        m_odeFault = true;
         throw SimulationBlowUp(m_step, std::string(e.what()) + " at step " + str(m_step));
     }
     dJointGroupEmpty(m_contacts);
@@ -225,6 +256,7 @@ void Simulation::step() {
     ++m_step;
     checkHealth();
     updateSnapshot();
+    m_lastHealthyBody = m_snapshot.body;
     const auto t3 = Clock::now();
     ++m_profile.steps;
     m_profile.odeSeconds += std::chrono::duration<double>(t2 - t1).count();

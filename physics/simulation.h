@@ -46,6 +46,11 @@ public:
     /// "hand of the experimenter"; counted by the caller. The step counter is unchanged.
     /// faceCentre: turned to face the arena's centre instead (freeing a robot wedged at a wall).
     void rightRobot(bool faceCentre = false);
+    /// After a SimulationBlowUp: rebuilds the robot at rest, in the current joint commands'
+    /// posture, at the pose (x, y, heading) its thorax had after the last healthy step, and
+    /// lets the simulation go on. The controller's state and the step counter are kept. Throws
+    /// std::logic_error if the simulation has not stopped.
+    void recoverFromBlowUp();
     /// Bare ODE stepping (collision, world step, contact cleanup) with the motors as they are:
     /// no sensors, controller, servo update, health check or snapshot. For benchmarks only;
     /// it does not advance the step counter.
@@ -73,6 +78,9 @@ private:
     void checkHealth();
     void buildArena();
     void buildRobot(double x, double y, double yawDeg);
+    void placeRobotUpright(const Pose& body, bool faceCentre);
+    void freeThreading() noexcept;
+    void replaceThreading();
     void updateSnapshot();
 
     SimulationConfig m_config;
@@ -89,6 +97,8 @@ private:
     std::unique_ptr<Hexapod> m_robot;
     std::int64_t m_step = 0;
     bool m_stopped = false;
+    bool m_odeFault = false;  ///< the blow-up was an error inside ODE (its step state is stale)
+    Pose m_lastHealthyBody;   ///< thorax pose after the last step that passed the health check
     std::array<bool, kLegCount> m_footContact{};
     std::array<bool, kLegCount> m_footHeld{};  ///< adhesion pulled the foot this step
     int m_contactCount = 0;

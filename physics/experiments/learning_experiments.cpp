@@ -145,6 +145,7 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     r.metric("avoidance_events", res.avoidanceEvents);
     r.metric("reflex_escapes", res.reflexEscapes);
     r.metric("rescues", res.rescues);
+    r.metric("recoveries", double(r.recoveries.size()));
     r.metric("neurons_won_5", neuronsWinning(res.map, 5));
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
     r.metric("final_phi3_deg", sim.controller().phases().phi3);
@@ -209,8 +210,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
         try {
             sim.step();
         } catch (const SimulationBlowUp& e) {
-            res.run.markBlowUp(e, sim.time());
-            break;
+            if (!res.run.recover(sim, e))
+                break;
         }
         if (session.afterStep())
             rec.iteration(sim, session.map());

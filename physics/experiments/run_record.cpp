@@ -16,6 +16,22 @@ void RunRecord::markBlowUp(const SimulationBlowUp& e, double timeS) {
     message = e.what();
 }
 
+bool RunRecord::recover(Simulation& sim, const SimulationBlowUp& e) {
+    const double t = sim.time();
+    int recent = 0;
+    for (const Recovery& r : recoveries)
+        recent += t - r.timeS <= kRecoveryWindowS ? 1 : 0;
+    if (recent >= kMaxRecoveriesInWindow) {
+        markBlowUp(e, t);
+        message += " (" + std::to_string(recent) + " recoveries in the last " + std::to_string(int(kRecoveryWindowS)) +
+                   " s failed)";
+        return false;
+    }
+    recoveries.push_back({e.step, t, e.what()});
+    sim.recoverFromBlowUp();
+    return true;
+}
+
 double RunRecord::value(const std::string& name) const {
     for (const auto& [n, v] : metrics)
         if (n == name)
@@ -32,6 +48,9 @@ void writeSummary(const ExperimentSpec& spec, RunRecord& r, OutputDir& out) {
         j["blow_up"] = {{"step", r.blowUpStep}, {"time_s", r.blowUpTimeS}, {"message", r.message}};
     else
         j["blow_up"] = nullptr;
+    auto& rec = j["recoveries"] = nlohmann::ordered_json::array();
+    for (const Recovery& x : r.recoveries)
+        rec.push_back({{"step", x.step}, {"time_s", x.timeS}, {"reason", x.reason}});
     j["timing"] = {{"sim_time_s", r.simTimeS},
                    {"wall_time_s", r.wallTimeS},
                    {"real_time_factor", r.wallTimeS > 0 ? nlohmann::ordered_json(r.simTimeS / r.wallTimeS) : nullptr}};

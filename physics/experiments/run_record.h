@@ -2,7 +2,9 @@
 // a common block (experiment, seed, status, blow-up, timing, settings: every registered
 // parameter's value) followed by the experiment's own results. The one blow-up policy: a run
 // whose simulation blows up stops there, writes everything it has with status "blew_up", the
-// step, time and message, and the program exits with status 3.
+// step, time and message, and the program exits with status 3. Long runs (walk, learn,
+// track, generalize) first try recover(): the robot is put back where it last stood healthy
+// and the run goes on, each recovery recorded; only blow-ups that keep coming end the run.
 #pragma once
 
 #include <cstdint>
@@ -17,8 +19,20 @@
 namespace hexafly {
 
 struct SimulationBlowUp;
+class Simulation;
+
+/// A blow-up a long run recovered from.
+struct Recovery {
+    std::int64_t step = 0;
+    double timeS = 0;
+    std::string reason;
+};
 
 struct RunRecord {
+    /// A run gives up after this many blow-ups within kRecoveryWindowS of simulated time.
+    static constexpr int kMaxRecoveriesInWindow = 3;
+    static constexpr double kRecoveryWindowS = 10.0;
+
     bool blewUp = false;
     std::int64_t blowUpStep = 0;
     double blowUpTimeS = 0;
@@ -30,7 +44,12 @@ struct RunRecord {
     std::vector<std::pair<std::string, double>> metrics;
     std::string summaryFile;
 
+    std::vector<Recovery> recoveries;
+
     void markBlowUp(const SimulationBlowUp& e, double timeS);
+    /// After a blow-up of sim: records it and recovers (Simulation::recoverFromBlowUp), or,
+    /// when the recoveries keep failing, marks the run blown up. True: the run goes on.
+    bool recover(Simulation& sim, const SimulationBlowUp& e);
     void metric(const std::string& name, double v) { metrics.emplace_back(name, v); }
     /// A metric by name (NaN when absent).
     double value(const std::string& name) const;

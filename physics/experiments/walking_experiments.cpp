@@ -252,9 +252,14 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     double t0 = 0, path = 0;
     const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
     const auto wall0 = steadyNowNs();
-    try {
-        for (std::int64_t i = 1; i <= steps; ++i) {
+    for (std::int64_t i = 1; i <= steps; ++i) {
+        try {
             sim.step();
+        } catch (const SimulationBlowUp& e) {
+            if (!r.recover(sim, e))
+                break;
+        }
+        {
             const SimSnapshot& s = sim.snapshot();
             hash.add(s);
             path += (s.body.xyz - prev).head<2>().norm();
@@ -269,8 +274,6 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
             if (progress && i % progressEvery == 0)
                 progress(double(i) / double(steps), s.time);
         }
-    } catch (const SimulationBlowUp& e) {
-        r.markBlowUp(e, sim.time());
     }
     r.wallTimeS = secondsSince(wall0);
     csv.commit();
