@@ -79,7 +79,8 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
 }
 
 void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
-                          const std::vector<double>& trajectoryPhi2, const std::vector<double>& trajectoryPhi3) {
+                          const std::vector<double>& trajectoryPhi2, const std::vector<double>& trajectoryPhi3,
+                          const PhaseBox& box) {
     if (r.points.size() != std::size_t(r.n) * std::size_t(r.n))
         throw std::invalid_argument("landscape figure: " + std::to_string(r.points.size()) + " points, the grid has " +
                                     std::to_string(r.n * r.n));
@@ -93,7 +94,7 @@ void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QStrin
                            QVector<double>(trajectoryPhi3.begin(), trajectoryPhi3.end()));
     for (Gait g : {Gait::G1, Gait::G2, Gait::G3})
         plot.addMarker(gaitPhases(g).phi2, gaitPhases(g).phi3, gaitName(g));
-    if (const PhaseBox box = ExperimentSpec::defaultPhaseBox(); box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
+    if (box.enabled && box.phi2.hi <= 360 && box.phi3.hi <= 360)
         plot.addBox(box.phi2.lo, box.phi2.hi, box.phi3.lo, box.phi3.hi, "phase box");
     exportPlot(&plot, QString::fromStdString(file), QSizeF(160, 130));
 }

@@ -15,10 +15,10 @@ namespace hexafly {
 std::vector<std::string> writeLearnFigures(const LearnResult& r, const ExperimentSpec& cfg, const std::string& dir);
 
 /// Writes the speed landscape (Fig. 5.10) as a colour map to file: fallen points grey, the gait
-/// presets marked, the Motor Map's default phase box outlined and, when given (equal sizes),
-/// a phase trajectory overlaid. Needs a QApplication.
+/// presets marked and, when given (equal sizes), a phase trajectory overlaid with the phase
+/// box it was confined to (if enabled). Needs a QApplication.
 void writeLandscapeFigure(const LandscapeResult& r, double stepDeg, const QString& title, const std::string& file,
                           const std::vector<double>& trajectoryPhi2 = {},
-                          const std::vector<double>& trajectoryPhi3 = {});
+                          const std::vector<double>& trajectoryPhi3 = {}, const PhaseBox& box = {});
 
 }  // namespace hexafly

@@ -83,14 +83,14 @@ void learnSection(std::ostringstream& html, const LearnResult& l) {
          << img("learn/learn_phases.png") << img("learn/learn_stepping.png");
 }
 
-void trackSection(std::ostringstream& html, const LearnResult& t) {
-    html << "<h2>Tracking 0.71 &rarr; 0.57 &rarr; 0.71 BL/s with the frozen map (Fig. "
-            "5.8)</h2><table><tr><th>target</th>"
+void trackSection(std::ostringstream& html, const LearnResult& t, const std::string& title, const std::string& dir) {
+    html << "<h2>" << title
+         << "</h2><table><tr><th>target</th>"
             "<th>mean speed, last third</th><th>time to &plusmn;0.05 band (s)</th></tr>\n";
     for (const auto& s : t.segments)
         html << "<tr><td>" << fmt(s.targetBlS, 2) << "</td><td>" << fmt(s.meanSpeedLastThirdBlS) << "</td><td>"
              << (s.timeToBandS ? fmt(*s.timeToBandS, 1) : std::string("never")) << "</td></tr>\n";
-    html << "</table>\n" << img("track/track_speed.png") << img("track/track_phases.png");
+    html << "</table>\n" << img(dir + "/track_speed.png") << img(dir + "/track_phases.png");
 }
 
 }  // namespace
@@ -113,7 +113,12 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     ExperimentSpec tc = specFor(ExperimentKind::Track, seed);
     tc.mapFile = l.learn->mapFile;
     const ExperimentRun t = runPart(tc, root / "track", progress);
-    trackSection(html, *t.learn);
+    trackSection(html, *t.learn, "Tracking 0.71 &rarr; 0.57 &rarr; 0.71 BL/s with the frozen map (Fig. 5.8)", "track");
+
+    ExperimentSpec fc = tc;  // Fig. 5.10's test trajectory: from the fastest to the slowest speed
+    fc.profile = {{}, {0.89, 0.46}};
+    const ExperimentRun f = runPart(fc, root / "track_5_10", progress);
+    trackSection(html, *f.learn, "Tracking 0.89 &rarr; 0.46 BL/s with the frozen map (Fig. 5.10's test)", "track_5_10");
 
     ExperimentSpec zc = specFor(ExperimentKind::Generalize, seed);
     zc.mapFile = l.learn->mapFile;
@@ -126,8 +131,9 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     const ExperimentSpec sc = specFor(ExperimentKind::Landscape, seed);
     const ExperimentRun s = runPart(sc, root / "landscape", progress, threads);
     writeLandscapeFigure(*s.landscape, sc.landscapeStepDeg,
-                         "Speed over (phi2, phi3) with the tracking trajectory (Fig. 5.10); grey: fell",
-                         (root / "landscape" / "landscape.png").string(), t.learn->history.phi2, t.learn->history.phi3);
+                         "Speed over (phi2, phi3), the 0.89 -> 0.46 BL/s trajectory (Fig. 5.10); grey: fell",
+                         (root / "landscape" / "landscape.png").string(), f.learn->history.phi2, f.learn->history.phi3,
+                         fc.phaseBox);
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
          << fmt(s.record.value("min_speed_bl_s")) << "&ndash;" << fmt(s.record.value("max_speed_bl_s"))
          << " BL/s over the 15&deg; grid (" << s.landscape->points.size() << " points, " << fmt(s.record.wallTimeS, 1)
@@ -137,7 +143,7 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
     const auto index = out.file("index.html");
     writeFileAtomically(index, html.str());
     std::cout << "hexafly: paper report: " << index.string() << "\n";
-    return (l.record.blewUp || t.record.blewUp || z.record.blewUp) ? 3 : 0;
+    return (l.record.blewUp || t.record.blewUp || f.record.blewUp || z.record.blewUp) ? 3 : 0;
 }
 
 }  // namespace hexafly

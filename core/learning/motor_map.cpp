@@ -29,6 +29,8 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.outputDim >= 1 && p.outputDim <= 8, "output dimension must be in [1, 8]");
     need(p.lambdaSigmaDeg >= 0 && p.lambdaClipDeg >= 0, "exploration sigma and clip must be >= 0");
     need(p.errorScaleBlS > 0 && p.errorScaleBlS <= 10, "error scale must be in (0, 10] BL/s");
+    need(p.toleranceBlS >= 0 && p.toleranceBlS <= 1, "tolerance must be in [0, 1] BL/s");
+    need(p.confirmWindows >= 1 && p.confirmWindows <= 10, "confirm windows must be in [1, 10]");
     need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
          "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
     need(p.rho > 0 && p.rho <= 1 && p.etaA >= 0 && p.etaA <= 1, "rho in (0, 1] and eta_a in [0, 1]");
@@ -81,7 +83,7 @@ int MotorMap::winner(const Vec& input) const {
     return best;
 }
 
-MotorMap::Action MotorMap::propose(const Vec& input) {
+MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
     Action act;
     act.winner = winner(input);
     act.lambda = Vec::Zero(m_p.outputDim);
@@ -90,8 +92,10 @@ MotorMap::Action MotorMap::propose(const Vec& input) {
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
     act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;
     if (m_p.errorScaledSteps) {
-        const double r = input(0) / m_p.errorScaleBlS;
+        const double r = stepError / m_p.errorScaleBlS;
         act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
+        if (std::fabs(stepError) < m_p.toleranceBlS)
+            act.scale = 0.0;  // within tolerance: no step, nothing tried
         act.increment *= act.scale;
     }
     return act;
@@ -114,11 +118,19 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         throw std::invalid_argument("motor map: action has no valid winner");
     ++m_wins[q];
     const double e = eta(m_p.perNeuronTime ? double(m_wins[q] - 1) : double(m_t));
+    if (m_p.errorScaledSteps && action.scale == 0.0) {
+        // No step was taken (error within tolerance): nothing was tried, only an input seen.
+        if (m_p.inputAlwaysLearns)
+            for (int i = 0; i < neurons(); ++i)
+                m_wIn[i] += e * neighbourhood(i, q) * (input - m_wIn[i]);
+        return false;
+    }
     const bool improve = drf > (m_p.strictImprovement ? std::max(m_b[q], 0.0) : m_b[q]);
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
-        if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
+        if (improve || m_p.inputAlwaysLearns)
             m_wIn[i] += e * xi * (input - m_wIn[i]);
+        if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             const Vec tried = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
             m_wOut[i] += e * xi * (tried - m_wOut[i]);
         }
@@ -161,6 +173,9 @@ void MotorMap::save(const std::string& file) const {
                    {"error_scaled_steps", p.errorScaledSteps},
                    {"error_scale_bl_s", p.errorScaleBlS},
                    {"signed_steps", p.signedSteps},
+                   {"tolerance_bl_s", p.toleranceBlS},
+                   {"input_always_learns", p.inputAlwaysLearns},
+                   {"confirm_windows", p.confirmWindows},
                    {"tiled_angle_radius", p.tiledAngleRadius}};
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
@@ -223,6 +238,9 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.errorScaledSteps = q.value("error_scaled_steps", p.errorScaledSteps);
         p.errorScaleBlS = q.value("error_scale_bl_s", p.errorScaleBlS);
         p.signedSteps = q.value("signed_steps", p.signedSteps);
+        p.toleranceBlS = q.value("tolerance_bl_s", p.toleranceBlS);
+        p.inputAlwaysLearns = q.value("input_always_learns", p.inputAlwaysLearns);
+        p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));

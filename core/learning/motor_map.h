@@ -33,6 +33,10 @@ struct MotorMapParams {
     double wInInitRange = 0.4;       ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
     double wOutInitRangeDeg = 10.0;  ///< w_out ~ U(-r, r) deg [SPEC proposal]
     bool perNeuronTime = false;      ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
+    /// false: Eq. 5.12, the input weights move only with a rewarded trial. true [PROPOSAL,
+    /// README "Speed learning"]: they move on every trial, as in Kohonen's map, so the lattice
+    /// spreads over the errors the robot meets; the output weights stay reward-gated.
+    bool inputAlwaysLearns = false;
     /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
     /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).
@@ -45,6 +49,13 @@ struct MotorMapParams {
     /// With errorScaledSteps: s = clamp(e / errorScaleBlS, -1, 1) instead of |e|: the sign of
     /// the error turns the step round, so one neuron's direction serves both signs.
     bool signedSteps = false;
+    /// With errorScaledSteps: an |e| below this is no error: the map proposes no step and
+    /// learns nothing from the window after it [PROPOSAL, README "Speed learning"; 0: none].
+    double toleranceBlS = 0.0;
+    /// With errorScaledSteps, for the speed learner: the step follows the smallest |e| of the
+    /// last N windows (1: the last window's; 2 [PROPOSAL]: one disturbed window does not throw
+    /// the phases far).
+    int confirmWindows = 1;
     /// input_dim 5 only: inputs 1-4 are two angles on circles of this radius (phi2, phi3);
     /// a fresh map tiles the torus with its lattice instead of drawing them at random.
     double tiledAngleRadius = 0.0;
@@ -78,7 +89,10 @@ public:
     /// q = argmin_i |input - w_in[i]|.
     int winner(const Vec& input) const;
     /// The action for an input: explored (a[q] lambda added) unless frozen.
-    Action propose(const Vec& input);
+    Action propose(const Vec& input) { return propose(input, input(0)); }
+    /// The same, with the error that scales the step (errorScaledSteps) given apart from the
+    /// input (e.g. the error confirmed over several windows).
+    Action propose(const Vec& input, double stepError);
     /// One learning step after the action was tried: drf = R(after) - R(before).
     /// Returns true when the weights moved (drf > b[q]). No-op when frozen.
     bool learn(const Action& action, const Vec& input, double drf);

@@ -94,8 +94,16 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
     m_haveReward = true;
     m_lastInput = in;
 
-    // Next action for the current input (explored while learning, greedy when frozen).
-    m_pending = m_map->propose(in);
+    // Next action for the current input (explored while learning, greedy when frozen); its
+    // step is scaled by the error confirmed over the map's last confirmWindows windows.
+    m_recentErrors.push_back(it.error);
+    if (int(m_recentErrors.size()) > m_map->params().confirmWindows)
+        m_recentErrors.erase(m_recentErrors.begin());
+    double stepError = it.error;
+    for (double e : m_recentErrors)
+        if (std::fabs(e) < std::fabs(stepError))
+            stepError = std::copysign(std::fabs(e), it.error);
+    m_pending = m_map->propose(in, stepError);
     m_havePending = true;
     startWindow(t);
     PhaseIncrement inc;

@@ -83,6 +83,7 @@ private:
     bool m_haveReward = false;
     double m_reward = 0;
     Eigen::VectorXd m_lastInput;
+    std::vector<double> m_recentErrors;  ///< the last confirmWindows errors, newest last
     PhasePair m_phases{};
     MotorMap::Action m_pending;  ///< the action whose effect the current window measures
     bool m_havePending = false;

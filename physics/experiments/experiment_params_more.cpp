@@ -251,6 +251,31 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "with learning.steps=error: the error at which steps reach full size"),
               0, 10, true),
         kLearningKinds, [](auto& s) -> auto& { return s.map.errorScaleBlS; }));
+    r.push_back(plain<double>(
+        range(info("learning.tolerance_bl_s", "", "BL/s", T::Real,
+                   "with learning.steps=error: an error smaller than this is none; the map takes no step "
+                   "(0: every error moves the phases)"),
+              0, 1, false),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.toleranceBlS; }));
+    r.push_back(plain<double>(
+        range(info("learning.search_floor", "", "", T::Real,
+                   "the amplitude a of Eq. 5.11 that each neuron's search amplitude (from 0.8) decays to; "
+                   "0.8: no decay"),
+              0, 0.8, false),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.aThreshold; }));
+    r.push_back(plain<int>(
+        range(info("learning.confirm_windows", "", "", T::Integer,
+                   "with learning.steps=error: the step follows the smallest error of the last N "
+                   "windows (1: the last one's)"),
+              1, 10),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.confirmWindows; }));
+    r.push_back({choices(info("learning.input_update", "", "", T::Choice,
+                              "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
+                              "or on every trial, as in Kohonen's map (always)"),
+                         {"rewarded", "always"}),
+                 kLearningKinds,
+                 [](const ExperimentSpec& s) { return json(s.map.inputAlwaysLearns ? "always" : "rewarded"); },
+                 [](ExperimentSpec& s, const json& v) { s.map.inputAlwaysLearns = v == "always"; }});
 }
 
 }  // namespace hexafly::params_detail

@@ -25,10 +25,19 @@ SimulationConfig defaultSimulationConfig() {
     return ExperimentSpec::forKind(ExperimentKind::Walk).sim;
 }
 
-PhaseBox ExperimentSpec::defaultPhaseBox() {
-    // Around G1, where the measured landscape (landscape.csv, 15-degree grid) falls monotonically
-    // from ~0.85 to ~0.4 BL/s with phi3 and holds no fall point; G2's neighbourhood, where the
-    // robot falls, lies outside. Measured in README "Speed learning".
+MotorMapParams ExperimentSpec::defaultMapParams() {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.errorScaleBlS = 0.25;
+    p.toleranceBlS = 0.025;
+    p.confirmWindows = 2;
+    p.aThreshold = p.aInit;
+    return p;
+}
+
+PhaseBox ExperimentSpec::g1PhaseBox() {
+    // Around G1 on the previous robot's landscape, where speed fell monotonically with phi3;
+    // on the current one it no longer holds the slow regions (README "Speed learning").
     PhaseBox b;
     b.enabled = true;
     b.phi2 = {225.0, 345.0};

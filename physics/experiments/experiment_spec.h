@@ -34,13 +34,13 @@ struct ExperimentSpec {
     PrimitiveDesign design;
 
     // The Motor Map experiments (learn, track, generalize).
-    MotorMapParams map;
+    MotorMapParams map = defaultMapParams();
     std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
     bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     AvoidanceParams avoidance;
-    PhaseBox phaseBox = defaultPhaseBox();
+    PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet
     double steppingWindowS = 15.0;  ///< s of per-step contacts kept for the stepping diagram
 
@@ -48,8 +48,15 @@ struct ExperimentSpec {
 
     /// The defaults of an experiment kind (durations, arena, start gait, frozen map, profile).
     static ExperimentSpec forKind(ExperimentKind kind);
-    /// The default confinement of the learned phases (README, "Speed learning").
-    static PhaseBox defaultPhaseBox();
+    /// The box around G1 that the learning experiments used to be confined to (before the
+    /// error-scaled rule; README, "Speed learning"): --phase-box 225:345,135:285.
+    static PhaseBox g1PhaseBox();
+    /// The Motor Map of the experiments: Table 5.2's, with steps scaled by the error (full at
+    /// 0.25 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
+    /// and a search amplitude that stays at 0.8
+    /// [PROPOSAL, README "Speed learning"]. The printed rule: --steps paper
+    /// --set learning.search_floor=0.2 (MotorMapParams' own defaults).
+    static MotorMapParams defaultMapParams();
 
     /// The reference profile with its segment starts (equal segments when none were given).
     ReferenceProfile referenceProfile() const;

@@ -56,10 +56,21 @@ TEST(CliParse, GaitAndPhases) {
 TEST(CliParse, LearningGateAndPhaseBox) {
     const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
     EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";
-    EXPECT_TRUE(d.phaseBox.enabled) << "the phase box is on by default";
-    const ExperimentSpec p = cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off"}).spec;
+    EXPECT_FALSE(d.phaseBox.enabled) << "no phase box by default: the whole torus";
+    EXPECT_TRUE(d.map.errorScaledSteps) << "error-scaled steps by default";
+    EXPECT_DOUBLE_EQ(d.map.toleranceBlS, 0.025);
+    EXPECT_EQ(d.map.confirmWindows, 2);
+    EXPECT_FALSE(d.map.inputAlwaysLearns);
+    EXPECT_DOUBLE_EQ(d.map.aThreshold, d.map.aInit) << "the search amplitude does not decay by default";
+    const ExperimentSpec p = cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off", "--steps",
+                                         "paper", "--set", "learning.search_floor=0.2"})
+                                 .spec;
     EXPECT_FALSE(p.map.strictImprovement);
     EXPECT_FALSE(p.phaseBox.enabled);
+    EXPECT_FALSE(p.map.errorScaledSteps) << "the printed rule stays selectable";
+    EXPECT_DOUBLE_EQ(p.map.aThreshold, MotorMapParams{}.aThreshold);
+    const ExperimentSpec g = cli::parse({"--headless", "generalize", "--gait", "G3"}).spec;
+    EXPECT_FALSE(g.phaseBox.enabled) << "a G3 start is kept as given";
     const ExperimentSpec b = cli::parse({"--headless", "track", "--phase-box", "330:390,100:200"}).spec;
     EXPECT_TRUE(b.phaseBox.enabled);
     EXPECT_DOUBLE_EQ(b.phaseBox.phi2.lo, 330);

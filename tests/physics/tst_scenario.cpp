@@ -99,7 +99,7 @@ TEST(Scenario, PhaseBoxAndGate) {
     EXPECT_FALSE(loadScenario(f.string()).spec.phaseBox.enabled);
     std::ofstream(f) << "{" + head + R"("experiment": "learn"})";
     const ExperimentSpec d = loadScenario(f.string()).spec;
-    EXPECT_TRUE(d.phaseBox.enabled) << "defaults as on the command line";
+    EXPECT_FALSE(d.phaseBox.enabled) << "defaults as on the command line";
     EXPECT_TRUE(d.map.strictImprovement);
     EXPECT_EQ(settingsOf(d), settingsOf(ExperimentSpec::forKind(ExperimentKind::Learn)));
     fs::remove(f);

@@ -271,3 +271,66 @@ TEST(MotorMap, SignedStepsTurnRoundAndATiledMapCoversTheTorus) {
     EXPECT_NEAR(tiled.wIn(5)(1), c60, 1e-12);   // neuron (1, 2): phi2 = 300 deg
     EXPECT_NEAR(tiled.wIn(5)(2), -s60, 1e-12);
 }
+
+TEST(MotorMap, AnErrorWithinToleranceTakesNoStepAndTeachesNothing) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.errorScaleBlS = 0.25;
+    p.toleranceBlS = 0.025;
+    MotorMap m(p, 5);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(10, -20));
+    const MotorMap::Action in = m.propose(v1(0.02));  // exploring, but within tolerance
+    EXPECT_DOUBLE_EQ(in.scale, 0.0);
+    EXPECT_DOUBLE_EQ(in.increment.norm(), 0.0) << "no step, not even an exploratory one";
+    const double a = m.a(in.winner), b = m.b(in.winner);
+    const MotorMap::Vec wOut = m.wOut(in.winner);
+    EXPECT_FALSE(m.learn(in, v1(0.02), 1.0)) << "a window after no step is no trial";
+    EXPECT_EQ(m.wOut(in.winner), wOut);
+    EXPECT_DOUBLE_EQ(m.a(in.winner), a);
+    EXPECT_DOUBLE_EQ(m.b(in.winner), b);
+    EXPECT_EQ(m.wins(in.winner), 1) << "the neuron still won";
+    const MotorMap::Action out = m.propose(v1(0.03));  // just outside: the ordinary scaled step
+    EXPECT_NEAR(out.scale, 0.12, 1e-12);
+    EXPECT_GT(out.increment.norm(), 0.0);
+    EXPECT_DOUBLE_EQ(MotorMapParams{}.toleranceBlS, 0.0) << "no tolerance by default";
+    p.toleranceBlS = 1.5;
+    EXPECT_THROW(validateMotorMapParams(p), std::invalid_argument);
+}
+
+TEST(MotorMap, ASearchFloorEqualToTheInitialAmplitudeKeepsTheSearchWide) {
+    MotorMapParams p;
+    p.aThreshold = p.aInit;
+    MotorMap m(p, 6);
+    for (int k = 0; k < 50; ++k) {
+        const MotorMap::Action act = m.propose(v1(0.1));
+        m.learn(act, v1(0.1), -1.0);
+    }
+    for (int i = 0; i < m.neurons(); ++i)
+        EXPECT_DOUBLE_EQ(m.a(i), p.aInit) << "neuron " << i;
+    MotorMapParams paper;
+    MotorMap d(paper, 6);
+    for (int k = 0; k < 50; ++k)
+        d.learn(d.propose(v1(0.1)), v1(0.1), -1.0);
+    EXPECT_LT(d.a(d.winner(v1(0.1))), 0.5) << "with the paper's floor the winner's amplitude decays";
+}
+
+TEST(MotorMap, InputWeightsLearnOnEveryTrialOnlyWhenAsked) {
+    for (const bool always : {false, true}) {
+        MotorMapParams p;
+        p.inputAlwaysLearns = always;
+        MotorMap m(p, 7);
+        for (int i = 0; i < 9; ++i)
+            m.setWeights(i, v1(-0.4 + 0.1 * i), v2(0, 0));
+        MotorMap::Action act = m.propose(v1(0.05));
+        const int q = act.winner;
+        const MotorMap::Vec before = m.wIn(q), out = m.wOut(q);
+        EXPECT_FALSE(m.learn(act, v1(0.05), -1.0)) << "a worse trial";
+        EXPECT_EQ(m.wOut(q), out) << "the output stays reward-gated either way";
+        if (always)
+            EXPECT_NEAR(m.wIn(q)(0), before(0) + m.eta(0) * (0.05 - before(0)), 1e-12);
+        else
+            EXPECT_EQ(m.wIn(q), before);
+    }
+    EXPECT_FALSE(MotorMapParams{}.inputAlwaysLearns) << "Eq. 5.12 by default in the class";
+}

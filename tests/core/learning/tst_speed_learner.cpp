@@ -176,3 +176,39 @@ TEST(SpeedLearner, APhaseInputMapSeesWhereTheRobotIs) {
     MotorMap bad(p, 1);
     EXPECT_THROW(SpeedLearner(&bad, proto, ReferenceProfile::constant(0.0)), std::invalid_argument);
 }
+
+TEST(SpeedLearner, ConfirmedErrorsKeepOneDisturbedWindowFromThrowingThePhasesFar) {
+    // A frozen map with one direction; the plant walks at 0.5 BL/s (on target) except for one
+    // disturbed window at 0.8. With confirm_windows 2 the step after it is still the small one.
+    auto stepsAfterDisturbance = [](int confirm) {
+        MotorMapParams p;
+        p.errorScaledSteps = true;
+        p.errorScaleBlS = 0.25;
+        p.confirmWindows = confirm;
+        MotorMap map(p, 3);
+        for (int i = 0; i < map.neurons(); ++i)
+            map.setWeights(i, MotorMap::Vec::Constant(1, 0.0), MotorMap::Vec::Constant(2, 30.0));
+        map.setFrozen(true);
+        SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+        double x = 0;
+        std::vector<double> steps;
+        const double dt = 0.01;
+        for (int i = 1; i <= 3000; ++i) {  // 30 s: windows end at 4.5, 9, 13.5, ...
+            const double t = i * dt;
+            const double v = t > 9.02 && t <= 13.52 ? 0.8 : 0.51;  // the third window is disturbed
+            x += v * 2.5 * dt;
+            if (const auto inc = l.update(t, {x, 0}, false))
+                steps.push_back(std::fabs(inc->dphi2));
+        }
+        return steps;
+    };
+    const std::vector<double> one = stepsAfterDisturbance(1), two = stepsAfterDisturbance(2);
+    ASSERT_GE(one.size(), 4u);
+    ASSERT_EQ(one.size(), two.size());
+    EXPECT_NEAR(one[2], 30.0, 1e-6) << "the disturbed window's error (0.29) gives a full step";
+    EXPECT_LT(two[2], 3.0) << "confirmed over two windows it is the small error's step";
+    EXPECT_NEAR(two[0], one[0], 1e-12) << "undisturbed windows step alike";
+    MotorMapParams bad;
+    bad.confirmWindows = 0;
+    EXPECT_THROW(validateMotorMapParams(bad), std::invalid_argument);
+}

@@ -17,7 +17,7 @@ TEST(LearningSession, PhasesStayInTheBoxAndTheMapLearnsWhatWasApplied) {
     sc.controller.phases = gaitPhases(Gait::G2);  // (240, 120): below the box's phi3 range
     Simulation sim(sc, 3);
     LearningSession session(sim, MotorMap(cfg.map, 3), ReferenceProfile::constant(0.57), cfg.avoidance);
-    const PhaseBox box = ExperimentSpec::defaultPhaseBox();
+    const PhaseBox box = ExperimentSpec::g1PhaseBox();
     session.setPhaseBox(box);
     ASSERT_FALSE(box.contains(sim.controller().phases()));
     std::vector<PhasePair> after;  // phases right after each iteration's action
@@ -44,11 +44,11 @@ TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
     ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
     Simulation sim(cfg.sim, 1);
     LearningSession session(sim, MotorMap(cfg.map, 1), ReferenceProfile::constant(0.57), cfg.avoidance);
-    PhaseBox bad = ExperimentSpec::defaultPhaseBox();
+    PhaseBox bad = ExperimentSpec::g1PhaseBox();
     bad.phi2 = {300, 200};
     EXPECT_THROW(session.setPhaseBox(bad), std::invalid_argument);
     EXPECT_TRUE(session.phaseBox().enabled == false) << "a rejected box leaves the old one";
-    session.setPhaseBox(ExperimentSpec::defaultPhaseBox());
+    session.setPhaseBox(ExperimentSpec::g1PhaseBox());
     EXPECT_TRUE(session.phaseBox().enabled);
     session.setPhaseBox(PhaseBox{});
     EXPECT_FALSE(session.phaseBox().enabled);
@@ -65,7 +65,7 @@ TEST(LearningSession, TheBoxCanBeSwitchedOffAndRejectsBadRanges) {
         iterations += open.afterStep() ? 1 : 0;
     }
     ASSERT_EQ(iterations, 2);
-    EXPECT_FALSE(ExperimentSpec::defaultPhaseBox().contains(free.controller().phases()))
+    EXPECT_FALSE(ExperimentSpec::g1PhaseBox().contains(free.controller().phases()))
         << free.controller().phases().phi2 << ", " << free.controller().phases().phi3;
 }
 
