@@ -207,7 +207,7 @@ void Parser::finish() {
     };
     const bool study = inv.command == Command::Study;
     for (const std::string& o : runOptions) {
-        if ((o == "--seeds" || o == "--vary") && !study)
+        if (((o == "--seeds" && inv.command != Command::Paper) || o == "--vary") && !study)
             refuse(o, "a single run (use: hexafly --headless study EXPERIMENT " + o + " ...)");
         if (o == "--shard" && !study && !(inv.command == Command::Experiment && inv.kind == ExperimentKind::Landscape))
             refuse(o, "this command (studies and landscape take it)");
@@ -225,7 +225,8 @@ void Parser::finish() {
     if (inv.command == Command::Paper) {
         for (const auto& [name, v] : given)
             if (name != "seed")
-                throw UsageError(originOf(name) + " does not apply to the paper report (it takes --seed, --threads)");
+                throw UsageError(originOf(name) +
+                                 " does not apply to the paper report (it takes --seed, --seeds, --threads)");
         inv.spec.seed = given.count("seed") ? given["seed"].get<std::uint64_t>() : inv.spec.seed;
         return;
     }

@@ -139,7 +139,7 @@ int run(const cli::Invocation& inv, OutputDir& out) {
     case cli::Command::Experiment: return runOne(inv, out);
     case cli::Command::Study: return runStudyCommand(inv, out);
     case cli::Command::Paper:
-        return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()));
+        return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()), inv.seeds);
     case cli::Command::Merge: return runMerge(inv);
     }
     return 1;

@@ -41,7 +41,9 @@ Experiments:
              learning iteration (settle one cycle, measure two), in parallel threads.
              Writes summary.json, landscape.csv and landscape.png.
   paper      all of the above in one report folder with index.html comparing each result
-             with the paper's numbers. What scripts/run.sh runs without a display.
+             with the paper's numbers, then learn, generalize (G2, G3) and track over
+             seeds 1-5 (--seeds): in-band fractions and learning-curve bands. What
+             scripts/run.sh runs without a display.
   study      runs an experiment for every seed x combination of varied values; writes
              study.csv (a row per run), summary.json (mean, sd, se, median, quartiles and
              95% CI per condition), figures, and every run's folder under runs/.
@@ -58,7 +60,7 @@ Run options:
                        (default results/EXPERIMENT-YYYYmmdd-HHMMSS)
   --threads N          worker threads, 1-64 (default: the machine's cores); results do not
                        depend on it                            [landscape, study, paper]
-  --seeds A-B[,C...]   study: the seeds, e.g. 1-10 or 1,4,7
+  --seeds A-B[,C...]   study (and the paper report's studies): the seeds, e.g. 1-10 or 1,4,7
   --vary NAME=V1,V2    study: values of a parameter (dotted or short name, or target);
                        list-valued parameters separate their values with ';'. Repeat
                        --vary for a factorial design (every combination).

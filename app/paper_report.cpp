@@ -12,6 +12,7 @@
 #include "experiments/run_experiment.h"
 #include "io/atomic_file.h"
 #include "learn_figures.h"
+#include "paper_seeds.h"
 #include "plots/figure_export.h"
 
 namespace hexafly {
@@ -95,7 +96,8 @@ void trackSection(std::ostringstream& html, const LearnResult& t, const std::str
 
 }  // namespace
 
-int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
+int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads,
+                   const std::vector<std::uint64_t>& seeds) {
     const std::filesystem::path root = out.path();
     ConsoleProgress progress(show);
     std::ostringstream html;
@@ -139,11 +141,13 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads) {
          << " BL/s over the 15&deg; grid (" << s.landscape->points.size() << " points, " << fmt(s.record.wallTimeS, 1)
          << " s on " << threads << " threads).</p>\n"
          << img("landscape/landscape.png");
+    const int studyBlowUps =
+        paperSeedStudies(html, root, seeds.empty() ? defaultReportSeeds() : seeds, threads, progress);
     html << "</body></html>\n";
     const auto index = out.file("index.html");
     writeFileAtomically(index, html.str());
     std::cout << "hexafly: paper report: " << index.string() << "\n";
-    return (l.record.blewUp || t.record.blewUp || f.record.blewUp || z.record.blewUp) ? 3 : 0;
+    return (l.record.blewUp || t.record.blewUp || f.record.blewUp || z.record.blewUp || studyBlowUps) ? 3 : 0;
 }
 
 }  // namespace hexafly

@@ -119,6 +119,15 @@ TEST(CliParse, StudiesTakeSeedsVariesAndShards) {
     EXPECT_DOUBLE_EQ(inv.spec.durationS, 30);
 }
 
+TEST(CliParse, ThePaperReportTakesSeedsForItsStudies) {
+    const auto inv = cli::parse({"--headless", "paper", "--seeds", "3-5", "--seed", "2"});
+    EXPECT_EQ(inv.command, cli::Command::Paper);
+    EXPECT_EQ(inv.seeds, (std::vector<std::uint64_t>{3, 4, 5}));
+    EXPECT_EQ(inv.spec.seed, 2u);
+    EXPECT_TRUE(cli::parse({"--headless", "paper"}).seeds.empty()) << "the report's own default (seeds 1-5)";
+    EXPECT_THROW(cli::parse({"--headless", "learn", "--seeds", "1-3"}), cli::UsageError) << "a single run";
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--headless", "cpg", "--gait", "G4"}, "G1|G2|G3"},
