@@ -87,7 +87,7 @@ MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
     Action act;
     act.winner = winner(input);
     act.lambda = Vec::Zero(m_p.outputDim);
-    if (!m_frozen)
+    if (!m_frozen || m_searchWhenFrozen)
         for (int k = 0; k < m_p.outputDim; ++k)
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
     act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;

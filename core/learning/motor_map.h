@@ -98,6 +98,9 @@ public:
     bool learn(const Action& action, const Vec& input, double drf);
 
     void setFrozen(bool f) { m_frozen = f; }
+    /// A frozen map that still explores (a lambda, scaled like its steps); its weights stay.
+    void setSearchWhenFrozen(bool s) { m_searchWhenFrozen = s; }
+    bool searchWhenFrozen() const { return m_searchWhenFrozen; }
     bool frozen() const { return m_frozen; }
 
     /// Learning rate for a time t (Eq. 5.12).
@@ -132,6 +135,7 @@ private:
     std::vector<int> m_wins;
     std::int64_t m_t = 0;
     bool m_frozen = false;
+    bool m_searchWhenFrozen = false;
 };
 
 }  // namespace hexafly

@@ -178,10 +178,18 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                          s.profile.startsS = v.is_null() ? std::vector<double>{} : v.get<std::vector<double>>();
                      }});
     }
-    r.push_back({choices(info("learning.mode", "", "", T::Choice, "the map learns (on) or acts with frozen weights"),
-                         {"on", "frozen"}),
-                 kLearningKinds, [](const ExperimentSpec& s) { return json(s.frozen ? "frozen" : "on"); },
-                 [](ExperimentSpec& s, const json& v) { s.frozen = v == "frozen"; }});
+    r.push_back({choices(info("learning.mode", "", "", T::Choice,
+                              "the map learns (on), acts with frozen weights (frozen), or acts with frozen weights "
+                              "and still explores, its search scaled by the error like its steps (frozen_search)"),
+                         {"on", "frozen", "frozen_search"}),
+                 kLearningKinds,
+                 [](const ExperimentSpec& s) {
+                     return json(!s.frozen ? "on" : s.frozenSearch ? "frozen_search" : "frozen");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.frozen = v != "on";
+                     s.frozenSearch = v == "frozen_search";
+                 }});
     {
         ParamInfo p = info("learning.map", "map", "", T::Text, "a saved Motor Map (JSON) to start from or to act with");
         p.isFile = true;

@@ -37,6 +37,7 @@ struct ExperimentSpec {
     MotorMapParams map = defaultMapParams();
     std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
     bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning
+    bool frozenSearch = false;           ///< ... but with exploration (weights still frozen) [PROPOSAL]
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     AvoidanceParams avoidance;

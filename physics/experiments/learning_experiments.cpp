@@ -197,6 +197,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     MotorMap initial =
         spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
     initial.setFrozen(spec.frozen);
+    initial.setSearchWhenFrozen(spec.frozenSearch);
     LearningSession session(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
     session.setPhaseBox(spec.phaseBox);
 

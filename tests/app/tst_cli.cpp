@@ -69,6 +69,9 @@ TEST(CliParse, LearningGateAndPhaseBox) {
     EXPECT_FALSE(p.phaseBox.enabled);
     EXPECT_FALSE(p.map.errorScaledSteps) << "the printed rule stays selectable";
     EXPECT_DOUBLE_EQ(p.map.aThreshold, MotorMapParams{}.aThreshold);
+    const ExperimentSpec x = cli::parse({"--headless", "track", "--set", "learning.mode=frozen_search"}).spec;
+    EXPECT_TRUE(x.frozen && x.frozenSearch);
+    EXPECT_FALSE(cli::parse({"--headless", "track"}).spec.frozenSearch) << "frozen, greedy by default";
     const ExperimentSpec g = cli::parse({"--headless", "generalize", "--gait", "G3"}).spec;
     EXPECT_FALSE(g.phaseBox.enabled) << "a G3 start is kept as given";
     const ExperimentSpec b = cli::parse({"--headless", "track", "--phase-box", "330:390,100:200"}).spec;

@@ -334,3 +334,20 @@ TEST(MotorMap, InputWeightsLearnOnEveryTrialOnlyWhenAsked) {
     }
     EXPECT_FALSE(MotorMapParams{}.inputAlwaysLearns) << "Eq. 5.12 by default in the class";
 }
+
+TEST(MotorMap, AFrozenMapThatSearchesExploresButNeverLearns) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.errorScaleBlS = 0.25;
+    MotorMap m(p, 8);
+    m.setFrozen(true);
+    EXPECT_DOUBLE_EQ(m.propose(v1(0.25)).lambda.norm(), 0.0) << "frozen: greedy";
+    m.setSearchWhenFrozen(true);
+    const MotorMap::Action act = m.propose(v1(0.25));
+    EXPECT_GT(act.lambda.norm(), 0.0) << "frozen_search: explores";
+    const MotorMap::Vec wOut = m.wOut(act.winner), wIn = m.wIn(act.winner);
+    EXPECT_FALSE(m.learn(act, v1(0.25), 1.0));
+    EXPECT_EQ(m.wOut(act.winner), wOut);
+    EXPECT_EQ(m.wIn(act.winner), wIn);
+    EXPECT_EQ(m.learningSteps(), 0);
+}
