@@ -132,10 +132,9 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads,
 
     const ExperimentSpec sc = specFor(ExperimentKind::Landscape, seed);
     const ExperimentRun s = runPart(sc, root / "landscape", progress, threads);
-    writeLandscapeFigure(*s.landscape, sc.landscapeStepDeg,
-                         "Speed (BL/s) and the 0.89 -> 0.46 track (Fig. 5.10); grey: fell",
-                         (root / "landscape" / "landscape.png").string(), f.learn->history.phi2, f.learn->history.phi3,
-                         fc.phaseBox);
+    writeLandscapeFigure(
+        *s.landscape, sc.landscapeStepDeg, "Speed (BL/s) and the 0.89 -> 0.46 track (Fig. 5.10); grey: fell",
+        (root / "landscape" / "landscape.png").string(), f.learn->history.phi2, f.learn->history.phi3, fc.phaseBox);
     html << "<h2>Search space (Fig. 5.10)</h2><p>paper: 0.46&ndash;0.89 BL/s along its test trajectory; hexafly: "
          << fmt(s.record.value("min_speed_bl_s")) << "&ndash;" << fmt(s.record.value("max_speed_bl_s"))
          << " BL/s over the 15&deg; grid (" << s.landscape->points.size() << " points, " << fmt(s.record.wallTimeS, 1)
