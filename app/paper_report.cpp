@@ -19,11 +19,7 @@ namespace hexafly {
 
 namespace {
 std::string fmt(double v, int digits = 3) {
-    if (!std::isfinite(v))
-        return "—";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    return b;
+    return reportNumber(v, digits);
 }
 
 std::string img(const std::string& path) {

@@ -37,14 +37,6 @@ Column column(const std::vector<StudyRow>& rows, const std::string& name) {
     return c;
 }
 
-std::string num(double v, int digits = 3) {
-    if (!std::isfinite(v))
-        return "&mdash;";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    return b;
-}
-
 struct Part {
     std::vector<StudyRow> rows;
     int blewUp = 0;
@@ -74,6 +66,14 @@ int segmentsInBand(const std::vector<StudyRow>& rows, const std::vector<double>&
 }
 }  // namespace
 
+std::string reportNumber(double v, int digits) {
+    if (!std::isfinite(v))
+        return "&mdash;";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return b;
+}
+
 std::vector<std::uint64_t> defaultReportSeeds() {
     return {1, 2, 3, 4, 5};
 }
@@ -92,7 +92,7 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
          << seeds.front() << "&ndash;" << seeds.back() << " (<code>--seeds</code> to change them; every run's folder "
          << "under <code>study_*/runs/</code>).</p>\n<table><tr><th>experiment</th><th>in band</th><th>median</th></tr>"
          << "<tr><td>learn 0.57 BL/s from G1: mean |error| of the last 20 iterations &le; 0.05</td><td>" << inBand
-         << "/" << n << "</td><td>" << num(err.median()) << " BL/s</td></tr>\n";
+         << "/" << n << "</td><td>" << reportNumber(err.median()) << " BL/s</td></tr>\n";
 
     StudyDefinition gen;
     gen.kind = ExperimentKind::Generalize;
@@ -111,7 +111,7 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
         }
         html << "<tr><td>generalize from " << start.texts[c]
              << " (frozen map learned from G1): 0.57 &plusmn; 0.05 BL/s within 150 s</td><td>" << reached << "/" << n
-             << "</td><td>" << num(Column{t}.median(), 1) << " s to the band</td></tr>\n";
+             << "</td><td>" << reportNumber(Column{t}.median(), 1) << " s to the band</td></tr>\n";
     }
 
     StudyDefinition track;
@@ -120,7 +120,8 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
     const Part t = runPart(track, root / "study_track", threads, progress);
     html << "<tr><td>track 0.71 &rarr; 0.57 &rarr; 0.71: every segment's last third within 0.05 BL/s</td><td>"
          << segmentsInBand(t.rows, {0.71, 0.57, 0.71}) << "/" << n << "</td><td>"
-         << num(column(t.rows, "segment2.time_to_band_s").median(), 1) << " s to the 0.57 band</td></tr></table>\n"
+         << reportNumber(column(t.rows, "segment2.time_to_band_s").median(), 1)
+         << " s to the 0.57 band</td></tr></table>\n"
          << "<p>Learning curves of the " << n << " seeds (median and interquartile band; the paper's Fig. 5.4 is one "
          << "curve):</p>\n<img src=\"study_learn/figures/curve_base.png\" width=\"640\">\n";
     return l.blewUp + g.blewUp + t.blewUp;

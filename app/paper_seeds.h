@@ -6,11 +6,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "experiments/progress.h"
 
 namespace hexafly {
+
+/// A number for the report's HTML ("&mdash;" when not finite).
+std::string reportNumber(double v, int digits = 3);
 
 /// The seeds the report studies when none are given.
 std::vector<std::uint64_t> defaultReportSeeds();
