@@ -6,35 +6,27 @@
 #include <string>
 
 #include "experiments/study.h"
+#include "experiments/study_stats.h"
 #include "study_figures.h"
 
 namespace hexafly {
 
 namespace {
-struct Column {
-    std::vector<double> values;  ///< per run, NaN where unmeasured
-    double median() const {
-        std::vector<double> v;
-        for (double x : values)
-            if (std::isfinite(x))
-                v.push_back(x);
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-};
-
-Column column(const std::vector<StudyRow>& rows, const std::string& name) {
-    Column c;
+// A metric of every run (NaN where unmeasured).
+std::vector<double> column(const std::vector<StudyRow>& rows, const std::string& name) {
+    std::vector<double> c;
     for (const StudyRow& r : rows) {
         double v = std::nan("");
         for (const auto& [n, text] : r.cells)
             if (n == name && !text.empty())
                 v = std::stod(text);
-        c.values.push_back(v);
+        c.push_back(v);
     }
     return c;
+}
+
+double median(const std::vector<double>& v) {
+    return describe(v).median;  // over the finite values; NaN when there are none
 }
 
 struct Part {
@@ -53,16 +45,13 @@ Part runPart(StudyDefinition def, const std::filesystem::path& dir, int threads,
 
 // Runs of a part whose every segment's last third is within 0.05 BL/s of its target.
 int segmentsInBand(const std::vector<StudyRow>& rows, const std::vector<double>& targets) {
-    int n = 0;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        bool ok = true;
-        for (std::size_t s = 0; s < targets.size(); ++s) {
-            const double v = column(rows, "segment" + std::to_string(s + 1) + ".mean_speed_bl_s").values[k];
-            ok = ok && std::isfinite(v) && std::fabs(v - targets[s]) <= 0.05;
-        }
-        n += ok;
+    std::vector<bool> ok(rows.size(), true);
+    for (std::size_t s = 0; s < targets.size(); ++s) {
+        const std::vector<double> v = column(rows, "segment" + std::to_string(s + 1) + ".mean_speed_bl_s");
+        for (std::size_t k = 0; k < rows.size(); ++k)
+            ok[k] = ok[k] && std::isfinite(v[k]) && std::fabs(v[k] - targets[s]) <= 0.05;
     }
-    return n;
+    return int(std::count(ok.begin(), ok.end(), true));
 }
 }  // namespace
 
@@ -85,14 +74,14 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
     learn.kind = ExperimentKind::Learn;
     learn.seeds = seeds;
     const Part l = runPart(learn, root / "study_learn", threads, progress);
-    const Column err = column(l.rows, "mean_abs_error_last_20");
-    const int inBand = int(std::count_if(err.values.begin(), err.values.end(),
-                                         [](double e) { return std::isfinite(e) && e <= kInBandBlS; }));
+    const std::vector<double> err = column(l.rows, "mean_abs_error_last_20");
+    const int inBand =
+        int(std::count_if(err.begin(), err.end(), [](double e) { return std::isfinite(e) && e <= kInBandBlS; }));
     html << "<h2>Over " << n << " seeds</h2><p>The paper shows one run of each experiment; here each runs for seeds "
          << seeds.front() << "&ndash;" << seeds.back() << " (<code>--seeds</code> to change them; every run's folder "
          << "under <code>study_*/runs/</code>).</p>\n<table><tr><th>experiment</th><th>in band</th><th>median</th></tr>"
          << "<tr><td>learn 0.57 BL/s from G1: mean |error| of the last 20 iterations &le; 0.05</td><td>" << inBand
-         << "/" << n << "</td><td>" << reportNumber(err.median()) << " BL/s</td></tr>\n";
+         << "/" << n << "</td><td>" << reportNumber(median(err)) << " BL/s</td></tr>\n";
 
     StudyDefinition gen;
     gen.kind = ExperimentKind::Generalize;
@@ -100,18 +89,18 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
     StudyFactor start{"controller.gait", "controller.gait", {"G2", "G3"}, {"G2", "G3"}};
     gen.factors.push_back(start);
     const Part g = runPart(gen, root / "study_generalize", threads, progress);
-    const Column ttb = column(g.rows, "segment1.time_to_band_s");
+    const std::vector<double> ttb = column(g.rows, "segment1.time_to_band_s");
     for (int c = 0; c < 2; ++c) {
         int reached = 0;
         std::vector<double> t;
         for (std::size_t k = 0; k < n; ++k) {
-            const double v = ttb.values[c * n + k];
+            const double v = ttb[c * n + k];
             reached += std::isfinite(v) && v <= 150.0;
             t.push_back(v);
         }
         html << "<tr><td>generalize from " << start.texts[c]
              << " (frozen map learned from G1): 0.57 &plusmn; 0.05 BL/s within 150 s</td><td>" << reached << "/" << n
-             << "</td><td>" << reportNumber(Column{t}.median(), 1) << " s to the band</td></tr>\n";
+             << "</td><td>" << reportNumber(median(t), 1) << " s to the band</td></tr>\n";
     }
 
     StudyDefinition track;
@@ -120,7 +109,7 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
     const Part t = runPart(track, root / "study_track", threads, progress);
     html << "<tr><td>track 0.71 &rarr; 0.57 &rarr; 0.71: every segment's last third within 0.05 BL/s</td><td>"
          << segmentsInBand(t.rows, {0.71, 0.57, 0.71}) << "/" << n << "</td><td>"
-         << reportNumber(column(t.rows, "segment2.time_to_band_s").median(), 1)
+         << reportNumber(median(column(t.rows, "segment2.time_to_band_s")), 1)
          << " s to the 0.57 band</td></tr></table>\n"
          << "<p>Learning curves of the " << n << " seeds (median and interquartile band; the paper's Fig. 5.4 is one "
          << "curve):</p>\n<img src=\"study_learn/figures/curve_base.png\" width=\"640\">\n";

@@ -128,7 +128,6 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     m_softCfm = 1.0 / (h * kp + kd);
     readSensors();
     updateSnapshot();
-    m_lastHealthyBody = m_snapshot.body;
 }
 
 Simulation::~Simulation() {
@@ -182,7 +181,9 @@ void Simulation::recoverFromBlowUp() {
         replaceThreading();
     m_stopped = false;
     m_odeFault = false;
-    placeRobotUpright(m_lastHealthyBody, false);
+    // A failed step throws before updateSnapshot(): the snapshot holds the last healthy pose.
+    const Pose lastHealthy = m_snapshot.body;
+    placeRobotUpright(lastHealthy, false);
 }
 
 void Simulation::placeRobotUpright(const Pose& body, bool faceCentre) {
@@ -256,7 +257,6 @@ void Simulation::step() {
     ++m_step;
     checkHealth();
     updateSnapshot();
-    m_lastHealthyBody = m_snapshot.body;
     const auto t3 = Clock::now();
     ++m_profile.steps;
     m_profile.odeSeconds += std::chrono::duration<double>(t2 - t1).count();

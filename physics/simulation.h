@@ -98,7 +98,6 @@ private:
     std::int64_t m_step = 0;
     bool m_stopped = false;
     bool m_odeFault = false;  ///< the blow-up was an error inside ODE (its step state is stale)
-    Pose m_lastHealthyBody;   ///< thorax pose after the last step that passed the health check
     std::array<bool, kLegCount> m_footContact{};
     std::array<bool, kLegCount> m_footHeld{};  ///< adhesion pulled the foot this step
     int m_contactCount = 0;

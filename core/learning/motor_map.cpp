@@ -118,24 +118,22 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         throw std::invalid_argument("motor map: action has no valid winner");
     ++m_wins[q];
     const double e = eta(m_p.perNeuronTime ? double(m_wins[q] - 1) : double(m_t));
-    if (m_p.errorScaledSteps && action.scale == 0.0) {
-        // No step was taken (error within tolerance): nothing was tried, only an input seen.
-        if (m_p.inputAlwaysLearns)
-            for (int i = 0; i < neurons(); ++i)
-                m_wIn[i] += e * neighbourhood(i, q) * (input - m_wIn[i]);
-        return false;
-    }
-    const bool improve = drf > (m_p.strictImprovement ? std::max(m_b[q], 0.0) : m_b[q]);
+    // A step of scale 0 (error within tolerance) tried nothing: only an input was seen.
+    const bool tried = !(m_p.errorScaledSteps && action.scale == 0.0);
+    const bool improve = tried && drf > (m_p.strictImprovement ? std::max(m_b[q], 0.0) : m_b[q]);
+    // The map learns the unscaled direction of what was tried.
+    const Vec direction = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
         if (improve || m_p.inputAlwaysLearns)
             m_wIn[i] += e * xi * (input - m_wIn[i]);
-        if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
-            const Vec tried = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
-            m_wOut[i] += e * xi * (tried - m_wOut[i]);
-        }
-        m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
+        if (improve)  // Eq. 5.12: winner and neighbourhood move towards the input and the action
+            m_wOut[i] += e * xi * (direction - m_wOut[i]);
+        if (tried)
+            m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
     }
+    if (!tried)
+        return false;
     m_b[q] += m_p.rho * (drf - m_b[q]);  // Eq. 5.10, every time q wins
     ++m_t;
     return improve;

@@ -259,21 +259,19 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
             if (!r.recover(sim, e))
                 break;
         }
-        {
-            const SimSnapshot& s = sim.snapshot();
-            hash.add(s);
-            path += (s.body.xyz - prev).head<2>().norm();
-            prev = s.body.xyz;
-            w.upright = w.upright && s.upright;
-            if (i == settleSteps) {
-                p0 = s.body.xyz;
-                t0 = s.time;
-            }
-            if (i % sampleEvery == 0)
-                writeCsvRow(csv.stream(), s, nullptr);
-            if (progress && i % progressEvery == 0)
-                progress(double(i) / double(steps), s.time);
+        const SimSnapshot& s = sim.snapshot();
+        hash.add(s);
+        path += (s.body.xyz - prev).head<2>().norm();
+        prev = s.body.xyz;
+        w.upright = w.upright && s.upright;
+        if (i == settleSteps) {
+            p0 = s.body.xyz;
+            t0 = s.time;
         }
+        if (i % sampleEvery == 0)
+            writeCsvRow(csv.stream(), s, nullptr);
+        if (progress && i % progressEvery == 0)
+            progress(double(i) / double(steps), s.time);
     }
     r.wallTimeS = secondsSince(wall0);
     csv.commit();
