@@ -20,6 +20,7 @@ option(HEXAFLY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(HEXAFLY_WERROR "Treat warnings as errors" OFF)
 option(HEXAFLY_BUILD_TESTS "Build the test suite" ON)
 option(HEXAFLY_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(HEXAFLY_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan; see tests/fuzz/README.md)" OFF)
 
 # Warnings and floating-point discipline for every target of this project.
 # -ffp-contract=off: no fused multiply-add contraction, so the same source gives the same
@@ -32,7 +33,15 @@ target_compile_options(hexafly_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(HEXAFLY_WERROR)
   target_compile_options(hexafly_options INTERFACE -Werror)
 endif()
-if(HEXAFLY_SANITIZE)
+if(HEXAFLY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEXAFLY_FUZZ needs clang: CXX=clang++ cmake -DHEXAFLY_FUZZ=ON ...")
+  endif()
+  # Coverage for libFuzzer in every library; the fuzz targets link libFuzzer's main.
+  target_compile_options(hexafly_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(hexafly_options INTERFACE -fsanitize=address,undefined)
+elseif(HEXAFLY_SANITIZE)
   target_compile_options(hexafly_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(hexafly_options INTERFACE -fsanitize=address,undefined)
 endif()
@@ -52,6 +61,9 @@ add_subdirectory(app)
 if(HEXAFLY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HEXAFLY_BUILD_TESTS OR HEXAFLY_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HEXAFLY_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <set>
 
 #include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
+#include "io/utf8.h"
 
 namespace hexafly::cli {
 
@@ -252,6 +254,7 @@ void Parser::finish() {
 }  // namespace
 
 std::vector<std::uint64_t> parseSeeds(const std::string& text) {
+    constexpr std::uint64_t kMaxSeeds = 100000;
     std::vector<std::uint64_t> seeds;
     std::size_t start = 0;
     while (true) {
@@ -265,17 +268,21 @@ std::vector<std::uint64_t> parseSeeds(const std::string& text) {
             const auto b = parseCount("--seeds", part.substr(dash + 1), 0, 999999999999ull);
             if (b < a || b - a >= 100000)
                 throw UsageError("option --seeds: range '" + part + "' must go up, at most 100000 seeds");
+            if (seeds.size() + (b - a) >= kMaxSeeds)
+                throw UsageError("option --seeds: at most 100000 seeds in all");
             for (auto s = a; s <= b; ++s)
                 seeds.push_back(s);
         }
+        if (seeds.size() > kMaxSeeds)
+            throw UsageError("option --seeds: at most 100000 seeds in all");
         if (comma == std::string::npos)
             break;
         start = comma + 1;
     }
-    for (std::size_t k = 0; k < seeds.size(); ++k)
-        for (std::size_t m = 0; m < k; ++m)
-            if (seeds[m] == seeds[k])
-                throw UsageError("option --seeds: seed " + std::to_string(seeds[k]) + " is given twice");
+    std::set<std::uint64_t> seen;
+    for (const std::uint64_t s : seeds)
+        if (!seen.insert(s).second)
+            throw UsageError("option --seeds: seed " + std::to_string(s) + " is given twice");
     return seeds;
 }
 
@@ -290,6 +297,9 @@ Shard parseShard(const std::string& text) {
 }
 
 Invocation parse(const std::vector<std::string>& args) {
+    for (std::size_t i = 0; i < args.size(); ++i)
+        if (!isValidUtf8(args[i]))
+            throw UsageError("argument " + std::to_string(i + 1) + " is not valid UTF-8 text");
     Parser p;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];

@@ -14,6 +14,7 @@ add_library(hexcore STATIC
   io/atomic_file.cpp
   io/output_dir.cpp
   io/csv.cpp
+  io/utf8.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp

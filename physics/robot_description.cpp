@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -34,8 +36,10 @@ Eigen::Matrix3d rpyToMatrix(double roll, double pitch, double yaw) {
 
 namespace {
 
-constexpr double kMaxMagnitude = 1e12;  // any number in a robot file
-constexpr double kMaxCoordinate = 1e4;  // mm or rad: positions, orientations, axes, sizes
+constexpr double kMaxMagnitude = 1e12;             // any number in a robot file
+constexpr double kMaxCoordinate = 1e4;             // mm or rad: positions, orientations, axes, sizes
+constexpr double kMinLength = 1e-4;                // mm: the smallest shape size (0.1 um)
+constexpr double kMinMass = 1e-6, kMaxMass = 1e9;  // mg: 1 ng to 1 t
 
 class Reader {
 public:
@@ -105,12 +109,12 @@ public:
         return v;
     }
 
-    // A shape's size: > 0 and at most 1e4 mm.
+    // A shape's size: in [1e-4, 1e4] mm.
     double length(const XMLElement* e, const char* name, const std::string& ctx) const {
         const double v = positive(e, name, ctx);
-        if (v > kMaxCoordinate)
-            fail(e,
-                 ctx + ": <" + e->Name() + " " + name + "> = " + attr(e, name, ctx) + " mm is out of range (<= 1e4)");
+        if (v < kMinLength || v > kMaxCoordinate)
+            fail(e, ctx + ": <" + e->Name() + " " + name + "> = " + attr(e, name, ctx) +
+                        " mm is out of range ([1e-4, 1e4])");
         return v;
     }
 
@@ -138,8 +142,8 @@ public:
         } else if (kind == "box") {
             s.type = ShapeType::Box;
             s.size = vec3(k, "size", Eigen::Vector3d::Zero(), ctx);
-            if (!(s.size.array() > 0).all())
-                fail(k, ctx + ": <box size> must be three numbers > 0");
+            if (!(s.size.array() >= kMinLength).all())
+                fail(k, ctx + ": <box size> must be three numbers in [1e-4, 1e4] mm");
         } else if (kind == "mesh") {
             s.type = ShapeType::Mesh;
             s.mesh = attr(k, "filename", ctx);
@@ -162,8 +166,8 @@ public:
         if (!m)
             fail(in, ctx + ": <inertial> needs <mass value>");
         l.mass = number(m, "value", ctx);
-        if (l.mass <= 0)
-            fail(m, ctx + ": mass must be > 0, got " + attr(m, "value", ctx));
+        if (!(l.mass >= kMinMass && l.mass <= kMaxMass))
+            fail(m, ctx + ": mass must be in [1e-6, 1e9] mg, got " + attr(m, "value", ctx));
         const XMLElement* i = in->FirstChildElement("inertia");
         if (!i)
             fail(in, ctx + ": <inertial> needs <inertia>");
@@ -176,6 +180,14 @@ public:
             fail(i, ctx + ": inertia matrix must be positive definite");
         if (ev(0) + ev(1) < ev(2) * (1 - 1e-9))
             fail(i, ctx + ": inertia violates the triangle inequality (no physical body has it)");
+        // A body's radius of gyration about each principal axis, sqrt(I / m), lies between a
+        // thousandth of the smallest and the largest size a shape may have; and no principal
+        // moment is below 1e-6 of the largest (a rod 1000 times longer than thick has 6e-6).
+        // Outside these ODE's integrator divides by almost nothing and faults inside a step.
+        if (std::sqrt(ev(0) / l.mass) < kMinLength * 1e-3 || std::sqrt(ev(2) / l.mass) > kMaxCoordinate)
+            fail(i, ctx + ": inertia does not fit the mass (each sqrt(I / m) must be in [1e-7, 1e4] mm)");
+        if (ev(0) < 1e-6 * ev(2))
+            fail(i, ctx + ": inertia is degenerate (smallest principal moment < 1e-6 of the largest)");
         for (const XMLElement* v = e->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
             l.visuals.push_back(shape(v, ctx));
         for (const XMLElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
@@ -217,9 +229,13 @@ public:
             fail(lim, ctx + ": limits need -pi < lower < upper < pi (rad)");
         j.effort = positive(lim, "effort", ctx);
         j.velocity = positive(lim, "velocity", ctx);
+        if (j.velocity > 1e4)
+            fail(lim, ctx + ": <limit velocity> = " + attr(lim, "velocity", ctx) + " rad/s is out of range (<= 1e4)");
         if (const XMLElement* cmd = e->FirstChildElement("hexafly:command")) {
             j.command = attr(cmd, "name", ctx);
             j.zeroDeg = number(cmd, "zero_deg", ctx);
+            if (std::fabs(j.zeroDeg) > 360)
+                fail(cmd, ctx + ": <hexafly:command zero_deg> must be in [-360, 360] deg");
         }
         return j;
     }
@@ -276,11 +292,20 @@ void checkCommands(const RobotDescription& d, const std::set<std::string>& comma
 }  // namespace
 
 RobotDescription loadRobotDescription(const std::string& file, const std::vector<std::string>& requiredCommands) {
-    Reader r(file);
     if (!std::filesystem::exists(file))
         throw RobotFileError(file + ": robot file not found");
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw RobotFileError(file + ": cannot open the robot file");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return parseRobotDescription(text, file, requiredCommands);
+}
+
+RobotDescription parseRobotDescription(const std::string& xml, const std::string& file,
+                                       const std::vector<std::string>& requiredCommands) {
+    Reader r(file);
     tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+    if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
         std::ostringstream s;
         s << file << ":" << doc.ErrorLineNum() << ": malformed XML: " << doc.ErrorStr();
         throw RobotFileError(s.str());
@@ -294,7 +319,7 @@ RobotDescription loadRobotDescription(const std::string& file, const std::vector
     const XMLElement* model = robot->FirstChildElement("hexafly:model");
     if (!model)
         r.fail(robot, "needs <hexafly:model body_length=...> (the length that speeds are normalised by)");
-    d.bodyLength = r.positive(model, "body_length", "hexafly:model");
+    d.bodyLength = r.length(model, "body_length", "hexafly:model");
 
     std::map<std::string, int> linkLine;
     for (const XMLElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {

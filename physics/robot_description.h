@@ -73,6 +73,10 @@ struct RobotDescription {
 /// requiredCommands: controller channels that must each be mapped to exactly one joint.
 RobotDescription loadRobotDescription(const std::string& file, const std::vector<std::string>& requiredCommands);
 
+/// The same from the file's text; `file` names it in the messages.
+RobotDescription parseRobotDescription(const std::string& xml, const std::string& file,
+                                       const std::vector<std::string>& requiredCommands);
+
 /// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d rpyToMatrix(double roll, double pitch, double yaw);
 

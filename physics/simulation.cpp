@@ -87,6 +87,17 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     validateSimulationConfig(config);
     ensureOdeForThisThread();
     m_description = loadRobotDescription(config.robotFile, jointChannelNames());
+    try {
+        build();
+    } catch (...) {  // a robot the builder refuses, or ODE's: nothing built stays allocated
+        release();
+        throw;
+    }
+}
+
+void Simulation::build() {
+    const SimulationConfig& config = m_config;
+    const std::uint64_t seed = m_seed;
 
     // QuickStep reorders constraints with ODE's global generator: seed it for reproducibility.
     // (It is process-global: simulations in parallel threads must use the exact stepper,
@@ -131,17 +142,34 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
 }
 
 Simulation::~Simulation() {
+    release();
+}
+
+void Simulation::release() noexcept {
     m_robot.reset();
     for (dGeomID r : m_rays)
         dGeomDestroy(r);
+    m_rays.clear();
     for (dGeomID g : m_envGeoms)
         dGeomDestroy(g);
-    dJointGroupDestroy(m_contacts);
-    dSpaceDestroy(m_robotSpace);
-    dSpaceDestroy(m_envSpace);
-    dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
-    dWorldDestroy(m_world);
-    freeThreading();
+    m_envGeoms.clear();
+    if (m_contacts)
+        dJointGroupDestroy(m_contacts);
+    // Destroying a space destroys the geoms still in it (those of a robot whose build failed).
+    if (m_robotSpace)
+        dSpaceDestroy(m_robotSpace);
+    if (m_envSpace)
+        dSpaceDestroy(m_envSpace);
+    // Destroying the world destroys its bodies and joints (also those of a failed build).
+    if (m_world) {
+        dWorldSetStepThreadingImplementation(m_world, nullptr, nullptr);
+        dWorldDestroy(m_world);
+    }
+    if (m_threading)
+        freeThreading();
+    m_contacts = nullptr;
+    m_robotSpace = m_envSpace = nullptr;
+    m_world = nullptr;
 }
 
 void Simulation::freeThreading() noexcept {

@@ -79,6 +79,8 @@ private:
     void buildArena();
     void buildRobot(double x, double y, double yawDeg);
     void placeRobotUpright(const Pose& body, bool faceCentre);
+    void build();             // the constructor's work after the robot file is read
+    void release() noexcept;  // frees whatever build() made (also a partial build)
     void freeThreading() noexcept;
     void replaceThreading();
     void updateSnapshot();

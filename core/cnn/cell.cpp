@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 namespace hexafly {
@@ -70,7 +73,8 @@ Vec2 rk4Step(const CellParams& p, const Mat2& a, const Vec2& x, double h) {
 }
 }  // namespace
 
-CycleProperties measureFreeCycle(const CellParams& p) {
+namespace {
+CycleProperties integrateFreeCycle(const CellParams& p) {
     const Mat2 a = cellTemplate(p);
     const double h = 0.002;
     Vec2 x(0.5, 0.0);
@@ -111,6 +115,32 @@ CycleProperties measureFreeCycle(const CellParams& p) {
     c.x1Amplitude = maxAbsX1;
     c.outputAmplitude = maxY;
     c.pStar = Vec2(crossX1.back(), 0.0);
+    return c;
+}
+
+}  // namespace
+
+// A pure function of the cell's parameters that takes ~20 ms (60000 RK4 steps): every
+// simulation builds a controller, so the result is remembered for the parameter sets seen
+// (exact values; a failure is not remembered and throws again).
+CycleProperties measureFreeCycle(const CellParams& p) {
+    using Key = std::tuple<double, double, double, double, double, double, int>;
+    static std::mutex mutex;
+    static std::map<Key, CycleProperties> cache;
+    const Key key{p.mu, p.eps, p.s1, p.s2, p.i1, p.i2, int(p.output)};
+    for (const double v : {p.mu, p.eps, p.s1, p.s2, p.i1, p.i2})
+        if (!std::isfinite(v))  // not a key a map can order
+            return integrateFreeCycle(p);
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (const auto it = cache.find(key); it != cache.end())
+            return it->second;
+    }
+    const CycleProperties c = integrateFreeCycle(p);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (cache.size() >= 256)  // a bound for programs that sweep the cell's parameters
+        cache.clear();
+    cache.emplace(key, c);
     return c;
 }
 

@@ -1,8 +1,10 @@
 #include "learning/motor_map.h"
+#include "params/param.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -184,17 +186,21 @@ void MotorMap::save(const std::string& file) const {
                       {"b", m_b[i]},
                       {"wins", m_wins[i]}});
     }
-    writeFileAtomically(file, j.dump(2) + "\n");
+    writeFileAtomically(file, jsonText(j, 2) + "\n");
 }
 
 MotorMap MotorMap::load(const std::string& file) {
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in)
         throw MotorMapFileError(file + ": cannot open the motor map file");
+    return parse(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, file);
+}
+
+MotorMap MotorMap::parse(const std::string& text, const std::string& file) {
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw MotorMapFileError(file + ": not valid JSON (" + std::string(e.what()) + ")");
     }
     try {
@@ -211,7 +217,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
     if (!j.is_object() || j.value("format", nlohmann::json()) != "hexafly-motor-map")
         fail("not a hexafly motor map (field 'format' must be \"hexafly-motor-map\")");
     if (j.value("version", 0) != 1)
-        fail("unsupported motor map version " + j.value("version", nlohmann::json(nullptr)).dump() +
+        fail("unsupported motor map version " + jsonText(j.value("version", nlohmann::json(nullptr))) +
              " (this build reads 1)");
     MotorMapParams p;
     try {

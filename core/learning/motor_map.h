@@ -123,6 +123,8 @@ public:
     void save(const std::string& file) const;
     /// Loads a saved map. Throws MotorMapFileError naming the file and the problem.
     static MotorMap load(const std::string& file);
+    /// The same from the file's text; `file` names it in the messages.
+    static MotorMap parse(const std::string& text, const std::string& file);
 
 private:
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);

@@ -48,9 +48,9 @@ bool inRange(const ParamInfo& p, double v) {
 
 void checkNumber(const ParamInfo& p, const json& v, const char* what) {
     if (!v.is_number())
-        fail(p, std::string("must be ") + what + " in " + p.rangeText() + ", got " + v.dump());
+        fail(p, std::string("must be ") + what + " in " + p.rangeText() + ", got " + jsonText(v));
     if (!inRange(p, v.get<double>()))
-        fail(p, "must be in " + p.rangeText() + ", got " + v.dump());
+        fail(p, "must be in " + p.rangeText() + ", got " + jsonText(v));
 }
 
 double parseNumberText(const ParamInfo& p, const std::string& text) {
@@ -96,29 +96,29 @@ void checkParamValue(const ParamInfo& p, const json& v) {
     case ParamType::Integer:
         checkNumber(p, v, "an integer");
         if (!v.is_number_integer() && std::floor(v.get<double>()) != v.get<double>())
-            fail(p, "must be an integer, got " + v.dump());
+            fail(p, "must be an integer, got " + jsonText(v));
         return;
     case ParamType::Bool:
         if (!v.is_boolean())
-            fail(p, "must be true or false, got " + v.dump());
+            fail(p, "must be true or false, got " + jsonText(v));
         return;
     case ParamType::Choice:
         if (!v.is_string())
-            fail(p, "must be one of " + p.rangeText() + ", got " + v.dump());
+            fail(p, "must be one of " + p.rangeText() + ", got " + jsonText(v));
         for (const std::string& c : p.choices)
             if (v.get<std::string>() == c)
                 return;
-        fail(p, "must be one of " + p.rangeText() + ", got " + v.dump());
+        fail(p, "must be one of " + p.rangeText() + ", got " + jsonText(v));
     case ParamType::Text:
         if (!v.is_string() || v.get<std::string>().empty())
-            fail(p, "must be a non-empty string, got " + v.dump());
+            fail(p, "must be a non-empty string, got " + jsonText(v));
         return;
     case ParamType::Reals: {
         if (!v.is_array() || v.empty() || (p.count && v.size() != p.count) || v.size() > p.maxCount)
-            fail(p, "must be a list of " + p.rangeText() + ", got " + v.dump());
+            fail(p, "must be a list of " + p.rangeText() + ", got " + jsonText(v));
         for (const json& e : v)
             if (!e.is_number() || !inRange(p, e.get<double>()))
-                fail(p, "every value must be in " + interval(p) + unitSuffix(p) + ", got " + v.dump());
+                fail(p, "every value must be in " + interval(p) + unitSuffix(p) + ", got " + jsonText(v));
         return;
     }
     case ParamType::Json:
@@ -181,7 +181,7 @@ json parseParamText(const ParamInfo& p, const std::string& text) {
             } else {
                 try {
                     v = json::parse(text);
-                } catch (const json::parse_error&) {
+                } catch (const json::exception&) {
                     fail(p, "'" + text + "' is not valid JSON");
                 }
             }
@@ -190,6 +190,10 @@ json parseParamText(const ParamInfo& p, const std::string& text) {
     }
     checkParamValue(p, v);
     return v;
+}
+
+std::string jsonText(const json& v, int indent) {
+    return v.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
 std::string formatParamValue(const json& v) {
@@ -205,7 +209,7 @@ std::string formatParamValue(const json& v) {
             s += (s.empty() ? "" : ",") + formatParamValue(e);
         return s;
     }
-    return v.dump();
+    return jsonText(v);
 }
 
 }  // namespace hexafly

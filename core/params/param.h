@@ -61,6 +61,9 @@ void checkParamValue(const ParamInfo& p, const nlohmann::json& v);
 nlohmann::json parseParamText(const ParamInfo& p, const std::string& text);
 /// A value as a user writes it: 1.5, G1, 0.71,0.57,0.71, true, null.
 std::string formatParamValue(const nlohmann::json& v);
+/// JSON text of a value for messages and files; invalid UTF-8 in its strings (which the
+/// JSON writer would refuse with an exception) becomes U+FFFD.
+std::string jsonText(const nlohmann::json& v, int indent = -1);
 /// Shortest text that reads back as exactly the same double (std::to_chars).
 std::string formatExact(double v);
 

@@ -1,4 +1,5 @@
 #include "experiments/experiment_params.h"
+#include "params/param.h"
 #include "experiments/param_builders.h"
 
 #include <cmath>
@@ -41,7 +42,7 @@ std::vector<Obstacle> obstaclesOf(const json& v) {
             const json& x = o[key];
             if (!x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < lo || x.get<double>() > hi)
                 throw std::invalid_argument(at + "." + key + " must be in [" + formatExact(lo) + ", " +
-                                            formatExact(hi) + "] mm, got " + x.dump());
+                                            formatExact(hi) + "] mm, got " + jsonText(x));
             return x.get<double>();
         };
         Obstacle ob;

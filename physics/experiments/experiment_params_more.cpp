@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "experiments/param_builders.h"
+#include "params/param.h"
 
 namespace hexafly::params_detail {
 
@@ -24,7 +25,7 @@ PhaseBox phaseBoxOf(const json& v) {
         throw std::invalid_argument(R"(must be false or {"phi2": [lo, hi], "phi3": [lo, hi]} in degrees)");
     auto rangeOf = [](const json& r, const char* name) {
         if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
-            throw std::invalid_argument(std::string(name) + " must be [lo, hi] in degrees, got " + r.dump());
+            throw std::invalid_argument(std::string(name) + " must be [lo, hi] in degrees, got " + jsonText(r));
         return PhaseRange{r[0].get<double>(), r[1].get<double>()};
     };
     b.enabled = true;

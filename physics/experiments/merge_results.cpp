@@ -1,4 +1,5 @@
 #include "experiments/merge_results.h"
+#include "params/param.h"
 
 #include <cmath>
 #include <fstream>
@@ -16,7 +17,7 @@ using nlohmann::json;
 void writeLandscapeShardFile(const ExperimentSpec& spec, const Shard& shard, const fs::path& dir) {
     nlohmann::ordered_json s{{"format", "hexafly-shard"}, {"version", 1},         {"what", "landscape"},
                              {"index", shard.index},      {"count", shard.count}, {"settings", settingsOf(spec)}};
-    writeFileAtomically(dir / "shard.json", s.dump(2) + "\n");
+    writeFileAtomically(dir / "shard.json", jsonText(s, 2) + "\n");
 }
 
 namespace {
@@ -50,8 +51,8 @@ std::vector<ShardFolder> readShards(const std::vector<fs::path>& inputs) {
             throw MergeError((d / "shard.json").string() + ": not valid JSON (" + e.what() + ")");
         }
         const json& m = shards.back().meta;
-        if (m.value("format", "") != "hexafly-shard" || m.value("version", 0) != 1 || !m.contains("index") ||
-            !m.contains("count"))
+        if (!m.is_object() || m.value("format", "") != "hexafly-shard" || m.value("version", 0) != 1 ||
+            !m.contains("index") || !m.contains("count"))
             throw MergeError((d / "shard.json").string() + ": not a hexafly shard file (format, version 1)");
     }
     const json& first = shards.front().meta;
@@ -63,7 +64,7 @@ std::vector<ShardFolder> readShards(const std::vector<fs::path>& inputs) {
                                  (first["what"] == "study" ? "study" : "landscape") + " than " +
                                  shards.front().dir.string() + " (its '" + key + "' differs)");
         if (!seen.insert(s.meta["index"].get<int>()).second)
-            throw MergeError(s.dir.string() + ": shard " + s.meta["index"].dump() + " is given twice");
+            throw MergeError(s.dir.string() + ": shard " + jsonText(s.meta["index"]) + " is given twice");
     }
     const int count = first["count"].get<int>();
     for (int i = 1; i <= count; ++i)

@@ -1,4 +1,5 @@
 #include "experiments/run_record.h"
+#include "params/param.h"
 
 #include <chrono>
 #include <cmath>
@@ -58,7 +59,7 @@ void writeSummary(const ExperimentSpec& spec, RunRecord& r, OutputDir& out) {
     for (auto it = r.results.begin(); it != r.results.end(); ++it)
         j[it.key()] = it.value();
     const auto path = out.file("summary.json");
-    writeFileAtomically(path, j.dump(2) + "\n");
+    writeFileAtomically(path, jsonText(j, 2) + "\n");
     r.summaryFile = path.string();
 }
 

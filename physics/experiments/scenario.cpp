@@ -1,7 +1,9 @@
 #include "experiments/scenario.h"
+#include "params/param.h"
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "experiments/experiment_params.h"
 
@@ -60,13 +62,10 @@ private:
     std::string m_file;
 };
 
-json readJson(const std::string& file) {
-    std::ifstream in(file);
-    if (!in)
-        throw ScenarioError(file + ": cannot open the scenario file");
+json parseJson(const std::string& text, const std::string& file) {
     try {
-        return json::parse(in);
-    } catch (const json::parse_error& e) {
+        return json::parse(text);
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw ScenarioError(file + ": not valid JSON (" + std::string(e.what()) + ")");
     }
 }
@@ -82,8 +81,15 @@ std::map<std::string, json> overlayParams(std::map<std::string, json> base, cons
 }
 
 Scenario loadScenario(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw ScenarioError(file + ": cannot open the scenario file");
+    return parseScenario(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, file);
+}
+
+Scenario parseScenario(const std::string& text, const std::string& file) {
     Reader r(file);
-    json j = readJson(file);
+    json j = parseJson(text, file);
     if (!j.is_object())
         r.fail("", "must be a JSON object");
     Scenario s;
@@ -91,7 +97,8 @@ Scenario loadScenario(const std::string& file) {
     if (j.value("format", json()) != "hexafly-scenario")
         r.fail("format", "must be \"hexafly-scenario\"");
     if (j.value("version", json()) != 1)
-        r.fail("version", "unsupported version " + j.value("version", json(nullptr)).dump() + " (this build reads 1)");
+        r.fail("version",
+               "unsupported version " + jsonText(j.value("version", json(nullptr))) + " (this build reads 1)");
     for (const char* key : {"name", "description", "experiment"})
         if (j.contains(key) && !j[key].is_string())
             r.fail(key, "must be a string");
@@ -100,7 +107,7 @@ Scenario loadScenario(const std::string& file) {
     const auto kind = parseExperimentKind(j.value("experiment", ""));
     if (!kind || *kind == ExperimentKind::Landscape || *kind == ExperimentKind::Cpg)
         r.fail("experiment",
-               "must be one of walk, gaits, learn, track, generalize, got " + j.value("experiment", json()).dump());
+               "must be one of walk, gaits, learn, track, generalize, got " + jsonText(j.value("experiment", json())));
     s.kind = *kind;
     for (const char* key : {"format", "version", "name", "description", "experiment"})
         j.erase(key);

@@ -33,6 +33,8 @@ struct Scenario {
 /// Reads and checks a scenario. Relative paths (robot, map) are resolved against the
 /// scenario's folder, then against the resources folder.
 Scenario loadScenario(const std::string& file);
+/// The same from the file's text; `file` names it in the messages and anchors relative paths.
+Scenario parseScenario(const std::string& text, const std::string& file);
 
 /// values with `top` laid over them (a gait given on top drops phases given below it).
 std::map<std::string, nlohmann::json> overlayParams(std::map<std::string, nlohmann::json> base,

@@ -1,4 +1,5 @@
 #include "experiments/study.h"
+#include "params/param.h"
 
 #include <atomic>
 #include <cmath>
@@ -71,7 +72,7 @@ StudyDefinition StudyDefinition::fromJson(const json& j) {
     StudyDefinition d;
     const auto kind = parseExperimentKind(j.at("experiment").get<std::string>());
     if (!kind)
-        throw std::invalid_argument("unknown experiment " + j.at("experiment").dump());
+        throw std::invalid_argument("unknown experiment " + jsonText(j.at("experiment")));
     d.kind = *kind;
     for (auto it = j.at("base").begin(); it != j.at("base").end(); ++it)
         d.base[it.key()] = it.value();

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "experiments/landscape_seeds.h"
+#include "params/param.h"
 #include "experiments/study.h"
 #include "experiments/study_stats.h"
 #include "io/atomic_file.h"
@@ -159,11 +160,11 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
     }
     j["comparisons"] = comparisons(conds);
     j["timing"] = {{"wall_time_s", wallTimeS}};
-    writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+    writeFileAtomically(dir / "summary.json", jsonText(j, 2) + "\n");
     if (!shard.whole()) {
         ojson s{{"format", "hexafly-shard"}, {"version", 1},         {"what", "study"},
                 {"index", shard.index},      {"count", shard.count}, {"study", def.toJson()}};
-        writeFileAtomically(dir / "shard.json", s.dump(2) + "\n");
+        writeFileAtomically(dir / "shard.json", jsonText(s, 2) + "\n");
     }
 }
 

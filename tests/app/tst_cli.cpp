@@ -174,6 +174,16 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "track", "--set", "learning.mode=on"}, "frozen"},
         {{"--headless", "track", "--duration", "100", "--set", "reference.starts_s=0,50,120"}, "not before the end"},
         {{"--headless", "merge", "a"}, "needs shard folders and --out"},
+        // Found by tests/fuzz: invalid UTF-8 (the JSON writer threw outside any handler) and a
+        // seed list whose duplicate check took minutes.
+        {{"--headless", "walk", "--set", "learning.mode=f\xe3rozen"}, "argument 4 is not valid UTF-8"},
+        {{"--headless", "walk", "--out",
+          "a\xc0\xaf"
+          "b"},
+         "argument 4 is not valid UTF-8"},
+        {{"--headless", "study", "learn", "--seeds", "1-99999,0-99999"}, "at most 100000 seeds in all"},
+        {{"--headless", "study", "learn", "--seeds", "1-99999,5"}, "seed 5 is given twice"},
+        {{"--headless", "walk", "--set", "arena.obstacles=1e999"}, "is not valid JSON"},
     };
     for (const auto& [args, needle] : cases) {
         try {

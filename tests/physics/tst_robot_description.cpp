@@ -12,6 +12,7 @@
 
 #include "experiments/experiment_spec.h"
 #include "ode_runtime.h"
+#include "simulation.h"
 
 using namespace hexafly;
 using hexafly::testing::robotVariant;
@@ -67,7 +68,7 @@ TEST(RobotDescription, MissingAndMalformedFiles) {
 
 TEST(RobotDescription, NonPositiveMassNamesTheLink) {
     const std::string f = robotVariant("mass", "<mass value=\"0.005\"/>", "<mass value=\"-0.005\"/>");
-    expectError(f, "link 'L1_coxa': mass must be > 0");
+    expectError(f, "link 'L1_coxa': mass must be in [1e-6, 1e9] mg");
     try {
         load(f);
     } catch (const RobotFileError& e) {
@@ -121,6 +122,50 @@ TEST(RobotDescription, HugeNumbersAreRefusedBeforeTheyReachOde) {
         }
     }
     fs::remove(f);
+}
+
+TEST(RobotDescription, NumbersOutsideTheirPhysicalRangeAreRefused) {
+    // Each once passed the reader and made ODE fault inside a step, or could (tests/fuzz).
+    expectError(robotVariant("tinymass", "<mass value=\"0.005\"/>", "<mass value=\"1e-9\"/>"),
+                "mass must be in [1e-6, 1e9] mg");
+    expectError(robotVariant("flat", "iyy=\"5.0625e-06\"", "iyy=\"5.0625e-12\""), "inertia is degenerate");
+    expectError(robotVariant("gyration", "<mass value=\"0.005\"/>", "<mass value=\"1e9\"/>"),
+                "inertia does not fit the mass");
+    expectError(robotVariant("speed", "velocity=\"12\"", "velocity=\"1e6\""), "rad/s is out of range");
+    expectError(robotVariant("thin", "radius=\"0.03\"", "radius=\"1e-9\""), "out of range ([1e-4, 1e4])");
+    expectError(robotVariant("zero", "zero_deg=\"10\"", "zero_deg=\"1e5\""), "zero_deg> must be in [-360, 360]");
+}
+
+TEST(RobotDescription, ARobotTheBuilderRefusesLeavesNothingAllocated) {
+    // The reader accepts it; building its legs fails (no foot to sense contacts with). The
+    // world, spaces and bodies made before that are freed (the sanitizer suite checks leaks).
+    SimulationConfig c;
+    c.robotFile = robotVariant("nofoot", "<collision name=\"foot\">", "<collision name=\"hand\">");
+    c.cpgWarmupS = 0;
+    try {
+        Simulation s(c, 1);
+        ADD_FAILURE() << "built a robot without a foot";
+    } catch (const RobotFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("needs a <collision name=\"foot\">"), std::string::npos) << e.what();
+    }
+}
+
+TEST(RobotDescription, TextAndFileReadTheSame) {
+    std::ifstream in(defaultRobotFile());
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    const RobotDescription a = load(defaultRobotFile());
+    const RobotDescription b = parseRobotDescription(text, "given.urdf", jointChannelNames());
+    ASSERT_EQ(a.links.size(), b.links.size());
+    for (std::size_t i = 0; i < a.links.size(); ++i) {
+        EXPECT_EQ(a.links[i].name, b.links[i].name);
+        EXPECT_EQ(a.links[i].mass, b.links[i].mass);
+    }
+    try {
+        parseRobotDescription(text.substr(0, text.size() / 2), "given.urdf", jointChannelNames());
+        ADD_FAILURE() << "accepted half a file";
+    } catch (const RobotFileError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("given.urdf:", 0), 0u) << e.what();
+    }
 }
 
 TEST(OdeRuntime, OdeAssertionsThrowInsteadOfAborting) {
