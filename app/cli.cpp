@@ -116,7 +116,7 @@ void Parser::addVary(const std::string& text) {
 void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     if (i + 1 >= args.size())
         throw UsageError("option --headless needs an experiment (" + experimentNameList() +
-                         ", paper, study, merge) or FILE.json");
+                         ", paper, study, merge), FILE.json or --resume DIR");
     inv.mode = Mode::Headless;
     std::string what = args[++i];
     if (what == "paper") {
@@ -127,6 +127,16 @@ void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     if (what == "merge") {
         inv.command = Command::Merge;
         inv.label = what;
+        return;
+    }
+    if (what == "--resume") {
+        if (i + 1 >= args.size())
+            throw UsageError("option --resume needs a study folder");
+        inv.command = Command::Resume;
+        inv.label = "resume";
+        inv.outDir = args[++i];
+        if (!std::filesystem::is_directory(*inv.outDir))
+            throw UsageError("option --resume: " + *inv.outDir + " is not a folder");
         return;
     }
     if (what == "study") {
@@ -217,6 +227,14 @@ void Parser::finish() {
             refuse(o,
                    std::string("experiment '") + experimentName(inv.kind) + "' (landscape, study and paper take it)");
     }
+    if (inv.command == Command::Resume) {
+        if (!given.empty())
+            throw UsageError(originOf(given.begin()->first) + " does not apply to --resume (the study keeps its own)");
+        for (const std::string& o : runOptions)
+            if (o != "--threads" && o != "--quiet")
+                refuse(o, "--resume (it takes --threads and --quiet)");
+        return;
+    }
     if (inv.command == Command::Merge) {
         if (!given.empty())
             throw UsageError(originOf(given.begin()->first) + " does not apply to merge");
@@ -298,7 +316,7 @@ Shard parseShard(const std::string& text) {
 
 Invocation parse(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < args.size(); ++i)
-        if (!isValidUtf8(args[i]))
+        if (!isValidUtf8(args[i]) || args[i].find('\0') != std::string::npos)
             throw UsageError("argument " + std::to_string(i + 1) + " is not valid UTF-8 text");
     Parser p;
     for (std::size_t i = 0; i < args.size(); ++i) {

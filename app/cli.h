@@ -23,8 +23,9 @@ struct UsageError : std::runtime_error {
 
 enum class Mode { Help, Version, Gui, Headless };
 /// What a headless run does: one experiment (from its name or a scenario file), the paper
-/// report, a study over seeds and parameters, or a merge of shard folders.
-enum class Command { Experiment, Paper, Study, Merge };
+/// report, a study over seeds and parameters, a merge of shard folders, or the resumption of
+/// a study that was stopped (--resume DIR: outDir is DIR).
+enum class Command { Experiment, Paper, Study, Merge, Resume };
 
 /// --vary NAME=V1,V2,...: the name as given (a dotted name or a short option name) and its values.
 struct Vary {

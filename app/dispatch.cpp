@@ -99,10 +99,19 @@ StudyDefinition studyOf(const cli::Invocation& inv) {
 }
 
 int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
-    const StudyDefinition def = studyOf(inv);
+    StudyDefinition def;
+    Shard shard = inv.shard;
+    const bool resume = inv.command == cli::Command::Resume;
+    if (resume) {
+        const StudyPlan plan = readStudyPlan(out.path());
+        def = plan.definition;
+        shard = plan.shard;
+    } else {
+        def = studyOf(inv);
+    }
     ConsoleProgress progress(!inv.quiet);
     const int threads = inv.threads.value_or(defaultThreads());
-    const StudyResult r = runStudy(def, out.path(), threads, inv.shard, progress);
+    const StudyResult r = runStudy(def, out.path(), threads, shard, progress, {}, resume);
     int ok = 0, blew = 0;
     for (const StudyRow& row : r.rows) {
         ok += row.status == "ok";
@@ -110,7 +119,7 @@ int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
     }
     std::printf("hexafly: study %s: %zu runs (%d ok, %d blew up, %zu failed) in %.1f s on %d threads\n",
                 experimentName(def.kind), r.rows.size(), ok, blew, r.rows.size() - ok - blew, r.wallTimeS, threads);
-    if (inv.shard.whole())
+    if (shard.whole())
         writeStudyFigures(def, out.path());
     std::cout << "  table:   " << (out.path() / "study.csv").string()
               << "\n  summary: " << (out.path() / "summary.json").string() << "\n";
@@ -137,7 +146,8 @@ int runMerge(const cli::Invocation& inv) {
 int run(const cli::Invocation& inv, OutputDir& out) {
     switch (inv.command) {
     case cli::Command::Experiment: return runOne(inv, out);
-    case cli::Command::Study: return runStudyCommand(inv, out);
+    case cli::Command::Study:
+    case cli::Command::Resume: return runStudyCommand(inv, out);
     case cli::Command::Paper:
         return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()), inv.seeds);
     case cli::Command::Merge: return runMerge(inv);
@@ -176,6 +186,8 @@ int runHeadless(const cli::Invocation& inv) {
         return fail(out, std::string("bad robot file: ") + e.what(), 2);
     } catch (const MotorMapFileError& e) {
         return fail(out, std::string("bad Motor Map file: ") + e.what(), 2);
+    } catch (const StudyResumeError& e) {
+        return fail(out, std::string("cannot resume: ") + e.what(), 2);
     } catch (const MergeError& e) {
         return fail(out, std::string("cannot merge: ") + e.what(), 2);
     } catch (const std::invalid_argument& e) {

@@ -15,6 +15,7 @@ add_library(hexcore STATIC
   io/output_dir.cpp
   io/csv.cpp
   io/utf8.cpp
+  io/text_file.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp

@@ -17,6 +17,7 @@ add_library(hexphys STATIC
   experiments/run_experiment.cpp
   experiments/study.cpp
   experiments/study_files.cpp
+  experiments/study_resume.cpp
   experiments/study_stats.cpp
   experiments/merge_results.cpp
   experiments/walking_experiments.cpp

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 #include <tinyxml2.h>
+
+#include "io/text_file.h"
 
 namespace hexafly {
 
@@ -292,12 +292,12 @@ void checkCommands(const RobotDescription& d, const std::set<std::string>& comma
 }  // namespace
 
 RobotDescription loadRobotDescription(const std::string& file, const std::vector<std::string>& requiredCommands) {
-    if (!std::filesystem::exists(file))
-        throw RobotFileError(file + ": robot file not found");
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw RobotFileError(file + ": cannot open the robot file");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::string text;
+    try {
+        text = readTextFile(file, "robot");
+    } catch (const FileReadError& e) {
+        throw RobotFileError(e.what());
+    }
     return parseRobotDescription(text, file, requiredCommands);
 }
 

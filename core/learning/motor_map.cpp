@@ -10,6 +10,7 @@
 
 #include "cnn/rotation.h"
 #include "io/atomic_file.h"
+#include "io/text_file.h"
 
 namespace hexafly {
 
@@ -190,10 +191,13 @@ void MotorMap::save(const std::string& file) const {
 }
 
 MotorMap MotorMap::load(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw MotorMapFileError(file + ": cannot open the motor map file");
-    return parse(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, file);
+    std::string text;
+    try {
+        text = readTextFile(file, "Motor Map");
+    } catch (const FileReadError& e) {
+        throw MotorMapFileError(e.what());
+    }
+    return parse(text, file);
 }
 
 MotorMap MotorMap::parse(const std::string& text, const std::string& file) {

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "experiments/experiment_params.h"
+#include "io/text_file.h"
 
 namespace hexafly {
 
@@ -81,10 +82,13 @@ std::map<std::string, json> overlayParams(std::map<std::string, json> base, cons
 }
 
 Scenario loadScenario(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw ScenarioError(file + ": cannot open the scenario file");
-    return parseScenario(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, file);
+    std::string text;
+    try {
+        text = readTextFile(file, "scenario");
+    } catch (const FileReadError& e) {
+        throw ScenarioError(e.what());
+    }
+    return parseScenario(text, file);
 }
 
 Scenario parseScenario(const std::string& text, const std::string& file) {

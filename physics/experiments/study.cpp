@@ -99,25 +99,26 @@ StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, 
     OutputDir out;
     out.prepare(dir / def.runFolder(k));
     SilentProgress quiet;
+    StudyRow row;
     try {
         const ExperimentRun run = runExperiment(spec, out, quiet);
         if (hook)
             hook(spec, run, out.path());
-        return rowOf(k, run.record);
+        row = rowOf(k, run.record);
     } catch (const std::exception& e) {
         // A run that cannot run (e.g. its robot file vanished) is a failed row, with the reason.
         writeFileAtomically(out.path() / "error.txt", std::string(e.what()) + "\n");
-        StudyRow row;
         row.run = k;
         row.status = "failed";
-        return row;
     }
+    writeStudyRow(row, out.path());  // last: the run's checkpoint (study_resume.cpp)
+    return row;
 }
 
 }  // namespace
 
 StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int threads, const Shard& shard,
-                     ProgressSink& progress, const RunHook& hook) {
+                     ProgressSink& progress, const RunHook& hook, bool resume) {
     std::vector<std::size_t> mine;
     for (std::size_t k = 0; k < def.runCount(); ++k)
         if (shard.owns(k))
@@ -126,13 +127,32 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
         def.runSpec(k);
     StudyResult res;
     res.rows.resize(mine.size());
-    std::atomic<std::size_t> next{0};
+    std::vector<bool> finished(mine.size(), false);
     std::atomic<int> done{0};
+    if (resume) {
+        removeStaleTemporaries(dir);
+        for (std::size_t i = 0; i < mine.size(); ++i)
+            if (auto row = readStudyRow(mine[i], dir / def.runFolder(mine[i]))) {
+                res.rows[i] = *row;
+                finished[i] = true;
+                ++done;
+            }
+    } else {
+        writeStudyPlan(def, shard, dir);
+    }
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < mine.size(); ++i)
+        if (!finished[i])
+            todo.push_back(i);
+    std::atomic<std::size_t> next{0};
     std::mutex lock;
     progress.begin(std::string("study ") + experimentName(def.kind), double(mine.size()), "runs");
+    if (done > 0)
+        progress.update(double(done) / double(mine.size()), done);
     const auto wall0 = steadyNowNs();
     auto worker = [&]() {
-        for (std::size_t i = next++; i < mine.size(); i = next++) {
+        for (std::size_t n = next++; n < todo.size(); n = next++) {
+            const std::size_t i = todo[n];
             res.rows[i] = runOne(def, mine[i], dir, hook);
             const int d = ++done;
             std::lock_guard<std::mutex> g(lock);
@@ -140,7 +160,7 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
         }
     };
     std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(threads, int(mine.size())); ++t)
+    for (int t = 1; t < std::min<int>(threads, int(todo.size())); ++t)
         pool.emplace_back(worker);
     worker();
     for (auto& t : pool)

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -56,11 +58,34 @@ struct StudyResult {
     double wallTimeS = 0;
 };
 
+/// A study folder that cannot be resumed: the message names the file and the problem.
+struct StudyResumeError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// What a study folder's study.json holds: the definition and the shard it runs.
+struct StudyPlan {
+    StudyDefinition definition;
+    Shard shard;
+};
+
+/// study.json, written before any run (study_resume.cpp).
+void writeStudyPlan(const StudyDefinition& def, const Shard& shard, const std::filesystem::path& dir);
+/// Reads dir/study.json. Throws StudyResumeError.
+StudyPlan readStudyPlan(const std::filesystem::path& dir);
+/// Removes the temporary files a killed process left under dir (".NAME.tmp-PID").
+void removeStaleTemporaries(const std::filesystem::path& dir);
+/// row.json in a finished run's folder: its study.csv row, exact texts.
+void writeStudyRow(const StudyRow& row, const std::filesystem::path& runDir);
+/// The row of run k if its folder has one (the run finished). Throws StudyResumeError.
+std::optional<StudyRow> readStudyRow(std::size_t k, const std::filesystem::path& runDir);
+
 /// Called after each run in the run's own folder (e.g. to draw its figures); may be empty.
 using RunHook = std::function<void(const ExperimentSpec&, const ExperimentRun&, const std::filesystem::path& dir)>;
 
+/// resume: runs whose folder holds a row.json are not run again; their rows are read.
 StudyResult runStudy(const StudyDefinition& def, const std::filesystem::path& dir, int threads, const Shard& shard,
-                     ProgressSink& progress, const RunHook& hook = {});
+                     ProgressSink& progress, const RunHook& hook = {}, bool resume = false);
 
 /// study.csv, summary.json (and shard.json for a shard) from the rows, into dir.
 void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::filesystem::path& dir,

@@ -7,6 +7,9 @@
 
 #include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
+#include "hexapod.h"
+#include "robot_description.h"
+#include "learning/motor_map.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -103,4 +106,19 @@ TEST(Scenario, PhaseBoxAndGate) {
     EXPECT_TRUE(d.map.strictImprovement);
     EXPECT_EQ(settingsOf(d), settingsOf(ExperimentSpec::forKind(ExperimentKind::Learn)));
     fs::remove(f);
+}
+
+TEST(Scenario, AFolderIsNotAScenario) {
+    // Found by tests/fuzz: reading a folder threw std::ios_base::failure past every handler.
+    const fs::path d = fs::temp_directory_path() / ("hexafly-folder-" + std::to_string(::getpid()) + ".json");
+    fs::create_directories(d);
+    try {
+        loadScenario(d.string());
+        ADD_FAILURE() << "read a folder";
+    } catch (const ScenarioError& e) {
+        EXPECT_NE(std::string(e.what()).find("is a folder, not a scenario file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(MotorMap::load(d.string()), MotorMapFileError);
+    EXPECT_THROW(loadRobotDescription(d.string(), jointChannelNames()), RobotFileError);
+    fs::remove(d);
 }
