@@ -5,7 +5,7 @@
 #                                             targets: robot scenario motor_map cli (default all)
 #
 # Each target starts from its seed corpus (tests/fuzz/corpus/<target>) and grows a working
-# corpus in build-fuzz/fuzz/<target>; a crash, leak, hang (> 10 s) or sanitizer report stops it
+# corpus in build-fuzz/fuzz/<target> (its log: build-fuzz/fuzz/<target>.log); a crash, leak, hang (> 10 s) or sanitizer report stops it
 # and leaves the input in build-fuzz/fuzz/<target>-artifacts/. Copy such an input to
 # tests/fuzz/crashes/<target>/ (named after what it found): the normal suite replays it for ever.
 set -euo pipefail
@@ -25,8 +25,8 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$work-artifacts"
   echo "== fuzz_$t: $runs executions"
   build-fuzz/tests/fuzz/fuzz_$t -runs="$runs" -timeout=10 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$work-artifacts/" "$work" tests/fuzz/corpus/$t 2>&1 |
-    grep -E "^(INFO: seed corpus|#[0-9]+ +(INITED|DONE))|^stat::|^Done|ERROR|SUMMARY" || true
+    -artifact_prefix="$work-artifacts/" "$work" tests/fuzz/corpus/$t >"$work.log" 2>&1 || true
+  grep -E "^(INFO: seed corpus|#[0-9]+[[:space:]]+(INITED|DONE))|^stat::|^Done|ERROR|SUMMARY" "$work.log" || true
   if compgen -G "$work-artifacts/*" >/dev/null; then
     echo "fuzz_$t: findings in $work-artifacts/" >&2
     exit 1

@@ -3,7 +3,9 @@
 // data and export, and the stepping diagram's bars are the recorded contacts.
 #include <QDir>
 #include <QTemporaryDir>
+#include <QMessageBox>
 #include <QtTest>
+#include <ode/ode.h>
 
 #include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
@@ -204,6 +206,24 @@ private Q_SLOTS:
         QVERIFY(QString::fromStdString(w.worker().error()).contains("deliberate"));
         w.worker().stepOnce(2);
         QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 5; }));
+        // Reported in the status bar and, once, in a dialog that does not block.
+        QVERIFY(waitFor([&] {
+            auto* box = w.findChild<QMessageBox*>();
+            return box && box->isVisible() && box->text().contains("deliberate") && !box->isModal();
+        }));
+    }
+
+    void aBlowUpIsRecoveredAndTheSimulationGoesOn() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        // A thorax thrown at 1e5 mm/s fails the health check after the next step.
+        w.worker().post([](Simulation& sim, LearningSession&) { dBodySetLinearVel(sim.robot().body(0), 1e5, 0, 0); });
+        w.worker().stepOnce(4);
+        SimSnapshot s;
+        std::uint64_t seen = 0;
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 4; }));
+        QVERIFY2(QString::fromStdString(w.worker().error()).startsWith("recovered: "), w.worker().error().c_str());
+        QVERIFY(s.upright);
     }
 
     void controlRangesAreTheRegistrys() {

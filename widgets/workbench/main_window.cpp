@@ -810,6 +810,22 @@ void MainWindow::updateStatus() {
     if (!err.empty())
         s += "   " + QString::fromStdString(err);
     m_status->setText(s);
+    reportNewError(err);
+}
+
+// A new error of the simulation thread (a command that threw, a blow-up, a spec that did not
+// build) also opens a dialog, once; non-modal, so that nothing waits on it.
+void MainWindow::reportNewError(const std::string& err) {
+    const std::uint64_t n = m_worker->errorCount();
+    if (n == m_errorsReported || err.empty())
+        return;
+    m_errorsReported = n;
+    if (!m_errorBox) {
+        m_errorBox = new QMessageBox(QMessageBox::Warning, "Simulation", "", QMessageBox::Ok, this);
+        m_errorBox->setModal(false);
+    }
+    m_errorBox->setText(QString::fromStdString(err));
+    m_errorBox->show();
 }
 
 void MainWindow::saveScreenshot() {

@@ -10,6 +10,7 @@
 #include "workbench/sim_worker.h"
 
 class QLabel;
+class QMessageBox;
 class QSlider;
 class QTimer;
 class QComboBox;
@@ -89,6 +90,7 @@ private:
     void showLegLags(double phi2, double phi3);
     void updatePlots();
     void updateStatus();
+    void reportNewError(const std::string& err);
     void saveScreenshot();
     void exportPlots();  // asks for a folder, then exportAllPlots()
     void openScenario();
@@ -145,6 +147,8 @@ private:
     bool m_layoutRestored = false, m_sized = false;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
+    QMessageBox* m_errorBox = nullptr;
+    std::uint64_t m_errorsReported = 0;
     QTimer* m_timer = nullptr;
     std::deque<SimSample> m_samples;
     double m_bufferS = 20.0;  ///< seconds of samples kept for the plots

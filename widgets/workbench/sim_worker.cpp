@@ -102,6 +102,43 @@ std::string SimWorker::error() const {
     return m_error;
 }
 
+std::uint64_t SimWorker::errorCount() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_errorCount;
+}
+
+void SimWorker::setError(const std::string& what) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_error = what;
+    ++m_errorCount;
+}
+
+// As a headless run does (RunRecord::recover): the robot is rebuilt at rest where it was after
+// the last healthy step and the simulation goes on; after kMaxRecoveries blow-ups within
+// kRecoveryWindowS of simulated time it pauses instead.
+bool SimWorker::recover(const SimulationBlowUp& e) {
+    constexpr int kMaxRecoveries = 3;
+    constexpr double kRecoveryWindowS = 10.0;
+    const double t = m_sim->time();
+    while (!m_recoveryTimes.empty() && m_recoveryTimes.front() < t - kRecoveryWindowS)
+        m_recoveryTimes.pop_front();
+    if (int(m_recoveryTimes.size()) < kMaxRecoveries) {
+        try {
+            m_sim->recoverFromBlowUp();
+            m_recoveryTimes.push_back(t);
+            setError(std::string("recovered: ") + e.what());
+            return true;
+        } catch (const std::exception& again) {
+            setError(std::string(e.what()) + "; recovery failed: " + again.what());
+        }
+    } else {
+        setError(std::string(e.what()) + " (" + std::to_string(kMaxRecoveries) +
+                 " recoveries in the last 10 s failed; paused)");
+    }
+    m_paused = true;
+    return false;
+}
+
 void SimWorker::drainLearning(std::vector<LearnSample>* out) {
     std::vector<LearnSample> taken;
     {
@@ -122,6 +159,7 @@ ExperimentSpec SimWorker::spec() const {
 }
 
 void SimWorker::rebuild() {
+    m_recoveryTimes.clear();
     ExperimentSpec spec;
     LearningSession::Mode mode;
     {
@@ -144,8 +182,7 @@ void SimWorker::rebuild() {
     } catch (const std::exception& e) {
         m_session.reset();
         m_sim.reset();
-        std::lock_guard<std::mutex> lock(m_mutex);
-        m_error = e.what();
+        setError(e.what());
         return;
     }
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -187,8 +224,7 @@ void SimWorker::run() {
             try {  // a command that throws is reported; the simulation goes on
                 f(*m_sim, *m_session);
             } catch (const std::exception& e) {
-                std::lock_guard<std::mutex> lock(m_mutex);
-                m_error = std::string("a command failed: ") + e.what();
+                setError(std::string("a command failed: ") + e.what());
             }
         }
         if (!commands.empty()) {
@@ -220,15 +256,20 @@ void SimWorker::run() {
         std::vector<LearnSample> learned;
         std::int64_t done = 0;
         for (; done < steps && Clock::now() < deadline; ++done) {
+            bool learnedNow = false;
             try {
                 m_sim->step();
+                learnedNow = m_session->afterStep();
             } catch (const SimulationBlowUp& e) {
+                if (!recover(e))
+                    break;
+                continue;
+            } catch (const std::exception& e) {  // nothing a step does may end the program
                 m_paused = true;
-                std::lock_guard<std::mutex> lock(m_mutex);
-                m_error = e.what();
+                setError(std::string("the simulation stopped: ") + e.what());
                 break;
             }
-            if (m_session->afterStep()) {
+            if (learnedNow) {
                 LearnSample ls;
                 ls.it = m_session->learner().iterations().back();
                 const MotorMap& map = m_session->map();

@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -78,6 +79,8 @@ public:
     /// Set when the simulation blew up (it then pauses) or a posted command threw (the
     /// simulation goes on); empty otherwise.
     std::string error() const;
+    /// How many errors have been reported so far (a new one: the count changed).
+    std::uint64_t errorCount() const;
     SimulationConfig config() const;
     /// The spec the simulation and its session were (or will be) built from.
     ExperimentSpec spec() const;
@@ -86,6 +89,8 @@ public:
 private:
     void run();
     void rebuild();
+    void setError(const std::string& what);
+    bool recover(const SimulationBlowUp& e);  ///< false: the simulation paused
 
     mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
     std::condition_variable m_wake;
@@ -98,6 +103,8 @@ private:
     std::uint64_t m_snapshotSeq = 0;  ///< publications so far
     std::vector<SimSample> m_samples;
     std::string m_error;
+    std::uint64_t m_errorCount = 0;
+    std::deque<double> m_recoveryTimes;  ///< worker thread only: simulated times of recent recoveries
     int m_stepsRequested = 0;
 
     std::atomic<bool> m_stop{false};
