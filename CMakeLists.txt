@@ -20,6 +20,7 @@ option(HEXAFLY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(HEXAFLY_WERROR "Treat warnings as errors" OFF)
 option(HEXAFLY_BUILD_TESTS "Build the test suite" ON)
 option(HEXAFLY_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(HEXAFLY_TSAN "Build with ThreadSanitizer (scripts/test.sh --tsan)" OFF)
 option(HEXAFLY_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan; see tests/fuzz/README.md)" OFF)
 
 # Warnings and floating-point discipline for every target of this project.
@@ -41,6 +42,9 @@ if(HEXAFLY_FUZZ)
   target_compile_options(hexafly_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(hexafly_options INTERFACE -fsanitize=address,undefined)
+elseif(HEXAFLY_TSAN)
+  target_compile_options(hexafly_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(hexafly_options INTERFACE -fsanitize=thread)
 elseif(HEXAFLY_SANITIZE)
   target_compile_options(hexafly_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(hexafly_options INTERFACE -fsanitize=address,undefined)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <vector>
 #include <cmath>
 #include <sstream>
 
@@ -172,12 +173,35 @@ void Simulation::release() noexcept {
     m_world = nullptr;
 }
 
+namespace {
+// Threading implementations that an error inside ODE left mid-step: ODE asserts in their
+// destructor that no job is queued (which would end the process whatever the handler does),
+// and the interrupted step's jobs still point into the world's step arena. They are kept
+// here for the life of the process instead (0.3-0.4 MB per fault with the arena, in the
+// fuzzer's leak reports before they were kept; a run
+// ends after 3 faults within 10 s), counted by abandonedOdeThreadingCount().
+std::mutex g_abandonedMutex;
+std::vector<dThreadingImplementationID>& abandoned() {
+    static std::vector<dThreadingImplementationID> list;
+    return list;
+}
+}  // namespace
+
+std::size_t abandonedOdeThreadingCount() {
+    std::lock_guard<std::mutex> lock(g_abandonedMutex);
+    return abandoned().size();
+}
+
 void Simulation::freeThreading() noexcept {
-    // After an ODE error inside a step the implementation's job list is left mid-step, and
-    // ODE asserts in its destructor (which ends the process, whatever the handler does):
-    // that implementation is abandoned (a few hundred bytes per fault) instead.
-    if (!m_odeFault)
+    if (!m_odeFault) {
         dThreadingFreeImplementation(m_threading);
+    } else {
+        std::lock_guard<std::mutex> lock(g_abandonedMutex);
+        try {
+            abandoned().push_back(m_threading);
+        } catch (const std::bad_alloc&) {  // then it is simply lost
+        }
+    }
     m_threading = nullptr;
 }
 

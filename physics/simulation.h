@@ -29,6 +29,10 @@ struct SimulationBlowUp : std::runtime_error {
     std::int64_t step;
 };
 
+/// How many ODE threading implementations this process has had to keep after errors inside
+/// ODE's step (they cannot be freed; see Simulation::freeThreading).
+std::size_t abandonedOdeThreadingCount();
+
 class Simulation {
 public:
     /// Loads the robot file (RobotFileError), builds world and arena, warms the CPG up.

@@ -6,8 +6,16 @@
 #   bash scripts/test.sh --sanitize   the suite built with AddressSanitizer + UndefinedBehavior-
 #                                     Sanitizer in ./build-asan; leaks inside system libraries are
 #                                     suppressed by tests/sanitizers/lsan.supp (each one named there)
+#   bash scripts/test.sh --tsan       the suite built with ThreadSanitizer in ./build-tsan (the
+#                                     worker, landscape and study threads); tests/sanitizers/
+#                                     tsan.supp names what is suppressed and why
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+if [[ ${1:-} == --tsan ]]; then
+  export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-tsan}
+  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_TSAN=ON -DHEXAFLY_BUILD_BENCH=OFF"
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp}
+fi
 if [[ ${1:-} == --sanitize ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-asan}
   export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_SANITIZE=ON -DHEXAFLY_BUILD_BENCH=OFF"

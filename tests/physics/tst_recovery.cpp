@@ -33,9 +33,11 @@ TEST(Recovery, RobotIsPutBackWhereItLastStoodHealthyAndWalksOn) {
     const Eigen::Vector3d before = s.snapshot().body.xyz;
     const std::int64_t step = s.stepCount();
     EXPECT_THROW(s.recoverFromBlowUp(), std::logic_error) << "nothing to recover from";
+    const std::size_t kept = abandonedOdeThreadingCount();
     blowUp(s);
     ASSERT_TRUE(s.stopped());
     s.recoverFromBlowUp();
+    EXPECT_EQ(abandonedOdeThreadingCount(), kept + 1) << "the faulted threading implementation is kept, not leaked";
     EXPECT_FALSE(s.stopped());
     EXPECT_GE(s.stepCount(), step) << "the clock is not turned back";
     EXPECT_NEAR(s.snapshot().body.xyz.x(), before.x(), 1e-9);
