@@ -30,7 +30,12 @@ export LP_NUM_THREADS=2
 cd "$BUILD_DIR"
 log=$(mktemp)
 ctest --output-on-failure -j "$(nproc)" -LE gl | tee "$log"
-if ctest -N -L gl | grep -q "Total Tests: [1-9]"; then
+if [[ ${1:-} == --tsan ]]; then
+  # Under a real X server Qt starts its own QDBusConnection thread (for the menus) and hands
+  # events to it inside Qt and GLib, which are not built with TSan: every report is there.
+  # The workbench's own threads run in tst_workbench (offscreen) above.
+  echo "tsan: the GL test is not run (Qt's and GLib's own threads are not instrumented)"
+elif ctest -N -L gl | grep -q "Total Tests: [1-9]"; then
   # Sanitized: Mesa's driver is dlopened and unloaded at exit, and its 112 bytes of leaks have
   # stacks that cannot be symbolised (nor suppressed by name): the GL test runs with ASan and
   # UBSan but without leak detection.
