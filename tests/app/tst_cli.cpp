@@ -184,6 +184,9 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "study", "learn", "--seeds", "1-99999,0-99999"}, "at most 100000 seeds in all"},
         {{"--headless", "study", "learn", "--seeds", "1-99999,5"}, "seed 5 is given twice"},
         {{"--headless", "walk", "--set", "arena.obstacles=1e999"}, "is not valid JSON"},
+        {{"--headless", "--resume", "/nonexistent-study"}, "is not a folder"},
+        {{"--headless", "--resume", "/tmp", "--seed", "3"}, "does not apply to --resume"},
+        {{"--headless", "--resume", "/tmp", "--out", "x"}, "it takes --threads and --quiet"},
     };
     for (const auto& [args, needle] : cases) {
         try {
