@@ -292,12 +292,7 @@ void checkCommands(const RobotDescription& d, const std::set<std::string>& comma
 }  // namespace
 
 RobotDescription loadRobotDescription(const std::string& file, const std::vector<std::string>& requiredCommands) {
-    std::string text;
-    try {
-        text = readTextFile(file, "robot");
-    } catch (const FileReadError& e) {
-        throw RobotFileError(e.what());
-    }
+    const std::string text = readTextFileOr<RobotFileError>(file, "robot");
     return parseRobotDescription(text, file, requiredCommands);
 }
 

@@ -15,4 +15,13 @@ struct FileReadError : std::runtime_error {
 /// file|cannot be read (<reason>)"; `what` names the kind of file ("robot", "scenario", ...).
 std::string readTextFile(const std::string& file, const std::string& what);
 
+/// The same, its failure thrown as the reader's own error type (RobotFileError, ...).
+template <class Error> std::string readTextFileOr(const std::string& file, const std::string& what) {
+    try {
+        return readTextFile(file, what);
+    } catch (const FileReadError& e) {
+        throw Error(e.what());
+    }
+}
+
 }  // namespace hexafly

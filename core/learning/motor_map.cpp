@@ -1,13 +1,11 @@
 #include "learning/motor_map.h"
-#include "params/param.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "params/param.h"
 #include "cnn/rotation.h"
 #include "io/atomic_file.h"
 #include "io/text_file.h"
@@ -191,12 +189,7 @@ void MotorMap::save(const std::string& file) const {
 }
 
 MotorMap MotorMap::load(const std::string& file) {
-    std::string text;
-    try {
-        text = readTextFile(file, "Motor Map");
-    } catch (const FileReadError& e) {
-        throw MotorMapFileError(e.what());
-    }
+    const std::string text = readTextFileOr<MotorMapFileError>(file, "Motor Map");
     return parse(text, file);
 }
 

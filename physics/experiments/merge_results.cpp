@@ -1,11 +1,11 @@
 #include "experiments/merge_results.h"
-#include "params/param.h"
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 
+#include "params/param.h"
 #include "experiments/experiment_params.h"
 #include "io/atomic_file.h"
 

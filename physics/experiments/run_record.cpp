@@ -1,9 +1,9 @@
 #include "experiments/run_record.h"
-#include "params/param.h"
 
 #include <chrono>
 #include <cmath>
 
+#include "params/param.h"
 #include "experiments/experiment_params.h"
 #include "io/atomic_file.h"
 #include "simulation.h"

@@ -1,10 +1,8 @@
 #include "experiments/scenario.h"
-#include "params/param.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
+#include "params/param.h"
 #include "experiments/experiment_params.h"
 #include "io/text_file.h"
 
@@ -82,12 +80,7 @@ std::map<std::string, json> overlayParams(std::map<std::string, json> base, cons
 }
 
 Scenario loadScenario(const std::string& file) {
-    std::string text;
-    try {
-        text = readTextFile(file, "scenario");
-    } catch (const FileReadError& e) {
-        throw ScenarioError(e.what());
-    }
+    const std::string text = readTextFileOr<ScenarioError>(file, "scenario");
     return parseScenario(text, file);
 }
 

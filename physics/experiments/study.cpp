@@ -1,11 +1,11 @@
 #include "experiments/study.h"
-#include "params/param.h"
 
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <thread>
 
+#include "params/param.h"
 #include "experiments/experiment_params.h"
 #include "experiments/scenario.h"
 #include "io/atomic_file.h"

@@ -2,13 +2,12 @@
 // row.json in each run's folder (written atomically once the run has finished). A resumed
 // study reads the rows of the finished runs and runs the others; by determinism it ends with
 // the same study.csv as a study that was never interrupted.
-#include <fstream>
-#include <iterator>
 #include <unistd.h>
 #include <vector>
 
 #include "experiments/study.h"
 #include "io/atomic_file.h"
+#include "io/text_file.h"
 #include "params/param.h"
 
 namespace hexafly {
@@ -18,11 +17,9 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 nlohmann::json readJsonFile(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    if (!in)
-        throw StudyResumeError(f.string() + ": cannot be read");
+    const std::string text = readTextFileOr<StudyResumeError>(f.string(), "study");
     try {
-        return nlohmann::json::parse(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         throw StudyResumeError(f.string() + ": not valid JSON (" + e.what() + ")");
     }
