@@ -16,6 +16,7 @@ add_library(hexcore STATIC
   io/csv.cpp
   io/utf8.cpp
   io/text_file.cpp
+  io/state_archive.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp

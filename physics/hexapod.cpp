@@ -288,3 +288,80 @@ double Hexapod::lowestPoint() const {
 }
 
 }  // namespace hexafly
+
+namespace hexafly {
+
+namespace {
+// dBodySetQuaternion normalises what it is given, and normalising ODE's own normalised
+// quaternion again moves a quarter of them by an ulp: a loaded state would drift from the
+// saved one. ODE's getters return pointers to the body's own storage (ODE's manual: "a
+// pointer to internal data"), so after the setter has done its bookkeeping (geoms marked
+// moved) the saved bits are written there, with the rotation matrix ODE's step derives
+// from them (dQtoR, as in dxStepBody). Checked: a state saved and loaded saves the same.
+void setQuaternionExactly(dBodyID b, const dReal* q) {
+    dBodySetQuaternion(b, q);
+    auto* bq = const_cast<dReal*>(dBodyGetQuaternion(b));
+    auto* br = const_cast<dReal*>(dBodyGetRotation(b));
+    std::copy_n(q, 4, bq);
+    dQtoR(bq, br);
+    if (!std::equal(q, q + 4, dBodyGetQuaternion(b)))
+        throw CheckpointError("this ODE does not let a body's orientation be restored exactly");
+}
+}  // namespace
+
+void Hexapod::saveState(StateWriter& w) const {
+    auto self = const_cast<Hexapod*>(this);  // the writer only reads
+    w(self->m_targetDeg, self->m_prevTargetRad, self->m_hasPrevTarget);
+    for (dBodyID b : m_bodies) {
+        std::array<double, 13> s{};
+        std::copy_n(dBodyGetPosition(b), 3, s.begin());
+        std::copy_n(dBodyGetQuaternion(b), 4, s.begin() + 3);
+        std::copy_n(dBodyGetLinearVel(b), 3, s.begin() + 7);
+        std::copy_n(dBodyGetAngularVel(b), 3, s.begin() + 10);
+        w(s);
+    }
+    std::vector<std::int32_t> order;
+    if (!m_geoms.empty()) {
+        const dSpaceID space = dGeomGetSpace(m_geoms.front());
+        for (int i = 0; i < dSpaceGetNumGeoms(space); ++i) {
+            const auto it = std::find(m_geoms.begin(), m_geoms.end(), dSpaceGetGeom(space, i));
+            order.push_back(std::int32_t(it - m_geoms.begin()));
+        }
+    }
+    w(order);
+}
+
+void Hexapod::loadState(StateReader& r) {
+    r(m_targetDeg, m_prevTargetRad, m_hasPrevTarget);
+    for (dBodyID b : m_bodies) {
+        std::array<double, 13> s{};
+        r(s);
+        for (double v : s)
+            if (!std::isfinite(v))
+                throw CheckpointError("the saved state holds a non-finite body state");
+        dBodySetPosition(b, s[0], s[1], s[2]);
+        setQuaternionExactly(b, &s[3]);
+        dBodySetLinearVel(b, s[7], s[8], s[9]);
+        dBodySetAngularVel(b, s[10], s[11], s[12]);
+    }
+    std::vector<std::int32_t> order;
+    r(order);
+    if (m_geoms.empty())
+        return;
+    const dSpaceID space = dGeomGetSpace(m_geoms.front());
+    std::vector<bool> seen(m_geoms.size(), false);
+    if (order.size() != std::size_t(dSpaceGetNumGeoms(space)))
+        throw CheckpointError("the saved state is of another robot (geom count)");
+    for (std::int32_t k : order) {
+        if (k < 0 || std::size_t(k) >= m_geoms.size() || seen[k])
+            throw CheckpointError("the saved state is of another robot (geom order)");
+        seen[k] = true;
+    }
+    // A space adds at the front of its list: adding back to front restores the saved order.
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+        dSpaceRemove(space, m_geoms[*it]);
+        dSpaceAdd(space, m_geoms[*it]);
+    }
+}
+
+}  // namespace hexafly

@@ -10,6 +10,7 @@
 
 #include "cpg/legs.h"
 #include "cpg/primitives.h"
+#include "io/state_archive.h"
 #include "robot_description.h"
 #include "world_config.h"
 
@@ -64,6 +65,12 @@ public:
     double jointAngle(int k) const;
     /// Lowest point of any collision shape (world z), for placing the robot.
     double lowestPoint() const;
+
+    /// Checkpoint: the servos' memory, every body's position, orientation and velocities, and
+    /// the order of the geoms in their space (it decides the order of contacts, hence the bits
+    /// of the solution). Loading expects a robot built from the same arguments.
+    void saveState(StateWriter& w) const;
+    void loadState(StateReader& r);
 
 private:
     std::vector<Pose> initialPosture(const Pose& rootPose, const std::array<JointCommand, kLegCount>& initialCommands);

@@ -17,6 +17,9 @@
 namespace hexafly {
 
 namespace {
+// Bumped whenever what saveState() writes changes.
+constexpr const char* kStateVersion = "hexafly-simulation-state 1";
+
 template <typename T> std::string str(T v) {
     std::ostringstream s;
     s << v;
@@ -212,11 +215,16 @@ void Simulation::replaceThreading() {
 }
 
 void Simulation::buildRobot(double x, double y, double yawDeg) {
+    buildRobot(RobotBuild{x, y, yawDeg, m_controller.output().joints});
+}
+
+void Simulation::buildRobot(const RobotBuild& b) {
     m_robot.reset();
+    m_lastBuild = b;
     Pose start;
-    start.rot = Eigen::AngleAxisd(degToRad(yawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    start.xyz = Eigen::Vector3d(x, y, 2.0);
-    m_robot = std::make_unique<Hexapod>(m_description, m_world, m_robotSpace, start, m_controller.output().joints,
+    start.rot = Eigen::AngleAxisd(degToRad(b.yawDeg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    start.xyz = Eigen::Vector3d(b.x, b.y, 2.0);
+    m_robot = std::make_unique<Hexapod>(m_description, m_world, m_robotSpace, start, b.commands,
                                         m_config.world.minPrincipalInertia);
     m_robot->translate(Eigen::Vector3d(0, 0, m_config.dropHeight - m_robot->lowestPoint()));
 }
@@ -292,12 +300,17 @@ void Simulation::step() {
     m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
     const auto t1 = Clock::now();
     try {
-        collide();
-        applyAdhesion();
-        if (m_config.world.stepper == Stepper::Exact)
-            dWorldStep(m_world, h);
-        else
-            dWorldQuickStep(m_world, h);
+        const int n = substeps();
+        for (int k = 0; k < n; ++k) {
+            if (k > 0)
+                dJointGroupEmpty(m_contacts);
+            collide();
+            applyAdhesion();
+            if (m_config.world.stepper == Stepper::Exact)
+                dWorldStep(m_world, h / n);
+            else
+                dWorldQuickStep(m_world, h / n);
+        }
     } catch (const OdeError& e) {  // an internal failure is a blow-up: stop, and say where
         dJointGroupEmpty(m_contacts);
         m_stopped = true;
@@ -322,6 +335,44 @@ void Simulation::stepPhysicsOnly() {
     else
         dWorldQuickStep(m_world, m_config.world.dt);
     dJointGroupEmpty(m_contacts);
+}
+
+void Simulation::setSubsteps(int n, std::int64_t untilStep) {
+    if (n < 1 || n > 64)
+        throw std::invalid_argument("substeps must be in [1, 64], got " + str(n));
+    m_substeps = n;
+    m_substepUntil = untilStep;
+}
+
+void Simulation::saveState(StateWriter& w) const {
+    if (m_stopped)
+        throw std::logic_error("saveState: the simulation stopped after a blow-up");
+    auto self = const_cast<Simulation*>(this);  // the writer only reads
+    std::string version = kStateVersion;
+    w(version, self->m_step, self->m_substeps, self->m_substepUntil, self->m_footContact, self->m_footHeld,
+      self->m_contactCount, self->m_snapshot.rayDistance, self->m_lastBuild, self->m_controller);
+    m_robot->saveState(w);
+}
+
+void Simulation::loadState(StateReader& r) {
+    std::string version;
+    r(version);
+    if (version != kStateVersion)
+        throw CheckpointError("the saved state is of another format (" + version.substr(0, 40) + ")");
+    dJointGroupEmpty(m_contacts);
+    if (m_odeFault)
+        replaceThreading();
+    m_stopped = false;
+    m_odeFault = false;
+    RobotBuild build;
+    std::vector<double> rays;
+    r(m_step, m_substeps, m_substepUntil, m_footContact, m_footHeld, m_contactCount, rays, build, m_controller);
+    if (rays.size() != m_rays.size())
+        throw CheckpointError("the saved state has another number of head rays");
+    buildRobot(build);
+    m_robot->loadState(r);
+    updateSnapshot();
+    m_snapshot.rayDistance = rays;
 }
 
 void Simulation::runUntil(double t) {

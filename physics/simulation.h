@@ -60,6 +60,19 @@ public:
     /// it does not advance the step counter.
     void stepPhysicsOnly();
 
+    /// Checkpoint: everything that changes while it runs (the robot's bodies and how it was
+    /// last built, the controller, contacts, step counter, substepping), so that loadState()
+    /// into a Simulation made from the same config and seed continues bit for bit as the
+    /// saved one would have. Loading also revives a simulation stopped by a blow-up.
+    /// loadState throws CheckpointError for a state that does not fit this simulation.
+    void saveState(StateWriter& w) const;
+    void loadState(StateReader& r);
+    /// Splits each step's physics into n equal world steps of dt/n (sensors, controller and
+    /// servos still once per dt) until stepCount() reaches untilStep: the replay after a
+    /// rollback. n = 1: normal stepping.
+    void setSubsteps(int n, std::int64_t untilStep);
+    int substeps() const { return m_step < m_substepUntil ? m_substeps : 1; }
+
     std::int64_t stepCount() const { return m_step; }
     double time() const { return double(m_step) * m_config.world.dt; }
     double dt() const { return m_config.world.dt; }
@@ -81,7 +94,13 @@ private:
     void applyAdhesion();
     void checkHealth();
     void buildArena();
+    /// Where and in which posture the robot was last built (a checkpoint rebuilds it so).
+    struct RobotBuild {
+        double x = 0, y = 0, yawDeg = 0;
+        std::array<JointCommand, kLegCount> commands{};
+    };
     void buildRobot(double x, double y, double yawDeg);
+    void buildRobot(const RobotBuild& b);
     void placeRobotUpright(const Pose& body, bool faceCentre);
     void build();             // the constructor's work after the robot file is read
     void release() noexcept;  // frees whatever build() made (also a partial build)
@@ -101,6 +120,9 @@ private:
     std::vector<dGeomID> m_envGeoms;
     std::vector<dGeomID> m_rays;
     std::unique_ptr<Hexapod> m_robot;
+    RobotBuild m_lastBuild;
+    int m_substeps = 1;
+    std::int64_t m_substepUntil = 0;
     std::int64_t m_step = 0;
     bool m_stopped = false;
     bool m_odeFault = false;  ///< the blow-up was an error inside ODE (its step state is stale)

@@ -35,6 +35,7 @@ hexafly_gtest(tst_physics
   physics/tst_hexapod.cpp
   physics/tst_simulation.cpp
   physics/tst_recovery.cpp
+  physics/tst_checkpoint.cpp
   physics/tst_gait_physics.cpp
   physics/tst_scenario.cpp
   physics/experiments/tst_learning_session.cpp

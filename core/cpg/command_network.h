@@ -18,6 +18,7 @@
 #include "cnn/cell.h"
 #include "cpg/gait.h"
 #include "cpg/legs.h"
+#include "io/state_archive.h"
 
 namespace hexafly {
 
@@ -73,6 +74,9 @@ public:
     void derivative(const State& x, double k, State* dx) const;
 
     const CellParams& cell() const { return m_cell; }
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) { ar(m_template, m_phaseSign, m_edgePhaseDeg, m_laplacian); }
 
 private:
     void rebuildLaplacian();

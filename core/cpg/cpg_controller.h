@@ -16,6 +16,7 @@
 #include "cpg/command_network.h"
 #include "cpg/controller_config.h"
 #include "cpg/phase_meter.h"
+#include "io/state_archive.h"
 
 namespace hexafly {
 
@@ -78,6 +79,12 @@ public:
     const ControllerConfig& config() const { return m_config; }
     /// Human-readable warnings (e.g. k below the stability bound), newest last.
     const std::vector<std::string>& warnings() const { return m_warnings; }
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) {
+        ar(m_template, m_k, m_stepPeriod, m_timeScale, m_state, m_time, m_ticks, m_timeBase, m_tickBase, m_tickDt,
+           m_connected, m_coxaSign, m_lastJump, m_impulses, m_output, m_meter, m_network, m_warnings);
+    }
 
 private:
     static constexpr int kCoxaOffset = kCommandStates;

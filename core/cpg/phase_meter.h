@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "cpg/legs.h"
+#include "io/state_archive.h"
 
 namespace hexafly {
 
@@ -25,6 +26,9 @@ public:
     /// Mean period of L1's last cycles (s); nullopt until two crossings were seen.
     std::optional<double> periodS() const;
     int cyclesToAverage() const { return m_cycles; }
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) { ar(m_hasPrevious, m_prevT, m_prev, m_crossings); }
 
 private:
     int m_cycles;

@@ -9,6 +9,8 @@
 // inhibited.
 #pragma once
 
+#include "io/state_archive.h"
+
 namespace hexafly {
 
 struct AvoidanceParams {
@@ -38,6 +40,9 @@ public:
     int escapes() const { return m_escapes; }
     /// Ends the current manoeuvre (e.g. after the robot was moved): walk normally.
     void cancel() { m_side = 0; }
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) { ar(m_side, m_events, m_escapes, m_nextSide, m_since, m_clearSince); }
 
 private:
     AvoidanceParams m_p;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "io/state_archive.h"
 
 namespace hexafly {
 
@@ -78,6 +79,7 @@ public:
         Vec lambda;          ///< exploration draw (deg); zero when frozen
         Vec increment;       ///< A = s (w_out[q] + a[q] lambda) (deg), Eq. 5.9 (s = 1 unless errorScaledSteps)
         double scale = 1.0;  ///< s, the step's scale (errorScaledSteps); the map learns increment / s
+        template <class Ar> void state(Ar& ar) { ar(winner, lambda, increment, scale); }
     };
 
     /// Weights drawn from the map's own generator, seeded here (no global RNG).
@@ -125,6 +127,11 @@ public:
     static MotorMap load(const std::string& file);
     /// The same from the file's text; `file` names it in the messages.
     static MotorMap parse(const std::string& text, const std::string& file);
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) {
+        ar(m_rng, m_wIn, m_wOut, m_a, m_b, m_wins, m_t, m_frozen, m_searchWhenFrozen);
+    }
 
 private:
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);

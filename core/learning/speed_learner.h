@@ -11,6 +11,7 @@
 
 #include "cpg/gait.h"
 #include "learning/motor_map.h"
+#include "io/state_archive.h"
 
 namespace hexafly {
 
@@ -67,6 +68,12 @@ public:
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
     const MotorMap& map() const { return *m_map; }
+
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    template <class Ar> void state(Ar& ar) {
+        ar(m_inWindow, m_measuring, m_wasInhibited, m_settleEnd, m_measureEnd, m_start, m_haveReward, m_reward,
+           m_lastInput, m_recentErrors, m_phases, m_pending, m_havePending, m_discarded, m_log);
+    }
 
 private:
     Eigen::VectorXd input(double error, double ref) const;

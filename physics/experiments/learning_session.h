@@ -44,6 +44,11 @@ public:
     int rescues() const { return m_rescues; }
     const ReferenceProfile& reference() const { return m_profile; }
 
+    /// Checkpoint state (io/state_archive.h): reflex, learner, map and the session's counters.
+    template <class Ar> void state(Ar& ar) {
+        ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex);
+    }
+
 private:
     void rebuildLearner();
 
