@@ -131,7 +131,7 @@ void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     }
     if (what == "--resume") {
         if (i + 1 >= args.size())
-            throw UsageError("option --resume needs a study folder");
+            throw UsageError("option --resume needs a run or study folder");
         inv.command = Command::Resume;
         inv.label = "resume";
         inv.outDir = args[++i];
@@ -229,7 +229,8 @@ void Parser::finish() {
     }
     if (inv.command == Command::Resume) {
         if (!given.empty())
-            throw UsageError(originOf(given.begin()->first) + " does not apply to --resume (the study keeps its own)");
+            throw UsageError(originOf(given.begin()->first) +
+                             " does not apply to --resume (the run keeps its own settings)");
         for (const std::string& o : runOptions)
             if (o != "--threads" && o != "--quiet")
                 refuse(o, "--resume (it takes --threads and --quiet)");

@@ -6,6 +6,7 @@
 
 #include "console_progress.h"
 #include "experiments/merge_results.h"
+#include "experiments/run_checkpoint.h"
 #include "experiments/run_experiment.h"
 #include "experiments/scenario.h"
 #include "experiments/study.h"
@@ -98,6 +99,20 @@ StudyDefinition studyOf(const cli::Invocation& inv) {
     return d;
 }
 
+// --resume DIR of a single run: its plan (run.json) says what it was.
+int resumeRun(const cli::Invocation& inv, OutputDir& out) {
+    const ExperimentSpec spec = readRunPlan(out.path());
+    std::cout << "hexafly: resuming " << experimentName(spec.kind) << " in " << out.path().string() << "\n";
+    ConsoleProgress progress(!inv.quiet);
+    RunOptions opt;
+    opt.threads = inv.threads.value_or(defaultThreads());
+    opt.resume = true;
+    const ExperimentRun run = runExperiment(spec, out, progress, opt);
+    drawFigures(spec, run, out.path(), true);
+    printRecord(spec, run);
+    return run.record.blewUp ? 3 : 0;
+}
+
 int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
     StudyDefinition def;
     Shard shard = inv.shard;
@@ -146,8 +161,8 @@ int runMerge(const cli::Invocation& inv) {
 int run(const cli::Invocation& inv, OutputDir& out) {
     switch (inv.command) {
     case cli::Command::Experiment: return runOne(inv, out);
-    case cli::Command::Study:
-    case cli::Command::Resume: return runStudyCommand(inv, out);
+    case cli::Command::Study: return runStudyCommand(inv, out);
+    case cli::Command::Resume: return hasRunPlan(out.path()) ? resumeRun(inv, out) : runStudyCommand(inv, out);
     case cli::Command::Paper:
         return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()), inv.seeds);
     case cli::Command::Merge: return runMerge(inv);
@@ -165,6 +180,23 @@ int fail(OutputDir& out, const std::string& what, int status) {
 
 int runHeadless(const cli::Invocation& inv) {
     OutputDir out;
+    if (inv.command == cli::Command::Resume) {
+        // What a resumed run writes continues an earlier process's folder: a failure must
+        // not delete it. The files stay as the kill left them, ready for another --resume.
+        OutputDir resumed;
+        try {
+            resumed.prepare(*inv.outDir);
+            const int status = run(inv, resumed);
+            std::cout << "results are in " << resumed.path().string() << "\n";
+            return status;
+        } catch (const std::exception& e) {
+            const bool bad = dynamic_cast<const std::invalid_argument*>(&e) ||
+                             dynamic_cast<const StudyResumeError*>(&e) || dynamic_cast<const RunResumeError*>(&e) ||
+                             dynamic_cast<const CheckpointError*>(&e);
+            std::cerr << "hexafly: cannot resume: " << e.what() << "\n";
+            return bad ? 2 : 1;
+        }
+    }
     if (inv.command != cli::Command::Merge) {
         try {
             out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label));
@@ -188,6 +220,7 @@ int runHeadless(const cli::Invocation& inv) {
         return fail(out, std::string("bad Motor Map file: ") + e.what(), 2);
     } catch (const StudyResumeError& e) {
         return fail(out, std::string("cannot resume: ") + e.what(), 2);
+
     } catch (const MergeError& e) {
         return fail(out, std::string("cannot merge: ") + e.what(), 2);
     } catch (const std::invalid_argument& e) {

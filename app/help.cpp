@@ -19,7 +19,7 @@ Usage:
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
   hexafly --headless merge DIR... --out DIR
-  hexafly --headless --resume DIR [--threads N]   finish a study that was stopped
+  hexafly --headless --resume DIR [--threads N]   finish a run or study that was stopped
   hexafly --help | --version
 
 Experiments:
@@ -50,10 +50,11 @@ Experiments:
              95% CI per condition), figures, and every run's folder under runs/.
   merge      joins the folders of a study's (or landscape's) --shard runs into what one
              process writes.
-  --resume DIR  a study that was killed or stopped goes on in its folder: the runs that
-             finished (each leaves a row.json) are kept, the others run again; the
-             results are those of an uninterrupted study. learn, track and landscape
-             runs do not resume yet.
+  --resume DIR  a run or study that was killed or stopped goes on in its folder, to the
+             results of one never interrupted (bit for bit). learn, track and generalize
+             go on from their last checkpoint (every --checkpoint s of simulated time),
+             landscape from the points it had measured; a study keeps its finished runs
+             (each leaves a row.json) and resumes the others the same way.
 
 Parameters (--NAME VALUE, or --set NAME=VALUE for any of them; experiments in brackets):
 )";

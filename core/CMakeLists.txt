@@ -17,6 +17,7 @@ add_library(hexcore STATIC
   io/utf8.cpp
   io/text_file.cpp
   io/state_archive.cpp
+  io/part_file.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp

@@ -26,6 +26,8 @@ add_library(hexphys STATIC
   experiments/landscape_seeds.cpp
   experiments/scenario.cpp
   experiments/learning_session.cpp
+  experiments/learn_recorder.cpp
+  experiments/run_checkpoint.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 hexafly_options)

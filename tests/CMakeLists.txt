@@ -72,3 +72,5 @@ set_tests_properties(study_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # A study killed with SIGKILL mid-way resumes (--resume) to the uninterrupted result.
 add_test(NAME study_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_study_resume.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(study_resume PROPERTIES TIMEOUT 300)
+add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_run_resume.sh $<TARGET_FILE:hexafly>)
+set_tests_properties(run_resume PROPERTIES TIMEOUT 300)

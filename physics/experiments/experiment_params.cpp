@@ -77,6 +77,12 @@ void addRunParams(std::vector<ExperimentParam>& r) {
               0, 0.02, true),
         kAllKinds, [](auto& s) -> auto& { return s.sim.world.dt; }));
     add(plain<double>(
+        range(info("checkpoint_s", "checkpoint", "s", T::Real,
+                   "simulated time between checkpoints (the state a blow-up rolls back to and "
+                   "--resume continues from); 0: none"),
+              0, 1e6),
+        kLearningKinds, [](auto& s) -> auto& { return s.checkpointS; }));
+    add(plain<double>(
         range(info("sample_s", "sample", "s", T::Real, "interval between time-series CSV rows, >= dt_s"), 0, 1000,
               true),
         kSampled, [](auto& s) -> auto& { return s.sampleDtS; }));

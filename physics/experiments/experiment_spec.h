@@ -43,6 +43,7 @@ struct ExperimentSpec {
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet
+    double checkpointS = 5.0;       ///< learn, track, generalize: s between checkpoints; 0: none
     double steppingWindowS = 15.0;  ///< s of per-step contacts kept for the stepping diagram
 
     double landscapeStepDeg = 15.0;  ///< landscape: grid spacing, divides 360

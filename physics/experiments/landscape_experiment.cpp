@@ -1,6 +1,9 @@
 #include "experiments/landscape_experiment.h"
 
+#include <algorithm>
 #include <atomic>
+#include <map>
+#include <sstream>
 #include <cmath>
 #include <mutex>
 #include <thread>
@@ -8,6 +11,8 @@
 #include "derived.h"
 #include "experiments/merge_results.h"
 #include "io/atomic_file.h"
+#include "io/part_file.h"
+#include "io/text_file.h"
 #include "params/param.h"
 #include "params/signals.h"
 
@@ -77,8 +82,35 @@ void summariseLandscape(LandscapeResult& r, double stepDeg) {
     j["files"] = {{"csv", "landscape.csv"}};
 }
 
+namespace {
+// The points measured so far, "index,speed,upright,blew_up" per line (exact texts). A line
+// a kill cut short is dropped (and cut off the file).
+std::map<std::size_t, LandscapePoint> readMeasuredPoints(PartFile& part, const std::vector<std::size_t>& mine) {
+    const std::string text = readTextFileOr<std::runtime_error>(part.partPath().string(), "landscape points");
+    std::map<std::size_t, LandscapePoint> out;
+    std::size_t pos = 0;
+    for (std::size_t end; (end = text.find('\n', pos)) != std::string::npos; pos = end + 1) {
+        std::istringstream line(text.substr(pos, end - pos));
+        std::size_t k = 0;
+        std::string speed;
+        int upright = 0, blew = 0;
+        char c1 = 0, c3 = 0;
+        if (!(line >> k >> c1) || c1 != ',' || !std::getline(line, speed, ',') || !(line >> upright >> c3 >> blew) ||
+            c3 != ',' || std::find(mine.begin(), mine.end(), k) == mine.end())
+            throw std::runtime_error(part.partPath().string() + ": malformed line " + text.substr(pos, end - pos));
+        LandscapePoint p;
+        p.speedBlS = speed == "nan" ? std::nan("") : std::stod(speed);
+        p.upright = upright != 0;
+        p.blewUp = blew != 0;
+        out[k] = p;
+    }
+    part.truncate(pos);
+    return out;
+}
+}  // namespace
+
 LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress,
-                                       int threads, const Shard& shard) {
+                                       int threads, const Shard& shard, bool resume) {
     spec.validate();
     if (threads < 1 || threads > 64)
         throw std::invalid_argument("threads must be in [1, 64]");
@@ -90,20 +122,40 @@ LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& ou
         if (shard.owns(k))
             mine.push_back(k);
     r.points.resize(mine.size());
+    const auto phasesOf = [&](std::size_t k) {
+        return PhasePair{double(k / r.n) * spec.landscapeStepDeg, double(k % r.n) * spec.landscapeStepDeg};
+    };
+    PartFile measured(out.path() / "landscape_points.csv",
+                      resume && std::filesystem::exists(PartFile::partPathFor(out.path() / "landscape_points.csv"))
+                          ? PartFile::Open::Resume
+                          : PartFile::Open::Fresh);
+    std::vector<std::size_t> todo;
+    const auto before = readMeasuredPoints(measured, mine);
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+        if (const auto it = before.find(mine[i]); it != before.end()) {
+            r.points[i] = it->second;
+            r.points[i].phi2 = phasesOf(mine[i]).phi2;
+            r.points[i].phi3 = phasesOf(mine[i]).phi3;
+        } else {
+            todo.push_back(i);
+        }
+    }
     std::atomic<std::size_t> next{0};
-    std::atomic<int> done{0};
-    std::mutex progressMutex;
+    std::atomic<int> done{int(mine.size() - todo.size())};
+    std::mutex lock;
     const auto wall0 = steadyNowNs();
     auto worker = [&]() {
-        for (std::size_t i = next++; i < mine.size(); i = next++) {
-            const std::size_t k = mine[i];
-            const PhasePair p{double(k / r.n) * spec.landscapeStepDeg, double(k % r.n) * spec.landscapeStepDeg};
-            r.points[i] = measureLandscapePoint(spec.sim, p, spec.seed);
+        for (std::size_t n = next++; n < todo.size(); n = next++) {
+            const std::size_t i = todo[n];
+            r.points[i] = measureLandscapePoint(spec.sim, phasesOf(mine[i]), spec.seed);
+            const LandscapePoint& pt = r.points[i];
             const int d = ++done;
-            if (progress) {
-                std::lock_guard<std::mutex> lock(progressMutex);
+            std::lock_guard<std::mutex> g(lock);
+            measured.append(std::to_string(mine[i]) + "," + formatExact(pt.speedBlS) + "," + (pt.upright ? "1" : "0") +
+                            "," + (pt.blewUp ? "1" : "0") + "\n");
+            measured.flush();
+            if (progress)
                 progress(double(d) / double(mine.size()), 0.0);
-            }
         }
     };
     std::vector<std::thread> pool;
@@ -119,6 +171,8 @@ LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& ou
     writeSummary(spec, r.run, out);
     if (!shard.whole())
         writeLandscapeShardFile(spec, shard, out.path());
+    std::error_code ec;
+    std::filesystem::remove(measured.partPath(), ec);
     return r;
 }
 

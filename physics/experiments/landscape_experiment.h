@@ -32,8 +32,10 @@ struct LandscapeResult {
     std::vector<LandscapePoint> points;  ///< phi2-major order; a shard holds only its own
 };
 
+/// resume: the points a killed run measured (kept, one line each, in the hidden part file
+/// .landscape_points.csv.part as they finish) are taken from there and only the rest run.
 LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
-                                       int threads = 1, const Shard& shard = {});
+                                       int threads = 1, const Shard& shard = {}, bool resume = false);
 
 /// One point (exposed for tests): speed over two cycles after one settling cycle.
 LandscapePoint measureLandscapePoint(const SimulationConfig& sim, const PhasePair& p, std::uint64_t seed);

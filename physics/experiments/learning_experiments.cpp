@@ -1,80 +1,18 @@
 #include "experiments/learning_experiments.h"
 
 #include <cmath>
+#include <sstream>
 
+#include "experiments/learn_recorder.h"
 #include "experiments/learning_session.h"
+#include "experiments/run_checkpoint.h"
 #include "io/atomic_file.h"
+#include "experiments/experiment_params.h"
 #include "params/signals.h"
 
 namespace hexafly {
 
 namespace {
-
-// Per-step recording of a learning run: the trajectory CSV, the map's weights after each
-// iteration and the last stretch of per-step contacts (the stepping diagram).
-class LearnRecorder {
-public:
-    LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name, std::int64_t steps)
-        : m_traj(out.file(name + "_trajectory.csv")), m_profile(spec.referenceProfile()),
-          m_sampleEvery(std::max<std::int64_t>(1, std::llround(spec.sampleDtS / spec.sim.world.dt))),
-          m_windowStart(steps - std::llround(spec.steppingWindowS / spec.sim.world.dt)) {
-        m_traj.stream().precision(9);
-        CsvColumns c;
-        for (const char* n :
-             {"t", "x", "y", "z", "heading_deg", "roll_deg", "pitch_deg", "upright", "phi2", "phi3", "v_ref", "reflex"})
-            c.add(n);
-        m_traj.stream() << c.perLeg("LEG.contact").perLeg("LEG.stance_cmd").header();
-        m_hist.steppingDt = spec.sim.world.dt;
-    }
-
-    void iteration(const Simulation& sim, const MotorMap& map) {
-        const PhasePair p = sim.controller().phases();
-        std::vector<double> wi, w2, w3;
-        for (int n = 0; n < map.neurons(); ++n) {
-            wi.push_back(map.wIn(n)(0));
-            w2.push_back(map.wOut(n)(0));
-            w3.push_back(map.wOut(n).size() > 1 ? map.wOut(n)(1) : 0.0);
-        }
-        m_hist.wIn.push_back(wi);
-        m_hist.wOut2.push_back(w2);
-        m_hist.wOut3.push_back(w3);
-        m_hist.phi2.push_back(p.phi2);
-        m_hist.phi3.push_back(p.phi3);
-    }
-
-    void step(std::int64_t i, const Simulation& sim, int reflexSide) {
-        const SimSnapshot& s = sim.snapshot();
-        if (i > m_windowStart) {
-            if (m_hist.steppingContact.empty())
-                m_hist.steppingT0 = s.time;
-            m_hist.steppingContact.push_back(s.footContact);
-            m_hist.steppingCommanded.push_back(s.stanceCommanded);
-        }
-        if (i % m_sampleEvery != 0)
-            return;
-        std::ostream& ts = m_traj.stream();
-        const PhasePair p = sim.controller().phases();
-        ts << s.time << ',' << s.body.xyz.x() << ',' << s.body.xyz.y() << ',' << s.body.xyz.z() << ',' << s.headingDeg
-           << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ',' << p.phi2 << ',' << p.phi3
-           << ',' << m_profile.at(s.time) << ',' << reflexSide;
-        for (bool c : s.footContact)
-            ts << ',' << (c ? 1 : 0);
-        for (bool c : s.stanceCommanded)
-            ts << ',' << (c ? 1 : 0);
-        ts << '\n';
-    }
-
-    LearnHistory finish() {
-        m_traj.commit();
-        return std::move(m_hist);
-    }
-
-private:
-    AtomicFileWriter m_traj;
-    ReferenceProfile m_profile;
-    std::int64_t m_sampleEvery, m_windowStart;
-    LearnHistory m_hist;
-};
 
 // Per-iteration log with the phases after each iteration (Figs. 5.4-5.5).
 void writeIterationsCsv(const std::vector<LearnIteration>& its, const LearnHistory& h,
@@ -188,7 +126,117 @@ int neuronsWinning(const MotorMap& map, int times) {
     return n;
 }
 
-LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress) {
+namespace {
+// After a blow-up the run goes back to its last checkpoint and replays from there with the
+// physics split into this many substeps, until this long after the step that failed.
+constexpr int kReplaySubsteps = 4;
+constexpr double kReplayS = 1.0;
+
+// The stepping loop of a learning run with its checkpoints: every spec.checkpointS the
+// whole state (simulation, session, recorder) is kept in memory (a blow-up rolls back to
+// it) and written to checkpoint_<experiment>.bin (a killed run resumes from it).
+class LearnLoop {
+public:
+    LearnLoop(const ExperimentSpec& spec, Simulation& sim, LearningSession& session, LearnRecorder& rec, RunRecord& run,
+              std::filesystem::path file)
+        : m_spec(spec), m_sim(sim), m_session(session), m_rec(rec), m_run(run), m_file(std::move(file)),
+          m_every(spec.checkpointS > 0 ? std::max<std::int64_t>(1, std::llround(spec.checkpointS / spec.sim.world.dt))
+                                       : 0) {}
+
+    /// Continues from a checkpoint file (CheckpointError when it is not this run's).
+    void resume(const Checkpoint& c) {
+        if (c.header.value("experiment", "") != experimentName(m_spec.kind) ||
+            c.header.value("settings", nlohmann::json()) != nlohmann::json(settingsOf(m_spec)))
+            throw CheckpointError(m_file.string() + ": the checkpoint is of another run (experiment or settings)");
+        restore(c.state);
+        m_run.recoveries = recoveriesFromJson(c.header.value("recoveries", nlohmann::json::array()));
+        m_lastGood = c.state;
+    }
+
+    void run(std::int64_t steps, const ProgressFn& progress) {
+        const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
+        while (m_sim.stepCount() < steps) {
+            try {
+                m_sim.step();
+            } catch (const SimulationBlowUp& e) {
+                const std::int64_t before = m_sim.stepCount();
+                if (!m_run.recover(m_sim, e, [&] { return rollback(e); }))
+                    break;
+                if (m_sim.stepCount() < before)
+                    continue;  // rolled back: the checkpoint's step was already recorded
+            }
+            const std::int64_t i = m_sim.stepCount();
+            if (m_session.afterStep())
+                m_rec.iteration(m_sim, m_session.map());
+            m_rec.step(i, m_sim, m_session.turningSide());
+            if (m_every && i % m_every == 0 && i < steps)
+                checkpoint();
+            if (progress && i % progressEvery == 0)
+                progress(double(i) / double(steps), m_sim.time());
+        }
+    }
+
+    /// The run has finished: its checkpoint is no longer needed.
+    void finish() {
+        std::error_code ec;
+        std::filesystem::remove(m_file, ec);
+    }
+
+private:
+    std::string capture() {
+        m_rec.flush();
+        StateWriter w;
+        m_sim.saveState(w);
+        w(m_session, m_rec);
+        return w.data();
+    }
+
+    void restore(const std::string& state) {
+        StateReader r(state);
+        m_sim.loadState(r);
+        r(m_session, m_rec);
+        if (!r.atEnd())
+            throw CheckpointError(m_file.string() + ": the saved state is longer than this run's");
+    }
+
+    void checkpoint() {
+        m_lastGood = capture();
+        nlohmann::ordered_json h{{"experiment", experimentName(m_spec.kind)},
+                                 {"seed", m_spec.seed},
+                                 {"step", m_sim.stepCount()},
+                                 {"time_s", m_sim.time()},
+                                 {"recoveries", recoveriesJson(m_run.recoveries)},
+                                 {"layout", stateLayoutSignature()},
+                                 {"settings", settingsOf(m_spec)}};
+        writeCheckpoint(m_file, h, m_lastGood);
+    }
+
+    // A blow-up outside a replay goes back to the last checkpoint and replays with substeps;
+    // one inside a replay (or before any checkpoint) is left to the robot's rebuild.
+    std::optional<std::string> rollback(const SimulationBlowUp& e) {
+        if (m_lastGood.empty() || m_sim.substeps() > 1)
+            return std::nullopt;
+        restore(m_lastGood);
+        const double dt = m_spec.sim.world.dt;
+        m_sim.setSubsteps(kReplaySubsteps, e.step + std::llround(kReplayS / dt));
+        std::ostringstream what;
+        what << "rolled back to the checkpoint at t = " << m_sim.time() << " s and replayed with " << kReplaySubsteps
+             << " physics substeps per step until " << kReplayS << " s after the blow-up";
+        return what.str();
+    }
+
+    const ExperimentSpec& m_spec;
+    Simulation& m_sim;
+    LearningSession& m_session;
+    LearnRecorder& m_rec;
+    RunRecord& m_run;
+    std::filesystem::path m_file;
+    std::int64_t m_every;
+    std::string m_lastGood;
+};
+}  // namespace
+
+LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress, bool resume) {
     if (!isLearningKind(spec.kind))
         throw std::invalid_argument("runLearnExperiment needs learn, track or generalize");
     spec.validate();
@@ -203,23 +251,17 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
 
     const std::string name = experimentName(spec.kind);
     const std::int64_t steps = std::llround(spec.durationS / spec.sim.world.dt);
-    const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
-    LearnRecorder rec(spec, out, name, steps);
+    const auto cpFile = checkpointPath(out.path(), spec.kind);
+    std::optional<Checkpoint> cp;
+    if (resume && std::filesystem::exists(cpFile))
+        cp = readCheckpoint(cpFile);
+    LearnRecorder rec(spec, out, name, steps, cp ? PartFile::Open::Resume : PartFile::Open::Fresh);
     LearnResult res;
+    LearnLoop loop(spec, sim, session, rec, res.run, cpFile);
+    if (cp)
+        loop.resume(*cp);
     const auto wall0 = steadyNowNs();
-    for (std::int64_t i = 1; i <= steps; ++i) {
-        try {
-            sim.step();
-        } catch (const SimulationBlowUp& e) {
-            if (!res.run.recover(sim, e))
-                break;
-        }
-        if (session.afterStep())
-            rec.iteration(sim, session.map());
-        rec.step(i, sim, session.turningSide());
-        if (progress && i % progressEvery == 0)
-            progress(double(i) / double(steps), sim.time());
-    }
+    loop.run(steps, progress);
     res.run.wallTimeS = secondsSince(wall0);
     res.run.simTimeS = sim.time();
     res.history = rec.finish();
@@ -242,6 +284,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.mapFile = mapPath.string();
     fillLearnRecord(res, spec, sim, name);
     writeSummary(spec, res.run, out);
+    loop.finish();
     return res;
 }
 

@@ -33,6 +33,9 @@ struct LearnHistory {
     std::vector<double> phi2, phi3;          ///< phases after each iteration (deg)
     double steppingT0 = 0, steppingDt = 0;
     std::vector<std::array<bool, kLegCount>> steppingContact, steppingCommanded;
+    template <class Ar> void state(Ar& ar) {
+        ar(iterations, wIn, wOut2, wOut3, phi2, phi3, steppingT0, steppingDt, steppingContact, steppingCommanded);
+    }
 };
 
 struct LearnResult {
@@ -53,7 +56,8 @@ struct LearnResult {
 
 /// learn, track or generalize as spec.kind says; the map starts fresh from the seed, or from
 /// spec.mapFile. The files are named after the kind (learn.csv, track_map.json, ...).
-LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {});
+LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
+                               bool resume = false);
 
 /// Neurons that won at least `times` learning steps.
 int neuronsWinning(const MotorMap& map, int times);

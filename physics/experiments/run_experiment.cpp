@@ -1,6 +1,9 @@
 #include "experiments/run_experiment.h"
 
 #include <cmath>
+#include <filesystem>
+
+#include "experiments/run_checkpoint.h"
 
 namespace hexafly {
 
@@ -46,9 +49,49 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     return l;
 }
 
+bool isResumableKind(ExperimentKind k) {
+    return isLearningKind(k) || k == ExperimentKind::Landscape;
+}
+
+namespace {
+// A frozen run without a map learns one first, in the same folder: on resume that learning
+// is over when its map is there and its checkpoint is gone.
+bool preLearningFinished(const OutputDir& out) {
+    return std::filesystem::exists(out.path() / "learn_map.json") &&
+           !std::filesystem::exists(checkpointPath(out.path(), ExperimentKind::Learn));
+}
+
+void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, const RunOptions& opt,
+                 ExperimentRun& run) {
+    const std::string name = experimentName(spec.kind);
+    ExperimentSpec s = spec;
+    if (s.frozen && !s.mapFile) {
+        run.preLearnSpec = preLearningSpec(spec);
+        if (opt.resume && preLearningFinished(out)) {
+            s.mapFile = (out.path() / "learn_map.json").string();
+        } else {
+            run.preLearn =
+                runLearnExperiment(*run.preLearnSpec, out,
+                                   stage(p, name + ": learning a map first", run.preLearnSpec->durationS), opt.resume);
+            p.end();
+            if (run.preLearn->run.blewUp) {
+                run.record = run.preLearn->run;
+                return;
+            }
+            s.mapFile = run.preLearn->mapFile;
+        }
+    }
+    run.learn = runLearnExperiment(s, out, stage(p, name, s.durationS), opt.resume);
+    run.record = run.learn->run;
+}
+}  // namespace
+
 ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, const RunOptions& opt) {
     ExperimentRun run;
     const std::string name = experimentName(spec.kind);
+    const bool resumable = isResumableKind(spec.kind);
+    if (resumable && !opt.resume)
+        writeRunPlan(spec, out.path());
     switch (spec.kind) {
     case ExperimentKind::Cpg: runCpg(spec, out, p, run); break;
     case ExperimentKind::Gaits:
@@ -62,31 +105,20 @@ ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, Progress
         break;
     case ExperimentKind::Landscape: {
         const double points = std::pow(360.0 / spec.landscapeStepDeg, 2) / opt.shard.count;
-        run.landscape = runLandscapeExperiment(spec, out, stage(p, name, points, "points"), opt.threads, opt.shard);
+        run.landscape =
+            runLandscapeExperiment(spec, out, stage(p, name, points, "points"), opt.threads, opt.shard, opt.resume);
         run.record = run.landscape->run;
         break;
     }
     case ExperimentKind::Learn:
     case ExperimentKind::Track:
-    case ExperimentKind::Generalize: {
-        ExperimentSpec s = spec;
-        if (s.frozen && !s.mapFile) {
-            run.preLearnSpec = preLearningSpec(spec);
-            run.preLearn = runLearnExperiment(*run.preLearnSpec, out,
-                                              stage(p, name + ": learning a map first", run.preLearnSpec->durationS));
-            p.end();
-            if (run.preLearn->run.blewUp) {
-                run.record = run.preLearn->run;
-                return run;
-            }
-            s.mapFile = run.preLearn->mapFile;
-        }
-        run.learn = runLearnExperiment(s, out, stage(p, name, s.durationS));
-        run.record = run.learn->run;
-        break;
-    }
+    case ExperimentKind::Generalize: runLearning(spec, out, p, opt, run); break;
     }
     p.end();
+    if (resumable) {  // finished (or blown up with everything written): nothing left to resume
+        std::error_code ec;
+        std::filesystem::remove(out.path() / "run.json", ec);
+    }
     return run;
 }
 

@@ -16,7 +16,14 @@ namespace hexafly {
 struct RunOptions {
     int threads = 1;  ///< landscape's worker threads (results do not depend on it)
     Shard shard;      ///< landscape: the slice of the grid to measure
+    /// Continue the run whose folder `out` is from its checkpoints (learn, track, generalize:
+    /// checkpoint_<experiment>.bin; landscape: the points measured so far). Otherwise the run
+    /// starts afresh and writes its plan, run.json, which it removes once it has finished.
+    bool resume = false;
 };
+
+/// The experiments a killed run of can be resumed (--resume DIR).
+bool isResumableKind(ExperimentKind k);
 
 struct ExperimentRun {
     RunRecord record;  ///< the main run's (for track/generalize without a map: not the pre-learning's)

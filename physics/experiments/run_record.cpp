@@ -6,6 +6,7 @@
 #include "params/param.h"
 #include "experiments/experiment_params.h"
 #include "io/atomic_file.h"
+#include "io/state_archive.h"
 #include "simulation.h"
 
 namespace hexafly {
@@ -17,7 +18,8 @@ void RunRecord::markBlowUp(const SimulationBlowUp& e, double timeS) {
     message = e.what();
 }
 
-bool RunRecord::recover(Simulation& sim, const SimulationBlowUp& e) {
+bool RunRecord::recover(Simulation& sim, const SimulationBlowUp& e,
+                        const std::function<std::optional<std::string>()>& rollback) {
     const double t = sim.time();
     int recent = 0;
     for (const Recovery& r : recoveries)
@@ -28,9 +30,35 @@ bool RunRecord::recover(Simulation& sim, const SimulationBlowUp& e) {
                    " s failed)";
         return false;
     }
-    recoveries.push_back({e.step, t, e.what()});
+    const Recovery r{e.step, t, e.what(), ""};
+    if (auto done = rollback ? rollback() : std::nullopt) {
+        recoveries.push_back(r);
+        recoveries.back().action = *done;
+        return true;
+    }
     sim.recoverFromBlowUp();
+    recoveries.push_back(r);
+    recoveries.back().action = "robot rebuilt at rest where it last stood healthy";
     return true;
+}
+
+nlohmann::ordered_json recoveriesJson(const std::vector<Recovery>& list) {
+    auto j = nlohmann::ordered_json::array();
+    for (const Recovery& x : list)
+        j.push_back({{"step", x.step}, {"time_s", x.timeS}, {"reason", x.reason}, {"action", x.action}});
+    return j;
+}
+
+std::vector<Recovery> recoveriesFromJson(const nlohmann::json& j) {
+    std::vector<Recovery> out;
+    try {
+        for (const auto& x : j)
+            out.push_back({x.at("step").get<std::int64_t>(), x.at("time_s").get<double>(),
+                           x.at("reason").get<std::string>(), x.at("action").get<std::string>()});
+    } catch (const nlohmann::json::exception& e) {
+        throw CheckpointError(std::string("malformed recoveries: ") + e.what());
+    }
+    return out;
 }
 
 double RunRecord::value(const std::string& name) const {
@@ -49,9 +77,7 @@ void writeSummary(const ExperimentSpec& spec, RunRecord& r, OutputDir& out) {
         j["blow_up"] = {{"step", r.blowUpStep}, {"time_s", r.blowUpTimeS}, {"message", r.message}};
     else
         j["blow_up"] = nullptr;
-    auto& rec = j["recoveries"] = nlohmann::ordered_json::array();
-    for (const Recovery& x : r.recoveries)
-        rec.push_back({{"step", x.step}, {"time_s", x.timeS}, {"reason", x.reason}});
+    j["recoveries"] = recoveriesJson(r.recoveries);
     j["timing"] = {{"sim_time_s", r.simTimeS},
                    {"wall_time_s", r.wallTimeS},
                    {"real_time_factor", r.wallTimeS > 0 ? nlohmann::ordered_json(r.simTimeS / r.wallTimeS) : nullptr}};

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -26,7 +28,12 @@ struct Recovery {
     std::int64_t step = 0;
     double timeS = 0;
     std::string reason;
+    std::string action;  ///< what was done: rolled back to a checkpoint, or the robot rebuilt
 };
+
+/// Recoveries as summary.json and checkpoints hold them, and back (CheckpointError when malformed).
+nlohmann::ordered_json recoveriesJson(const std::vector<Recovery>& list);
+std::vector<Recovery> recoveriesFromJson(const nlohmann::json& j);
 
 struct RunRecord {
     /// A run gives up after this many blow-ups within kRecoveryWindowS of simulated time.
@@ -47,9 +54,12 @@ struct RunRecord {
     std::vector<Recovery> recoveries;
 
     void markBlowUp(const SimulationBlowUp& e, double timeS);
-    /// After a blow-up of sim: records it and recovers (Simulation::recoverFromBlowUp), or,
-    /// when the recoveries keep failing, marks the run blown up. True: the run goes on.
-    bool recover(Simulation& sim, const SimulationBlowUp& e);
+    /// After a blow-up of sim: records it and recovers, or, when the recoveries keep failing,
+    /// marks the run blown up. True: the run goes on. Recovering is rollback() when given and
+    /// it can (it returns what it did, e.g. went back to the last checkpoint), otherwise
+    /// Simulation::recoverFromBlowUp (the robot rebuilt where it last stood healthy).
+    bool recover(Simulation& sim, const SimulationBlowUp& e,
+                 const std::function<std::optional<std::string>()>& rollback = {});
     void metric(const std::string& name, double v) { metrics.emplace_back(name, v); }
     /// A metric by name (NaN when absent).
     double value(const std::string& name) const;

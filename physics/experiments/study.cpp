@@ -94,14 +94,16 @@ StudyRow rowOf(std::size_t k, const RunRecord& r) {
     return row;
 }
 
-StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, const RunHook& hook) {
+StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, const RunHook& hook, bool resume) {
     const ExperimentSpec spec = def.runSpec(k);
     OutputDir out;
     out.prepare(dir / def.runFolder(k));
     SilentProgress quiet;
     StudyRow row;
     try {
-        const ExperimentRun run = runExperiment(spec, out, quiet);
+        RunOptions opt;
+        opt.resume = resume;  // a run that was killed half-way goes on from its checkpoint
+        const ExperimentRun run = runExperiment(spec, out, quiet, opt);
         if (hook)
             hook(spec, run, out.path());
         row = rowOf(k, run.record);
@@ -153,7 +155,7 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
     auto worker = [&]() {
         for (std::size_t n = next++; n < todo.size(); n = next++) {
             const std::size_t i = todo[n];
-            res.rows[i] = runOne(def, mine[i], dir, hook);
+            res.rows[i] = runOne(def, mine[i], dir, hook, resume);
             const int d = ++done;
             std::lock_guard<std::mutex> g(lock);
             progress.update(double(d) / double(mine.size()), d);

@@ -38,7 +38,8 @@ void writeStudyPlan(const StudyDefinition& def, const Shard& shard, const fs::pa
 StudyPlan readStudyPlan(const fs::path& dir) {
     const fs::path f = dir / "study.json";
     if (!fs::exists(f))
-        throw StudyResumeError(dir.string() + ": nothing to resume (no study.json: only studies resume)");
+        throw StudyResumeError(dir.string() +
+                               ": nothing to resume (no run.json or study.json: it holds no unfinished run or study)");
     const nlohmann::json j = readJsonFile(f);
     if (!j.is_object() || j.value("format", "") != "hexafly-study" || j.value("version", 0) != 1)
         throw StudyResumeError(f.string() + ": not a hexafly study plan (format \"hexafly-study\", version 1)");

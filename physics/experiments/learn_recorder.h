@@ -1,0 +1,54 @@
+// Per-step recording of a learning run (learn, track, generalize): the trajectory CSV, the
+// map's weights after each iteration and the last stretch of per-step contacts (the stepping
+// diagram). The CSV grows in a part file (io/part_file.h) so that a checkpoint can say how
+// much of it belongs to the saved state: rows after the last checkpoint wait in memory.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "experiments/experiment_spec.h"
+#include "experiments/learning_experiments.h"
+#include "io/output_dir.h"
+#include "io/part_file.h"
+#include "simulation.h"
+
+namespace hexafly {
+
+class LearnRecorder {
+public:
+    /// Fresh: a new CSV with its header. Resume: continues the part file a killed run left
+    /// (state() then cuts it back to the checkpoint's length).
+    LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name, std::int64_t steps,
+                  PartFile::Open how);
+
+    void iteration(const Simulation& sim, const MotorMap& map);
+    void step(std::int64_t i, const Simulation& sim, int reflexSide);
+    /// Writes the rows held in memory to the part file (before a checkpoint's state()).
+    void flush();
+    /// Renames the CSV into place and hands over the history.
+    LearnHistory finish();
+
+    /// Checkpoint state: the history and how many bytes of the CSV it has written. Saving
+    /// needs flush() first; loading drops the rows since and cuts the file back.
+    template <class Ar> void state(Ar& ar) {
+        if constexpr (!Ar::kLoading)
+            if (!m_pending.empty())
+                throw std::logic_error("LearnRecorder::state: flush() first");
+        ar(m_hist, m_written);
+        if constexpr (Ar::kLoading) {
+            m_pending.clear();
+            m_traj.truncate(m_written);
+        }
+    }
+
+private:
+    PartFile m_traj;
+    std::string m_pending;
+    std::uint64_t m_written = 0;
+    ReferenceProfile m_profile;
+    std::int64_t m_sampleEvery, m_windowStart;
+    LearnHistory m_hist;
+};
+
+}  // namespace hexafly

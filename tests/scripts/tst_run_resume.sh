@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
+# byte: a learn killed twice (each time between two checkpoints), a frozen track, a landscape
+# (its measured points kept), and a study whose learn run was cut mid-way.
+set -euo pipefail
+hexafly=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# Starts hexafly in the background, kills it once `ready DIR` holds, waits for it.
+kill_when() {
+  local dir=$1 ready=$2
+  shift 2
+  "$hexafly" --headless "$@" --quiet --out "$dir" >/dev/null 2>&1 &
+  local pid=$!
+  for _ in $(seq 6000); do
+    $ready "$dir" && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.005
+  done
+  kill -9 "$pid" 2>/dev/null || { echo "the run ended before it could be killed"; exit 1; }
+  wait "$pid" 2>/dev/null || true
+}
+# The simulated time of a folder's newest checkpoint (0: none yet).
+checkpoint_t() {
+  local f
+  f=$(find "$1" -name 'checkpoint_*.bin' 2>/dev/null | head -1)
+  [[ -n $f ]] || { echo 0; return; }
+  local t
+  t=$(head -c 4000 "$f" 2>/dev/null | grep -ao '"time_s":[0-9]*' | head -1 | cut -d: -f2)
+  echo "${t:-0}"
+}
+whole() {  # every visible file is whole: JSON parses, CSV ends in a newline
+  find "$1" -name '*.json' ! -name '.*' -print0 | xargs -0 -r -n1 python3 -c "import json,sys; json.load(open(sys.argv[1]))"
+  find "$1" -name '*.csv' ! -name '.*' -print0 | xargs -0 -r -n1 sh -c '[ "$(tail -c1 "$1" | od -An -c | tr -d " ")" = "\n" ]' sh
+}
+same_summary() {
+  strip() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d.pop('timing'); print(json.dumps(d, sort_keys=True))" "$1"; }
+  strip "$1" >"$tmp/a.json"
+  strip "$2" >"$tmp/b.json"
+  cmp "$tmp/a.json" "$tmp/b.json"
+}
+
+learn=(learn --duration 90 --seed 2 --checkpoint 5)
+"$hexafly" --headless "${learn[@]}" --quiet --out "$tmp/learn1" >/dev/null
+past20() { [[ $(checkpoint_t "$1") -ge 20 ]]; }
+past60() { [[ $(checkpoint_t "$1") -ge 60 ]]; }
+kill_when "$tmp/learn2" past20 "${learn[@]}"
+echo "learn killed after its checkpoint at t = $(checkpoint_t "$tmp/learn2") s"
+whole "$tmp/learn2"
+[[ ! -e $tmp/learn2/learn.csv && -e $tmp/learn2/run.json ]]
+# Resume, and kill the resumed run too.
+"$hexafly" --headless --resume "$tmp/learn2" --quiet >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 6000); do past60 "$tmp/learn2" && break; sleep 0.005; done
+kill -9 "$pid" 2>/dev/null || { echo "the resumed run ended before it could be killed"; exit 1; }
+wait "$pid" 2>/dev/null || true
+echo "resumed learn killed after its checkpoint at t = $(checkpoint_t "$tmp/learn2") s"
+"$hexafly" --headless --resume "$tmp/learn2" --quiet >/dev/null
+for f in learn.csv learn_map.json learn_trajectory.csv; do cmp "$tmp/learn1/$f" "$tmp/learn2/$f"; done
+same_summary "$tmp/learn1/summary.json" "$tmp/learn2/summary.json"
+[[ -z $(find "$tmp/learn2" -name 'checkpoint_*' -o -name '.*.part' -o -name run.json) ]]
+
+track=(track --map "$tmp/learn1/learn_map.json" --duration 60 --seed 3 --checkpoint 4)
+"$hexafly" --headless "${track[@]}" --quiet --out "$tmp/track1" >/dev/null
+past12() { [[ $(checkpoint_t "$1") -ge 12 ]]; }
+kill_when "$tmp/track2" past12 "${track[@]}"
+"$hexafly" --headless --resume "$tmp/track2" --quiet >/dev/null
+for f in track.csv track_map.json track_trajectory.csv; do cmp "$tmp/track1/$f" "$tmp/track2/$f"; done
+same_summary "$tmp/track1/summary.json" "$tmp/track2/summary.json"
+
+land=(landscape --step 60 --threads 2)
+"$hexafly" --headless "${land[@]}" --quiet --out "$tmp/land1" >/dev/null
+points() { [[ -f $1/.landscape_points.csv.part && $(wc -l <"$1/.landscape_points.csv.part") -ge 10 ]]; }
+kill_when "$tmp/land2" points "${land[@]}"
+echo "landscape killed after $(wc -l <"$tmp/land2/.landscape_points.csv.part") of 36 points"
+"$hexafly" --headless --resume "$tmp/land2" --threads 1 --quiet >/dev/null
+cmp "$tmp/land1/landscape.csv" "$tmp/land2/landscape.csv"
+
+study=(study learn --duration 40 --seeds 1-2 --checkpoint 5)
+"$hexafly" --headless "${study[@]}" --threads 1 --quiet --out "$tmp/study1" >/dev/null
+midrun() { [[ $(checkpoint_t "$1") -ge 15 ]]; }
+kill_when "$tmp/study2" midrun "${study[@]}" --threads 1
+"$hexafly" --headless --resume "$tmp/study2" --threads 1 --quiet >/dev/null
+cmp "$tmp/study1/study.csv" "$tmp/study2/study.csv"
+cmp "$tmp/study1/runs/base/seed-1/learn_trajectory.csv" "$tmp/study2/runs/base/seed-1/learn_trajectory.csv"
+
+# A finished run has nothing to resume; a damaged checkpoint is refused with status 2.
+set +e
+"$hexafly" --headless --resume "$tmp/learn1" 2>"$tmp/err"
+status=$?
+set -e
+[[ $status -eq 2 ]] && grep -q "nothing to resume" "$tmp/err"
+kill_when "$tmp/bad" past20 "${learn[@]}"
+printf 'x' | dd of="$tmp/bad/checkpoint_learn.bin" bs=1 seek=200 conv=notrunc status=none
+set +e
+"$hexafly" --headless --resume "$tmp/bad" 2>"$tmp/err"
+status=$?
+set -e
+cat "$tmp/err"
+[[ $status -eq 2 ]] && grep -q "checksum" "$tmp/err" && [[ -e $tmp/bad/checkpoint_learn.bin ]]
+echo "killed runs resumed to the uninterrupted results"
