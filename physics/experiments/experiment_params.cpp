@@ -81,7 +81,7 @@ void addRunParams(std::vector<ExperimentParam>& r) {
                    "simulated time between checkpoints (the state a blow-up rolls back to and "
                    "--resume continues from); 0: none"),
               0, 1e6),
-        kLearningKinds, [](auto& s) -> auto& { return s.checkpointS; }));
+        kLearningKinds | kindBit(ExperimentKind::Walk), [](auto& s) -> auto& { return s.checkpointS; }));
     add(plain<double>(
         range(info("sample_s", "sample", "s", T::Real, "interval between time-series CSV rows, >= dt_s"), 0, 1000,
               true),

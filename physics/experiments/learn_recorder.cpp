@@ -6,8 +6,8 @@
 
 namespace hexafly {
 
-LearnRecorder::LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name,
-                             std::int64_t steps, PartFile::Open how)
+LearnRecorder::LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name, std::int64_t steps,
+                             PartFile::Open how)
     : m_traj(out.file(name + "_trajectory.csv"), how), m_profile(spec.referenceProfile()),
       m_sampleEvery(std::max<std::int64_t>(1, std::llround(spec.sampleDtS / spec.sim.world.dt))),
       m_windowStart(steps - std::llround(spec.steppingWindowS / spec.sim.world.dt)) {
@@ -50,8 +50,8 @@ void LearnRecorder::step(std::int64_t i, const Simulation& sim, int reflexSide) 
     ts.precision(9);
     const PhasePair p = sim.controller().phases();
     ts << s.time << ',' << s.body.xyz.x() << ',' << s.body.xyz.y() << ',' << s.body.xyz.z() << ',' << s.headingDeg
-       << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ',' << p.phi2 << ',' << p.phi3
-       << ',' << m_profile.at(s.time) << ',' << reflexSide;
+       << ',' << s.rollDeg << ',' << s.pitchDeg << ',' << (s.upright ? 1 : 0) << ',' << p.phi2 << ',' << p.phi3 << ','
+       << m_profile.at(s.time) << ',' << reflexSide;
     for (bool c : s.footContact)
         ts << ',' << (c ? 1 : 0);
     for (bool c : s.stanceCommanded)

@@ -28,8 +28,7 @@ std::filesystem::path checkpointPath(const std::filesystem::path& dir, Experimen
 /// A signature of this build's state layout: a checkpoint of another build is refused.
 std::string stateLayoutSignature();
 /// Writes the checkpoint atomically (a kill leaves the previous one).
-void writeCheckpoint(const std::filesystem::path& file, const nlohmann::ordered_json& header,
-                     const std::string& state);
+void writeCheckpoint(const std::filesystem::path& file, const nlohmann::ordered_json& header, const std::string& state);
 /// Reads and checks a checkpoint (format, checksum, layout). Throws CheckpointError naming the file.
 Checkpoint readCheckpoint(const std::filesystem::path& file);
 

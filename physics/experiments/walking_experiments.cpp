@@ -1,11 +1,13 @@
 #include "experiments/walking_experiments.h"
 
 #include <cmath>
+#include <sstream>
 #include <cstring>
 
 #include "cnn/rotation.h"
 #include "derived.h"
 #include "io/atomic_file.h"
+#include "params/param.h"
 #include "params/signals.h"
 
 namespace hexafly {
@@ -251,28 +253,72 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     Eigen::Vector3d p0 = start, prev = start;
     double t0 = 0, path = 0;
     const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
+    // Rollback: every spec.checkpointS the simulation and the walk's own tallies are kept;
+    // CSV rows since wait in memory. A blow-up goes back there and replays with substeps.
+    const std::int64_t every =
+        spec.checkpointS > 0 ? std::max<std::int64_t>(1, std::llround(spec.checkpointS / dt)) : 0;
+    struct Tallies {
+        TrajectoryHash hash;
+        double path = 0, t0 = 0;
+        Eigen::Vector3d prev, p0;
+        bool upright = true;
+    };
+    Tallies tal{hash, path, t0, prev, p0, w.upright}, saved = tal;
+    std::string simSaved, rows;
+    auto rollback = [&](const SimulationBlowUp& e) -> std::optional<std::string> {
+        if (simSaved.empty() || sim.substeps() > 1)
+            return std::nullopt;
+        StateReader in(simSaved);
+        sim.loadState(in);
+        tal = saved;
+        rows.clear();
+        sim.setSubsteps(4, e.step + std::llround(1.0 / dt));
+        return "rolled back to t = " + formatExact(sim.time()) + " s and replayed with 4 physics substeps per step";
+    };
     const auto wall0 = steadyNowNs();
-    for (std::int64_t i = 1; i <= steps; ++i) {
+    while (sim.stepCount() < steps) {
         try {
             sim.step();
         } catch (const SimulationBlowUp& e) {
-            if (!r.recover(sim, e))
+            const std::int64_t before = sim.stepCount();
+            if (!r.recover(sim, e, [&] { return rollback(e); }))
                 break;
+            if (sim.stepCount() < before)
+                continue;
         }
+        const std::int64_t i = sim.stepCount();
         const SimSnapshot& s = sim.snapshot();
-        hash.add(s);
-        path += (s.body.xyz - prev).head<2>().norm();
-        prev = s.body.xyz;
-        w.upright = w.upright && s.upright;
+        tal.hash.add(s);
+        tal.path += (s.body.xyz - tal.prev).head<2>().norm();
+        tal.prev = s.body.xyz;
+        tal.upright = tal.upright && s.upright;
         if (i == settleSteps) {
-            p0 = s.body.xyz;
-            t0 = s.time;
+            tal.p0 = s.body.xyz;
+            tal.t0 = s.time;
         }
-        if (i % sampleEvery == 0)
-            writeCsvRow(csv.stream(), s, nullptr);
+        if (i % sampleEvery == 0) {
+            std::ostringstream row;
+            row.precision(9);
+            writeCsvRow(row, s, nullptr);
+            rows += row.str();
+        }
+        if (every && i % every == 0) {
+            csv.stream() << rows;
+            rows.clear();
+            StateWriter state;
+            sim.saveState(state);
+            simSaved = state.data();
+            saved = tal;
+        }
         if (progress && i % progressEvery == 0)
             progress(double(i) / double(steps), s.time);
     }
+    csv.stream() << rows;
+    hash = tal.hash;
+    path = tal.path;
+    t0 = tal.t0;
+    p0 = tal.p0;
+    w.upright = tal.upright;
     r.wallTimeS = secondsSince(wall0);
     csv.commit();
     const SimSnapshot& s = sim.snapshot();

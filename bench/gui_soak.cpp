@@ -1,0 +1,264 @@
+// The workbench left running, and a seeded monkey let loose on it (run under xvfb-run):
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_gui_soak soak 3600 OUT.csv
+//     fastest rate, every plot tiled at 1280x800; every minute: resident memory, simulated
+//     steps per wall second, frames drawn.
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_gui_soak monkey 600 SEED
+//     random clicks on buttons, menu actions, slider drags, spin-box and combo changes, dock
+//     moves, scenario and Motor Map loads through the file dialogs; every 50 ms a zero-delay
+//     timer measures how long a posted event waits. A watchdog thread aborts on a hang (the
+//     GUI thread silent for 10 s). Exit 0 when the program survived and no event waited more
+//     than 100 ms, 1 otherwise (the worst waits are printed either way).
+#include <QAbstractButton>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include "experiments/learning_experiments.h"
+#include "workbench/main_window.h"
+
+using namespace hexafly;
+
+namespace {
+double residentMb() {
+    std::ifstream f("/proc/self/status");
+    for (std::string line; std::getline(f, line);)
+        if (line.rfind("VmRSS:", 0) == 0)
+            return std::stod(line.substr(6)) / 1024.0;
+    return 0;
+}
+
+template <class T> T* pick(std::mt19937_64& rng, const QList<T*>& all) {
+    QList<T*> usable;
+    for (T* w : all)
+        if (w->isVisible() && w->isEnabled())
+            usable.push_back(w);
+    if (usable.empty())
+        return nullptr;
+    return usable[int(rng() % std::uint64_t(usable.size()))];
+}
+
+// Answers a modal dialog the way a user would: a file dialog gets a file of its kind (or is
+// cancelled), a message box is closed.
+void answerModal(std::mt19937_64& rng, const QString& scratch) {
+    QWidget* m = QApplication::activeModalWidget();
+    if (!m)
+        return;
+    auto* fd = qobject_cast<QFileDialog*>(m);
+    if (!fd || rng() % 4 == 0) {
+        m->close();
+        return;
+    }
+    const QString title = fd->windowTitle();
+    const QString src = QStringLiteral(HEXAFLY_SOURCE_DIR);
+    QStringList files;
+    if (title.contains("scenario", Qt::CaseInsensitive))
+        files = QDir(src + "/resources/scenarios").entryList({"*.json"});
+    else if (title.contains("Load Motor Map"))
+        files = QDir(src + "/tests/fuzz/corpus/motor_map").entryList({"*.json"});
+    QString chosen;
+    if (title.contains("scenario", Qt::CaseInsensitive) && !files.empty())
+        chosen = src + "/resources/scenarios/" + files[int(rng() % std::uint64_t(files.size()))];
+    else if (title.contains("Load Motor Map") && !files.empty())
+        chosen = src + "/tests/fuzz/corpus/motor_map/" + files[int(rng() % std::uint64_t(files.size()))];
+    else
+        chosen = scratch + "/out" + QString::number(rng() % 5);  // saves and exports
+    if (fd->fileMode() == QFileDialog::Directory)
+        QDir().mkpath(chosen);
+    else if (fd->acceptMode() == QFileDialog::AcceptSave)
+        chosen += ".json";
+    fd->selectFile(chosen);
+    static_cast<QDialog*>(fd)->accept();  // (QFileDialog's override is protected)
+}
+
+void monkeyStep(std::mt19937_64& rng, MainWindow& w) {
+    switch (rng() % 8) {
+    case 0:
+        if (auto* b = pick(rng, w.findChildren<QAbstractButton*>()))
+            b->click();
+        break;
+    case 1: {
+        QList<QAction*> acts;
+        for (QAction* a : w.findChildren<QAction*>())
+            if (!a->text().contains("Quit") && !a->isSeparator() && a->menu() == nullptr)
+                acts.push_back(a);
+        if (!acts.empty())
+            acts[int(rng() % std::uint64_t(acts.size()))]->trigger();
+        break;
+    }
+    case 2:
+    case 3:
+        if (auto* s = pick(rng, w.findChildren<QAbstractSlider*>())) {
+            const int target = s->minimum() + int(rng() % std::uint64_t(s->maximum() - s->minimum() + 1));
+            s->setSliderDown(true);
+            for (int k = 1; k <= 4; ++k)  // a drag: several moves, then the release
+                s->setSliderPosition(s->value() + (target - s->value()) * k / 4);
+            s->setSliderDown(false);
+        }
+        break;
+    case 4:
+        if (auto* s = pick(rng, w.findChildren<QDoubleSpinBox*>()))
+            s->setValue(s->minimum() + (s->maximum() - s->minimum()) * double(rng() % 1001) / 1000.0);
+        else if (auto* i = pick(rng, w.findChildren<QSpinBox*>()))
+            i->setValue(i->minimum() + int(rng() % std::uint64_t(i->maximum() - i->minimum() + 1)));
+        break;
+    case 5:
+        if (auto* c = pick(rng, w.findChildren<QComboBox*>()); c && c->count() > 0)
+            c->setCurrentIndex(int(rng() % std::uint64_t(c->count())));
+        break;
+    case 6:
+        if (auto* d = pick(rng, w.findChildren<QDockWidget*>())) {
+            if (rng() % 3 == 0)
+                d->setFloating(!d->isFloating());
+            else
+                w.addDockWidget(rng() % 2 ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, d);
+        }
+        break;
+    case 7:
+        if (rng() % 4 == 0) {
+            const QString dir(HEXAFLY_SOURCE_DIR "/resources/scenarios/");
+            const QStringList s = QDir(dir).entryList({"*.json"});
+            if (!s.empty())
+                w.openScenarioFile(dir + s[int(rng() % std::uint64_t(s.size()))]);
+        }
+        break;
+    }
+}
+
+int monkey(MainWindow& w, int seconds, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const QString scratch = QDir::tempPath() + "/hexafly_monkey_" + QString::number(QApplication::applicationPid());
+    QDir().mkpath(scratch);
+    std::atomic<std::int64_t> heartbeat{0};
+    std::atomic<bool> done{false};
+    QElapsedTimer clock;
+    clock.start();
+    std::thread watchdog([&] {
+        while (!done) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+            if (clock.elapsed() - heartbeat.load() > 10000) {
+                std::fprintf(stderr, "monkey: the GUI thread has not answered for 10 s: a hang\n");
+                std::_Exit(2);
+            }
+        }
+    });
+    std::vector<double> waits;
+    QTimer probe;
+    probe.setInterval(50);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        const qint64 posted = clock.nsecsElapsed();
+        QTimer::singleShot(0, [&, posted] {
+            waits.push_back(double(clock.nsecsElapsed() - posted) * 1e-6);
+            heartbeat = clock.elapsed();
+        });
+    });
+    QTimer act;
+    act.setInterval(40);
+    std::int64_t actions = 0;
+    QObject::connect(&act, &QTimer::timeout, [&] {
+        heartbeat = clock.elapsed();
+        answerModal(rng, scratch);
+        if (QApplication::activeModalWidget())
+            return;
+        for (QWidget* t : QApplication::topLevelWidgets())  // non-modal error boxes
+            if (t != &w && qobject_cast<QMessageBox*>(t) && t->isVisible() && rng() % 2)
+                t->close();
+        monkeyStep(rng, w);
+        ++actions;
+    });
+    QTimer modal;  // answers dialogs opened inside the action (their own event loop runs it)
+    modal.setInterval(150);
+    QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(rng, scratch); });
+    probe.start();
+    act.start();
+    modal.start();
+    QTimer::singleShot(seconds * 1000, [&] { QApplication::quit(); });
+    QApplication::exec();
+    done = true;
+    watchdog.join();
+    std::sort(waits.begin(), waits.end());
+    const double p50 = waits.empty() ? 0 : waits[waits.size() / 2];
+    const double p99 = waits.empty() ? 0 : waits[std::size_t(0.99 * double(waits.size() - 1))];
+    const double worst = waits.empty() ? 0 : waits.back();
+    const auto over = std::count_if(waits.begin(), waits.end(), [](double x) { return x > 100.0; });
+    std::printf("monkey: seed %llu, %d s, %lld actions, %zu probes: event wait median %.1f ms, p99 %.1f ms, max %.1f ms, "
+                "%lld over 100 ms; worker errors reported %llu; resident %.1f MB\n",
+                static_cast<unsigned long long>(seed), seconds, static_cast<long long>(actions), waits.size(), p50, p99,
+                worst, static_cast<long long>(over), static_cast<unsigned long long>(w.worker().errorCount()),
+                residentMb());
+    QDir(scratch).removeRecursively();
+    return over == 0 ? 0 : 1;
+}
+
+int soak(MainWindow& w, int seconds, const char* csvPath) {
+    w.worker().setRate(0.0);
+    w.arrangePlots(true);
+    std::FILE* csv = std::fopen(csvPath, "w");
+    if (!csv) {
+        std::fprintf(stderr, "cannot write %s\n", csvPath);
+        return 2;
+    }
+    std::fprintf(csv, "wall_s,rss_mb,sim_s,steps_per_s,frames_per_s\n");
+    QElapsedTimer clock;
+    clock.start();
+    SimSnapshot snap;
+    std::uint64_t seen = 0;
+    double lastT = 0, lastWall = 0;
+    std::size_t lastFrames = 0;
+    QTimer sample;
+    sample.setInterval(60000);
+    QObject::connect(&sample, &QTimer::timeout, [&] {
+        w.worker().takeSnapshot(&snap, &seen);
+        const double wall = double(clock.elapsed()) * 1e-3, dt = snap.time - lastT;
+        const std::size_t frames = w.frameTimesMs().size();
+        std::fprintf(csv, "%.1f,%.2f,%.2f,%.1f,%.1f\n", wall, residentMb(), snap.time,
+                     dt / (wall - lastWall) / w.worker().config().world.dt, double(frames - lastFrames) / (wall - lastWall));
+        std::fflush(csv);
+        lastT = snap.time;
+        lastWall = wall;
+        lastFrames = frames;
+    });
+    sample.start();
+    QTimer::singleShot(seconds * 1000, [&] { QApplication::quit(); });
+    QApplication::exec();
+    std::fclose(csv);
+    std::printf("soak: %d s, simulated %.0f s, worker errors %llu\n", seconds, snap.time,
+                static_cast<unsigned long long>(w.worker().errorCount()));
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    QSurfaceFormat fmt;
+    fmt.setDepthBufferSize(24);
+    fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
+    QSurfaceFormat::setDefaultFormat(fmt);
+    QApplication app(argc, argv);
+    if (argc != 4 || (std::string(argv[1]) != "soak" && std::string(argv[1]) != "monkey")) {
+        std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED\n");
+        return 2;
+    }
+    MainWindow w(learningSimulationConfig(), 1, true);
+    w.resize(1280, 800);
+    w.show();
+    const int seconds = std::atoi(argv[2]);
+    if (std::string(argv[1]) == "soak")
+        return soak(w, seconds, argv[3]);
+    return monkey(w, seconds, std::strtoull(argv[3], nullptr, 10));
+}
