@@ -5,12 +5,12 @@
 // 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
 
 #include "experiments/learning_experiments.h"
+#include "gl_format.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;
@@ -32,10 +32,7 @@ void waitMs(int ms) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    QSurfaceFormat fmt;
-    fmt.setDepthBufferSize(24);
-    fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
-    QSurfaceFormat::setDefaultFormat(fmt);
+    useCompatibilityGlFormat();
     QApplication app(argc, argv);
     MainWindow w(learningSimulationConfig(), 1, true);
     w.resize(1280, 800);

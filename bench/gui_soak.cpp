@@ -21,7 +21,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSpinBox>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <algorithm>
 #include <atomic>
@@ -31,6 +30,7 @@
 #include <thread>
 
 #include "experiments/learning_experiments.h"
+#include "gl_format.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;
@@ -197,11 +197,11 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed) {
     const double p99 = waits.empty() ? 0 : waits[std::size_t(0.99 * double(waits.size() - 1))];
     const double worst = waits.empty() ? 0 : waits.back();
     const auto over = std::count_if(waits.begin(), waits.end(), [](double x) { return x > 100.0; });
-    std::printf("monkey: seed %llu, %d s, %lld actions, %zu probes: event wait median %.1f ms, p99 %.1f ms, max %.1f ms, "
-                "%lld over 100 ms; worker errors reported %llu; resident %.1f MB\n",
-                static_cast<unsigned long long>(seed), seconds, static_cast<long long>(actions), waits.size(), p50, p99,
-                worst, static_cast<long long>(over), static_cast<unsigned long long>(w.worker().errorCount()),
-                residentMb());
+    std::printf(
+        "monkey: seed %llu, %d s, %lld actions, %zu probes: event wait median %.1f ms, p99 %.1f ms, max %.1f ms, "
+        "%lld over 100 ms; worker errors reported %llu; resident %.1f MB\n",
+        static_cast<unsigned long long>(seed), seconds, static_cast<long long>(actions), waits.size(), p50, p99, worst,
+        static_cast<long long>(over), static_cast<unsigned long long>(w.worker().errorCount()), residentMb());
     QDir(scratch).removeRecursively();
     return over == 0 ? 0 : 1;
 }
@@ -228,7 +228,8 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
         const double wall = double(clock.elapsed()) * 1e-3, dt = snap.time - lastT;
         const std::size_t frames = w.frameTimesMs().size();
         std::fprintf(csv, "%.1f,%.2f,%.2f,%.1f,%.1f\n", wall, residentMb(), snap.time,
-                     dt / (wall - lastWall) / w.worker().config().world.dt, double(frames - lastFrames) / (wall - lastWall));
+                     dt / (wall - lastWall) / w.worker().config().world.dt,
+                     double(frames - lastFrames) / (wall - lastWall));
         std::fflush(csv);
         lastT = snap.time;
         lastWall = wall;
@@ -245,10 +246,7 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    QSurfaceFormat fmt;
-    fmt.setDepthBufferSize(24);
-    fmt.setProfile(QSurfaceFormat::CompatibilityProfile);
-    QSurfaceFormat::setDefaultFormat(fmt);
+    useCompatibilityGlFormat();
     QApplication app(argc, argv);
     if (argc != 4 || (std::string(argv[1]) != "soak" && std::string(argv[1]) != "monkey")) {
         std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED\n");

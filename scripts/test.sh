@@ -9,8 +9,16 @@
 #   bash scripts/test.sh --tsan       the suite built with ThreadSanitizer in ./build-tsan (the
 #                                     worker, landscape and study threads); tests/sanitizers/
 #                                     tsan.supp names what is suppressed and why
+#   bash scripts/test.sh --full       the release suite, then the --sanitize one (what CI runs:
+#                                     ~30 min on 2 cores, most of it the ASan build)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+if [[ ${1:-} == --full ]]; then
+  bash scripts/test.sh
+  echo "--- the same suite under AddressSanitizer + UndefinedBehaviorSanitizer ---"
+  bash scripts/test.sh --sanitize
+  exit 0
+fi
 if [[ ${1:-} == --tsan ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-tsan}
   export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_TSAN=ON -DHEXAFLY_BUILD_BENCH=OFF"

@@ -12,6 +12,7 @@
 #include "experiments/merge_results.h"
 #include "io/atomic_file.h"
 #include "io/part_file.h"
+#include "io/state_archive.h"
 #include "io/text_file.h"
 #include "params/param.h"
 #include "params/signals.h"
@@ -85,21 +86,27 @@ void summariseLandscape(LandscapeResult& r, double stepDeg) {
 namespace {
 // The points measured so far, "index,speed,upright,blew_up" per line (exact texts). A line
 // a kill cut short is dropped (and cut off the file).
-std::map<std::size_t, LandscapePoint> readMeasuredPoints(PartFile& part, const std::vector<std::size_t>& mine) {
-    const std::string text = readTextFileOr<std::runtime_error>(part.partPath().string(), "landscape points");
+std::map<std::size_t, LandscapePoint> readMeasuredPoints(PartFile& part, std::size_t points, const Shard& shard) {
+    const std::string file = part.partPath().string();
+    const std::string text = readTextFileOr<CheckpointError>(file, "landscape points");
     std::map<std::size_t, LandscapePoint> out;
     std::size_t pos = 0;
     for (std::size_t end; (end = text.find('\n', pos)) != std::string::npos; pos = end + 1) {
-        std::istringstream line(text.substr(pos, end - pos));
+        const std::string l = text.substr(pos, end - pos);
+        std::istringstream line(l);
         std::size_t k = 0;
         std::string speed;
         int upright = 0, blew = 0;
         char c1 = 0, c3 = 0;
-        if (!(line >> k >> c1) || c1 != ',' || !std::getline(line, speed, ',') || !(line >> upright >> c3 >> blew) ||
-            c3 != ',' || std::find(mine.begin(), mine.end(), k) == mine.end())
-            throw std::runtime_error(part.partPath().string() + ": malformed line " + text.substr(pos, end - pos));
         LandscapePoint p;
-        p.speedBlS = speed == "nan" ? std::nan("") : std::stod(speed);
+        try {
+            if (!(line >> k >> c1) || c1 != ',' || !std::getline(line, speed, ',') ||
+                !(line >> upright >> c3 >> blew) || c3 != ',' || k >= points || !shard.owns(k))
+                throw std::invalid_argument("fields");
+            p.speedBlS = speed == "nan" ? std::nan("") : std::stod(speed);
+        } catch (const std::exception&) {
+            throw CheckpointError(file + ": not a line of measured points: " + l.substr(0, 80));
+        }
         p.upright = upright != 0;
         p.blewUp = blew != 0;
         out[k] = p;
@@ -130,7 +137,7 @@ LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& ou
                           ? PartFile::Open::Resume
                           : PartFile::Open::Fresh);
     std::vector<std::size_t> todo;
-    const auto before = readMeasuredPoints(measured, mine);
+    const auto before = readMeasuredPoints(measured, std::size_t(r.n) * std::size_t(r.n), shard);
     for (std::size_t i = 0; i < mine.size(); ++i) {
         if (const auto it = before.find(mine[i]); it != before.end()) {
             r.points[i] = it->second;

@@ -155,6 +155,7 @@ public:
 
     void run(std::int64_t steps, const ProgressFn& progress) {
         const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
+        std::int64_t done = m_sim.stepCount();  // the last step recorded
         while (m_sim.stepCount() < steps) {
             try {
                 m_sim.step();
@@ -162,10 +163,14 @@ public:
                 const std::int64_t before = m_sim.stepCount();
                 if (!m_run.recover(m_sim, e, [&] { return rollback(e); }))
                     break;
-                if (m_sim.stepCount() < before)
-                    continue;  // rolled back: the checkpoint's step was already recorded
+                if (m_sim.stepCount() < before) {  // rolled back: the checkpoint's step was recorded
+                    done = m_sim.stepCount();
+                    continue;
+                }
+                if (m_sim.stepCount() == done)
+                    continue;  // it failed inside ODE: that step never happened
             }
-            const std::int64_t i = m_sim.stepCount();
+            const std::int64_t i = done = m_sim.stepCount();
             if (m_session.afterStep())
                 m_rec.iteration(m_sim, m_session.map());
             m_rec.step(i, m_sim, m_session.turningSide());

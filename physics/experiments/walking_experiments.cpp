@@ -276,6 +276,7 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
         return "rolled back to t = " + formatExact(sim.time()) + " s and replayed with 4 physics substeps per step";
     };
     const auto wall0 = steadyNowNs();
+    std::int64_t done = 0;  // the last step recorded
     while (sim.stepCount() < steps) {
         try {
             sim.step();
@@ -283,10 +284,14 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
             const std::int64_t before = sim.stepCount();
             if (!r.recover(sim, e, [&] { return rollback(e); }))
                 break;
-            if (sim.stepCount() < before)
+            if (sim.stepCount() < before) {  // rolled back to a step already recorded
+                done = sim.stepCount();
                 continue;
+            }
+            if (sim.stepCount() == done)
+                continue;  // it failed inside ODE: that step never happened
         }
-        const std::int64_t i = sim.stepCount();
+        const std::int64_t i = done = sim.stepCount();
         const SimSnapshot& s = sim.snapshot();
         tal.hash.add(s);
         tal.path += (s.body.xyz - tal.prev).head<2>().norm();
