@@ -10,7 +10,3 @@ target_link_libraries(hexafly_bench_gui PRIVATE hexgui hexafly_options)
 add_executable(hexafly_bench_learn bench_learn.cpp)
 target_link_libraries(hexafly_bench_learn PRIVATE hexphys hexafly_options)
 
-# The workbench's one-hour soak and the seeded GUI monkey test (plain Qt program; xvfb-run).
-add_executable(hexafly_gui_soak gui_soak.cpp)
-target_link_libraries(hexafly_gui_soak PRIVATE hexgui hexafly_options)
-target_compile_definitions(hexafly_gui_soak PRIVATE HEXAFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

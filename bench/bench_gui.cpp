@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "experiments/learning_experiments.h"
-#include "gl_format.h"
+#include "scene/gl_format.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;

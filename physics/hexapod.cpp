@@ -339,6 +339,9 @@ void Hexapod::loadState(StateReader& r) {
         for (double v : s)
             if (!std::isfinite(v))
                 throw CheckpointError("the saved state holds a non-finite body state");
+        const double qn = s[3] * s[3] + s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
+        if (std::fabs(qn - 1.0) > 1e-6)
+            throw CheckpointError("the saved state holds an orientation that is not a unit quaternion");
         dBodySetPosition(b, s[0], s[1], s[2]);
         setQuaternionExactly(b, &s[3]);
         dBodySetLinearVel(b, s[7], s[8], s[9]);

@@ -369,6 +369,8 @@ void Simulation::loadState(StateReader& r) {
     r(m_step, m_substeps, m_substepUntil, m_footContact, m_footHeld, m_contactCount, rays, build, m_controller);
     if (rays.size() != m_rays.size())
         throw CheckpointError("the saved state has another number of head rays");
+    if (m_step < 0 || m_substeps < 1 || m_substeps > 64)
+        throw CheckpointError("the saved state holds an impossible step count or substepping");
     buildRobot(build);
     m_robot->loadState(r);
     updateSnapshot();

@@ -61,6 +61,19 @@ add_test(NAME tst_gl_view COMMAND tst_gl_view)
 set_tests_properties(tst_gl_view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LP_NUM_THREADS=2"
                      LABELS gl SKIP_REGULAR_EXPRESSION "SKIP   :" TIMEOUT 300)
 
+# The workbench's soak and the seeded GUI monkey (tests/widgets/gui_soak.cpp; README,
+# "Development"). The suite lets the monkey loose for 20 s: it must survive, never leave the
+# GUI thread silent for 10 s, and no posted event may wait 5 s (the 100-ms target is the
+# 10-minute run's, measured on a quiet machine, not asserted on a loaded one).
+add_executable(hexafly_gui_soak widgets/gui_soak.cpp)
+target_link_libraries(hexafly_gui_soak PRIVATE hexgui hexafly_options)
+target_compile_definitions(hexafly_gui_soak PRIVATE HEXAFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# (Not in the sanitizer builds yet: it has not been run under them.)
+if(NOT HEXAFLY_SANITIZE AND NOT HEXAFLY_TSAN)
+  add_test(NAME gui_monkey COMMAND hexafly_gui_soak monkey 20 1 5000)
+  set_tests_properties(gui_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LP_NUM_THREADS=2" LABELS gl TIMEOUT 120)
+endif()
+
 # The sources match .clang-format (scripts/format.sh formats them).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -284,4 +284,19 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
     return m;
 }
 
+void MotorMap::checkLoadedState() const {
+    const std::size_t n = std::size_t(neurons());
+    bool ok = m_wIn.size() == n && m_wOut.size() == n && m_a.size() == n && m_b.size() == n && m_wins.size() == n;
+    for (std::size_t i = 0; ok && i < n; ++i)
+        ok = m_wIn[i].size() == m_p.inputDim && m_wOut[i].size() == 2 && m_wIn[i].allFinite() && m_wOut[i].allFinite();
+    if (!ok)
+        throw CheckpointError("the saved state holds a Motor Map of another shape");
+}
+
+void MotorMap::checkAction(const Action& a) const {
+    if (a.winner < -1 || a.winner >= neurons() || (a.increment.size() != 0 && a.increment.size() != 2) ||
+        (a.lambda.size() != 0 && a.lambda.size() != 2))
+        throw CheckpointError("the saved state holds an action this Motor Map cannot take");
+}
+
 }  // namespace hexafly

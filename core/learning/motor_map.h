@@ -131,9 +131,14 @@ public:
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
     template <class Ar> void state(Ar& ar) {
         ar(m_rng, m_wIn, m_wOut, m_a, m_b, m_wins, m_t, m_frozen, m_searchWhenFrozen);
+        if constexpr (Ar::kLoading)
+            checkLoadedState();
     }
+    /// An action of this map's shapes (a loaded one is checked: CheckpointError otherwise).
+    void checkAction(const Action& a) const;
 
 private:
+    void checkLoadedState() const;  ///< sizes as the parameters say; CheckpointError otherwise
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);
     double gaussian();
 

@@ -73,6 +73,11 @@ public:
     template <class Ar> void state(Ar& ar) {
         ar(m_inWindow, m_measuring, m_wasInhibited, m_settleEnd, m_measureEnd, m_start, m_haveReward, m_reward,
            m_lastInput, m_recentErrors, m_phases, m_pending, m_havePending, m_discarded, m_log);
+        if constexpr (Ar::kLoading) {
+            m_map->checkAction(m_pending);
+            if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
+                throw CheckpointError("the saved state holds a learner input of another size");
+        }
     }
 
 private:

@@ -136,6 +136,7 @@ LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& ou
                       resume && std::filesystem::exists(PartFile::partPathFor(out.path() / "landscape_points.csv"))
                           ? PartFile::Open::Resume
                           : PartFile::Open::Fresh);
+    out.file(measured.partPath().filename().string());  // a failed run's abandon() removes it
     std::vector<std::size_t> todo;
     const auto before = readMeasuredPoints(measured, std::size_t(r.n) * std::size_t(r.n), shard);
     for (std::size_t i = 0; i < mine.size(); ++i) {

@@ -12,6 +12,7 @@ LearnRecorder::LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const s
       m_sampleEvery(std::max<std::int64_t>(1, std::llround(spec.sampleDtS / spec.sim.world.dt))),
       m_windowStart(steps - std::llround(spec.steppingWindowS / spec.sim.world.dt)) {
     m_hist.steppingDt = spec.sim.world.dt;
+    out.file(m_traj.partPath().filename().string());  // a failed run's abandon() removes it
     if (how == PartFile::Open::Resume)
         return;
     CsvColumns c;

@@ -26,6 +26,8 @@ public:
     void step(std::int64_t i, const Simulation& sim, int reflexSide);
     /// Writes the rows held in memory to the part file (before a checkpoint's state()).
     void flush();
+    /// Iterations recorded (the learner's log must hold as many).
+    std::size_t iterations() const { return m_hist.phi2.size(); }
     /// Renames the CSV into place and hands over the history.
     LearnHistory finish();
 
@@ -37,6 +39,10 @@ public:
                 throw std::logic_error("LearnRecorder::state: flush() first");
         ar(m_hist, m_written);
         if constexpr (Ar::kLoading) {
+            const std::size_t n = m_hist.phi2.size();
+            if (m_hist.phi3.size() != n || m_hist.wIn.size() != n || m_hist.wOut2.size() != n ||
+                m_hist.wOut3.size() != n || m_hist.steppingContact.size() != m_hist.steppingCommanded.size())
+                throw CheckpointError("the saved state holds a learning history of uneven lengths");
             m_pending.clear();
             m_traj.truncate(m_written);
         }

@@ -200,8 +200,8 @@ private:
         StateReader r(state);
         m_sim.loadState(r);
         r(m_session, m_rec);
-        if (!r.atEnd())
-            throw CheckpointError(m_file.string() + ": the saved state is longer than this run's");
+        if (!r.atEnd() || m_session.learner().iterations().size() != m_rec.iterations())
+            throw CheckpointError(m_file.string() + ": the saved state does not fit this run");
     }
 
     void checkpoint() {
@@ -256,7 +256,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
 
     const std::string name = experimentName(spec.kind);
     const std::int64_t steps = std::llround(spec.durationS / spec.sim.world.dt);
-    const auto cpFile = checkpointPath(out.path(), spec.kind);
+    const auto cpFile = out.file(checkpointPath(out.path(), spec.kind).filename().string());
     std::optional<Checkpoint> cp;
     if (resume && std::filesystem::exists(cpFile))
         cp = readCheckpoint(cpFile);

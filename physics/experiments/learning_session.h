@@ -47,6 +47,9 @@ public:
     /// Checkpoint state (io/state_archive.h): reflex, learner, map and the session's counters.
     template <class Ar> void state(Ar& ar) {
         ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex);
+        if constexpr (Ar::kLoading)
+            if (int(m_mode) < 0 || int(m_mode) > 2 || m_side < -2 || m_side > 2)
+                throw CheckpointError("the saved state holds an unknown learning mode or turn");
     }
 
 private:

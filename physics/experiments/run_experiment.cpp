@@ -90,8 +90,10 @@ ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, Progress
     ExperimentRun run;
     const std::string name = experimentName(spec.kind);
     const bool resumable = isResumableKind(spec.kind);
-    if (resumable && !opt.resume)
+    if (resumable && !opt.resume) {
+        out.file("run.json");  // registered: a run that fails on bad input leaves nothing
         writeRunPlan(spec, out.path());
+    }
     switch (spec.kind) {
     case ExperimentKind::Cpg: runCpg(spec, out, p, run); break;
     case ExperimentKind::Gaits:

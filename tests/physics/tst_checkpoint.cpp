@@ -99,3 +99,18 @@ TEST(Checkpoint, SubstepsChangeThePhysicsUntilTheirEnd) {
     EXPECT_NEAR(a.snapshot().body.xyz.x(), b.snapshot().body.xyz.x(), 0.5) << "the same walk, finer physics";
     EXPECT_THROW(b.setSubsteps(0, 10), std::invalid_argument);
 }
+
+TEST(Checkpoint, AMotorMapStateOfAnotherShapeIsRefused) {
+    MotorMapParams small;
+    small.rows = small.cols = 2;
+    MotorMap a(MotorMapParams{}, 1), b(small, 1);
+    StateWriter w;
+    a.state(w);
+    StateReader r(w.data());
+    EXPECT_THROW(b.state(r), CheckpointError) << "a 3x3 map's state loaded into a 2x2 map";
+    StateReader again(w.data());
+    MotorMap c(MotorMapParams{}, 2);
+    c.state(again);
+    EXPECT_EQ(c.wIn(4), a.wIn(4));
+    EXPECT_EQ(c.wins(8), a.wins(8));
+}

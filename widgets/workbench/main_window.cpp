@@ -847,18 +847,26 @@ std::vector<std::pair<QwtPlot*, QString>> MainWindow::plots() const {
             {m_mapOut, "motor_map_out"}, {m_lattice, "motor_map_lattice"}};
 }
 
-QStringList MainWindow::exportAllPlots(const QString& dir) const {
-    QStringList written;
+std::vector<MainWindow::ExportJob> MainWindow::exportJobs(const QString& dir) const {
+    std::vector<ExportJob> jobs;
     for (const auto& [plot, name] : plots()) {
         for (const char* suffix : {".png", ".svg", ".pdf"}) {
-            exportPlot(plot, dir + "/" + name + suffix);
-            written << name + suffix;
+            const QString file = dir + "/" + name + suffix;
+            jobs.push_back({name + suffix, [plot = plot, file] { exportPlot(plot, file); }});
         }
-        exportPlotData(plot, dir + "/" + name + ".csv");
-        written << name + ".csv";
+        const QString file = dir + "/" + name + ".csv";
+        jobs.push_back({name + ".csv", [plot = plot, file] { exportPlotData(plot, file); }});
     }
-    exportSamplesCsv(dir + "/samples.csv");
-    written << "samples.csv";
+    jobs.push_back({"samples.csv", [this, dir] { exportSamplesCsv(dir + "/samples.csv"); }});
+    return jobs;
+}
+
+QStringList MainWindow::exportAllPlots(const QString& dir) const {
+    QStringList written;
+    for (const ExportJob& j : exportJobs(dir)) {
+        j.write();
+        written << j.name;
+    }
     return written;
 }
 
@@ -866,12 +874,27 @@ void MainWindow::exportPlots() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Export every plot (PNG, SVG, PDF, CSV) to folder");
     if (dir.isEmpty())
         return;
-    try {
-        const QStringList files = exportAllPlots(dir);
-        statusBar()->showMessage(QString("wrote %1 files to %2").arg(files.size()).arg(dir), 8000);
-    } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Export", e.what());
-    }
+    // One file per turn of the event loop (each takes 10-50 ms; all at once blocked the
+    // interface for ~300 ms in the GUI monkey test): progress in the status bar.
+    auto jobs = std::make_shared<std::vector<ExportJob>>(exportJobs(dir));
+    using Step = std::function<void(std::size_t)>;
+    auto next = std::make_shared<Step>();
+    // The pending timer holds the chain; the chain itself holds only a weak reference.
+    *next = [this, jobs, weak = std::weak_ptr<Step>(next), dir](std::size_t k) {
+        if (k == jobs->size()) {
+            statusBar()->showMessage(QString("wrote %1 files to %2").arg(jobs->size()).arg(dir), 8000);
+            return;
+        }
+        try {
+            (*jobs)[k].write();
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, "Export", e.what());
+            return;
+        }
+        statusBar()->showMessage(QString("exporting plots: %1 of %2").arg(k + 1).arg(jobs->size()));
+        QTimer::singleShot(0, this, [step = weak.lock(), k] { (*step)(k + 1); });
+    };
+    (*next)(0);
 }
 
 }  // namespace hexafly

@@ -2,6 +2,8 @@
 // between runs), a status bar. Thin: it wires the SimWorker to the panels; the panels draw.
 #pragma once
 
+#include <functional>
+
 #include <QMainWindow>
 #include <QStringList>
 #include <deque>
@@ -63,6 +65,12 @@ public:
     /// Every plot as PNG, SVG and PDF plus its data as CSV, and samples.csv, into dir (atomic
     /// files). Returns the file names written; throws std::runtime_error on the first failure.
     QStringList exportAllPlots(const QString& dir) const;
+    /// One file of an export: its name and how to write it (throws std::runtime_error).
+    struct ExportJob {
+        QString name;
+        std::function<void()> write;
+    };
+    std::vector<ExportJob> exportJobs(const QString& dir) const;
     /// The plots with the base names their exports use.
     std::vector<std::pair<QwtPlot*, QString>> plots() const;
     /// Dock arrangement: false the default (right-hand plots tabbed), true every plot visible.

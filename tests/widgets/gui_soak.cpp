@@ -1,13 +1,14 @@
 // The workbench left running, and a seeded monkey let loose on it (run under xvfb-run):
-//   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_gui_soak soak 3600 OUT.csv
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/hexafly_gui_soak soak 3600 OUT.csv
 //     fastest rate, every plot tiled at 1280x800; every minute: resident memory, simulated
 //     steps per wall second, frames drawn.
-//   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_gui_soak monkey 600 SEED
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/hexafly_gui_soak monkey 600 SEED
 //     random clicks on buttons, menu actions, slider drags, spin-box and combo changes, dock
 //     moves, scenario and Motor Map loads through the file dialogs; every 50 ms a zero-delay
 //     timer measures how long a posted event waits. A watchdog thread aborts on a hang (the
 //     GUI thread silent for 10 s). Exit 0 when the program survived and no event waited more
-//     than 100 ms, 1 otherwise (the worst waits are printed either way).
+//     than MAX_WAIT_MS (default 100), 1 otherwise (each longer wait is printed with the
+//     action before it). The suite runs it for 20 s (tests/CMakeLists.txt, label gl).
 #include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
@@ -30,7 +31,7 @@
 #include <thread>
 
 #include "experiments/learning_experiments.h"
-#include "gl_format.h"
+#include "scene/gl_format.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;
@@ -55,14 +56,29 @@ template <class T> T* pick(std::mt19937_64& rng, const QList<T*>& all) {
 }
 
 // Answers a modal dialog the way a user would: a file dialog gets a file of its kind (or is
-// cancelled), a message box is closed.
+// cancelled), a message box is closed, a popup menu dismissed.
 void answerModal(std::mt19937_64& rng, const QString& scratch) {
+    if (QWidget* popup = QApplication::activePopupWidget()) {  // a button's menu: dismissed
+        popup->close();
+        return;
+    }
     QWidget* m = QApplication::activeModalWidget();
     if (!m)
         return;
+    if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+        std::fprintf(stderr, "modal: %s '%s'\n", m->metaObject()->className(), qPrintable(m->windowTitle()));
     auto* fd = qobject_cast<QFileDialog*>(m);
-    if (!fd || rng() % 4 == 0) {
-        m->close();
+    if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+        std::fprintf(stderr, "modal %s '%s'\n", m->metaObject()->className(), qPrintable(m->windowTitle()));
+    // A dialog answered three times and still open (a folder dialog can take "accept" as
+    // "open this folder") is cancelled.
+    const int tries = m->property("monkeyTries").toInt();
+    m->setProperty("monkeyTries", tries + 1);
+    if (!fd || tries >= 2 || rng() % 4 == 0) {  // (a question such as "replace the file?" ignores close())
+        if (auto* d = qobject_cast<QDialog*>(m))
+            d->reject();
+        else
+            m->close();
         return;
     }
     const QString title = fd->windowTitle();
@@ -84,28 +100,45 @@ void answerModal(std::mt19937_64& rng, const QString& scratch) {
     else if (fd->acceptMode() == QFileDialog::AcceptSave)
         chosen += ".json";
     fd->selectFile(chosen);
+    if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+        std::fprintf(stderr, "  answering with %s\n", qPrintable(chosen));
     static_cast<QDialog*>(fd)->accept();  // (QFileDialog's override is protected)
 }
 
+QString g_lastAction;  // what the monkey did last (named next to a long wait)
+
 void monkeyStep(std::mt19937_64& rng, MainWindow& w) {
-    switch (rng() % 8) {
+    const auto kind = rng() % 8;
+    if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+        std::fprintf(stderr, "action kind %d\n", int(kind));
+    switch (kind) {
     case 0:
-        if (auto* b = pick(rng, w.findChildren<QAbstractButton*>()))
+        if (auto* b = pick(rng, w.findChildren<QAbstractButton*>())) {
+            g_lastAction = "button '" + b->text() + "'";
+            if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+                std::fprintf(stderr, "  button '%s' %s\n", qPrintable(b->text()), b->metaObject()->className());
             b->click();
+        }
         break;
     case 1: {
         QList<QAction*> acts;
         for (QAction* a : w.findChildren<QAction*>())
             if (!a->text().contains("Quit") && !a->isSeparator() && a->menu() == nullptr)
                 acts.push_back(a);
-        if (!acts.empty())
-            acts[int(rng() % std::uint64_t(acts.size()))]->trigger();
+        if (!acts.empty()) {
+            QAction* a = acts[int(rng() % std::uint64_t(acts.size()))];
+            g_lastAction = "menu action '" + a->text() + "'";
+            if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+                std::fprintf(stderr, "  action '%s'\n", qPrintable(a->text()));
+            a->trigger();
+        }
         break;
     }
     case 2:
     case 3:
         if (auto* s = pick(rng, w.findChildren<QAbstractSlider*>())) {
             const int target = s->minimum() + int(rng() % std::uint64_t(s->maximum() - s->minimum() + 1));
+            g_lastAction = "slider " + s->objectName() + " drag";
             s->setSliderDown(true);
             for (int k = 1; k <= 4; ++k)  // a drag: several moves, then the release
                 s->setSliderPosition(s->value() + (target - s->value()) * k / 4);
@@ -124,6 +157,7 @@ void monkeyStep(std::mt19937_64& rng, MainWindow& w) {
         break;
     case 6:
         if (auto* d = pick(rng, w.findChildren<QDockWidget*>())) {
+            g_lastAction = "dock '" + d->windowTitle() + "' moved";
             if (rng() % 3 == 0)
                 d->setFloating(!d->isFloating());
             else
@@ -134,15 +168,18 @@ void monkeyStep(std::mt19937_64& rng, MainWindow& w) {
         if (rng() % 4 == 0) {
             const QString dir(HEXAFLY_SOURCE_DIR "/resources/scenarios/");
             const QStringList s = QDir(dir).entryList({"*.json"});
-            if (!s.empty())
-                w.openScenarioFile(dir + s[int(rng() % std::uint64_t(s.size()))]);
+            if (!s.empty()) {
+                const QString f = s[int(rng() % std::uint64_t(s.size()))];
+                g_lastAction = "scenario " + f + " opened";
+                w.openScenarioFile(dir + f);
+            }
         }
         break;
     }
 }
 
-int monkey(MainWindow& w, int seconds, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
+int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
+    std::mt19937_64 rng(seed), answers(seed ^ 0x5bd1e995ull);  // actions; dialog answers
     const QString scratch = QDir::tempPath() + "/hexafly_monkey_" + QString::number(QApplication::applicationPid());
     QDir().mkpath(scratch);
     std::atomic<std::int64_t> heartbeat{0};
@@ -165,26 +202,42 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed) {
         const qint64 posted = clock.nsecsElapsed();
         QTimer::singleShot(0, [&, posted] {
             waits.push_back(double(clock.nsecsElapsed() - posted) * 1e-6);
+            if (waits.back() > maxWaitMs)
+                std::printf("monkey: an event waited %.0f ms at t = %.1f s, after: %s\n", waits.back(),
+                            double(clock.elapsed()) * 1e-3, qPrintable(g_lastAction));
             heartbeat = clock.elapsed();
         });
     });
     QTimer act;
     act.setInterval(40);
     std::int64_t actions = 0;
+    qint64 longest = 0;  // ms, the longest action (a dialog's time included)
+    bool busy = false;
     QObject::connect(&act, &QTimer::timeout, [&] {
         heartbeat = clock.elapsed();
-        answerModal(rng, scratch);
-        if (QApplication::activeModalWidget())
+        answerModal(answers, scratch);
+        // One action at a time: while an action waits in a dialog's event loop, this timer
+        // still fires inside it, but only answers the dialog (as a user could only do).
+        if (busy || QApplication::activeModalWidget())
             return;
+        busy = true;
         for (QWidget* t : QApplication::topLevelWidgets())  // non-modal error boxes
             if (t != &w && qobject_cast<QMessageBox*>(t) && t->isVisible() && rng() % 2)
                 t->close();
+        const qint64 started = clock.elapsed();
         monkeyStep(rng, w);
+        if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+            std::fprintf(stderr, "  done after %lld ms\n", static_cast<long long>(clock.elapsed() - started));
+        if (clock.elapsed() - started > 1000)
+            std::printf("monkey: %s took %.1f s (in a dialog, or its own event loop)\n", qPrintable(g_lastAction),
+                        double(clock.elapsed() - started) * 1e-3);
+        longest = std::max(longest, clock.elapsed() - started);
         ++actions;
+        busy = false;
     });
     QTimer modal;  // answers dialogs opened inside the action (their own event loop runs it)
     modal.setInterval(150);
-    QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(rng, scratch); });
+    QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(answers, scratch); });
     probe.start();
     act.start();
     modal.start();
@@ -196,12 +249,13 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed) {
     const double p50 = waits.empty() ? 0 : waits[waits.size() / 2];
     const double p99 = waits.empty() ? 0 : waits[std::size_t(0.99 * double(waits.size() - 1))];
     const double worst = waits.empty() ? 0 : waits.back();
-    const auto over = std::count_if(waits.begin(), waits.end(), [](double x) { return x > 100.0; });
+    const auto over = std::count_if(waits.begin(), waits.end(), [&](double x) { return x > maxWaitMs; });
     std::printf(
         "monkey: seed %llu, %d s, %lld actions, %zu probes: event wait median %.1f ms, p99 %.1f ms, max %.1f ms, "
-        "%lld over 100 ms; worker errors reported %llu; resident %.1f MB\n",
+        "%lld over %.0f ms; longest action %lld ms; worker errors reported %llu; resident %.1f MB\n",
         static_cast<unsigned long long>(seed), seconds, static_cast<long long>(actions), waits.size(), p50, p99, worst,
-        static_cast<long long>(over), static_cast<unsigned long long>(w.worker().errorCount()), residentMb());
+        static_cast<long long>(over), maxWaitMs, static_cast<long long>(longest),
+        static_cast<unsigned long long>(w.worker().errorCount()), residentMb());
     QDir(scratch).removeRecursively();
     return over == 0 ? 0 : 1;
 }
@@ -248,8 +302,8 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();
     QApplication app(argc, argv);
-    if (argc != 4 || (std::string(argv[1]) != "soak" && std::string(argv[1]) != "monkey")) {
-        std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED\n");
+    if (argc < 4 || argc > 5 || (std::string(argv[1]) != "soak" && std::string(argv[1]) != "monkey")) {
+        std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED [MAX_WAIT_MS]\n");
         return 2;
     }
     MainWindow w(learningSimulationConfig(), 1, true);
@@ -258,5 +312,5 @@ int main(int argc, char** argv) {
     const int seconds = std::atoi(argv[2]);
     if (std::string(argv[1]) == "soak")
         return soak(w, seconds, argv[3]);
-    return monkey(w, seconds, std::strtoull(argv[3], nullptr, 10));
+    return monkey(w, seconds, std::strtoull(argv[3], nullptr, 10), argc == 5 ? std::atof(argv[4]) : 100.0);
 }
