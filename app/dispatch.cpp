@@ -220,7 +220,6 @@ int runHeadless(const cli::Invocation& inv) {
         return fail(out, std::string("bad Motor Map file: ") + e.what(), 2);
     } catch (const StudyResumeError& e) {
         return fail(out, std::string("cannot resume: ") + e.what(), 2);
-
     } catch (const MergeError& e) {
         return fail(out, std::string("cannot merge: ") + e.what(), 2);
     } catch (const std::invalid_argument& e) {
