@@ -157,19 +157,11 @@ public:
         const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
         std::int64_t done = m_sim.stepCount();  // the last step recorded
         while (m_sim.stepCount() < steps) {
-            try {
-                m_sim.step();
-            } catch (const SimulationBlowUp& e) {
-                const std::int64_t before = m_sim.stepCount();
-                if (!m_run.recover(m_sim, e, [&] { return rollback(e); }))
-                    break;
-                if (m_sim.stepCount() < before) {  // rolled back: the checkpoint's step was recorded
-                    done = m_sim.stepCount();
-                    continue;
-                }
-                if (m_sim.stepCount() == done)
-                    continue;  // it failed inside ODE: that step never happened
-            }
+            const auto outcome = m_run.step(m_sim, done, [&](const SimulationBlowUp& e) { return rollback(e); });
+            if (outcome == RunRecord::Step::Stop)
+                break;
+            if (outcome == RunRecord::Step::Skip)
+                continue;
             const std::int64_t i = done = m_sim.stepCount();
             if (m_session.afterStep())
                 m_rec.iteration(m_sim, m_session.map());

@@ -42,6 +42,24 @@ bool RunRecord::recover(Simulation& sim, const SimulationBlowUp& e,
     return true;
 }
 
+RunRecord::Step RunRecord::step(Simulation& sim, std::int64_t& recorded,
+                                const std::function<std::optional<std::string>(const SimulationBlowUp&)>& rollback) {
+    try {
+        sim.step();
+    } catch (const SimulationBlowUp& e) {
+        const std::int64_t before = sim.stepCount();
+        if (!recover(sim, e, [&] { return rollback(e); }))
+            return Step::Stop;
+        if (sim.stepCount() < before) {  // rolled back to a step already recorded
+            recorded = sim.stepCount();
+            return Step::Skip;
+        }
+        if (sim.stepCount() == recorded)
+            return Step::Skip;  // it failed inside ODE: that step never happened
+    }
+    return Step::Record;
+}
+
 nlohmann::ordered_json recoveriesJson(const std::vector<Recovery>& list) {
     auto j = nlohmann::ordered_json::array();
     for (const Recovery& x : list)

@@ -60,6 +60,12 @@ struct RunRecord {
     /// Simulation::recoverFromBlowUp (the robot rebuilt where it last stood healthy).
     bool recover(Simulation& sim, const SimulationBlowUp& e,
                  const std::function<std::optional<std::string>()>& rollback = {});
+    /// One step of a long run under that policy. Skip: nothing new to record (rolled back to a
+    /// step already recorded, or a step that failed inside ODE never happened); Stop: the run
+    /// has blown up for good. `recorded` is the last step the caller recorded.
+    enum class Step { Record, Skip, Stop };
+    Step step(Simulation& sim, std::int64_t& recorded,
+              const std::function<std::optional<std::string>(const SimulationBlowUp&)>& rollback);
     void metric(const std::string& name, double v) { metrics.emplace_back(name, v); }
     /// A metric by name (NaN when absent).
     double value(const std::string& name) const;

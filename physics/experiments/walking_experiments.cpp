@@ -278,19 +278,11 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     const auto wall0 = steadyNowNs();
     std::int64_t done = 0;  // the last step recorded
     while (sim.stepCount() < steps) {
-        try {
-            sim.step();
-        } catch (const SimulationBlowUp& e) {
-            const std::int64_t before = sim.stepCount();
-            if (!r.recover(sim, e, [&] { return rollback(e); }))
-                break;
-            if (sim.stepCount() < before) {  // rolled back to a step already recorded
-                done = sim.stepCount();
-                continue;
-            }
-            if (sim.stepCount() == done)
-                continue;  // it failed inside ODE: that step never happened
-        }
+        const auto outcome = r.step(sim, done, rollback);
+        if (outcome == RunRecord::Step::Stop)
+            break;
+        if (outcome == RunRecord::Step::Skip)
+            continue;
         const std::int64_t i = done = sim.stepCount();
         const SimSnapshot& s = sim.snapshot();
         tal.hash.add(s);
