@@ -19,6 +19,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QPointer>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSpinBox>
@@ -59,6 +60,8 @@ template <class T> T* pick(std::mt19937_64& rng, const QList<T*>& all) {
 // cancelled), a message box is closed, a popup menu dismissed.
 void answerModal(std::mt19937_64& rng, const QString& scratch) {
     if (QWidget* popup = QApplication::activePopupWidget()) {  // a button's menu: dismissed
+        if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
+            std::fprintf(stderr, "popup: %s\n", popup->metaObject()->className());
         popup->close();
         return;
     }
@@ -75,10 +78,15 @@ void answerModal(std::mt19937_64& rng, const QString& scratch) {
     const int tries = m->property("monkeyTries").toInt();
     m->setProperty("monkeyTries", tries + 1);
     if (!fd || tries >= 2 || rng() % 4 == 0) {  // (a question such as "replace the file?" ignores close())
-        if (auto* d = qobject_cast<QDialog*>(m))
-            d->reject();
-        else
-            m->close();
+        QPointer<QWidget> later(m);
+        QTimer::singleShot(0, [later] {
+            if (!later)
+                return;
+            if (auto* d = qobject_cast<QDialog*>(later.data()))
+                d->reject();
+            else
+                later->close();
+        });
         return;
     }
     const QString title = fd->windowTitle();
@@ -102,7 +110,14 @@ void answerModal(std::mt19937_64& rng, const QString& scratch) {
     fd->selectFile(chosen);
     if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
         std::fprintf(stderr, "  answering with %s\n", qPrintable(chosen));
-    static_cast<QDialog*>(fd)->accept();  // (QFileDialog's override is protected)
+    // Accepting may open a dialog of its own ("replace the file?", "could not write"): posted, so
+    // that its event loop does not run inside this timer's slot (Qt does not re-enter a timer's
+    // slot, and the dialog would never be answered).
+    QPointer<QFileDialog> later(fd);
+    QTimer::singleShot(0, [later] {
+        if (later)
+            static_cast<QDialog*>(later.data())->accept();  // (QFileDialog's override is protected)
+    });
 }
 
 QString g_lastAction;  // what the monkey did last (named next to a long wait)
@@ -213,6 +228,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     std::int64_t actions = 0;
     qint64 longest = 0;  // ms, the longest action (a dialog's time included)
     bool busy = false;
+    qint64 busySince = 0;
     QObject::connect(&act, &QTimer::timeout, [&] {
         heartbeat = clock.elapsed();
         answerModal(answers, scratch);
@@ -220,6 +236,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
         // still fires inside it, but only answers the dialog (as a user could only do).
         if (busy || QApplication::activeModalWidget())
             return;
+        busySince = clock.elapsed();
         busy = true;
         for (QWidget* t : QApplication::topLevelWidgets())  // non-modal error boxes
             if (t != &w && qobject_cast<QMessageBox*>(t) && t->isVisible() && rng() % 2)
@@ -237,7 +254,17 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     });
     QTimer modal;  // answers dialogs opened inside the action (their own event loop runs it)
     modal.setInterval(150);
-    QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(answers, scratch); });
+    QObject::connect(&modal, &QTimer::timeout, [&] {
+        answerModal(answers, scratch);
+        if (busy && std::getenv("HEXAFLY_MONKEY_DEBUG") && !QApplication::activeModalWidget() &&
+            clock.elapsed() - busySince > 2000) {
+            busySince = clock.elapsed();
+            for (QWidget* t : QApplication::topLevelWidgets())
+                if (t->isVisible())
+                    std::fprintf(stderr, "  busy, visible: %s '%s' modal=%d\n", t->metaObject()->className(),
+                                 qPrintable(t->windowTitle()), int(t->isModal()));
+        }
+    });
     probe.start();
     act.start();
     modal.start();

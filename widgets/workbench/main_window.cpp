@@ -22,6 +22,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProcess>
 #include <QPushButton>
 #include <QSpinBox>
@@ -48,8 +49,6 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/cnn_panel.h"
-
-#include <future>
 
 #include <osg/Group>
 
@@ -565,25 +564,44 @@ void MainWindow::loadMap() {
     }
 }
 
+namespace {
+// A non-modal warning: nothing waits on it.
+void showWarning(QWidget* parent, const QString& title, const QString& text) {
+    auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, parent);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+}  // namespace
+
+// The worker writes the map between two steps (it owns the session) and reports back through
+// the event loop: the interface never waits for it.
 void MainWindow::saveMap() {
     const QString f = QFileDialog::getSaveFileName(this, "Save Motor Map", "map.json", "Motor Map (*.json)");
     if (f.isEmpty())
         return;
-    auto result = std::make_shared<std::promise<std::string>>();
-    std::future<std::string> done = result->get_future();
     const std::string file = f.toStdString();
-    m_worker->post([file, result](Simulation&, LearningSession& l) {
+    QPointer<MainWindow> self(this);
+    statusBar()->showMessage("saving the Motor Map to " + f + "…");
+    m_worker->post([file, f, self](Simulation&, LearningSession& l) {
+        std::string err;
         try {
             l.map().save(file);  // atomic: a temporary file renamed into place
-            result->set_value("");
         } catch (const std::exception& e) {
-            result->set_value(e.what());
+            err = e.what();
         }
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, f, err] {
+                if (!self)
+                    return;
+                if (err.empty())
+                    self->statusBar()->showMessage("saved the Motor Map to " + f, 8000);
+                else
+                    showWarning(self, "Save Motor Map", QString::fromStdString(err));
+            },
+            Qt::QueuedConnection);
     });
-    if (done.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
-        QMessageBox::warning(this, "Save Motor Map", "The simulation did not answer in 5 s; is it stalled?");
-    else if (const std::string err = done.get(); !err.empty())
-        QMessageBox::warning(this, "Save Motor Map", QString::fromStdString(err));
 }
 
 // Video of the 3D view at 25 frames per second of wall time: piped to ffmpeg (H.264 MP4) when
