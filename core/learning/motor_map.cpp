@@ -31,6 +31,7 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.lambdaSigmaDeg >= 0 && p.lambdaClipDeg >= 0, "exploration sigma and clip must be >= 0");
     need(p.errorScaleBlS > 0 && p.errorScaleBlS <= 10, "error scale must be in (0, 10] BL/s");
     need(p.toleranceBlS >= 0 && p.toleranceBlS <= 1, "tolerance must be in [0, 1] BL/s");
+    need(p.stepLengthDeg >= 0 && p.stepLengthDeg <= 180, "step length must be in [0, 180] deg");
     need(p.confirmWindows >= 1 && p.confirmWindows <= 10, "confirm windows must be in [1, 10]");
     need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
          "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
@@ -97,6 +98,9 @@ MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
         act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
         if (std::fabs(stepError) < m_p.toleranceBlS)
             act.scale = 0.0;  // within tolerance: no step, nothing tried
+        const double length = act.increment.norm();
+        if (m_p.stepLengthDeg > 0 && length > 1e-9)
+            act.increment *= m_p.stepLengthDeg / length;  // a direction; the error sets the step
         act.increment *= act.scale;
     }
     return act;
@@ -175,7 +179,8 @@ void MotorMap::save(const std::string& file) const {
                    {"tolerance_bl_s", p.toleranceBlS},
                    {"input_always_learns", p.inputAlwaysLearns},
                    {"confirm_windows", p.confirmWindows},
-                   {"tiled_angle_radius", p.tiledAngleRadius}};
+                   {"tiled_angle_radius", p.tiledAngleRadius},
+                   {"step_length_deg", p.stepLengthDeg}};
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -243,6 +248,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.inputAlwaysLearns = q.value("input_always_learns", p.inputAlwaysLearns);
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
+        p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     } catch (const nlohmann::json::exception& e) {
         fail("bad 'params': " + std::string(e.what()));
     }

@@ -57,6 +57,10 @@ struct MotorMapParams {
     /// last N windows (1: the last window's; 2 [PROPOSAL]: one disturbed window does not throw
     /// the phases far).
     int confirmWindows = 1;
+    /// With errorScaledSteps: > 0 gives every full-size step this length (deg), in the direction
+    /// of w_out + a lambda, so that the map's outputs are directions only and s alone sets how
+    /// far a step goes [PROPOSAL, README "Speed learning"]; 0: the output's own length counts.
+    double stepLengthDeg = 0.0;
     /// input_dim 5 only: inputs 1-4 are two angles on circles of this radius (phi2, phi3);
     /// a fresh map tiles the torus with its lattice instead of drawing them at random.
     double tiledAngleRadius = 0.0;

@@ -256,6 +256,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                      s.map.signedSteps = v == "signed_error";
                  }});
     r.push_back(plain<double>(
+        range(info("learning.step_length_deg", "", "deg", T::Real,
+                   "with learning.steps=error or signed_error: > 0 gives every full-size step this length, in the "
+                   "direction the map proposes (its outputs are directions only); 0: the output's own length"),
+              0, 180),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.stepLengthDeg; }));
+    r.push_back(plain<double>(
         range(info("learning.step_error_scale_bl_s", "", "BL/s", T::Real,
                    "with learning.steps=error: the error at which steps reach full size"),
               0, 10, true),

@@ -351,3 +351,34 @@ TEST(MotorMap, AFrozenMapThatSearchesExploresButNeverLearns) {
     EXPECT_EQ(m.wIn(act.winner), wIn);
     EXPECT_EQ(m.learningSteps(), 0);
 }
+
+TEST(MotorMap, AFixedStepLengthMakesTheOutputsDirectionsOnly) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.errorScaleBlS = 0.25;
+    p.stepLengthDeg = 30;
+    MotorMap m(p, 2);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(3, -4));  // length 5, direction (0.6, -0.8)
+    m.setFrozen(true);
+    const MotorMap::Action far = m.propose(v1(0.4));  // |e| >= scale: a full step
+    EXPECT_DOUBLE_EQ(far.scale, 1.0);
+    EXPECT_NEAR(far.increment(0), 18.0, 1e-12);
+    EXPECT_NEAR(far.increment(1), -24.0, 1e-12);
+    const MotorMap::Action half = m.propose(v1(0.125));  // s = 0.5: half the length
+    EXPECT_NEAR(half.increment.norm(), 15.0, 1e-12);
+    EXPECT_NEAR(half.increment(0) / half.increment(1), -0.75, 1e-12) << "the output's direction";
+    p.stepLengthDeg = 0;  // the default: the output's own length
+    MotorMap plain(p, 2);
+    for (int i = 0; i < 9; ++i)
+        plain.setWeights(i, v1(-0.4 + 0.1 * i), v2(3, -4));
+    plain.setFrozen(true);
+    EXPECT_NEAR(plain.propose(v1(0.4)).increment.norm(), 5.0, 1e-12);
+    // Saved with the map, so that a frozen run steps as the map learned to.
+    const fs::path f = tmp("steplength");
+    m.save(f.string());
+    EXPECT_DOUBLE_EQ(MotorMap::load(f.string()).params().stepLengthDeg, 30.0);
+    fs::remove(f);
+    p.stepLengthDeg = -1;
+    EXPECT_THROW(validateMotorMapParams(p), std::invalid_argument);
+}
