@@ -22,6 +22,7 @@ add_library(hexgui STATIC
   scene/robot_scene.cpp
   workbench/sim_worker.cpp
   workbench/cnn_panel.cpp
+  workbench/stability_bound_label.cpp
   workbench/main_window.cpp
 )
 target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -329,14 +329,26 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();
     QApplication app(argc, argv);
-    if (argc < 4 || argc > 5 || (std::string(argv[1]) != "soak" && std::string(argv[1]) != "monkey")) {
-        std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED [MAX_WAIT_MS]\n");
+    const std::string mode = argc > 1 ? argv[1] : "";
+    if (argc < 4 || argc > 5 || (mode != "soak" && mode != "monkey" && mode != "shot")) {
+        std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED [MAX_WAIT_MS] | "
+                             "shot SECONDS OUT.png\n");
         return 2;
     }
     MainWindow w(learningSimulationConfig(), 1, true);
     w.resize(1280, 800);
     w.show();
     const int seconds = std::atoi(argv[2]);
+    if (mode == "shot") {  // the window as a user sees it after SECONDS of running (README screenshots)
+        if (const char* k = std::getenv("HEXAFLY_SHOT_K"))  // a coupling gain typed into its control
+            if (auto* spin = w.findChild<QDoubleSpinBox*>("k"))
+                spin->setValue(std::atof(k));
+        QTimer::singleShot(seconds * 1000, [&] {
+            const bool ok = w.grab().save(QString::fromLocal8Bit(argv[3]));
+            QApplication::exit(ok ? 0 : 1);
+        });
+        return QApplication::exec();
+    }
     if (std::string(argv[1]) == "soak")
         return soak(w, seconds, argv[3]);
     return monkey(w, seconds, std::strtoull(argv[3], nullptr, 10), argc == 5 ? std::atof(argv[4]) : 100.0);

@@ -18,10 +18,13 @@
 #include "plots/plot_data.h"
 #include "workbench/cnn_panel.h"
 #include "workbench/main_window.h"
+#include "workbench/stability_bound_label.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QSlider>
+#include <QStatusBar>
+#include <atomic>
 #include <fstream>
 #include <qwt_plot_curve.h>
 
@@ -240,6 +243,33 @@ private Q_SLOTS:
         QCOMPARE(target->minimum(), int(std::lround(paramInfo("reference.speeds_bl_s").lo * 100)));
         QCOMPARE(target->maximum(), int(std::lround(paramInfo("reference.speeds_bl_s").hi * 100)));
         QCOMPARE(target->value(), int(std::lround(kPaperReferenceBlS * 100)));
+    }
+
+    void theStabilityBoundIsShownLiveBesideK() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        auto* k = w.findChild<QDoubleSpinBox*>("k");
+        auto* bound = w.findChild<StabilityBoundLabel*>("stabilityBound");
+        QVERIFY(k && bound);
+        const StabilityBound b = computeStabilityBound(defaultSimulationConfig().controller.cell);
+        QCOMPARE(bound->bound().kMin, b.kMin);
+        QVERIFY(!bound->belowBound());
+        QVERIFY(bound->text().contains("k = 1.30 × k_min"));
+        QVERIFY(bound->warning().isEmpty());
+        k->setValue(0.5 * b.kMin);  // below Eq. 5.8's bound: a warning beside k and in the status bar
+        QVERIFY(bound->belowBound());
+        QVERIFY(bound->text().contains("below the bound"));
+        QVERIFY(bound->warning().contains("below k_min"));
+        bool inStatus = false;
+        for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+            inStatus = inStatus || l->text().contains("below k_min");
+        QVERIFY(inStatus);
+        std::atomic<double> applied{0};  // written on the worker thread
+        w.worker().post([&applied](Simulation& s, LearningSession&) { applied = s.controller().couplingGain(); });
+        w.worker().stepOnce(1);
+        QVERIFY(waitFor([&] { return applied > 0; }));
+        QCOMPARE(applied.load(), k->value());
+        k->setValue(2 * b.kMin);
+        QVERIFY(!bound->belowBound() && bound->warning().isEmpty());
     }
 
     void cnnTracesAreSelectablePerCell() {

@@ -42,6 +42,7 @@
 
 #include "plots/figure_export.h"
 #include "plots/plot_data.h"
+#include "workbench/stability_bound_label.h"
 #include "plots/plot_style.h"
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
@@ -289,13 +290,17 @@ void MainWindow::buildDocks() {
     k->setRange(kInfo.lo, kInfo.hi);
     k->setSingleStep(0.1);
     k->setDecimals(3);
-    k->setValue(1.3 * computeStabilityBound(m_worker->config().controller.cell).kMin);
-    k->setToolTip(QString("coupling gain of the command network; the stability bound k_min is %1")
-                      .arg(computeStabilityBound(m_worker->config().controller.cell).kMin, 0, 'f', 3));
+    m_bound = new StabilityBoundLabel(computeStabilityBound(m_worker->config().controller.cell));
+    k->setValue(1.3 * m_bound->bound().kMin);
+    m_bound->setGain(k->value());
+    k->setToolTip(QString::fromStdString(kInfo.description + ", " + kInfo.rangeText()));
     connect(k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+        m_bound->setGain(v);
         m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setCouplingGain(v); });
+        updateStatus();
     });
     form->addRow("coupling k", k);
+    form->addRow("", m_bound);
     // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
     auto* legs = new QGridLayout;
     legs->setHorizontalSpacing(4);
@@ -824,6 +829,8 @@ void MainWindow::updateStatus() {
                  .arg(m_learned.back().it.speedBlS, 0, 'f', 3);
     if (!m_last.upright)
         s += "   FALLEN";
+    if (const QString w = m_bound->warning(); !w.isEmpty())
+        s += "   " + w;
     const std::string err = m_worker->error();
     if (!err.empty())
         s += "   " + QString::fromStdString(err);

@@ -34,6 +34,7 @@ class TimeSeriesPlot;
 class SteppingDiagramPlot;
 class MotorMapPlot;
 class CnnPanel;
+class StabilityBoundLabel;
 
 class MainWindow : public QMainWindow {
 public:
@@ -155,6 +156,7 @@ private:
     bool m_layoutRestored = false, m_sized = false;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
+    StabilityBoundLabel* m_bound = nullptr;  ///< k against Eq. 5.8's bound, beside the k control
     QMessageBox* m_errorBox = nullptr;
     std::uint64_t m_errorsReported = 0;
     QTimer* m_timer = nullptr;
