@@ -31,6 +31,7 @@ MotorMapParams ExperimentSpec::defaultMapParams() {
     p.errorScaleBlS = 0.25;
     p.toleranceBlS = 0.025;
     p.confirmWindows = 2;
+    p.stepLengthDeg = 40;  // Table 5.2's exploration bound; README "Speed learning"
     p.aThreshold = p.aInit;
     return p;
 }

@@ -60,6 +60,10 @@ TEST(CliParse, LearningGateAndPhaseBox) {
     EXPECT_TRUE(d.map.errorScaledSteps) << "error-scaled steps by default";
     EXPECT_DOUBLE_EQ(d.map.toleranceBlS, 0.025);
     EXPECT_EQ(d.map.confirmWindows, 2);
+    EXPECT_DOUBLE_EQ(d.map.stepLengthDeg, 40) << "full steps of Table 5.2's exploration bound";
+    EXPECT_DOUBLE_EQ(cli::parse({"--headless", "learn", "--set", "learning.step_length_deg=0"}).spec.map.stepLengthDeg,
+                     0)
+        << "the output's own length stays selectable";
     EXPECT_FALSE(d.map.inputAlwaysLearns);
     EXPECT_DOUBLE_EQ(d.map.aThreshold, d.map.aInit) << "the search amplitude does not decay by default";
     const ExperimentSpec p = cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off", "--steps",

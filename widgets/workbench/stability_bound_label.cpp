@@ -6,10 +6,9 @@ StabilityBoundLabel::StabilityBoundLabel(const StabilityBound& bound, QWidget* p
     : QLabel(parent), m_bound(bound), m_k(1.3 * bound.kMin) {
     setObjectName("stabilityBound");
     setWordWrap(true);
-    setToolTip(
-        "Eq. 5.8: the command network locks any imposed phases (partial contraction) when\n"
-        "k · λ1 > sup λmax, i.e. k > k_min. λ1: algebraic connectivity of the network's tree;\n"
-        "sup λmax: the largest eigenvalue of the cell's symmetric Jacobian over its states.");
+    setToolTip("Eq. 5.8: the command network locks any imposed phases (partial contraction) when\n"
+               "k · λ1 > sup λmax, i.e. k > k_min. λ1: algebraic connectivity of the network's tree;\n"
+               "sup λmax: the largest eigenvalue of the cell's symmetric Jacobian over its states.");
     refreshText();
 }
 
@@ -26,7 +25,9 @@ void StabilityBoundLabel::setGain(double k) {
 QString StabilityBoundLabel::warning() const {
     if (!belowBound())
         return {};
-    return QString("k = %1 is below k_min = %2: phase locking not guaranteed").arg(m_k, 0, 'f', 3).arg(m_bound.kMin, 0, 'f', 3);
+    return QString("k = %1 is below k_min = %2: phase locking not guaranteed")
+        .arg(m_k, 0, 'f', 3)
+        .arg(m_bound.kMin, 0, 'f', 3);
 }
 
 void StabilityBoundLabel::refreshText() {

@@ -31,6 +31,7 @@ LearnResult learn(const fs::path& dir, double maxLinkSpeed) {
     s.durationS = 60;
     s.seed = 1;
     s.checkpointS = 5;
+    s.map.stepLengthDeg = 0;  // the trajectory the speed limit below was found on (the rule is not under test)
     // A limit a fast leg exceeds once (a tibia at 156 mm/s at t = 18.96 s): a "blow-up".
     s.sim.world.maxLinearSpeed = maxLinkSpeed;
     fs::remove_all(dir);
