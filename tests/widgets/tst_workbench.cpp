@@ -12,6 +12,7 @@
 #include "experiments/scenario.h"
 #include "experiments/walking_experiments.h"
 #include "plots/figure_export.h"
+#include "plots/landscape_plot.h"
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
@@ -27,6 +28,7 @@
 #include <atomic>
 #include <fstream>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 
 using namespace hexafly;
 
@@ -270,6 +272,37 @@ private Q_SLOTS:
         QCOMPARE(applied.load(), k->value());
         k->setValue(2 * b.kMin);
         QVERIFY(!bound->belowBound() && bound->warning().isEmpty());
+    }
+
+    void theLandscapeTrajectoryIsAPathWithItsEnds() {
+        LandscapePlot plot("landscape");
+        QVector<double> grid(24 * 24);
+        for (int k = 0; k < grid.size(); ++k)
+            grid[k] = 0.4 + 0.5 * double(k % 24) / 23.0;
+        plot.setGrid(24, 15, grid);
+        // Four points, the third past 360 in phi3: the path wraps round the torus once.
+        plot.setTrajectory({270, 280, 290, 300}, {300, 340, 370, 380});
+        int curves = 0, markers = 0;
+        QPointF start, end;
+        for (QwtPlotItem* item : plot.itemList()) {
+            if (auto* c = dynamic_cast<QwtPlotCurve*>(item)) {
+                ++curves;
+                QCOMPARE(c->style(), QwtPlotCurve::Lines);
+            }
+            if (auto* m = dynamic_cast<QwtPlotMarker*>(item)) {
+                ++markers;
+                if (m->title().text() == "start")
+                    start = m->value();
+                if (m->title().text() == "end")
+                    end = m->value();
+            }
+        }
+        QCOMPARE(curves, 2);  // broken where it wraps
+        QCOMPARE(markers, 2);
+        QCOMPARE(start, QPointF(270, 300));
+        QCOMPARE(end, QPointF(300, 20));  // 380 wrapped onto the grid
+        if (const QByteArray dir = qgetenv("HEXAFLY_FIGURE_DIR"); !dir.isEmpty())
+            exportPlot(&plot, QString::fromLocal8Bit(dir) + "/landscape_trajectory.png", QSizeF(160, 130));
     }
 
     void cnnTracesAreSelectablePerCell() {

@@ -2,6 +2,7 @@
 #include "plots/landscape_plot.h"
 
 #include <QPen>
+#include <algorithm>
 #include <cmath>
 #include <qwt_color_map.h>
 #include <qwt_matrix_raster_data.h>
@@ -100,12 +101,53 @@ void LandscapePlot::addBox(double phi2Lo, double phi2Hi, double phi3Lo, double p
     m->attach(this);
 }
 
+// The path in the order it was taken: a line through the points, broken where it wraps
+// round the torus, with its start and end marked.
 void LandscapePlot::setTrajectory(const QVector<double>& phi2, const QVector<double>& phi3) {
-    auto* c = new QwtPlotCurve("trajectory");
-    c->setStyle(QwtPlotCurve::NoCurve);
-    c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(Qt::red), QPen(Qt::black), QSize(5, 5)));
-    c->setSamples(phi2, phi3);
-    c->attach(this);
+    const int n = std::min(phi2.size(), phi3.size());
+    if (n == 0)
+        return;
+    const double lo = axisScaleDiv(QwtPlot::xBottom).lowerBound();  // the grid's first cell edge
+    auto wrap = [lo](double v) {
+        v = std::fmod(v - lo, 360.0);
+        return (v < 0 ? v + 360.0 : v) + lo;
+    };
+    QVector<double> x, y;
+    auto flush = [&] {
+        if (x.isEmpty())
+            return;
+        auto* c = new QwtPlotCurve("trajectory");
+        c->setStyle(QwtPlotCurve::Lines);
+        c->setPen(QPen(QColor(230, 40, 40), 1.5));
+        c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(230, 40, 40)), QPen(Qt::black, 0.5), QSize(5, 5)));
+        c->setSamples(x, y);
+        c->attach(this);
+        x.clear();
+        y.clear();
+    };
+    for (int k = 0; k < n; ++k) {
+        const double p2 = wrap(phi2[k]), p3 = wrap(phi3[k]);
+        if (!x.isEmpty() && (std::fabs(p2 - x.back()) > 180 || std::fabs(p3 - y.back()) > 180))
+            flush();  // wrapped round the torus: a new piece
+        x.push_back(p2);
+        y.push_back(p3);
+    }
+    flush();
+    auto end = [this](double p2, double p3, QwtSymbol::Style style, const QColor& fill, const QString& label) {
+        auto* m = new QwtPlotMarker(label);
+        m->setValue(p2, p3);
+        m->setSymbol(new QwtSymbol(style, QBrush(fill), QPen(Qt::black, 1.5), QSize(11, 11)));
+        QwtText t(label);
+        t.setColor(Qt::white);
+        QFont f = t.font();
+        f.setBold(true);
+        t.setFont(f);
+        m->setLabel(t);
+        m->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+        m->attach(this);
+    };
+    end(wrap(phi2[0]), wrap(phi3[0]), QwtSymbol::Ellipse, QColor(60, 200, 90), "start");
+    end(wrap(phi2[n - 1]), wrap(phi3[n - 1]), QwtSymbol::Rect, QColor(230, 40, 40), "end");
 }
 
 }  // namespace hexafly
