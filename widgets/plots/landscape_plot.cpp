@@ -69,18 +69,28 @@ void LandscapePlot::setGrid(int n, double stepDeg, const QVector<double>& values
     enableAxis(QwtPlot::yRight);
 }
 
-void LandscapePlot::addMarker(double phi2, double phi3, const QString& label) {
+namespace {
+// A labelled point on the map: a symbol and its name in bold white.
+void attachLabelledPoint(QwtPlot* plot, double phi2, double phi3, QwtSymbol* symbol, const QString& label,
+                         Qt::Alignment align) {
     auto* m = new QwtPlotMarker(label);
     m->setValue(phi2, phi3);
-    m->setSymbol(new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(Qt::black), QSize(10, 10)));
+    m->setSymbol(symbol);
     QwtText t(label);
     t.setColor(Qt::white);
     QFont f = t.font();
     f.setBold(true);
     t.setFont(f);
     m->setLabel(t);
-    m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-    m->attach(this);
+    m->setLabelAlignment(align);
+    m->attach(plot);
+}
+}  // namespace
+
+void LandscapePlot::addMarker(double phi2, double phi3, const QString& label) {
+    attachLabelledPoint(this, phi2, phi3,
+                        new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(Qt::black), QSize(10, 10)), label,
+                        Qt::AlignRight | Qt::AlignTop);
 }
 
 void LandscapePlot::addBox(double phi2Lo, double phi2Hi, double phi3Lo, double phi3Hi, const QString& label) {
@@ -134,17 +144,8 @@ void LandscapePlot::setTrajectory(const QVector<double>& phi2, const QVector<dou
     }
     flush();
     auto end = [this](double p2, double p3, QwtSymbol::Style style, const QColor& fill, const QString& label) {
-        auto* m = new QwtPlotMarker(label);
-        m->setValue(p2, p3);
-        m->setSymbol(new QwtSymbol(style, QBrush(fill), QPen(Qt::black, 1.5), QSize(11, 11)));
-        QwtText t(label);
-        t.setColor(Qt::white);
-        QFont f = t.font();
-        f.setBold(true);
-        t.setFont(f);
-        m->setLabel(t);
-        m->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
-        m->attach(this);
+        attachLabelledPoint(this, p2, p3, new QwtSymbol(style, QBrush(fill), QPen(Qt::black, 1.5), QSize(11, 11)),
+                            label, Qt::AlignLeft | Qt::AlignBottom);
     };
     end(wrap(phi2[0]), wrap(phi3[0]), QwtSymbol::Ellipse, QColor(60, 200, 90), "start");
     end(wrap(phi2[n - 1]), wrap(phi3[n - 1]), QwtSymbol::Rect, QColor(230, 40, 40), "end");
