@@ -153,7 +153,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString file = dir.filePath("s.json");
         std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
-            "seed": 7, "controller": {"phases_deg": [250, 200], "step_period_s": 1.2}, "physics": {"friction": 0.8},
+            "seed": 7, "controller": {"phases_deg": [250, 200], "step_period_s": 1.2, "k": 2.5}, "physics": {"friction": 0.8},
             "arena": {"size_mm": 50, "obstacles": [{"x_mm": 10, "y_mm": 0, "size_x_mm": 3, "size_y_mm": 3}]},
             "reference": {"speeds_bl_s": [0.5]},
             "learning": {"gate": "paper", "avoidance": false, "explore_deg": 12,
@@ -198,6 +198,10 @@ private Q_SLOTS:
         QCOMPARE(seen->period, 1.2);
         QCOMPARE(seen->seed, std::uint64_t(7));
         QCOMPARE(w.worker().config().arena.obstacles.size(), std::size_t(1));
+        // The controls show what the scenario set.
+        QCOMPARE(w.findChild<QDoubleSpinBox*>("period")->value(), 1.2);
+        QCOMPARE(w.findChild<QDoubleSpinBox*>("k")->value(), 2.5);
+        QCOMPARE(w.findChild<StabilityBoundLabel*>("stabilityBound")->gain(), 2.5);
     }
 
     void aThrowingCommandIsReportedAndTheSimulationGoesOn() {

@@ -284,7 +284,7 @@ void MainWindow::buildDocks() {
         m_worker->post([v](Simulation& s, LearningSession&) { s.controller().setStepPeriod(v); });
     });
     form->addRow("stepping period", m_period);
-    auto* k = new QDoubleSpinBox;
+    auto* k = m_k = new QDoubleSpinBox;
     const ParamInfo& kInfo = paramInfo("controller.k");
     k->setObjectName("k");
     k->setRange(kInfo.lo, kInfo.hi);
@@ -553,7 +553,26 @@ void MainWindow::openScenarioFile(const QString& file) {
     m_target->setValue(int(std::lround(s.spec.profile.speedsBlS.front() * 100)));
     m_profile->setCurrentIndex(0);
     m_updatingUi = false;
+    showControllerSettings(s.spec.sim.controller);
     setWindowTitle("hexafly — " + QString::fromStdString(s.name));
+}
+
+// The period and k controls show what a reset or a scenario set (without posting it again),
+// and the bound beside k is the new cell's.
+void MainWindow::showControllerSettings(const ControllerConfig& c) {
+    const StabilityBound b = computeStabilityBound(c.cell);
+    const double k = c.k ? *c.k : c.kMargin * b.kMin;
+    {
+        const QSignalBlocker block(m_period);
+        m_period->setValue(c.stepPeriodS);
+    }
+    {
+        const QSignalBlocker block(m_k);
+        m_k->setValue(k);
+    }
+    m_bound->setBound(b);
+    m_bound->setGain(k);
+    updateStatus();
 }
 
 void MainWindow::loadMap() {

@@ -100,6 +100,7 @@ private:
     void updatePlots();
     void updateStatus();
     void reportNewError(const std::string& err);
+    void showControllerSettings(const ControllerConfig& c);
     void saveScreenshot();
     void exportPlots();  // asks for a folder, then exportAllPlots()
     void openScenario();
@@ -156,6 +157,7 @@ private:
     bool m_layoutRestored = false, m_sized = false;
     QAction* m_play = nullptr;
     QLabel* m_status = nullptr;
+    QDoubleSpinBox* m_k = nullptr;
     StabilityBoundLabel* m_bound = nullptr;  ///< k against Eq. 5.8's bound, beside the k control
     QMessageBox* m_errorBox = nullptr;
     std::uint64_t m_errorsReported = 0;
