@@ -218,8 +218,12 @@ void SimWorker::run() {
             rebuild();
             m_repace = true;
         }
-        if (!m_sim)
+        if (!m_sim) {  // the last spec did not build: nothing to apply a command to
+            if (!commands.empty())
+                setError("no simulation to apply " + std::to_string(commands.size()) +
+                         " command(s) to: open a scenario or reset");
             continue;
+        }
         for (auto& f : commands) {
             try {  // a command that throws is reported; the simulation goes on
                 f(*m_sim, *m_session);
