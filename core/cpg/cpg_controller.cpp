@@ -25,7 +25,7 @@ CpgController::CpgController(const ControllerConfig& config, std::uint64_t seed)
         throw std::invalid_argument("maximum RK4 sub-step must be in (0, 0.1] model time units");
     m_network.setPhases(config.phases);
     setStepPeriod(config.stepPeriodS);
-    setCouplingGain(config.k ? *config.k : config.kMargin * m_bound.kMin);
+    setCouplingGain(configuredCouplingGain(config, m_bound));
     m_connected.fill(true);
     m_coxaSign.fill(1.0);
     reset(seed);

@@ -27,6 +27,11 @@ struct ControllerOutput {
     std::array<bool, kLegCount> stance{};           ///< commanded stance (yC2 > 0)
 };
 
+/// The coupling gain a configuration asks for: its k, or kMargin x k_min when k is unset.
+inline double configuredCouplingGain(const ControllerConfig& c, const StabilityBound& bound) {
+    return c.k ? *c.k : c.kMargin * bound.kMin;
+}
+
 class CpgController {
 public:
     static constexpr int kStates = kCommandStates + 2 * kLegCount + 2 * kLegCount;

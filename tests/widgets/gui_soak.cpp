@@ -228,7 +228,6 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     std::int64_t actions = 0;
     qint64 longest = 0;  // ms, the longest action (a dialog's time included)
     bool busy = false;
-    qint64 busySince = 0;
     QObject::connect(&act, &QTimer::timeout, [&] {
         heartbeat = clock.elapsed();
         answerModal(answers, scratch);
@@ -236,7 +235,6 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
         // still fires inside it, but only answers the dialog (as a user could only do).
         if (busy || QApplication::activeModalWidget())
             return;
-        busySince = clock.elapsed();
         busy = true;
         for (QWidget* t : QApplication::topLevelWidgets())  // non-modal error boxes
             if (t != &w && qobject_cast<QMessageBox*>(t) && t->isVisible() && rng() % 2)
@@ -254,17 +252,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     });
     QTimer modal;  // answers dialogs opened inside the action (their own event loop runs it)
     modal.setInterval(150);
-    QObject::connect(&modal, &QTimer::timeout, [&] {
-        answerModal(answers, scratch);
-        if (busy && std::getenv("HEXAFLY_MONKEY_DEBUG") && !QApplication::activeModalWidget() &&
-            clock.elapsed() - busySince > 2000) {
-            busySince = clock.elapsed();
-            for (QWidget* t : QApplication::topLevelWidgets())
-                if (t->isVisible())
-                    std::fprintf(stderr, "  busy, visible: %s '%s' modal=%d\n", t->metaObject()->className(),
-                                 qPrintable(t->windowTitle()), int(t->isModal()));
-        }
-    });
+    QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(answers, scratch); });
     probe.start();
     act.start();
     modal.start();
@@ -349,7 +337,7 @@ int main(int argc, char** argv) {
         });
         return QApplication::exec();
     }
-    if (std::string(argv[1]) == "soak")
+    if (mode == "soak")
         return soak(w, seconds, argv[3]);
     return monkey(w, seconds, std::strtoull(argv[3], nullptr, 10), argc == 5 ? std::atof(argv[4]) : 100.0);
 }

@@ -291,7 +291,7 @@ void MainWindow::buildDocks() {
     k->setSingleStep(0.1);
     k->setDecimals(3);
     m_bound = new StabilityBoundLabel(computeStabilityBound(m_worker->config().controller.cell));
-    k->setValue(1.3 * m_bound->bound().kMin);
+    k->setValue(configuredCouplingGain(m_worker->config().controller, m_bound->bound()));
     m_bound->setGain(k->value());
     k->setToolTip(QString::fromStdString(kInfo.description + ", " + kInfo.rangeText()));
     connect(k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double v) {
@@ -561,7 +561,7 @@ void MainWindow::openScenarioFile(const QString& file) {
 // and the bound beside k is the new cell's.
 void MainWindow::showControllerSettings(const ControllerConfig& c) {
     const StabilityBound b = computeStabilityBound(c.cell);
-    const double k = c.k ? *c.k : c.kMargin * b.kMin;
+    const double k = configuredCouplingGain(c, b);
     {
         const QSignalBlocker block(m_period);
         m_period->setValue(c.stepPeriodS);
