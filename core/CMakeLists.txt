@@ -1,5 +1,7 @@
 # hexcore: the neural controller and the experiments' logic.
-# Depends on the C++ standard library, Eigen and nlohmann_json only: no Qt, no OSG, no ODE.
+# Depends on the C++ standard library, Eigen, nlohmann_json and zlib (recordings) only: no Qt,
+# no OSG, no ODE.
+find_package(ZLIB REQUIRED)
 add_library(hexcore STATIC
   cnn/cell.cpp
   cnn/cycle_phase.cpp
@@ -18,6 +20,7 @@ add_library(hexcore STATIC
   io/text_file.cpp
   io/state_archive.cpp
   io/part_file.cpp
+  io/recording_file.cpp
   experiments/cpg_experiment.cpp
   experiments/experiment_kind.cpp
   params/param.cpp
@@ -28,4 +31,4 @@ add_library(hexcore STATIC
   learning/phase_box.cpp
 )
 target_include_directories(hexcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE hexafly_options)
+target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB hexafly_options)

@@ -28,6 +28,10 @@ add_library(hexphys STATIC
   experiments/learning_session.cpp
   experiments/learn_recorder.cpp
   experiments/run_checkpoint.cpp
+  recording/samples.cpp
+  recording/frame_layout.cpp
+  recording/run_recorder.cpp
+  recording/recording.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 hexafly_options)

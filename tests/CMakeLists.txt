@@ -18,6 +18,7 @@ hexafly_gtest(tst_core
   core/cpg/tst_phase_meter.cpp
   core/cpg/tst_cpg_controller.cpp
   core/io/tst_atomic_file.cpp
+  core/io/tst_recording_file.cpp
   core/learning/tst_motor_map.cpp
   core/learning/tst_speed_learner.cpp
   core/learning/tst_avoidance_reflex.cpp
@@ -43,6 +44,7 @@ hexafly_gtest(tst_physics
   physics/experiments/tst_landscape_seeds.cpp
   physics/tst_determinism.cpp
   physics/tst_derived.cpp
+  physics/recording/tst_recording.cpp
 )
 target_link_libraries(tst_physics PRIVATE hexphys)
 target_include_directories(tst_physics PRIVATE physics)

@@ -83,6 +83,12 @@ void addRunParams(std::vector<ExperimentParam>& r) {
               0, 1e6),
         kLearningKinds | kindBit(ExperimentKind::Walk), [](auto& s) -> auto& { return s.checkpointS; }));
     add(plain<double>(
+        range(info("record_hz", "record", "Hz", T::Real,
+                   "frames per simulated second of the run's recording (NAME.hxrec, opened by the workbench); "
+                   "0: none"),
+              0, 1000),
+        kLearningKinds | kindBit(ExperimentKind::Walk), [](auto& s) -> auto& { return s.recordHz; }));
+    add(plain<double>(
         range(info("sample_s", "sample", "s", T::Real, "interval between time-series CSV rows, >= dt_s"), 0, 1000,
               true),
         kSampled, [](auto& s) -> auto& { return s.sampleDtS; }));

@@ -54,6 +54,7 @@ ExperimentSpec ExperimentSpec::forKind(ExperimentKind kind) {
         s.sim.arena.walls = false;
         s.sim.arena.size = 10000.0;
     }
+    s.recordHz = isLearningKind(kind) ? 25.0 : 0.0;
     switch (kind) {
     case ExperimentKind::Cpg:
         s.durationS = 30.0;

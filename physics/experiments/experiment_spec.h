@@ -45,6 +45,9 @@ struct ExperimentSpec {
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet
     double checkpointS = 5.0;       ///< learn, track, generalize: s between checkpoints; 0: none
     double steppingWindowS = 15.0;  ///< s of per-step contacts kept for the stepping diagram
+    /// Frames per simulated second of the run's recording (docs/FORMATS.md "Recordings"):
+    /// learn, track and generalize always record (default 25 Hz); walk with --record; 0: none.
+    double recordHz = 0.0;
 
     double landscapeStepDeg = 15.0;  ///< landscape: grid spacing, divides 360
 

@@ -2,17 +2,26 @@
 
 #include <sstream>
 
+#include "experiments/experiment_params.h"
 #include "params/signals.h"
 
 namespace hexafly {
 
 LearnRecorder::LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name, std::int64_t steps,
-                             PartFile::Open how)
+                             PartFile::Open how, const Simulation& sim)
     : m_traj(out.file(name + "_trajectory.csv"), how), m_profile(spec.referenceProfile()),
       m_sampleEvery(std::max<std::int64_t>(1, std::llround(spec.sampleDtS / spec.sim.world.dt))),
       m_windowStart(steps - std::llround(spec.steppingWindowS / spec.sim.world.dt)) {
     m_hist.steppingDt = spec.sim.world.dt;
     out.file(m_traj.partPath().filename().string());  // a failed run's abandon() removes it
+    if (spec.recordHz > 0) {
+        const auto file = out.file(name + ".hxrec");
+        out.file(PartFile::partPathFor(file).filename().string());
+        m_recording = std::make_unique<RunRecorder>(
+            file, sim,
+            nlohmann::json{{"experiment", name}, {"seed", spec.seed}, {"settings", nlohmann::json(settingsOf(spec))}},
+            spec.recordHz, how);
+    }
     if (how == PartFile::Open::Resume)
         return;
     CsvColumns c;
@@ -22,7 +31,14 @@ LearnRecorder::LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const s
     m_pending = c.perLeg("LEG.contact").perLeg("LEG.stance_cmd").header();
 }
 
-void LearnRecorder::iteration(const Simulation& sim, const MotorMap& map) {
+void LearnRecorder::note(double t, const std::string& kind, const std::string& text) {
+    if (m_recording)
+        m_recording->note(t, kind, text);
+}
+
+void LearnRecorder::iteration(const Simulation& sim, const MotorMap& map, const LearnIteration& it) {
+    if (m_recording)
+        m_recording->iteration(learnSampleOf(it, map));
     const PhasePair p = sim.controller().phases();
     std::vector<double> wi, w2, w3;
     for (int n = 0; n < map.neurons(); ++n) {
@@ -39,6 +55,8 @@ void LearnRecorder::iteration(const Simulation& sim, const MotorMap& map) {
 
 void LearnRecorder::step(std::int64_t i, const Simulation& sim, int reflexSide) {
     const SimSnapshot& s = sim.snapshot();
+    if (m_recording)
+        m_recording->step(sim, sampleOf(sim, m_profile.at(s.time), reflexSide));
     if (i > m_windowStart) {
         if (m_hist.steppingContact.empty())
             m_hist.steppingT0 = s.time;
@@ -70,6 +88,8 @@ void LearnRecorder::flush() {
 LearnHistory LearnRecorder::finish() {
     flush();
     m_traj.commit();
+    if (m_recording)
+        m_recording->commit();
     return std::move(m_hist);
 }
 

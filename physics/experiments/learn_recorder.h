@@ -1,16 +1,19 @@
 // Per-step recording of a learning run (learn, track, generalize): the trajectory CSV, the
 // map's weights after each iteration and the last stretch of per-step contacts (the stepping
-// diagram). The CSV grows in a part file (io/part_file.h) so that a checkpoint can say how
-// much of it belongs to the saved state: rows after the last checkpoint wait in memory.
+// diagram), and the run's recording (spec.recordHz; recording/run_recorder.h). The CSV grows in a part file
+// (io/part_file.h) so that a checkpoint can say how much of it belongs to the saved state: rows after the last
+// checkpoint wait in memory.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "experiments/experiment_spec.h"
 #include "experiments/learning_experiments.h"
 #include "io/output_dir.h"
 #include "io/part_file.h"
+#include "recording/run_recorder.h"
 #include "simulation.h"
 
 namespace hexafly {
@@ -20,10 +23,12 @@ public:
     /// Fresh: a new CSV with its header. Resume: continues the part file a killed run left
     /// (state() then cuts it back to the checkpoint's length).
     LearnRecorder(const ExperimentSpec& spec, OutputDir& out, const std::string& name, std::int64_t steps,
-                  PartFile::Open how);
+                  PartFile::Open how, const Simulation& sim);
 
-    void iteration(const Simulation& sim, const MotorMap& map);
+    void iteration(const Simulation& sim, const MotorMap& map, const LearnIteration& it);
     void step(std::int64_t i, const Simulation& sim, int reflexSide);
+    /// A recovery (or any other event) for the recording.
+    void note(double t, const std::string& kind, const std::string& text);
     /// Writes the rows held in memory to the part file (before a checkpoint's state()).
     void flush();
     /// Iterations recorded (the learner's log must hold as many).
@@ -38,6 +43,8 @@ public:
             if (!m_pending.empty())
                 throw std::logic_error("LearnRecorder::state: flush() first");
         ar(m_hist, m_written);
+        if (m_recording)
+            ar(*m_recording);
         if constexpr (Ar::kLoading) {
             const std::size_t n = m_hist.phi2.size();
             if (m_hist.phi3.size() != n || m_hist.wIn.size() != n || m_hist.wOut2.size() != n ||
@@ -55,6 +62,7 @@ private:
     ReferenceProfile m_profile;
     std::int64_t m_sampleEvery, m_windowStart;
     LearnHistory m_hist;
+    std::unique_ptr<RunRecorder> m_recording;  ///< none when spec.recordHz is 0
 };
 
 }  // namespace hexafly

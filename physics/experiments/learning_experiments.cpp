@@ -157,14 +157,18 @@ public:
         const auto progressEvery = std::max<std::int64_t>(1, steps / 200);
         std::int64_t done = m_sim.stepCount();  // the last step recorded
         while (m_sim.stepCount() < steps) {
+            const std::size_t recovered = m_run.recoveries.size();
             const auto outcome = m_run.step(m_sim, done, [&](const SimulationBlowUp& e) { return rollback(e); });
+            for (std::size_t k = recovered; k < m_run.recoveries.size(); ++k)
+                m_rec.note(m_run.recoveries[k].timeS, "recovery",
+                           m_run.recoveries[k].reason + "; " + m_run.recoveries[k].action);
             if (outcome == RunRecord::Step::Stop)
                 break;
             if (outcome == RunRecord::Step::Skip)
                 continue;
             const std::int64_t i = done = m_sim.stepCount();
             if (m_session.afterStep())
-                m_rec.iteration(m_sim, m_session.map());
+                m_rec.iteration(m_sim, m_session.map(), m_session.learner().iterations().back());
             m_rec.step(i, m_sim, m_session.turningSide());
             if (m_every && i % m_every == 0 && i < steps)
                 checkpoint();
@@ -252,7 +256,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     std::optional<Checkpoint> cp;
     if (resume && std::filesystem::exists(cpFile))
         cp = readCheckpoint(cpFile);
-    LearnRecorder rec(spec, out, name, steps, cp ? PartFile::Open::Resume : PartFile::Open::Fresh);
+    LearnRecorder rec(spec, out, name, steps, cp ? PartFile::Open::Resume : PartFile::Open::Fresh, sim);
     LearnResult res;
     LearnLoop loop(spec, sim, session, rec, res.run, cpFile);
     if (cp)

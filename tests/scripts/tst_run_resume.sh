@@ -57,7 +57,7 @@ kill -9 "$pid" 2>/dev/null || { echo "the resumed run ended before it could be k
 wait "$pid" 2>/dev/null || true
 echo "resumed learn killed after its checkpoint at t = $(checkpoint_t "$tmp/learn2") s"
 "$hexafly" --headless --resume "$tmp/learn2" --quiet >/dev/null
-for f in learn.csv learn_map.json learn_trajectory.csv; do cmp "$tmp/learn1/$f" "$tmp/learn2/$f"; done
+for f in learn.csv learn_map.json learn_trajectory.csv learn.hxrec; do cmp "$tmp/learn1/$f" "$tmp/learn2/$f"; done
 same_summary "$tmp/learn1/summary.json" "$tmp/learn2/summary.json"
 [[ -z $(find "$tmp/learn2" -name 'checkpoint_*' -o -name '.*.part' -o -name run.json) ]]
 
@@ -66,7 +66,7 @@ track=(track --map "$tmp/learn1/learn_map.json" --duration 60 --seed 3 --checkpo
 past12() { [[ $(checkpoint_t "$1") -ge 12 ]]; }
 kill_when "$tmp/track2" past12 "${track[@]}"
 "$hexafly" --headless --resume "$tmp/track2" --quiet >/dev/null
-for f in track.csv track_map.json track_trajectory.csv; do cmp "$tmp/track1/$f" "$tmp/track2/$f"; done
+for f in track.csv track_map.json track_trajectory.csv track.hxrec; do cmp "$tmp/track1/$f" "$tmp/track2/$f"; done
 same_summary "$tmp/track1/summary.json" "$tmp/track2/summary.json"
 
 land=(landscape --step 60 --threads 2)

@@ -273,39 +273,9 @@ void SimWorker::run() {
                 setError(std::string("the simulation stopped: ") + e.what());
                 break;
             }
-            if (learnedNow) {
-                LearnSample ls;
-                ls.it = m_session->learner().iterations().back();
-                const MotorMap& map = m_session->map();
-                for (int n = 0; n < map.neurons(); ++n) {
-                    ls.wIn.push_back(map.wIn(n)(0));
-                    ls.wOut2.push_back(map.wOut(n)(0));
-                    ls.wOut3.push_back(map.wOut(n).size() > 1 ? map.wOut(n)(1) : 0.0);
-                }
-                ls.winner = ls.it.winner;
-                learned.push_back(std::move(ls));
-            }
-            const SimSnapshot& s = m_sim->snapshot();
-            SimSample smp;
-            smp.t = s.time;
-            smp.contact = s.footContact;
-            smp.stanceCommanded = s.stanceCommanded;
-            for (int c = 0; c < kCommandCells; ++c) {
-                smp.cellX1[c] = s.commandCells[c].x();
-                smp.cellX2[c] = s.commandCells[c].y();
-            }
-            for (LegId leg : kAllLegs) {
-                const CpgController& c = m_sim->controller();
-                smp.legX1[legIndex(leg)] = c.coxaNeuronState(leg).x();
-                smp.doubleX1[legIndex(leg)] = c.hasDoubleCell(leg) ? c.doubleCellState(leg).x() : std::nan("");
-            }
-            smp.x = s.body.xyz.x();
-            smp.y = s.body.xyz.y();
-            smp.phi2 = s.phi2;
-            smp.phi3 = s.phi3;
-            smp.vRef = m_session->reference().at(s.time);
-            smp.turning = m_session->turningSide();
-            batch.push_back(smp);
+            if (learnedNow)
+                learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
+            batch.push_back(sampleOf(*m_sim, *m_session));
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling

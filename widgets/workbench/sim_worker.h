@@ -17,31 +17,10 @@
 
 #include "experiments/experiment_spec.h"
 #include "experiments/learning_session.h"
+#include "recording/samples.h"
 #include "simulation.h"
 
 namespace hexafly {
-
-/// One completed learning iteration, with the map's weights after it (for the Motor Map dock).
-struct LearnSample {
-    LearnIteration it;
-    std::vector<double> wIn, wOut2, wOut3;  ///< per neuron
-    int winner = -1;
-};
-
-/// What the plots need from one step (copied by value across the thread boundary).
-struct SimSample {
-    double t = 0;
-    std::array<bool, kLegCount> contact{};
-    std::array<bool, kLegCount> stanceCommanded{};
-    std::array<double, kCommandCells> cellX1{};
-    std::array<double, kCommandCells> cellX2{};
-    std::array<double, kLegCount> legX1{};     ///< coxa motor neurons' x1
-    std::array<double, kLegCount> doubleX1{};  ///< double-frequency cells' x1 (NaN for hind legs)
-    double x = 0, y = 0;                       ///< mm
-    double phi2 = 0, phi3 = 0;
-    double vRef = 0;  ///< BL/s, the learning reference at this step
-    int turning = 0;  ///< the reflex's turning side (0: walking)
-};
 
 class SimWorker {
 public:

@@ -1,0 +1,182 @@
+#include "recording/recording.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hexapod.h"
+
+namespace hexafly {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double number(const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
+std::vector<double> numbers(const nlohmann::json& j, const char* key) {
+    std::vector<double> v;
+    const auto it = j.find(key);
+    if (it != j.end() && it->is_array())
+        for (const auto& x : *it)
+            v.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+    return v;
+}
+
+LearnSample iterationOf(const nlohmann::json& e) {
+    LearnSample s;
+    LearnIteration& it = s.it;
+    it.index = int(number(e, "index"));
+    it.tS = number(e, "t");
+    it.speedBlS = number(e, "speed_bl_s");
+    it.refBlS = number(e, "v_ref");
+    it.error = number(e, "error");
+    it.reward = number(e, "reward");
+    it.drf = number(e, "drf");
+    it.winner = int(number(e, "winner"));
+    it.dphi2 = number(e, "dphi2");
+    it.dphi3 = number(e, "dphi3");
+    it.improved = e.value("improved", false);
+    s.wIn = numbers(e, "w_in");
+    s.wOut2 = numbers(e, "w_out2");
+    s.wOut3 = numbers(e, "w_out3");
+    s.winner = it.winner;
+    if (s.wOut2.size() != s.wIn.size() || s.wOut3.size() != s.wIn.size())
+        throw std::invalid_argument("an iteration event's w_in, w_out2 and w_out3 differ in length");
+    return s;
+}
+
+std::string describe(const nlohmann::json& e) {
+    const std::string kind = e.value("kind", "");
+    std::ostringstream os;
+    os.precision(3);
+    if (kind == "reflex")
+        os << "reflex turn " << (number(e, "side") > 0 ? "left" : "right");
+    else if (kind == "iteration")
+        os << "iteration " << int(number(e, "index")) << " (" << number(e, "speed_bl_s") << " BL/s)";
+    else if (kind == "segment")
+        os << "reference " << number(e, "v_ref") << " BL/s";
+    else if (e.contains("text") && e["text"].is_string())
+        os << kind << ": " << e["text"].get<std::string>();
+    else
+        os << kind;
+    return os.str();
+}
+
+ArenaConfig arenaOf(const nlohmann::json& a) {
+    ArenaConfig c;
+    if (!a.is_object())
+        return c;
+    c.size = number(a, "size_mm");
+    c.walls = a.value("walls", true);
+    c.wallHeight = number(a, "wall_height_mm");
+    c.wallThickness = number(a, "wall_thickness_mm");
+    if (a.contains("obstacles") && a["obstacles"].is_array())
+        for (const auto& o : a["obstacles"])
+            c.obstacles.push_back({number(o, "x_mm"), number(o, "y_mm"), number(o, "size_x_mm"),
+                                   number(o, "size_y_mm"), number(o, "height_mm")});
+    for (double v : {c.size, c.wallHeight, c.wallThickness})
+        if (!std::isfinite(v) || v <= 0 || v > 1e5)
+            throw std::invalid_argument("header field \"arena\": sizes must be positive and finite");
+    return c;
+}
+
+}  // namespace
+
+fs::path Recording::findIn(const fs::path& folder) {
+    std::vector<fs::path> done, parts;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+        const std::string n = e.path().filename().string();
+        if (e.path().extension() == ".hxrec")
+            done.push_back(e.path());
+        else if (n.size() > 11 && n.front() == '.' && n.compare(n.size() - 11, 11, ".hxrec.part") == 0)
+            parts.push_back(e.path());
+    }
+    if (ec)
+        throw RecordingFileError(folder.string() + ": cannot list the folder (" + ec.message() + ")");
+    std::sort(done.begin(), done.end());
+    std::sort(parts.begin(), parts.end());
+    if (!done.empty())
+        return done.front();
+    if (!parts.empty())
+        return parts.front();
+    throw RecordingFileError(folder.string() + ": the folder holds no recording (*.hxrec)");
+}
+
+Recording Recording::open(const fs::path& fileOrFolder) {
+    const fs::path file = fs::is_directory(fileOrFolder) ? findIn(fileOrFolder) : fileOrFolder;
+    return Recording(readRecording(file));
+}
+
+Recording::Recording(RecordingData d) : m_data(std::move(d)) {
+    const std::string f = m_data.file.string();
+    const nlohmann::json& h = m_data.header;
+    try {
+        m_layout = std::make_unique<FrameLayout>(FrameLayout::fromChannels(m_data.channels));
+        m_dt = number(h, "dt_s");
+        m_bodyLength = number(h, "body_length_mm");
+        m_stepPeriod = number(h, "step_period_s");
+        for (double v : {m_dt, m_bodyLength, m_stepPeriod})
+            if (!std::isfinite(v) || v <= 0)
+                throw std::invalid_argument("header fields dt_s, body_length_mm and step_period_s must be positive");
+        if (!h.contains("robot_urdf") || !h["robot_urdf"].is_string())
+            throw std::invalid_argument("header field \"robot_urdf\" is missing");
+        m_robot = parseRobotDescription(h["robot_urdf"].get<std::string>(), f + " (robot_urdf)", jointChannelNames());
+        if (m_robot.links.size() != m_layout->linkCount())
+            throw std::invalid_argument("the robot has " + std::to_string(m_robot.links.size()) +
+                                        " links, the frames " + std::to_string(m_layout->linkCount()));
+        m_arena = arenaOf(h.value("arena", nlohmann::json()));
+        const auto& hi = m_data.columns[0];
+        const auto& lo = m_data.columns[1];
+        for (std::size_t k = 0; k < hi.size(); ++k)
+            m_times.push_back(double((std::int64_t(hi[k]) << 16) + std::int64_t(lo[k])) * m_dt);
+        m_samples.resize(m_times.size());
+        SimSnapshot s;
+        int its = 0;
+        for (std::size_t k = 0; k < m_times.size(); ++k)
+            frame(k, &s, &m_samples[k], &its);
+        for (const nlohmann::json& e : m_data.events) {
+            if (!e.is_object())
+                throw std::invalid_argument("an event is not an object");
+            if (e.value("kind", "") == "iteration")
+                m_iterations.push_back(iterationOf(e));
+            m_events.push_back({number(e, "t"), e.value("kind", ""), describe(e)});
+        }
+    } catch (const RobotFileError& e) {
+        throw RecordingFileError(f + ": " + e.what());
+    } catch (const std::exception& e) {
+        throw RecordingFileError(f + ": " + e.what());
+    }
+}
+
+std::string Recording::title() const {
+    std::ostringstream os;
+    os << m_data.header.value("experiment", "run");
+    if (m_data.header.contains("seed") && m_data.header["seed"].is_number())
+        os << " seed " << m_data.header["seed"].dump();
+    return os.str();
+}
+
+std::size_t Recording::frameAt(double t) const {
+    const auto it = std::upper_bound(m_times.begin(), m_times.end(), t + 1e-9);
+    return it == m_times.begin() ? 0 : std::size_t(it - m_times.begin()) - 1;
+}
+
+void Recording::frame(std::size_t f, SimSnapshot* s, SimSample* smp, int* iterations) const {
+    std::vector<float> row(m_data.channels.size());
+    for (std::size_t c = 0; c < row.size(); ++c)
+        row[c] = m_data.columns[c][f];
+    m_layout->decode(row.data(), m_dt, m_bodyLength, s, smp, iterations);
+}
+
+std::size_t Recording::iterationsAt(double t) const {
+    return std::size_t(std::upper_bound(m_iterations.begin(), m_iterations.end(), t + 1e-9,
+                                        [](double x, const LearnSample& s) { return x < s.it.tS; }) -
+                       m_iterations.begin());
+}
+
+}  // namespace hexafly
