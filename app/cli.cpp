@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
@@ -334,6 +335,20 @@ Invocation parse(const std::vector<std::string>& args) {
             if (p.inv.mode == Mode::Headless)
                 throw UsageError("option --headless is given twice");
             p.headless(args, i);
+        } else if (a == "--at" && p.inv.mode != Mode::Headless) {
+            if (i + 1 >= args.size())
+                throw UsageError("option --at needs a time in seconds");
+            const std::string& v = args[++i];
+            char* end = nullptr;
+            const double t = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end != '\0' || !std::isfinite(t) || t < 0)
+                throw UsageError("option --at: '" + v + "' is not a time >= 0 in seconds");
+            p.inv.atS = t;
+        } else if (p.inv.mode != Mode::Headless && a.rfind("--", 0) != 0) {
+            if (p.inv.openPath)
+                throw UsageError("the workbench opens one file at a time ('" + *p.inv.openPath + "', then '" + a +
+                                 "')");
+            p.inv.openPath = a;
         } else if (a.rfind("--", 0) == 0) {
             p.option(args, i);
         } else if (p.inv.command == Command::Merge) {
@@ -344,6 +359,16 @@ Invocation parse(const std::vector<std::string>& args) {
     }
     if (args.empty())
         return p.inv;
+    if (p.inv.mode == Mode::Headless && p.inv.openPath)
+        throw UsageError("unexpected argument '" + *p.inv.openPath + "'");
+    if (p.inv.mode == Mode::Headless && p.inv.atS)
+        throw UsageError("option --at is the workbench's (hexafly FILE.hxrec --at T)");
+    if (p.inv.mode != Mode::Headless && p.inv.atS && !p.inv.openPath)
+        throw UsageError("option --at needs a recording to open: hexafly FILE.hxrec --at T");
+    if (p.inv.mode != Mode::Headless && p.inv.openPath && args.size() == (p.inv.atS ? 3u : 1u))
+        return p.inv;
+    if (p.inv.mode != Mode::Headless && p.inv.openPath)
+        throw UsageError("the workbench takes a file to open and --at T only (experiment options need --headless)");
     if (p.inv.mode != Mode::Headless)
         throw UsageError("experiment options need --headless EXPERIMENT");
     p.finish();

@@ -50,6 +50,8 @@ struct Invocation {
     std::vector<std::uint64_t> seeds;              ///< study: --seeds A-B[,C...]
     std::vector<Vary> vary;                        ///< study: --vary
     std::vector<std::string> mergeInputs;          ///< merge: the shard folders
+    std::optional<std::string> openPath;           ///< workbench: `hexafly FILE` (recording, result folder, scenario)
+    std::optional<double> atS;                     ///< workbench: --at T, the replay's start time
 };
 
 /// Parses argv (without argv[0]). Throws UsageError (also for scenario files that fail).

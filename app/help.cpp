@@ -15,6 +15,9 @@ const char* kHead = R"(hexafly - a workbench for CNN-CPG hexapod locomotion
 Usage:
   hexafly                          open the workbench (without a display: says so and
                                    runs the headless reproduction, --headless paper)
+  hexafly FILE [--at T]            open FILE in the workbench: a recording (.hxrec), a
+                                   result folder holding one (replayed from time T, default
+                                   the end), or a scenario (.json)
   hexafly --headless EXPERIMENT [options]
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
@@ -33,7 +36,8 @@ Experiments:
   learn      the Motor Map learns the phase increments that make the robot walk at a
              reference speed (Figs. 5.4-5.7), in the 60 mm walled arena with the avoidance
              reflex. Writes summary.json, learn.csv (per iteration), learn_trajectory.csv,
-             learn_map.json (reusable with --map) and figures.
+             learn_map.json (reusable with --map), learn.hxrec (the recording: hexafly
+             learn.hxrec replays it) and figures.
   track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
              first learns one (learn's defaults) and tracks with that.
   generalize the frozen map started from another gait, G2 by default (Fig. 5.9); without

@@ -39,11 +39,23 @@ bool openGlAvailable() {
     return ctx.makeCurrent(&surface);
 }
 
-int runGui(QApplication& app) {
+int runGui(QApplication& app, const cli::Invocation& inv) {
     const bool gl = openGlAvailable();
     if (!gl)
         std::cerr << "hexafly: no OpenGL context: the workbench opens without its 3D view\n";
     MainWindow w(learningSimulationConfig(), 1, gl);
+    if (inv.openPath) {  // a recording, a result folder or a scenario: refused before the window opens
+        const QString path = QString::fromStdString(*inv.openPath);
+        try {
+            if (path.endsWith(".json"))
+                w.openScenarioFile(path);
+            else
+                w.openRecording(path, inv.atS.value_or(-1));
+        } catch (const std::exception& e) {
+            std::cerr << "hexafly: " << e.what() << "\n";
+            return 2;
+        }
+    }
     w.resize(1280, 800);
     w.show();
     return app.exec();
@@ -81,6 +93,11 @@ int main(int argc, char** argv) {
     case cli::Mode::Version: std::cout << "hexafly " << HEXAFLY_VERSION << "\n"; return 0;
     case cli::Mode::Headless: return runHeadless(inv);
     case cli::Mode::Gui:
+        if (headless && inv.openPath) {
+            std::cerr << "hexafly: no display to open " << *inv.openPath
+                      << " in the workbench (needs X11 or Wayland; e.g. xvfb-run -a hexafly FILE)\n";
+            return 2;
+        }
         if (headless) {
             std::cerr << "hexafly: no display: running the headless reproduction (hexafly --headless paper)\n";
             inv.mode = cli::Mode::Headless;
@@ -88,7 +105,7 @@ int main(int argc, char** argv) {
             inv.label = "paper";
             return runHeadless(inv);
         }
-        return runGui(app);
+        return runGui(app, inv);
     }
     return 0;
 }

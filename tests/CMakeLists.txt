@@ -52,13 +52,15 @@ target_include_directories(tst_physics PRIVATE physics)
 # Widget tests (QTest). tst_workbench runs offscreen with no display; tst_gl_view needs an X
 # server with OpenGL (label gl: scripts/test.sh runs it under xvfb-run) and skips without one.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-foreach(t tst_workbench tst_gl_view)
+foreach(t tst_workbench tst_replay tst_gl_view)
   add_executable(${t} widgets/${t}.cpp)
   set_target_properties(${t} PROPERTIES AUTOMOC ON)
   target_link_libraries(${t} PRIVATE hexgui Qt5::Test hexafly_options)
 endforeach()
 add_test(NAME tst_workbench COMMAND tst_workbench)
 set_tests_properties(tst_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+add_test(NAME tst_replay COMMAND tst_replay)
+set_tests_properties(tst_replay PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 add_test(NAME tst_gl_view COMMAND tst_gl_view)
 set_tests_properties(tst_gl_view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LP_NUM_THREADS=2"
                      LABELS gl SKIP_REGULAR_EXPRESSION "SKIP   :" TIMEOUT 300)

@@ -23,7 +23,10 @@ add_library(hexgui STATIC
   workbench/sim_worker.cpp
   workbench/cnn_panel.cpp
   workbench/stability_bound_label.cpp
+  workbench/timeline_bar.cpp
+  workbench/replay.cpp
   workbench/main_window.cpp
+  workbench/main_window_recordings.cpp
 )
 target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexgui PUBLIC hexplots hexphys Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

@@ -129,8 +129,9 @@ std::vector<float> decodeBlockValues(const std::string& bytes, const std::vector
     return v;
 }
 
-RecordingWriter::RecordingWriter(const fs::path& target, nlohmann::json header, const std::vector<std::string>& channels,
-                                 PartFile::Open how, std::vector<double> quanta, int framesPerBlock)
+RecordingWriter::RecordingWriter(const fs::path& target, nlohmann::json header,
+                                 const std::vector<std::string>& channels, PartFile::Open how,
+                                 std::vector<double> quanta, int framesPerBlock)
     : m_file(target, how), m_channels(channels.size()), m_quanta(std::move(quanta)),
       m_framesPerBlock(std::max(1, framesPerBlock)) {
     if (channels.empty() || channels.size() > kMaxChannels)
@@ -164,7 +165,9 @@ void RecordingWriter::frame(const std::vector<float>& values) {
         endBlock();
 }
 
-void RecordingWriter::event(const nlohmann::json& e) { m_events.push_back(e); }
+void RecordingWriter::event(const nlohmann::json& e) {
+    m_events.push_back(e);
+}
 
 void RecordingWriter::endBlock() {
     if (m_frames == 0 && m_events.empty())

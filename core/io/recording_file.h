@@ -4,9 +4,9 @@
 // deflated, with a CRC-32, and the events (JSON objects) that happened during it. A channel's
 // word is its value's bits XOR the previous frame's (exact), or, for a channel with a
 // quantum q > 0, the change of round(value / q) since the previous frame, zigzag-coded
-// (positions on a fine grid compress several times better). The file grows in a part file (io/part_file.h), a block at a time, each
-// flushed: a killed run leaves every block it completed readable. What the channels and
-// events mean is the caller's (physics/recording/).
+// (positions on a fine grid compress several times better). The file grows in a part file (io/part_file.h), a block at
+// a time, each flushed: a killed run leaves every block it completed readable. What the channels and events mean is the
+// caller's (physics/recording/).
 #pragma once
 
 #include <cstdint>
@@ -31,8 +31,9 @@ class RecordingWriter {
 public:
     /// header: any JSON object; the writer adds "format", "version", "channels" and "quanta"
     /// (one per channel, 0: exact; empty: all exact).
-    RecordingWriter(const std::filesystem::path& target, nlohmann::json header, const std::vector<std::string>& channels,
-                    PartFile::Open how, std::vector<double> quanta = {}, int framesPerBlock = 250);
+    RecordingWriter(const std::filesystem::path& target, nlohmann::json header,
+                    const std::vector<std::string>& channels, PartFile::Open how, std::vector<double> quanta = {},
+                    int framesPerBlock = 250);
     /// Appends a frame (one value per channel; std::invalid_argument otherwise).
     void frame(const std::vector<float>& values);
     /// An event during the current block (an object; "t" by convention).

@@ -115,6 +115,8 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
                         {"time_to_band_s", orNull(s.timeToBandS)}});
     j["map_file"] = name + "_map.json";
     j["files"] = {{"iterations_csv", name + ".csv"}, {"trajectory_csv", name + "_trajectory.csv"}};
+    if (spec.recordHz > 0)
+        j["files"]["recording"] = name + ".hxrec";
 }
 
 }  // namespace

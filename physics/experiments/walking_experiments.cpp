@@ -1,12 +1,16 @@
 #include "experiments/walking_experiments.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <cstring>
 
 #include "cnn/rotation.h"
 #include "derived.h"
+#include "experiments/experiment_params.h"
 #include "io/atomic_file.h"
+#include "io/state_archive.h"
+#include "recording/run_recorder.h"
 #include "params/param.h"
 #include "params/signals.h"
 
@@ -264,7 +268,15 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
         bool upright = true;
     };
     Tallies tal{hash, path, t0, prev, p0, w.upright}, saved = tal;
-    std::string simSaved, rows;
+    std::string simSaved, recSaved, rows;
+    std::unique_ptr<RunRecorder> rec;  // --record
+    if (spec.recordHz > 0) {
+        const auto file = out.file("walk.hxrec");
+        out.file(PartFile::partPathFor(file).filename().string());
+        rec = std::make_unique<RunRecorder>(
+            file, sim, nlohmann::json{{"experiment", "walk"}, {"seed", spec.seed}, {"settings", settingsOf(spec)}},
+            spec.recordHz, PartFile::Open::Fresh);
+    }
     auto rollback = [&](const SimulationBlowUp& e) -> std::optional<std::string> {
         if (simSaved.empty() || sim.substeps() > 1)
             return std::nullopt;
@@ -272,19 +284,28 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
         sim.loadState(in);
         tal = saved;
         rows.clear();
+        if (rec) {
+            StateReader recIn(recSaved);
+            rec->state(recIn);
+        }
         sim.setSubsteps(4, e.step + std::llround(1.0 / dt));
         return "rolled back to t = " + formatExact(sim.time()) + " s and replayed with 4 physics substeps per step";
     };
     const auto wall0 = steadyNowNs();
     std::int64_t done = 0;  // the last step recorded
     while (sim.stepCount() < steps) {
+        const std::size_t recovered = r.recoveries.size();
         const auto outcome = r.step(sim, done, rollback);
+        for (std::size_t k = recovered; rec && k < r.recoveries.size(); ++k)
+            rec->note(r.recoveries[k].timeS, "recovery", r.recoveries[k].reason + "; " + r.recoveries[k].action);
         if (outcome == RunRecord::Step::Stop)
             break;
         if (outcome == RunRecord::Step::Skip)
             continue;
         const std::int64_t i = done = sim.stepCount();
         const SimSnapshot& s = sim.snapshot();
+        if (rec)
+            rec->step(sim, sampleOf(sim, 0.0, 0));
         tal.hash.add(s);
         tal.path += (s.body.xyz - tal.prev).head<2>().norm();
         tal.prev = s.body.xyz;
@@ -306,11 +327,18 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
             sim.saveState(state);
             simSaved = state.data();
             saved = tal;
+            if (rec) {
+                StateWriter recOut;
+                rec->state(recOut);
+                recSaved = recOut.data();
+            }
         }
         if (progress && i % progressEvery == 0)
             progress(double(i) / double(steps), s.time);
     }
     csv.stream() << rows;
+    if (rec)
+        rec->commit();
     hash = tal.hash;
     path = tal.path;
     t0 = tal.t0;
@@ -340,6 +368,8 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     j["steps"] = sim.stepCount();
     j["trajectory_hash"] = w.trajectoryHash;
     j["files"] = {{"csv", "walk.csv"}};
+    if (rec)
+        j["files"]["recording"] = "walk.hxrec";
     writeSummary(spec, r, out);
     return w;
 }

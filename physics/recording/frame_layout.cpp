@@ -11,11 +11,10 @@ namespace hexafly {
 
 namespace {
 
-constexpr const char* kScalars[] = {"step_hi", "step_lo", "x", "y", "z", "contact_bits", "stance_bits", "held_bits",
-                                    "upright",     "turning",  "iterations",   "v_ref",       "phi2",
-                                    "phi3",        "heading_deg", "roll_deg",  "pitch_deg",   "body.vx",
-                                    "body.vy",     "body.vz",  "com.x",        "com.y",       "com.z",
-                                    "margin_mm",   "contact_count"};
+constexpr const char* kScalars[] = {
+    "step_hi", "step_lo",    "x",     "y",     "z",     "contact_bits", "stance_bits",  "held_bits", "upright",
+    "turning", "iterations", "v_ref", "phi2",  "phi3",  "heading_deg",  "roll_deg",     "pitch_deg", "body.vx",
+    "body.vy", "body.vz",    "com.x", "com.y", "com.z", "margin_mm",    "contact_count"};
 constexpr std::size_t kScalarCount = sizeof kScalars / sizeof kScalars[0];
 constexpr const char* kPoseParts[] = {".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"};
 

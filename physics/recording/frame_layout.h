@@ -30,8 +30,7 @@ public:
     /// One frame: the snapshot, its plot sample (vRef, turning), the learning iterations done.
     std::vector<float> encode(const SimSnapshot& s, const SimSample& smp, int iterations) const;
     /// Back (values as float32 held them); bodyLengthMm is the recording header's.
-    void decode(const float* v, double dt, double bodyLengthMm, SimSnapshot* s, SimSample* smp,
-                int* iterations) const;
+    void decode(const float* v, double dt, double bodyLengthMm, SimSnapshot* s, SimSample* smp, int* iterations) const;
 
 private:
     std::vector<std::string> m_names;

@@ -76,8 +76,8 @@ ArenaConfig arenaOf(const nlohmann::json& a) {
     c.wallThickness = number(a, "wall_thickness_mm");
     if (a.contains("obstacles") && a["obstacles"].is_array())
         for (const auto& o : a["obstacles"])
-            c.obstacles.push_back({number(o, "x_mm"), number(o, "y_mm"), number(o, "size_x_mm"),
-                                   number(o, "size_y_mm"), number(o, "height_mm")});
+            c.obstacles.push_back({number(o, "x_mm"), number(o, "y_mm"), number(o, "size_x_mm"), number(o, "size_y_mm"),
+                                   number(o, "height_mm")});
     for (double v : {c.size, c.wallHeight, c.wallThickness})
         if (!std::isfinite(v) || v <= 0 || v > 1e5)
             throw std::invalid_argument("header field \"arena\": sizes must be positive and finite");

@@ -53,6 +53,25 @@ TEST(CliParse, GaitAndPhases) {
     EXPECT_FALSE(inv.spec.gait);
 }
 
+TEST(CliParse, TheWorkbenchOpensOneFileAtATime) {
+    auto inv = cli::parse({"results/learn-1"});
+    EXPECT_EQ(inv.mode, cli::Mode::Gui);
+    EXPECT_EQ(inv.openPath.value_or(""), "results/learn-1");
+    EXPECT_FALSE(inv.atS);
+    inv = cli::parse({"--at", "350.5", "run.hxrec"});
+    EXPECT_EQ(inv.openPath.value_or(""), "run.hxrec");
+    EXPECT_DOUBLE_EQ(inv.atS.value_or(-1), 350.5);
+    for (const std::vector<std::string>& bad : {std::vector<std::string>{"--at", "3"},
+                                                {"a.hxrec", "b.hxrec"},
+                                                {"a.hxrec", "--at", "-1"},
+                                                {"a.hxrec", "--at", "x"},
+                                                {"a.hxrec", "--at"},
+                                                {"a.hxrec", "--seed", "3"},
+                                                {"--headless", "walk", "a.hxrec"},
+                                                {"--headless", "walk", "--at", "3"}})
+        EXPECT_THROW(cli::parse(bad), cli::UsageError) << bad.front() << " " << bad.back();
+}
+
 TEST(CliParse, LearningGateAndPhaseBox) {
     const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
     EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";

@@ -331,6 +331,10 @@ int main(int argc, char** argv) {
         if (const char* k = std::getenv("HEXAFLY_SHOT_K"))  // a coupling gain typed into its control
             if (auto* spin = w.findChild<QDoubleSpinBox*>("k"))
                 spin->setValue(std::atof(k));
+        if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
+            const char* at = std::getenv("HEXAFLY_SHOT_AT");
+            w.openRecording(QString::fromLocal8Bit(rec), at ? std::atof(at) : -1.0);
+        }
         QTimer::singleShot(seconds * 1000, [&] {
             const bool ok = w.grab().save(QString::fromLocal8Bit(argv[3]));
             QApplication::exit(ok ? 0 : 1);

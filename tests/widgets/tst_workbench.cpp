@@ -20,6 +20,7 @@
 #include "workbench/cnn_panel.h"
 #include "workbench/main_window.h"
 #include "workbench/stability_bound_label.h"
+#include "widget_test_util.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -35,16 +36,7 @@ using namespace hexafly;
 class TstWorkbench : public QObject {
     Q_OBJECT
 
-    static bool waitFor(const std::function<bool()>& cond, int ms = 20000) {
-        QElapsedTimer t;
-        t.start();
-        while (t.elapsed() < ms) {
-            if (cond())
-                return true;
-            QTest::qWait(10);
-        }
-        return false;
-    }
+    static bool waitFor(const std::function<bool()>& cond, int ms = 20000) { return testing::waitFor(cond, ms); }
 
 private Q_SLOTS:
     void stepAdvancesTimeExactly() {

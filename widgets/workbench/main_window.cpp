@@ -9,6 +9,10 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QUrl>
 #include <QShowEvent>
 #include <QComboBox>
 #include <QDateTime>
@@ -50,6 +54,8 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/cnn_panel.h"
+#include "workbench/replay.h"
+#include "workbench/timeline_bar.h"
 
 #include <osg/Group>
 
@@ -82,6 +88,16 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     }
     buildActions();
     buildDocks();
+    m_timeline = new TimelineBar;
+    m_timeline->onSeek = [this](std::size_t f) { showReplayFrame(f); };
+    m_timeline->onLeave = [this] { leaveReplay(); };
+    m_timelineBar = new QToolBar("Timeline", this);
+    m_timelineBar->setObjectName("timelineToolbar");
+    m_timelineBar->setMovable(false);
+    m_timelineBar->addWidget(m_timeline);
+    addToolBar(Qt::BottomToolBarArea, m_timelineBar);
+    m_timelineBar->hide();  // replay mode only
+    setAcceptDrops(true);
     m_status = new QLabel;
     statusBar()->addPermanentWidget(m_status, 1);
     QSettings settings("hexafly", "workbench");
@@ -146,16 +162,25 @@ void MainWindow::buildActions() {
     m_play->setShortcutContext(Qt::ApplicationShortcut);
     m_play->setCheckable(true);
     connect(m_play, &QAction::toggled, this, [this](bool on) {
-        m_worker->setPaused(!on);
         m_play->setText(on ? "Pause" : "Play");
+        if (m_replay)
+            m_timeline->setPlaying(on);  // in replay, Space plays the recording
+        else
+            m_worker->setPaused(!on);
     });
     auto* step = new QAction("Step", this);
     step->setShortcut(QKeySequence("S"));
     step->setShortcutContext(Qt::ApplicationShortcut);
-    connect(step, &QAction::triggered, this, [this] { m_worker->stepOnce(1); });
+    connect(step, &QAction::triggered, this, [this] {
+        if (m_replay)
+            m_timeline->seekFrame(m_timeline->frame() + 1);
+        else
+            m_worker->stepOnce(1);
+    });
     auto* reset = new QAction("Reset", this);
     reset->setShortcut(QKeySequence("Ctrl+R"));
     connect(reset, &QAction::triggered, this, [this] {
+        leaveReplay();
         SimulationConfig c = m_worker->config();
         c.controller.phases = {double(m_phi2->value()), double(m_phi3->value())};
         c.controller.stepPeriodS = m_period->value();
@@ -196,6 +221,14 @@ void MainWindow::buildActions() {
     shot->setShortcut(QKeySequence("Ctrl+Shift+S"));
     auto* open = file->addAction("Open scenario…", this, [this] { openScenario(); });
     open->setShortcut(QKeySequence::Open);
+    auto* openRec = file->addAction("Open recording…", this, [this] { openRecordingDialog(false); });
+    openRec->setShortcut(QKeySequence("Ctrl+Shift+O"));
+    file->addAction("Open result folder…", this, [this] { openRecordingDialog(true); });
+    m_recordRun = file->addAction("Record run…");
+    m_recordRun->setCheckable(true);
+    m_recordRun->setShortcut(QKeySequence("Ctrl+Alt+R"));
+    m_recordRun->setToolTip("Record the live run (every body, the controller, the Motor Map) for replay");
+    connect(m_recordRun, &QAction::toggled, this, [this](bool on) { toggleRunRecording(on); });
     file->addAction("Load Motor Map…", this, [this] { loadMap(); });
     auto* save = file->addAction("Save Motor Map…", this, [this] { saveMap(); });
     save->setShortcut(QKeySequence::Save);
@@ -539,6 +572,7 @@ void MainWindow::openScenario() {
 // The scenario's spec, as the headless run builds it, rebuilds the simulation and its session.
 void MainWindow::openScenarioFile(const QString& file) {
     const Scenario s = loadScenario(file.toStdString());
+    leaveReplay();
     const bool learning = isLearningKind(s.kind);
     const int modeIndex = !learning ? 0 : s.spec.frozen ? 2 : 1;
     m_samples.clear();
@@ -716,39 +750,20 @@ void MainWindow::refresh() {
 }
 
 void MainWindow::refreshContents() {
+    if (m_replay) {  // the timeline drives every view; the live simulation is paused
+        updateStatus();
+        return;
+    }
     std::vector<SimSample> fresh;
     m_worker->drainSamples(&fresh);
     std::vector<LearnSample> learned;
     m_worker->drainLearning(&learned);
     for (LearnSample& l : learned)
         m_learned.push_back(std::move(l));
-    while (m_learned.size() > 2000)
+    while (m_learned.size() > kMaxLearned)
         m_learned.pop_front();
-    if (!learned.empty()) {
-        const int neurons = int(m_learned.back().wIn.size());
-        QVector<double> t;
-        std::vector<QVector<double>> win(neurons), wout(neurons);
-        for (const LearnSample& l : m_learned) {
-            t.push_back(l.it.tS);
-            for (int n = 0; n < neurons; ++n) {
-                win[n].push_back(l.wIn[n]);
-                wout[n].push_back(l.wOut2[n]);
-            }
-        }
-        for (int n = 0; n < neurons; ++n) {
-            m_mapIn->setSeries(QString("w_in %1").arg(n + 1), t, win[n], TimeSeriesPlot::paletteColor(n));
-            m_mapOut->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
-        }
-        setPlotTitle(m_lattice, QString("Lattice (iteration %1, winner %2)")
-                                    .arg(m_learned.back().it.index)
-                                    .arg(m_learned.back().winner + 1));
-        m_mapIn->replot();
-        m_mapOut->replot();
-        const LearnSample& last = m_learned.back();
-        const int side = int(std::lround(std::sqrt(double(neurons))));
-        m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
-        m_lattice->replot();
-    }
+    if (!learned.empty())
+        drawLearned();
     for (const SimSample& s : fresh)
         m_samples.push_back(s);
     while (!m_samples.empty() && m_samples.back().t - m_samples.front().t > m_bufferS)
@@ -759,8 +774,37 @@ void MainWindow::refreshContents() {
     updateStatus();
 }
 
+// The Motor Map docks from the iterations held (weights over time, the lattice after the last).
+void MainWindow::drawLearned() {
+    if (m_learned.empty())
+        return;
+    const int neurons = int(m_learned.back().wIn.size());
+    QVector<double> t;
+    std::vector<QVector<double>> win(neurons), wout(neurons);
+    for (const LearnSample& l : m_learned) {
+        t.push_back(l.it.tS);
+        for (int n = 0; n < neurons && n < int(l.wIn.size()); ++n) {
+            win[n].push_back(l.wIn[n]);
+            wout[n].push_back(l.wOut2[n]);
+        }
+    }
+    for (int n = 0; n < neurons; ++n) {
+        m_mapIn->setSeries(QString("w_in %1").arg(n + 1), t, win[n], TimeSeriesPlot::paletteColor(n));
+        m_mapOut->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
+    }
+    setPlotTitle(
+        m_lattice,
+        QString("Lattice (iteration %1, winner %2)").arg(m_learned.back().it.index).arg(m_learned.back().winner + 1));
+    m_mapIn->replot();
+    m_mapOut->replot();
+    const LearnSample& last = m_learned.back();
+    const int side = int(std::lround(std::sqrt(double(neurons))));
+    m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
+    m_lattice->replot();
+}
+
 void MainWindow::takeLatestSnapshot() {
-    if (m_worker->takeSnapshot(&m_last, &m_snapshotSeen)) {
+    if (!m_replay && m_worker->takeSnapshot(&m_last, &m_snapshotSeen)) {
         m_haveSnapshot = true;
         // While the Motor Map acts, the phase controls show the phases it imposes.
         if (m_learnMode->currentIndex() != 0 && !m_phi2->isSliderDown() && !m_phi3->isSliderDown()) {
@@ -784,7 +828,7 @@ void MainWindow::updatePlots() {
     std::vector<std::array<bool, 6>> contact, cmd;
     QVector<double> t, v, ref;
     // The speed over the preceding two cycles, in the robot's own body lengths (physics/derived.h).
-    WindowedSpeed speed(2 * m_worker->config().controller.stepPeriodS, m_last.bodyLengthMm);
+    WindowedSpeed speed(2 * stepPeriodS(), m_last.bodyLengthMm);
     for (std::size_t k = 0; k < m_samples.size(); ++k) {
         const SimSample& s = m_samples[k];
         contact.push_back(s.contact);
@@ -804,7 +848,7 @@ void MainWindow::updatePlots() {
         m10(cmd.end() - long(keep), cmd.end());
     m_stepping->setContacts(m_samples[m_samples.size() - keep].t, dt, c10, &m10);
     m_stepping->replot();
-    if (m_learnMode->currentIndex() != 0)
+    if (m_replay ? m_replay->learning() : m_learnMode->currentIndex() != 0)
         m_speed->setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Line, Qt::DashLine);
     m_speed->setSeries("speed", t, v, QColor(0, 0, 0));
     m_speed->replot();
@@ -838,6 +882,25 @@ void MainWindow::updatePlots() {
 }
 
 void MainWindow::updateStatus() {
+    if (m_replay) {
+        QString s = QString("replay: %1   t = %2 s   frame %3 of %4   phases (%5°, %6°)")
+                        .arg(QString::fromStdString(m_replay->recording().title()))
+                        .arg(m_last.time, 0, 'f', 2)
+                        .arg(m_timeline->frame() + 1)
+                        .arg(m_timeline->frames())
+                        .arg(m_last.phi2, 0, 'f', 0)
+                        .arg(m_last.phi3, 0, 'f', 0);
+        if (!m_learned.empty())
+            s += QString("   iteration %1, %2 BL/s")
+                     .arg(m_learned.back().it.index)
+                     .arg(m_learned.back().it.speedBlS, 0, 'f', 3);
+        if (!m_last.upright)
+            s += "   FALLEN";
+        if (!m_replay->recording().truncated().empty())
+            s += "   (recording ends early: " + QString::fromStdString(m_replay->recording().truncated()) + ")";
+        m_status->setText(s);
+        return;
+    }
     QString s = QString("t = %1 s   RTF %2   ").arg(m_last.time, 0, 'f', 2).arg(m_worker->realTimeFactor(), 0, 'f', 1);
     s += QString("phases (%1°, %2°)   ").arg(m_last.phi2, 0, 'f', 0).arg(m_last.phi3, 0, 'f', 0);
     s += m_worker->paused() ? "paused" : "running";

@@ -25,6 +25,9 @@ class QSpinBox;
 class QwtPlot;
 class QDockWidget;
 class QMenu;
+class QToolBar;
+class QDragEnterEvent;
+class QDropEvent;
 
 namespace hexafly {
 
@@ -35,11 +38,26 @@ class SteppingDiagramPlot;
 class MotorMapPlot;
 class CnnPanel;
 class StabilityBoundLabel;
+class TimelineBar;
+class Replay;
 
 class MainWindow : public QMainWindow {
 public:
     /// Opens a scenario file as the headless run reads it (throws ScenarioError, RobotFileError, ...).
     void openScenarioFile(const QString& file);
+    /// Replay mode: a recording, or a result folder holding one, drives the 3D view and every
+    /// plot from the timeline; the live simulation pauses. atS: the time to open at (< 0: the
+    /// end). Throws RecordingFileError naming the file and the problem.
+    void openRecording(const QString& fileOrFolder, double atS = -1);
+    /// Back to the live simulation (paused where it was).
+    void leaveReplay();
+    bool replaying() const { return m_replay != nullptr; }
+    /// Records the live run into file (50 frames per simulated second) until
+    /// stopRunRecording(); the file is renamed into place off the interface thread and the
+    /// status bar says when (a failure: a warning).
+    void startRunRecording(const QString& file);
+    void stopRunRecording();
+    TimelineBar* timeline() const { return m_timeline; }
     /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
     MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);
     ~MainWindow() override;
@@ -88,9 +106,19 @@ public:
 protected:
     void closeEvent(QCloseEvent* e) override;
     void showEvent(QShowEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
 
 private:
     void rebuildScene(const SimulationConfig& c);
+    void rebuildScene(const RobotDescription& robot, const ArenaConfig& arena);
+    void drawLearned();
+    void showReplayFrame(std::size_t frame);
+    void openRecordingDialog(bool folder);
+    void toggleRunRecording(bool on);
+    /// Opens what was dropped or named: a recording or result folder, or a scenario.
+    void openPath(const QString& path);
+    double stepPeriodS() const;
     void buildActions();
     void buildDocks();
     void sizeDocks(bool tiled);
@@ -168,6 +196,11 @@ private:
     bool m_haveSnapshot = false;
     std::uint64_t m_snapshotSeen = 0;
     bool m_updatingUi = false;
+    static constexpr std::size_t kMaxLearned = 2000;  ///< iterations kept for the Motor Map docks
+    std::unique_ptr<Replay> m_replay;                 ///< set in replay mode
+    TimelineBar* m_timeline = nullptr;
+    QToolBar* m_timelineBar = nullptr;
+    QAction* m_recordRun = nullptr;  ///< holds m_timeline, shown in replay mode
 };
 
 }  // namespace hexafly

@@ -79,6 +79,44 @@ void SimWorker::reset(const ExperimentSpec& spec, LearningSession::Mode mode) {
     m_wake.notify_all();
 }
 
+void SimWorker::startRecording(const std::string& file, double rateHz) {
+    m_recordingOn = true;
+    post([this, file, rateHz](Simulation& sim, LearningSession&) {
+        endRecording({});
+        const ExperimentSpec spec = this->spec();
+        try {
+            m_recorder = std::make_unique<RunRecorder>(file, sim,
+                                                       nlohmann::json{{"experiment", "workbench"}, {"seed", spec.seed}},
+                                                       rateHz, PartFile::Open::Fresh);
+            m_recordingOn = true;
+        } catch (...) {
+            m_recordingOn = false;
+            throw;  // reported as a failed command
+        }
+    });
+}
+
+void SimWorker::stopRecording(std::function<void(const std::string& error)> done) {
+    post([this, done](Simulation&, LearningSession&) { endRecording(done); });
+}
+
+void SimWorker::endRecording(const std::function<void(const std::string&)>& done) {
+    std::string error;
+    if (!m_recorder) {
+        error = "nothing is being recorded";
+    } else {
+        try {
+            m_recorder->commit();
+        } catch (const std::exception& e) {
+            error = std::string("the recording could not be finished: ") + e.what();
+        }
+    }
+    m_recorder.reset();
+    m_recordingOn = false;
+    if (done)
+        done(error);
+}
+
 bool SimWorker::takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const {
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_snapshotSeq == *seen)
@@ -126,6 +164,8 @@ bool SimWorker::recover(const SimulationBlowUp& e) {
         try {
             m_sim->recoverFromBlowUp();
             m_recoveryTimes.push_back(t);
+            if (m_recorder)
+                m_recorder->note(t, "recovery", e.what());
             setError(std::string("recovered: ") + e.what());
             return true;
         } catch (const std::exception& again) {
@@ -160,6 +200,11 @@ ExperimentSpec SimWorker::spec() const {
 
 void SimWorker::rebuild() {
     m_recoveryTimes.clear();
+    if (m_recorder)  // a recording is of one simulation: it ends with it
+        endRecording([this](const std::string& err) {
+            if (!err.empty())
+                setError(err);
+        });
     ExperimentSpec spec;
     LearningSession::Mode mode;
     {
@@ -276,6 +321,17 @@ void SimWorker::run() {
             if (learnedNow)
                 learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
             batch.push_back(sampleOf(*m_sim, *m_session));
+            if (m_recorder) {
+                try {
+                    if (learnedNow)
+                        m_recorder->iteration(learned.back());
+                    m_recorder->step(*m_sim, batch.back());
+                } catch (const std::exception& e) {
+                    m_recorder.reset();
+                    m_recordingOn = false;
+                    setError(std::string("the recording stopped: ") + e.what());
+                }
+            }
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling
@@ -301,6 +357,8 @@ void SimWorker::run() {
         if (done == 0 && !m_paused)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    if (m_recorder)  // closing the workbench finishes the recording
+        endRecording({});
 }
 
 }  // namespace hexafly

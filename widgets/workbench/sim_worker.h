@@ -17,6 +17,7 @@
 
 #include "experiments/experiment_spec.h"
 #include "experiments/learning_session.h"
+#include "recording/run_recorder.h"
 #include "recording/samples.h"
 #include "simulation.h"
 
@@ -46,6 +47,16 @@ public:
     /// seed, Motor Map parameters or file, reference profile, reflex, phase box), in `mode`.
     void reset(const ExperimentSpec& spec, LearningSession::Mode mode);
 
+    /// Records the run from the next step into file (docs/FORMATS.md "Recordings"), a frame
+    /// every 1/rateHz simulated seconds, until stopRecording() or a reset ends it. A recording
+    /// that cannot be written is reported through error() and stops.
+    void startRecording(const std::string& file, double rateHz);
+    /// Ends the recording in progress; done(error) runs on the worker thread once the file is
+    /// in place (error empty) or has failed. Nothing recording: done("nothing is being recorded").
+    void stopRecording(std::function<void(const std::string& error)> done);
+    /// True from startRecording() until the recording ends.
+    bool recording() const { return m_recordingOn.load(); }
+
     /// Copies the newest snapshot if it is newer than *seen (each reader keeps its own
     /// counter, so several readers never steal snapshots from each other); updates *seen.
     bool takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const;
@@ -69,7 +80,8 @@ private:
     void run();
     void rebuild();
     void setError(const std::string& what);
-    bool recover(const SimulationBlowUp& e);  ///< false: the simulation paused
+    void endRecording(const std::function<void(const std::string&)>& done);  ///< worker thread
+    bool recover(const SimulationBlowUp& e);                                 ///< false: the simulation paused
 
     mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
     std::condition_variable m_wake;
@@ -94,6 +106,8 @@ private:
     std::atomic<std::int64_t> m_dropped{0};
     std::unique_ptr<Simulation> m_sim;           ///< worker thread only
     std::unique_ptr<LearningSession> m_session;  ///< worker thread only; rebuilt with the simulation
+    std::unique_ptr<RunRecorder> m_recorder;     ///< worker thread only: the recording in progress
+    std::atomic<bool> m_recordingOn{false};
     std::thread m_thread;
 };
 

@@ -43,8 +43,15 @@ fs::path writeSample(const std::string& name) {
 }  // namespace
 
 TEST(RecordingFile, BlockValuesComeBackBitForBit) {
-    const std::vector<float> v{0.f, 1.f, -0.f, std::numeric_limits<float>::infinity(), 3.25f, 1e-40f,
-                               std::numeric_limits<float>::quiet_NaN(), 7.f, 123456.789f};
+    const std::vector<float> v{0.f,
+                               1.f,
+                               -0.f,
+                               std::numeric_limits<float>::infinity(),
+                               3.25f,
+                               1e-40f,
+                               std::numeric_limits<float>::quiet_NaN(),
+                               7.f,
+                               123456.789f};
     const std::vector<double> exact(3, 0.0);
     const std::vector<float> back = decodeBlockValues(encodeBlockValues(v, exact), exact, 3);
     ASSERT_EQ(back.size(), v.size());
@@ -54,8 +61,8 @@ TEST(RecordingFile, BlockValuesComeBackBitForBit) {
 
 TEST(RecordingFile, AQuantisedChannelComesBackOnItsGrid) {
     const double q = 1.0 / 1024;
-    const std::vector<float> v{0.f, 3.f,  12.3456f, -2.f, 5.f, -7.77f, std::numeric_limits<float>::quiet_NaN(),
-                               1.f, 4.f,  1e12f,    1.f,  1.f};  // two channels: quantised and exact
+    const std::vector<float> v{0.f, 3.f, 12.3456f, -2.f, 5.f, -7.77f, std::numeric_limits<float>::quiet_NaN(),
+                               1.f, 4.f, 1e12f,    1.f,  1.f};  // two channels: quantised and exact
     const std::vector<double> quanta{q, 0.0};
     const std::vector<float> back = decodeBlockValues(encodeBlockValues(v, quanta), quanta, 6);
     for (std::size_t f = 0; f < 6; ++f) {

@@ -1,0 +1,156 @@
+// Recordings in the workbench (offscreen, no OpenGL needed): a recorded live run replays
+// exactly the samples the live plots had, a seek lands on the right frame, a headless learn's
+// folder opens at its last iteration, and what cannot be opened is refused by name.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+#include "experiments/experiment_spec.h"
+#include "experiments/learning_experiments.h"
+#include "plots/motor_map_plot.h"
+#include "plots/stepping_diagram_plot.h"
+#include "workbench/main_window.h"
+#include "workbench/timeline_bar.h"
+#include "widget_test_util.h"
+
+using namespace hexafly;
+
+namespace {
+using testing::waitFor;
+
+bool asFloat(double replayed, double live) {
+    return (std::isnan(replayed) && std::isnan(live)) || replayed == double(float(live));
+}
+}  // namespace
+
+class TstReplay : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void aRecordedRunReplaysTheSamplesTheLivePlotsHad() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("run.hxrec");
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        SimSnapshot s;
+        std::uint64_t seen = 0;
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen); }));
+        w.startRunRecording(file);  // 50 Hz: every second step at dt = 10 ms
+        w.worker().stepOnce(400);
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 400; }));
+        QVERIFY(waitFor([&] {
+            w.refresh();
+            return !w.samples().empty() && w.samples().back().t >= s.time - 1e-9;
+        }));
+        const std::deque<SimSample> live = w.samples();
+        w.stopRunRecording();
+        QVERIFY(waitFor([&] { return QFile::exists(file) && !w.worker().recording(); }));
+
+        w.openRecording(file);
+        QVERIFY(w.replaying());
+        const std::deque<SimSample>& replayed = w.samples();
+        QVERIFY(replayed.size() > 150);
+        std::size_t k = 0;
+        int compared = 0;
+        for (const SimSample& r : replayed) {
+            while (k < live.size() && live[k].t < r.t - 1e-12)
+                ++k;
+            QVERIFY2(k < live.size(), "every replayed frame is a step the live plots had");
+            const SimSample& l = live[k];
+            QCOMPARE(r.t, l.t);
+            QVERIFY(r.contact == l.contact && r.stanceCommanded == l.stanceCommanded && r.turning == l.turning);
+            QVERIFY(asFloat(r.x, l.x) && asFloat(r.y, l.y) && asFloat(r.phi2, l.phi2) && asFloat(r.vRef, l.vRef));
+            for (int c = 0; c < kCommandCells; ++c)
+                QVERIFY(asFloat(r.cellX1[c], l.cellX1[c]) && asFloat(r.cellX2[c], l.cellX2[c]));
+            for (int g = 0; g < kLegCount; ++g)
+                QVERIFY(asFloat(r.legX1[g], l.legX1[g]) && asFloat(r.doubleX1[g], l.doubleX1[g]));
+            ++compared;
+        }
+        QCOMPARE(replayed.back().t, live.back().t);
+        QVERIFY(compared > 150);
+        // Every second live step is a frame: the replay holds half the live samples since it began.
+        std::size_t since = 0;
+        for (const SimSample& l : live)
+            since += l.t >= replayed.front().t - 1e-12 ? 1 : 0;
+        QCOMPARE(replayed.size(), (since + 1) / 2);
+    }
+
+    void aSeekLandsOnTheFrameAtOrBeforeTheTime() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("run.hxrec");
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        w.startRunRecording(file);
+        w.worker().stepOnce(300);
+        SimSnapshot s;
+        std::uint64_t seen = 0;
+        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 300; }));
+        w.stopRunRecording();
+        QVERIFY(waitFor([&] { return QFile::exists(file) && !w.worker().recording(); }));
+        w.openRecording(file, 1.0);
+        const double t0 = w.samples().back().t;
+        QVERIFY(t0 <= 1.0 + 1e-9 && t0 > 1.0 - 0.02 - 1e-9);
+        for (double t : {0.5, 1.234, 2.0, 2.6789}) {
+            w.timeline()->seekTime(t);
+            const double shown = w.samples().back().t;
+            QVERIFY2(shown <= t + 1e-9 && shown > t - 0.02 - 1e-9,
+                     qPrintable(QString("seek %1 shows %2").arg(t).arg(shown)));
+            QCOMPARE(w.timeline()->time(), shown);
+        }
+        const std::size_t f = w.timeline()->frame();
+        w.timeline()->seekFrame(f + 1);
+        QCOMPARE(w.timeline()->frame(), f + 1);
+        QVERIFY(std::fabs(w.samples().back().t - w.timeline()->time()) < 1e-12);
+        w.leaveReplay();
+        QVERIFY(!w.replaying());
+    }
+
+    void aHeadlessLearnFolderOpensAtItsLastIteration() {
+        QTemporaryDir dir;
+        ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+        spec.durationS = 40;
+        spec.seed = 4;
+        OutputDir out;
+        out.prepare(dir.path().toStdString());
+        const LearnResult res = runLearnExperiment(spec, out, {}, false);
+        QVERIFY(res.iterations >= 5);
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        w.openRecording(dir.path());
+        QVERIFY(w.replaying());
+        QCOMPARE(int(w.learned().size()), res.iterations);
+        QCOMPARE(w.learned().back().it.index, res.history.iterations.back().index);
+        QCOMPARE(w.learned().back().it.speedBlS, res.history.iterations.back().speedBlS);
+        QVERIFY(
+            w.latticePlot()->title().text().contains(QString("iteration %1").arg(res.history.iterations.back().index)));
+        // Back in time, fewer iterations are done.
+        w.timeline()->seekTime(20.0);
+        QVERIFY(int(w.learned().size()) < res.iterations);
+        for (const LearnSample& l : w.learned())
+            QVERIFY(l.it.tS <= 20.0 + 1e-9);
+    }
+
+    void whatCannotBeOpenedIsRefusedByName() {
+        QTemporaryDir dir;
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        try {
+            w.openRecording(dir.path());
+            QFAIL("an empty folder opened");
+        } catch (const RecordingFileError& e) {
+            QVERIFY(QString(e.what()).contains(dir.path()));
+        }
+        QFile junk(dir.filePath("junk.hxrec"));
+        QVERIFY(junk.open(QIODevice::WriteOnly));
+        junk.write("not a recording at all");
+        junk.close();
+        QVERIFY_EXCEPTION_THROWN(w.openRecording(junk.fileName()), RecordingFileError);
+        QVERIFY(!w.replaying());
+    }
+};
+
+QTEST_MAIN(TstReplay)
+#include "tst_replay.moc"

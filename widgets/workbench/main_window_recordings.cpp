@@ -1,0 +1,177 @@
+// MainWindow's recordings: the live run recorded (File ▸ Record run…), and replay mode, in
+// which a recording (or a result folder holding one) opened from the command line, the File
+// menu or a drop drives the 3D view and every plot from the timeline.
+#include "workbench/main_window.h"
+
+#include <QApplication>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QPointer>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSignalBlocker>
+#include <QCheckBox>
+#include <QAction>
+#include <QTimer>
+#include <QUrl>
+
+#include <osg/Group>
+
+#include "hexapod.h"
+#include "scene/osg_view_widget.h"
+#include "scene/robot_scene.h"
+#include "workbench/replay.h"
+#include "workbench/timeline_bar.h"
+
+namespace hexafly {
+
+void MainWindow::toggleRunRecording(bool on) {
+    if (!on) {
+        stopRunRecording();
+        return;
+    }
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+    const QString f =
+        QFileDialog::getSaveFileName(this, "Record run", "run-" + stamp + ".hxrec", "hexafly recording (*.hxrec)");
+    if (f.isEmpty()) {
+        const QSignalBlocker block(m_recordRun);
+        m_recordRun->setChecked(false);
+        return;
+    }
+    startRunRecording(f);
+}
+
+void MainWindow::startRunRecording(const QString& file) {
+    m_worker->startRecording(file.toStdString(), 50.0);
+    const QSignalBlocker block(m_recordRun);
+    m_recordRun->setChecked(true);
+    statusBar()->showMessage("recording the run into " + file, 5000);
+}
+
+void MainWindow::stopRunRecording() {
+    {
+        const QSignalBlocker block(m_recordRun);
+        m_recordRun->setChecked(false);
+    }
+    QPointer<MainWindow> self(this);
+    m_worker->stopRecording([self](const std::string& error) {  // worker thread
+        QMetaObject::invokeMethod(qApp, [self, error] {
+            if (!self)
+                return;
+            if (error.empty())
+                self->statusBar()->showMessage("recording saved (File ▸ Open recording… replays it)", 8000);
+            else
+                QMessageBox::warning(self, "Record run", QString::fromStdString(error));
+        });
+    });
+}
+
+void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
+    auto replay = std::make_unique<Replay>(Recording::open(fileOrFolder.toStdString()));
+    const Recording& r = replay->recording();
+    if (r.frames() == 0)
+        throw RecordingFileError(r.file().string() + ": the recording holds no frame" +
+                                 (r.truncated().empty() ? std::string() : " (" + r.truncated() + ")"));
+    m_worker->setPaused(true);
+    m_replay = std::move(replay);
+    rebuildScene(r.robot(), r.arena());
+    std::vector<double> times(r.frames());
+    for (std::size_t f = 0; f < times.size(); ++f)
+        times[f] = r.time(f);
+    m_timelineBar->show();
+    m_docks.controls->widget()->setEnabled(false);  // the live simulation's controls
+    const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
+    m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
+    setWindowTitle("hexafly — replay of " + QString::fromStdString(r.file().string()));
+}
+
+void MainWindow::leaveReplay() {
+    if (!m_replay)
+        return;
+    m_replay.reset();
+    m_timelineBar->hide();
+    m_docks.controls->widget()->setEnabled(true);
+    m_samples.clear();
+    m_learned.clear();
+    m_haveSnapshot = false;
+    rebuildScene(m_worker->config());
+    {
+        const QSignalBlocker block(m_play);
+        m_play->setChecked(false);
+        m_play->setText("Play");
+    }
+    setWindowTitle("hexafly — CNN-CPG hexapod workbench");
+}
+
+void MainWindow::showReplayFrame(std::size_t frame) {
+    if (!m_replay)
+        return;
+    m_replay->show(frame, m_bufferS, kMaxLearned, &m_samples, &m_learned, &m_last);
+    m_haveSnapshot = true;
+    drawLearned();
+    updatePlots();
+    updateStatus();
+    if (m_view && m_scene) {
+        if (m_follow->isChecked())
+            m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);
+        m_view->update();
+    }
+    if (!m_timeline->playing() && m_play->isChecked()) {  // played to the end
+        const QSignalBlocker block(m_play);
+        m_play->setChecked(false);
+        m_play->setText("Play");
+    }
+}
+
+void MainWindow::rebuildScene(const RobotDescription& robot, const ArenaConfig& arena) {
+    if (!m_view || !m_scene)
+        return;
+    m_scene = std::make_unique<RobotScene>(robot, arena);
+    m_view->setSceneData(m_scene->root());
+}
+
+double MainWindow::stepPeriodS() const {
+    return m_replay ? m_replay->recording().stepPeriodS() : m_worker->config().controller.stepPeriodS;
+}
+
+void MainWindow::openRecordingDialog(bool folder) {
+    const QString f = folder ? QFileDialog::getExistingDirectory(this, "Open result folder")
+                             : QFileDialog::getOpenFileName(this, "Open recording", QString(),
+                                                            "hexafly recording (*.hxrec);;All files (*)");
+    if (!f.isEmpty())
+        openPath(f);
+}
+
+void MainWindow::openPath(const QString& path) {
+    try {
+        if (QFileInfo(path).suffix() == "json")
+            openScenarioFile(path);
+        else
+            openRecording(path);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Open", e.what());
+    }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls() && !e->mimeData()->urls().isEmpty() && e->mimeData()->urls().front().isLocalFile())
+        e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    const QList<QUrl> urls = e->mimeData()->urls();
+    if (urls.isEmpty())
+        return;
+    e->acceptProposedAction();
+    const QString path = urls.front().toLocalFile();
+    // Not inside the drop: a dialog's event loop must not run in the drag-and-drop handler.
+    QTimer::singleShot(0, this, [this, path] { openPath(path); });
+}
+
+}  // namespace hexafly
