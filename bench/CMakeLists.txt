@@ -6,6 +6,10 @@ target_link_libraries(hexafly_bench PRIVATE hexcore hexphys benchmark::benchmark
 add_executable(hexafly_bench_gui bench_gui.cpp)
 target_link_libraries(hexafly_bench_gui PRIVATE hexgui hexafly_options)
 
+# Seeking in a 1500 s recording: the 3D view and every plot redrawn (under xvfb-run).
+add_executable(hexafly_bench_replay bench_replay.cpp)
+target_link_libraries(hexafly_bench_replay PRIVATE hexgui hexafly_options)
+
 # Wall time of a 1500 s `learn` run (plain program; takes ~25 s per run).
 add_executable(hexafly_bench_learn bench_learn.cpp)
 target_link_libraries(hexafly_bench_learn PRIVATE hexphys hexafly_options)
