@@ -12,24 +12,12 @@
 #include "experiments/learning_experiments.h"
 #include "scene/gl_format.h"
 #include "workbench/main_window.h"
+#include "gui_bench_util.h"
 
 using namespace hexafly;
 
-namespace {
-double percentile(std::vector<double> v, double p) {
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
-}
-
-void waitMs(int ms) {
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < ms)
-        QApplication::processEvents(QEventLoop::AllEvents, 5);
-}
-}  // namespace
+using bench::percentile;
+using bench::waitMs;
 
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();

@@ -17,23 +17,13 @@
 #include "scene/gl_format.h"
 #include "scene/osg_view_widget.h"
 #include "workbench/main_window.h"
+#include "gui_bench_util.h"
 #include "workbench/timeline_bar.h"
 
 using namespace hexafly;
 
-namespace {
-double percentile(std::vector<double> v, double p) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
-}
-
-void waitMs(int ms) {
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < ms)
-        QApplication::processEvents(QEventLoop::AllEvents, 5);
-}
-}  // namespace
+using bench::percentile;
+using bench::waitMs;
 
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();
