@@ -365,8 +365,13 @@ Invocation parse(const std::vector<std::string>& args) {
         throw UsageError("option --at is the workbench's (hexafly FILE.hxrec --at T)");
     if (p.inv.mode != Mode::Headless && p.inv.atS && !p.inv.openPath)
         throw UsageError("option --at needs a recording to open: hexafly FILE.hxrec --at T");
-    if (p.inv.mode != Mode::Headless && p.inv.openPath && args.size() == (p.inv.atS ? 3u : 1u))
+    if (p.inv.mode != Mode::Headless && p.inv.openPath &&
+        args.size() == (p.inv.atS ? 3u : 1u) + p.inv.comparePaths.size()) {
+        if (!p.inv.comparePaths.empty() && p.inv.openPath->size() > 5 &&
+            p.inv.openPath->compare(p.inv.openPath->size() - 5, 5, ".json") == 0)
+            throw UsageError("runs are compared with a recording, not a scenario ('" + *p.inv.openPath + "')");
         return p.inv;
+    }
     if (p.inv.mode != Mode::Headless && p.inv.openPath)
         throw UsageError("the workbench takes a file to open and --at T only (experiment options need --headless)");
     if (p.inv.mode != Mode::Headless)

@@ -51,6 +51,7 @@ struct Invocation {
     std::vector<Vary> vary;                        ///< study: --vary
     std::vector<std::string> mergeInputs;          ///< merge: the shard folders
     std::optional<std::string> openPath;           ///< workbench: `hexafly FILE` (recording, result folder, scenario)
+    std::vector<std::string> comparePaths;         ///< workbench: `hexafly FILE OTHER...`, compared with FILE
     std::optional<double> atS;                     ///< workbench: --at T, the replay's start time
 };
 

@@ -15,9 +15,10 @@ const char* kHead = R"(hexafly - a workbench for CNN-CPG hexapod locomotion
 Usage:
   hexafly                          open the workbench (without a display: says so and
                                    runs the headless reproduction, --headless paper)
-  hexafly FILE [--at T]            open FILE in the workbench: a recording (.hxrec), a
-                                   result folder holding one (replayed from time T, default
-                                   the end), or a scenario (.json)
+  hexafly FILE [OTHER...] [--at T] open FILE in the workbench: a recording (.hxrec) or a
+                                   result folder holding one, replayed from time T (default
+                                   the end) and compared with the OTHER runs or study
+                                   folders; or a scenario (.json)
   hexafly --headless EXPERIMENT [options]
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...

@@ -51,6 +51,8 @@ int runGui(QApplication& app, const cli::Invocation& inv) {
                 w.openScenarioFile(path);
             else
                 w.openRecording(path, inv.atS.value_or(-1));
+            for (const std::string& other : inv.comparePaths)
+                w.compareWith(QString::fromStdString(other));
         } catch (const std::exception& e) {
             std::cerr << "hexafly: " << e.what() << "\n";
             return 2;

@@ -25,6 +25,7 @@ add_library(hexgui STATIC
   workbench/stability_bound_label.cpp
   workbench/timeline_bar.cpp
   workbench/replay.cpp
+  workbench/compare_panel.cpp
   workbench/main_window.cpp
   workbench/main_window_recordings.cpp
 )

@@ -53,7 +53,7 @@ TEST(CliParse, GaitAndPhases) {
     EXPECT_FALSE(inv.spec.gait);
 }
 
-TEST(CliParse, TheWorkbenchOpensOneFileAtATime) {
+TEST(CliParse, TheWorkbenchOpensARunAndComparesOthers) {
     auto inv = cli::parse({"results/learn-1"});
     EXPECT_EQ(inv.mode, cli::Mode::Gui);
     EXPECT_EQ(inv.openPath.value_or(""), "results/learn-1");

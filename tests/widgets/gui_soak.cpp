@@ -334,6 +334,9 @@ int main(int argc, char** argv) {
         if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
             const char* at = std::getenv("HEXAFLY_SHOT_AT");
             w.openRecording(QString::fromLocal8Bit(rec), at ? std::atof(at) : -1.0);
+            if (const char* others = std::getenv("HEXAFLY_SHOT_COMPARE"))  // colon-separated runs
+                for (const QString& o : QString::fromLocal8Bit(others).split(':', Qt::SkipEmptyParts))
+                    w.compareWith(o);
         }
         QTimer::singleShot(seconds * 1000, [&] {
             const bool ok = w.grab().save(QString::fromLocal8Bit(argv[3]));

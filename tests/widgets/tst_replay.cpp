@@ -10,6 +10,9 @@
 
 #include "experiments/experiment_spec.h"
 #include "experiments/learning_experiments.h"
+#include "experiments/study.h"
+#include "plots/time_series_plot.h"
+#include "workbench/compare_panel.h"
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "workbench/main_window.h"
@@ -131,6 +134,47 @@ private Q_SLOTS:
         QVERIFY(int(w.learned().size()) < res.iterations);
         for (const LearnSample& l : w.learned())
             QVERIFY(l.it.tS <= 20.0 + 1e-9);
+    }
+
+    void comparingNRunsDrawsNCurvesAndAStudyItsBands() {
+        QTemporaryDir dir;
+        auto learn = [&](std::uint64_t seed) {
+            ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+            spec.durationS = 30;
+            spec.seed = seed;
+            OutputDir out;
+            const QString d = dir.filePath(QString("learn-%1").arg(seed));
+            out.prepare(d.toStdString());
+            runLearnExperiment(spec, out, {}, false);
+            return d;
+        };
+        const QString a = learn(4), b = learn(5);
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        QVERIFY_EXCEPTION_THROWN(w.compareWith(b), std::runtime_error);  // nothing replayed yet
+        w.openRecording(a);
+        ComparePanel* c = w.comparePanel();
+        QCOMPARE(c->entries(), 1);
+        w.compareWith(b);
+        w.compareWith(a);  // the same run twice: its own label
+        QCOMPARE(c->entries(), 3);
+        QCOMPARE(c->speedPlot()->seriesCount(), 3 + 1);  // three runs and the reference
+        QCOMPARE(c->phasePlot()->seriesCount(), 2 * 3);  // phi2 and phi3 per run
+        QCOMPARE(c->winnerPlot()->seriesCount(), 3);
+
+        StudyDefinition def;
+        def.kind = ExperimentKind::Learn;
+        def.base = {{"duration_s", 30}};
+        def.seeds = {1, 2};
+        const QString study = dir.filePath("study");
+        SilentProgress quiet;
+        runStudy(def, study.toStdString(), 2, Shard{}, quiet);
+        w.compareWith(study);
+        QCOMPARE(c->entries(), 4);
+        QCOMPARE(c->speedPlot()->seriesCount(), 3 + 1 + 1);  // the condition's median over its seeds
+        QVERIFY(c->speedPlot()->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size() == 1);
+        w.leaveReplay();
+        QCOMPARE(c->entries(), 0);
     }
 
     void whatCannotBeOpenedIsRefusedByName() {

@@ -54,6 +54,7 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/cnn_panel.h"
+#include "workbench/compare_panel.h"
 #include "workbench/replay.h"
 #include "workbench/timeline_bar.h"
 
@@ -97,6 +98,12 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     m_timelineBar->addWidget(m_timeline);
     addToolBar(Qt::BottomToolBarArea, m_timelineBar);
     m_timelineBar->hide();  // replay mode only
+    m_compare = new ComparePanel;
+    m_compareDock = new QDockWidget("Compare", this);
+    m_compareDock->setObjectName("compareDock");
+    m_compareDock->setWidget(m_compare);
+    addDockWidget(Qt::RightDockWidgetArea, m_compareDock);
+    m_compareDock->hide();  // replay mode only
     setAcceptDrops(true);
     m_status = new QLabel;
     statusBar()->addPermanentWidget(m_status, 1);
@@ -224,6 +231,9 @@ void MainWindow::buildActions() {
     auto* openRec = file->addAction("Open recording…", this, [this] { openRecordingDialog(false); });
     openRec->setShortcut(QKeySequence("Ctrl+Shift+O"));
     file->addAction("Open result folder…", this, [this] { openRecordingDialog(true); });
+    auto* compare = file->addAction("Compare with recording…", this, [this] { compareDialog(false); });
+    compare->setShortcut(QKeySequence("Ctrl+Shift+C"));
+    file->addAction("Compare with result or study folder…", this, [this] { compareDialog(true); });
     m_recordRun = file->addAction("Record run…");
     m_recordRun->setCheckable(true);
     m_recordRun->setShortcut(QKeySequence("Ctrl+Alt+R"));

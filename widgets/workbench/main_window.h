@@ -39,6 +39,7 @@ class MotorMapPlot;
 class CnnPanel;
 class StabilityBoundLabel;
 class TimelineBar;
+class ComparePanel;
 class Replay;
 
 class MainWindow : public QMainWindow {
@@ -52,6 +53,11 @@ public:
     /// Back to the live simulation (paused where it was).
     void leaveReplay();
     bool replaying() const { return m_replay != nullptr; }
+    /// Replay mode: adds a run (a recording or a result folder) or a study folder (its
+    /// learning-curve bands) to the Compare dock beside the replayed one. Throws
+    /// RecordingFileError, StudyResumeError, or std::runtime_error outside replay mode.
+    void compareWith(const QString& path);
+    ComparePanel* comparePanel() const { return m_compare; }
     /// Records the live run into file (50 frames per simulated second) until
     /// stopRunRecording(); the file is renamed into place off the interface thread and the
     /// status bar says when (a failure: a warning).
@@ -116,6 +122,7 @@ private:
     void showReplayFrame(std::size_t frame);
     void openRecordingDialog(bool folder);
     void toggleRunRecording(bool on);
+    void compareDialog(bool folder);
     /// Opens what was dropped or named: a recording or result folder, or a scenario.
     void openPath(const QString& path);
     double stepPeriodS() const;
@@ -200,7 +207,9 @@ private:
     std::unique_ptr<Replay> m_replay;                 ///< set in replay mode
     TimelineBar* m_timeline = nullptr;
     QToolBar* m_timelineBar = nullptr;
-    QAction* m_recordRun = nullptr;  ///< holds m_timeline, shown in replay mode
+    QAction* m_recordRun = nullptr;
+    ComparePanel* m_compare = nullptr;
+    QDockWidget* m_compareDock = nullptr;  ///< holds m_timeline, shown in replay mode
 };
 
 }  // namespace hexafly

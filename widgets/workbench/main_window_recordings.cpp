@@ -26,6 +26,7 @@
 #include "hexapod.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "workbench/compare_panel.h"
 #include "workbench/replay.h"
 #include "workbench/timeline_bar.h"
 
@@ -87,6 +88,9 @@ void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
     m_timelineBar->show();
     m_docks.controls->widget()->setEnabled(false);  // the live simulation's controls
     const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
+    m_compare->clear();
+    m_compare->addRecording(r);
+    m_compareDock->show();
     m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
     setWindowTitle("hexafly — replay of " + QString::fromStdString(r.file().string()));
 }
@@ -96,6 +100,8 @@ void MainWindow::leaveReplay() {
         return;
     m_replay.reset();
     m_timelineBar->hide();
+    m_compare->clear();
+    m_compareDock->hide();
     m_docks.controls->widget()->setEnabled(true);
     m_samples.clear();
     m_learned.clear();
@@ -116,6 +122,8 @@ void MainWindow::showReplayFrame(std::size_t frame) {
     m_haveSnapshot = true;
     drawLearned();
     updatePlots();
+    if (m_compareDock->isVisible())
+        m_compare->setTime(m_last.time);
     updateStatus();
     if (m_view && m_scene) {
         if (m_follow->isChecked())
@@ -126,6 +134,34 @@ void MainWindow::showReplayFrame(std::size_t frame) {
         const QSignalBlocker block(m_play);
         m_play->setChecked(false);
         m_play->setText("Play");
+    }
+}
+
+void MainWindow::compareWith(const QString& path) {
+    if (!m_replay)
+        throw std::runtime_error("open a recording first (File ▸ Open recording…): runs are compared with the one "
+                                 "replayed");
+    const std::filesystem::path p = path.toStdString();
+    if (std::filesystem::exists(p / "study.json")) {
+        if (m_compare->addStudy(p) == 0)
+            throw RecordingFileError(p.string() + ": the study has no finished run to draw");
+    } else {
+        m_compare->addRecording(Recording::open(p));
+    }
+    m_compareDock->show();
+    m_compareDock->raise();
+}
+
+void MainWindow::compareDialog(bool folder) {
+    const QString f = folder ? QFileDialog::getExistingDirectory(this, "Compare with result or study folder")
+                             : QFileDialog::getOpenFileName(this, "Compare with recording", QString(),
+                                                            "hexafly recording (*.hxrec);;All files (*)");
+    if (f.isEmpty())
+        return;
+    try {
+        compareWith(f);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Compare", e.what());
     }
 }
 

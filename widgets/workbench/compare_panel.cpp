@@ -1,0 +1,182 @@
+#include "workbench/compare_panel.h"
+
+#include <QPen>
+#include <QVBoxLayout>
+#include <cmath>
+#include <map>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_series_data.h>
+
+#include "experiments/study.h"
+#include "experiments/study_stats.h"
+#include "io/csv.h"
+#include "plots/time_series_plot.h"
+
+namespace hexafly {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+TimeSeriesPlot* comparePlot(const QString& title, const QString& y) {
+    auto* p = new TimeSeriesPlot(title);
+    p->setAxisTitles("time (s)", y);
+    p->setMinimumSize(240, 140);
+    return p;
+}
+
+// Speed (BL/s) over the two cycles before frame f (planar displacement of the body).
+double speedAt(const Recording& r, std::size_t f) {
+    const double window = 2 * r.stepPeriodS();
+    const std::size_t f0 = r.frameAt(r.time(f) - window);
+    const double dt = r.time(f) - r.time(f0);
+    if (dt < 0.5 * window)
+        return std::nan("");
+    const SimSample &a = r.sample(f0), &b = r.sample(f);
+    return std::hypot(b.x - a.x, b.y - a.y) / dt / r.bodyLengthMm();
+}
+
+}  // namespace
+
+ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(0, 0, 0, 0);
+    m_speed = comparePlot("Speed per iteration", "BL/s");
+    m_phases = comparePlot("Phases (φ2 dark, φ3 light)", "deg");
+    m_winner = comparePlot("Winning neuron", "neuron");
+    m_winner->setAxisScale(QwtPlot::yLeft, 0.5, 9.5, 2);
+    for (TimeSeriesPlot* p : {m_speed, m_phases, m_winner}) {
+        col->addWidget(p, 1);
+        auto* line = new QwtPlotMarker;
+        line->setLineStyle(QwtPlotMarker::VLine);
+        line->setLinePen(QPen(QColor(90, 90, 90), 1, Qt::DashLine));
+        line->attach(p);
+        m_timeLines.push_back(line);
+    }
+}
+
+QString ComparePanel::uniqueLabel(const QString& title) {
+    QString label = title;
+    for (int n = 2; m_labels.contains(label); ++n)
+        label = QString("%1 (%2)").arg(title).arg(n);
+    m_labels.push_back(label);
+    return label;
+}
+
+QString ComparePanel::addRecording(const Recording& r) {
+    const QString label = uniqueLabel(QString::fromStdString(r.title()));
+    const QColor colour = TimeSeriesPlot::paletteColor(m_labels.size() - 1);
+    QVector<double> t, v, p2, p3, win, ref;
+    if (!r.iterations().empty()) {
+        for (const LearnSample& s : r.iterations()) {
+            const SimSample& at = r.sample(r.frameAt(s.it.tS));
+            t.push_back(s.it.tS);
+            v.push_back(s.it.speedBlS);
+            ref.push_back(s.it.refBlS);
+            p2.push_back(at.phi2);
+            p3.push_back(at.phi3);
+            win.push_back(s.it.winner + 1);
+        }
+    } else {  // no learning: every second of the run
+        for (double s = r.startTime(); s <= r.endTime() + 1e-9; s += 1.0) {
+            const std::size_t f = r.frameAt(s);
+            t.push_back(r.time(f));
+            v.push_back(speedAt(r, f));
+            p2.push_back(r.sample(f).phi2);
+            p3.push_back(r.sample(f).phi3);
+        }
+    }
+    m_speed->setSeries(label, t, v, colour, TimeSeriesPlot::Style::LineAndMarkers);
+    if (!m_referenceDrawn && !ref.isEmpty()) {
+        m_speed->setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
+        m_referenceDrawn = true;
+    }
+    // Markers: a phase wraps at 360 deg, where a line would draw a jump across the plot.
+    m_phases->setSeries(label + " φ2", t, p2, colour.darker(130), TimeSeriesPlot::Style::Markers);
+    m_phases->setSeries(label + " φ3", t, p3, colour.lighter(140), TimeSeriesPlot::Style::Markers);
+    if (!win.isEmpty())
+        m_winner->setSeries(label, t, win, colour, TimeSeriesPlot::Style::Markers);
+    replotAll();
+    return label;
+}
+
+int ComparePanel::addStudy(const fs::path& dir) {
+    const StudyDefinition def = readStudyPlan(dir).definition;
+    const double bin = 30.0;
+    int drawn = 0;
+    for (std::size_t c = 0; c < def.conditionCount(); ++c) {
+        std::map<long, std::vector<double>> bins;
+        int seeds = 0;
+        for (std::size_t s = 0; s < def.seeds.size(); ++s) {
+            const fs::path csv = dir / def.runFolder(c * def.seeds.size() + s) /
+                                 (std::string(experimentName(def.kind)) + ".csv");
+            if (!fs::exists(csv))
+                continue;  // not finished (or another shard's)
+            const CsvTable table = readCsvTable(csv);
+            const int ct = table.column("t"), cv = table.column("speed_bl_s");
+            if (ct < 0 || cv < 0)
+                continue;
+            std::map<long, std::pair<double, int>> mine;
+            for (const auto& row : table.rows) {
+                auto& m = mine[long(std::strtod(row[ct].c_str(), nullptr) / bin)];
+                m.first += std::strtod(row[cv].c_str(), nullptr);
+                ++m.second;
+            }
+            for (const auto& [b, m] : mine)
+                bins[b].push_back(m.first / m.second);
+            ++seeds;
+        }
+        if (seeds == 0)
+            continue;
+        const QString label = uniqueLabel(
+            QString("%1 (%2 seeds)")
+                .arg(QString::fromStdString(def.runFolder(c * def.seeds.size()).parent_path().filename().string()))
+                .arg(seeds));
+        const QColor colour = TimeSeriesPlot::paletteColor(m_labels.size() - 1);
+        QVector<double> mt, med;
+        QVector<QwtIntervalSample> band;
+        for (const auto& [b, v] : bins) {
+            const double t = (double(b) + 0.5) * bin;
+            const Describe d = describe(v);
+            mt.push_back(t);
+            med.push_back(d.median);
+            band.push_back(QwtIntervalSample(t, d.q25, d.q75));
+        }
+        auto* iqr = new QwtPlotIntervalCurve(label + " interquartile band");
+        iqr->setSamples(band);
+        iqr->setPen(QPen(Qt::NoPen));
+        QColor fill = colour;
+        fill.setAlpha(70);
+        iqr->setBrush(fill);
+        iqr->setItemAttribute(QwtPlotItem::Legend, false);
+        iqr->attach(m_speed);
+        m_speed->setSeries(label + ": median (30-s bins)", mt, med, colour, TimeSeriesPlot::Style::Line);
+        ++drawn;
+    }
+    replotAll();
+    return drawn;
+}
+
+void ComparePanel::clear() {
+    for (TimeSeriesPlot* p : {m_speed, m_phases, m_winner}) {
+        p->keepOnlySeries({});
+        p->detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
+    }
+    m_labels.clear();
+    m_referenceDrawn = false;
+    replotAll();
+}
+
+void ComparePanel::setTime(double t) {
+    for (QwtPlotMarker* m : m_timeLines)
+        m->setXValue(t);
+    replotAll();
+}
+
+void ComparePanel::replotAll() {
+    for (TimeSeriesPlot* p : {m_speed, m_phases, m_winner})
+        p->replot();
+}
+
+}  // namespace hexafly
