@@ -9,6 +9,7 @@
 #include <qwt_series_data.h>
 
 #include "cpg/gait.h"
+#include "experiments/study_curves.h"
 #include "experiments/study_stats.h"
 #include "io/csv.h"
 #include "plots/box_plot.h"
@@ -35,53 +36,25 @@ std::string conditionLabel(const StudyDefinition& def, std::size_t c) {
 
 // Every seed's speed per iteration, and the median / IQR of the seeds' 30-s bin means.
 std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::path& dir) {
-    const double bin = 30.0;
+    const LearningCurves lc = learningCurves(def, c, dir);
     TimeSeriesPlot plot(QString("Learning curves, %1 (%2 seeds): median and interquartile band")
                             .arg(QString::fromStdString(conditionLabel(def, c)))
                             .arg(def.seeds.size()));
-    std::map<long, std::vector<double>> bins;
-    QVector<double> refT, refV;
-    for (std::size_t s = 0; s < def.seeds.size(); ++s) {
-        const fs::path csv =
-            dir / def.runFolder(c * def.seeds.size() + s) / (std::string(experimentName(def.kind)) + ".csv");
-        const Table t = readCsvTable(csv);
-        const int ct = t.column("t"), cv = t.column("speed_bl_s"), cr = t.column("v_ref");
-        if (ct < 0 || cv < 0)
-            continue;
-        QVector<double> x, y;
-        std::map<long, std::pair<double, int>> mine;
-        for (const auto& row : t.rows) {
-            x.push_back(number(row[ct]));
-            y.push_back(number(row[cv]));
-            auto& m = mine[long(x.back() / bin)];
-            m.first += y.back();
-            ++m.second;
-            if (s == 0 && cr >= 0) {
-                refT.push_back(x.back());
-                refV.push_back(number(row[cr]));
-            }
-        }
-        for (const auto& [b, m] : mine)
-            bins[b].push_back(m.first / m.second);
-        plot.setSeries(QString("seed %1").arg(def.seeds[s]), x, y, QColor(150, 150, 150, 110));
-    }
-    QVector<double> mt, med;
+    auto q = [](const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); };
+    for (const SeedCurve& s : lc.seeds)
+        plot.setSeries(QString("seed %1").arg(s.seed), q(s.t), q(s.speed), QColor(150, 150, 150, 110));
     QVector<QwtIntervalSample> band;
-    for (const auto& [b, v] : bins) {
-        const double t = (double(b) + 0.5) * bin;
-        const Describe d = describe(v);
-        mt.push_back(t);
-        med.push_back(d.median);
-        band.push_back(QwtIntervalSample(t, d.q25, d.q75));
-    }
+    for (std::size_t k = 0; k < lc.t.size(); ++k)
+        band.push_back(QwtIntervalSample(lc.t[k], lc.q25[k], lc.q75[k]));
     auto* iqr = new QwtPlotIntervalCurve("interquartile band");
     iqr->setSamples(band);
     iqr->setPen(QPen(Qt::NoPen));
     iqr->setBrush(QColor(31, 119, 180, 90));
     iqr->attach(&plot);
-    plot.setSeries("median (30-s bins)", mt, med, QColor(31, 119, 180), TimeSeriesPlot::Style::Line);
-    if (!refT.isEmpty())
-        plot.setSeries("reference", refT, refV, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
+    plot.setSeries("median (30-s bins)", q(lc.t), q(lc.median), QColor(31, 119, 180), TimeSeriesPlot::Style::Line);
+    if (!lc.seeds.empty() && !lc.seeds.front().t.empty() && std::isfinite(lc.seeds.front().reference.front()))
+        plot.setSeries("reference", q(lc.seeds.front().t), q(lc.seeds.front().reference), QColor(200, 0, 0),
+                       TimeSeriesPlot::Style::Steps, Qt::DashLine);
     plot.setLegendVisible(false);
     plot.setAxisTitles("time (s)", "speed (BL/s)");
     const fs::path file = dir / "figures" / ("curve_" + conditionLabel(def, c) + ".png");

@@ -19,6 +19,7 @@ add_library(hexphys STATIC
   experiments/study_files.cpp
   experiments/study_resume.cpp
   experiments/study_stats.cpp
+  experiments/study_curves.cpp
   experiments/merge_results.cpp
   experiments/walking_experiments.cpp
   experiments/learning_experiments.cpp

@@ -3,14 +3,12 @@
 #include <QPen>
 #include <QVBoxLayout>
 #include <cmath>
-#include <map>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_series_data.h>
 
 #include "experiments/study.h"
-#include "experiments/study_stats.h"
-#include "io/csv.h"
+#include "experiments/study_curves.h"
 #include "plots/time_series_plot.h"
 
 namespace hexafly {
@@ -103,46 +101,17 @@ QString ComparePanel::addRecording(const Recording& r) {
 
 int ComparePanel::addStudy(const fs::path& dir) {
     const StudyDefinition def = readStudyPlan(dir).definition;
-    const double bin = 30.0;
     int drawn = 0;
     for (std::size_t c = 0; c < def.conditionCount(); ++c) {
-        std::map<long, std::vector<double>> bins;
-        int seeds = 0;
-        for (std::size_t s = 0; s < def.seeds.size(); ++s) {
-            const fs::path csv = dir / def.runFolder(c * def.seeds.size() + s) /
-                                 (std::string(experimentName(def.kind)) + ".csv");
-            if (!fs::exists(csv))
-                continue;  // not finished (or another shard's)
-            const CsvTable table = readCsvTable(csv);
-            const int ct = table.column("t"), cv = table.column("speed_bl_s");
-            if (ct < 0 || cv < 0)
-                continue;
-            std::map<long, std::pair<double, int>> mine;
-            for (const auto& row : table.rows) {
-                auto& m = mine[long(std::strtod(row[ct].c_str(), nullptr) / bin)];
-                m.first += std::strtod(row[cv].c_str(), nullptr);
-                ++m.second;
-            }
-            for (const auto& [b, m] : mine)
-                bins[b].push_back(m.first / m.second);
-            ++seeds;
-        }
-        if (seeds == 0)
+        const LearningCurves lc = learningCurves(def, c, dir);
+        if (lc.seeds.empty())
             continue;
-        const QString label = uniqueLabel(
-            QString("%1 (%2 seeds)")
-                .arg(QString::fromStdString(def.runFolder(c * def.seeds.size()).parent_path().filename().string()))
-                .arg(seeds));
+        const QString label =
+            uniqueLabel(QString("%1 (%2 seeds)").arg(QString::fromStdString(lc.condition)).arg(lc.seeds.size()));
         const QColor colour = TimeSeriesPlot::paletteColor(m_labels.size() - 1);
-        QVector<double> mt, med;
         QVector<QwtIntervalSample> band;
-        for (const auto& [b, v] : bins) {
-            const double t = (double(b) + 0.5) * bin;
-            const Describe d = describe(v);
-            mt.push_back(t);
-            med.push_back(d.median);
-            band.push_back(QwtIntervalSample(t, d.q25, d.q75));
-        }
+        for (std::size_t k = 0; k < lc.t.size(); ++k)
+            band.push_back(QwtIntervalSample(lc.t[k], lc.q25[k], lc.q75[k]));
         auto* iqr = new QwtPlotIntervalCurve(label + " interquartile band");
         iqr->setSamples(band);
         iqr->setPen(QPen(Qt::NoPen));
@@ -151,7 +120,8 @@ int ComparePanel::addStudy(const fs::path& dir) {
         iqr->setBrush(fill);
         iqr->setItemAttribute(QwtPlotItem::Legend, false);
         iqr->attach(m_speed);
-        m_speed->setSeries(label + ": median (30-s bins)", mt, med, colour, TimeSeriesPlot::Style::Line);
+        m_speed->setSeries(label + ": median (30-s bins)", QVector<double>(lc.t.begin(), lc.t.end()),
+                           QVector<double>(lc.median.begin(), lc.median.end()), colour, TimeSeriesPlot::Style::Line);
         ++drawn;
     }
     replotAll();
