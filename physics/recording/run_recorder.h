@@ -29,6 +29,8 @@ public:
     /// Any other event at time t (kind, e.g. "recovery", and a text).
     void note(double t, const std::string& kind, const std::string& text);
     void commit() { m_writer.commit(); }
+    /// Writes the frames held so far as a block, so that a reader sees them now.
+    void flush() { m_writer.endBlock(); }
     const RecordingWriter& writer() const { return m_writer; }
 
     template <class Ar> void state(Ar& ar) { ar(m_writer, m_iterations, m_lastTurning, m_wasUpright, m_lastRef); }

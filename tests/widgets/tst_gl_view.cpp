@@ -39,7 +39,7 @@ private Q_SLOTS:
                     ++robot;
             }
         QVERIFY2(robot > 200, qPrintable(QString("robot pixels: %1").arg(robot)));
-        QCOMPARE(w.findChildren<QDockWidget*>().size(), 9);
+        QCOMPARE(w.findChildren<QDockWidget*>().size(), 10);  // nine plots and controls, and Compare (replay only)
         w.grab().save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
         // Video recording: frames of the 3D view (PNG sequence without ffmpeg).
         QTemporaryDir dir;

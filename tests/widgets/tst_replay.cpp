@@ -24,6 +24,19 @@ using namespace hexafly;
 namespace {
 using testing::waitFor;
 
+// Steps a paused window's simulation n times and drains its samples; false on a timeout.
+bool stepAndDrain(MainWindow& w, int n, SimSnapshot* s) {
+    std::uint64_t seen = 0;
+    if (!waitFor([&] { return w.worker().takeSnapshot(s, &seen); }))
+        return false;
+    const std::int64_t target = s->step + n;
+    w.worker().stepOnce(n);
+    return waitFor([&] { return w.worker().takeSnapshot(s, &seen) && s->step >= target; }) && waitFor([&] {
+               w.refresh();
+               return !w.samples().empty() && w.samples().back().t >= s->time - 1e-9;
+           });
+}
+
 bool asFloat(double replayed, double live) {
     return (std::isnan(replayed) && std::isnan(live)) || replayed == double(float(live));
 }
@@ -38,16 +51,9 @@ private Q_SLOTS:
         const QString file = dir.filePath("run.hxrec");
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
-        SimSnapshot s;
-        std::uint64_t seen = 0;
-        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen); }));
         w.startRunRecording(file);  // 50 Hz: every second step at dt = 10 ms
-        w.worker().stepOnce(400);
-        QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= 400; }));
-        QVERIFY(waitFor([&] {
-            w.refresh();
-            return !w.samples().empty() && w.samples().back().t >= s.time - 1e-9;
-        }));
+        SimSnapshot s;
+        QVERIFY(stepAndDrain(w, 400, &s));
         const std::deque<SimSample> live = w.samples();
         w.stopRunRecording();
         QVERIFY(waitFor([&] { return QFile::exists(file) && !w.worker().recording(); }));
@@ -79,6 +85,27 @@ private Q_SLOTS:
         for (const SimSample& l : live)
             since += l.t >= replayed.front().t - 1e-12 ? 1 : 0;
         QCOMPARE(replayed.size(), (since + 1) / 2);
+    }
+
+    void aLiveRunScrubsBackThroughItsHistory() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        SimSnapshot s;
+        QVERIFY(stepAndDrain(w, 400, &s));
+        const std::deque<SimSample> live = w.samples();
+        w.replayLiveHistory();
+        QVERIFY(waitFor([&] { return w.replaying(); }));
+        const double dt = defaultSimulationConfig().world.dt;  // a frame every 4 steps (25 Hz)
+        QCOMPARE(w.samples().back().t, double(s.step / 4 * 4) * dt);
+        QVERIFY(live.back().t - w.samples().back().t < 4 * dt);
+        QCOMPARE(w.timeline()->frames(), std::size_t(s.step / 4));  // steps 4, 8, ...: every step since the reset
+        w.timeline()->seekTime(1.0);                                // back in time
+        QCOMPARE(w.samples().back().t, 1.0);
+        w.leaveReplay();
+        QVERIFY(!w.replaying());
+        const std::int64_t paused = s.step;  // the live run goes on from where it paused
+        QVERIFY(stepAndDrain(w, 4, &s));
+        QCOMPARE(s.step, paused + 4);
     }
 
     void aSeekLandsOnTheFrameAtOrBeforeTheTime() {

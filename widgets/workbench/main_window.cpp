@@ -196,7 +196,11 @@ void MainWindow::buildActions() {
         m_worker->reset(c, m_seed);
         applyLearningUi();  // the rebuilt session starts off: re-apply the chosen mode and target
     });
-    for (QAction* a : {m_play, step, reset}) {
+    auto* back = new QAction("Scrub back", this);
+    back->setShortcut(QKeySequence("Ctrl+B"));
+    back->setToolTip("Pause and replay this run so far: scrub back through it (Back to live returns)");
+    connect(back, &QAction::triggered, this, [this] { replayLiveHistory(); });
+    for (QAction* a : {m_play, step, reset, back}) {
         tb->addAction(a);
         sim->addAction(a);
     }

@@ -63,6 +63,9 @@ public:
     /// status bar says when (a failure: a warning).
     void startRunRecording(const QString& file);
     void stopRunRecording();
+    /// Pauses and replays the live run so far (the worker's history), to scrub back; Back to
+    /// live returns to it where it paused.
+    void replayLiveHistory();
     TimelineBar* timeline() const { return m_timeline; }
     /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
     MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);

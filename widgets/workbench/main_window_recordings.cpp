@@ -73,6 +73,29 @@ void MainWindow::stopRunRecording() {
     });
 }
 
+void MainWindow::replayLiveHistory() {
+    if (m_replay)
+        return;
+    m_play->setChecked(false);  // pauses the simulation
+    QPointer<MainWindow> self(this);
+    m_worker->flushHistory([self](const std::string& path) {  // worker thread
+        QMetaObject::invokeMethod(qApp, [self, path] {
+            if (!self || self->m_replay)
+                return;
+            if (path.empty()) {
+                self->statusBar()->showMessage("no live history to scrub back through", 5000);
+                return;
+            }
+            try {
+                self->openRecording(QString::fromStdString(path));
+                self->setWindowTitle("hexafly — scrubbing back through the live run");
+            } catch (const std::exception& e) {
+                self->statusBar()->showMessage(QString("cannot scrub back: ") + e.what(), 8000);
+            }
+        });
+    });
+}
+
 void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
     auto replay = std::make_unique<Replay>(Recording::open(fileOrFolder.toStdString()));
     const Recording& r = replay->recording();

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <chrono>
+#include <filesystem>
+#include <unistd.h>
 
 #include "experiments/learning_experiments.h"
 #include "ode_runtime.h"
@@ -117,6 +119,52 @@ void SimWorker::endRecording(const std::function<void(const std::string&)>& done
         done(error);
 }
 
+bool SimWorker::recordStep(RunRecorder& r, const Simulation& sim, const SimSample& smp, const LearnSample* learned,
+                           const char* failure) {
+    try {
+        if (learned)
+            r.iteration(*learned);
+        r.step(sim, smp);
+        return true;
+    } catch (const std::exception& e) {
+        setError(std::string(failure) + ": " + e.what());
+        return false;
+    }
+}
+
+void SimWorker::flushHistory(std::function<void(const std::string& path)> done) {
+    post([this, done](Simulation&, LearningSession&) {
+        std::string path;
+        if (m_history) {
+            m_history->flush();
+            path = m_historyFile;
+        }
+        done(path);
+    });
+}
+
+void SimWorker::startHistory(const ExperimentSpec& spec) {
+    dropHistory();
+    const auto file = std::filesystem::temp_directory_path() / ("hexafly-history-" + std::to_string(::getpid()) + "-" +
+                                                                std::to_string(++m_historySerial) + ".hxrec");
+    try {
+        m_history = std::make_unique<RunRecorder>(
+            file, *m_sim, nlohmann::json{{"experiment", "live"}, {"seed", spec.seed}}, 25.0, PartFile::Open::Fresh);
+        m_historyFile = PartFile::partPathFor(file).string();
+    } catch (const std::exception& e) {
+        setError(std::string("no live history (scrubbing back is unavailable): ") + e.what());
+    }
+}
+
+void SimWorker::dropHistory() {
+    m_history.reset();
+    if (!m_historyFile.empty()) {
+        std::error_code ec;
+        std::filesystem::remove(m_historyFile, ec);
+        m_historyFile.clear();
+    }
+}
+
 bool SimWorker::takeSnapshot(SimSnapshot* out, std::uint64_t* seen) const {
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_snapshotSeq == *seen)
@@ -164,8 +212,9 @@ bool SimWorker::recover(const SimulationBlowUp& e) {
         try {
             m_sim->recoverFromBlowUp();
             m_recoveryTimes.push_back(t);
-            if (m_recorder)
-                m_recorder->note(t, "recovery", e.what());
+            for (RunRecorder* r : {m_recorder.get(), m_history.get()})
+                if (r)
+                    r->note(t, "recovery", e.what());
             setError(std::string("recovered: ") + e.what());
             return true;
         } catch (const std::exception& again) {
@@ -225,11 +274,13 @@ void SimWorker::rebuild() {
         m_session->setMode(mode);
         m_session->setPhaseBox(spec.phaseBox);
     } catch (const std::exception& e) {
+        dropHistory();
         m_session.reset();
         m_sim.reset();
         setError(e.what());
         return;
     }
+    startHistory(spec);
     std::lock_guard<std::mutex> lock(m_mutex);
     m_snapshot = m_sim->snapshot();
     ++m_snapshotSeq;
@@ -321,17 +372,14 @@ void SimWorker::run() {
             if (learnedNow)
                 learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
             batch.push_back(sampleOf(*m_sim, *m_session));
-            if (m_recorder) {
-                try {
-                    if (learnedNow)
-                        m_recorder->iteration(learned.back());
-                    m_recorder->step(*m_sim, batch.back());
-                } catch (const std::exception& e) {
-                    m_recorder.reset();
-                    m_recordingOn = false;
-                    setError(std::string("the recording stopped: ") + e.what());
-                }
+            const LearnSample* it = learnedNow ? &learned.back() : nullptr;
+            if (m_recorder && !recordStep(*m_recorder, *m_sim, batch.back(), it, "the recording stopped")) {
+                m_recorder.reset();
+                m_recordingOn = false;
             }
+            if (m_history &&
+                !recordStep(*m_history, *m_sim, batch.back(), it, "the live history stopped (no scrubbing back)"))
+                dropHistory();
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling
@@ -359,6 +407,7 @@ void SimWorker::run() {
     }
     if (m_recorder)  // closing the workbench finishes the recording
         endRecording({});
+    dropHistory();
 }
 
 }  // namespace hexafly
