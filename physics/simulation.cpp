@@ -444,7 +444,7 @@ void Simulation::readSensors() {
     const Pose body = m_robot->rootPose();
     const Eigen::Vector3d fwd = body.rot.col(0);
     const double heading = std::atan2(fwd.y(), fwd.x());
-    const Eigen::Vector3d origin = body.xyz + body.rot * Eigen::Vector3d(0.5, 0, 0);
+    const Eigen::Vector3d origin = body.xyz + body.rot * Eigen::Vector3d(m_config.sensors.rayOriginForward, 0, 0);
     m_snapshot.rayDistance.resize(m_rays.size());
     for (std::size_t i = 0; i < m_rays.size(); ++i) {
         const double a = heading + degToRad(m_config.sensors.rayAnglesDeg[i]);

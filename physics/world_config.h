@@ -91,6 +91,7 @@ struct ArenaConfig {
 struct SensorConfig {
     double rayLength = 15.0;                             ///< mm, range of the head distance rays
     std::vector<double> rayAnglesDeg{-20.0, 0.0, 20.0};  ///< ray directions from the heading
+    double rayOriginForward = 0.5;                       ///< mm ahead of the root frame, along its x axis
 };
 
 }  // namespace hexafly

@@ -20,6 +20,8 @@ pkg_check_modules(OSG REQUIRED IMPORTED_TARGET openscenegraph-osgViewer openscen
 add_library(hexgui STATIC
   scene/osg_view_widget.cpp
   scene/robot_scene.cpp
+  scene/fly_geometry.cpp
+  scene/scene_overlays.cpp
   workbench/sim_worker.cpp
   workbench/cnn_panel.cpp
   workbench/stability_bound_label.cpp
@@ -28,6 +30,7 @@ add_library(hexgui STATIC
   workbench/compare_panel.cpp
   workbench/main_window.cpp
   workbench/main_window_recordings.cpp
+  workbench/main_window_scene.cpp
 )
 target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexgui PUBLIC hexplots hexphys Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

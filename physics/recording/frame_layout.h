@@ -26,6 +26,7 @@ public:
     /// components 2^-15; joint angles 1/128 deg).
     std::vector<double> quanta() const;
     std::size_t linkCount() const { return m_links; }
+    std::size_t rayCount() const { return m_rays; }
 
     /// One frame: the snapshot, its plot sample (vRef, turning), the learning iterations done.
     std::vector<float> encode(const SimSnapshot& s, const SimSample& smp, int iterations) const;

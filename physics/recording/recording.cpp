@@ -130,6 +130,15 @@ Recording::Recording(RecordingData d) : m_data(std::move(d)) {
             throw std::invalid_argument("the robot has " + std::to_string(m_robot.links.size()) +
                                         " links, the frames " + std::to_string(m_layout->linkCount()));
         m_arena = arenaOf(h.value("arena", nlohmann::json()));
+        if (h.contains("sensors") && h["sensors"].is_object()) {
+            const nlohmann::json& sj = h["sensors"];
+            m_sensors.rayAnglesDeg = numbers(sj, "ray_angles_deg");
+            m_sensors.rayLength = number(sj, "ray_length_mm");
+            m_sensors.rayOriginForward = number(sj, "ray_origin_forward_mm");
+            if (m_sensors.rayAnglesDeg.size() != m_layout->rayCount() || !std::isfinite(m_sensors.rayLength) ||
+                !std::isfinite(m_sensors.rayOriginForward))
+                throw std::invalid_argument("header field \"sensors\" does not describe the frames' rays");
+        }
         const auto& hi = m_data.columns[0];
         const auto& lo = m_data.columns[1];
         for (std::size_t k = 0; k < hi.size(); ++k)

@@ -35,6 +35,8 @@ public:
     const nlohmann::json& header() const { return m_data.header; }
     const RobotDescription& robot() const { return m_robot; }
     const ArenaConfig& arena() const { return m_arena; }
+    /// The head rays' geometry (the defaults when the header has none).
+    const SensorConfig& sensors() const { return m_sensors; }
     double dt() const { return m_dt; }
     double bodyLengthMm() const { return m_bodyLength; }
     double stepPeriodS() const { return m_stepPeriod; }
@@ -65,6 +67,7 @@ private:
     std::unique_ptr<FrameLayout> m_layout;
     RobotDescription m_robot;
     ArenaConfig m_arena;
+    SensorConfig m_sensors;
     double m_dt = 0, m_bodyLength = 0, m_stepPeriod = 0;
     std::vector<double> m_times;
     std::vector<LearnSample> m_iterations;

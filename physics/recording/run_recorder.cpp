@@ -41,6 +41,9 @@ nlohmann::json recordingHeader(const Simulation& sim, nlohmann::json meta, std::
     meta["robot_file"] = d.file;
     meta["robot_urdf"] = readTextFile(d.file, "robot description");
     meta["arena"] = arenaJson(sim.config().arena);
+    meta["sensors"] = {{"ray_angles_deg", sim.config().sensors.rayAnglesDeg},
+                       {"ray_length_mm", sim.config().sensors.rayLength},
+                       {"ray_origin_forward_mm", sim.config().sensors.rayOriginForward}};
     meta["dt_s"] = sim.config().world.dt;
     meta["body_length_mm"] = sim.snapshot().bodyLengthMm;
     meta["step_period_s"] = sim.config().controller.stepPeriodS;

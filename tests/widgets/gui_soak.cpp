@@ -12,6 +12,7 @@
 #include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -331,6 +332,10 @@ int main(int argc, char** argv) {
         if (const char* k = std::getenv("HEXAFLY_SHOT_K"))  // a coupling gain typed into its control
             if (auto* spin = w.findChild<QDoubleSpinBox*>("k"))
                 spin->setValue(std::atof(k));
+        if (std::getenv("HEXAFLY_SHOT_OVERLAYS"))  // every overlay of the 3D view on
+            for (int o = 0; o < kOverlayCount; ++o)
+                if (auto* a = w.findChild<QAction*>(QString("overlay%1").arg(o)))
+                    a->setChecked(true);
         if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
             const char* at = std::getenv("HEXAFLY_SHOT_AT");
             w.openRecording(QString::fromLocal8Bit(rec), at ? std::atof(at) : -1.0);

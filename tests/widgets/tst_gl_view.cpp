@@ -1,5 +1,6 @@
 // Tests for widgets/scene under a real X server with OpenGL (xvfb-run; label "gl"): the
 // window's 3D view shows the robot, and the docks are there.
+#include <QAction>
 #include <QDockWidget>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -8,23 +9,34 @@
 
 #include "experiments/learning_experiments.h"
 #include "scene/osg_view_widget.h"
+#include "scene/robot_scene.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;
 
 class TstGlView : public QObject {
     Q_OBJECT
-private Q_SLOTS:
-    void viewShowsTheRobot() {
+    static bool haveGl() {
         QOpenGLContext probe;
         QOffscreenSurface surface;
         surface.create();
-        if (!probe.create() || !probe.makeCurrent(&surface))
+        const bool ok = probe.create() && probe.makeCurrent(&surface);
+        if (ok)
+            probe.doneCurrent();
+        return ok;
+    }
+    static std::unique_ptr<MainWindow> openWindow() {
+        auto w = std::make_unique<MainWindow>(learningSimulationConfig(), 1, true);
+        w->resize(1280, 800);
+        w->show();
+        return w;
+    }
+private Q_SLOTS:
+    void viewShowsTheRobot() {
+        if (!haveGl())
             QSKIP("no OpenGL context (run under xvfb-run)");
-        probe.doneCurrent();
-        MainWindow w(learningSimulationConfig(), 1, true);
-        w.resize(1280, 800);
-        w.show();
+        const auto window = openWindow();
+        MainWindow& w = *window;
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QTest::qWait(1500);
         w.refresh();
@@ -39,7 +51,7 @@ private Q_SLOTS:
                     ++robot;
             }
         QVERIFY2(robot > 200, qPrintable(QString("robot pixels: %1").arg(robot)));
-        QCOMPARE(w.findChildren<QDockWidget*>().size(), 10);  // nine plots and controls, and Compare (replay only)
+        QCOMPARE(w.findChildren<QDockWidget*>().size(), 10);  // the controls, eight plots, and Compare (replay only)
         w.grab().save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
         // Video recording: frames of the 3D view (PNG sequence without ffmpeg).
         QTemporaryDir dir;
@@ -49,6 +61,56 @@ private Q_SLOTS:
         QVERIFY2(frames >= 5, qPrintable(QString("frames: %1").arg(frames)));
         const int files = QDir(dir.path()).entryList({"*.png", "*.mp4"}, QDir::Files).size();
         QVERIFY(files >= 1);
+    }
+
+    // Each overlay toggles something drawn: the head rays (green), the support polygon and
+    // centre of mass (yellow), the thorax's trail (blue); the fly's look and the plain shapes
+    // both draw the robot.
+    void overlaysToggle() {
+        if (!haveGl())
+            QSKIP("no OpenGL context (run under xvfb-run)");
+        const auto window = openWindow();
+        MainWindow& w = *window;
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTest::qWait(2500);  // walking: the trail has length
+        w.worker().setPaused(true);
+        QTest::qWait(200);
+        auto count = [&](const std::function<bool(const QColor&)>& is) {
+            w.refresh();
+            w.view()->update();
+            QTest::qWait(150);
+            const QImage img = w.view()->grabFramebuffer();
+            int n = 0;
+            for (int y = 0; y < img.height(); y += 2)
+                for (int x = 0; x < img.width(); x += 2)
+                    n += is(img.pixelColor(x, y)) ? 1 : 0;
+            return n;
+        };
+        auto green = [](const QColor& c) { return c.green() > c.red() + 60 && c.green() > c.blue() + 60; };
+        auto yellow = [](const QColor& c) { return c.red() > 180 && c.green() > 140 && c.blue() < 60; };
+        auto blue = [](const QColor& c) { return c.blue() > c.red() + 80 && c.blue() > c.green() + 40; };
+        const std::pair<int, std::function<bool(const QColor&)>> cases[] = {{0, green}, {2, yellow}, {3, blue}};
+        for (const auto& [o, colour] : cases) {
+            auto* a = w.findChild<QAction*>(QString("overlay%1").arg(o));
+            QVERIFY(a);
+            QVERIFY(!a->isChecked());
+            const int off = count(colour);
+            a->setChecked(true);
+            QVERIFY(w.scene()->overlay(Overlay(o)));
+            const int on = count(colour);
+            QVERIFY2(on > off + 20, qPrintable(QString("overlay %1: %2 pixels off, %3 on").arg(o).arg(off).arg(on)));
+            a->setChecked(false);
+        }
+        auto brown = [](const QColor& c) { return c.red() > c.blue() + 40 && c.red() > 80; };
+        const int fly = count(brown);
+        QCOMPARE(w.scene()->look(), RobotScene::Look::Fly);
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == "Draw the robot as a fly")
+                a->setChecked(false);
+        QCOMPARE(w.scene()->look(), RobotScene::Look::Shapes);
+        const int shapes = count(brown);
+        w.view()->grabFramebuffer().save(QDir::temp().filePath("hexafly-tst-gl-shapes.png"));
+        QVERIFY2(fly > 200 && shapes > 50, qPrintable(QString("robot pixels: fly %1, shapes %2").arg(fly).arg(shapes)));
     }
 };
 

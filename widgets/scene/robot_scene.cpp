@@ -8,21 +8,12 @@
 #include <osg/ShapeDrawable>
 #include <osg/Switch>
 
+#include "scene/fly_geometry.h"
+#include "scene/osg_pose.h"
+
 namespace hexafly {
 
 namespace {
-osg::Matrix toOsg(const Pose& p) {
-    osg::Matrix m;  // OSG uses row vectors: m(i, j) = R(j, i)
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            m(i, j) = p.rot(j, i);
-    m(3, 0) = p.xyz.x();
-    m(3, 1) = p.xyz.y();
-    m(3, 2) = p.xyz.z();
-    m(0, 3) = m(1, 3) = m(2, 3) = 0;
-    m(3, 3) = 1;
-    return m;
-}
 
 osg::ref_ptr<osg::Node> shapeNode(const Shape& s, const osg::Vec4& color) {
     osg::ref_ptr<osg::Shape> shape;
@@ -56,7 +47,9 @@ osg::ref_ptr<osg::Node> box(double x, double y, double z, double sx, double sy, 
 }
 }  // namespace
 
-RobotScene::RobotScene(const RobotDescription& robot, const ArenaConfig& arena) {
+RobotScene::RobotScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors,
+                       double nearMm, Look look)
+    : m_look(look), m_overlays(sensors, nearMm) {
     m_root = new osg::Group;
     // Arena: floor tiles (a checkerboard helps to see motion), walls, obstacles.
     const double half = arena.walls ? arena.size / 2 : 40.0;
@@ -83,24 +76,24 @@ RobotScene::RobotScene(const RobotDescription& robot, const ArenaConfig& arena) 
         const LinkDescription& l = robot.links[i];
         const osg::Vec4 color = i == 0 ? osg::Vec4(0.55f, 0.35f, 0.20f, 1) : osg::Vec4(0.25f, 0.22f, 0.20f, 1);
         osg::ref_ptr<osg::MatrixTransform> xf = new osg::MatrixTransform;
-        for (const Shape& s : l.visuals)
-            if (auto n = shapeNode(s, color))
+        for (const Shape& s : l.visuals) {
+            osg::ref_ptr<osg::Node> n = look == Look::Fly ? flyShapeNode(s, l.name, i == 0) : nullptr;
+            if (!n)
+                n = shapeNode(s, color);
+            if (n)
                 xf->addChild(n.get());
+        }
+        if (i == 0 && look == Look::Fly)
+            if (auto wings = foldedWings(l.visuals))
+                xf->addChild(wings.get());
         m_root->addChild(xf.get());
         m_links.push_back(xf);
     }
-    // Contact markers: a red dot under each foot that touches the floor.
-    for (int j = 0; j < kLegCount; ++j) {
-        auto* d = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 0.07f));
-        d->setColor(osg::Vec4(0.9f, 0.1f, 0.1f, 1));
-        auto* g = new osg::Geode;
-        g->addDrawable(d);
-        m_markers[j] = new osg::MatrixTransform;
-        m_markers[j]->addChild(g);
-        m_markerSwitches[j] = new osg::Switch;
-        m_markerSwitches[j]->addChild(m_markers[j].get(), false);
-        m_root->addChild(m_markerSwitches[j].get());
-    }
+    // A soft shadow under the body, about the size of its footprint.
+    m_shadow = new osg::MatrixTransform;
+    m_shadow->addChild(blobShadow(float(0.65 * robot.bodyLength), float(0.42 * robot.bodyLength)).get());
+    m_root->addChild(m_shadow.get());
+    m_root->addChild(m_overlays.root());
 }
 
 RobotScene::~RobotScene() = default;
@@ -112,11 +105,11 @@ osg::Group* RobotScene::root() const {
 void RobotScene::update(const SimSnapshot& s) {
     for (std::size_t i = 0; i < m_links.size() && i < s.links.size(); ++i)
         m_links[i]->setMatrix(toOsg(s.links[i]));
-    for (int j = 0; j < kLegCount; ++j) {
-        m_markers[j]->setMatrix(
-            osg::Matrix::translate(float(s.footPosition[j].x()), float(s.footPosition[j].y()), 0.0f));
-        m_markerSwitches[j]->setValue(0, s.footContact[j]);
-    }
+    const double heading = s.headingDeg * 3.14159265358979 / 180.0;  // the shadow: centred under the thorax
+    const Eigen::Vector3d centre = s.body.xyz + s.body.rot * Eigen::Vector3d(-0.5 * s.bodyLengthMm * 0.3, 0, 0);
+    m_shadow->setMatrix(osg::Matrix::rotate(float(heading), osg::Vec3(0, 0, 1)) *
+                        osg::Matrix::translate(float(centre.x()), float(centre.y()), 0.01f));
+    m_overlays.update(s);
 }
 
 }  // namespace hexafly

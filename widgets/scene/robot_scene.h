@@ -1,5 +1,7 @@
 // The 3D scene of a simulation, built from the robot description and the arena config, and
-// moved from snapshots (the physics owns no render node). GUI thread only.
+// moved from snapshots (the physics owns no render node): the robot drawn as a fly (its
+// shapes with a fly's look: scene/fly_geometry.h) or as its plain shapes, a soft shadow, and
+// the overlays (scene/scene_overlays.h). GUI thread only.
 #pragma once
 
 #include <array>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "robot_description.h"
+#include "scene/scene_overlays.h"
 #include "snapshot.h"
 #include "world_config.h"
 
@@ -20,17 +23,24 @@ namespace hexafly {
 
 class RobotScene {
 public:
-    RobotScene(const RobotDescription& robot, const ArenaConfig& arena);
+    enum class Look { Fly, Shapes };
+    /// nearMm: the reflex's trigger distance, for the rays overlay.
+    RobotScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors = {},
+               double nearMm = 3.75, Look look = Look::Fly);
     ~RobotScene();
     osg::Group* root() const;
-    /// Moves the links and the contact markers to the snapshot's state.
+    /// Moves the links, the shadow and the overlays to the snapshot's state.
     void update(const SimSnapshot& s);
+    void setOverlay(Overlay o, bool on) { m_overlays.set(o, on); }
+    bool overlay(Overlay o) const { return m_overlays.on(o); }
+    Look look() const { return m_look; }
 
 private:
+    Look m_look;
     osg::ref_ptr<osg::Group> m_root;
     std::vector<osg::ref_ptr<osg::MatrixTransform>> m_links;
-    std::array<osg::ref_ptr<osg::MatrixTransform>, kLegCount> m_markers;
-    std::array<osg::ref_ptr<osg::Switch>, kLegCount> m_markerSwitches;
+    osg::ref_ptr<osg::MatrixTransform> m_shadow;
+    SceneOverlays m_overlays;
 };
 
 }  // namespace hexafly

@@ -69,9 +69,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     m_clock->start();
     if (glAvailable) {
         m_view = new OsgViewWidget;
-        const RobotDescription desc = loadRobotDescription(config.robotFile, jointChannelNames());
-        m_scene = std::make_unique<RobotScene>(desc, config.arena);
-        m_view->setSceneData(m_scene->root());
+        rebuildScene(loadRobotDescription(config.robotFile, jointChannelNames()), config.arena, config.sensors);
         m_view->setHome(-6.0, -6.5, 4.5, -0.6, 0.0, 0.4);  // behind-left, above: floor and legs visible
         m_view->setFrameCallback([this] {
             if (m_frameTimes.size() < 100000)
@@ -262,6 +260,7 @@ void MainWindow::buildActions() {
     tabbed->setShortcut(QKeySequence("Ctrl+Shift+T"));
     auto* tiled = m_viewMenu->addAction("Tile every plot", this, [this] { arrangePlots(true); });
     tiled->setShortcut(QKeySequence("Ctrl+T"));
+    buildSceneMenu();
     m_viewMenu->addSeparator();  // the docks' show/hide toggles follow (added in buildDocks)
 }
 
@@ -566,10 +565,8 @@ void MainWindow::exportSamplesCsv(const QString& file) const {
 
 // The 3D scene for a new robot or arena (nothing without an OpenGL view).
 void MainWindow::rebuildScene(const SimulationConfig& c) {
-    if (!m_view || !m_scene)
-        return;
-    m_scene = std::make_unique<RobotScene>(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena);
-    m_view->setSceneData(m_scene->root());
+    if (m_view)
+        rebuildScene(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena, c.sensors);
 }
 
 void MainWindow::openScenario() {

@@ -9,6 +9,7 @@
 #include <deque>
 #include <memory>
 
+#include "scene/scene_overlays.h"
 #include "workbench/sim_worker.h"
 
 class QLabel;
@@ -101,6 +102,7 @@ public:
     std::vector<ExportJob> exportJobs(const QString& dir) const;
     /// The plots with the base names their exports use.
     std::vector<std::pair<QwtPlot*, QString>> plots() const;
+    RobotScene* scene() const { return m_scene.get(); }
     /// Dock arrangement: false the default (right-hand plots tabbed), true every plot visible.
     void arrangePlots(bool tiled);
     OsgViewWidget* view() const { return m_view; }
@@ -120,7 +122,8 @@ protected:
 
 private:
     void rebuildScene(const SimulationConfig& c);
-    void rebuildScene(const RobotDescription& robot, const ArenaConfig& arena);
+    void rebuildScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors);
+    void buildSceneMenu();  ///< View: the fly's look and the overlays
     void drawLearned();
     void showReplayFrame(std::size_t frame);
     void openRecordingDialog(bool folder);
@@ -212,6 +215,13 @@ private:
     QToolBar* m_timelineBar = nullptr;
     QAction* m_recordRun = nullptr;
     ComparePanel* m_compare = nullptr;
+    std::array<bool, kOverlayCount> m_overlayOn{false, true, false, false};  ///< rays, contacts, support, trail
+    bool m_flyLook = true;
+    struct SceneSource {
+        RobotDescription robot;
+        ArenaConfig arena;
+        SensorConfig sensors;
+    } m_sceneSource;                       ///< what the scene was last built from (a change of look rebuilds it)
     QDockWidget* m_compareDock = nullptr;  ///< holds m_timeline, shown in replay mode
 };
 

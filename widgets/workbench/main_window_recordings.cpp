@@ -104,7 +104,7 @@ void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
                                  (r.truncated().empty() ? std::string() : " (" + r.truncated() + ")"));
     m_worker->setPaused(true);
     m_replay = std::move(replay);
-    rebuildScene(r.robot(), r.arena());
+    rebuildScene(r.robot(), r.arena(), r.sensors());
     std::vector<double> times(r.frames());
     for (std::size_t f = 0; f < times.size(); ++f)
         times[f] = r.time(f);
@@ -186,13 +186,6 @@ void MainWindow::compareDialog(bool folder) {
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Compare", e.what());
     }
-}
-
-void MainWindow::rebuildScene(const RobotDescription& robot, const ArenaConfig& arena) {
-    if (!m_view || !m_scene)
-        return;
-    m_scene = std::make_unique<RobotScene>(robot, arena);
-    m_view->setSceneData(m_scene->root());
 }
 
 double MainWindow::stepPeriodS() const {

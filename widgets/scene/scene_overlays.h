@@ -1,0 +1,42 @@
+// What can be drawn over the robot, each switched on or off: the head rays (green, red when
+// nearer than the reflex's threshold), the feet in contact, the centre of mass with the
+// support polygon of the feet in contact, and the thorax's trail on the floor. Moved from
+// snapshots. GUI thread only.
+#pragma once
+
+#include <array>
+#include <deque>
+#include <osg/Geometry>
+#include <osg/MatrixTransform>
+#include <osg/Switch>
+#include <osg/ref_ptr>
+
+#include "snapshot.h"
+#include "world_config.h"
+
+namespace hexafly {
+
+enum class Overlay { Rays, Contacts, Support, Trail };
+inline constexpr int kOverlayCount = 4;
+
+class SceneOverlays {
+public:
+    /// nearMm: the reflex's trigger distance (a ray nearer than it is drawn red).
+    SceneOverlays(const SensorConfig& sensors, double nearMm);
+    osg::Node* root() const { return m_root.get(); }
+    void set(Overlay o, bool on);
+    bool on(Overlay o) const;
+    void update(const SimSnapshot& s);
+
+private:
+    SensorConfig m_sensors;
+    double m_nearMm;
+    osg::ref_ptr<osg::Switch> m_root;
+    osg::ref_ptr<osg::Geometry> m_rays, m_support, m_trail;
+    osg::ref_ptr<osg::MatrixTransform> m_com;
+    std::array<osg::ref_ptr<osg::MatrixTransform>, kLegCount> m_feet;
+    std::array<osg::ref_ptr<osg::Switch>, kLegCount> m_footSwitches;
+    std::deque<osg::Vec3> m_trailPoints;
+};
+
+}  // namespace hexafly
