@@ -3,6 +3,7 @@
 // 1. 10 s at 1x real time with every dock visible: the 3D view's frame intervals (median,
 //    p95 -> fps) and the GUI refresh durations.
 // 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTimer>
@@ -28,9 +29,17 @@ int main(int argc, char** argv) {
     waitMs(2000);  // warm up: GL initialisation, first frames
     w.worker().setRate(1.0);
     // Two layouts: the default (right-hand plots tabbed: the 3D view and four plots drawn) and
-    // "Tile every plot" (the 3D view and all eight plots drawn at once).
-    for (const bool tiled : {false, true}) {
+    // "Tile every plot" (the 3D view and all eight plots drawn at once); tiled again with the
+    // plain shapes instead of the fly's look (View ▸ Draw the robot as a fly), alternating.
+    QAction* flyLook = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text() == "Draw the robot as a fly")
+            flyLook = a;
+    const std::pair<bool, bool> runs[] = {{false, true}, {true, true}, {true, false}, {true, true}, {true, false}};
+    for (const auto& [tiled, fly] : runs) {
         w.arrangePlots(tiled);
+        if (flyLook)
+            flyLook->setChecked(fly);
         waitMs(1000);
         const std::size_t f0 = w.frameTimesMs().size(), r0 = w.refreshDurationsMs().size();
         waitMs(10000);
@@ -39,11 +48,11 @@ int main(int argc, char** argv) {
             intervals.push_back(w.frameTimesMs()[k] - w.frameTimesMs()[k - 1]);
         std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
         const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
-        std::printf("1x real time, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
+        std::printf("1x real time, %s, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
                     "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",
-                    tiled ? "every plot tiled" : "plots tabbed (default)", w.width(), w.height(), intervals.size(), med,
-                    1000.0 / med, p95, percentile(refresh, 0.5), percentile(refresh, 0.95),
-                    w.worker().realTimeFactor());
+                    tiled ? "every plot tiled" : "plots tabbed (default)", fly ? "fly" : "plain shapes", w.width(),
+                    w.height(), intervals.size(), med, 1000.0 / med, p95, percentile(refresh, 0.5),
+                    percentile(refresh, 0.95), w.worker().realTimeFactor());
     }
 
     w.worker().setRate(0.0);

@@ -88,16 +88,16 @@ osg::ref_ptr<osg::Geometry> revolvedSurface(const std::vector<ProfileRing>& ring
 }
 
 std::vector<ProfileRing> taperedCapsule(float r0, float r1, float length,
-                                        const std::function<osg::Vec4(float z)>& colour) {
+                                        const std::function<osg::Vec4(float z)>& colour, int capRings, int bodyRings) {
     std::vector<ProfileRing> rings;
-    const int cap = 6;
+    const int cap = capRings;
     const float z0 = -length / 2, z1 = length / 2;
     for (int k = 0; k <= cap; ++k) {  // the lower cap, from its pole
         const float a = -kPi / 2 + kPi / 2 * float(k) / float(cap);
         const float z = z0 + r0 * std::sin(a);
         rings.push_back({z, r0 * std::cos(a), colour(z)});
     }
-    const int body = 12;
+    const int body = bodyRings;
     for (int k = 1; k < body; ++k) {
         const float f = float(k) / float(body);
         const float z = z0 + f * length;
@@ -156,8 +156,12 @@ osg::ref_ptr<osg::Node> flyShapeNode(const Shape& s, const std::string& link, bo
         const bool plus = distalIsPlusZ(s);
         const osg::Vec4 colour = root ? cuticle : tarsus ? osg::Vec4(0.42f, 0.30f, 0.18f, 1) : leg;
         const float r0 = plus ? r : r * taper, r1 = plus ? r * taper : r;
-        return placed(revolvedSurface(taperedCapsule(r0, r1, len, [&](float) { return colour; })).get(), s.origin,
-                      root ? 30 : 60);
+        // Thin segments: a coarser mesh (18 of them are drawn every frame).
+        return placed(revolvedSurface(taperedCapsule(
+                                          r0, r1, len, [&](float) { return colour; }, root ? 6 : 3, root ? 12 : 2),
+                                      root ? 20 : 10)
+                          .get(),
+                      s.origin, root ? 30 : 60);
     }
     if (s.type == ShapeType::Sphere)
         return placed(revolvedSurface(taperedCapsule(r, r, 0, [&](float) { return root ? cuticle : leg; })).get(),

@@ -28,8 +28,10 @@ osg::ref_ptr<osg::Geometry> revolvedSurface(const std::vector<ProfileRing>& ring
 
 /// A capsule along z (cylinder length `length`, as osg::Capsule) whose radius goes from r0 at
 /// -length/2 to r1 at +length/2, each end closed by a cap of its radius; colour(z) per ring.
+/// capRings and bodyRings: the detail (thin leg segments need little).
 std::vector<ProfileRing> taperedCapsule(float r0, float r1, float length,
-                                        const std::function<osg::Vec4(float z)>& colour);
+                                        const std::function<osg::Vec4(float z)>& colour, int capRings = 6,
+                                        int bodyRings = 12);
 
 /// The node for a visual shape in the fly's look (name and link say what it is: head, thorax,
 /// abdomen, a leg segment, a tarsus); nullptr for a mesh shape.
