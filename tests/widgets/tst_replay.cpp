@@ -198,6 +198,11 @@ private Q_SLOTS:
         runStudy(def, study.toStdString(), 2, Shard{}, quiet);
         w.compareWith(study);
         QCOMPARE(c->entries(), 4);
+        MainWindow v(defaultSimulationConfig(), 1, false);  // a study folder opens as its bands
+        v.worker().setPaused(true);
+        v.openRecording(study);
+        QVERIFY(v.replaying());
+        QCOMPARE(v.comparePanel()->entries(), 2);            // its first run, and the study's one condition
         QCOMPARE(c->speedPlot()->seriesCount(), 3 + 1 + 1);  // the condition's median over its seeds
         QVERIFY(c->speedPlot()->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size() == 1);
         w.leaveReplay();

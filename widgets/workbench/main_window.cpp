@@ -466,6 +466,8 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::arrangePlots(bool tiled) {
+    // Nothing is painted in between: the docks leave and rejoin in one relayout, not eight.
+    setUpdatesEnabled(false);
     const std::vector<QDockWidget*> right = {m_docks.cnn,     m_docks.mapIn,    m_docks.mapOut,
                                              m_docks.lattice, m_docks.portrait, m_docks.phases};
     for (QDockWidget* d : {m_docks.stepping, m_docks.speed, m_docks.cnn, m_docks.mapIn, m_docks.mapOut, m_docks.lattice,
@@ -499,6 +501,7 @@ void MainWindow::arrangePlots(bool tiled) {
     m_docks.cnn->raise();
     if (isVisible())
         sizeDocks(tiled);
+    setUpdatesEnabled(true);
 }
 
 void MainWindow::setLearning(int mode, double targetBlS) {

@@ -48,7 +48,8 @@ public:
     /// Opens a scenario file as the headless run reads it (throws ScenarioError, RobotFileError, ...).
     void openScenarioFile(const QString& file);
     /// Replay mode: a recording, or a result folder holding one, drives the 3D view and every
-    /// plot from the timeline; the live simulation pauses. atS: the time to open at (< 0: the
+    /// plot from the timeline; the live simulation pauses. A study folder opens its first
+    /// run's recording, compared with the study's learning-curve bands. atS: the time to open at (< 0: the
     /// end). Throws RecordingFileError naming the file and the problem.
     void openRecording(const QString& fileOrFolder, double atS = -1);
     /// Back to the live simulation (paused where it was).

@@ -26,6 +26,7 @@
 #include "hexapod.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "experiments/study.h"
 #include "workbench/compare_panel.h"
 #include "workbench/replay.h"
 #include "workbench/timeline_bar.h"
@@ -96,8 +97,26 @@ void MainWindow::replayLiveHistory() {
     });
 }
 
+namespace {
+// A study folder opens its first finished run's recording (the study is then compared).
+std::filesystem::path recordingToOpen(const std::filesystem::path& p) {
+    if (!std::filesystem::exists(p / "study.json"))
+        return p;
+    const StudyDefinition def = readStudyPlan(p).definition;
+    for (std::size_t k = 0; k < def.runCount(); ++k) {
+        const std::filesystem::path run = p / def.runFolder(k);
+        std::error_code ec;
+        for (const auto& e : std::filesystem::directory_iterator(run, ec))
+            if (e.path().extension() == ".hxrec")
+                return e.path();
+    }
+    throw RecordingFileError(p.string() + ": no run of the study has a recording yet");
+}
+}  // namespace
+
 void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
-    auto replay = std::make_unique<Replay>(Recording::open(fileOrFolder.toStdString()));
+    const std::filesystem::path given = fileOrFolder.toStdString();
+    auto replay = std::make_unique<Replay>(Recording::open(recordingToOpen(given)));
     const Recording& r = replay->recording();
     if (r.frames() == 0)
         throw RecordingFileError(r.file().string() + ": the recording holds no frame" +
@@ -113,6 +132,8 @@ void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
     const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
     m_compare->clear();
     m_compare->addRecording(r);
+    if (std::filesystem::exists(given / "study.json"))
+        m_compare->addStudy(given);
     m_compareDock->show();
     m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
     setWindowTitle("hexafly — replay of " + QString::fromStdString(r.file().string()));
