@@ -18,7 +18,8 @@ Usage:
   hexafly FILE [OTHER...] [--at T] open FILE in the workbench: a recording (.hxrec) or a
                                    result folder holding one, replayed from time T (default
                                    the end) and compared with the OTHER runs or study
-                                   folders; or a scenario (.json)
+                                   folders (a study folder alone: its first run and its
+                                   bands); or a scenario (.json)
   hexafly --headless EXPERIMENT [options]
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
