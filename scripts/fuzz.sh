@@ -2,7 +2,7 @@
 # Fuzzes hexafly's input readers with libFuzzer (clang, ASan + UBSan) in ./build-fuzz.
 #
 #   bash scripts/fuzz.sh [RUNS] [TARGET...]   RUNS executions per target (default 1000000);
-#                                             targets: robot scenario motor_map cli (default all)
+#                                             targets: robot scenario motor_map cli recording (default all)
 #
 # Each target starts from its seed corpus (tests/fuzz/corpus/<target>) and grows a working
 # corpus in build-fuzz/fuzz/<target> (its log: build-fuzz/fuzz/<target>.log); a crash, leak, hang (> 10 s) or sanitizer report stops it
@@ -13,7 +13,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 runs=${1:-1000000}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(robot scenario motor_map cli)
+[[ ${#targets[@]} -gt 0 ]] || targets=(robot scenario motor_map cli recording)
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang)" >&2; exit 2; }
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAFLY_FUZZ=ON \
   -DHEXAFLY_BUILD_TESTS=OFF -DHEXAFLY_BUILD_BENCH=OFF >/dev/null

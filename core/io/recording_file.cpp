@@ -258,11 +258,14 @@ bool readBlock(const std::string& all, std::size_t& pos, RecordingData& d) {
 
 RecordingData readRecording(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in)
+    if (!in || fs::is_directory(file))
         throw RecordingFileError(file.string() + ": cannot open the recording");
     std::ostringstream buf;
     buf << in.rdbuf();
-    const std::string all = buf.str();
+    return parseRecording(buf.str(), file);
+}
+
+RecordingData parseRecording(const std::string& all, const fs::path& file) {
     RecordingData d;
     d.file = file;
     if (all.size() < 12 || std::memcmp(all.data(), kMagic, sizeof kMagic) != 0)

@@ -92,6 +92,8 @@ struct RecordingData {
 
 /// Reads a recording (or the part file a killed run left). Throws RecordingFileError.
 RecordingData readRecording(const std::filesystem::path& file);
+/// The same from the file's bytes; `file` names it in the messages.
+RecordingData parseRecording(const std::string& bytes, const std::filesystem::path& file);
 
 /// Encodes/decodes one block's values (exposed for tests): frame-major values in, the
 /// byte-plane layout out, and back. One quantum per channel (0: exact).

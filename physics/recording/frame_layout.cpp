@@ -44,8 +44,13 @@ int bitsOf(const std::array<bool, kLegCount>& b) {
     return v;
 }
 
+// A recorded integer (a file may hold anything: not finite or huge reads as 0).
+int intOf(double v) {
+    return std::isfinite(v) && std::fabs(v) < 1e9 ? int(v) : 0;
+}
+
 std::array<bool, kLegCount> boolsOf(float v) {
-    const int b = int(v);
+    const int b = intOf(v);
     std::array<bool, kLegCount> out{};
     for (int k = 0; k < kLegCount; ++k)
         out[k] = (b >> k) & 1;
@@ -165,8 +170,10 @@ void FrameLayout::decode(const float* v, double dt, double bodyLengthMm, SimSnap
                          int* iterations) const {
     std::size_t k = 0;
     auto get = [&]() { return double(v[k++]); };
-    const auto hi = std::int64_t(get()), lo = std::int64_t(get());
-    s->step = (hi << 16) + lo;
+    const double hi = get(), lo = get();
+    if (!(hi >= 0 && hi < 16777216.0 && lo >= 0 && lo < 65536.0))
+        throw std::invalid_argument("a frame's step_hi/step_lo is out of range");
+    s->step = std::int64_t(hi) * 65536 + std::int64_t(lo);
     s->time = double(s->step) * dt;
     s->bodyLengthMm = bodyLengthMm;
     Eigen::Vector3d body;
@@ -176,8 +183,8 @@ void FrameLayout::decode(const float* v, double dt, double bodyLengthMm, SimSnap
     s->stanceCommanded = boolsOf(float(get()));
     s->footHeld = boolsOf(float(get()));
     s->upright = get() != 0;
-    smp->turning = int(get());
-    *iterations = int(get());
+    smp->turning = intOf(get());
+    *iterations = intOf(get());
     smp->vRef = get();
     s->phi2 = get();
     s->phi3 = get();
@@ -189,7 +196,7 @@ void FrameLayout::decode(const float* v, double dt, double bodyLengthMm, SimSnap
     for (int a = 0; a < 3; ++a)
         s->centreOfMass(a) = get();
     s->stabilityMarginMm = get();
-    s->contactCount = int(get());
+    s->contactCount = intOf(get());
     for (int c = 0; c < kCommandCells; ++c) {
         smp->cellX1[c] = get();
         smp->cellX2[c] = get();

@@ -26,17 +26,21 @@ std::vector<double> numbers(const nlohmann::json& j, const char* key) {
     return v;
 }
 
+int intOf(double v) {
+    return std::isfinite(v) && std::fabs(v) < 1e9 ? int(v) : -1;
+}
+
 LearnSample iterationOf(const nlohmann::json& e) {
     LearnSample s;
     LearnIteration& it = s.it;
-    it.index = int(number(e, "index"));
+    it.index = intOf(number(e, "index"));
     it.tS = number(e, "t");
     it.speedBlS = number(e, "speed_bl_s");
     it.refBlS = number(e, "v_ref");
     it.error = number(e, "error");
     it.reward = number(e, "reward");
     it.drf = number(e, "drf");
-    it.winner = int(number(e, "winner"));
+    it.winner = intOf(number(e, "winner"));
     it.dphi2 = number(e, "dphi2");
     it.dphi3 = number(e, "dphi3");
     it.improved = e.value("improved", false);
@@ -56,7 +60,7 @@ std::string describe(const nlohmann::json& e) {
     if (kind == "reflex")
         os << "reflex turn " << (number(e, "side") > 0 ? "left" : "right");
     else if (kind == "iteration")
-        os << "iteration " << int(number(e, "index")) << " (" << number(e, "speed_bl_s") << " BL/s)";
+        os << "iteration " << intOf(number(e, "index")) << " (" << number(e, "speed_bl_s") << " BL/s)";
     else if (kind == "segment")
         os << "reference " << number(e, "v_ref") << " BL/s";
     else if (e.contains("text") && e["text"].is_string())
@@ -112,6 +116,10 @@ Recording Recording::open(const fs::path& fileOrFolder) {
     return Recording(readRecording(file));
 }
 
+Recording Recording::parse(const std::string& bytes, const fs::path& file) {
+    return Recording(parseRecording(bytes, file));
+}
+
 Recording::Recording(RecordingData d) : m_data(std::move(d)) {
     const std::string f = m_data.file.string();
     const nlohmann::json& h = m_data.header;
@@ -139,15 +147,15 @@ Recording::Recording(RecordingData d) : m_data(std::move(d)) {
                 !std::isfinite(m_sensors.rayOriginForward))
                 throw std::invalid_argument("header field \"sensors\" does not describe the frames' rays");
         }
-        const auto& hi = m_data.columns[0];
-        const auto& lo = m_data.columns[1];
-        for (std::size_t k = 0; k < hi.size(); ++k)
-            m_times.push_back(double((std::int64_t(hi[k]) << 16) + std::int64_t(lo[k])) * m_dt);
-        m_samples.resize(m_times.size());
+        m_samples.resize(m_data.frames());
         SimSnapshot s;
         int its = 0;
-        for (std::size_t k = 0; k < m_times.size(); ++k)
+        for (std::size_t k = 0; k < m_samples.size(); ++k) {  // validates every frame once
             frame(k, &s, &m_samples[k], &its);
+            if (k > 0 && s.time < m_times.back())
+                throw std::invalid_argument("frame " + std::to_string(k + 1) + " goes back in time");
+            m_times.push_back(s.time);
+        }
         for (const nlohmann::json& e : m_data.events) {
             if (!e.is_object())
                 throw std::invalid_argument("an event is not an object");

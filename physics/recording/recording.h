@@ -27,6 +27,8 @@ class Recording {
 public:
     /// Throws RecordingFileError naming the file and the problem.
     static Recording open(const std::filesystem::path& fileOrFolder);
+    /// From a recording's bytes; `file` names it in the messages.
+    static Recording parse(const std::string& bytes, const std::filesystem::path& file);
     /// The recording a result folder holds (RecordingFileError when none): NAME.hxrec, else the
     /// part file of a killed run.
     static std::filesystem::path findIn(const std::filesystem::path& folder);

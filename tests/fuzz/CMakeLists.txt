@@ -2,11 +2,12 @@
 #   normal build: <target>_replay replays the seed corpus and every input that ever crashed
 #                 (tests/fuzz/corpus/<name>, tests/fuzz/crashes/<name>) as a CTest test;
 #   HEXAFLY_FUZZ=ON (clang): <target> is a libFuzzer binary with ASan + UBSan.
-set(hexafly_fuzz_targets robot scenario motor_map cli)
+set(hexafly_fuzz_targets robot scenario motor_map cli recording)
 set(fuzz_lib_robot hexphys)
 set(fuzz_lib_scenario hexphys)
 set(fuzz_lib_motor_map hexcore)
 set(fuzz_lib_cli hexcli)
+set(fuzz_lib_recording hexphys)
 
 foreach(name ${hexafly_fuzz_targets})
   if(HEXAFLY_FUZZ)
