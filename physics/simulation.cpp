@@ -301,6 +301,8 @@ void Simulation::step() {
     const auto t1 = Clock::now();
     try {
         const int n = substeps();
+        for (Eigen::Vector3d& f : m_footForce)
+            f.setZero();
         for (int k = 0; k < n; ++k) {
             if (k > 0)
                 dJointGroupEmpty(m_contacts);
@@ -310,6 +312,7 @@ void Simulation::step() {
                 dWorldStep(m_world, h / n);
             else
                 dWorldQuickStep(m_world, h / n);
+            sumFootForces(1.0 / n);
         }
     } catch (const OdeError& e) {  // an internal failure is a blow-up: stop, and say where
         dJointGroupEmpty(m_contacts);
@@ -326,6 +329,15 @@ void Simulation::step() {
     ++m_profile.steps;
     m_profile.odeSeconds += std::chrono::duration<double>(t2 - t1).count();
     m_profile.totalSeconds += std::chrono::duration<double>(t3 - t0).count();
+}
+
+void Simulation::sumFootForces(double weight) {
+    for (const auto& [code, fb] : m_feedback) {
+        const bool second = code >= kLegCount;
+        const dReal* f = second ? fb.f2 : fb.f1;
+        m_footForce[std::size_t(second ? code - kLegCount : code)] += weight * Eigen::Vector3d(f[0], f[1], f[2]);
+    }
+    m_feedback.clear();  // the joints go with the group; their feedback must not be read again
 }
 
 void Simulation::stepPhysicsOnly() {
@@ -403,6 +415,14 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
         c.surface.soft_cfm = sim->m_softCfm;
         dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);
         dJointAttach(j, ba, bb);
+        // The force on a foot, for the snapshot only (the leg's index + kLegCount: the foot is
+        // body 2 of the joint).
+        const int footA = Hexapod::footLegOfGeom(a), footB = Hexapod::footLegOfGeom(b);
+        const int foot = footA >= 0 ? footA : footB >= 0 ? footB + kLegCount : -1;
+        if (foot >= 0 && sim->m_feedback.size() < sim->m_feedback.capacity()) {
+            sim->m_feedback.push_back({foot, dJointFeedback{}});
+            dJointSetFeedback(j, &sim->m_feedback.back().second);
+        }
     }
     sim->m_contactCount += n;
     // Ground contact (the stepping diagram, and where adhesion acts) is a foot on the floor;
@@ -418,6 +438,9 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
 void Simulation::collide() {
     m_footContact.fill(false);
     m_contactCount = 0;
+    m_feedback.clear();
+    if (m_feedback.capacity() == 0)
+        m_feedback.reserve(std::size_t(kLegCount) * 16);
     dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
                    &Simulation::nearCallback);
 }
@@ -496,6 +519,7 @@ void Simulation::updateSnapshot() {
         s.links[i] = m_robot->linkPose(i);
     s.footContact = m_footContact;
     s.footHeld = m_footHeld;
+    s.footForce = m_footForce;
     s.stanceCommanded = m_controller.output().stance;
     for (LegId leg : kAllLegs)
         s.footPosition[legIndex(leg)] = m_robot->footPosition(leg);

@@ -128,6 +128,11 @@ private:
     bool m_odeFault = false;  ///< the blow-up was an error inside ODE (its step state is stale)
     std::array<bool, kLegCount> m_footContact{};
     std::array<bool, kLegCount> m_footHeld{};  ///< adhesion pulled the foot this step
+    /// ODE's feedback on the feet's contact joints of the current substep (stable addresses:
+    /// reserved once, never grown past it); summed into m_footForce after each world step.
+    std::vector<std::pair<int, dJointFeedback>> m_feedback;
+    std::array<Eigen::Vector3d, kLegCount> m_footForce{};
+    void sumFootForces(double weight);
     int m_contactCount = 0;
     double m_softErp = 0, m_softCfm = 0;
     SimSnapshot m_snapshot;

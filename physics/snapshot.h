@@ -22,12 +22,15 @@ struct SimSnapshot {
     Eigen::Vector3d bodyVelocity = Eigen::Vector3d::Zero();  ///< mm/s
     double headingDeg = 0;                                   ///< yaw of the body's x axis, deg
     double rollDeg = 0, pitchDeg = 0;
-    bool upright = true;                                     ///< body z axis within 60 deg of vertical
-    std::vector<Pose> links;                                 ///< every link frame, description order
-    std::array<bool, kLegCount> footContact{};               ///< measured: foot touches the environment
-    std::array<bool, kLegCount> stanceCommanded{};           ///< CPG: coxa neuron retracting
-    std::array<bool, kLegCount> footHeld{};                  ///< tarsal adhesion pulled the foot in the last step
-    std::array<Eigen::Vector3d, kLegCount> footPosition{};   ///< world frame, mm
+    bool upright = true;                                    ///< body z axis within 60 deg of vertical
+    std::vector<Pose> links;                                ///< every link frame, description order
+    std::array<bool, kLegCount> footContact{};              ///< measured: foot touches the environment
+    std::array<bool, kLegCount> stanceCommanded{};          ///< CPG: coxa neuron retracting
+    std::array<bool, kLegCount> footHeld{};                 ///< tarsal adhesion pulled the foot in the last step
+    std::array<Eigen::Vector3d, kLegCount> footPosition{};  ///< world frame, mm
+    /// Contact force on each foot over the last step (mg mm/s^2 = nN, world frame; ODE's joint
+    /// feedback, including the adhesion's reaction; zero in the air).
+    std::array<Eigen::Vector3d, kLegCount> footForce{};
     Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero();  ///< whole robot, world frame, mm
     /// Static stability margin (mm): distance from the centre of mass's ground projection to
     /// the nearest edge of the support polygon of the feet in contact; negative outside it.

@@ -32,6 +32,9 @@ std::vector<std::string> fixedChannels() {
     for (LegId leg : kAllLegs)
         for (const char* a : {".foot_x", ".foot_y", ".foot_z"})
             n.push_back(legName(leg) + std::string(a));
+    for (LegId leg : kAllLegs)
+        for (const char* a : {".force_x", ".force_y", ".force_z"})
+            n.push_back(legName(leg) + std::string(a));
     for (const std::string& j : jointChannelNames())
         n.push_back(j + ".angle_deg");
     return n;
@@ -83,6 +86,8 @@ std::vector<double> FrameLayout::quanta() const {
             q.push_back(1.0 / 1024);
         else if (ends(n, ".angle_deg"))
             q.push_back(1.0 / 128);
+        else if (ends(n, ".force_x") || ends(n, ".force_y") || ends(n, ".force_z"))
+            q.push_back(1.0 / 8);
         else
             q.push_back(0.0);
     }
@@ -150,6 +155,9 @@ std::vector<float> FrameLayout::encode(const SimSnapshot& s, const SimSample& sm
     for (const auto& f : s.footPosition)
         for (int k = 0; k < 3; ++k)
             put(f(k));
+    for (const auto& f : s.footForce)
+        for (int k = 0; k < 3; ++k)
+            put(f(k));
     for (double a : s.jointAngleDeg)
         put(a);
     for (const Pose& p : s.links) {
@@ -207,6 +215,9 @@ void FrameLayout::decode(const float* v, double dt, double bodyLengthMm, SimSnap
     for (double& x : smp->doubleX1)
         x = get();
     for (auto& f : s->footPosition)
+        for (int a = 0; a < 3; ++a)
+            f(a) = get();
+    for (auto& f : s->footForce)
         for (int a = 0; a < 3; ++a)
             f(a) = get();
     for (double& a : s->jointAngleDeg)

@@ -23,7 +23,7 @@ public:
     const std::vector<std::string>& channels() const { return m_names; }
     /// Per channel: 0 (exact float32: the plots' values, the body's position) or the grid of
     /// a geometric channel (link poses, feet, centre of mass, rays: 1/1024 mm; quaternion
-    /// components 2^-15; joint angles 1/128 deg).
+    /// components 2^-15; joint angles 1/128 deg; foot forces 1/8 nN).
     std::vector<double> quanta() const;
     std::size_t linkCount() const { return m_links; }
     std::size_t rayCount() const { return m_rays; }

@@ -174,3 +174,29 @@ TEST(Gaits, ThePhaseLandscapeIsNotFlat) {
     EXPECT_GT(tripod - slow, 0.2) << "BL/s";
     EXPECT_GT(fast - tripod, 0.05) << "BL/s";
 }
+
+// The feet's contact forces (ODE's joint feedback) carry the robot: averaged over whole
+// stepping cycles, their vertical sum is its weight (adhesion off, so nothing else pulls the
+// feet down; the body touching the floor now and then takes the rest); they vanish in the air.
+TEST(Simulation, TheFeetsContactForcesCarryTheRobotsWeight) {
+    SimulationConfig c = defaultSimulationConfig();
+    c.world.adhesion.enabled = false;
+    Simulation sim(c, 3);
+    sim.runUntil(2 * c.controller.stepPeriodS);  // settled
+    double sum = 0;
+    int n = 0;
+    bool airborneZero = true;
+    while (sim.time() < 6 * c.controller.stepPeriodS) {
+        sim.step();
+        const SimSnapshot& s = sim.snapshot();
+        for (int j = 0; j < kLegCount; ++j) {
+            sum += s.footForce[j].z();
+            if (!s.footContact[j] && s.footForce[j].norm() > 1e-9 && s.footPosition[j].z() > 0.2)
+                airborneZero = false;
+        }
+        ++n;
+    }
+    const double weight = sim.robot().totalMass() * c.world.gravity;
+    EXPECT_NEAR(sum / n, weight, 0.1 * weight) << "mean vertical foot force " << sum / n << " nN, weight " << weight;
+    EXPECT_TRUE(airborneZero) << "a foot high in the air carries a force";
+}

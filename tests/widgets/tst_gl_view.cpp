@@ -89,7 +89,9 @@ private Q_SLOTS:
         auto green = [](const QColor& c) { return c.green() > c.red() + 60 && c.green() > c.blue() + 60; };
         auto yellow = [](const QColor& c) { return c.red() > 180 && c.green() > 140 && c.blue() < 60; };
         auto blue = [](const QColor& c) { return c.blue() > c.red() + 80 && c.blue() > c.green() + 40; };
-        const std::pair<int, std::function<bool(const QColor&)>> cases[] = {{0, green}, {2, yellow}, {3, blue}};
+        auto magenta = [](const QColor& c) { return c.red() > 150 && c.blue() > 130 && c.green() < 80; };
+        const std::pair<int, std::function<bool(const QColor&)>> cases[] = {
+            {0, green}, {2, yellow}, {3, blue}, {4, magenta}};
         for (const auto& [o, colour] : cases) {
             auto* a = w.findChild<QAction*>(QString("overlay%1").arg(o));
             QVERIFY(a);

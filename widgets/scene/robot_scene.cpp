@@ -1,5 +1,6 @@
 #include "scene/robot_scene.h"
 
+#include <algorithm>
 #include <osg/Geode>
 #include <osg/Light>
 #include <osg/LightSource>
@@ -14,6 +15,13 @@
 namespace hexafly {
 
 namespace {
+// The robot's weight (nN) at Earth's gravity, for the force arrows' scale.
+double weightOf(const RobotDescription& robot) {
+    double m = 0;
+    for (const LinkDescription& l : robot.links)
+        m += l.mass;
+    return m * 9810.0;
+}
 
 osg::ref_ptr<osg::Node> shapeNode(const Shape& s, const osg::Vec4& color) {
     osg::ref_ptr<osg::Shape> shape;
@@ -49,7 +57,7 @@ osg::ref_ptr<osg::Node> box(double x, double y, double z, double sx, double sy, 
 
 RobotScene::RobotScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors,
                        double nearMm, Look look)
-    : m_look(look), m_overlays(sensors, nearMm) {
+    : m_look(look), m_overlays(sensors, nearMm, robot.bodyLength, weightOf(robot)) {
     m_root = new osg::Group;
     // Arena: floor tiles (a checkerboard helps to see motion), walls, obstacles.
     const double half = arena.walls ? arena.size / 2 : 40.0;

@@ -1,5 +1,6 @@
 #include "scene/scene_overlays.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <osg/Geode>
@@ -53,8 +54,9 @@ osg::Vec3 v3(const Eigen::Vector3d& p, double z) {
 
 }  // namespace
 
-SceneOverlays::SceneOverlays(const SensorConfig& sensors, double nearMm)
-    : m_sensors(sensors), m_nearMm(nearMm), m_root(new osg::Switch) {
+SceneOverlays::SceneOverlays(const SensorConfig& sensors, double nearMm, double bodyLength, double weight)
+    : m_sensors(sensors), m_nearMm(nearMm), m_bodyLength(bodyLength), m_weight(std::max(weight, 1e-12)),
+      m_root(new osg::Switch) {
     auto geode = [](osg::Geometry* g) {
         auto* n = new osg::Geode;
         n->addDrawable(g);
@@ -78,6 +80,8 @@ SceneOverlays::SceneOverlays(const SensorConfig& sensors, double nearMm)
     m_root->addChild(support, false);
     m_trail = lines(GL_LINE_STRIP, 2);
     m_root->addChild(geode(m_trail.get()), false);
+    m_forces = lines(GL_LINES, 3);
+    m_root->addChild(geode(m_forces.get()), false);
 }
 
 void SceneOverlays::set(Overlay o, bool on) {
@@ -129,6 +133,26 @@ void SceneOverlays::update(const SimSnapshot& s) {
     }
     setLines(m_support.get(), pts, cols);
     m_com->setMatrix(osg::Matrix::translate(v3(s.centreOfMass, 0.02)));
+    // Contact forces: an arrow from each loaded foot, with a head of two short strokes.
+    pts.clear();
+    cols.clear();
+    const osg::Vec4 magenta(0.85f, 0.1f, 0.8f, 1);
+    for (int j = 0; j < kLegCount; ++j) {
+        // Saturating length: |F| / (|F| + W) body lengths (W the robot's weight): a foot that
+        // carries the weight draws half a body length, the adhesion's peaks never more than one.
+        const double mag = s.footForce[j].norm();
+        const Eigen::Vector3d f =
+            mag > 0 ? s.footForce[j] / mag * (m_bodyLength * mag / (mag + m_weight)) : Eigen::Vector3d::Zero().eval();
+        if (f.norm() < 0.02)
+            continue;
+        const Eigen::Vector3d a = s.footPosition[j], b = a + f;
+        const Eigen::Vector3d back = -0.25 * f, side = f.cross(Eigen::Vector3d::UnitX()).normalized() * 0.12 * f.norm();
+        for (const Eigen::Vector3d& e :
+             {a, b, b, Eigen::Vector3d(b + back + side), b, Eigen::Vector3d(b + back - side)})
+            pts.push_back(v3(e, e.z()));
+        cols.insert(cols.end(), 6, magenta);
+    }
+    setLines(m_forces.get(), pts, cols);
     // The thorax's trail on the floor; a jump (a reset, a seek) starts a new one.
     const osg::Vec3 here = v3(s.body.xyz, 0.015);
     if (!m_trailPoints.empty() && (here - m_trailPoints.back()).length() > 5.0f)

@@ -216,7 +216,7 @@ private:
     QToolBar* m_timelineBar = nullptr;
     QAction* m_recordRun = nullptr;
     ComparePanel* m_compare = nullptr;
-    std::array<bool, kOverlayCount> m_overlayOn{false, true, false, false};  ///< rays, contacts, support, trail
+    std::array<bool, kOverlayCount> m_overlayOn{false, true, false, false, false};  ///< Overlay's order
     bool m_flyLook = true;
     struct SceneSource {
         RobotDescription robot;

@@ -40,7 +40,8 @@ void MainWindow::buildSceneMenu() {
         {Overlay::Rays, "Overlay: head rays"},
         {Overlay::Contacts, "Overlay: feet in contact"},
         {Overlay::Support, "Overlay: centre of mass and support polygon"},
-        {Overlay::Trail, "Overlay: the thorax's trail"}};
+        {Overlay::Trail, "Overlay: the thorax's trail"},
+        {Overlay::Forces, "Overlay: contact forces on the feet"}};
     for (const auto& [o, label] : overlays) {
         auto* a = m_viewMenu->addAction(label);
         a->setCheckable(true);

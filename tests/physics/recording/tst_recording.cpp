@@ -98,6 +98,8 @@ TEST(Recording, EveryFrameGivesTheLiveSampleAndSnapshotBack) {
         }
         EXPECT_EQ(s.upright, shots[f].upright);
         EXPECT_EQ(s.footContact, shots[f].footContact);
+        for (int j = 0; j < kLegCount; ++j)
+            EXPECT_LT((s.footForce[j] - shots[f].footForce[j]).norm(), 0.2) << "on the 1/8 nN grid";
         EXPECT_EQ(s.rayDistance.size(), shots[f].rayDistance.size());
     }
     EXPECT_EQ(r.frameAt(r.time(10)), 10u);
