@@ -13,7 +13,8 @@ namespace hexafly {
 
 namespace {
 constexpr std::size_t kMaxPendingSamples = 200000;  // ~30 min at 10 ms; beyond that, drop and count
-}
+constexpr double kHistoryS = 3600.0;                // the live history's span (~28 MB at 25 Hz), then it restarts
+}  // namespace
 
 SimWorker::SimWorker(const SimulationConfig& config, std::uint64_t seed)
     : m_spec(ExperimentSpec::forKind(ExperimentKind::Learn)) {
@@ -151,6 +152,7 @@ void SimWorker::startHistory(const ExperimentSpec& spec) {
         m_history = std::make_unique<RunRecorder>(
             file, *m_sim, nlohmann::json{{"experiment", "live"}, {"seed", spec.seed}}, 25.0, PartFile::Open::Fresh);
         m_historyFile = PartFile::partPathFor(file).string();
+        m_historyStartS = m_sim->time();
     } catch (const std::exception& e) {
         setError(std::string("no live history (scrubbing back is unavailable): ") + e.what());
     }
@@ -380,6 +382,8 @@ void SimWorker::run() {
             if (m_history &&
                 !recordStep(*m_history, *m_sim, batch.back(), it, "the live history stopped (no scrubbing back)"))
                 dropHistory();
+            if (m_history && m_sim->time() - m_historyStartS > kHistoryS)
+                startHistory(spec());  // bounded: the history restarts after an hour of simulated time
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling

@@ -54,8 +54,9 @@ public:
     /// Ends the recording in progress; done(error) runs on the worker thread once the file is
     /// in place (error empty) or has failed. Nothing recording: done("nothing is being recorded").
     void stopRecording(std::function<void(const std::string& error)> done);
-    /// The live run's own history (every simulation since its reset, 25 frames per simulated
-    /// second, in a temporary file removed when the worker ends): done(path) runs on the
+    /// The live run's own history (the simulation since its reset, at most the last hour of
+    /// simulated time: it then starts again; 25 frames per simulated second, in a temporary
+    /// file removed when the worker ends): done(path) runs on the
     /// worker thread once everything stepped so far is readable there (path empty: no history).
     void flushHistory(std::function<void(const std::string& path)> done);
     /// True from startRecording() until the recording ends.
@@ -114,6 +115,7 @@ private:
     std::unique_ptr<RunRecorder> m_history;      ///< worker thread only: the live history
     std::string m_historyFile;                   ///< its part file
     int m_historySerial = 0;
+    double m_historyStartS = 0;
     void startHistory(const ExperimentSpec& spec);
     /// One step (and an iteration) into a recorder; false: it failed, reported as failure: why.
     bool recordStep(RunRecorder& r, const Simulation& sim, const SimSample& smp, const LearnSample* learned,
