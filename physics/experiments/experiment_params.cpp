@@ -10,8 +10,6 @@ namespace hexafly {
 using nlohmann::json;
 using namespace params_detail;
 
-namespace {
-
 json obstaclesJson(const std::vector<Obstacle>& obs) {
     json a = json::array();
     for (const Obstacle& o : obs)
@@ -55,6 +53,8 @@ std::vector<Obstacle> obstaclesOf(const json& v) {
     }
     return out;
 }
+
+namespace {
 
 constexpr std::uint32_t kSampled = kTimed | kindBit(ExperimentKind::Gaits);
 constexpr std::uint32_t kStartPhases = kTimed | kindBit(ExperimentKind::Walk);

@@ -32,4 +32,9 @@ void applyParams(ExperimentSpec& spec, const std::map<std::string, nlohmann::jso
 /// {dotted name: value} of every parameter that applies to spec.kind, in registry order.
 nlohmann::ordered_json settingsOf(const ExperimentSpec& spec);
 
+/// The arena's obstacles as arena.obstacles holds them ({x_mm, y_mm, size_x_mm, size_y_mm,
+/// height_mm} each), and back (std::invalid_argument naming the entry and field).
+nlohmann::json obstaclesJson(const std::vector<Obstacle>& obs);
+std::vector<Obstacle> obstaclesOf(const nlohmann::json& v);
+
 }  // namespace hexafly

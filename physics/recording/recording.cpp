@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "experiments/experiment_params.h"
 #include "hexapod.h"
 
 namespace hexafly {
@@ -78,10 +79,13 @@ ArenaConfig arenaOf(const nlohmann::json& a) {
     c.walls = a.value("walls", true);
     c.wallHeight = number(a, "wall_height_mm");
     c.wallThickness = number(a, "wall_thickness_mm");
-    if (a.contains("obstacles") && a["obstacles"].is_array())
-        for (const auto& o : a["obstacles"])
-            c.obstacles.push_back({number(o, "x_mm"), number(o, "y_mm"), number(o, "size_x_mm"), number(o, "size_y_mm"),
-                                   number(o, "height_mm")});
+    if (a.contains("obstacles")) {
+        try {
+            c.obstacles = obstaclesOf(a["obstacles"]);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string("header field \"arena.obstacles\"") + e.what());
+        }
+    }
     for (double v : {c.size, c.wallHeight, c.wallThickness})
         if (!std::isfinite(v) || v <= 0 || v > 1e5)
             throw std::invalid_argument("header field \"arena\": sizes must be positive and finite");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "experiments/experiment_params.h"
 #include "io/text_file.h"
 #include "simulation.h"
 
@@ -17,15 +18,11 @@ std::vector<std::string> linkNames(const Simulation& sim) {
 }
 
 nlohmann::json arenaJson(const ArenaConfig& a) {
-    nlohmann::json obs = nlohmann::json::array();
-    for (const Obstacle& o : a.obstacles)
-        obs.push_back(
-            {{"x_mm", o.x}, {"y_mm", o.y}, {"size_x_mm", o.sizeX}, {"size_y_mm", o.sizeY}, {"height_mm", o.height}});
     return {{"size_mm", a.size},
             {"walls", a.walls},
             {"wall_height_mm", a.wallHeight},
             {"wall_thickness_mm", a.wallThickness},
-            {"obstacles", obs}};
+            {"obstacles", obstaclesJson(a.obstacles)}};
 }
 
 }  // namespace
