@@ -23,12 +23,21 @@ add_library(hexgui STATIC
   scene/fly_geometry.cpp
   scene/scene_overlays.cpp
   workbench/sim_worker.cpp
+  workbench/worker_commands.cpp
+  workbench/workbench_controller.cpp
+  workbench/control_panel.cpp
+  workbench/plot_docks.cpp
+  workbench/motor_map_panel.cpp
+  workbench/exports.cpp
+  workbench/background_writer.cpp
+  workbench/video_recorder.cpp
   workbench/cnn_panel.cpp
   workbench/stability_bound_label.cpp
   workbench/timeline_bar.cpp
   workbench/replay.cpp
   workbench/compare_panel.cpp
   workbench/main_window.cpp
+  workbench/main_window_actions.cpp
   workbench/main_window_recordings.cpp
   workbench/main_window_scene.cpp
 )

@@ -11,6 +11,9 @@
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/main_window.h"
+#include "workbench/plot_docks.h"
+#include "workbench/video_recorder.h"
+#include "workbench/background_writer.h"
 
 using namespace hexafly;
 
@@ -55,9 +58,10 @@ private Q_SLOTS:
         w.grab().save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
         // Video recording: frames of the 3D view (PNG sequence without ffmpeg).
         QTemporaryDir dir;
-        w.startRecording(dir.path());
+        w.video().start(dir.path());
         QTest::qWait(600);
-        const int frames = w.stopRecording();
+        const int frames = w.video().stop();
+        w.writer().waitIdle();  // the PNG frames are written off the interface thread
         QVERIFY2(frames >= 5, qPrintable(QString("frames: %1").arg(frames)));
         const int files = QDir(dir.path()).entryList({"*.png", "*.mp4"}, QDir::Files).size();
         QVERIFY(files >= 1);

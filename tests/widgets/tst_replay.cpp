@@ -16,6 +16,9 @@
 #include "plots/motor_map_plot.h"
 #include "plots/stepping_diagram_plot.h"
 #include "workbench/main_window.h"
+#include "workbench/plot_docks.h"
+#include "workbench/video_recorder.h"
+#include "workbench/background_writer.h"
 #include "workbench/timeline_bar.h"
 #include "widget_test_util.h"
 
@@ -154,8 +157,8 @@ private Q_SLOTS:
         QCOMPARE(int(w.learned().size()), res.iterations);
         QCOMPARE(w.learned().back().it.index, res.history.iterations.back().index);
         QCOMPARE(w.learned().back().it.speedBlS, res.history.iterations.back().speedBlS);
-        QVERIFY(
-            w.latticePlot()->title().text().contains(QString("iteration %1").arg(res.history.iterations.back().index)));
+        QVERIFY(w.docks().motorMap().lattice()->title().text().contains(
+            QString("iteration %1").arg(res.history.iterations.back().index)));
         // Back in time, fewer iterations are done.
         w.timeline()->seekTime(20.0);
         QVERIFY(int(w.learned().size()) < res.iterations);

@@ -18,7 +18,10 @@
 #include "plots/time_series_plot.h"
 #include "plots/plot_data.h"
 #include "workbench/cnn_panel.h"
+#include "workbench/control_panel.h"
+#include "workbench/exports.h"
 #include "workbench/main_window.h"
+#include "workbench/plot_docks.h"
 #include "workbench/stability_bound_label.h"
 #include "widget_test_util.h"
 
@@ -57,13 +60,13 @@ private Q_SLOTS:
     void presetsAndSlidersReachTheController() {
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
-        w.setGait(Gait::G3);
+        w.controls().setGait(Gait::G3);
         w.worker().stepOnce(1);
         SimSnapshot s;
         std::uint64_t seen = 0;
         QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.phi2 == 180.0; }));
         QCOMPARE(s.phi3, 0.0);
-        w.setPhasesFromUi(200, 100);
+        w.controls().setPhases({200, 100});
         w.worker().stepOnce(1);
         QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.phi2 == 200.0; }));
         QCOMPARE(s.phi3, 100.0);
@@ -77,11 +80,11 @@ private Q_SLOTS:
             w.refresh();
             return !w.samples().empty() && w.samples().back().t >= 5.999;
         }));
-        QVERIFY(w.speedPlot()->seriesCount() == 1);
-        QVERIFY(w.cnnPlot()->seriesCount() == 6);
-        QVERIFY(w.phasePlot()->seriesCount() == 5);
+        QVERIFY(w.docks().speed()->seriesCount() == 1);
+        QVERIFY(w.docks().cnn()->plot()->seriesCount() == 6);
+        QVERIFY(w.docks().phases()->seriesCount() == 5);
         // Bars of L1 = the runs of recorded contact over the diagram's window.
-        const auto bars = w.steppingPlot()->stanceIntervals(0);
+        const auto bars = w.docks().stepping()->stanceIntervals(0);
         QVERIFY(!bars.isEmpty());
         int runs = 0;
         bool prev = false;
@@ -95,13 +98,13 @@ private Q_SLOTS:
             QVERIFY(b.y() > b.x());
         QTemporaryDir dir;
         for (const char* f : {"stepping.png", "speed.svg", "cnn.pdf"}) {
-            QwtPlot* plot = QString(f).startsWith("stepping") ? static_cast<QwtPlot*>(w.steppingPlot())
-                            : QString(f).startsWith("speed")  ? static_cast<QwtPlot*>(w.speedPlot())
-                                                              : static_cast<QwtPlot*>(w.cnnPlot());
+            QwtPlot* plot = QString(f).startsWith("stepping") ? static_cast<QwtPlot*>(w.docks().stepping())
+                            : QString(f).startsWith("speed")  ? static_cast<QwtPlot*>(w.docks().speed())
+                                                              : static_cast<QwtPlot*>(w.docks().cnn()->plot());
             exportPlot(plot, dir.filePath(f));
             QVERIFY(QFileInfo(dir.filePath(f)).size() > 1000);
         }
-        w.exportSamplesCsv(dir.filePath("samples.csv"));
+        writeFileAtomically(dir.filePath("samples.csv"), samplesCsv(w.samples()));
         QFile csv(dir.filePath("samples.csv"));
         QVERIFY(csv.open(QIODevice::ReadOnly));
         const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
@@ -112,7 +115,7 @@ private Q_SLOTS:
     void learningOnProducesIterationsAndMapPlots() {
         MainWindow w(learningSimulationConfig(), 4, false);
         w.worker().setPaused(true);
-        w.setLearning(1, 0.6);
+        w.controls().setLearning(LearningSession::Mode(1), 0.6);
         w.worker().stepOnce(1000);  // 10 s: windows close at 4.5 and 9.0 s after the first step
         QVERIFY(waitFor([&] {
             w.refresh();
@@ -121,20 +124,20 @@ private Q_SLOTS:
         QCOMPARE(int(w.learned().size()), 2);
         QCOMPARE(w.learned()[1].it.refBlS, 0.6);
         QVERIFY(w.learned()[1].winner >= 0);
-        QCOMPARE(w.mapInputPlot()->seriesCount(), 9);
-        QCOMPARE(w.latticePlot()->drawnNeurons(), 9);
+        QCOMPARE(w.docks().motorMap().inputWeights()->seriesCount(), 9);
+        QCOMPARE(w.docks().motorMap().lattice()->drawnNeurons(), 9);
         // A profile preset starts now: 0.71 BL/s for its first 150 s.
-        w.setProfilePreset(1);
+        w.controls().setProfile(ProfilePreset(1));
         w.worker().stepOnce(500);
         QVERIFY(waitFor([&] {
             w.refresh();
             return w.learned().size() >= 3;
         }));
         QCOMPARE(w.learned().back().it.refBlS, 0.71);
-        w.setProfilePreset(0);
+        w.controls().setProfile(ProfilePreset(0));
         const std::size_t before = w.learned().size();
         // Off again: no further iterations.
-        w.setLearning(0, 0.6);
+        w.controls().setLearning(LearningSession::Mode(0), 0.6);
         w.worker().stepOnce(600);
         QTest::qWait(500);
         w.refresh();
@@ -164,19 +167,19 @@ private Q_SLOTS:
         };
         auto seen = std::make_shared<Seen>();
         auto done = std::make_shared<std::atomic<bool>>(false);
-        w.worker().post([seen, done](Simulation& s, LearningSession& l) {
-            seen->strict = l.map().params().strictImprovement;
-            seen->sigma = l.map().params().lambdaSigmaDeg;
-            seen->avoidance = l.reflex().params().enabled;
-            seen->box = l.phaseBox().enabled;
-            seen->boxLo = l.phaseBox().phi2.lo;
-            seen->ref = l.reference().speedsBlS.at(0);
-            seen->mode = l.mode();
-            seen->friction = s.config().world.contact.friction;
-            seen->period = s.controller().stepPeriod();
-            seen->seed = s.seed();
-            *done = true;
-        });
+        w.worker().send(cmd::Custom{"probe", [seen, done](Simulation& s, LearningSession& l) {
+                                        seen->strict = l.map().params().strictImprovement;
+                                        seen->sigma = l.map().params().lambdaSigmaDeg;
+                                        seen->avoidance = l.reflex().params().enabled;
+                                        seen->box = l.phaseBox().enabled;
+                                        seen->boxLo = l.phaseBox().phi2.lo;
+                                        seen->ref = l.reference().speedsBlS.at(0);
+                                        seen->mode = l.mode();
+                                        seen->friction = s.config().world.contact.friction;
+                                        seen->period = s.controller().stepPeriod();
+                                        seen->seed = s.seed();
+                                        *done = true;
+                                    }});
         w.worker().stepOnce(1);
         QVERIFY(waitFor([&] { return done->load(); }));
         QVERIFY(!seen->strict);
@@ -199,7 +202,8 @@ private Q_SLOTS:
     void aThrowingCommandIsReportedAndTheSimulationGoesOn() {
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
-        w.worker().post([](Simulation&, LearningSession&) { throw std::runtime_error("deliberate"); });
+        w.worker().send(
+            cmd::Custom{"throw", [](Simulation&, LearningSession&) { throw std::runtime_error("deliberate"); }});
         w.worker().stepOnce(3);
         SimSnapshot s;
         std::uint64_t seen = 0;
@@ -218,7 +222,9 @@ private Q_SLOTS:
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
         // A thorax thrown at 1e5 mm/s fails the health check after the next step.
-        w.worker().post([](Simulation& sim, LearningSession&) { dBodySetLinearVel(sim.robot().body(0), 1e5, 0, 0); });
+        w.worker().send(cmd::Custom{"throw the thorax", [](Simulation& sim, LearningSession&) {
+                                        dBodySetLinearVel(sim.robot().body(0), 1e5, 0, 0);
+                                    }});
         w.worker().stepOnce(4);
         SimSnapshot s;
         std::uint64_t seen = 0;
@@ -262,7 +268,8 @@ private Q_SLOTS:
             inStatus = inStatus || l->text().contains("below k_min");
         QVERIFY(inStatus);
         std::atomic<double> applied{0};  // written on the worker thread
-        w.worker().post([&applied](Simulation& s, LearningSession&) { applied = s.controller().couplingGain(); });
+        w.worker().send(cmd::Custom{
+            "probe", [&applied](Simulation& s, LearningSession&) { applied = s.controller().couplingGain(); }});
         w.worker().stepOnce(1);
         QVERIFY(waitFor([&] { return applied > 0; }));
         QCOMPARE(applied.load(), k->value());
@@ -309,17 +316,17 @@ private Q_SLOTS:
             w.refresh();
             return !w.samples().empty() && w.samples().back().t >= 2.999;
         }));
-        CnnPanel* panel = w.cnnPanel();
+        CnnPanel* panel = w.docks().cnn();
         QCOMPARE(panel->traceNames().size(), 9 + 6 + 4);  // command cells, coxa neurons, double cells (not hind)
-        QCOMPARE(w.cnnPlot()->seriesCount(), 6);
+        QCOMPARE(w.docks().cnn()->plot()->seriesCount(), 6);
         panel->setPreset(2);
         QCOMPARE(panel->checkedTraces(),
                  QStringList({"coxa L1", "coxa R1", "coxa L2", "coxa R2", "coxa L3", "coxa R3"}));
-        QCOMPARE(w.cnnPlot()->seriesCount(), 6);
+        QCOMPARE(w.docks().cnn()->plot()->seriesCount(), 6);
         panel->setCheckedTraces({"cmd B2", "double R2"});
-        QCOMPARE(w.cnnPlot()->seriesCount(), 2);
+        QCOMPARE(w.docks().cnn()->plot()->seriesCount(), 2);
         // The drawn values are the sampled cell states.
-        const auto curves = w.cnnPlot()->itemList(QwtPlotItem::Rtti_PlotCurve);
+        const auto curves = w.docks().cnn()->plot()->itemList(QwtPlotItem::Rtti_PlotCurve);
         QCOMPARE(curves.size(), 2);
         for (QwtPlotItem* item : curves) {
             const auto* c = static_cast<QwtPlotCurve*>(item);
@@ -335,7 +342,7 @@ private Q_SLOTS:
     void everyPlotExportsFiguresAndData() {
         MainWindow w(learningSimulationConfig(), 4, false);
         w.worker().setPaused(true);
-        w.setLearning(1, 0.6);
+        w.controls().setLearning(LearningSession::Mode(1), 0.6);
         w.worker().stepOnce(500);
         QVERIFY(waitFor([&] {
             w.refresh();
@@ -343,14 +350,14 @@ private Q_SLOTS:
         }));
         QTemporaryDir dir;
         const QStringList files = w.exportAllPlots(dir.path());
-        QCOMPARE(files.size(), int(w.plots().size()) * 4 + 1);
+        QCOMPARE(files.size(), int(w.docks().plots().size()) * 4 + 1);
         for (const QString& f : files)
             QVERIFY2(QFileInfo(dir.filePath(f)).size() > 100, qPrintable(f));
         QVERIFY(QDir(dir.path()).entryList(QDir::Hidden | QDir::Files).filter(".tmp").isEmpty());  // no leftovers
         // The stepping diagram's CSV holds one row per drawn stance bar.
         int bars = 0;
         for (int leg = 0; leg < 6; ++leg)
-            bars += w.steppingPlot()->stanceIntervals(leg).size();
+            bars += w.docks().stepping()->stanceIntervals(leg).size();
         QFile steps(dir.filePath("stepping.csv"));
         QVERIFY(steps.open(QIODevice::ReadOnly));
         QCOMPARE(QString::fromUtf8(steps.readAll()).split('\n', Qt::SkipEmptyParts).size(), bars + 1);
@@ -361,7 +368,7 @@ private Q_SLOTS:
         QVERIFY(rows[0].startsWith("neuron,row,col,w_in"));
         // A folder that cannot be written: a clear error naming the file, nothing written.
         QVERIFY_EXCEPTION_THROWN(w.exportAllPlots("/nonexistent-dir"), std::runtime_error);
-        QVERIFY_EXCEPTION_THROWN(exportPlotData(w.speedPlot(), "/nonexistent-dir/speed.csv"), std::runtime_error);
+        QVERIFY_EXCEPTION_THROWN(exportPlotData(w.docks().speed(), "/nonexistent-dir/speed.csv"), std::runtime_error);
     }
 
     void tiledLayoutShowsEveryPlot() {
@@ -371,7 +378,7 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         w.arrangePlots(true);
         QTest::qWait(50);
-        for (const auto& [plot, name] : w.plots()) {
+        for (const auto& [plot, name] : w.docks().plots()) {
             QVERIFY2(plot->isVisible() && plot->visibleRegion().boundingRect().width() > 100, qPrintable(name));
             auto* dock = qobject_cast<QDockWidget*>(plot->parentWidget())
                              ? qobject_cast<QDockWidget*>(plot->parentWidget())
@@ -381,7 +388,7 @@ private Q_SLOTS:
         QVERIFY2(w.width() <= 1280, qPrintable(QString("window %1 px wide").arg(w.width())));
         w.arrangePlots(false);  // back to tabs: the CNN dock shares its tab group
         QTest::qWait(50);
-        QVERIFY(!w.tabifiedDockWidgets(qobject_cast<QDockWidget*>(w.cnnPanel()->parentWidget())).isEmpty());
+        QVERIFY(!w.tabifiedDockWidgets(qobject_cast<QDockWidget*>(w.docks().cnn()->parentWidget())).isEmpty());
     }
 
     void runningAtRealTimeTracksTheClock() {

@@ -1,56 +1,57 @@
 // The workbench window: the 3D view in the centre, plots and controls in docks (layout kept
-// between runs), a status bar. Thin: it wires the SimWorker to the panels; the panels draw.
+// between runs), a timeline in replay mode, a status bar. It only wires the parts together:
+// the ControlPanel's intents go to the WorkbenchController, which sends the SimWorker typed
+// commands; PlotDocks draw the samples; recordings, replay and compare live in
+// main_window_recordings.cpp, the 3D scene in main_window_scene.cpp, the menus in
+// main_window_actions.cpp.
 #pragma once
-
-#include <functional>
 
 #include <QMainWindow>
 #include <QStringList>
+#include <array>
 #include <deque>
 #include <memory>
+#include <vector>
 
 #include "scene/scene_overlays.h"
+#include "workbench/control_panel.h"
 #include "workbench/sim_worker.h"
 
-class QLabel;
-class QMessageBox;
-class QSlider;
-class QTimer;
-class QComboBox;
-class QDoubleSpinBox;
-class QCheckBox;
 class QAction;
-class QElapsedTimer;
-class QProcess;
-class QSpinBox;
-class QwtPlot;
 class QDockWidget;
-class QMenu;
-class QToolBar;
 class QDragEnterEvent;
 class QDropEvent;
+class QElapsedTimer;
+class QLabel;
+class QMenu;
+class QMessageBox;
+class QToolBar;
 
 namespace hexafly {
 
-class OsgViewWidget;
-class RobotScene;
-class TimeSeriesPlot;
-class SteppingDiagramPlot;
-class MotorMapPlot;
-class CnnPanel;
-class StabilityBoundLabel;
-class TimelineBar;
+class BackgroundWriter;
 class ComparePanel;
+class ControlPanel;
+class OsgViewWidget;
+class PlotDocks;
 class Replay;
+class RobotScene;
+class TimelineBar;
+class VideoRecorder;
+class WorkbenchController;
 
 class MainWindow : public QMainWindow {
 public:
+    /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
+    MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);
+    ~MainWindow() override;
+
     /// Opens a scenario file as the headless run reads it (throws ScenarioError, RobotFileError, ...).
     void openScenarioFile(const QString& file);
     /// Replay mode: a recording, or a result folder holding one, drives the 3D view and every
     /// plot from the timeline; the live simulation pauses. A study folder opens its first
-    /// run's recording, compared with the study's learning-curve bands. atS: the time to open at (< 0: the
-    /// end). Throws RecordingFileError naming the file and the problem.
+    /// run's recording, compared with the study's learning-curve bands. atS: the time to open
+    /// at (< 0: the end). Throws RecordingFileError naming the file and the problem.
     void openRecording(const QString& fileOrFolder, double atS = -1);
     /// Back to the live simulation (paused where it was).
     void leaveReplay();
@@ -59,57 +60,34 @@ public:
     /// learning-curve bands) to the Compare dock beside the replayed one. Throws
     /// RecordingFileError, StudyResumeError, or std::runtime_error outside replay mode.
     void compareWith(const QString& path);
-    ComparePanel* comparePanel() const { return m_compare; }
     /// Records the live run into file (50 frames per simulated second) until
-    /// stopRunRecording(); the file is renamed into place off the interface thread and the
-    /// status bar says when (a failure: a warning).
+    /// stopRunRecording(); the status bar says when the file is in place (a failure: a warning).
     void startRunRecording(const QString& file);
     void stopRunRecording();
     /// Pauses and replays the live run so far (the worker's history), to scrub back; Back to
     /// live returns to it where it paused.
     void replayLiveHistory();
-    TimelineBar* timeline() const { return m_timeline; }
-    /// glAvailable false: a placeholder replaces the 3D view (no OpenGL, e.g. a remote session).
-    MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable);
-    ~MainWindow() override;
-
-    SimWorker& worker() { return *m_worker; }
-    /// One GUI refresh: drain samples, update plots, scene and status (the 25 Hz timer calls it).
-    void refresh();
-    /// Buffered samples (for tests).
-    const std::deque<SimSample>& samples() const { return m_samples; }
-    SteppingDiagramPlot* steppingPlot() const { return m_stepping; }
-    TimeSeriesPlot* speedPlot() const { return m_speed; }
-    TimeSeriesPlot* cnnPlot() const;
-    CnnPanel* cnnPanel() const { return m_cnnPanel; }
-    TimeSeriesPlot* mapInputPlot() const { return m_mapIn; }
-    MotorMapPlot* latticePlot() const { return m_lattice; }
-    TimeSeriesPlot* phasePlot() const { return m_phases; }
-    const std::deque<LearnSample>& learned() const { return m_learned; }
-    /// Learning mode 0 off, 1 on, 2 frozen, and the target speed (BL/s), as the controls set them.
-    void setLearning(int mode, double targetBlS);
-    /// Reference profile preset: 0 constant (the slider), 1 0.71/0.57/0.71, 2 0.89/0.46 (150 s segments).
-    void setProfilePreset(int preset);
-    /// The buffered samples behind the plots as CSV (atomic). Throws std::runtime_error.
-    void exportSamplesCsv(const QString& file) const;
-    /// Every plot as PNG, SVG and PDF plus its data as CSV, and samples.csv, into dir (atomic
-    /// files). Returns the file names written; throws std::runtime_error on the first failure.
+    /// Every plot as PNG, SVG and PDF plus its data as CSV, and samples.csv, into dir, now
+    /// (File ▸ Export plots does the same off the interface thread). Returns the names written;
+    /// throws std::runtime_error on the first failure.
     QStringList exportAllPlots(const QString& dir) const;
-    /// One file of an export: its name and how to write it (throws std::runtime_error).
-    struct ExportJob {
-        QString name;
-        std::function<void()> write;
-    };
-    std::vector<ExportJob> exportJobs(const QString& dir) const;
-    /// The plots with the base names their exports use.
-    std::vector<std::pair<QwtPlot*, QString>> plots() const;
-    RobotScene* scene() const { return m_scene.get(); }
     /// Dock arrangement: false the default (right-hand plots tabbed), true every plot visible.
     void arrangePlots(bool tiled);
+    /// One GUI refresh: drain samples, update plots, scene and status (the 25 Hz timer calls it).
+    void refresh();
+
+    SimWorker& worker() { return *m_worker; }
+    ControlPanel& controls() const { return *m_panel; }
+    PlotDocks& docks() const { return *m_docks; }
+    ComparePanel* comparePanel() const { return m_compare; }
+    TimelineBar* timeline() const { return m_timeline; }
+    RobotScene* scene() const { return m_scene.get(); }
     OsgViewWidget* view() const { return m_view; }
-    void setPhasesFromUi(double phi2, double phi3);
-    void setGait(Gait g);
-    double bufferSeconds() const { return m_bufferS; }
+    VideoRecorder& video() const { return *m_video; }
+    BackgroundWriter& writer() const { return *m_writer; }
+    /// The samples and Motor Map iterations behind the plots.
+    const std::deque<SimSample>& samples() const { return m_samples; }
+    const std::deque<LearnSample>& learned() const { return m_learned; }
     /// Wall-clock times (ms since the window opened) of the 3D view's frames and the durations
     /// of the GUI refreshes (ms): for frame-rate measurements (bench/bench_gui.cpp).
     const std::vector<double>& frameTimesMs() const { return m_frameTimes; }
@@ -122,108 +100,79 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
+    // main_window_actions.cpp: the toolbar and menus, and what their dialogs ask.
+    void buildActions();
+    void buildRateControl(QToolBar* tb, QMenu* sim);
+    void buildFileMenu();
+    void resetSimulation();
+    void openScenarioDialog();
+    void loadMapDialog();
+    void saveMapDialog();
+    void exportPlotsDialog();
+    void saveScreenshotDialog();
+    void toggleVideo(bool on);
+    // main_window_scene.cpp
+    void buildView(const SimulationConfig& config);
     void rebuildScene(const SimulationConfig& c);
     void rebuildScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors);
     void buildSceneMenu();  ///< View: the fly's look and the overlays
-    void drawLearned();
+    void follow();          ///< the camera follows the robot, if chosen
+    // main_window_recordings.cpp
+    void buildTimeline();
     void showReplayFrame(std::size_t frame);
     void openRecordingDialog(bool folder);
     void toggleRunRecording(bool on);
     void compareDialog(bool folder);
-    /// Opens what was dropped or named: a recording or result folder, or a scenario.
-    void openPath(const QString& path);
+    void openPath(const QString& path);  ///< a recording or result folder, or a scenario
     double stepPeriodS() const;
-    void buildActions();
-    void buildDocks();
-    void sizeDocks(bool tiled);
+    // main_window.cpp
+    void handleIntent(const ControlIntent& i);
+    void clearBuffers();
     void refreshContents();
     void takeLatestSnapshot();
-    void showLegLags(double phi2, double phi3);
-    void updatePlots();
+    void drawSamples();
     void updateStatus();
+    QString statusText() const;
     void reportNewError(const std::string& err);
-    void showControllerSettings(const ControllerConfig& c);
-    void saveScreenshot();
-    void exportPlots();  // asks for a folder, then exportAllPlots()
-    void openScenario();
-    void loadMap();
-    void saveMap();
-    void applyLearningUi();
-    void toggleRecording(bool on);
-
-public:
-    /// Starts recording the 3D view into dir (MP4 via ffmpeg if installed, else PNG frames);
-    /// stopRecording() ends it and returns the number of frames written.
-    void startRecording(const QString& dir);
-    int stopRecording();
-
-private:
-    void recordFrame();
+    void warn(const QString& title, const QString& text);  ///< non-modal: nothing waits on it
 
     std::unique_ptr<SimWorker> m_worker;
-    std::uint64_t m_seed;
+    std::unique_ptr<WorkbenchController> m_controller;
+    std::unique_ptr<BackgroundWriter> m_writer;
+    ControlPanel* m_panel = nullptr;
+    std::unique_ptr<PlotDocks> m_docks;
+    std::unique_ptr<VideoRecorder> m_video;
     std::unique_ptr<RobotScene> m_scene;
     OsgViewWidget* m_view = nullptr;
-    QLabel* m_placeholder = nullptr;
-    TimeSeriesPlot* m_speed = nullptr;
-    CnnPanel* m_cnnPanel = nullptr;
-    SteppingDiagramPlot* m_stepping = nullptr;
-    QSlider* m_phi2 = nullptr;
-    QSlider* m_phi3 = nullptr;
-    QLabel* m_phiLabel = nullptr;
-    QComboBox* m_rate = nullptr;
-    QDoubleSpinBox* m_period = nullptr;
-    QCheckBox* m_follow = nullptr;
-    QComboBox* m_learnMode = nullptr;
-    QComboBox* m_profile = nullptr;
-    std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
-    QSlider* m_target = nullptr;
-    QLabel* m_targetLabel = nullptr;
-    TimeSeriesPlot* m_mapIn = nullptr;
-    TimeSeriesPlot* m_mapOut = nullptr;
-    MotorMapPlot* m_lattice = nullptr;
-    TimeSeriesPlot* m_portrait = nullptr;
-    TimeSeriesPlot* m_phases = nullptr;
-    std::deque<LearnSample> m_learned;
-    QTimer* m_recordTimer = nullptr;
-    QString m_recordDir;
-    int m_recordFrames = 0;
-    QProcess* m_ffmpeg = nullptr;
-    QElapsedTimer* m_clock = nullptr;
-    std::vector<double> m_frameTimes, m_refreshDurations;
-    struct Docks {
-        QDockWidget *controls = nullptr, *stepping = nullptr, *speed = nullptr, *cnn = nullptr, *mapIn = nullptr,
-                    *mapOut = nullptr, *lattice = nullptr, *portrait = nullptr, *phases = nullptr;
-    } m_docks;
     QMenu* m_viewMenu = nullptr;
-    bool m_layoutRestored = false, m_sized = false;
     QAction* m_play = nullptr;
+    QAction* m_recordRun = nullptr;
     QLabel* m_status = nullptr;
-    QDoubleSpinBox* m_k = nullptr;
-    StabilityBoundLabel* m_bound = nullptr;  ///< k against Eq. 5.8's bound, beside the k control
     QMessageBox* m_errorBox = nullptr;
     std::uint64_t m_errorsReported = 0;
-    QTimer* m_timer = nullptr;
+    std::unique_ptr<QElapsedTimer> m_clock;
+    std::vector<double> m_frameTimes, m_refreshDurations;
+    bool m_layoutRestored = false, m_sized = false;
     std::deque<SimSample> m_samples;
-    double m_bufferS = 20.0;  ///< seconds of samples kept for the plots
+    std::deque<LearnSample> m_learned;
+    static constexpr std::size_t kMaxLearned = 2000;  ///< iterations kept for the Motor Map docks
     SimSnapshot m_last;
     bool m_haveSnapshot = false;
     std::uint64_t m_snapshotSeen = 0;
-    bool m_updatingUi = false;
-    static constexpr std::size_t kMaxLearned = 2000;  ///< iterations kept for the Motor Map docks
-    std::unique_ptr<Replay> m_replay;                 ///< set in replay mode
+    // Replay mode.
+    std::unique_ptr<Replay> m_replay;  ///< set in replay mode
     TimelineBar* m_timeline = nullptr;
     QToolBar* m_timelineBar = nullptr;
-    QAction* m_recordRun = nullptr;
     ComparePanel* m_compare = nullptr;
+    QDockWidget* m_compareDock = nullptr;  ///< shown in replay mode
+    // The 3D scene.
     std::array<bool, kOverlayCount> m_overlayOn{false, true, false, false, false};  ///< Overlay's order
     bool m_flyLook = true;
     struct SceneSource {
         RobotDescription robot;
         ArenaConfig arena;
         SensorConfig sensors;
-    } m_sceneSource;                       ///< what the scene was last built from (a change of look rebuilds it)
-    QDockWidget* m_compareDock = nullptr;  ///< holds m_timeline, shown in replay mode
+    } m_sceneSource;  ///< what the scene was last built from (a change of look rebuilds it)
 };
 
 }  // namespace hexafly

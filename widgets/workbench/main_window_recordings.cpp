@@ -28,10 +28,30 @@
 #include "scene/robot_scene.h"
 #include "experiments/study.h"
 #include "workbench/compare_panel.h"
+#include "workbench/control_panel.h"
+#include "workbench/plot_docks.h"
 #include "workbench/replay.h"
 #include "workbench/timeline_bar.h"
 
 namespace hexafly {
+
+void MainWindow::buildTimeline() {
+    m_timeline = new TimelineBar;
+    m_timeline->onSeek = [this](std::size_t f) { showReplayFrame(f); };
+    m_timeline->onLeave = [this] { leaveReplay(); };
+    m_timelineBar = new QToolBar("Timeline", this);
+    m_timelineBar->setObjectName("timelineToolbar");
+    m_timelineBar->setMovable(false);
+    m_timelineBar->addWidget(m_timeline);
+    addToolBar(Qt::BottomToolBarArea, m_timelineBar);
+    m_timelineBar->hide();  // replay mode only
+    m_compare = new ComparePanel;
+    m_compareDock = new QDockWidget("Compare", this);
+    m_compareDock->setObjectName("compareDock");
+    m_compareDock->setWidget(m_compare);
+    addDockWidget(Qt::RightDockWidgetArea, m_compareDock);
+    m_compareDock->hide();  // replay mode only
+}
 
 void MainWindow::toggleRunRecording(bool on) {
     if (!on) {
@@ -69,7 +89,7 @@ void MainWindow::stopRunRecording() {
             if (error.empty())
                 self->statusBar()->showMessage("recording saved (File ▸ Open recording… replays it)", 8000);
             else
-                QMessageBox::warning(self, "Record run", QString::fromStdString(error));
+                self->warn("Record run", QString::fromStdString(error));
         });
     });
 }
@@ -128,7 +148,7 @@ void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
     for (std::size_t f = 0; f < times.size(); ++f)
         times[f] = r.time(f);
     m_timelineBar->show();
-    m_docks.controls->widget()->setEnabled(false);  // the live simulation's controls
+    m_panel->setEnabled(false);  // the live simulation's controls
     const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
     m_compare->clear();
     m_compare->addRecording(r);
@@ -146,9 +166,8 @@ void MainWindow::leaveReplay() {
     m_timelineBar->hide();
     m_compare->clear();
     m_compareDock->hide();
-    m_docks.controls->widget()->setEnabled(true);
-    m_samples.clear();
-    m_learned.clear();
+    m_panel->setEnabled(true);
+    clearBuffers();
     m_haveSnapshot = false;
     rebuildScene(m_worker->config());
     {
@@ -162,16 +181,15 @@ void MainWindow::leaveReplay() {
 void MainWindow::showReplayFrame(std::size_t frame) {
     if (!m_replay)
         return;
-    m_replay->show(frame, m_bufferS, kMaxLearned, &m_samples, &m_learned, &m_last);
+    m_replay->show(frame, m_panel->bufferS(), kMaxLearned, &m_samples, &m_learned, &m_last);
     m_haveSnapshot = true;
-    drawLearned();
-    updatePlots();
+    m_docks->drawLearned(m_learned);
+    drawSamples();
     if (m_compareDock->isVisible())
         m_compare->setTime(m_last.time);
     updateStatus();
     if (m_view && m_scene) {
-        if (m_follow->isChecked())
-            m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);
+        follow();
         m_view->update();
     }
     if (!m_timeline->playing() && m_play->isChecked()) {  // played to the end
@@ -205,7 +223,7 @@ void MainWindow::compareDialog(bool folder) {
     try {
         compareWith(f);
     } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Compare", e.what());
+        warn("Compare", e.what());
     }
 }
 
@@ -228,7 +246,7 @@ void MainWindow::openPath(const QString& path) {
         else
             openRecording(path);
     } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Open", e.what());
+        warn("Open", e.what());
     }
 }
 

@@ -4,13 +4,48 @@
 #include "workbench/main_window.h"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QMenu>
+#include <QTimer>
 #include <osg/Group>
 
+#include "hexapod.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "workbench/control_panel.h"
 
 namespace hexafly {
+
+void MainWindow::buildView(const SimulationConfig& config) {
+    m_view = new OsgViewWidget;
+    rebuildScene(config);
+    m_view->setHome(-6.0, -6.5, 4.5, -0.6, 0.0, 0.4);  // behind-left, above: floor and legs visible
+    m_view->setFrameCallback([this] {
+        if (m_frameTimes.size() < 100000)
+            m_frameTimes.push_back(double(m_clock->nsecsElapsed()) * 1e-6);
+        if (m_haveSnapshot && m_scene)
+            m_scene->update(m_last);
+    });
+    setCentralWidget(m_view);
+    auto* viewTimer = new QTimer(this);  // the 3D view runs at up to 60 Hz from the latest snapshot
+    viewTimer->setInterval(16);
+    connect(viewTimer, &QTimer::timeout, this, [this] {
+        takeLatestSnapshot();
+        m_view->update();
+    });
+    viewTimer->start();
+}
+
+// The 3D scene for a new robot or arena (nothing without an OpenGL view).
+void MainWindow::rebuildScene(const SimulationConfig& c) {
+    if (m_view)
+        rebuildScene(loadRobotDescription(c.robotFile, jointChannelNames()), c.arena, c.sensors);
+}
+
+void MainWindow::follow() {
+    if (m_view && m_panel->followsRobot())
+        m_view->setLookAtCentre(m_last.body.xyz.x(), m_last.body.xyz.y(), 0.4);  // keeps the orbit's angles
+}
 
 void MainWindow::rebuildScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors) {
     if (!m_view)

@@ -50,10 +50,10 @@ void SimWorker::stepOnce(int n) {
     m_wake.notify_all();
 }
 
-void SimWorker::post(Command f) {
+void SimWorker::send(WorkerCommand c, Reply done) {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_commands.push_back(std::move(f));
+        m_commands.push_back({std::move(c), std::move(done)});
     }
     m_wake.notify_all();
 }
@@ -84,23 +84,23 @@ void SimWorker::reset(const ExperimentSpec& spec, LearningSession::Mode mode) {
 
 void SimWorker::startRecording(const std::string& file, double rateHz) {
     m_recordingOn = true;
-    post([this, file, rateHz](Simulation& sim, LearningSession&) {
-        endRecording({});
-        const ExperimentSpec spec = this->spec();
-        try {
-            m_recorder = std::make_unique<RunRecorder>(file, sim,
-                                                       nlohmann::json{{"experiment", "workbench"}, {"seed", spec.seed}},
-                                                       rateHz, PartFile::Open::Fresh);
-            m_recordingOn = true;
-        } catch (...) {
-            m_recordingOn = false;
-            throw;  // reported as a failed command
-        }
-    });
+    send(cmd::Custom{"start recording " + file, [this, file, rateHz](Simulation& sim, LearningSession&) {
+                         endRecording({});
+                         const ExperimentSpec spec = this->spec();
+                         try {
+                             m_recorder = std::make_unique<RunRecorder>(
+                                 file, sim, nlohmann::json{{"experiment", "workbench"}, {"seed", spec.seed}}, rateHz,
+                                 PartFile::Open::Fresh);
+                             m_recordingOn = true;
+                         } catch (...) {
+                             m_recordingOn = false;
+                             throw;  // reported as a failed command
+                         }
+                     }});
 }
 
 void SimWorker::stopRecording(std::function<void(const std::string& error)> done) {
-    post([this, done](Simulation&, LearningSession&) { endRecording(done); });
+    send(cmd::Custom{"stop recording", [this, done](Simulation&, LearningSession&) { endRecording(done); }});
 }
 
 void SimWorker::endRecording(const std::function<void(const std::string&)>& done) {
@@ -134,14 +134,14 @@ bool SimWorker::recordStep(RunRecorder& r, const Simulation& sim, const SimSampl
 }
 
 void SimWorker::flushHistory(std::function<void(const std::string& path)> done) {
-    post([this, done](Simulation&, LearningSession&) {
-        std::string path;
-        if (m_history) {
-            m_history->flush();
-            path = m_historyFile;
-        }
-        done(path);
-    });
+    send(cmd::Custom{"keep the live history", [this, done](Simulation&, LearningSession&) {
+                         std::string path;
+                         if (m_history) {
+                             m_history->flush();
+                             path = m_historyFile;
+                         }
+                         done(path);
+                     }});
 }
 
 void SimWorker::startHistory(const ExperimentSpec& spec) {
@@ -301,7 +301,7 @@ void SimWorker::run() {
     double rtfSim = 0;
     while (!m_stop) {
         bool resetNow;
-        std::vector<Command> commands;
+        std::vector<Pending> commands;
         int requested;
         {
             std::unique_lock<std::mutex> lock(m_mutex);
@@ -317,17 +317,26 @@ void SimWorker::run() {
             m_repace = true;
         }
         if (!m_sim) {  // the last spec did not build: nothing to apply a command to
-            if (!commands.empty())
-                setError("no simulation to apply " + std::to_string(commands.size()) +
-                         " command(s) to: open a scenario or reset");
+            if (!commands.empty()) {
+                const std::string why = "no simulation to apply " + std::to_string(commands.size()) +
+                                        " command(s) to: open a scenario or reset";
+                setError(why);
+                for (const Pending& p : commands)
+                    if (p.done)
+                        p.done({commandName(p.command), why});
+            }
             continue;
         }
-        for (auto& f : commands) {
+        for (const Pending& p : commands) {
+            std::string error;
             try {  // a command that throws is reported; the simulation goes on
-                f(*m_sim, *m_session);
+                applyCommand(p.command, *m_sim, *m_session);
             } catch (const std::exception& e) {
-                setError(std::string("a command failed: ") + e.what());
+                error = commandName(p.command) + " failed: " + e.what();
+                setError(error);
             }
+            if (p.done)
+                p.done({commandName(p.command), error});
         }
         if (!commands.empty()) {
             std::lock_guard<std::mutex> lock(m_mutex);

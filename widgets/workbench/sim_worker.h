@@ -20,6 +20,7 @@
 #include "recording/run_recorder.h"
 #include "recording/samples.h"
 #include "simulation.h"
+#include "workbench/worker_commands.h"
 
 namespace hexafly {
 
@@ -37,9 +38,11 @@ public:
     double rate() const { return m_rate; }
     /// While paused: advance exactly n steps.
     void stepOnce(int n = 1);
-    using Command = std::function<void(Simulation&, LearningSession&)>;
-    /// Runs f on the simulation and its learning session at the next step boundary (worker thread).
-    void post(Command f);
+    using Reply = std::function<void(const CommandReply&)>;
+    /// Applies c at the next step boundary (worker thread). A command that throws is reported
+    /// through error() as "NAME failed: why" and the simulation goes on; done, if given, runs
+    /// on the worker thread with how the command ended.
+    void send(WorkerCommand c, Reply done = {});
     /// Rebuilds the simulation (at the next boundary) with a new configuration and seed; the
     /// learning settings stay.
     void reset(const SimulationConfig& config, std::uint64_t seed);
@@ -90,7 +93,11 @@ private:
 
     mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
     std::condition_variable m_wake;
-    std::vector<Command> m_commands;
+    struct Pending {
+        WorkerCommand command;
+        Reply done;
+    };
+    std::vector<Pending> m_commands;
     std::vector<LearnSample> m_learning;
     bool m_resetPending = false;
     ExperimentSpec m_spec;  ///< sim and seed, and the learning session's settings

@@ -1,0 +1,277 @@
+#include "workbench/control_panel.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollBar>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <cmath>
+
+#include "experiments/experiment_params.h"
+#include "workbench/stability_bound_label.h"
+
+namespace hexafly {
+
+namespace {
+int degrees(double d) {
+    return int(std::lround(d)) % 360;
+}
+}  // namespace
+
+ControlPanel::ControlPanel(const SimulationConfig& config, QWidget* parent) : QScrollArea(parent) {
+    auto* controls = new QWidget;
+    auto* form = new QFormLayout(controls);
+    buildPhaseRows(form, config);
+    buildControllerRows(form, config);
+    auto* obstacles = new QCheckBox("obstacles in the arena (resets)");
+    connect(obstacles, &QCheckBox::toggled, this, [this](bool on) { send(intent::Obstacles{on}); });
+    form->addRow("", obstacles);
+    auto* buffer = new QSpinBox;
+    buffer->setRange(5, 600);
+    buffer->setValue(int(m_bufferS));
+    buffer->setSuffix(" s");
+    buffer->setToolTip("how much history the plots keep");
+    connect(buffer, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int v) { m_bufferS = v; });
+    form->addRow("plot buffer", buffer);
+    buildLearningRows(form);
+    m_follow = new QCheckBox("camera follows the robot");
+    m_follow->setChecked(true);
+    form->addRow("", m_follow);
+    for (QComboBox* c : controls->findChildren<QComboBox*>()) {  // long entries must not widen the dock
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(12);
+    }
+    setWidget(controls);  // a short screen scrolls the controls instead of growing the window
+    setWidgetResizable(true);
+    setFrameShape(QFrame::NoFrame);
+    setMinimumWidth(240);
+}
+
+void ControlPanel::buildPhaseRows(QFormLayout* form, const SimulationConfig& config) {
+    auto* gaits = new QHBoxLayout;
+    for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
+        auto* b = new QPushButton(gaitName(g));
+        b->setShortcut(QKeySequence(QString::number(int(g) + 1)));
+        b->setToolTip(QString("Gait %1 (key %2)").arg(gaitName(g)).arg(int(g) + 1));
+        connect(b, &QPushButton::clicked, this, [this, g] { setGait(g); });
+        gaits->addWidget(b);
+    }
+    form->addRow("gait preset", gaits);
+    m_phi2 = new QSlider(Qt::Horizontal);
+    m_phi3 = new QSlider(Qt::Horizontal);
+    m_phiLabel = new QLabel;
+    m_quiet = true;
+    for (QSlider* s : {m_phi2, m_phi3}) {
+        s->setRange(0, 359);
+        connect(s, &QSlider::valueChanged, this, [this](int) { phasesMoved(); });
+    }
+    m_phi2->setValue(int(std::lround(config.controller.phases.phi2)));
+    m_phi3->setValue(int(std::lround(config.controller.phases.phi3)));
+    m_quiet = false;
+    form->addRow("φ2 (L1→L2 lag)", m_phi2);
+    form->addRow("φ3 (L1→L3 lag)", m_phi3);
+    form->addRow("", m_phiLabel);
+}
+
+void ControlPanel::buildControllerRows(QFormLayout* form, const SimulationConfig& config) {
+    m_period = new QDoubleSpinBox;
+    const ParamInfo& period = paramInfo("controller.step_period_s");
+    m_period->setObjectName("period");
+    m_period->setRange(period.lo, period.hi);
+    m_period->setToolTip(QString::fromStdString(period.description + ", " + period.rangeText()));
+    m_period->setSingleStep(0.1);
+    m_period->setSuffix(" s");
+    m_period->setValue(config.controller.stepPeriodS);
+    connect(m_period, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+            [this](double v) { send(intent::StepPeriod{v}); });
+    form->addRow("stepping period", m_period);
+    m_k = new QDoubleSpinBox;
+    const ParamInfo& kInfo = paramInfo("controller.k");
+    m_k->setObjectName("k");
+    m_k->setRange(kInfo.lo, kInfo.hi);
+    m_k->setSingleStep(0.1);
+    m_k->setDecimals(3);
+    m_bound = new StabilityBoundLabel(computeStabilityBound(config.controller.cell));
+    m_k->setValue(configuredCouplingGain(config.controller, m_bound->bound()));
+    m_bound->setGain(m_k->value());
+    m_k->setToolTip(QString::fromStdString(kInfo.description + ", " + kInfo.rangeText()));
+    connect(m_k, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+        m_bound->setGain(v);
+        send(intent::CouplingGain{v});
+    });
+    form->addRow("coupling k", m_k);
+    form->addRow("", m_bound);
+    // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
+    auto* legs = new QGridLayout;
+    legs->setHorizontalSpacing(4);
+    int slot = 0;
+    const auto lags = legLags(config.controller.phases);
+    for (LegId leg : {LegId::R1, LegId::L2, LegId::R2, LegId::L3, LegId::R3}) {
+        auto* spin = new QSpinBox;
+        spin->setRange(0, 359);
+        spin->setWrapping(true);
+        spin->setSuffix("°");
+        spin->setToolTip(QString("lag of %1 behind L1").arg(legName(leg)));
+        spin->setValue(int(std::lround(lags[legIndex(leg)])));
+        connect(spin, QOverload<int>::of(&QSpinBox::valueChanged), this, [this, leg](int v) {
+            send(intent::LegLag{leg, v});
+        });
+        m_legLags.emplace_back(leg, spin);
+        legs->addWidget(new QLabel(legName(leg)), slot / 3, 2 * (slot % 3), Qt::AlignRight);
+        legs->addWidget(spin, slot / 3, 2 * (slot % 3) + 1);
+        ++slot;
+    }
+    form->addRow("leg lags", legs);
+}
+
+void ControlPanel::buildLearningRows(QFormLayout* form) {
+    m_learnMode = new QComboBox;
+    m_learnMode->addItems({"off", "learning", "frozen (test)"});  // LearningSession::Mode's order
+    m_learnMode->setToolTip("Motor Map: off (phases as set), learning, or frozen weights (L cycles)");
+    m_cycle = new QAction(this);
+    m_cycle->setShortcut(QKeySequence("L"));
+    m_cycle->setShortcutContext(Qt::ApplicationShortcut);
+    connect(m_cycle, &QAction::triggered, this,
+            [this] { m_learnMode->setCurrentIndex((m_learnMode->currentIndex() + 1) % 3); });
+    connect(m_learnMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { send(learning()); });
+    form->addRow("Motor Map", m_learnMode);
+    m_target = new QSlider(Qt::Horizontal);
+    const ParamInfo& speeds = paramInfo("reference.speeds_bl_s");
+    m_target->setObjectName("target");
+    m_target->setRange(int(std::lround(speeds.lo * 100)), int(std::lround(speeds.hi * 100)));  // hundredths of BL/s
+    m_target->setToolTip(QString::fromStdString("reference speed, " + speeds.rangeText()));
+    m_target->setValue(int(std::lround(kPaperReferenceBlS * 100)));
+    m_targetLabel = new QLabel(QString("%1 BL/s").arg(kPaperReferenceBlS, 0, 'f', 2));
+    connect(m_target, &QSlider::valueChanged, this, [this](int v) {
+        m_targetLabel->setText(QString("%1 BL/s").arg(v / 100.0, 0, 'f', 2));
+        send(learning());
+    });
+    form->addRow("reference speed", m_target);
+    form->addRow("", m_targetLabel);
+    m_profile = new QComboBox;
+    m_profile->addItem("constant (the slider)");
+    m_profile->addItem("0.71 → 0.57 → 0.71, 150 s each (Fig. 5.8)");
+    m_profile->addItem("0.89 → 0.46, 150 s each (Fig. 5.10)");
+    m_profile->setToolTip("reference-speed profile; a profile starts when chosen");
+    connect(m_profile, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int) { send(learning()); });
+    form->addRow("reference profile", m_profile);
+}
+
+void ControlPanel::send(const ControlIntent& i) {
+    if (!m_quiet && onIntent)
+        onIntent(i);
+}
+
+void ControlPanel::phasesMoved() {
+    if (m_quiet)
+        return;
+    const PhasePair p = phases();
+    m_phiLabel->setText(QString("imposed (%1°, %2°)").arg(p.phi2).arg(p.phi3));
+    showLegLags(p);
+    send(intent::Phases{p});
+}
+
+void ControlPanel::showLegLags(PhasePair p) {
+    const auto lags = legLags(p);
+    for (auto& [leg, spin] : m_legLags) {  // the per-leg lags the pair implies, without sending them
+        const QSignalBlocker block(spin);
+        spin->setValue(degrees(lags[legIndex(leg)]));
+    }
+}
+
+PhasePair ControlPanel::phases() const {
+    return {double(m_phi2->value()), double(m_phi3->value())};
+}
+
+double ControlPanel::stepPeriodS() const {
+    return m_period->value();
+}
+
+bool ControlPanel::followsRobot() const {
+    return m_follow->isChecked();
+}
+
+intent::Learning ControlPanel::learning() const {
+    return {static_cast<LearningSession::Mode>(m_learnMode->currentIndex()), m_target->value() / 100.0,
+            static_cast<ProfilePreset>(m_profile->currentIndex())};
+}
+
+QString ControlPanel::learningModeText() const {
+    return m_learnMode->currentText();
+}
+
+int ControlPanel::naturalWidth() const {
+    return widget()->sizeHint().width() + verticalScrollBar()->sizeHint().width() + 4;
+}
+
+void ControlPanel::setGait(Gait g) {
+    setPhases(gaitPhases(g));
+}
+
+void ControlPanel::setPhases(PhasePair p) {
+    m_quiet = true;
+    m_phi2->setValue(degrees(p.phi2));
+    m_phi3->setValue(degrees(p.phi3));
+    m_quiet = false;
+    phasesMoved();
+}
+
+void ControlPanel::setLearning(LearningSession::Mode mode, double targetBlS) {
+    m_quiet = true;
+    m_target->setValue(int(std::lround(targetBlS * 100)));
+    m_learnMode->setCurrentIndex(int(mode));
+    m_quiet = false;
+    send(learning());
+}
+
+void ControlPanel::setProfile(ProfilePreset p) {
+    m_profile->setCurrentIndex(int(p));
+}
+
+void ControlPanel::showImposedPhases(PhasePair p) {
+    if (m_phi2->isSliderDown() || m_phi3->isSliderDown())
+        return;
+    m_quiet = true;
+    m_phi2->setValue(degrees(p.phi2));
+    m_phi3->setValue(degrees(p.phi3));
+    m_quiet = false;
+    showLegLags(p);
+    m_phiLabel->setText(QString("Motor Map: (%1°, %2°)").arg(p.phi2, 0, 'f', 1).arg(p.phi3, 0, 'f', 1));
+}
+
+void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mode) {
+    m_quiet = true;
+    m_phi2->setValue(int(std::lround(spec.sim.controller.phases.phi2)));
+    m_phi3->setValue(int(std::lround(spec.sim.controller.phases.phi3)));
+    m_learnMode->setCurrentIndex(int(mode));
+    m_target->setValue(int(std::lround(spec.profile.speedsBlS.front() * 100)));
+    m_profile->setCurrentIndex(int(ProfilePreset::Constant));
+    m_quiet = false;
+    showLegLags(spec.sim.controller.phases);
+    showController(spec.sim.controller);
+}
+
+void ControlPanel::showController(const ControllerConfig& c) {
+    const StabilityBound b = computeStabilityBound(c.cell);
+    const double k = configuredCouplingGain(c, b);
+    {
+        const QSignalBlocker block(m_period);
+        m_period->setValue(c.stepPeriodS);
+    }
+    {
+        const QSignalBlocker block(m_k);
+        m_k->setValue(k);
+    }
+    m_bound->setBound(b);
+    m_bound->setGain(k);
+}
+
+}  // namespace hexafly

@@ -1,0 +1,51 @@
+#include "workbench/motor_map_panel.h"
+
+#include <cmath>
+
+#include "plots/motor_map_plot.h"
+#include "plots/plot_style.h"
+#include "plots/time_series_plot.h"
+
+namespace hexafly {
+
+MotorMapPanel::MotorMapPanel()
+    : m_in(new TimeSeriesPlot("Input weights (BL/s)")), m_out(new TimeSeriesPlot("Output weights, Δφ2")),
+      m_lattice(new MotorMapPlot("Lattice")) {
+    m_in->setAxisTitles("time (s)", "w_in");
+    m_out->setAxisTitles("time (s)", "Δφ2 (deg)");
+    for (TimeSeriesPlot* p : {m_in, m_out}) {
+        p->setMinimumSize(200, 120);
+        p->setLegendVisible(false);  // one line per neuron; the lattice shows which is which
+    }
+    m_lattice->setToolTip("one disc per neuron: colour its input weight (blue slower, red faster than the reference), "
+                          "arrow its output weights (Δφ2 right, Δφ3 up), ring the last winner");
+    m_lattice->setMinimumSize(200, 120);
+}
+
+void MotorMapPanel::draw(const std::deque<LearnSample>& learned) {
+    if (learned.empty())
+        return;
+    const int neurons = int(learned.back().wIn.size());
+    QVector<double> t;
+    std::vector<QVector<double>> win(neurons), wout(neurons);
+    for (const LearnSample& l : learned) {
+        t.push_back(l.it.tS);
+        for (int n = 0; n < neurons && n < int(l.wIn.size()); ++n) {
+            win[n].push_back(l.wIn[n]);
+            wout[n].push_back(l.wOut2[n]);
+        }
+    }
+    for (int n = 0; n < neurons; ++n) {
+        m_in->setSeries(QString("w_in %1").arg(n + 1), t, win[n], TimeSeriesPlot::paletteColor(n));
+        m_out->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
+    }
+    const LearnSample& last = learned.back();
+    setPlotTitle(m_lattice, QString("Lattice (iteration %1, winner %2)").arg(last.it.index).arg(last.winner + 1));
+    m_in->replot();
+    m_out->replot();
+    const int side = int(std::lround(std::sqrt(double(neurons))));
+    m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
+    m_lattice->replot();
+}
+
+}  // namespace hexafly
