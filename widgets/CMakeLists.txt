@@ -35,6 +35,7 @@ add_library(hexgui STATIC
   workbench/stability_bound_label.cpp
   workbench/timeline_bar.cpp
   workbench/replay.cpp
+  workbench/replay_mode.cpp
   workbench/compare_panel.cpp
   workbench/main_window.cpp
   workbench/main_window_actions.cpp

@@ -18,6 +18,7 @@
 #include "workbench/exports.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
+#include "workbench/replay_mode.h"
 #include "workbench/stability_bound_label.h"
 #include "workbench/timeline_bar.h"
 #include "workbench/video_recorder.h"
@@ -46,7 +47,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     addAction(m_panel->cycleLearningAction());
     buildActions();
     m_docks = std::make_unique<PlotDocks>(this, m_viewMenu, m_panel);
-    buildTimeline();
+    buildReplayMode();
     setAcceptDrops(true);
     m_status = new QLabel;
     statusBar()->addPermanentWidget(m_status, 1);
@@ -58,6 +59,18 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     connect(timer, &QTimer::timeout, this, [this] { refresh(); });
     timer->start();
     m_play->setChecked(true);  // the workbench opens running; Space pauses
+}
+
+const Replay* MainWindow::replay() const {
+    return m_replayMode ? m_replayMode->current() : nullptr;
+}
+
+TimelineBar* MainWindow::timeline() const {
+    return m_replayMode->timeline();
+}
+
+ComparePanel* MainWindow::comparePanel() const {
+    return m_replayMode->compare();
 }
 
 MainWindow::~MainWindow() {
@@ -122,7 +135,7 @@ void MainWindow::refresh() {
 }
 
 void MainWindow::refreshContents() {
-    if (m_replay) {  // the timeline drives every view; the live simulation is paused
+    if (replay()) {  // the timeline drives every view; the live simulation is paused
         updateStatus();
         return;
     }
@@ -147,12 +160,12 @@ void MainWindow::refreshContents() {
 }
 
 void MainWindow::drawSamples() {
-    const bool reference = m_replay ? m_replay->learning() : m_panel->learning().mode != LearningSession::Mode::Off;
+    const bool reference = replay() ? replay()->learning() : m_panel->learning().mode != LearningSession::Mode::Off;
     m_docks->drawSamples(m_samples, stepPeriodS(), m_last.bodyLengthMm, reference);
 }
 
 void MainWindow::takeLatestSnapshot() {
-    if (m_replay || !m_worker->takeSnapshot(&m_last, &m_snapshotSeen))
+    if (replay() || !m_worker->takeSnapshot(&m_last, &m_snapshotSeen))
         return;
     m_haveSnapshot = true;
     if (m_panel->learning().mode != LearningSession::Mode::Off)  // the phases the Motor Map imposes
@@ -162,33 +175,33 @@ void MainWindow::takeLatestSnapshot() {
 
 void MainWindow::updateStatus() {
     m_status->setText(statusText());
-    if (!m_replay)
+    if (!replay())
         reportNewError(m_worker->error());
 }
 
 QString MainWindow::statusText() const {
     QString s;
-    if (m_replay)
+    if (replay())
         s = QString("replay: %1   t = %2 s   frame %3 of %4   ")
-                .arg(QString::fromStdString(m_replay->recording().title()))
+                .arg(QString::fromStdString(replay()->recording().title()))
                 .arg(m_last.time, 0, 'f', 2)
-                .arg(m_timeline->frame() + 1)
-                .arg(m_timeline->frames());
+                .arg(timeline()->frame() + 1)
+                .arg(timeline()->frames());
     else
         s = QString("t = %1 s   RTF %2   ").arg(m_last.time, 0, 'f', 2).arg(m_worker->realTimeFactor(), 0, 'f', 1);
     s += QString("phases (%1°, %2°)").arg(m_last.phi2, 0, 'f', 0).arg(m_last.phi3, 0, 'f', 0);
-    if (!m_replay)
+    if (!replay())
         s += QString("   %1   Motor Map: %2")
                  .arg(m_worker->paused() ? "paused" : "running", m_panel->learningModeText());
     if (!m_learned.empty())
-        s += QString(m_replay ? "   iteration %1, %2 BL/s" : " (iteration %1, last speed %2 BL/s)")
+        s += QString(replay() ? "   iteration %1, %2 BL/s" : " (iteration %1, last speed %2 BL/s)")
                  .arg(m_learned.back().it.index)
                  .arg(m_learned.back().it.speedBlS, 0, 'f', 3);
     if (!m_last.upright)
         s += "   FALLEN";
-    if (m_replay) {
-        if (!m_replay->recording().truncated().empty())
-            s += "   (recording ends early: " + QString::fromStdString(m_replay->recording().truncated()) + ")";
+    if (replay()) {
+        if (!replay()->recording().truncated().empty())
+            s += "   (recording ends early: " + QString::fromStdString(replay()->recording().truncated()) + ")";
         return s;
     }
     if (const QString w = m_panel->bound().warning(); !w.isEmpty())

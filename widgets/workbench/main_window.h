@@ -35,6 +35,7 @@ class ControlPanel;
 class OsgViewWidget;
 class PlotDocks;
 class Replay;
+class ReplayMode;
 class RobotScene;
 class TimelineBar;
 class VideoRecorder;
@@ -55,7 +56,7 @@ public:
     void openRecording(const QString& fileOrFolder, double atS = -1);
     /// Back to the live simulation (paused where it was).
     void leaveReplay();
-    bool replaying() const { return m_replay != nullptr; }
+    bool replaying() const { return replay() != nullptr; }
     /// Replay mode: adds a run (a recording or a result folder) or a study folder (its
     /// learning-curve bands) to the Compare dock beside the replayed one. Throws
     /// RecordingFileError, StudyResumeError, or std::runtime_error outside replay mode.
@@ -79,8 +80,8 @@ public:
     SimWorker& worker() { return *m_worker; }
     ControlPanel& controls() const { return *m_panel; }
     PlotDocks& docks() const { return *m_docks; }
-    ComparePanel* comparePanel() const { return m_compare; }
-    TimelineBar* timeline() const { return m_timeline; }
+    ComparePanel* comparePanel() const;
+    TimelineBar* timeline() const;
     RobotScene* scene() const { return m_scene.get(); }
     OsgViewWidget* view() const { return m_view; }
     VideoRecorder& video() const { return *m_video; }
@@ -118,7 +119,8 @@ private:
     void buildSceneMenu();  ///< View: the fly's look and the overlays
     void follow();          ///< the camera follows the robot, if chosen
     // main_window_recordings.cpp
-    void buildTimeline();
+    void buildReplayMode();
+    const Replay* replay() const;  ///< nullptr while live
     void showReplayFrame(std::size_t frame);
     void openRecordingDialog(bool folder);
     void toggleRunRecording(bool on);
@@ -160,11 +162,7 @@ private:
     bool m_haveSnapshot = false;
     std::uint64_t m_snapshotSeen = 0;
     // Replay mode.
-    std::unique_ptr<Replay> m_replay;  ///< set in replay mode
-    TimelineBar* m_timeline = nullptr;
-    QToolBar* m_timelineBar = nullptr;
-    ComparePanel* m_compare = nullptr;
-    QDockWidget* m_compareDock = nullptr;  ///< shown in replay mode
+    std::unique_ptr<ReplayMode> m_replayMode;
     // The 3D scene.
     std::array<bool, kOverlayCount> m_overlayOn{false, true, false, false, false};  ///< Overlay's order
     bool m_flyLook = true;

@@ -31,8 +31,8 @@ void MainWindow::buildActions() {
     m_play->setCheckable(true);
     connect(m_play, &QAction::toggled, this, [this](bool on) {
         m_play->setText(on ? "Pause" : "Play");
-        if (m_replay)
-            m_timeline->setPlaying(on);  // in replay, Space plays the recording
+        if (replay())
+            timeline()->setPlaying(on);  // in replay, Space plays the recording
         else
             m_worker->setPaused(!on);
     });
@@ -40,8 +40,8 @@ void MainWindow::buildActions() {
     step->setShortcut(QKeySequence("S"));
     step->setShortcutContext(Qt::ApplicationShortcut);
     connect(step, &QAction::triggered, this, [this] {
-        if (m_replay)
-            m_timeline->seekFrame(m_timeline->frame() + 1);
+        if (replay())
+            timeline()->seekFrame(timeline()->frame() + 1);
         else
             m_worker->stepOnce(1);
     });

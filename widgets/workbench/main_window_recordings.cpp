@@ -3,54 +3,40 @@
 // menu or a drop drives the 3D view and every plot from the timeline.
 #include "workbench/main_window.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDateTime>
-#include <QDockWidget>
-#include <QPointer>
-#include <QStatusBar>
-#include <QToolBar>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QMimeData>
+#include <QPointer>
 #include <QSignalBlocker>
-#include <QCheckBox>
-#include <QAction>
+#include <QStatusBar>
 #include <QTimer>
 #include <QUrl>
 
-#include <osg/Group>
-
-#include "hexapod.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
-#include "experiments/study.h"
-#include "workbench/compare_panel.h"
 #include "workbench/control_panel.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
+#include "workbench/replay_mode.h"
 #include "workbench/timeline_bar.h"
 
 namespace hexafly {
 
-void MainWindow::buildTimeline() {
-    m_timeline = new TimelineBar;
-    m_timeline->onSeek = [this](std::size_t f) { showReplayFrame(f); };
-    m_timeline->onLeave = [this] { leaveReplay(); };
-    m_timelineBar = new QToolBar("Timeline", this);
-    m_timelineBar->setObjectName("timelineToolbar");
-    m_timelineBar->setMovable(false);
-    m_timelineBar->addWidget(m_timeline);
-    addToolBar(Qt::BottomToolBarArea, m_timelineBar);
-    m_timelineBar->hide();  // replay mode only
-    m_compare = new ComparePanel;
-    m_compareDock = new QDockWidget("Compare", this);
-    m_compareDock->setObjectName("compareDock");
-    m_compareDock->setWidget(m_compare);
-    addDockWidget(Qt::RightDockWidgetArea, m_compareDock);
-    m_compareDock->hide();  // replay mode only
+void MainWindow::buildReplayMode() {
+    m_replayMode = std::make_unique<ReplayMode>(this);
+    m_replayMode->onEnter = [this](const Recording& r) {
+        m_worker->setPaused(true);
+        rebuildScene(r.robot(), r.arena(), r.sensors());
+        m_panel->setEnabled(false);  // the live simulation's controls
+        setWindowTitle("hexafly — replay of " + QString::fromStdString(r.file().string()));
+    };
+    m_replayMode->onFrame = [this](std::size_t f) { showReplayFrame(f); };
+    m_replayMode->onLeave = [this] { leaveReplay(); };
 }
 
 void MainWindow::toggleRunRecording(bool on) {
@@ -95,13 +81,13 @@ void MainWindow::stopRunRecording() {
 }
 
 void MainWindow::replayLiveHistory() {
-    if (m_replay)
+    if (replay())
         return;
     m_play->setChecked(false);  // pauses the simulation
     QPointer<MainWindow> self(this);
     m_worker->flushHistory([self](const std::string& path) {  // worker thread
         QMetaObject::invokeMethod(qApp, [self, path] {
-            if (!self || self->m_replay)
+            if (!self || self->replay())
                 return;
             if (path.empty()) {
                 self->statusBar()->showMessage("no live history to scrub back through", 5000);
@@ -117,55 +103,14 @@ void MainWindow::replayLiveHistory() {
     });
 }
 
-namespace {
-// A study folder opens its first finished run's recording (the study is then compared).
-std::filesystem::path recordingToOpen(const std::filesystem::path& p) {
-    if (!std::filesystem::exists(p / "study.json"))
-        return p;
-    const StudyDefinition def = readStudyPlan(p).definition;
-    for (std::size_t k = 0; k < def.runCount(); ++k) {
-        const std::filesystem::path run = p / def.runFolder(k);
-        std::error_code ec;
-        for (const auto& e : std::filesystem::directory_iterator(run, ec))
-            if (e.path().extension() == ".hxrec")
-                return e.path();
-    }
-    throw RecordingFileError(p.string() + ": no run of the study has a recording yet");
-}
-}  // namespace
-
 void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
-    const std::filesystem::path given = fileOrFolder.toStdString();
-    auto replay = std::make_unique<Replay>(Recording::open(recordingToOpen(given)));
-    const Recording& r = replay->recording();
-    if (r.frames() == 0)
-        throw RecordingFileError(r.file().string() + ": the recording holds no frame" +
-                                 (r.truncated().empty() ? std::string() : " (" + r.truncated() + ")"));
-    m_worker->setPaused(true);
-    m_replay = std::move(replay);
-    rebuildScene(r.robot(), r.arena(), r.sensors());
-    std::vector<double> times(r.frames());
-    for (std::size_t f = 0; f < times.size(); ++f)
-        times[f] = r.time(f);
-    m_timelineBar->show();
-    m_panel->setEnabled(false);  // the live simulation's controls
-    const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
-    m_compare->clear();
-    m_compare->addRecording(r);
-    if (std::filesystem::exists(given / "study.json"))
-        m_compare->addStudy(given);
-    m_compareDock->show();
-    m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
-    setWindowTitle("hexafly — replay of " + QString::fromStdString(r.file().string()));
+    m_replayMode->open(fileOrFolder.toStdString(), atS);
 }
 
 void MainWindow::leaveReplay() {
-    if (!m_replay)
+    if (!replay())
         return;
-    m_replay.reset();
-    m_timelineBar->hide();
-    m_compare->clear();
-    m_compareDock->hide();
+    m_replayMode->close();
     m_panel->setEnabled(true);
     clearBuffers();
     m_haveSnapshot = false;
@@ -179,20 +124,19 @@ void MainWindow::leaveReplay() {
 }
 
 void MainWindow::showReplayFrame(std::size_t frame) {
-    if (!m_replay)
+    if (!replay())
         return;
-    m_replay->show(frame, m_panel->bufferS(), kMaxLearned, &m_samples, &m_learned, &m_last);
+    replay()->show(frame, m_panel->bufferS(), kMaxLearned, &m_samples, &m_learned, &m_last);
     m_haveSnapshot = true;
     m_docks->drawLearned(m_learned);
     drawSamples();
-    if (m_compareDock->isVisible())
-        m_compare->setTime(m_last.time);
+    m_replayMode->showTime(m_last.time);
     updateStatus();
     if (m_view && m_scene) {
         follow();
         m_view->update();
     }
-    if (!m_timeline->playing() && m_play->isChecked()) {  // played to the end
+    if (!timeline()->playing() && m_play->isChecked()) {  // played to the end
         const QSignalBlocker block(m_play);
         m_play->setChecked(false);
         m_play->setText("Play");
@@ -200,18 +144,7 @@ void MainWindow::showReplayFrame(std::size_t frame) {
 }
 
 void MainWindow::compareWith(const QString& path) {
-    if (!m_replay)
-        throw std::runtime_error("open a recording first (File ▸ Open recording…): runs are compared with the one "
-                                 "replayed");
-    const std::filesystem::path p = path.toStdString();
-    if (std::filesystem::exists(p / "study.json")) {
-        if (m_compare->addStudy(p) == 0)
-            throw RecordingFileError(p.string() + ": the study has no finished run to draw");
-    } else {
-        m_compare->addRecording(Recording::open(p));
-    }
-    m_compareDock->show();
-    m_compareDock->raise();
+    m_replayMode->compareWith(path.toStdString());
 }
 
 void MainWindow::compareDialog(bool folder) {
@@ -228,7 +161,7 @@ void MainWindow::compareDialog(bool folder) {
 }
 
 double MainWindow::stepPeriodS() const {
-    return m_replay ? m_replay->recording().stepPeriodS() : m_worker->config().controller.stepPeriodS;
+    return replay() ? replay()->recording().stepPeriodS() : m_worker->config().controller.stepPeriodS;
 }
 
 void MainWindow::openRecordingDialog(bool folder) {

@@ -1,0 +1,102 @@
+#include "workbench/replay_mode.h"
+
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QToolBar>
+
+#include "experiments/study.h"
+#include "workbench/compare_panel.h"
+#include "workbench/timeline_bar.h"
+
+namespace hexafly {
+
+namespace {
+// A study folder opens its first finished run's recording (the study is then compared).
+std::filesystem::path recordingToOpen(const std::filesystem::path& p) {
+    if (!std::filesystem::exists(p / "study.json"))
+        return p;
+    const StudyDefinition def = readStudyPlan(p).definition;
+    for (std::size_t k = 0; k < def.runCount(); ++k) {
+        const std::filesystem::path run = p / def.runFolder(k);
+        std::error_code ec;
+        for (const auto& e : std::filesystem::directory_iterator(run, ec))
+            if (e.path().extension() == ".hxrec")
+                return e.path();
+    }
+    throw RecordingFileError(p.string() + ": no run of the study has a recording yet");
+}
+}  // namespace
+
+ReplayMode::ReplayMode(QMainWindow* window)
+    : m_timeline(new TimelineBar), m_bar(new QToolBar("Timeline", window)), m_compare(new ComparePanel),
+      m_compareDock(new QDockWidget("Compare", window)) {
+    m_timeline->onSeek = [this](std::size_t f) {
+        if (m_replay && onFrame)
+            onFrame(f);
+    };
+    m_timeline->onLeave = [this] {
+        if (onLeave)
+            onLeave();
+    };
+    m_bar->setObjectName("timelineToolbar");
+    m_bar->setMovable(false);
+    m_bar->addWidget(m_timeline);
+    window->addToolBar(Qt::BottomToolBarArea, m_bar);
+    m_bar->hide();
+    m_compareDock->setObjectName("compareDock");
+    m_compareDock->setWidget(m_compare);
+    window->addDockWidget(Qt::RightDockWidgetArea, m_compareDock);
+    m_compareDock->hide();
+}
+
+ReplayMode::~ReplayMode() = default;
+
+void ReplayMode::open(const std::filesystem::path& given, double atS) {
+    auto replay = std::make_unique<Replay>(Recording::open(recordingToOpen(given)));
+    const Recording& r = replay->recording();
+    if (r.frames() == 0)
+        throw RecordingFileError(r.file().string() + ": the recording holds no frame" +
+                                 (r.truncated().empty() ? std::string() : " (" + r.truncated() + ")"));
+    m_replay = std::move(replay);
+    if (onEnter)
+        onEnter(r);
+    std::vector<double> times(r.frames());
+    for (std::size_t f = 0; f < times.size(); ++f)
+        times[f] = r.time(f);
+    m_bar->show();
+    m_compare->clear();
+    m_compare->addRecording(r);
+    if (std::filesystem::exists(given / "study.json"))
+        m_compare->addStudy(given);
+    m_compareDock->show();
+    const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
+    m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
+}
+
+void ReplayMode::close() {
+    m_replay.reset();
+    m_bar->hide();
+    m_compare->clear();
+    m_compareDock->hide();
+}
+
+void ReplayMode::compareWith(const std::filesystem::path& p) {
+    if (!m_replay)
+        throw std::runtime_error("open a recording first (File ▸ Open recording…): runs are compared with the one "
+                                 "replayed");
+    if (std::filesystem::exists(p / "study.json")) {
+        if (m_compare->addStudy(p) == 0)
+            throw RecordingFileError(p.string() + ": the study has no finished run to draw");
+    } else {
+        m_compare->addRecording(Recording::open(p));
+    }
+    m_compareDock->show();
+    m_compareDock->raise();
+}
+
+void ReplayMode::showTime(double t) {
+    if (m_compareDock->isVisible())
+        m_compare->setTime(t);
+}
+
+}  // namespace hexafly
