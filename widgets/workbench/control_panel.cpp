@@ -76,6 +76,7 @@ void ControlPanel::buildPhaseRows(QFormLayout* form, const SimulationConfig& con
     m_phi2->setValue(int(std::lround(config.controller.phases.phi2)));
     m_phi3->setValue(int(std::lround(config.controller.phases.phi3)));
     m_quiet = false;
+    showPhaseText("imposed", phases());
     form->addRow("φ2 (L1→L2 lag)", m_phi2);
     form->addRow("φ3 (L1→L3 lag)", m_phi3);
     form->addRow("", m_phiLabel);
@@ -174,9 +175,13 @@ void ControlPanel::phasesMoved() {
     if (m_quiet)
         return;
     const PhasePair p = phases();
-    m_phiLabel->setText(QString("imposed (%1°, %2°)").arg(p.phi2).arg(p.phi3));
+    showPhaseText("imposed", p);
     showLegLags(p);
     send(intent::Phases{p});
+}
+
+void ControlPanel::showPhaseText(const char* what, PhasePair p) {
+    m_phiLabel->setText(QString("%1 (%2°, %3°)").arg(what).arg(p.phi2, 0, 'f', 1).arg(p.phi3, 0, 'f', 1));
 }
 
 void ControlPanel::showLegLags(PhasePair p) {
@@ -244,7 +249,7 @@ void ControlPanel::showImposedPhases(PhasePair p) {
     m_phi3->setValue(degrees(p.phi3));
     m_quiet = false;
     showLegLags(p);
-    m_phiLabel->setText(QString("Motor Map: (%1°, %2°)").arg(p.phi2, 0, 'f', 1).arg(p.phi3, 0, 'f', 1));
+    showPhaseText("Motor Map:", p);
 }
 
 void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mode) {
@@ -256,6 +261,7 @@ void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mo
     m_profile->setCurrentIndex(int(ProfilePreset::Constant));
     m_quiet = false;
     showLegLags(spec.sim.controller.phases);
+    showPhaseText("imposed", spec.sim.controller.phases);
     showController(spec.sim.controller);
 }
 

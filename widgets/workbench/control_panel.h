@@ -96,6 +96,7 @@ private:
     void send(const ControlIntent& i);
     void phasesMoved();
     void showLegLags(PhasePair p);
+    void showPhaseText(const char* what, PhasePair p);
 
     QSlider *m_phi2 = nullptr, *m_phi3 = nullptr, *m_target = nullptr;
     QLabel *m_phiLabel = nullptr, *m_targetLabel = nullptr;
