@@ -274,7 +274,8 @@ RecordingData parseRecording(const std::string& all, const fs::path& file) {
     if (headerBytes > kMaxHeaderBytes || 12 + std::size_t(headerBytes) > all.size())
         throw RecordingFileError(file.string() + ": the header is truncated");
     d.header = nlohmann::json::parse(all.begin() + 12, all.begin() + 12 + headerBytes, nullptr, false);
-    if (!d.header.is_object() || d.header.value("format", "") != "hexafly-recording")
+    if (!d.header.is_object() || !d.header["format"].is_string() ||
+        d.header["format"].get<std::string>() != "hexafly-recording")
         throw RecordingFileError(file.string() + ": the header is not a hexafly recording's");
     if (!d.header["version"].is_number_integer() || d.header["version"].get<int>() != kRecordingFormatVersion)
         throw RecordingFileError(file.string() + ": recording version " + d.header["version"].dump() +

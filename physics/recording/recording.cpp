@@ -27,6 +27,18 @@ std::vector<double> numbers(const nlohmann::json& j, const char* key) {
     return v;
 }
 
+// A descriptive field (a title, an event's kind, a flag): what a recording written by another
+// program holds in its place, if not text or a flag, reads as the fallback.
+std::string textOf(const nlohmann::json& j, const char* key, const std::string& fallback) {
+    const auto it = j.is_object() ? j.find(key) : j.end();
+    return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
+bool flagOf(const nlohmann::json& j, const char* key, bool fallback) {
+    const auto it = j.is_object() ? j.find(key) : j.end();
+    return it != j.end() && it->is_boolean() ? it->get<bool>() : fallback;
+}
+
 int intOf(double v) {
     return std::isfinite(v) && std::fabs(v) < 1e9 ? int(v) : -1;
 }
@@ -44,7 +56,7 @@ LearnSample iterationOf(const nlohmann::json& e) {
     it.winner = intOf(number(e, "winner"));
     it.dphi2 = number(e, "dphi2");
     it.dphi3 = number(e, "dphi3");
-    it.improved = e.value("improved", false);
+    it.improved = flagOf(e, "improved", false);
     s.wIn = numbers(e, "w_in");
     s.wOut2 = numbers(e, "w_out2");
     s.wOut3 = numbers(e, "w_out3");
@@ -55,7 +67,7 @@ LearnSample iterationOf(const nlohmann::json& e) {
 }
 
 std::string describe(const nlohmann::json& e) {
-    const std::string kind = e.value("kind", "");
+    const std::string kind = textOf(e, "kind", "");
     std::ostringstream os;
     os.precision(3);
     if (kind == "reflex")
@@ -76,7 +88,7 @@ ArenaConfig arenaOf(const nlohmann::json& a) {
     if (!a.is_object())
         return c;
     c.size = number(a, "size_mm");
-    c.walls = a.value("walls", true);
+    c.walls = flagOf(a, "walls", true);
     c.wallHeight = number(a, "wall_height_mm");
     c.wallThickness = number(a, "wall_thickness_mm");
     if (a.contains("obstacles")) {
@@ -163,9 +175,9 @@ Recording::Recording(RecordingData d) : m_data(std::move(d)) {
         for (const nlohmann::json& e : m_data.events) {
             if (!e.is_object())
                 throw std::invalid_argument("an event is not an object");
-            if (e.value("kind", "") == "iteration")
+            if (textOf(e, "kind", "") == "iteration")
                 m_iterations.push_back(iterationOf(e));
-            m_events.push_back({number(e, "t"), e.value("kind", ""), describe(e)});
+            m_events.push_back({number(e, "t"), textOf(e, "kind", ""), describe(e)});
         }
     } catch (const RobotFileError& e) {
         throw RecordingFileError(f + ": " + e.what());
@@ -176,7 +188,7 @@ Recording::Recording(RecordingData d) : m_data(std::move(d)) {
 
 std::string Recording::title() const {
     std::ostringstream os;
-    os << m_data.header.value("experiment", "run");
+    os << textOf(m_data.header, "experiment", "run");
     if (m_data.header.contains("seed") && m_data.header["seed"].is_number())
         os << " seed " << m_data.header["seed"].dump();
     return os.str();
