@@ -3,6 +3,8 @@
 // 1. 10 s at 1x real time with every dock visible: the 3D view's frame intervals (median,
 //    p95 -> fps) and the GUI refresh durations.
 // 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
+// 3. File ▸ Export plots' 33 files: how long each holds the interface thread (painting the
+//    plot) against the encoding and writing the BackgroundWriter does for it.
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
@@ -12,7 +14,9 @@
 
 #include "experiments/learning_experiments.h"
 #include "scene/gl_format.h"
+#include "workbench/exports.h"
 #include "workbench/main_window.h"
+#include "workbench/plot_docks.h"
 #include "gui_bench_util.h"
 
 using namespace hexafly;
@@ -91,5 +95,27 @@ int main(int argc, char** argv) {
     std::printf("as fast as possible: measured RTF %.1f; event latency median %.1f ms, p95 %.1f ms, max %.1f ms\n",
                 w.worker().realTimeFactor(), percentile(latency, 0.5), percentile(latency, 0.95),
                 percentile(latency, 1.0));
+
+    w.worker().setPaused(true);
+    std::vector<double> captureMs, encodeMs;
+    for (const ExportJob& job : exportJobs(w.docks().plots(), w.samples(), "/tmp")) {
+        QElapsedTimer t;
+        t.start();
+        const auto bytes = job.capture();  // the interface thread's part
+        captureMs.push_back(double(t.nsecsElapsed()) * 1e-6);
+        t.restart();
+        const QByteArray data = bytes();  // the writer thread's part (before the disk write)
+        encodeMs.push_back(double(t.nsecsElapsed()) * 1e-6);
+        (void)data;
+    }
+    double captureTotal = 0, encodeTotal = 0;
+    for (std::size_t k = 0; k < captureMs.size(); ++k) {
+        captureTotal += captureMs[k];
+        encodeTotal += encodeMs[k];
+    }
+    std::printf("export of %zu files: on the interface thread median %.1f ms, max %.1f ms per file (%.0f ms in all); "
+                "encoding off it median %.1f ms, max %.1f ms (%.0f ms in all)\n",
+                captureMs.size(), percentile(captureMs, 0.5), percentile(captureMs, 1.0), captureTotal,
+                percentile(encodeMs, 0.5), percentile(encodeMs, 1.0), encodeTotal);
     return 0;
 }

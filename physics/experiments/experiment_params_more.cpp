@@ -167,6 +167,16 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
             p, kLearningKinds, [](auto& s) -> auto& { return s.profile.speedsBlS; }));
     }
     {
+        ParamInfo p = range(info("learning.prelearn_speeds_bl_s", "", "BL/s", T::Reals,
+                                 "without --map: the reference speeds the map is first learned on, in "
+                                 "equal segments over learn's 1500 s (e.g. 0.46,0.89,0.57,0.71,... to learn "
+                                 "on a varying reference)"),
+                            0.05, 2);
+        r.push_back(plain<std::vector<double>>(
+            p, kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
+            [](auto& s) -> auto& { return s.preLearnSpeedsBlS; }));
+    }
+    {
         ParamInfo p = range(
             info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);
         p.nullable = true;

@@ -40,6 +40,9 @@ struct ExperimentSpec {
     bool frozenSearch = false;           ///< ... but with exploration (weights still frozen) [PROPOSAL]
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
+    /// track, generalize without a map: the reference speeds the map is first learned on
+    /// (equal segments over learn's duration; the default, learn's own 0.57 BL/s).
+    std::vector<double> preLearnSpeedsBlS{kPaperReferenceBlS};
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet

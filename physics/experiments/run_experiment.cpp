@@ -46,6 +46,7 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.avoidance = frozen.avoidance;
     l.phaseBox = frozen.phaseBox;
     l.sampleDtS = frozen.sampleDtS;
+    l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over learn's duration
     return l;
 }
 
