@@ -8,6 +8,7 @@
 #include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/learning_session.h"
+#include "experiments/run_experiment.h"
 
 using namespace hexafly;
 
@@ -121,4 +122,28 @@ TEST(LearningSession, TheMapInputIsSelectable) {
         iterations += s5.afterStep() ? 1 : 0;
     }
     EXPECT_EQ(iterations, 3);
+}
+
+// A frozen run without a map first learns one: from G1, with the frozen spec's map settings,
+// on the pre-learning reference (learn's 0.57 BL/s unless learning.prelearn_speeds_bl_s says
+// otherwise, in equal segments over learn's duration).
+TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
+    ExperimentSpec track = ExperimentSpec::forKind(ExperimentKind::Track);
+    applyParams(track, {{"learning.map_input", "error,reference"}, {"controller.gait", "G3"}});
+    ExperimentSpec pre = preLearningSpec(track);
+    EXPECT_EQ(pre.kind, ExperimentKind::Learn);
+    EXPECT_FALSE(pre.frozen);
+    EXPECT_EQ(pre.map.inputDim, 2);
+    EXPECT_EQ(pre.sim.controller.phases.phi2, gaitPhases(Gait::G1).phi2);
+    EXPECT_EQ(pre.profile.speedsBlS, std::vector<double>({kPaperReferenceBlS}));
+    applyParams(track, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.46, 0.89, 0.57})}});
+    EXPECT_EQ(settingsOf(track)["learning.prelearn_speeds_bl_s"].dump(), "[0.46,0.89,0.57]");
+    pre = preLearningSpec(track);
+    EXPECT_EQ(pre.profile.speedsBlS, std::vector<double>({0.46, 0.89, 0.57}));
+    EXPECT_TRUE(pre.profile.startsS.empty()) << "equal segments over the duration";
+    EXPECT_DOUBLE_EQ(pre.referenceProfile().at(pre.durationS / 3 + 1), 0.89);
+    EXPECT_THROW(applyParams(track, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.0})}}), ParamError);
+    ExperimentSpec learn = ExperimentSpec::forKind(ExperimentKind::Learn);
+    EXPECT_THROW(applyParams(learn, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.5})}}), ParamError)
+        << "learn has no pre-learning";
 }
