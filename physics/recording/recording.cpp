@@ -186,6 +186,12 @@ Recording::Recording(RecordingData d) : m_data(std::move(d)) {
     }
 }
 
+void Recording::requireFrames() const {
+    if (frames() == 0)
+        throw RecordingFileError(m_data.file.string() + ": the recording holds no frame" +
+                                 (truncated().empty() ? std::string() : " (" + truncated() + ")"));
+}
+
 std::string Recording::title() const {
     std::ostringstream os;
     os << textOf(m_data.header, "experiment", "run");

@@ -48,6 +48,9 @@ public:
     const std::string& truncated() const { return m_data.truncated; }
 
     std::size_t frames() const { return m_data.frames(); }
+    /// Throws RecordingFileError naming the file when the recording holds no frame (a run
+    /// killed before its first block, a part file just started): there is nothing to show.
+    void requireFrames() const;
     double time(std::size_t frame) const { return m_times[frame]; }
     double startTime() const { return m_times.empty() ? 0 : m_times.front(); }
     double endTime() const { return m_times.empty() ? 0 : m_times.back(); }

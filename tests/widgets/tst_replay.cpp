@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cstring>
 
 #include <cmath>
 
@@ -208,6 +209,26 @@ private Q_SLOTS:
         QCOMPARE(v.comparePanel()->entries(), 2);            // its first run, and the study's one condition
         QCOMPARE(c->speedPlot()->seriesCount(), 3 + 1 + 1);  // the condition's median over its seeds
         QVERIFY(c->speedPlot()->itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size() == 1);
+        // A recording with no frame yet (a run recording itself, its part file just begun; found by
+        // the GUI monkey, which crashed on it): refused by name, nothing drawn.
+        QFile whole(QString::fromStdString(Recording::findIn(a.toStdString()).string()));
+        QVERIFY(whole.open(QIODevice::ReadOnly));
+        const QByteArray bytes = whole.readAll();
+        quint32 headerBytes = 0;
+        std::memcpy(&headerBytes, bytes.constData() + 8, 4);  // after the 8-byte signature, little-endian
+        const QString empty = dir.filePath("empty.hxrec");
+        QFile cut(empty);
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(bytes.left(12 + int(headerBytes)));
+        cut.close();
+        try {
+            w.compareWith(empty);
+            QFAIL("a recording without frames was compared");
+        } catch (const RecordingFileError& e) {
+            QVERIFY2(QString(e.what()).contains("empty.hxrec") && QString(e.what()).contains("no frame"), e.what());
+        }
+        QCOMPARE(c->entries(), 4);
+        QVERIFY_EXCEPTION_THROWN(v.compareWith(empty), RecordingFileError);
         w.leaveReplay();
         QCOMPARE(c->entries(), 0);
     }

@@ -63,6 +63,7 @@ QString ComparePanel::uniqueLabel(const QString& title) {
 }
 
 QString ComparePanel::addRecording(const Recording& r) {
+    r.requireFrames();  // before anything is drawn or labelled
     const QString label = uniqueLabel(QString::fromStdString(r.title()));
     const QColor colour = TimeSeriesPlot::paletteColor(m_labels.size() - 1);
     QVector<double> t, v, p2, p3, win, ref;

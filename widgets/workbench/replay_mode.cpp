@@ -54,9 +54,7 @@ ReplayMode::~ReplayMode() = default;
 void ReplayMode::open(const std::filesystem::path& given, double atS) {
     auto replay = std::make_unique<Replay>(Recording::open(recordingToOpen(given)));
     const Recording& r = replay->recording();
-    if (r.frames() == 0)
-        throw RecordingFileError(r.file().string() + ": the recording holds no frame" +
-                                 (r.truncated().empty() ? std::string() : " (" + r.truncated() + ")"));
+    r.requireFrames();
     m_replay = std::move(replay);
     if (onEnter)
         onEnter(r);
