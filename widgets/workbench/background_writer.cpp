@@ -27,6 +27,11 @@ void BackgroundWriter::write(const QString& file, std::function<QByteArray()> by
     m_wake.notify_all();
 }
 
+std::size_t BackgroundWriter::pending() {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_jobs.size() + (m_busy ? 1 : 0);
+}
+
 void BackgroundWriter::waitIdle() {
     std::unique_lock<std::mutex> lock(m_mutex);
     m_idle.wait(lock, [this] { return m_jobs.empty() && !m_busy; });
@@ -49,6 +54,8 @@ void BackgroundWriter::run() {
             writeFileAtomically(job.file, job.bytes());
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
+        } catch (...) {
+            error = job.file + ": the file could not be made";
         }
         if (job.done)  // delivered through the application object: context may be going away
             QMetaObject::invokeMethod(

@@ -29,6 +29,8 @@ public:
     /// unless context is gone by then.
     void write(const QString& file, std::function<QByteArray()> bytes, QObject* context,
                std::function<void(const QString& error)> done);
+    /// Files queued or being written.
+    std::size_t pending();
     /// Blocks until everything queued so far is written (closing, tests).
     void waitIdle();
 

@@ -95,17 +95,17 @@ void captureNext(const std::shared_ptr<ExportRun>& run, std::size_t k) {
         fail(run, QString::fromStdString(e.what()));
         return;
     }
-    run->writer->write(run->dir + "/" + job.name, std::move(bytes), run->context, [run](const QString& error) {
+    // The next plot is painted once this file is written: an export stops at its first failure.
+    run->writer->write(run->dir + "/" + job.name, std::move(bytes), run->context, [run, k](const QString& error) {
         if (!error.isEmpty())
             return fail(run, error);
         ++run->written;
-        if (run->failed || !run->progress.status)
-            return;
-        run->progress.status(run->written == run->jobs.size()
-                                 ? QString("wrote %1 files to %2").arg(run->written).arg(run->dir)
-                                 : QString("exporting plots: %1 of %2").arg(run->written).arg(run->jobs.size()));
+        if (run->progress.status)
+            run->progress.status(run->written == run->jobs.size()
+                                     ? QString("wrote %1 files to %2").arg(run->written).arg(run->dir)
+                                     : QString("exporting plots: %1 of %2").arg(run->written).arg(run->jobs.size()));
+        captureNext(run, k + 1);
     });
-    QTimer::singleShot(0, run->context, [run, k] { captureNext(run, k + 1); });
 }
 }  // namespace
 

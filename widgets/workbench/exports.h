@@ -41,8 +41,9 @@ struct ExportProgress {
     std::function<void(const QString& status)> status;  ///< "exporting plots: 3 of 33", then "wrote 33 files to DIR"
     std::function<void(const QString& error)> failed;   ///< the first failure; the export stops
 };
-/// Captures a job per turn of context's event loop and hands it to writer; the callbacks run
-/// on context's thread.
+/// Captures a job on context's thread and hands it to writer; the next is captured once that
+/// file is written (so the interface thread paints one plot per turn of its event loop, and
+/// nothing follows a failure). The callbacks run on context's thread.
 void exportInBackground(std::vector<ExportJob> jobs, const QString& dir, BackgroundWriter& writer, QObject* context,
                         ExportProgress progress);
 

@@ -114,11 +114,12 @@ void MainWindow::clearBuffers() {
 
 // The scenario's spec, as the headless run builds it, rebuilds the simulation and its session.
 void MainWindow::openScenarioFile(const QString& file) {
-    const WorkbenchController::Opened o = m_controller->openScenario(file);
+    const WorkbenchController::Opened o = WorkbenchController::readScenario(file);  // throws: nothing changed
     leaveReplay();
     clearBuffers();
-    rebuildScene(o.scenario.spec.sim);
     m_panel->showSpec(o.scenario.spec, o.mode);
+    m_controller->applyScenario(o, m_panel->learning());
+    rebuildScene(o.scenario.spec.sim);
     updateStatus();
     setWindowTitle("hexafly — " + QString::fromStdString(o.scenario.name));
 }

@@ -190,7 +190,13 @@ void MainWindow::saveScreenshotDialog() {
 void MainWindow::toggleVideo(bool on) {
     if (!on) {
         const int n = m_video->stop();
-        statusBar()->showMessage(QString("recorded %1 frames to %2").arg(n).arg(m_video->folder()), 8000);
+        statusBar()->showMessage(QString("recorded %1 frames to %2%3")
+                                     .arg(n)
+                                     .arg(m_video->folder())
+                                     .arg(m_video->dropped()
+                                              ? QString(" (%1 left out: encoding fell behind)").arg(m_video->dropped())
+                                              : QString()),
+                                 8000);
         return;
     }
     const QString dir = QFileDialog::getExistingDirectory(this, "Record the 3D view into folder");

@@ -59,27 +59,42 @@ void SimWorker::send(WorkerCommand c, Reply done) {
 }
 
 void SimWorker::reset(const SimulationConfig& config, std::uint64_t seed) {
+    std::vector<Pending> dropped;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_spec.sim = config;
         m_spec.seed = seed;
         m_resetPending = true;
-        m_commands.clear();
+        dropped.swap(m_commands);
         m_error.clear();
     }
     m_wake.notify_all();
+    for (const Pending& p : dropped)  // a reset drops what was not applied yet: say so
+        reply(p, commandName(p.command) + " was not applied: the simulation was reset first");
 }
 
 void SimWorker::reset(const ExperimentSpec& spec, LearningSession::Mode mode) {
+    std::vector<Pending> dropped;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_spec = spec;
         m_startMode = mode;
         m_resetPending = true;
-        m_commands.clear();
+        dropped.swap(m_commands);
         m_error.clear();
     }
     m_wake.notify_all();
+    for (const Pending& p : dropped)  // a reset drops what was not applied yet: say so
+        reply(p, commandName(p.command) + " was not applied: the simulation was reset first");
+}
+
+void SimWorker::reply(const Pending& p, const std::string& error) {
+    if (!p.done)
+        return;
+    try {  // a reply must not end the thread it runs on
+        p.done({commandName(p.command), error});
+    } catch (...) {
+    }
 }
 
 void SimWorker::startRecording(const std::string& file, double rateHz) {
@@ -322,8 +337,7 @@ void SimWorker::run() {
                                         " command(s) to: open a scenario or reset";
                 setError(why);
                 for (const Pending& p : commands)
-                    if (p.done)
-                        p.done({commandName(p.command), why});
+                    reply(p, why);
             }
             continue;
         }
@@ -335,8 +349,7 @@ void SimWorker::run() {
                 error = commandName(p.command) + " failed: " + e.what();
                 setError(error);
             }
-            if (p.done)
-                p.done({commandName(p.command), error});
+            reply(p, error);
         }
         if (!commands.empty()) {
             std::lock_guard<std::mutex> lock(m_mutex);

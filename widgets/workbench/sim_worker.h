@@ -98,6 +98,7 @@ private:
         Reply done;
     };
     std::vector<Pending> m_commands;
+    static void reply(const Pending& p, const std::string& error);  ///< runs p.done, if any; never throws
     std::vector<LearnSample> m_learning;
     bool m_resetPending = false;
     ExperimentSpec m_spec;  ///< sim and seed, and the learning session's settings

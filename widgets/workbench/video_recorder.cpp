@@ -28,6 +28,7 @@ void VideoRecorder::start(const QString& dir) {
     stop();
     m_dir = dir;
     m_frames = 0;
+    m_dropped = 0;
     const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
     if (!ffmpeg.isEmpty()) {
         const QSize sz = m_view->size() * m_view->devicePixelRatioF();
@@ -57,8 +58,13 @@ int VideoRecorder::stop() {
 }
 
 void VideoRecorder::frame() {
+    const bool toFfmpeg = m_ffmpeg && m_ffmpeg->state() == QProcess::Running;
+    if (!toFfmpeg && m_writer.pending() >= kMaxPendingFrames) {  // encoding falls behind: drop, don't queue
+        ++m_dropped;
+        return;
+    }
     QImage img = m_view->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
-    if (m_ffmpeg && m_ffmpeg->state() == QProcess::Running) {
+    if (toFfmpeg) {
         img = img.copy(0, 0, img.width() & ~1, img.height() & ~1);
         m_ffmpeg->write(reinterpret_cast<const char*>(img.constBits()), img.sizeInBytes());
     } else {

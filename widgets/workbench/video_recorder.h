@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QString>
+#include <cstddef>
 
 class QProcess;
 class QTimer;
@@ -18,8 +19,12 @@ public:
     VideoRecorder(OsgViewWidget* view, BackgroundWriter& writer);
     ~VideoRecorder();
     void start(const QString& dir);
-    /// Ends the recording; returns the number of frames written.
+    /// Ends the recording; returns the number of frames taken (PNG frames may still be being
+    /// written by the background writer).
     int stop();
+    /// Frames left out because the PNG encoding fell behind (more than kMaxPendingFrames waiting).
+    int dropped() const { return m_dropped; }
+    static constexpr std::size_t kMaxPendingFrames = 8;
     bool running() const;
     QString folder() const { return m_dir; }
 
@@ -31,6 +36,7 @@ private:
     QProcess* m_ffmpeg = nullptr;
     QString m_dir;
     int m_frames = 0;
+    int m_dropped = 0;
 };
 
 }  // namespace hexafly

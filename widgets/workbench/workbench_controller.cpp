@@ -63,15 +63,17 @@ SimulationConfig WorkbenchController::reset(PhasePair phases, double stepPeriodS
     return c;
 }
 
-WorkbenchController::Opened WorkbenchController::openScenario(const QString& file) {
+WorkbenchController::Opened WorkbenchController::readScenario(const QString& file) {
     Opened o{loadScenario(file.toStdString()), LearningSession::Mode::Off};
-    const ExperimentSpec& spec = o.scenario.spec;
     if (isLearningKind(o.scenario.kind))
-        o.mode = spec.frozen ? LearningSession::Mode::Frozen : LearningSession::Mode::On;
-    m_seed = spec.seed;
-    m_learning = {o.mode, spec.profile.speedsBlS.front(), ProfilePreset::Constant};
-    m_worker.reset(spec, o.mode);  // the spec's own reference profile, not the panel's
+        o.mode = o.scenario.spec.frozen ? LearningSession::Mode::Frozen : LearningSession::Mode::On;
     return o;
+}
+
+void WorkbenchController::applyScenario(const Opened& o, const intent::Learning& shown) {
+    m_seed = o.scenario.spec.seed;
+    m_learning = shown;
+    m_worker.reset(o.scenario.spec, o.mode);  // the spec's own reference profile, not the panel's
 }
 
 void WorkbenchController::loadMap(const QString& file) {

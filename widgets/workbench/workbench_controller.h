@@ -27,13 +27,16 @@ public:
     /// Rebuilds the simulation with the current configuration, these phases and this period;
     /// the Motor Map's mode and reference are applied again. Returns the configuration.
     SimulationConfig reset(PhasePair phases, double stepPeriodS);
-    /// Reads a scenario (throws ScenarioError, RobotFileError, ... naming the file) and
-    /// rebuilds the simulation and its session from its spec, as the headless run builds it.
+    /// Reads a scenario (throws ScenarioError, RobotFileError, ... naming the file); nothing
+    /// changes yet.
     struct Opened {
         Scenario scenario;
         LearningSession::Mode mode;
     };
-    Opened openScenario(const QString& file);
+    static Opened readScenario(const QString& file);
+    /// Rebuilds the simulation and its session from the scenario's spec, as the headless run
+    /// builds it; later resets re-apply `shown` (the Motor Map settings as the panel shows them).
+    void applyScenario(const Opened& o, const intent::Learning& shown);
     /// Reads a Motor Map (throws MotorMapError naming the file) and gives it to the session.
     void loadMap(const QString& file);
     /// The worker writes the session's map between two steps; done(error) then runs on the
