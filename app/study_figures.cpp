@@ -37,7 +37,7 @@ std::string conditionLabel(const StudyDefinition& def, std::size_t c) {
 // Every seed's speed per iteration, and the median / IQR of the seeds' 30-s bin means.
 std::string learningCurve(const StudyDefinition& def, std::size_t c, const fs::path& dir) {
     const LearningCurves lc = learningCurves(def, c, dir);
-    TimeSeriesPlot plot(QString("Learning curves, %1 (%2 seeds): median and interquartile band")
+    TimeSeriesPlot plot(QString("Learning curves, %1 (%2 seeds)\nmedian and interquartile band")
                             .arg(QString::fromStdString(conditionLabel(def, c)))
                             .arg(def.seeds.size()));
     auto q = [](const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); };
