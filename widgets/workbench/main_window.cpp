@@ -10,11 +10,9 @@
 #include <QStatusBar>
 #include <QTimer>
 
-#include "plots/figure_export.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/background_writer.h"
-#include "workbench/compare_panel.h"
 #include "workbench/exports.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"

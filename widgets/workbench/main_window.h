@@ -18,7 +18,6 @@
 #include "workbench/sim_worker.h"
 
 class QAction;
-class QDockWidget;
 class QDragEnterEvent;
 class QDropEvent;
 class QElapsedTimer;

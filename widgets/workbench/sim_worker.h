@@ -41,7 +41,8 @@ public:
     using Reply = std::function<void(const CommandReply&)>;
     /// Applies c at the next step boundary (worker thread). A command that throws is reported
     /// through error() as "NAME failed: why" and the simulation goes on; done, if given, runs
-    /// on the worker thread with how the command ended.
+    /// on the worker thread with how the command ended (for a command a reset drops before it
+    /// was applied, on the thread that called reset()).
     void send(WorkerCommand c, Reply done = {});
     /// Rebuilds the simulation (at the next boundary) with a new configuration and seed; the
     /// learning settings stay.
