@@ -86,6 +86,8 @@ public:
     bool stopped() const { return m_stopped; }
     /// Where the time of step() went (measured on every step; a few steady_clock reads).
     const StepProfile& profile() const { return m_profile; }
+    /// Contact joints made in the last step (every substep's, summed).
+    int contactCount() const { return m_contactCount; }
 
 private:
     static void nearCallback(void* self, dGeomID a, dGeomID b);

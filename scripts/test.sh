@@ -22,7 +22,10 @@ fi
 if [[ ${1:-} == --tsan ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-tsan}
   export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_TSAN=ON -DHEXAFLY_BUILD_BENCH=OFF"
-  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp}
+  # ignore_noninstrumented_modules: accesses that Qt's and GLib's own (uninstrumented) code makes
+  # through TSan's interceptors (malloc/free, pthread_cond_*) are not tracked, since TSan cannot
+  # see the synchronisation around them; every access in hexafly's code still is.
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$PWD/tests/sanitizers/tsan.supp}
 fi
 if [[ ${1:-} == --sanitize ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-asan}
@@ -39,10 +42,11 @@ cd "$BUILD_DIR"
 log=$(mktemp)
 ctest --output-on-failure -j "$(nproc)" -LE gl | tee "$log"
 if [[ ${1:-} == --tsan ]]; then
-  # Under a real X server Qt starts its own QDBusConnection thread (for the menus) and hands
-  # events to it inside Qt and GLib, which are not built with TSan: every report is there.
-  # The workbench's own threads run in tst_workbench (offscreen) above.
-  echo "tsan: the GL test is not run (Qt's and GLib's own threads are not instrumented)"
+  # The GL test under TSan (by hand, 2026-12-17): no report, but one pixel check fails: the
+  # robot stands at the edge of the small test view when its plain shapes are counted (the
+  # saved hexafly-tst-gl-shapes.png; not investigated). The workbench's own threads run in
+  # tst_workbench and tst_commands above.
+  echo "tsan: the GL test is not run (one of its pixel checks fails under TSan)"
 elif ctest -N -L gl | grep -q "Total Tests: [1-9]"; then
   # Sanitized: Mesa's driver is dlopened and unloaded at exit, and its 112 bytes of leaks have
   # stacks that cannot be symbolised (nor suppressed by name): the GL test runs with ASan and

@@ -29,6 +29,7 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <time.h>
 #include <random>
 #include <thread>
 
@@ -123,6 +124,63 @@ void answerModal(std::mt19937_64& rng, const QString& scratch) {
 
 QString g_lastAction;  // what the monkey did last (named next to a long wait)
 
+// Times every event the interface thread delivers (nested ones too: a dialog's event loop runs
+// inside the delivery that opened it) and keeps those over 20 ms, so that a long wait can say
+// what the thread was doing meanwhile.
+class TimedApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    struct Slow {
+        qint64 endNs;
+        double ms;
+        QString what;
+    };
+    bool notify(QObject* receiver, QEvent* e) override {
+        if (!m_clock.isValid())
+            return QApplication::notify(receiver, e);
+        const int depth = m_depth++;  // > 0: delivered inside another delivery (a dialog's event loop)
+        const qint64 t0 = m_clock.nsecsElapsed();
+        const bool r = QApplication::notify(receiver, e);
+        const qint64 t1 = m_clock.nsecsElapsed();
+        --m_depth;
+        if (t1 - t0 > 20000000) {
+            const QString name = receiver->objectName();
+            m_slow.push_back({t1, double(t1 - t0) * 1e-6,
+                              QString("%1%2 event %3%4")
+                                  .arg(receiver->metaObject()->className())
+                                  .arg(name.isEmpty() ? QString() : " '" + name + "'")
+                                  .arg(int(e->type()))
+                                  .arg(depth > 0 ? QString(" (nested %1)").arg(depth) : QString())});
+            if (m_slow.size() > 64)
+                m_slow.erase(m_slow.begin());
+        }
+        return r;
+    }
+    void startClock() { m_clock.start(); }
+    qint64 nowNs() const { return m_clock.nsecsElapsed(); }
+    /// The slow deliveries that ended after fromNs, longest first, as text.
+    QString slowSince(qint64 fromNs) const {
+        std::vector<Slow> in;
+        for (const Slow& s : m_slow)
+            if (s.endNs >= fromNs)
+                in.push_back(s);
+        std::sort(in.begin(), in.end(), [](const Slow& a, const Slow& b) { return a.ms > b.ms; });
+        QStringList out;
+        for (std::size_t k = 0; k < in.size() && k < 4; ++k)
+            out << QString("%1 %2 ms").arg(in[k].what).arg(in[k].ms, 0, 'f', 1);
+        return out.isEmpty() ? QString("none over 20 ms") : out.join("; ");
+    }
+
+private:
+    QElapsedTimer m_clock;
+    int m_depth = 0;
+    std::vector<Slow> m_slow;
+};
+
+TimedApplication* timedApp() {
+    return static_cast<TimedApplication*>(QCoreApplication::instance());
+}
+
 void monkeyStep(std::mt19937_64& rng, MainWindow& w) {
     const auto kind = rng() % 8;
     if (std::getenv("HEXAFLY_MONKEY_DEBUG"))
@@ -213,18 +271,22 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     });
     std::vector<double> waits;
     QTimer probe;
+    probe.setObjectName("monkeyProbe");
     probe.setInterval(50);
+    timedApp()->startClock();
     QObject::connect(&probe, &QTimer::timeout, [&] {
-        const qint64 posted = clock.nsecsElapsed();
-        QTimer::singleShot(0, [&, posted] {
+        const qint64 posted = clock.nsecsElapsed(), postedApp = timedApp()->nowNs();
+        QTimer::singleShot(0, [&, posted, postedApp] {
             waits.push_back(double(clock.nsecsElapsed() - posted) * 1e-6);
             if (waits.back() > maxWaitMs)
-                std::printf("monkey: an event waited %.0f ms at t = %.1f s, after: %s\n", waits.back(),
-                            double(clock.elapsed()) * 1e-3, qPrintable(g_lastAction));
+                std::printf("monkey: an event waited %.0f ms at t = %.1f s, after: %s; meanwhile: %s\n", waits.back(),
+                            double(clock.elapsed()) * 1e-3, qPrintable(g_lastAction),
+                            qPrintable(timedApp()->slowSince(postedApp)));
             heartbeat = clock.elapsed();
         });
     });
     QTimer act;
+    act.setObjectName("monkeyAction");
     act.setInterval(40);
     std::int64_t actions = 0;
     qint64 longest = 0;  // ms, the longest action (a dialog's time included)
@@ -252,6 +314,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
         busy = false;
     });
     QTimer modal;  // answers dialogs opened inside the action (their own event loop runs it)
+    modal.setObjectName("monkeyDialogs");
     modal.setInterval(150);
     QObject::connect(&modal, &QTimer::timeout, [&] { answerModal(answers, scratch); });
     probe.start();
@@ -276,6 +339,16 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     return over == 0 ? 0 : 1;
 }
 
+double cpuSeconds(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Every minute: memory, simulated time, steps and frames per wall second, and where the time
+// went: the worker thread's CPU share and its steps per CPU second (a simulation that got
+// dearer per step lowers the second; a worker that got less of the machine, the first), the
+// contacts per step, the interface thread's and the whole process's CPU share.
 int soak(MainWindow& w, int seconds, const char* csvPath) {
     w.worker().setRate(0.0);
     w.arrangePlots(true);
@@ -284,26 +357,37 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
         std::fprintf(stderr, "cannot write %s\n", csvPath);
         return 2;
     }
-    std::fprintf(csv, "wall_s,rss_mb,sim_s,steps_per_s,frames_per_s\n");
+    std::fprintf(csv, "wall_s,rss_mb,sim_s,steps_per_s,frames_per_s,worker_cpu_share,steps_per_worker_cpu_s,"
+                      "step_wall_us,contacts_per_step,gui_cpu_share,process_cpu_share\n");
     QElapsedTimer clock;
     clock.start();
     SimSnapshot snap;
     std::uint64_t seen = 0;
     double lastT = 0, lastWall = 0;
     std::size_t lastFrames = 0;
+    WorkerLoad last = w.worker().load();
+    double lastGui = cpuSeconds(CLOCK_THREAD_CPUTIME_ID), lastProcess = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     QTimer sample;
     sample.setInterval(60000);
     QObject::connect(&sample, &QTimer::timeout, [&] {
         w.worker().takeSnapshot(&snap, &seen);
-        const double wall = double(clock.elapsed()) * 1e-3, dt = snap.time - lastT;
+        const WorkerLoad now = w.worker().load();
+        const double gui = cpuSeconds(CLOCK_THREAD_CPUTIME_ID), process = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+        const double wall = double(clock.elapsed()) * 1e-3, span = wall - lastWall, dt = snap.time - lastT;
         const std::size_t frames = w.frameTimesMs().size();
-        std::fprintf(csv, "%.1f,%.2f,%.2f,%.1f,%.1f\n", wall, residentMb(), snap.time,
-                     dt / (wall - lastWall) / w.worker().config().world.dt,
-                     double(frames - lastFrames) / (wall - lastWall));
+        const double steps = double(now.steps - last.steps), cpu = now.cpuSeconds - last.cpuSeconds;
+        std::fprintf(csv, "%.1f,%.2f,%.2f,%.1f,%.1f,%.3f,%.1f,%.1f,%.2f,%.3f,%.3f\n", wall, residentMb(), snap.time,
+                     dt / span / w.worker().config().world.dt, double(frames - lastFrames) / span, cpu / span,
+                     cpu > 0 ? steps / cpu : 0.0, steps > 0 ? 1e6 * (now.stepSeconds - last.stepSeconds) / steps : 0.0,
+                     steps > 0 ? double(now.contactSum - last.contactSum) / steps : 0.0, (gui - lastGui) / span,
+                     (process - lastProcess) / span);
         std::fflush(csv);
         lastT = snap.time;
         lastWall = wall;
         lastFrames = frames;
+        last = now;
+        lastGui = gui;
+        lastProcess = process;
     });
     sample.start();
     QTimer::singleShot(seconds * 1000, [&] { QApplication::quit(); });
@@ -317,7 +401,7 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
 
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();
-    QApplication app(argc, argv);
+    TimedApplication app(argc, argv);
     const std::string mode = argc > 1 ? argv[1] : "";
     if (argc < 4 || argc > 5 || (mode != "soak" && mode != "monkey" && mode != "shot")) {
         std::fprintf(stderr, "usage: hexafly_gui_soak soak SECONDS OUT.csv | monkey SECONDS SEED [MAX_WAIT_MS] | "

@@ -53,6 +53,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     restoreGeometry(settings.value("geometry").toByteArray());
     m_layoutRestored = restoreState(settings.value("state").toByteArray());
     auto* timer = new QTimer(this);
+    timer->setObjectName("refreshTimer");  // (named: a profiler or the GUI monkey can tell timers apart)
     timer->setInterval(40);  // 25 Hz: the plots redraw at the GUI's rate from buffered samples, never per step
     connect(timer, &QTimer::timeout, this, [this] { refresh(); });
     timer->start();

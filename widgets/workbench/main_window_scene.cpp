@@ -28,6 +28,7 @@ void MainWindow::buildView(const SimulationConfig& config) {
     });
     setCentralWidget(m_view);
     auto* viewTimer = new QTimer(this);  // the 3D view runs at up to 60 Hz from the latest snapshot
+    viewTimer->setObjectName("viewTimer");
     viewTimer->setInterval(16);
     connect(viewTimer, &QTimer::timeout, this, [this] {
         takeLatestSnapshot();

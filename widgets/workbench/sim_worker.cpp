@@ -1,9 +1,11 @@
 #include "workbench/sim_worker.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <chrono>
 #include <filesystem>
+#include <time.h>
 #include <unistd.h>
 
 #include "experiments/learning_experiments.h"
@@ -307,6 +309,19 @@ void SimWorker::rebuild() {
 // step boundary); choose how many steps this batch takes (requested single steps when
 // paused; else enough to keep simulated time at rate x wall time, at most ~20 ms of work; as
 // many as fit in 20 ms at rate 0); step, recording one sample per step; publish the snapshot.
+namespace {
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
+
+WorkerLoad SimWorker::load() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_load;
+}
+
 void SimWorker::run() {
     using Clock = std::chrono::steady_clock;
     ensureOdeForThisThread();
@@ -378,7 +393,8 @@ void SimWorker::run() {
         }
         std::vector<SimSample> batch;
         std::vector<LearnSample> learned;
-        std::int64_t done = 0;
+        std::int64_t done = 0, contacts = 0;
+        const double stepSecondsBefore = m_sim->profile().totalSeconds;
         for (; done < steps && Clock::now() < deadline; ++done) {
             bool learnedNow = false;
             try {
@@ -393,6 +409,7 @@ void SimWorker::run() {
                 setError(std::string("the simulation stopped: ") + e.what());
                 break;
             }
+            contacts += m_sim->contactCount();
             if (learnedNow)
                 learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
             batch.push_back(sampleOf(*m_sim, *m_session));
@@ -409,6 +426,13 @@ void SimWorker::run() {
         }
         if (!m_paused && m_rate.load() > 0 && done < steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_load.cpuSeconds = threadCpuSeconds();
+            m_load.steps += done;
+            m_load.contactSum += contacts;
+            m_load.stepSeconds += std::max(0.0, m_sim->profile().totalSeconds - stepSecondsBefore);  // 0 if rebuilt
+        }
         if (done > 0) {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_snapshot = m_sim->snapshot();

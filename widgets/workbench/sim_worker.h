@@ -24,6 +24,16 @@
 
 namespace hexafly {
 
+/// What the simulation thread has done so far (since the worker started; a reset does not
+/// clear it): how to tell a simulation that got dearer per step from a thread that got less
+/// of the machine.
+struct WorkerLoad {
+    double cpuSeconds = 0;        ///< CPU time of the worker thread
+    double stepSeconds = 0;       ///< wall time inside Simulation::step()
+    std::int64_t steps = 0;       ///< physics steps done
+    std::int64_t contactSum = 0;  ///< contact joints, summed over those steps
+};
+
 class SimWorker {
 public:
     SimWorker(const SimulationConfig& config, std::uint64_t seed);
@@ -84,6 +94,7 @@ public:
     /// The spec the simulation and its session were (or will be) built from.
     ExperimentSpec spec() const;
     std::int64_t droppedSamples() const { return m_dropped.load(); }
+    WorkerLoad load() const;
 
 private:
     void run();
@@ -111,6 +122,7 @@ private:
     std::uint64_t m_errorCount = 0;
     std::deque<double> m_recoveryTimes;  ///< worker thread only: simulated times of recent recoveries
     int m_stepsRequested = 0;
+    WorkerLoad m_load;
 
     std::atomic<bool> m_stop{false};
     std::atomic<bool> m_paused{true};

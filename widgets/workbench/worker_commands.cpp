@@ -13,7 +13,7 @@ std::string commandName(const WorkerCommand& c) {
                    [](const cmd::SetLearning&) -> std::string { return "set the Motor Map's mode"; },
                    [](const cmd::LoadMotorMap&) -> std::string { return "load a Motor Map"; },
                    [](const cmd::SaveMotorMap& s) -> std::string { return "save the Motor Map to " + s.file; },
-                   [](const cmd::Custom& c) { return c.name; }},
+                   [](const cmd::Custom& custom) { return custom.name; }},
         c);
 }
 
