@@ -50,6 +50,7 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
         for (int k = 0; k < p.outputDim; ++k)
             out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
         if (p.tiledAngleRadius > 0 && p.inputDim == 5) {  // neuron (row, col) at (phi2, phi3) of its tile
+            in(0) = 0.0;  // the same error for all: where the robot is picks the winner (until inputs learn)
             const double a2 = 2.0 * kPi * ((i % p.cols) + 0.5) / p.cols;
             const double a3 = 2.0 * kPi * ((i / p.cols) + 0.5) / p.rows;
             in.tail<4>() << std::cos(a2), std::sin(a2), std::cos(a3), std::sin(a3);
@@ -111,7 +112,11 @@ double MotorMap::eta(double t) const {
 }
 
 double MotorMap::neighbourhood(int i, int q) const {
-    const double dr = double(i / m_p.cols - q / m_p.cols), dc = double(i % m_p.cols - q % m_p.cols);
+    double dr = std::fabs(double(i / m_p.cols - q / m_p.cols)), dc = std::fabs(double(i % m_p.cols - q % m_p.cols));
+    if (m_p.tiledAngleRadius > 0 && m_p.inputDim == 5) {  // a lattice that tiles the torus wraps round with it
+        dr = std::min(dr, double(m_p.rows) - dr);
+        dc = std::min(dc, double(m_p.cols) - dc);
+    }
     return std::exp(-(dr * dr + dc * dc) / (2.0 * m_p.sigma * m_p.sigma));
 }
 
@@ -130,7 +135,7 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
     const Vec direction = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
-        if (improve || m_p.inputAlwaysLearns)
+        if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))
             m_wIn[i] += e * xi * (input - m_wIn[i]);
         if (improve)  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             m_wOut[i] += e * xi * (direction - m_wOut[i]);
@@ -178,6 +183,7 @@ void MotorMap::save(const std::string& file) const {
                    {"signed_steps", p.signedSteps},
                    {"tolerance_bl_s", p.toleranceBlS},
                    {"input_always_learns", p.inputAlwaysLearns},
+                   {"input_fixed", p.inputFixed},
                    {"confirm_windows", p.confirmWindows},
                    {"tiled_angle_radius", p.tiledAngleRadius},
                    {"step_length_deg", p.stepLengthDeg}};
@@ -246,6 +252,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.signedSteps = q.value("signed_steps", p.signedSteps);
         p.toleranceBlS = q.value("tolerance_bl_s", p.toleranceBlS);
         p.inputAlwaysLearns = q.value("input_always_learns", p.inputAlwaysLearns);
+        p.inputFixed = q.value("input_fixed", p.inputFixed);
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);

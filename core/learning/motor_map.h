@@ -38,6 +38,10 @@ struct MotorMapParams {
     /// README "Speed learning"]: they move on every trial, as in Kohonen's map, so the lattice
     /// spreads over the errors the robot meets; the output weights stay reward-gated.
     bool inputAlwaysLearns = false;
+    /// true [PROPOSAL, README "Speed learning"]: the input weights never move (a fresh map's
+    /// lattice stays where it was put: with the phases as input, a fixed tiling of the torus,
+    /// each neuron the direction for its own region); overrides inputAlwaysLearns.
+    bool inputFixed = false;
     /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
     /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).
@@ -62,7 +66,8 @@ struct MotorMapParams {
     /// far a step goes [PROPOSAL, README "Speed learning"]; 0: the output's own length counts.
     double stepLengthDeg = 0.0;
     /// input_dim 5 only: inputs 1-4 are two angles on circles of this radius (phi2, phi3);
-    /// a fresh map tiles the torus with its lattice instead of drawing them at random.
+    /// a fresh map tiles the torus with its lattice instead of drawing them at random, every
+    /// neuron's error weight 0 (so that where the robot is picks the winner).
     double tiledAngleRadius = 0.0;
 };
 

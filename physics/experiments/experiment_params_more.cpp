@@ -294,13 +294,31 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "windows (1: the last one's)"),
               1, 10),
         kLearningKinds, [](auto& s) -> auto& { return s.map.confirmWindows; }));
+    r.push_back(plain<int>(
+        range(info("learning.lattice_rows", "", "", T::Integer,
+                   "rows of the map's Kohonen lattice (the paper's is 3 x 3); with "
+                   "--map-input error,phases the lattice tiles the torus, rows along phi3"),
+              1, 20),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.rows; }));
+    r.push_back(plain<int>(
+        range(info("learning.lattice_cols", "", "", T::Integer,
+                   "columns of the map's Kohonen lattice (with --map-input error,phases: "
+                   "along phi2)"),
+              1, 20),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.cols; }));
     r.push_back({choices(info("learning.input_update", "", "", T::Choice,
                               "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
-                              "or on every trial, as in Kohonen's map (always)"),
-                         {"rewarded", "always"}),
+                              "on every trial, as in Kohonen's map (always), or never (never: with --map-input "
+                              "error,phases the lattice stays a fixed tiling of the torus)"),
+                         {"rewarded", "always", "never"}),
                  kLearningKinds,
-                 [](const ExperimentSpec& s) { return json(s.map.inputAlwaysLearns ? "always" : "rewarded"); },
-                 [](ExperimentSpec& s, const json& v) { s.map.inputAlwaysLearns = v == "always"; }});
+                 [](const ExperimentSpec& s) {
+                     return json(s.map.inputFixed ? "never" : s.map.inputAlwaysLearns ? "always" : "rewarded");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.map.inputAlwaysLearns = v == "always";
+                     s.map.inputFixed = v == "never";
+                 }});
 }
 
 }  // namespace hexafly::params_detail

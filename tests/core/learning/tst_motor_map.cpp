@@ -270,6 +270,12 @@ TEST(MotorMap, SignedStepsTurnRoundAndATiledMapCoversTheTorus) {
     EXPECT_NEAR(tiled.wIn(4)(1), -0.1, 1e-12);  // neuron (1, 1): 180 deg
     EXPECT_NEAR(tiled.wIn(5)(1), c60, 1e-12);   // neuron (1, 2): phi2 = 300 deg
     EXPECT_NEAR(tiled.wIn(5)(2), -s60, 1e-12);
+    for (int i = 0; i < 9; ++i)
+        EXPECT_EQ(tiled.wIn(i)(0), 0.0) << "the same error weight: the position picks the winner";
+    EXPECT_DOUBLE_EQ(tiled.neighbourhood(0, 2), tiled.neighbourhood(0, 1)) << "the tiling wraps round the torus";
+    EXPECT_DOUBLE_EQ(tiled.neighbourhood(0, 6), tiled.neighbourhood(0, 3));
+    EXPECT_LT(MotorMap(MotorMapParams{}, 1).neighbourhood(0, 2), tiled.neighbourhood(0, 2))
+        << "a plain lattice does not";
 }
 
 TEST(MotorMap, AnErrorWithinToleranceTakesNoStepAndTeachesNothing) {
@@ -333,6 +339,26 @@ TEST(MotorMap, InputWeightsLearnOnEveryTrialOnlyWhenAsked) {
             EXPECT_EQ(m.wIn(q), before);
     }
     EXPECT_FALSE(MotorMapParams{}.inputAlwaysLearns) << "Eq. 5.12 by default in the class";
+}
+
+TEST(MotorMap, FixedInputWeightsStayWhileTheRewardedOutputsLearn) {
+    MotorMapParams p;
+    p.inputFixed = true;
+    p.inputAlwaysLearns = true;  // overridden: fixed wins
+    MotorMap m(p, 7);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(0, 0));
+    const MotorMap::Action act = m.propose(v1(0.05));
+    const int q = act.winner;
+    const MotorMap::Vec before = m.wIn(q);
+    EXPECT_TRUE(m.learn(act, v1(0.05), 1.0)) << "a rewarded trial";
+    EXPECT_EQ(m.wIn(q), before) << "the input weights never move";
+    EXPECT_NEAR((m.wOut(q) - m.eta(0) * act.increment).norm(), 0.0, 1e-12) << "the output learns as before";
+    const fs::path f = tmp("fixed");
+    m.save(f.string());
+    EXPECT_TRUE(MotorMap::load(f.string()).params().inputFixed) << "saved with the map";
+    fs::remove(f);
+    EXPECT_FALSE(MotorMapParams{}.inputFixed);
 }
 
 TEST(MotorMap, AFrozenMapThatSearchesExploresButNeverLearns) {
