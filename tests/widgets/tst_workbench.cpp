@@ -49,12 +49,19 @@ private Q_SLOTS:
         std::uint64_t seen = 0;
         QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen); }));
         const std::int64_t before = s.step;
+        const WorkerLoad loadBefore = w.worker().load();
         w.worker().stepOnce(7);
         QVERIFY(waitFor([&] { return w.worker().takeSnapshot(&s, &seen) && s.step >= before + 7; }));
         QCOMPARE(s.step, before + 7);
         QCOMPARE(s.time, double(s.step) * defaultSimulationConfig().world.dt);
         QTest::qWait(100);  // paused: nothing more happens
         QVERIFY(!w.worker().takeSnapshot(&s, &seen) || s.step == before + 7);
+        // The worker's load counts those 7 steps, their contacts and the time they took.
+        const WorkerLoad load = w.worker().load();
+        QCOMPARE(load.steps - loadBefore.steps, std::int64_t(7));
+        QVERIFY(load.contactSum > loadBefore.contactSum);  // standing: feet on the floor
+        QVERIFY(load.stepSeconds > loadBefore.stepSeconds);
+        QVERIFY(load.cpuSeconds > loadBefore.cpuSeconds);
     }
 
     void presetsAndSlidersReachTheController() {

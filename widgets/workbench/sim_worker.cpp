@@ -305,10 +305,6 @@ void SimWorker::rebuild() {
     ++m_snapshotSeq;
 }
 
-// The worker loop, in this order: rebuild if a reset was posted; apply posted commands (a
-// step boundary); choose how many steps this batch takes (requested single steps when
-// paused; else enough to keep simulated time at rate x wall time, at most ~20 ms of work; as
-// many as fit in 20 ms at rate 0); step, recording one sample per step; publish the snapshot.
 namespace {
 double threadCpuSeconds() {
     timespec t{};
@@ -322,6 +318,10 @@ WorkerLoad SimWorker::load() const {
     return m_load;
 }
 
+// The worker loop, in this order: rebuild if a reset was posted; apply posted commands (a
+// step boundary); choose how many steps this batch takes (requested single steps when
+// paused; else enough to keep simulated time at rate x wall time, at most ~20 ms of work; as
+// many as fit in 20 ms at rate 0); step, recording one sample per step; publish the snapshot.
 void SimWorker::run() {
     using Clock = std::chrono::steady_clock;
     ensureOdeForThisThread();
@@ -432,16 +432,15 @@ void SimWorker::run() {
             m_load.steps += done;
             m_load.contactSum += contacts;
             m_load.stepSeconds += std::max(0.0, m_sim->profile().totalSeconds - stepSecondsBefore);  // 0 if rebuilt
-        }
-        if (done > 0) {
-            std::lock_guard<std::mutex> lock(m_mutex);
-            m_snapshot = m_sim->snapshot();
-            ++m_snapshotSeq;
-            m_learning.insert(m_learning.end(), learned.begin(), learned.end());
-            if (m_samples.size() + batch.size() > kMaxPendingSamples)
-                m_dropped += std::int64_t(batch.size());
-            else
-                m_samples.insert(m_samples.end(), batch.begin(), batch.end());
+            if (done > 0) {
+                m_snapshot = m_sim->snapshot();
+                ++m_snapshotSeq;
+                m_learning.insert(m_learning.end(), learned.begin(), learned.end());
+                if (m_samples.size() + batch.size() > kMaxPendingSamples)
+                    m_dropped += std::int64_t(batch.size());
+                else
+                    m_samples.insert(m_samples.end(), batch.begin(), batch.end());
+            }
         }
         const double wallSpan = std::chrono::duration<double>(Clock::now() - rtfWall).count();
         if (m_paused) {
