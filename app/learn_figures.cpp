@@ -29,8 +29,13 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
         p3.push_back(h.phi3[k]);
     }
     const int neurons = h.wIn.empty() ? 0 : int(h.wIn.front().size());
+    // A lattice larger than the paper's (learning.lattice_rows/cols) has more lines than a
+    // legend can name or the palette can tell apart: the count goes into the title instead.
+    const bool legend = neurons <= 12;
+    const QString many = legend ? QString() : QString("\n%1 neurons, one line each").arg(neurons);
     {
-        TimeSeriesPlot plot("Motor Map input weights (Fig. 5.4)");
+        TimeSeriesPlot plot("Motor Map input weights (Fig. 5.4)" + many);
+        plot.setLegendVisible(legend);
         for (int n = 0; n < neurons; ++n) {
             QVector<double> w;
             for (const auto& row : h.wIn)
@@ -42,7 +47,8 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
     }
     for (int c = 0; c < 2; ++c) {
         TimeSeriesPlot plot(
-            QString("Motor Map output weights: increment of %1 (Fig. 5.5)").arg(c == 0 ? "phi2" : "phi3"));
+            QString("Motor Map output weights: increment of %1 (Fig. 5.5)").arg(c == 0 ? "phi2" : "phi3") + many);
+        plot.setLegendVisible(legend);
         const auto& src = c == 0 ? h.wOut2 : h.wOut3;
         for (int n = 0; n < neurons; ++n) {
             QVector<double> w;
