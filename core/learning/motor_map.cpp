@@ -49,8 +49,8 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
             in(k) = p.wInInitRange * (2.0 * unitUniform(m_rng) - 1.0);
         for (int k = 0; k < p.outputDim; ++k)
             out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
-        if (p.tiledAngleRadius > 0 && p.inputDim == 5) {  // neuron (row, col) at (phi2, phi3) of its tile
-            in(0) = 0.0;  // the same error for all: where the robot is picks the winner (until inputs learn)
+        if (tilesTheTorus()) {  // neuron (row, col) at (phi2, phi3) of its tile
+            in(0) = 0.0;        // the same error for all: where the robot is picks the winner (until inputs learn)
             const double a2 = 2.0 * kPi * ((i % p.cols) + 0.5) / p.cols;
             const double a3 = 2.0 * kPi * ((i / p.cols) + 0.5) / p.rows;
             in.tail<4>() << std::cos(a2), std::sin(a2), std::cos(a3), std::sin(a3);
@@ -113,7 +113,7 @@ double MotorMap::eta(double t) const {
 
 double MotorMap::neighbourhood(int i, int q) const {
     double dr = std::fabs(double(i / m_p.cols - q / m_p.cols)), dc = std::fabs(double(i % m_p.cols - q % m_p.cols));
-    if (m_p.tiledAngleRadius > 0 && m_p.inputDim == 5) {  // a lattice that tiles the torus wraps round with it
+    if (tilesTheTorus()) {  // the tiling's neighbourhood wraps round the torus with it
         dr = std::min(dr, double(m_p.rows) - dr);
         dc = std::min(dc, double(m_p.cols) - dc);
     }

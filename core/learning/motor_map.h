@@ -95,6 +95,8 @@ public:
     MotorMap(const MotorMapParams& p, std::uint64_t seed);
 
     int neurons() const { return m_p.rows * m_p.cols; }
+    /// The lattice tiles the (phi2, phi3) torus: the input is e and the phases, with a tiling radius.
+    bool tilesTheTorus() const { return m_p.tiledAngleRadius > 0 && m_p.inputDim == 5; }
     const MotorMapParams& params() const { return m_p; }
 
     /// q = argmin_i |input - w_in[i]|.
