@@ -238,7 +238,8 @@ void Hexapod::driveServos(const std::array<JointCommand, kLegCount>& commands, c
         vel = std::clamp(vel, -jd.velocity, jd.velocity);
         dJointSetHingeParam(m_joints[k], dParamVel, vel);
         dJointSetHingeParam(m_joints[k], dParamFMax, jd.effort * servo.torqueScale);
-        if (servo.damping > 0)
+        const bool soft = servo.compliant == ServoParams::Compliant::All || c % 3 != 0;
+        if (servo.damping > 0 && soft)
             dJointSetHingeParam(m_joints[k], dParamCFM, 1.0 / servo.damping);
         m_prevTargetRad[c] = target;
     }

@@ -33,6 +33,11 @@ struct ServoParams {
     /// gain x error + feed-forward, a PD servo of stiffness gain x damping (nN*mm/rad) and this
     /// damping, integrated implicitly (stable at any step) [PROPOSAL: a compliant leg].
     double damping = 0.0;
+    /// Which joints the damping softens: all 18, or only the femur and tibia hinges (the leg's
+    /// vertical compliance, which lets the stance feet share the body's load), the coxa (which
+    /// sweeps the leg along the body) staying an infinitely stiff servo [PROPOSAL].
+    enum class Compliant { All, FemurTibia };
+    Compliant compliant = Compliant::All;
 };
 
 /// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): a force pulls a foot that

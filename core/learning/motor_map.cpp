@@ -35,6 +35,7 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.confirmWindows >= 1 && p.confirmWindows <= 10, "confirm windows must be in [1, 10]");
     need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
          "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
+    need(p.inputRate >= 0 && p.inputRate <= 1, "input rate must be in [0, 1] (0: eta(t))");
     need(p.rho > 0 && p.rho <= 1 && p.etaA >= 0 && p.etaA <= 1, "rho in (0, 1] and eta_a in [0, 1]");
     need(p.sigma > 0, "neighbourhood sigma must be > 0");
     need(p.aInit >= 0 && p.aThreshold >= 0, "search amplitudes must be >= 0");
@@ -136,7 +137,7 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
         if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))
-            m_wIn[i] += e * xi * (input - m_wIn[i]);
+            m_wIn[i] += (m_p.inputRate > 0 ? m_p.inputRate : e) * xi * (input - m_wIn[i]);
         if (improve)  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             m_wOut[i] += e * xi * (direction - m_wOut[i]);
         if (tried)
@@ -184,6 +185,7 @@ void MotorMap::save(const std::string& file) const {
                    {"tolerance_bl_s", p.toleranceBlS},
                    {"input_always_learns", p.inputAlwaysLearns},
                    {"input_fixed", p.inputFixed},
+                   {"input_rate", p.inputRate},
                    {"confirm_windows", p.confirmWindows},
                    {"tiled_angle_radius", p.tiledAngleRadius},
                    {"step_length_deg", p.stepLengthDeg}};
@@ -253,6 +255,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.toleranceBlS = q.value("tolerance_bl_s", p.toleranceBlS);
         p.inputAlwaysLearns = q.value("input_always_learns", p.inputAlwaysLearns);
         p.inputFixed = q.value("input_fixed", p.inputFixed);
+        p.inputRate = q.value("input_rate", p.inputRate);
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);

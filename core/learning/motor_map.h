@@ -42,6 +42,11 @@ struct MotorMapParams {
     /// lattice stays where it was put: with the phases as input, a fixed tiling of the torus,
     /// each neuron the direction for its own region); overrides inputAlwaysLearns.
     bool inputFixed = false;
+    /// > 0 [PROPOSAL, README "Speed learning"]: the input weights move at this constant rate
+    /// instead of Eq. 5.12's eta(t) (which stays >= 0.2): with inputs that learn on every trial,
+    /// a slow rate lets the lattice follow the density of the errors the robot meets, as a
+    /// Kohonen map's decaying rate does, instead of each winner jumping to the latest error.
+    double inputRate = 0.0;
     /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
     /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).

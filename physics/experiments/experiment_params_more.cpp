@@ -106,6 +106,18 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
                    "stiffness servo_gain x damping)"),
               0, 1e8),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.damping; }));
+    r.push_back({choices(info("physics.servo_compliant_joints", "", "", T::Choice,
+                              "which joints physics.servo_damping softens: all, or femur and tibia only "
+                              "(the coxa stays an infinitely stiff servo)"),
+                         {"all", "femur_tibia"}),
+                 kNotCpg,
+                 [](const ExperimentSpec& s) {
+                     return json(s.sim.world.servo.compliant == ServoParams::Compliant::All ? "all" : "femur_tibia");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.sim.world.servo.compliant =
+                         v == "all" ? ServoParams::Compliant::All : ServoParams::Compliant::FemurTibia;
+                 }});
     r.push_back(plain<bool>(
         info("physics.servo_feed_forward", "", "", T::Bool,
              "joint servos add the target's own rate of change to the commanded velocity"),
@@ -319,6 +331,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                      s.map.inputAlwaysLearns = v == "always";
                      s.map.inputFixed = v == "never";
                  }});
+    r.push_back(plain<double>(
+        range(info("learning.input_rate", "", "", T::Real,
+                   "constant rate at which the map's input weights move (0: Eq. 5.12's eta(t), as the "
+                   "output weights)"),
+              0, 1),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.inputRate; }));
 }
 
 }  // namespace hexafly::params_detail

@@ -117,13 +117,16 @@ TEST(CliParse, SetReachesAnyRegisteredParameterAndShortFormsAgree) {
     EXPECT_FALSE(f.sim.world.adhesion.enabled);
     // The ablation switches reach the model: servo compliance, feed-forward, swing gates (refit).
     const ExperimentSpec g = cli::parse({"--headless", "gaits", "--set", "physics.servo_damping=10000", "--set",
-                                         "physics.servo_feed_forward=false", "--set", "controller.swing_gates=0,0,0.5"})
+                                         "physics.servo_feed_forward=false", "--set", "controller.swing_gates=0,0,0.5",
+                                         "--set", "physics.servo_compliant_joints=femur_tibia"})
                                  .spec;
     EXPECT_DOUBLE_EQ(g.sim.world.servo.damping, 10000);
     EXPECT_FALSE(g.sim.world.servo.feedForward);
+    EXPECT_EQ(g.sim.world.servo.compliant, ServoParams::Compliant::FemurTibia);
     EXPECT_DOUBLE_EQ(g.sim.controller.primitives[0].swingGate, 0.0);
     EXPECT_DOUBLE_EQ(g.sim.controller.primitives[2].swingGate, 0.5);
     const ExperimentSpec d = cli::parse({"--headless", "gaits"}).spec;
+    EXPECT_EQ(d.sim.world.servo.compliant, ServoParams::Compliant::All) << "the default softens every joint";
     const ExperimentSpec s = cli::parse({"--headless", "gaits", "--set", "controller.stride_mm=1.2"}).spec;
     EXPECT_LT(std::fabs(s.sim.controller.primitives[1].coxaYaw.c1),
               std::fabs(d.sim.controller.primitives[1].coxaYaw.c1))

@@ -59,6 +59,30 @@ TEST(Hexapod, ServosTrackTheirTargets) {
     EXPECT_LT(worst, 6.0) << "worst tracking error, deg";
 }
 
+TEST(Hexapod, ServoDampingSoftensTheChosenJointsOnly) {
+    // Soft servos (stiffness 60/s x 1000 = 6e4 nN*mm/rad) sag under the robot's weight and
+    // adhesion; physics.servo_compliant_joints=femur_tibia keeps the coxa an ideal servo.
+    auto meanError = [](ServoParams::Compliant which, int joint) {
+        SimulationConfig c = defaultSimulationConfig();
+        c.world.servo.damping = 1000;
+        c.world.servo.compliant = which;
+        Simulation s(c, 2);
+        double sum = 0;
+        int n = 0;
+        for (int i = 0; i < 400; ++i) {
+            s.step();
+            for (int ch = joint; i >= 100 && ch < kJointChannels; ch += 3, ++n)
+                sum += std::fabs(s.snapshot().jointAngleDeg[ch] - s.snapshot().jointTargetDeg[ch]);
+        }
+        return sum / n;
+    };
+    const double coxaAll = meanError(ServoParams::Compliant::All, 0);
+    const double coxaStiff = meanError(ServoParams::Compliant::FemurTibia, 0);
+    const double femurSoft = meanError(ServoParams::Compliant::FemurTibia, 1);
+    EXPECT_LT(coxaStiff, 0.5 * coxaAll) << "deg: the coxa is stiff unless every joint is soft";
+    EXPECT_GT(femurSoft, 1.0) << "deg: the soft femur sags";
+}
+
 TEST(Hexapod, DroppedRobotSensesContactAndComesToRest) {
     // Legs frozen (a 1000 s stepping period), robot dropped from 1 mm above the floor: no foot
     // contact while it falls (t = sqrt(2 h / g) = 14.3 ms), contact from the landing on, then rest.

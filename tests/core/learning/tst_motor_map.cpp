@@ -341,6 +341,27 @@ TEST(MotorMap, InputWeightsLearnOnEveryTrialOnlyWhenAsked) {
     EXPECT_FALSE(MotorMapParams{}.inputAlwaysLearns) << "Eq. 5.12 by default in the class";
 }
 
+TEST(MotorMap, AConstantInputRateReplacesEtaForTheInputsOnly) {
+    MotorMapParams p;
+    p.inputAlwaysLearns = true;
+    p.inputRate = 0.02;
+    MotorMap m(p, 7);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(0, 0));
+    const MotorMap::Action act = m.propose(v1(0.05));
+    const int q = act.winner;
+    const MotorMap::Vec before = m.wIn(q), beforeNext = m.wIn(q + 1);
+    m.learn(act, v1(0.05), 1.0);  // rewarded: the outputs move at eta(0), the inputs at 0.02
+    EXPECT_NEAR(m.wIn(q)(0), before(0) + 0.02 * (0.05 - before(0)), 1e-12);
+    EXPECT_NEAR(m.wIn(q + 1)(0), beforeNext(0) + 0.02 * m.neighbourhood(q + 1, q) * (0.05 - beforeNext(0)), 1e-12);
+    EXPECT_GT(m.wOut(q).norm(), 0.5 * act.increment.norm()) << "the output still learns at eta(0) = 1";
+    const std::string file = testing::TempDir() + "/rate_map.json";
+    m.save(file);
+    EXPECT_DOUBLE_EQ(MotorMap::load(file).params().inputRate, 0.02) << "saved with the map";
+    p.inputRate = 1.5;
+    EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
+}
+
 TEST(MotorMap, FixedInputWeightsStayWhileTheRewardedOutputsLearn) {
     MotorMapParams p;
     p.inputFixed = true;
