@@ -10,6 +10,7 @@
 
 #include "cnn/rotation.h"
 #include "derived.h"
+#include "friction_basis.h"
 #include "ode_runtime.h"
 
 #include <ode/threading_impl.h>
@@ -394,6 +395,31 @@ void Simulation::runUntil(double t) {
         step();
 }
 
+namespace {
+Eigen::Vector3d pointVelocity(dBodyID b, const dReal* p) {
+    dVector3 v{0, 0, 0, 0};
+    if (b)
+        dBodyGetPointVel(b, p[0], p[1], p[2], v);
+    return {v[0], v[1], v[2]};
+}
+
+/// Turns the friction pyramid of a sliding contact so that its first direction lies along the
+/// slip (ContactParams::Pyramid).
+void alignFrictionWithSlip(dContact& c, dBodyID a, dBodyID b, const ContactParams& cp) {
+    const Eigen::Vector3d n(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2]);
+    const auto dir = slipDirection(n, pointVelocity(a, c.geom.pos) - pointVelocity(b, c.geom.pos), cp.slidingSpeed);
+    if (!dir)
+        return;  // sticking: the default basis
+    for (int k = 0; k < 3; ++k)
+        c.fdir1[k] = (*dir)[k];
+    c.surface.mode |= dContactFDir1;
+    if (cp.pyramid == ContactParams::Pyramid::SlipCone) {
+        c.surface.mode |= dContactMu2;
+        c.surface.mu2 = 0;
+    }
+}
+}  // namespace
+
 void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
     auto* sim = static_cast<Simulation*>(self);
     const ContactParams& cp = sim->m_config.world.contact;
@@ -411,6 +437,8 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
             c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
             c.surface.mu = cp.friction;
         }
+        if (cp.pyramid != ContactParams::Pyramid::WorldAxes)
+            alignFrictionWithSlip(c, ba, bb, cp);
         c.surface.soft_erp = sim->m_softErp;
         c.surface.soft_cfm = sim->m_softCfm;
         dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);

@@ -20,6 +20,18 @@ struct ContactParams {
     /// If > 0: friction is a fixed force limit per contact point (nN) instead of mu * normal
     /// force, so adhesion holds feet down without adding grip.
     double frictionForceLimit = 0.0;
+    /// How the friction pyramid (ODE's dContactApprox1: |F1|, |F2| <= mu N along two tangent
+    /// directions) is oriented (friction_basis.h). Not the cause of the stiff robot's two gaits
+    /// (README, "Why: at some phases the stiff-legged robot has two gaits"): slip-aligned, G1
+    /// itself walks in one of two modes.
+    enum class Pyramid {
+        WorldAxes,    ///< ODE's default tangent basis (the world's x and y on the floor)
+        SlipAligned,  ///< direction 1 along the contact's sliding velocity, mu on both
+        SlipCone,     ///< direction 1 along the sliding velocity, no force across it while sliding:
+                      ///< the force of a sliding foot opposes its slip (Coulomb's cone)
+    };
+    Pyramid pyramid = Pyramid::WorldAxes;
+    double slidingSpeed = 1e-3;  ///< mm/s: a contact point slower than this sticks (world axes)
     int maxContactsPerPair = 3;  ///< contact points kept per colliding geom pair
 };
 

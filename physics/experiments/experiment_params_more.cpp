@@ -128,6 +128,23 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
                    "friction x normal force (adhesion then holds feet down without adding grip)"),
               0, 1e6),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.frictionForceLimit; }));
+    r.push_back({choices(info("physics.friction_pyramid", "", "", T::Choice,
+                              "orientation of each contact's friction pyramid: the world's axes (ODE's "
+                              "default), along the contact's slip, or along the slip with no force across "
+                              "it while sliding (slip_cone: Coulomb's cone for a sliding foot)"),
+                         {"world_axes", "slip_aligned", "slip_cone"}),
+                 kNotCpg,
+                 [](const ExperimentSpec& s) {
+                     using P = ContactParams::Pyramid;
+                     const P p = s.sim.world.contact.pyramid;
+                     return json(p == P::WorldAxes ? "world_axes" : p == P::SlipAligned ? "slip_aligned" : "slip_cone");
+                 },
+                 [](ExperimentSpec& s, const json& v) {
+                     using P = ContactParams::Pyramid;
+                     s.sim.world.contact.pyramid = v == "world_axes"     ? P::WorldAxes
+                                                   : v == "slip_aligned" ? P::SlipAligned
+                                                                         : P::SlipCone;
+                 }});
 }
 
 void addDesignParams(std::vector<ExperimentParam>& r) {

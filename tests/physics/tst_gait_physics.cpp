@@ -13,6 +13,7 @@
 #include "experiments/experiment_spec.h"
 #include "experiments/landscape_experiment.h"
 #include "experiments/walking_experiments.h"
+#include "friction_basis.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -125,4 +126,32 @@ TEST(GaitPhysics, ServoGainAndFrictionChangeSpeedsButNotTheOrder) {
         EXPECT_LT(s.v(0), s.v(1)) << name << " = " << value;
         EXPECT_LT(s.v(1), s.v(2)) << name << " = " << value;
     }
+}
+
+TEST(GaitPhysics, ASlidingContactsPyramidTurnsWithItsSlip) {
+    const Eigen::Vector3d up(0, 0, 1);
+    const auto d = slipDirection(up, {3, 4, 7}, 1e-3);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_NEAR((*d - Eigen::Vector3d(0.6, 0.8, 0)).norm(), 0, 1e-12) << "the normal part is not slip";
+    EXPECT_FALSE(slipDirection(up, {1e-4, 0, 5}, 1e-3)) << "slower than the sliding speed: it sticks";
+    EXPECT_FALSE(slipDirection(up, {std::nan(""), 1, 0}, 1e-3));
+    const Eigen::Vector3d n = Eigen::Vector3d(1, 0, 1).normalized();
+    const auto e = slipDirection(n, {0, 2, 0}, 1e-3);
+    ASSERT_TRUE(e.has_value());
+    EXPECT_NEAR(e->dot(n), 0, 1e-12);
+    EXPECT_NEAR(e->norm(), 1, 1e-12);
+}
+
+TEST(GaitPhysics, ASlipAlignedPyramidDoesNotMakeTheRobotMonostable) {
+    // The README's finding: with the pyramid along each foot's slip (no corners at the world's
+    // axes), G1 from rest still walks in one of two modes, which one depending on the seed.
+    const json slip = "slip_aligned";
+    const Speeds a = gaitsWith({{"physics.friction_pyramid", slip}}, 1);
+    const Speeds b = gaitsWith({{"physics.friction_pyramid", slip}}, 4);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_TRUE(a.g[k].upright && b.g[k].upright) << "gait " << k;
+    EXPECT_GT(std::abs(a.v(0) - b.v(0)), 0.08) << "G1 seeds 1 and 4: " << a.v(0) << ", " << b.v(0);
+    EXPECT_LT(std::abs(a.v(2) - b.v(2)), 0.02) << "the tripod is one mode";
+    const Speeds base1 = gaitsWith({}, 1), base4 = gaitsWith({}, 4);
+    EXPECT_LT(std::abs(base1.v(0) - base4.v(0)), 0.01) << "world axes: G1 from rest is one mode";
 }
