@@ -439,6 +439,10 @@ void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
         }
         if (cp.pyramid != ContactParams::Pyramid::WorldAxes)
             alignFrictionWithSlip(c, ba, bb, cp);
+        if (cp.slip > 0) {
+            c.surface.mode |= dContactSlip1 | dContactSlip2;
+            c.surface.slip1 = c.surface.slip2 = cp.slip;
+        }
         c.surface.soft_erp = sim->m_softErp;
         c.surface.soft_cfm = sim->m_softCfm;
         dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);

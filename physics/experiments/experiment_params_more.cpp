@@ -128,6 +128,13 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
                    "friction x normal force (adhesion then holds feet down without adding grip)"),
               0, 1e6),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.frictionForceLimit; }));
+    r.push_back(plain<double>(
+        range(info("physics.friction_slip", "", "mm/s/nN", T::Real,
+                   "force-dependent slip of every contact (0: Coulomb friction only; > 0: below the "
+                   "friction limit a contact slides at this x its tangential force, a wet pad's "
+                   "viscous shear)"),
+              0, 1e-2),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.slip; }));
     r.push_back({choices(info("physics.friction_pyramid", "", "", T::Choice,
                               "orientation of each contact's friction pyramid: the world's axes (ODE's "
                               "default), along the contact's slip, or along the slip with no force across "

@@ -155,3 +155,19 @@ TEST(GaitPhysics, ASlipAlignedPyramidDoesNotMakeTheRobotMonostable) {
     const Speeds base1 = gaitsWith({}, 1), base4 = gaitsWith({}, 4);
     EXPECT_LT(std::abs(base1.v(0) - base4.v(0)), 0.01) << "world axes: G1 from rest is one mode";
 }
+
+TEST(GaitPhysics, WithPadSlipTheSpeedComesFromTheForceBalance) {
+    // The README's "pad slip": a contact that slides at slip x its force below the friction
+    // limit. All three legs of a side in phase (0, 0) then barely walk, where the sticking feet
+    // of the default carry the robot at the usual speed; G1 < G2 < G3 holds.
+    SimulationConfig sim = ExperimentSpec::forKind(ExperimentKind::Landscape).sim;
+    const double stiff = measureLandscapePoint(sim, {0, 0}, 1).speedBlS;
+    sim.world.contact.slip = 3e-4;
+    const LandscapePoint slipping = measureLandscapePoint(sim, {0, 0}, 1);
+    EXPECT_GT(stiff, 0.5);
+    EXPECT_TRUE(slipping.upright);
+    EXPECT_LT(slipping.speedBlS, 0.2);
+    const Speeds s = gaitsWith({{"physics.friction_slip", 3e-4}});
+    EXPECT_GT(s.v(1) - s.v(0), 0.03);
+    EXPECT_GT(s.v(2) - s.v(1), 0.03);
+}
