@@ -55,6 +55,11 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_TRUE(w.spec.sim.arena.walls);
     EXPECT_DOUBLE_EQ(w.spec.sim.controller.phases.phi2, 180);
     EXPECT_DOUBLE_EQ(w.spec.durationS, 30);
+    const Scenario slip = loadScenario((scenarioDir() / "track_pad_slip.json").string());
+    EXPECT_DOUBLE_EQ(slip.spec.sim.world.contact.slip, 3e-4);
+    EXPECT_DOUBLE_EQ(slip.spec.design.stride, 1.6);
+    EXPECT_EQ(slip.spec.preLearnSpeedsBlS.size(), 10u);
+    EXPECT_EQ(slip.spec.seed, 11u);
 }
 
 TEST(Scenario, ErrorsNameTheField) {
