@@ -172,7 +172,7 @@ private Q_SLOTS:
         QCOMPARE(seen->reference.speedsBlS, std::vector<double>({0.71}));
         QVERIFY(c.handle(intent::Obstacles{true}, {280, 190}));  // a rebuild
         QVERIFY(!w.config().arena.obstacles.empty());
-        const ReferenceProfile track = WorkbenchController::referenceOf({{}, 0, ProfilePreset::Track});
+        const ReferenceProfile track = c.referenceOf({{}, 0, ProfilePreset::Track});
         QCOMPARE(track.startsS, std::vector<double>({0, 150, 300}));
         QCOMPARE(track.speedsBlS, ExperimentSpec::forKind(ExperimentKind::Track).profile.speedsBlS);
         // A map saved by the worker; a failed save says why on the interface thread.

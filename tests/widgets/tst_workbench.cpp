@@ -1,7 +1,9 @@
 // Tests for widgets/workbench (offscreen, no OpenGL needed): single steps advance simulated
 // time exactly, presets and sliders reach the controller at step boundaries, the plots get
 // data and export, and the stepping diagram's bars are the recorded contacts.
+#include <QComboBox>
 #include <QDir>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QMessageBox>
 #include <QtTest>
@@ -204,6 +206,42 @@ private Q_SLOTS:
         QCOMPARE(w.findChild<QDoubleSpinBox*>("period")->value(), 1.2);
         QCOMPARE(w.findChild<QDoubleSpinBox*>("k")->value(), 2.5);
         QCOMPARE(w.findChild<StabilityBoundLabel*>("stabilityBound")->gain(), 2.5);
+    }
+
+    void aScenariosOwnProfileIsShownAndFollowed() {
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        auto* profile = w.findChild<QComboBox*>("profile");
+        QVERIFY(profile);
+        QCOMPARE(profile->count(), 3);
+        const QString scenarios = QFileInfo(QString::fromStdString(defaultRobotFile())).dir().filePath("../scenarios/");
+        w.openScenarioFile(scenarios + "track_paper.json");
+        QCOMPARE(profile->count(), 4);
+        QCOMPARE(profile->currentText(), QString("the scenario's: 0.71 → 0.57 → 0.71"));
+        auto speeds = std::make_shared<std::vector<double>>();
+        auto done = std::make_shared<std::atomic<bool>>(false);
+        const auto probe = [&] {
+            *done = false;
+            w.worker().send(cmd::Custom{"probe", [speeds, done](Simulation&, LearningSession& l) {
+                                            *speeds = l.reference().speedsBlS;
+                                            *done = true;
+                                        }});
+            w.worker().stepOnce(1);
+            return waitFor([&] { return done->load(); });
+        };
+        QVERIFY(probe());
+        QCOMPARE(speeds->size(), std::size_t(3));
+        // Moving the reference slider keeps the scenario's profile chosen (and followed).
+        auto* target = w.findChild<QSlider*>("target");
+        QVERIFY(target);
+        target->setValue(50);
+        QVERIFY(probe());
+        QCOMPARE(speeds->size(), std::size_t(3));
+        QCOMPARE(speeds->at(1), 0.57);
+        // A scenario of one speed takes the item away again.
+        w.openScenarioFile(scenarios + "learn_057.json");
+        QCOMPARE(profile->count(), 3);
+        QCOMPARE(profile->currentIndex(), 0);
     }
 
     void aThrowingCommandIsReportedAndTheSimulationGoesOn() {

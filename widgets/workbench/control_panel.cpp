@@ -158,6 +158,7 @@ void ControlPanel::buildLearningRows(QFormLayout* form) {
     form->addRow("reference speed", m_target);
     form->addRow("", m_targetLabel);
     m_profile = new QComboBox;
+    m_profile->setObjectName("profile");
     m_profile->addItem("constant (the slider)");
     m_profile->addItem("0.71 → 0.57 → 0.71, 150 s each (Fig. 5.8)");
     m_profile->addItem("0.89 → 0.46, 150 s each (Fig. 5.10)");
@@ -209,6 +210,10 @@ intent::Learning ControlPanel::learning() const {
             static_cast<ProfilePreset>(m_profile->currentIndex())};
 }
 
+QString ControlPanel::profileText() const {
+    return m_profile->currentText();
+}
+
 QString ControlPanel::learningModeText() const {
     return m_learnMode->currentText();
 }
@@ -258,11 +263,28 @@ void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mo
     m_phi3->setValue(int(std::lround(spec.sim.controller.phases.phi3)));
     m_learnMode->setCurrentIndex(int(mode));
     m_target->setValue(int(std::lround(spec.profile.speedsBlS.front() * 100)));
-    m_profile->setCurrentIndex(int(ProfilePreset::Constant));
+    showScenarioProfile(spec.profile.speedsBlS);
     m_quiet = false;
     showLegLags(spec.sim.controller.phases);
     showPhaseText("imposed", spec.sim.controller.phases);
     showController(spec.sim.controller);
+}
+
+// A scenario's profile of several segments is the list's last item while it is open, and
+// chosen: the worker follows it (WorkbenchController::applyScenario), so the list says so.
+void ControlPanel::showScenarioProfile(const std::vector<double>& speedsBlS) {
+    const int item = int(ProfilePreset::Scenario);
+    if (m_profile->count() > item)
+        m_profile->removeItem(item);
+    if (speedsBlS.size() < 2) {
+        m_profile->setCurrentIndex(int(ProfilePreset::Constant));
+        return;
+    }
+    QStringList v;
+    for (double s : speedsBlS)
+        v << QString::number(s, 'f', 2);
+    m_profile->addItem("the scenario's: " + v.join(" → "));
+    m_profile->setCurrentIndex(item);
 }
 
 void ControlPanel::showController(const ControllerConfig& c) {

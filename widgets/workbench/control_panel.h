@@ -27,8 +27,9 @@ namespace hexafly {
 
 class StabilityBoundLabel;
 
-/// The reference-speed profiles the panel offers, in its list's order.
-enum class ProfilePreset { Constant, Track, TestTrajectory };
+/// The reference-speed profiles the panel offers, in its list's order; Scenario (the opened
+/// scenario's own profile) is listed only while a scenario with several segments is open.
+enum class ProfilePreset { Constant, Track, TestTrajectory, Scenario };
 
 namespace intent {
 struct Phases {
@@ -86,6 +87,7 @@ public:
     void showImposedPhases(PhasePair p);
     /// Shown only: a scenario's start phases, Motor Map mode, reference and controller.
     void showSpec(const ExperimentSpec& spec, LearningSession::Mode mode);
+    QString profileText() const;
     /// Shown only: the period and k a configuration sets, and the bound beside k for its cell.
     void showController(const ControllerConfig& c);
 
@@ -96,6 +98,7 @@ private:
     void send(const ControlIntent& i);
     void phasesMoved();
     void showLegLags(PhasePair p);
+    void showScenarioProfile(const std::vector<double>& speedsBlS);
     void showPhaseText(const char* what, PhasePair p);
 
     QSlider *m_phi2 = nullptr, *m_phi3 = nullptr, *m_target = nullptr;

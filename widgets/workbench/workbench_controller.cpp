@@ -73,6 +73,7 @@ WorkbenchController::Opened WorkbenchController::readScenario(const QString& fil
 void WorkbenchController::applyScenario(const Opened& o, const intent::Learning& shown) {
     m_seed = o.scenario.spec.seed;
     m_learning = shown;
+    m_scenarioProfile = o.scenario.spec.referenceProfile();
     m_worker.reset(o.scenario.spec, o.mode);  // the spec's own reference profile, not the panel's
 }
 
@@ -93,7 +94,7 @@ void WorkbenchController::saveMap(const QString& file, std::function<void(const 
     });
 }
 
-ReferenceProfile WorkbenchController::referenceOf(const intent::Learning& l) {
+ReferenceProfile WorkbenchController::referenceOf(const intent::Learning& l) const {
     switch (l.profile) {
     case ProfilePreset::Track: {  // the track experiment's profile (Fig. 5.8), 150 s a segment
         ReferenceProfile p{{}, ExperimentSpec::forKind(ExperimentKind::Track).profile.speedsBlS};
@@ -103,6 +104,7 @@ ReferenceProfile WorkbenchController::referenceOf(const intent::Learning& l) {
     }
     case ProfilePreset::TestTrajectory:  // Fig. 5.10's test
         return {{0.0, 150.0}, {0.89, 0.46}};
+    case ProfilePreset::Scenario: return m_scenarioProfile;
     case ProfilePreset::Constant: break;
     }
     return ReferenceProfile::constant(l.targetBlS);

@@ -44,7 +44,7 @@ public:
     void saveMap(const QString& file, std::function<void(const QString& error)> done);
 
     /// The reference profile of a preset (segment starts from 0: the command offsets them).
-    static ReferenceProfile referenceOf(const intent::Learning& l);
+    ReferenceProfile referenceOf(const intent::Learning& l) const;
     std::uint64_t seed() const { return m_seed; }
 
 private:
@@ -53,6 +53,7 @@ private:
     std::uint64_t m_seed;
     QPointer<QObject> m_context;
     intent::Learning m_learning{LearningSession::Mode::Off, kPaperReferenceBlS, ProfilePreset::Constant};
+    ReferenceProfile m_scenarioProfile = ReferenceProfile::constant(kPaperReferenceBlS);  ///< the last scenario's
 };
 
 }  // namespace hexafly
