@@ -184,15 +184,9 @@ void addControllerParams(std::vector<ExperimentParam>& r) {
                  {"lag", "lead"}),
          kCpgOnly, [](const ExperimentSpec& s) { return json(s.sim.controller.phaseSign < 0 ? "lag" : "lead"); },
          [](ExperimentSpec& s, const json& v) { s.sim.controller.phaseSign = v == "lag" ? -1 : +1; }});
-    add({choices(info("controller.output", "output", "", T::Choice, "cell output function (pwl: the original CNN's)"),
-                 {"tanh", "pwl"}),
-         kCpgOnly,
-         [](const ExperimentSpec& s) {
-             return json(s.sim.controller.cell.output == CellOutput::Tanh ? "tanh" : "pwl");
-         },
-         [](ExperimentSpec& s, const json& v) {
-             s.sim.controller.cell.output = v == "tanh" ? CellOutput::Tanh : CellOutput::PiecewiseLinear;
-         }});
+    add(enumChoice<CellOutput>(
+        info("controller.output", "output", "", T::Choice, "cell output function (pwl: the original CNN's)"),
+        {"tanh", "pwl"}, kCpgOnly, [](auto& s) -> auto& { return s.sim.controller.cell.output; }));
 }
 
 std::vector<ExperimentParam> buildRegistry() {

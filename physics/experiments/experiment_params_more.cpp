@@ -80,18 +80,11 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
              s.sim.world.adhesion.force = v.get<double>();
              s.sim.world.adhesion.enabled = v.get<double>() > 0;
          }});
-    r.push_back({choices(info("physics.adhesion_when", "", "", T::Choice,
-                              "when adhesion holds a touching foot: the whole commanded stance, or only the "
-                              "power stroke (released at PEP, before the swing gate lifts the foot)"),
-                         {"stance", "power_stroke"}),
-                 kNotCpg,
-                 [](const ExperimentSpec& s) {
-                     return json(s.sim.world.adhesion.when == AdhesionParams::When::Stance ? "stance" : "power_stroke");
-                 },
-                 [](ExperimentSpec& s, const json& v) {
-                     s.sim.world.adhesion.when =
-                         v == "stance" ? AdhesionParams::When::Stance : AdhesionParams::When::PowerStroke;
-                 }});
+    r.push_back(enumChoice<AdhesionParams::When>(
+        info("physics.adhesion_when", "", "", T::Choice,
+             "when adhesion holds a touching foot: the whole commanded stance, or only the "
+             "power stroke (released at PEP, before the swing gate lifts the foot)"),
+        {"stance", "power_stroke"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.adhesion.when; }));
     r.push_back(plain<double>(
         range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
                    "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
@@ -106,18 +99,11 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
                    "stiffness servo_gain x damping)"),
               0, 1e8),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.damping; }));
-    r.push_back({choices(info("physics.servo_compliant_joints", "", "", T::Choice,
-                              "which joints physics.servo_damping softens: all, or femur and tibia only "
-                              "(the coxa stays an infinitely stiff servo)"),
-                         {"all", "femur_tibia"}),
-                 kNotCpg,
-                 [](const ExperimentSpec& s) {
-                     return json(s.sim.world.servo.compliant == ServoParams::Compliant::All ? "all" : "femur_tibia");
-                 },
-                 [](ExperimentSpec& s, const json& v) {
-                     s.sim.world.servo.compliant =
-                         v == "all" ? ServoParams::Compliant::All : ServoParams::Compliant::FemurTibia;
-                 }});
+    r.push_back(enumChoice<ServoParams::Compliant>(
+        info("physics.servo_compliant_joints", "", "", T::Choice,
+             "which joints physics.servo_damping softens: all, or femur and tibia only "
+             "(the coxa stays an infinitely stiff servo)"),
+        {"all", "femur_tibia"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.compliant; }));
     r.push_back(plain<bool>(
         info("physics.servo_feed_forward", "", "", T::Bool,
              "joint servos add the target's own rate of change to the commanded velocity"),
@@ -135,23 +121,13 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
                    "viscous shear)"),
               0, 1e-2),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.slip; }));
-    r.push_back({choices(info("physics.friction_pyramid", "", "", T::Choice,
-                              "orientation of each contact's friction pyramid: the world's axes (ODE's "
-                              "default), along the contact's slip, or along the slip with no force across "
-                              "it while sliding (slip_cone: Coulomb's cone for a sliding foot)"),
-                         {"world_axes", "slip_aligned", "slip_cone"}),
-                 kNotCpg,
-                 [](const ExperimentSpec& s) {
-                     using P = ContactParams::Pyramid;
-                     const P p = s.sim.world.contact.pyramid;
-                     return json(p == P::WorldAxes ? "world_axes" : p == P::SlipAligned ? "slip_aligned" : "slip_cone");
-                 },
-                 [](ExperimentSpec& s, const json& v) {
-                     using P = ContactParams::Pyramid;
-                     s.sim.world.contact.pyramid = v == "world_axes"     ? P::WorldAxes
-                                                   : v == "slip_aligned" ? P::SlipAligned
-                                                                         : P::SlipCone;
-                 }});
+    r.push_back(enumChoice<ContactParams::Pyramid>(
+        info("physics.friction_pyramid", "", "", T::Choice,
+             "orientation of each contact's friction pyramid: the world's axes (ODE's "
+             "default), along the contact's slip, or along the slip with no force across "
+             "it while sliding (slip_cone: Coulomb's cone for a sliding foot)"),
+        {"world_axes", "slip_aligned", "slip_cone"}, kNotCpg,
+        [](auto& s) -> auto& { return s.sim.world.contact.pyramid; }));
 }
 
 void addDesignParams(std::vector<ExperimentParam>& r) {

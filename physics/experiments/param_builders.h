@@ -1,6 +1,8 @@
 // Internal to the parameter registry (experiment_params*.cpp): small builders for its table.
 #pragma once
 
+#include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include "experiments/experiment_params.h"
@@ -37,6 +39,21 @@ inline ParamInfo choices(ParamInfo p, std::vector<std::string> c) {
 template <class T, class F> ExperimentParam plain(ParamInfo p, std::uint32_t mask, F field) {
     return {std::move(p), mask, [field](const ExperimentSpec& s) { return json(field(s)); },
             [field](ExperimentSpec& s, const json& v) { field(s) = v.get<T>(); }};
+}
+
+// A choice stored in one enum field of the spec, whose enumerators are in the order of `names`
+// (the first name is the enum's value 0, and so on); `field` as for plain().
+template <class E, class F>
+ExperimentParam enumChoice(ParamInfo p, std::vector<std::string> names, std::uint32_t mask, F field) {
+    p.choices = names;
+    return {std::move(p), mask,
+            [field, names](const ExperimentSpec& s) { return json(names.at(std::size_t(field(s)))); },
+            [field, names](ExperimentSpec& s, const json& v) {
+                const auto it = std::find(names.begin(), names.end(), v.get<std::string>());
+                if (it == names.end())
+                    throw std::invalid_argument("not one of the choices");  // validated before: unreachable
+                field(s) = E(it - names.begin());
+            }};
 }
 
 constexpr std::uint32_t kTimed = kindBit(ExperimentKind::Cpg) | kindBit(ExperimentKind::Walk) | kLearningKinds;

@@ -210,10 +210,6 @@ intent::Learning ControlPanel::learning() const {
             static_cast<ProfilePreset>(m_profile->currentIndex())};
 }
 
-QString ControlPanel::profileText() const {
-    return m_profile->currentText();
-}
-
 QString ControlPanel::learningModeText() const {
     return m_learnMode->currentText();
 }

@@ -87,7 +87,6 @@ public:
     void showImposedPhases(PhasePair p);
     /// Shown only: a scenario's start phases, Motor Map mode, reference and controller.
     void showSpec(const ExperimentSpec& spec, LearningSession::Mode mode);
-    QString profileText() const;
     /// Shown only: the period and k a configuration sets, and the bound beside k for its cell.
     void showController(const ControllerConfig& c);
 
