@@ -37,6 +37,7 @@ add_library(hexgui STATIC
   workbench/replay.cpp
   workbench/replay_mode.cpp
   workbench/compare_panel.cpp
+  workbench/file_dialog_warmup.cpp
   workbench/main_window.cpp
   workbench/main_window_actions.cpp
   workbench/main_window_recordings.cpp

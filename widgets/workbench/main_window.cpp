@@ -14,6 +14,7 @@
 #include "scene/robot_scene.h"
 #include "workbench/background_writer.h"
 #include "workbench/exports.h"
+#include "workbench/file_dialog_warmup.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
 #include "workbench/replay_mode.h"
@@ -29,6 +30,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
       m_controller(std::make_unique<WorkbenchController>(*m_worker, seed, this)),
       m_writer(std::make_unique<BackgroundWriter>()), m_clock(std::make_unique<QElapsedTimer>()) {
     setWindowTitle("hexafly — CNN-CPG hexapod workbench");
+    warmUpFileDialogs();
     m_clock->start();
     if (glAvailable)
         buildView(config);
