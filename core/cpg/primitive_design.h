@@ -22,13 +22,15 @@ struct LegDesign {
 };
 
 /// Defaults: SPEC §3.4's stance lines; stride, coxa offsets and swing gates chosen by walking
-/// the ODE robot (README, "Gait speeds"), one set for every gait: S = 1.5 mm; the front
+/// the ODE robot (README, "Gait speeds"), one set for every gait: S = 1.6 mm (the stride that
+/// brings the default robot, whose pads slip, to Table 5.1; 1.5 mm for the sticking robot of
+/// physics.friction_slip = 0, on which the rest was chosen); the front
 /// stance 5 deg further forward and the hind stance 10 deg further back than SPEC §3.4 (so the
 /// hind feet stay behind the centre of mass and no phase pair tips the robot onto its abdomen);
 /// the feet stay down 17 deg (front), 30 deg (middle) and 44 deg (hind) of phase past AEP and
 /// PEP, so successive support sets overlap.
 struct PrimitiveDesign {
-    double stride = 1.5;    ///< mm, foot travel relative to the body during stance (all legs)
+    double stride = 1.6;    ///< mm, foot travel relative to the body during stance (all legs)
     double liftDeg = 20.0;  ///< deg of femur elevation at mid-swing
     std::array<LegDesign, 3> legs{{{0.9, 15.0, 0.3}, {1.3, 0.0, 0.5}, {1.4, -25.0, 0.7}}};  ///< front, middle, hind
     std::array<LegGeometry, 3> geometry{defaultLegGeometry(LegType::Front), defaultLegGeometry(LegType::Middle),

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "experiments/experiment_kind.h"
 #include "learning/avoidance_reflex.h"
@@ -20,6 +21,10 @@ namespace hexafly {
 
 /// Default robot description, shipped in resources/robots/.
 std::string defaultRobotFile();
+
+/// The reference a frozen run's map is first learned on by default: ten 150-s segments over
+/// learn's 1500 s that visit the slow, middle and fast speeds from below and from above.
+inline const std::vector<double> kVaryingPreLearnBlS{0.46, 0.89, 0.57, 0.71, 0.46, 0.71, 0.89, 0.57, 0.71, 0.46};
 
 struct ExperimentSpec {
     ExperimentKind kind = ExperimentKind::Walk;
@@ -41,8 +46,10 @@ struct ExperimentSpec {
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     /// track, generalize without a map: the reference speeds the map is first learned on
-    /// (equal segments over learn's duration; the default, learn's own 0.57 BL/s).
-    std::vector<double> preLearnSpeedsBlS{kPaperReferenceBlS};
+    /// (equal segments over learn's duration). The default varies it (kVaryingPreLearnBlS):
+    /// learned at one speed, the map meets only small errors and the neurons for large ones
+    /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
+    std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet

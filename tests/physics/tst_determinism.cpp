@@ -18,7 +18,8 @@ struct Golden {
     const char* hash;
 };
 // 3 s from rest (after the 12 s CPG warm-up), seed 1, dt 0.01 s, open floor, default robot.
-constexpr Golden kGolden[] = {{Gait::G1, "d6bf8c20e6c29458"}, {Gait::G3, "5a0c0a5d24270463"}};
+// (Changed 2026-12-17: the default robot's pads slip, 3e-4 mm/s per nN, and its stride is 1.6 mm.)
+constexpr Golden kGolden[] = {{Gait::G1, "f885c8b826e36264"}, {Gait::G3, "3a93bc111c6ab0cb"}};
 
 std::string walkHash(Gait g) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Walk);

@@ -40,6 +40,14 @@ Speeds gaitsWith(const std::map<std::string, json>& params, std::uint64_t seed =
     return {r.gaits};
 }
 
+// The robot before its pads slipped (physics.friction_slip = 0, stride 1.5 mm): the README's
+// findings about the sticking robot are tested on it.
+std::map<std::string, json> sticking(std::map<std::string, json> more = {}) {
+    more.emplace("physics.friction_slip", 0.0);
+    more.emplace("controller.stride_mm", 1.5);
+    return more;
+}
+
 double heldSlip(const Speeds& s, int k) {
     return s.g[k].slipHeldMm;
 }
@@ -83,8 +91,10 @@ TEST(GaitPhysics, AdhesionOverTheWholeStanceLosesTheOrder) {
     // Feet the swing gate keeps down after PEP stay glued while their coxa swings forward.
     const Speeds s = gaitsWith({{"physics.adhesion_when", "stance"}});
     const Speeds base = gaitsWith({});
-    EXPECT_LT(s.v(1), s.v(0)) << "G2 falls below G1";
+    EXPECT_LT(s.v(1) - s.v(0), 0.3 * (base.v(1) - base.v(0))) << "G2 falls to G1's speed";
     EXPECT_GT(heldSlip(s, 1), 1.3 * heldSlip(base, 1));
+    const Speeds st = gaitsWith(sticking({{"physics.adhesion_when", "stance"}}));
+    EXPECT_LT(st.v(1), st.v(0)) << "the sticking robot: G2 falls below G1";
 }
 
 TEST(GaitPhysics, WithoutAdhesionTheTripodFalls) {
@@ -120,12 +130,21 @@ TEST(GaitPhysics, WithoutFrictionTheRobotPaddlesOnTheSpot) {
 TEST(GaitPhysics, ServoGainAndFrictionChangeSpeedsButNotTheOrder) {
     const Speeds base = gaitsWith({});
     for (const auto& [name, value] : std::vector<std::pair<std::string, json>>{
-             {"physics.servo_gain_per_s", 30.0}, {"physics.servo_gain_per_s", 120.0}, {"physics.friction", 0.5}}) {
+             {"physics.servo_gain_per_s", 30.0}, {"physics.servo_gain_per_s", 120.0}, {"physics.friction", 2.0}}) {
         const Speeds s = gaitsWith({{name, value}});
         EXPECT_NE(s.v(0), base.v(0)) << name << " = " << value << " changes the walk";
         EXPECT_LT(s.v(0), s.v(1)) << name << " = " << value;
         EXPECT_LT(s.v(1), s.v(2)) << name << " = " << value;
     }
+    // The sticking robot's speeds do not depend on the friction coefficient (its held feet
+    // slide at the Coulomb limit, whose forces balance whatever mu is)...
+    const Speeds s1 = gaitsWith(sticking()), s05 = gaitsWith(sticking({{"physics.friction", 0.5}}));
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(s05.v(k), s1.v(k), 0.01) << "gait " << k;
+    // ... the slipping robot's do: at mu = 0.5 more feet reach the Coulomb limit and G2
+    // outruns the tripod (README, ablations).
+    const Speeds p05 = gaitsWith({{"physics.friction", 0.5}});
+    EXPECT_GT(p05.v(1), p05.v(2));
 }
 
 TEST(GaitPhysics, ASlidingContactsPyramidTurnsWithItsSlip) {
@@ -146,28 +165,29 @@ TEST(GaitPhysics, ASlipAlignedPyramidDoesNotMakeTheRobotMonostable) {
     // The README's finding: with the pyramid along each foot's slip (no corners at the world's
     // axes), G1 from rest still walks in one of two modes, which one depending on the seed.
     const json slip = "slip_aligned";
-    const Speeds a = gaitsWith({{"physics.friction_pyramid", slip}}, 1);
-    const Speeds b = gaitsWith({{"physics.friction_pyramid", slip}}, 4);
+    const Speeds a = gaitsWith(sticking({{"physics.friction_pyramid", slip}}), 1);
+    const Speeds b = gaitsWith(sticking({{"physics.friction_pyramid", slip}}), 4);
     for (int k = 0; k < 3; ++k)
         EXPECT_TRUE(a.g[k].upright && b.g[k].upright) << "gait " << k;
     EXPECT_GT(std::abs(a.v(0) - b.v(0)), 0.08) << "G1 seeds 1 and 4: " << a.v(0) << ", " << b.v(0);
     EXPECT_LT(std::abs(a.v(2) - b.v(2)), 0.02) << "the tripod is one mode";
-    const Speeds base1 = gaitsWith({}, 1), base4 = gaitsWith({}, 4);
+    const Speeds base1 = gaitsWith(sticking(), 1), base4 = gaitsWith(sticking(), 4);
     EXPECT_LT(std::abs(base1.v(0) - base4.v(0)), 0.01) << "world axes: G1 from rest is one mode";
 }
 
 TEST(GaitPhysics, WithPadSlipTheSpeedComesFromTheForceBalance) {
     // The README's "pad slip": a contact that slides at slip x its force below the friction
-    // limit. All three legs of a side in phase (0, 0) then barely walk, where the sticking feet
-    // of the default carry the robot at the usual speed; G1 < G2 < G3 holds.
+    // limit (the default, 3e-4). All three legs of a side in phase (0, 0) then barely walk,
+    // where the sticking feet carry the robot at the usual speed; G1 < G2 < G3 holds.
     SimulationConfig sim = ExperimentSpec::forKind(ExperimentKind::Landscape).sim;
-    const double stiff = measureLandscapePoint(sim, {0, 0}, 1).speedBlS;
-    sim.world.contact.slip = 3e-4;
+    ASSERT_EQ(sim.world.contact.slip, 3e-4);
     const LandscapePoint slipping = measureLandscapePoint(sim, {0, 0}, 1);
+    sim.world.contact.slip = 0;
+    const double stiff = measureLandscapePoint(sim, {0, 0}, 1).speedBlS;
     EXPECT_GT(stiff, 0.5);
     EXPECT_TRUE(slipping.upright);
     EXPECT_LT(slipping.speedBlS, 0.2);
-    const Speeds s = gaitsWith({{"physics.friction_slip", 3e-4}});
+    const Speeds s = gaitsWith({});
     EXPECT_GT(s.v(1) - s.v(0), 0.03);
     EXPECT_GT(s.v(2) - s.v(1), 0.03);
 }

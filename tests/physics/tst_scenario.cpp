@@ -55,11 +55,12 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_TRUE(w.spec.sim.arena.walls);
     EXPECT_DOUBLE_EQ(w.spec.sim.controller.phases.phi2, 180);
     EXPECT_DOUBLE_EQ(w.spec.durationS, 30);
-    const Scenario slip = loadScenario((scenarioDir() / "track_pad_slip.json").string());
-    EXPECT_DOUBLE_EQ(slip.spec.sim.world.contact.slip, 3e-4);
-    EXPECT_DOUBLE_EQ(slip.spec.design.stride, 1.6);
-    EXPECT_EQ(slip.spec.preLearnSpeedsBlS.size(), 10u);
-    EXPECT_EQ(slip.spec.seed, 11u);
+    EXPECT_DOUBLE_EQ(t.spec.sim.world.contact.slip, 3e-4) << "the default robot's pads slip";
+    const Scenario stick = loadScenario((scenarioDir() / "track_sticking.json").string());
+    EXPECT_DOUBLE_EQ(stick.spec.sim.world.contact.slip, 0);
+    EXPECT_DOUBLE_EQ(stick.spec.design.stride, 1.5);
+    EXPECT_EQ(stick.spec.preLearnSpeedsBlS, std::vector<double>({0.57}));
+    EXPECT_EQ(stick.spec.seed, 11u);
 }
 
 TEST(Scenario, ErrorsNameTheField) {

@@ -169,10 +169,12 @@ TEST(Gaits, SpeedsOrderG1BelowG2BelowG3) {
 
 TEST(Gaits, ThePhaseLandscapeIsNotFlat) {
     const double tripod = speedOf(gaitPhases(Gait::G3));
-    const double slow = speedOf({45, 90});    // the landscape's slow basin (0.45 BL/s)
-    const double fast = speedOf({135, 225});  // its fastest region (0.93 BL/s)
+    const double slow = speedOf({45, 90});    // the landscape's slow slope (0.41 BL/s)
+    const double fast = speedOf({135, 225});  // its fastest point (0.80 BL/s), off the gait line
+    const double side = speedOf({0, 0});      // the three legs of a side in phase (0.11 BL/s)
     EXPECT_GT(tripod - slow, 0.2) << "BL/s";
-    EXPECT_GT(fast - tripod, 0.05) << "BL/s";
+    EXPECT_GT(fast, tripod) << "BL/s";
+    EXPECT_LT(side, 0.2) << "BL/s";
 }
 
 // The feet's contact forces (ODE's joint feedback) carry the robot: averaged over whole

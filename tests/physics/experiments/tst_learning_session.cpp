@@ -125,8 +125,8 @@ TEST(LearningSession, TheMapInputIsSelectable) {
 }
 
 // A frozen run without a map first learns one: from G1, with the frozen spec's map settings,
-// on the pre-learning reference (learn's 0.57 BL/s unless learning.prelearn_speeds_bl_s says
-// otherwise, in equal segments over learn's duration).
+// on the pre-learning reference (by default kVaryingPreLearnBlS, ten speeds; whatever
+// learning.prelearn_speeds_bl_s says otherwise, in equal segments over learn's duration).
 TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     ExperimentSpec track = ExperimentSpec::forKind(ExperimentKind::Track);
     applyParams(track, {{"learning.map_input", "error,reference"}, {"controller.gait", "G3"}});
@@ -135,7 +135,8 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     EXPECT_FALSE(pre.frozen);
     EXPECT_EQ(pre.map.inputDim, 2);
     EXPECT_EQ(pre.sim.controller.phases.phi2, gaitPhases(Gait::G1).phi2);
-    EXPECT_EQ(pre.profile.speedsBlS, std::vector<double>({kPaperReferenceBlS}));
+    EXPECT_EQ(pre.profile.speedsBlS, kVaryingPreLearnBlS);
+    EXPECT_EQ(pre.profile.speedsBlS.size(), 10u);
     applyParams(track, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.46, 0.89, 0.57})}});
     EXPECT_EQ(settingsOf(track)["learning.prelearn_speeds_bl_s"].dump(), "[0.46,0.89,0.57]");
     pre = preLearningSpec(track);
