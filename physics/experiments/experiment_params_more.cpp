@@ -180,9 +180,9 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
     }
     {
         ParamInfo p = range(info("learning.prelearn_speeds_bl_s", "", "BL/s", T::Reals,
-                                 "without --map: the reference speeds the map is first learned on, in "
-                                 "equal segments over learn's 1500 s (e.g. 0.46,0.89,0.57,0.71,... to learn "
-                                 "on a varying reference)"),
+                                 "without --map: the reference speeds the map is first learned on from G1, "
+                                 "in equal segments over learn's 1500 s (default: ten that visit "
+                                 "0.46-0.89; 0.57: the paper's single reference)"),
                             0.05, 2);
         r.push_back(plain<std::vector<double>>(
             p, kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),

@@ -2,12 +2,13 @@
 
 #include <QDir>
 #include <QFileDialog>
+#include <QGuiApplication>
 
 namespace hexafly {
 
 void warmUpFileDialogs() {
     static bool done = false;
-    if (done)
+    if (done || QGuiApplication::platformName() == "offscreen")  // (no user waits on an offscreen run)
         return;
     done = true;
     // (Measured: constructing the dialog alone saves a third of the first opening; showing it
