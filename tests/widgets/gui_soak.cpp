@@ -8,7 +8,9 @@
 //     timer measures how long a posted event waits. A watchdog thread aborts on a hang (the
 //     GUI thread silent for 10 s). Exit 0 when the program survived and no event waited more
 //     than MAX_WAIT_MS (default 100), 1 otherwise (each longer wait is printed with the
-//     action before it). The suite runs it for 20 s (tests/CMakeLists.txt, label gl).
+//     action before it). The suite runs it for 20 s (tests/CMakeLists.txt, label gl). SEED 0
+//     takes no action: the running workbench alone, the baseline for the waits and for the
+//     relayouts of top-level windows the summary counts.
 #include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
@@ -143,6 +145,11 @@ public:
         const bool r = QApplication::notify(receiver, e);
         const qint64 t1 = m_clock.nsecsElapsed();
         --m_depth;
+        if (e->type() == QEvent::LayoutRequest && receiver->isWidgetType() &&
+            static_cast<QWidget*>(receiver)->isWindow()) {  // a top-level window relaid out
+            ++m_relayouts;
+            m_relayoutMs += double(t1 - t0) * 1e-6;
+        }
         if (t1 - t0 > 20000000) {
             const QString name = receiver->objectName();
             m_slow.push_back({t1, double(t1 - t0) * 1e-6,
@@ -157,6 +164,9 @@ public:
         return r;
     }
     void startClock() { m_clock.start(); }
+    /// Layout requests delivered to top-level windows since the clock started, and their time.
+    long long relayouts() const { return m_relayouts; }
+    double relayoutMs() const { return m_relayoutMs; }
     qint64 nowNs() const { return m_clock.nsecsElapsed(); }
     /// The slow deliveries that ended after fromNs, longest first, as text.
     QString slowSince(qint64 fromNs) const {
@@ -175,6 +185,8 @@ private:
     QElapsedTimer m_clock;
     int m_depth = 0;
     std::vector<Slow> m_slow;
+    long long m_relayouts = 0;
+    double m_relayoutMs = 0;
 };
 
 TimedApplication* timedApp() {
@@ -296,7 +308,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
         answerModal(answers, scratch);
         // One action at a time: while an action waits in a dialog's event loop, this timer
         // still fires inside it, but only answers the dialog (as a user could only do).
-        if (busy || QApplication::activeModalWidget())
+        if (busy || QApplication::activeModalWidget() || seed == 0)  // seed 0: no action, the idle baseline
             return;
         busy = true;
         for (QWidget* t : QApplication::topLevelWidgets())  // non-modal error boxes
@@ -331,10 +343,12 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     const auto over = std::count_if(waits.begin(), waits.end(), [&](double x) { return x > maxWaitMs; });
     std::printf(
         "monkey: seed %llu, %d s, %lld actions, %zu probes: event wait median %.1f ms, p99 %.1f ms, max %.1f ms, "
-        "%lld over %.0f ms; longest action %lld ms; worker errors reported %llu; resident %.1f MB\n",
+        "%lld over %.0f ms; longest action %lld ms; worker errors reported %llu; resident %.1f MB; "
+        "top-level relayouts %lld (%.1f ms in all)\n",
         static_cast<unsigned long long>(seed), seconds, static_cast<long long>(actions), waits.size(), p50, p99, worst,
         static_cast<long long>(over), maxWaitMs, static_cast<long long>(longest),
-        static_cast<unsigned long long>(w.worker().errorCount()), residentMb());
+        static_cast<unsigned long long>(w.worker().errorCount()), residentMb(), timedApp()->relayouts(),
+        timedApp()->relayoutMs());
     QDir(scratch).removeRecursively();
     return over == 0 ? 0 : 1;
 }
