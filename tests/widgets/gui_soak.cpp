@@ -12,6 +12,7 @@
 //     takes no action: the running workbench alone, the baseline for the waits and for the
 //     relayouts of top-level windows the summary counts.
 #include <QAbstractButton>
+#include <QStatusBar>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -434,6 +435,9 @@ int main(int argc, char** argv) {
             for (int o = 0; o < kOverlayCount; ++o)
                 if (auto* a = w.findChild<QAction*>(QString("overlay%1").arg(o)))
                     a->setChecked(true);
+        if (const char* msg = std::getenv("HEXAFLY_SHOT_MESSAGE"))  // a transient status-bar message, after 1 s
+            QTimer::singleShot(1000, &w,
+                               [&w, text = QString::fromLocal8Bit(msg)] { w.statusBar()->showMessage(text); });
         if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
             const char* at = std::getenv("HEXAFLY_SHOT_AT");
             w.openRecording(QString::fromLocal8Bit(rec), at ? std::atof(at) : -1.0);

@@ -294,6 +294,29 @@ private Q_SLOTS:
         QCOMPARE(target->value(), int(std::lround(kPaperReferenceBlS * 100)));
     }
 
+    // A transient message ("saved the Motor Map to ...") takes the live status line's place
+    // for its timeout; the line comes back after it. (The line used to be a permanent item
+    // spanning the bar, which left QStatusBar no room to draw any message.)
+    void aStatusMessageIsShownInPlaceOfTheLiveLine() {
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.resize(1000, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QLabel* line = nullptr;  // the live line, once the first refresh has written it
+        QVERIFY(waitFor([&] {
+            for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+                if (l->text().contains("t = "))
+                    line = l;
+            return line != nullptr;
+        }));
+        QVERIFY(line->isVisible());
+        w.statusBar()->showMessage("saved the Motor Map to map.json");
+        QVERIFY(!line->isVisible());
+        QCOMPARE(w.statusBar()->currentMessage(), QString("saved the Motor Map to map.json"));
+        w.statusBar()->clearMessage();
+        QVERIFY(line->isVisible());
+    }
+
     void theStabilityBoundIsShownLiveBesideK() {
         MainWindow w(defaultSimulationConfig(), 1, false);
         auto* k = w.findChild<QDoubleSpinBox*>("k");

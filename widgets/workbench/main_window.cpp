@@ -50,7 +50,10 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     buildReplayMode();
     setAcceptDrops(true);
     m_status = new QLabel;
-    statusBar()->addPermanentWidget(m_status, 1);
+    // A normal item, not a permanent one: a transient message ("saved the Motor Map to …")
+    // takes its place for its timeout. (As a permanent item spanning the bar it left the
+    // message no room: QStatusBar draws messages left of the first permanent widget.)
+    statusBar()->addWidget(m_status, 1);
     QSettings settings("hexafly", "workbench");
     restoreGeometry(settings.value("geometry").toByteArray());
     m_layoutRestored = restoreState(settings.value("state").toByteArray());
