@@ -35,7 +35,7 @@ struct ContactParams {
     /// mm/s per nN. > 0: force-dependent slip (ODE's dContactSlip1/2): below the friction limit
     /// a contact slides at slip x its tangential force instead of sticking, as an insect's wet
     /// adhesive pad, whose shear force grows with its sliding speed [PROPOSAL]. The default,
-    /// 3e-4, makes the robot's gait at fixed phases unique (README, "The robot's feet"); 0 is the
+    /// 3e-4, makes the robot's gait at fixed phases unique (README, "The robot", Contacts); 0 is the
     /// sticking robot, which walks in one of two gaits at some phases.
     double slip = 3e-4;
     int maxContactsPerPair = 3;  ///< contact points kept per colliding geom pair
