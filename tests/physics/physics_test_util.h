@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -10,6 +12,15 @@
 #include "experiments/walking_experiments.h"
 
 namespace hexafly::testing {
+
+/// The robot before its pads slipped (the default until 2026-12-17: feet stick below the
+/// friction limit, stride 1.5 mm), as registry settings for applyParams, with `more` added:
+/// the README's findings about the sticking robot are tested on it.
+inline std::map<std::string, nlohmann::json> stickingRobot(std::map<std::string, nlohmann::json> more = {}) {
+    more.emplace("physics.friction_slip", 0.0);
+    more.emplace("controller.stride_mm", 1.5);
+    return more;
+}
 
 inline std::string readFile(const std::string& path) {
     std::ifstream in(path);

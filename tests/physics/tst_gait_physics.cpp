@@ -14,6 +14,7 @@
 #include "experiments/landscape_experiment.h"
 #include "experiments/walking_experiments.h"
 #include "friction_basis.h"
+#include "physics_test_util.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -40,13 +41,7 @@ Speeds gaitsWith(const std::map<std::string, json>& params, std::uint64_t seed =
     return {r.gaits};
 }
 
-// The robot before its pads slipped (physics.friction_slip = 0, stride 1.5 mm): the README's
-// findings about the sticking robot are tested on it.
-std::map<std::string, json> sticking(std::map<std::string, json> more = {}) {
-    more.emplace("physics.friction_slip", 0.0);
-    more.emplace("controller.stride_mm", 1.5);
-    return more;
-}
+using hexafly::testing::stickingRobot;
 
 double heldSlip(const Speeds& s, int k) {
     return s.g[k].slipHeldMm;
@@ -93,7 +88,7 @@ TEST(GaitPhysics, AdhesionOverTheWholeStanceLosesTheOrder) {
     const Speeds base = gaitsWith({});
     EXPECT_LT(s.v(1) - s.v(0), 0.3 * (base.v(1) - base.v(0))) << "G2 falls to G1's speed";
     EXPECT_GT(heldSlip(s, 1), 1.3 * heldSlip(base, 1));
-    const Speeds st = gaitsWith(sticking({{"physics.adhesion_when", "stance"}}));
+    const Speeds st = gaitsWith(stickingRobot({{"physics.adhesion_when", "stance"}}));
     EXPECT_LT(st.v(1), st.v(0)) << "the sticking robot: G2 falls below G1";
 }
 
@@ -138,7 +133,7 @@ TEST(GaitPhysics, ServoGainAndFrictionChangeSpeedsButNotTheOrder) {
     }
     // The sticking robot's speeds do not depend on the friction coefficient (its held feet
     // slide at the Coulomb limit, whose forces balance whatever mu is)...
-    const Speeds s1 = gaitsWith(sticking()), s05 = gaitsWith(sticking({{"physics.friction", 0.5}}));
+    const Speeds s1 = gaitsWith(stickingRobot()), s05 = gaitsWith(stickingRobot({{"physics.friction", 0.5}}));
     for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(s05.v(k), s1.v(k), 0.01) << "gait " << k;
     // ... the slipping robot's do: at mu = 0.5 more feet reach the Coulomb limit and G2
@@ -165,13 +160,13 @@ TEST(GaitPhysics, ASlipAlignedPyramidDoesNotMakeTheRobotMonostable) {
     // The README's finding: with the pyramid along each foot's slip (no corners at the world's
     // axes), G1 from rest still walks in one of two modes, which one depending on the seed.
     const json slip = "slip_aligned";
-    const Speeds a = gaitsWith(sticking({{"physics.friction_pyramid", slip}}), 1);
-    const Speeds b = gaitsWith(sticking({{"physics.friction_pyramid", slip}}), 4);
+    const Speeds a = gaitsWith(stickingRobot({{"physics.friction_pyramid", slip}}), 1);
+    const Speeds b = gaitsWith(stickingRobot({{"physics.friction_pyramid", slip}}), 4);
     for (int k = 0; k < 3; ++k)
         EXPECT_TRUE(a.g[k].upright && b.g[k].upright) << "gait " << k;
     EXPECT_GT(std::abs(a.v(0) - b.v(0)), 0.08) << "G1 seeds 1 and 4: " << a.v(0) << ", " << b.v(0);
     EXPECT_LT(std::abs(a.v(2) - b.v(2)), 0.02) << "the tripod is one mode";
-    const Speeds base1 = gaitsWith(sticking(), 1), base4 = gaitsWith(sticking(), 4);
+    const Speeds base1 = gaitsWith(stickingRobot(), 1), base4 = gaitsWith(stickingRobot(), 4);
     EXPECT_LT(std::abs(base1.v(0) - base4.v(0)), 0.01) << "world axes: G1 from rest is one mode";
 }
 

@@ -12,7 +12,6 @@
 //     takes no action: the running workbench alone, the baseline for the waits and for the
 //     relayouts of top-level windows the summary counts.
 #include <QAbstractButton>
-#include <QStatusBar>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -27,6 +26,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTimer>
 #include <algorithm>
 #include <atomic>

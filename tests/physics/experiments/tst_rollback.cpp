@@ -10,6 +10,7 @@
 #include "experiments/learning_experiments.h"
 #include "experiments/walking_experiments.h"
 #include "io/output_dir.h"
+#include "../physics_test_util.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -33,7 +34,7 @@ LearnResult learn(const fs::path& dir, double maxLinkSpeed) {
     s.seed = 1;
     s.checkpointS = 5;
     s.map.stepLengthDeg = 0;  // the trajectory the speed limit below was found on (the rule is not under test)
-    applyParams(s, {{"physics.friction_slip", 0.0}, {"controller.stride_mm", 1.5}});  // ... on the sticking robot
+    applyParams(s, hexafly::testing::stickingRobot());  // ... on the sticking robot
     // A limit a fast leg exceeds once (a tibia at 156 mm/s at t = 18.96 s): a "blow-up".
     s.sim.world.maxLinearSpeed = maxLinkSpeed;
     fs::remove_all(dir);
