@@ -30,6 +30,7 @@ add_library(hexgui STATIC
   workbench/motor_map_panel.cpp
   workbench/exports.cpp
   workbench/background_writer.cpp
+  workbench/work_thread.cpp
   workbench/video_recorder.cpp
   workbench/cnn_panel.cpp
   workbench/stability_bound_label.cpp

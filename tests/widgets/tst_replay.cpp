@@ -3,6 +3,8 @@
 // folder opens at its last iteration, and what cannot be opened is refused by name.
 #include <QDir>
 #include <QFile>
+#include <QMessageBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cstring>
@@ -19,6 +21,7 @@
 #include "workbench/main_window.h"
 #include "workbench/plot_docks.h"
 #include "workbench/video_recorder.h"
+#include "workbench/background_reader.h"
 #include "workbench/background_writer.h"
 #include "workbench/timeline_bar.h"
 #include "widget_test_util.h"
@@ -249,6 +252,58 @@ private Q_SLOTS:
         junk.close();
         QVERIFY_EXCEPTION_THROWN(w.openRecording(junk.fileName()), RecordingFileError);
         QVERIFY(!w.replaying());
+    }
+
+    // File ▸ Open and a drop read on the reader's thread: the window waits for nothing, says
+    // what it reads, and shows the recording (or why not) when it is read; a later open
+    // supersedes an earlier one still being read.
+    void aRecordingOpenedInTheBackgroundShowsWhenReadAndErrorsComeBackAsWarnings() {
+        QTemporaryDir dir;
+        ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+        spec.durationS = 30;
+        spec.seed = 4;
+        OutputDir out;
+        out.prepare(dir.filePath("learn").toStdString());
+        const LearnResult res = runLearnExperiment(spec, out, {}, false);
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        w.openInBackground(dir.filePath("learn"), 10.0);
+        QVERIFY(!w.replaying());  // nothing shown before the event loop hears from the reader
+        QVERIFY(w.statusBar()->currentMessage().contains("reading"));
+        QTRY_VERIFY(w.replaying());
+        QVERIFY(std::fabs(w.timeline()->time() - 10.0) < 0.05);
+        QVERIFY(int(w.learned().size()) < res.iterations);
+        QVERIFY(w.statusBar()->currentMessage().isEmpty());
+        w.leaveReplay();
+
+        QFile junk(dir.filePath("junk.hxrec"));
+        QVERIFY(junk.open(QIODevice::WriteOnly));
+        junk.write("not a recording at all");
+        junk.close();
+        w.openInBackground(junk.fileName());
+        QTRY_VERIFY(w.findChild<QMessageBox*>() != nullptr);
+        QVERIFY(!w.replaying());
+        QVERIFY2(w.findChild<QMessageBox*>()->text().contains("junk.hxrec"),
+                 qPrintable(w.findChild<QMessageBox*>()->text()));
+        delete w.findChild<QMessageBox*>();
+
+        // Superseded: the junk file's error, read first, is dropped; the learn run shows.
+        w.openInBackground(junk.fileName());
+        w.openInBackground(dir.filePath("learn"));
+        QTRY_VERIFY(w.replaying());
+        w.reader().waitIdle();
+        QCoreApplication::processEvents();
+        QVERIFY(w.findChild<QMessageBox*>() == nullptr);
+        QCOMPARE(int(w.learned().size()), res.iterations);
+
+        // Compare reads in the background too; a bad file is a warning, the replay stays.
+        w.compareInBackground(dir.filePath("learn"));
+        QTRY_COMPARE(w.comparePanel()->entries(), 2);
+        w.compareInBackground(junk.fileName());
+        QTRY_VERIFY(w.findChild<QMessageBox*>() != nullptr);
+        QVERIFY(w.findChild<QMessageBox*>()->text().contains("junk.hxrec"));
+        QCOMPARE(w.comparePanel()->entries(), 2);
+        QVERIFY(w.replaying());
     }
 };
 

@@ -4,13 +4,10 @@
 #pragma once
 
 #include <QByteArray>
-#include <QPointer>
 #include <QString>
-#include <condition_variable>
-#include <deque>
 #include <functional>
-#include <mutex>
-#include <thread>
+
+#include "workbench/work_thread.h"
 
 class QObject;
 
@@ -18,11 +15,8 @@ namespace hexafly {
 
 class BackgroundWriter {
 public:
-    BackgroundWriter();
-    /// Finishes what is queued, then stops.
-    ~BackgroundWriter();
-    BackgroundWriter(const BackgroundWriter&) = delete;
-    BackgroundWriter& operator=(const BackgroundWriter&) = delete;
+    /// On destruction, finishes what is queued, then stops.
+    BackgroundWriter() : m_thread(true) {}
 
     /// bytes runs on the writer's thread; what it returns goes to file atomically (a failure
     /// keeps the previous file). done(error) runs on context's thread (error empty: written),
@@ -30,23 +24,12 @@ public:
     void write(const QString& file, std::function<QByteArray()> bytes, QObject* context,
                std::function<void(const QString& error)> done);
     /// Files queued or being written.
-    std::size_t pending();
+    std::size_t pending() { return m_thread.pending(); }
     /// Blocks until everything queued so far is written (closing, tests).
-    void waitIdle();
+    void waitIdle() { m_thread.waitIdle(); }
 
 private:
-    struct Job {
-        QString file;
-        std::function<QByteArray()> bytes;
-        QPointer<QObject> context;
-        std::function<void(const QString&)> done;
-    };
-    void run();
-    std::mutex m_mutex;
-    std::condition_variable m_wake, m_idle;
-    std::deque<Job> m_jobs;
-    bool m_busy = false, m_stop = false;
-    std::thread m_thread;
+    WorkThread m_thread;
 };
 
 }  // namespace hexafly

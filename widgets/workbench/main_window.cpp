@@ -12,6 +12,7 @@
 
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "workbench/background_reader.h"
 #include "workbench/background_writer.h"
 #include "workbench/exports.h"
 #include "workbench/file_dialog_warmup.h"
@@ -28,7 +29,8 @@ namespace hexafly {
 MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool glAvailable)
     : m_worker(std::make_unique<SimWorker>(config, seed)),
       m_controller(std::make_unique<WorkbenchController>(*m_worker, seed, this)),
-      m_writer(std::make_unique<BackgroundWriter>()), m_clock(std::make_unique<QElapsedTimer>()) {
+      m_writer(std::make_unique<BackgroundWriter>()), m_reader(std::make_unique<BackgroundReader>()),
+      m_clock(std::make_unique<QElapsedTimer>()) {
     setWindowTitle("hexafly — CNN-CPG hexapod workbench");
     warmUpFileDialogs();
     m_clock->start();

@@ -10,6 +10,7 @@
 #include <QStringList>
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -28,6 +29,7 @@ class QToolBar;
 
 namespace hexafly {
 
+class BackgroundReader;
 class BackgroundWriter;
 class ComparePanel;
 class ControlPanel;
@@ -53,6 +55,12 @@ public:
     /// run's recording, compared with the study's learning-curve bands. atS: the time to open
     /// at (< 0: the end). Throws RecordingFileError naming the file and the problem.
     void openRecording(const QString& fileOrFolder, double atS = -1);
+    /// The same, read on another thread, so that the window stays responsive while a large
+    /// recording is read (a 1500-s learn: about half a second); the status bar says what is
+    /// being read, an error comes back as a warning naming the file, and a later open
+    /// supersedes one still being read. shown runs once the recording is on screen.
+    /// File ▸ Open, a drop and scrubbing back open this way.
+    void openInBackground(const QString& fileOrFolder, double atS = -1, std::function<void()> shown = {});
     /// Back to the live simulation (paused where it was).
     void leaveReplay();
     bool replaying() const { return replay() != nullptr; }
@@ -60,6 +68,9 @@ public:
     /// learning-curve bands) to the Compare dock beside the replayed one. Throws
     /// RecordingFileError, StudyResumeError, or std::runtime_error outside replay mode.
     void compareWith(const QString& path);
+    /// The same, a recording read on another thread (File ▸ Compare with recording…); errors
+    /// come back as a warning.
+    void compareInBackground(const QString& path);
     /// Records the live run into file (50 frames per simulated second) until
     /// stopRunRecording(); the status bar says when the file is in place (a failure: a warning).
     void startRunRecording(const QString& file);
@@ -85,6 +96,7 @@ public:
     OsgViewWidget* view() const { return m_view; }
     VideoRecorder& video() const { return *m_video; }
     BackgroundWriter& writer() const { return *m_writer; }
+    BackgroundReader& reader() const { return *m_reader; }
     /// The samples and Motor Map iterations behind the plots.
     const std::deque<SimSample>& samples() const { return m_samples; }
     const std::deque<LearnSample>& learned() const { return m_learned; }
@@ -140,6 +152,8 @@ private:
     std::unique_ptr<SimWorker> m_worker;
     std::unique_ptr<WorkbenchController> m_controller;
     std::unique_ptr<BackgroundWriter> m_writer;
+    std::unique_ptr<BackgroundReader> m_reader;
+    std::uint64_t m_openRequests = 0;  ///< openInBackground calls: a read that is not the latest is dropped
     ControlPanel* m_panel = nullptr;
     std::unique_ptr<PlotDocks> m_docks;
     std::unique_ptr<VideoRecorder> m_video;

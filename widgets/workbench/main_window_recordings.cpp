@@ -19,6 +19,7 @@
 
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
+#include "workbench/background_reader.h"
 #include "workbench/control_panel.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
@@ -93,18 +94,65 @@ void MainWindow::replayLiveHistory() {
                 self->statusBar()->showMessage("no live history to scrub back through", 5000);
                 return;
             }
-            try {
-                self->openRecording(QString::fromStdString(path));
-                self->setWindowTitle("hexafly — scrubbing back through the live run");
-            } catch (const std::exception& e) {
-                self->statusBar()->showMessage(QString("cannot scrub back: ") + e.what(), 8000);
-            }
+            self->openInBackground(QString::fromStdString(path), -1, [self] {
+                if (self)
+                    self->setWindowTitle("hexafly — scrubbing back through the live run");
+            });
         });
     });
 }
 
 void MainWindow::openRecording(const QString& fileOrFolder, double atS) {
     m_replayMode->open(fileOrFolder.toStdString(), atS);
+}
+
+void MainWindow::openInBackground(const QString& fileOrFolder, double atS, std::function<void()> shown) {
+    const std::uint64_t request = ++m_openRequests;
+    const std::filesystem::path path = fileOrFolder.toStdString();
+    statusBar()->showMessage("reading " + fileOrFolder + " …");
+    m_reader->read<ReplayMode::Loaded>(
+        [path] { return ReplayMode::load(path); }, this,
+        [this, request, atS, fileOrFolder, shown](std::shared_ptr<ReplayMode::Loaded> loaded, const QString& error) {
+            if (request != m_openRequests)
+                return;  // a later open superseded this one
+            statusBar()->clearMessage();
+            if (!loaded) {
+                warn("Open", error);
+                return;
+            }
+            try {
+                m_replayMode->show(std::move(*loaded), atS);
+            } catch (const std::exception& e) {
+                warn("Open", fileOrFolder + ": " + e.what());
+                return;
+            }
+            if (shown)
+                shown();
+        });
+}
+
+void MainWindow::compareInBackground(const QString& path) {
+    if (QFileInfo::exists(path + "/study.json")) {  // a study's bands: its summaries, read now
+        try {
+            compareWith(path);
+        } catch (const std::exception& e) {
+            warn("Compare", e.what());
+        }
+        return;
+    }
+    statusBar()->showMessage("reading " + path + " …");
+    const std::filesystem::path p = path.toStdString();
+    m_reader->read<Recording>([p] { return Recording::open(p); }, this,
+                              [this](std::shared_ptr<Recording> r, const QString& error) {
+                                  statusBar()->clearMessage();
+                                  try {
+                                      if (!r)
+                                          throw std::runtime_error(error.toStdString());
+                                      m_replayMode->compareWith(*r);
+                                  } catch (const std::exception& e) {
+                                      warn("Compare", e.what());
+                                  }
+                              });
 }
 
 void MainWindow::leaveReplay() {
@@ -151,13 +199,8 @@ void MainWindow::compareDialog(bool folder) {
     const QString f = folder ? QFileDialog::getExistingDirectory(this, "Compare with result or study folder")
                              : QFileDialog::getOpenFileName(this, "Compare with recording", QString(),
                                                             "hexafly recording (*.hxrec);;All files (*)");
-    if (f.isEmpty())
-        return;
-    try {
-        compareWith(f);
-    } catch (const std::exception& e) {
-        warn("Compare", e.what());
-    }
+    if (!f.isEmpty())
+        compareInBackground(f);
 }
 
 double MainWindow::stepPeriodS() const {
@@ -177,7 +220,7 @@ void MainWindow::openPath(const QString& path) {
         if (QFileInfo(path).suffix() == "json")
             openScenarioFile(path);
         else
-            openRecording(path);
+            openInBackground(path);
     } catch (const std::exception& e) {
         warn("Open", e.what());
     }

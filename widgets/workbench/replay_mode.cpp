@@ -51,11 +51,16 @@ ReplayMode::ReplayMode(QMainWindow* window)
 
 ReplayMode::~ReplayMode() = default;
 
-void ReplayMode::open(const std::filesystem::path& given, double atS) {
-    auto replay = std::make_unique<Replay>(Recording::open(recordingToOpen(given)));
-    const Recording& r = replay->recording();
-    r.requireFrames();
-    m_replay = std::move(replay);
+ReplayMode::Loaded ReplayMode::load(const std::filesystem::path& given) {
+    Loaded l{Recording::open(recordingToOpen(given)), given};
+    l.recording.requireFrames();
+    return l;
+}
+
+void ReplayMode::show(Loaded loaded, double atS) {
+    const std::filesystem::path given = loaded.given;
+    m_replay = std::make_unique<Replay>(std::move(loaded.recording));
+    const Recording& r = m_replay->recording();
     if (onEnter)
         onEnter(r);
     std::vector<double> times(r.frames());
@@ -78,16 +83,29 @@ void ReplayMode::close() {
     m_compareDock->hide();
 }
 
-void ReplayMode::compareWith(const std::filesystem::path& p) {
-    if (!m_replay)
+namespace {
+void requireReplay(bool replaying) {
+    if (!replaying)
         throw std::runtime_error("open a recording first (File ▸ Open recording…): runs are compared with the one "
                                  "replayed");
-    if (std::filesystem::exists(p / "study.json")) {
-        if (m_compare->addStudy(p) == 0)
-            throw RecordingFileError(p.string() + ": the study has no finished run to draw");
-    } else {
-        m_compare->addRecording(Recording::open(p));
+}
+}  // namespace
+
+void ReplayMode::compareWith(const std::filesystem::path& p) {
+    requireReplay(m_replay != nullptr);
+    if (!std::filesystem::exists(p / "study.json")) {
+        compareWith(Recording::open(p));
+        return;
     }
+    if (m_compare->addStudy(p) == 0)
+        throw RecordingFileError(p.string() + ": the study has no finished run to draw");
+    m_compareDock->show();
+    m_compareDock->raise();
+}
+
+void ReplayMode::compareWith(const Recording& r) {
+    requireReplay(m_replay != nullptr);
+    m_compare->addRecording(r);
     m_compareDock->show();
     m_compareDock->raise();
 }

@@ -30,15 +30,26 @@ public:
     /// Back to live was asked for.
     std::function<void()> onLeave;
 
-    /// Opens a recording, a result folder holding one, or a study folder (its first run's
-    /// recording, compared with the study's bands), at atS (< 0: the end). Throws
-    /// RecordingFileError naming the file and the problem; nothing changes then.
-    void open(const std::filesystem::path& fileOrFolder, double atS);
+    /// A recording read, with the path it was asked for (a study folder is compared too).
+    struct Loaded {
+        Recording recording;
+        std::filesystem::path given;
+    };
+    /// Reads a recording, a result folder holding one, or a study folder's first finished
+    /// run's; any thread. Throws RecordingFileError naming the file and the problem.
+    static Loaded load(const std::filesystem::path& fileOrFolder);
+    /// Shows what load() read at atS (< 0: the end) and, for a study folder, its bands beside it.
+    void show(Loaded loaded, double atS);
+    /// load() then show(): throws RecordingFileError naming the file; nothing changes then.
+    void open(const std::filesystem::path& fileOrFolder, double atS) { show(load(fileOrFolder), atS); }
     /// Hides the timeline and Compare dock and forgets the recording.
     void close();
     /// Adds a run (a recording or a result folder) or a study folder's bands to Compare.
     /// Throws RecordingFileError, StudyResumeError, or std::runtime_error when nothing is open.
     void compareWith(const std::filesystem::path& path);
+    /// Adds a recording read elsewhere (e.g. by a BackgroundReader) to Compare; throws
+    /// std::runtime_error when nothing is open.
+    void compareWith(const Recording& recording);
     /// Marks the time shown in the Compare dock's plots.
     void showTime(double t);
 
