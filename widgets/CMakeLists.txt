@@ -31,6 +31,7 @@ add_library(hexgui STATIC
   workbench/exports.cpp
   workbench/background_writer.cpp
   workbench/work_thread.cpp
+  workbench/map_prelearner.cpp
   workbench/video_recorder.cpp
   workbench/cnn_panel.cpp
   workbench/stability_bound_label.cpp

@@ -181,13 +181,19 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
     {
         ParamInfo p = range(info("learning.prelearn_speeds_bl_s", "", "BL/s", T::Reals,
                                  "without --map: the reference speeds the map is first learned on from G1, "
-                                 "in equal segments over learn's 1500 s (default: ten that visit "
+                                 "in equal segments over learning.prelearn_duration_s (default: ten that visit "
                                  "0.46-0.89; 0.57: the paper's single reference)"),
                             0.05, 2);
         r.push_back(plain<std::vector<double>>(
             p, kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
             [](auto& s) -> auto& { return s.preLearnSpeedsBlS; }));
     }
+    r.push_back(plain<double>(
+        range(info("learning.prelearn_duration_s", "", "s", T::Real,
+                   "without --map: how long the map is first learned (learn's default duration)"),
+              1, 1e6),
+        kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
+        [](auto& s) -> auto& { return s.preLearnDurationS; }));
     {
         ParamInfo p = range(
             info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);

@@ -50,6 +50,7 @@ struct ExperimentSpec {
     /// learned at one speed, the map meets only small errors and the neurons for large ones
     /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
     std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
+    double preLearnDurationS = 1500.0;  ///< ... over this long (learn's default duration)
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet

@@ -46,7 +46,8 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.avoidance = frozen.avoidance;
     l.phaseBox = frozen.phaseBox;
     l.sampleDtS = frozen.sampleDtS;
-    l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over learn's duration
+    l.durationS = frozen.preLearnDurationS;
+    l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over the learning's duration
     return l;
 }
 

@@ -23,6 +23,10 @@
 #include "workbench/control_panel.h"
 #include "workbench/exports.h"
 #include "workbench/main_window.h"
+#include "workbench/map_prelearner.h"
+#include "experiments/run_experiment.h"
+#include "io/output_dir.h"
+#include <QLabel>
 #include "workbench/plot_docks.h"
 #include "workbench/stability_bound_label.h"
 #include "widget_test_util.h"
@@ -206,6 +210,53 @@ private Q_SLOTS:
         QCOMPARE(w.findChild<QDoubleSpinBox*>("period")->value(), 1.2);
         QCOMPARE(w.findChild<QDoubleSpinBox*>("k")->value(), 2.5);
         QCOMPARE(w.findChild<StabilityBoundLabel*>("stabilityBound")->gain(), 2.5);
+    }
+
+    // A frozen scenario without a map learns the map its headless run would (same spec, same
+    // seed: the same weights), paused meanwhile, then runs the frozen test with it.
+    void aFrozenScenarioWithoutAMapLearnsItsHeadlessMapFirst() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("t.json");
+        std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "track",
+            "seed": 5, "duration_s": 60, "reference": {"speeds_bl_s": [0.71, 0.57]},
+            "learning": {"mode": "frozen", "prelearn_duration_s": 30, "prelearn_speeds_bl_s": [0.46, 0.71]}})";
+        const Scenario sc = loadScenario(file.toStdString());
+        OutputDir out;
+        out.prepare(dir.filePath("headless").toStdString());
+        const MotorMap headless = MotorMap::load(runLearnExperiment(preLearningSpec(sc.spec), out).mapFile);
+        QVERIFY(headless.learningSteps() > 0);
+
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.openScenarioFile(file);
+        QVERIFY(w.preLearner().running());
+        QVERIFY(w.worker().paused());  // no step with a fresh map
+        w.refresh();
+        QVERIFY(w.findChild<QLabel*>("statusLine")->text().contains("learning the scenario's Motor Map"));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.preLearner().running(), 60000);
+        QVERIFY(!w.worker().paused());  // the frozen test runs
+        QVERIFY(w.statusBar()->currentMessage().contains("map is learned"));
+        auto outs = std::make_shared<std::vector<MotorMap::Vec>>();
+        auto frozen = std::make_shared<std::atomic<int>>(-1);
+        w.worker().send(cmd::Custom{"probe", [outs, frozen](Simulation&, LearningSession& l) {
+                                        for (int i = 0; i < l.map().neurons(); ++i)
+                                            outs->push_back(l.map().wOut(i));
+                                        *frozen = l.mode() == LearningSession::Mode::Frozen ? 1 : 0;
+                                    }});
+        QVERIFY(waitFor([&] { return frozen->load() >= 0; }));
+        QCOMPARE(frozen->load(), 1);
+        QCOMPARE(int(outs->size()), headless.neurons());
+        for (int i = 0; i < headless.neurons(); ++i)
+            QVERIFY(outs->at(std::size_t(i)) == headless.wOut(i));  // bit for bit
+
+        // Opening another scenario drops a learning under way: its answer never comes.
+        w.statusBar()->clearMessage();
+        w.openScenarioFile(file);
+        QVERIFY(w.preLearner().running());
+        w.openScenarioFile(
+            QFileInfo(QString::fromStdString(defaultRobotFile())).dir().filePath("../scenarios/learn_057.json"));
+        QVERIFY(!w.preLearner().running());
+        QTest::qWait(1500);  // longer than the learning took above
+        QVERIFY(w.statusBar()->currentMessage().isEmpty());
     }
 
     void aScenariosOwnProfileIsShownAndFollowed() {

@@ -16,6 +16,7 @@
 #include "workbench/background_writer.h"
 #include "workbench/exports.h"
 #include "workbench/file_dialog_warmup.h"
+#include "workbench/map_prelearner.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
 #include "workbench/replay_mode.h"
@@ -30,7 +31,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     : m_worker(std::make_unique<SimWorker>(config, seed)),
       m_controller(std::make_unique<WorkbenchController>(*m_worker, seed, this)),
       m_writer(std::make_unique<BackgroundWriter>()), m_reader(std::make_unique<BackgroundReader>()),
-      m_clock(std::make_unique<QElapsedTimer>()) {
+      m_preLearner(std::make_unique<MapPreLearner>(this)), m_clock(std::make_unique<QElapsedTimer>()) {
     setWindowTitle("hexafly — CNN-CPG hexapod workbench");
     warmUpFileDialogs();
     m_clock->start();
@@ -52,6 +53,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     buildReplayMode();
     setAcceptDrops(true);
     m_status = new QLabel;
+    m_status->setObjectName("statusLine");
     // A normal item, not a permanent one: a transient message ("saved the Motor Map to …")
     // takes its place for its timeout. (As a permanent item spanning the bar it left the
     // message no room: QStatusBar draws messages left of the first permanent widget.)
@@ -107,9 +109,12 @@ void MainWindow::arrangePlots(bool tiled) {
 void MainWindow::handleIntent(const ControlIntent& i) {
     if (std::holds_alternative<intent::CouplingGain>(i))
         updateStatus();  // the bound's warning
+    if (std::holds_alternative<intent::Learning>(i))
+        m_preLearner->cancel();  // the user chose the map's mode: a scenario's map learning is dropped
     if (!m_controller->handle(i, m_panel->phases()))
         return;
-    clearBuffers();  // the simulation was rebuilt
+    m_preLearner->cancel();  // the simulation was rebuilt as the user set it
+    clearBuffers();          // the simulation was rebuilt
     rebuildScene(m_worker->config());
 }
 
@@ -124,10 +129,31 @@ void MainWindow::openScenarioFile(const QString& file) {
     leaveReplay();
     clearBuffers();
     m_panel->showSpec(o.scenario.spec, o.mode);
+    m_preLearner->cancel();
     m_controller->applyScenario(o, m_panel->learning());
     rebuildScene(o.scenario.spec.sim);
+    if (o.mode == LearningSession::Mode::Frozen && !o.scenario.spec.mapFile)
+        learnScenarioMap(o);
     updateStatus();
     setWindowTitle("hexafly — " + QString::fromStdString(o.scenario.name));
+}
+
+void MainWindow::learnScenarioMap(const WorkbenchController::Opened& o) {
+    m_play->setChecked(false);  // not a step with a fresh map
+    m_preLearner->start(o.scenario.spec, [this, o](const QString& mapFile, const QString& error) {
+        if (mapFile.isEmpty()) {
+            warn("Open scenario", "the scenario's Motor Map could not be learned: " + error);
+            return;
+        }
+        WorkbenchController::Opened withMap = o;
+        withMap.scenario.spec.mapFile = mapFile.toStdString();
+        clearBuffers();
+        m_controller->applyScenario(withMap, m_panel->learning());
+        m_play->setChecked(true);
+        statusBar()->showMessage("the scenario's map is learned (" + mapFile +
+                                     "); the frozen test runs with it (File ▸ Save Motor Map keeps it)",
+                                 10000);
+    });
 }
 
 QStringList MainWindow::exportAllPlots(const QString& dir) const {
@@ -194,6 +220,11 @@ QString MainWindow::statusText() const {
                 .arg(m_last.time, 0, 'f', 2)
                 .arg(timeline()->frame() + 1)
                 .arg(timeline()->frames());
+    else if (m_preLearner->running())
+        return QString("learning the scenario's Motor Map first, as its headless run does: %1 %% of %2 s simulated "
+                       "(then the frozen test runs with it)")
+            .arg(100.0 * m_preLearner->fraction(), 0, 'f', 0)
+            .arg(m_preLearner->durationS(), 0, 'f', 0);
     else
         s = QString("t = %1 s   RTF %2   ").arg(m_last.time, 0, 'f', 2).arg(m_worker->realTimeFactor(), 0, 'f', 1);
     s += QString("phases (%1°, %2°)").arg(m_last.phi2, 0, 'f', 0).arg(m_last.phi3, 0, 'f', 0);

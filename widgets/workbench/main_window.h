@@ -17,6 +17,7 @@
 #include "scene/scene_overlays.h"
 #include "workbench/control_panel.h"
 #include "workbench/sim_worker.h"
+#include "workbench/workbench_controller.h"
 
 class QAction;
 class QDragEnterEvent;
@@ -30,6 +31,7 @@ class QToolBar;
 namespace hexafly {
 
 class BackgroundReader;
+class MapPreLearner;
 class BackgroundWriter;
 class ComparePanel;
 class ControlPanel;
@@ -49,7 +51,11 @@ public:
     ~MainWindow() override;
 
     /// Opens a scenario file as the headless run reads it (throws ScenarioError, RobotFileError, ...).
+    /// A frozen scenario without a map (track, generalize) first learns the map its headless
+    /// run would, on another thread, paused meanwhile; the status line says how far it has got.
     void openScenarioFile(const QString& file);
+    /// The map learning for a frozen scenario, if one is under way.
+    const MapPreLearner& preLearner() const { return *m_preLearner; }
     /// Replay mode: a recording, or a result folder holding one, drives the 3D view and every
     /// plot from the timeline; the live simulation pauses. A study folder opens its first
     /// run's recording, compared with the study's learning-curve bands. atS: the time to open
@@ -148,11 +154,13 @@ private:
     QString statusText() const;
     void reportNewError(const std::string& err);
     void warn(const QString& title, const QString& text);  ///< non-modal: nothing waits on it
+    void learnScenarioMap(const WorkbenchController::Opened& o);
 
     std::unique_ptr<SimWorker> m_worker;
     std::unique_ptr<WorkbenchController> m_controller;
     std::unique_ptr<BackgroundWriter> m_writer;
     std::unique_ptr<BackgroundReader> m_reader;
+    std::unique_ptr<MapPreLearner> m_preLearner;
     std::uint64_t m_openRequests = 0;  ///< openInBackground calls: a read that is not the latest is dropped
     ControlPanel* m_panel = nullptr;
     std::unique_ptr<PlotDocks> m_docks;

@@ -14,6 +14,7 @@
 #include "plots/figure_export.h"
 #include "workbench/background_writer.h"
 #include "workbench/exports.h"
+#include "workbench/map_prelearner.h"
 #include "workbench/plot_docks.h"
 #include "workbench/timeline_bar.h"
 #include "workbench/video_recorder.h"
@@ -123,6 +124,7 @@ void MainWindow::buildFileMenu() {
 }
 
 void MainWindow::resetSimulation() {
+    m_preLearner->cancel();  // a reset is the user's own run now
     leaveReplay();
     clearBuffers();
     m_controller->reset(m_panel->phases(), m_panel->stepPeriodS());

@@ -21,6 +21,7 @@
 #include "scene/robot_scene.h"
 #include "workbench/background_reader.h"
 #include "workbench/control_panel.h"
+#include "workbench/map_prelearner.h"
 #include "workbench/plot_docks.h"
 #include "workbench/replay.h"
 #include "workbench/replay_mode.h"
@@ -31,6 +32,7 @@ namespace hexafly {
 void MainWindow::buildReplayMode() {
     m_replayMode = std::make_unique<ReplayMode>(this);
     m_replayMode->onEnter = [this](const Recording& r) {
+        m_preLearner->cancel();  // its answer would restart the live run under the replay
         m_worker->setPaused(true);
         rebuildScene(r.robot(), r.arena(), r.sensors());
         m_panel->setEnabled(false);  // the live simulation's controls

@@ -1,0 +1,62 @@
+#include "workbench/map_prelearner.h"
+
+#include "experiments/learning_experiments.h"
+#include "experiments/run_experiment.h"
+#include "io/output_dir.h"
+
+namespace hexafly {
+
+namespace {
+struct Cancelled {};  // thrown out of the learning's progress callback
+}  // namespace
+
+MapPreLearner::MapPreLearner(QObject* context) : m_context(context) {}
+
+MapPreLearner::~MapPreLearner() {
+    cancel();
+}
+
+void MapPreLearner::cancel() {
+    ++m_generation;
+    m_running = false;
+}
+
+void MapPreLearner::start(const ExperimentSpec& frozen,
+                          std::function<void(const QString& mapFile, const QString& error)> done) {
+    const std::uint64_t generation = ++m_generation;
+    const ExperimentSpec spec = preLearningSpec(frozen);
+    const std::string folder = m_dir.filePath(QString("map-%1").arg(generation)).toStdString();
+    m_fraction = 0.0;
+    m_durationS = spec.durationS;
+    m_running = true;
+    m_thread.enqueue(m_context, [this, spec, folder, generation, done]() -> std::function<void()> {
+        if (generation != m_generation)
+            return {};  // superseded before it began
+        QString mapFile, error;
+        try {
+            OutputDir out;
+            out.prepare(folder);
+            const LearnResult r = runLearnExperiment(spec, out, [this, generation](double f, double) {
+                if (generation != m_generation)
+                    throw Cancelled{};
+                m_fraction = f;
+            });
+            if (r.run.blewUp)
+                error = QString("the simulation blew up at t = %1 s while the map was learned").arg(r.run.simTimeS);
+            else
+                mapFile = QString::fromStdString(r.mapFile);
+        } catch (const Cancelled&) {
+            return {};
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        return [this, generation, done, mapFile, error] {  // on the interface thread
+            if (generation != m_generation)
+                return;
+            m_running = false;
+            done(mapFile, error);
+        };
+    });
+}
+
+}  // namespace hexafly

@@ -1,0 +1,49 @@
+// A frozen scenario without a Motor Map (resources/scenarios/track_paper.json) is run headless
+// after learning one first (runExperiment: preLearningSpec, the same seed, robot, gate and
+// box). The workbench does the same: the map is learned on a thread of its own, the window
+// says how far it has got, and the frozen test then runs with that map, not a fresh one.
+#pragma once
+
+#include <QString>
+#include <QTemporaryDir>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "experiments/experiment_spec.h"
+#include "workbench/work_thread.h"
+
+class QObject;
+
+namespace hexafly {
+
+class MapPreLearner {
+public:
+    /// Answers go to context's thread while it exists.
+    explicit MapPreLearner(QObject* context);
+    /// Stops the learning under way (within a fraction of a second) and waits for it.
+    ~MapPreLearner();
+    MapPreLearner(const MapPreLearner&) = delete;
+    MapPreLearner& operator=(const MapPreLearner&) = delete;
+
+    /// Learns the map that frozen's headless run would learn; cancels a learning under way.
+    /// done(mapFile, error) runs on the interface thread unless cancelled meanwhile: the map's
+    /// file (kept until this object goes), or empty with error saying why.
+    void start(const ExperimentSpec& frozen, std::function<void(const QString& mapFile, const QString& error)> done);
+    /// Drops the learning under way (its answer is never delivered).
+    void cancel();
+    bool running() const { return m_running.load(); }
+    /// Of the learning under way: the fraction done, and its length (s of simulated time).
+    double fraction() const { return m_fraction.load(); }
+    double durationS() const { return m_durationS.load(); }
+
+private:
+    QObject* m_context;
+    QTemporaryDir m_dir;  ///< the learned maps (and their runs' files)
+    std::atomic<std::uint64_t> m_generation{0};
+    std::atomic<bool> m_running{false};
+    std::atomic<double> m_fraction{0.0}, m_durationS{0.0};
+    WorkThread m_thread{false};  ///< last: joined before the members its job uses go
+};
+
+}  // namespace hexafly
