@@ -438,6 +438,8 @@ int main(int argc, char** argv) {
         if (const char* msg = std::getenv("HEXAFLY_SHOT_MESSAGE"))  // a transient status-bar message, after 1 s
             QTimer::singleShot(1000, &w,
                                [&w, text = QString::fromLocal8Bit(msg)] { w.statusBar()->showMessage(text); });
+        if (const char* sc = std::getenv("HEXAFLY_SHOT_SCENARIO"))  // a scenario file, opened at once
+            w.openScenarioFile(QString::fromLocal8Bit(sc));
         if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
             const char* at = std::getenv("HEXAFLY_SHOT_AT");
             w.openRecording(QString::fromLocal8Bit(rec), at ? std::atof(at) : -1.0);

@@ -221,7 +221,7 @@ QString MainWindow::statusText() const {
                 .arg(timeline()->frame() + 1)
                 .arg(timeline()->frames());
     else if (m_preLearner->running())
-        return QString("learning the scenario's Motor Map first, as its headless run does: %1 %% of %2 s simulated "
+        return QString("learning the scenario's Motor Map first, as its headless run does: %1 % of %2 s simulated "
                        "(then the frozen test runs with it)")
             .arg(100.0 * m_preLearner->fraction(), 0, 'f', 0)
             .arg(m_preLearner->durationS(), 0, 'f', 0);
