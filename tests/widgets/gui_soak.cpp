@@ -423,7 +423,9 @@ int main(int argc, char** argv) {
                              "shot SECONDS OUT.png\n");
         return 2;
     }
-    MainWindow w(learningSimulationConfig(), 1, true);
+    // HEXAFLY_SOAK_NO_GL: the window without its 3D view (a placeholder label), so that no
+    // QOpenGLWidget makes Qt compose the whole window through OpenGL on every repaint.
+    MainWindow w(learningSimulationConfig(), 1, std::getenv("HEXAFLY_SOAK_NO_GL") == nullptr);
     w.resize(1280, 800);
     w.show();
     const int seconds = std::atoi(argv[2]);

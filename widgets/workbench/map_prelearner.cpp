@@ -1,5 +1,7 @@
 #include "workbench/map_prelearner.h"
 
+#include <filesystem>
+
 #include "experiments/learning_experiments.h"
 #include "experiments/run_experiment.h"
 #include "io/output_dir.h"
@@ -24,7 +26,9 @@ void MapPreLearner::cancel() {
 void MapPreLearner::start(const ExperimentSpec& frozen,
                           std::function<void(const QString& mapFile, const QString& error)> done) {
     const std::uint64_t generation = ++m_generation;
-    const ExperimentSpec spec = preLearningSpec(frozen);
+    ExperimentSpec spec = preLearningSpec(frozen);
+    spec.recordHz = 0;  // only the map is wanted: no recording (it changes nothing that is learned: the
+                        // test compares with a headless run that records); checkpoints stay, for rollbacks
     const std::string folder = m_dir.filePath(QString("map-%1").arg(generation)).toStdString();
     m_fraction = 0.0;
     m_durationS = spec.durationS;
@@ -46,6 +50,8 @@ void MapPreLearner::start(const ExperimentSpec& frozen,
             else
                 mapFile = QString::fromStdString(r.mapFile);
         } catch (const Cancelled&) {
+            std::error_code ec;
+            std::filesystem::remove_all(folder, ec);  // what it wrote so far
             return {};
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
