@@ -61,6 +61,12 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_DOUBLE_EQ(stick.spec.design.stride, 1.5);
     EXPECT_EQ(stick.spec.preLearnSpeedsBlS, std::vector<double>({0.57}));
     EXPECT_EQ(stick.spec.seed, 11u);
+    const Scenario tiled = loadScenario((scenarioDir() / "track_tiled_map.json").string());
+    EXPECT_EQ(tiled.spec.map.inputDim, 5) << "error and the two phases on their circles";
+    EXPECT_TRUE(tiled.spec.map.inputFixed);
+    EXPECT_TRUE(tiled.spec.map.signedSteps);
+    EXPECT_EQ(tiled.spec.map.rows * tiled.spec.map.cols, 16);
+    EXPECT_TRUE(MotorMap(tiled.spec.map, 1).tilesTheTorus());
 }
 
 TEST(Scenario, ErrorsNameTheField) {
