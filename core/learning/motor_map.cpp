@@ -33,6 +33,7 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.toleranceBlS >= 0 && p.toleranceBlS <= 1, "tolerance must be in [0, 1] BL/s");
     need(p.stepLengthDeg >= 0 && p.stepLengthDeg <= 180, "step length must be in [0, 180] deg");
     need(p.confirmWindows >= 1 && p.confirmWindows <= 10, "confirm windows must be in [1, 10]");
+    need(p.stallWindows >= 0 && p.stallWindows <= 1000, "stall windows must be in [0, 1000]");
     need(p.etaFloor >= 0 && p.etaAmp >= 0 && p.etaFloor + p.etaAmp <= 1 && p.etaRate >= 0,
          "learning rate must stay in [0, 1] (eta_floor + eta_amp <= 1)");
     need(p.inputRate >= 0 && p.inputRate <= 1, "input rate must be in [0, 1] (0: eta(t))");
@@ -189,6 +190,8 @@ void MotorMap::save(const std::string& file) const {
                    {"confirm_windows", p.confirmWindows},
                    {"tiled_angle_radius", p.tiledAngleRadius},
                    {"step_length_deg", p.stepLengthDeg}};
+    if (p.stallWindows > 0)  // (written only when set: the paper's protocol's files stay as they were)
+        j["params"]["stall_windows"] = p.stallWindows;
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -257,6 +260,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.inputFixed = q.value("input_fixed", p.inputFixed);
         p.inputRate = q.value("input_rate", p.inputRate);
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
+        p.stallWindows = q.value("stall_windows", p.stallWindows);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     } catch (const nlohmann::json::exception& e) {

@@ -66,6 +66,11 @@ struct MotorMapParams {
     /// last N windows (1: the last window's; 2 [PROPOSAL]: one disturbed window does not throw
     /// the phases far).
     int confirmWindows = 1;
+    /// For the speed learner: after this many windows in a row are lost to the avoidance
+    /// reflex, the next loss counts as a trial that measured 0 BL/s, so that the map steps on
+    /// instead of waiting for a clean window that a gait which falls and cannot turn away from
+    /// a wall never gives [PROPOSAL, README "A learning run can stall"; 0: never, the paper's].
+    int stallWindows = 0;
     /// With errorScaledSteps: > 0 gives every full-size step this length (deg), in the direction
     /// of w_out + a lambda, so that the map's outputs are directions only and s alone sets how
     /// far a step goes [PROPOSAL, README "Speed learning"]; 0: the output's own length counts.

@@ -55,11 +55,17 @@ void SpeedLearner::startWindow(double t) {
 std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector2d& pos, bool inhibited) {
     const double eps = 1e-9;
     if (inhibited) {
-        if (m_inWindow && !m_wasInhibited)
-            ++m_discarded;  // the reflex interrupted this window: its measurement is lost
+        const bool lost = m_inWindow && !m_wasInhibited;
         m_inWindow = false;
         m_wasInhibited = true;
-        return std::nullopt;
+        if (!lost)
+            return std::nullopt;
+        ++m_discarded;  // the reflex interrupted this window: its measurement is lost
+        const int stall = m_map->params().stallWindows;
+        if (stall == 0 || ++m_lostInARow <= stall)
+            return std::nullopt;
+        ++m_stalls;  // no clean window for a long time: the gait gets nowhere, count it as 0 BL/s
+        return evaluate(t, 0.0);
     }
     if (m_wasInhibited || !m_inWindow) {
         m_wasInhibited = false;
@@ -74,10 +80,17 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
 
     // A window is complete: evaluate it.
     const double duration = m_protocol.measureCycles * m_protocol.stepPeriodS;
+    const PhaseIncrement inc = evaluate(t, (pos - m_start).norm() / duration / m_protocol.bodyLengthMm);
+    startWindow(t);
+    return inc;
+}
+
+PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
+    m_lostInARow = 0;
     LearnIteration it;
     it.index = int(m_log.size());
     it.tS = t;
-    it.speedBlS = (pos - m_start).norm() / duration / m_protocol.bodyLengthMm;
+    it.speedBlS = speedBlS;
     it.refBlS = m_profile.at(t);
     it.error = it.speedBlS - it.refBlS;
     it.reward = -it.error * it.error;
@@ -105,7 +118,6 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
             stepError = std::copysign(std::fabs(e), it.error);
     m_pending = m_map->propose(in, stepError);
     m_havePending = true;
-    startWindow(t);
     PhaseIncrement inc;
     inc.dphi2 = m_pending.increment(0);
     inc.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;

@@ -67,12 +67,16 @@ public:
 
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
+    /// Trials counted at 0 BL/s because stallWindows windows in a row were lost (MotorMapParams).
+    int stalls() const { return m_stalls; }
     const MotorMap& map() const { return *m_map; }
 
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
     template <class Ar> void state(Ar& ar) {
         ar(m_inWindow, m_measuring, m_wasInhibited, m_settleEnd, m_measureEnd, m_start, m_haveReward, m_reward,
            m_lastInput, m_recentErrors, m_phases, m_pending, m_havePending, m_discarded, m_log);
+        if (m_map->params().stallWindows > 0)  // (only then: the paper's protocol's checkpoints stay as they were)
+            ar(m_lostInARow, m_stalls);
         if constexpr (Ar::kLoading) {
             m_map->checkAction(m_pending);
             if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
@@ -83,6 +87,8 @@ public:
 private:
     Eigen::VectorXd input(double error, double ref) const;
     void startWindow(double t);
+    /// A window's result (speed in BL/s): learn from the pending action, propose the next.
+    PhaseIncrement evaluate(double t, double speedBlS);
 
     MotorMap* m_map;
     SpeedProtocol m_protocol;
@@ -100,6 +106,8 @@ private:
     MotorMap::Action m_pending;  ///< the action whose effect the current window measures
     bool m_havePending = false;
     int m_discarded = 0;
+    int m_lostInARow = 0;
+    int m_stalls = 0;  ///< windows lost to falls or the reflex since the last one evaluated
     std::vector<LearnIteration> m_log;
 };
 

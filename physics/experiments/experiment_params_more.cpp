@@ -313,6 +313,13 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
               1, 10),
         kLearningKinds, [](auto& s) -> auto& { return s.map.confirmWindows; }));
     r.push_back(plain<int>(
+        range(info("learning.stall_windows", "", "", T::Integer,
+                   "after this many measuring windows in a row are lost to the avoidance reflex, the next "
+                   "loss counts as a trial at 0 BL/s, so that the map steps on (a gait that falls at a "
+                   "wall gives no clean window); 0: never, as the paper"),
+              0, 1000),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.stallWindows; }));
+    r.push_back(plain<int>(
         range(info("learning.lattice_rows", "", "", T::Integer,
                    "rows of the map's Kohonen lattice (the paper's is 3 x 3); with "
                    "--map-input error,phases the lattice tiles the torus, rows along phi3"),

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -157,6 +159,13 @@ TEST(MotorMap, SavesAndLoadsExactly) {
         EXPECT_EQ(back.a(i), m.a(i));
         EXPECT_EQ(back.b(i), m.b(i));
     }
+    EXPECT_EQ(back.params().stallWindows, 0);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(std::ifstream(f).rdbuf()), {}).find("stall_windows"),
+              std::string::npos)
+        << "the paper's protocol's files stay as they were";
+    p.stallWindows = 5;
+    MotorMap(p, 9).save(f.string());
+    EXPECT_EQ(MotorMap::load(f.string()).params().stallWindows, 5);
     fs::remove(f);
 }
 

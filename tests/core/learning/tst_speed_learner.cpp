@@ -70,6 +70,52 @@ TEST(SpeedLearner, ReflexDiscardsTheWindowAndDrfUsesTheLastValidReward) {
     EXPECT_NEAR(l.iterations()[1].drf, l.iterations()[1].reward - r0, 1e-15);
 }
 
+// A reflex that keeps interrupting every window (a gait that falls at a wall) would leave the
+// map waiting for ever; with stallWindows = N the (N+1)-th window lost in a row counts as a
+// trial at 0 BL/s, and the map steps on. With 0 (the paper's protocol) nothing changes.
+TEST(SpeedLearner, WindowsLostInARowCountAsAStallOnlyWhenAsked) {
+    for (int stall : {0, 3}) {
+        MotorMapParams p;
+        p.stallWindows = stall;
+        MotorMap map(p, 4);
+        SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+        ToyPlant plant;
+        const double dt = 0.01;
+        int i = 0, actions = 0;
+        auto run = [&](double until, bool inhibited) {
+            for (; i * dt < until - 1e-9;) {
+                ++i;
+                plant.step(dt);
+                if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited)) {
+                    plant.phases = applyIncrement(plant.phases, *inc);
+                    ++actions;
+                }
+            }
+        };
+        run(4.52, false);  // one clean window
+        ASSERT_EQ(l.iterations().size(), 1u);
+        double t = 4.52;
+        for (int k = 0; k < 6; ++k) {  // six windows, each lost 2 s in (before the 4.5 s it needs)
+            run(t + 2.0, false);
+            run(t + 2.5, true);
+            t += 2.5;
+        }
+        EXPECT_EQ(l.discardedWindows(), 6);
+        if (stall == 0) {
+            EXPECT_EQ(l.iterations().size(), 1u) << "the paper's protocol waits for a clean window";
+            EXPECT_EQ(l.stalls(), 0);
+            EXPECT_EQ(actions, 1);
+        } else {
+            EXPECT_EQ(l.stalls(), 1) << "losses 1-3 wait, the 4th counts, then 5 and 6 wait again";
+            ASSERT_EQ(l.iterations().size(), 2u);
+            EXPECT_EQ(l.iterations()[1].speedBlS, 0.0);
+            EXPECT_NEAR(l.iterations()[1].error, -0.5, 1e-12);
+            EXPECT_GE(l.iterations()[1].winner, 0) << "the map learned from the stalled trial";
+            EXPECT_EQ(actions, 2) << "and proposed the next step";
+        }
+    }
+}
+
 TEST(SpeedLearner, FrozenMapActsAsAnIntegralController) {
     // A frozen map whose output opposes the error (w_out = -g w_in) integrates the error into
     // the phases until the speed reaches the reference, whatever the start.
