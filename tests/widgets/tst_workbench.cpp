@@ -232,6 +232,8 @@ private Q_SLOTS:
         QVERIFY(w.worker().paused());  // no step with a fresh map
         w.refresh();
         QVERIFY(w.findChild<QLabel*>("statusLine")->text().contains("learning the scenario's Motor Map"));
+        w.findChild<QSlider*>("target")->setValue(40);
+        QVERIFY(w.preLearner().running());  // the reference slider does not drop it
         QTRY_VERIFY_WITH_TIMEOUT(!w.preLearner().running(), 60000);
         QVERIFY(!w.worker().paused());  // the frozen test runs
         QVERIFY(w.statusBar()->currentMessage().contains("map is learned"));
@@ -254,6 +256,10 @@ private Q_SLOTS:
         QVERIFY(w.preLearner().running());
         w.openScenarioFile(
             QFileInfo(QString::fromStdString(defaultRobotFile())).dir().filePath("../scenarios/learn_057.json"));
+        QVERIFY(!w.preLearner().running());
+        w.openScenarioFile(file);  // choosing another mode than the frozen test drops it too
+        QVERIFY(w.preLearner().running());
+        w.findChild<QComboBox*>("learnMode")->setCurrentIndex(1);  // learning
         QVERIFY(!w.preLearner().running());
         QTest::qWait(1500);  // longer than the learning took above
         QVERIFY(w.statusBar()->currentMessage().isEmpty());

@@ -135,6 +135,7 @@ void ControlPanel::buildControllerRows(QFormLayout* form, const SimulationConfig
 
 void ControlPanel::buildLearningRows(QFormLayout* form) {
     m_learnMode = new QComboBox;
+    m_learnMode->setObjectName("learnMode");
     m_learnMode->addItems({"off", "learning", "frozen (test)"});  // LearningSession::Mode's order
     m_learnMode->setToolTip("Motor Map: off (phases as set), learning, or frozen weights (L cycles)");
     m_cycle = new QAction(this);

@@ -109,8 +109,8 @@ void MainWindow::arrangePlots(bool tiled) {
 void MainWindow::handleIntent(const ControlIntent& i) {
     if (std::holds_alternative<intent::CouplingGain>(i))
         updateStatus();  // the bound's warning
-    if (std::holds_alternative<intent::Learning>(i))
-        m_preLearner->cancel();  // the user chose the map's mode: a scenario's map learning is dropped
+    if (const auto* l = std::get_if<intent::Learning>(&i); l && l->mode != LearningSession::Mode::Frozen)
+        m_preLearner->cancel();  // the user chose another mode than the frozen test the map is learned for
     if (!m_controller->handle(i, m_panel->phases()))
         return;
     m_preLearner->cancel();  // the simulation was rebuilt as the user set it
