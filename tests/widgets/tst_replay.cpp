@@ -47,6 +47,25 @@ bool stepAndDrain(MainWindow& w, int n, SimSnapshot* s) {
 bool asFloat(double replayed, double live) {
     return (std::isnan(replayed) && std::isnan(live)) || replayed == double(float(live));
 }
+
+// A headless learn run of `seconds` into folder (its recording included).
+LearnResult learnInto(const QString& folder, double seconds, std::uint64_t seed) {
+    ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+    spec.durationS = seconds;
+    spec.seed = seed;
+    OutputDir out;
+    out.prepare(folder.toStdString());
+    return runLearnExperiment(spec, out, {}, false);
+}
+
+// A file named like a recording that is not one.
+QString junkRecording(const QTemporaryDir& dir) {
+    const QString name = dir.filePath("junk.hxrec");
+    QFile junk(name);
+    if (junk.open(QIODevice::WriteOnly))
+        junk.write("not a recording at all");
+    return name;
+}
 }  // namespace
 
 class TstReplay : public QObject {
@@ -147,12 +166,7 @@ private Q_SLOTS:
 
     void aHeadlessLearnFolderOpensAtItsLastIteration() {
         QTemporaryDir dir;
-        ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-        spec.durationS = 40;
-        spec.seed = 4;
-        OutputDir out;
-        out.prepare(dir.path().toStdString());
-        const LearnResult res = runLearnExperiment(spec, out, {}, false);
+        const LearnResult res = learnInto(dir.path(), 40, 4);
         QVERIFY(res.iterations >= 5);
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
@@ -173,13 +187,8 @@ private Q_SLOTS:
     void comparingNRunsDrawsNCurvesAndAStudyItsBands() {
         QTemporaryDir dir;
         auto learn = [&](std::uint64_t seed) {
-            ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-            spec.durationS = 30;
-            spec.seed = seed;
-            OutputDir out;
             const QString d = dir.filePath(QString("learn-%1").arg(seed));
-            out.prepare(d.toStdString());
-            runLearnExperiment(spec, out, {}, false);
+            learnInto(d, 30, seed);
             return d;
         };
         const QString a = learn(4), b = learn(5);
@@ -246,11 +255,7 @@ private Q_SLOTS:
         } catch (const RecordingFileError& e) {
             QVERIFY(QString(e.what()).contains(dir.path()));
         }
-        QFile junk(dir.filePath("junk.hxrec"));
-        QVERIFY(junk.open(QIODevice::WriteOnly));
-        junk.write("not a recording at all");
-        junk.close();
-        QVERIFY_EXCEPTION_THROWN(w.openRecording(junk.fileName()), RecordingFileError);
+        QVERIFY_EXCEPTION_THROWN(w.openRecording(junkRecording(dir)), RecordingFileError);
         QVERIFY(!w.replaying());
     }
 
@@ -259,12 +264,7 @@ private Q_SLOTS:
     // supersedes an earlier one still being read.
     void aRecordingOpenedInTheBackgroundShowsWhenReadAndErrorsComeBackAsWarnings() {
         QTemporaryDir dir;
-        ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-        spec.durationS = 30;
-        spec.seed = 4;
-        OutputDir out;
-        out.prepare(dir.filePath("learn").toStdString());
-        const LearnResult res = runLearnExperiment(spec, out, {}, false);
+        const LearnResult res = learnInto(dir.filePath("learn"), 30, 4);
         MainWindow w(defaultSimulationConfig(), 1, false);
         w.worker().setPaused(true);
         w.openInBackground(dir.filePath("learn"), 10.0);
@@ -276,11 +276,8 @@ private Q_SLOTS:
         QVERIFY(w.statusBar()->currentMessage().isEmpty());
         w.leaveReplay();
 
-        QFile junk(dir.filePath("junk.hxrec"));
-        QVERIFY(junk.open(QIODevice::WriteOnly));
-        junk.write("not a recording at all");
-        junk.close();
-        w.openInBackground(junk.fileName());
+        const QString junk = junkRecording(dir);
+        w.openInBackground(junk);
         QTRY_VERIFY(w.findChild<QMessageBox*>() != nullptr);
         QVERIFY(!w.replaying());
         QVERIFY2(w.findChild<QMessageBox*>()->text().contains("junk.hxrec"),
@@ -288,7 +285,7 @@ private Q_SLOTS:
         delete w.findChild<QMessageBox*>();
 
         // Superseded: the junk file's error, read first, is dropped; the learn run shows.
-        w.openInBackground(junk.fileName());
+        w.openInBackground(junk);
         w.openInBackground(dir.filePath("learn"));
         QTRY_VERIFY(w.replaying());
         w.reader().waitIdle();
@@ -299,7 +296,7 @@ private Q_SLOTS:
         // Compare reads in the background too; a bad file is a warning, the replay stays.
         w.compareInBackground(dir.filePath("learn"));
         QTRY_COMPARE(w.comparePanel()->entries(), 2);
-        w.compareInBackground(junk.fileName());
+        w.compareInBackground(junk);
         QTRY_VERIFY(w.findChild<QMessageBox*>() != nullptr);
         QVERIFY(w.findChild<QMessageBox*>()->text().contains("junk.hxrec"));
         QCOMPARE(w.comparePanel()->entries(), 2);
