@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
         const std::size_t f0 = w.frameTimesMs().size(), r0 = w.refreshDurationsMs().size();
         waitMs(10000);
         std::vector<double> intervals;
-        for (std::size_t k = f0 + 1; k < w.frameTimesMs().size(); ++k)
-            intervals.push_back(w.frameTimesMs()[k] - w.frameTimesMs()[k - 1]);
+        const std::vector<double> frames = w.frameTimesMs();
+        for (std::size_t k = f0 + 1; k < frames.size(); ++k)
+            intervals.push_back(frames[k] - frames[k - 1]);
         std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
         const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
         std::printf("1x real time, %s, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "

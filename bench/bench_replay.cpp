@@ -6,8 +6,6 @@
 // the median, p95 and max in ms. Also the time to open the recording.
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +13,7 @@
 
 #include "experiments/learning_experiments.h"
 #include "scene/gl_format.h"
+#include "scene/osg_view_widget.h"
 #include "scene/osg_view_widget.h"
 #include "workbench/main_window.h"
 #include "gui_bench_util.h"
@@ -58,12 +57,9 @@ int main(int argc, char** argv) {
         const double t = at(rng);
         clock.restart();
         w.timeline()->seekTime(t);  // the plots take their data and schedule a replot
-        w.repaint();                // every widget paints now: the plots' canvases and the 3D view
-        if (w.view()) {             // ... and the GL pipeline has finished drawing it
-            w.view()->makeCurrent();
-            QOpenGLContext::currentContext()->functions()->glFinish();
-            w.view()->doneCurrent();
-        }
+        w.repaint();                // every widget paints now: the plots' canvases
+        if (w.view())               // ... and the 3D view draws a frame, read back when finished
+            w.view()->grabFrame();
         ms.push_back(double(clock.nsecsElapsed()) * 1e-6);
         QApplication::processEvents();
     }

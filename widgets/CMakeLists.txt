@@ -13,12 +13,16 @@ target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)
 target_compile_definitions(hexplots PUBLIC QT_NO_KEYWORDS)
 
-# hexviz + workbench (widgets/scene, widgets/workbench): OSG inside a QOpenGLWidget, the
-# scene built from snapshots, the simulation worker thread and the main window.
+# hexviz + workbench (widgets/scene, widgets/workbench): OSG in a native child window drawn by
+# a render thread (or in a QOpenGLWidget), the scene built from snapshots, the simulation
+# worker thread and the main window.
 pkg_check_modules(OSG REQUIRED IMPORTED_TARGET openscenegraph-osgViewer openscenegraph-osgGA
                   openscenegraph-osgDB openscenegraph-osgUtil openscenegraph-osg openthreads)
 add_library(hexgui STATIC
   scene/osg_view_widget.cpp
+  scene/osg_view_surfaces.cpp
+  scene/osg_renderer.cpp
+  scene/render_thread.cpp
   scene/robot_scene.cpp
   scene/fly_geometry.cpp
   scene/scene_overlays.cpp

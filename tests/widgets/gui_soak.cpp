@@ -38,6 +38,7 @@
 
 #include "experiments/learning_experiments.h"
 #include "scene/gl_format.h"
+#include "scene/osg_view_widget.h"
 #include "workbench/main_window.h"
 
 using namespace hexafly;
@@ -424,7 +425,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     // HEXAFLY_SOAK_NO_GL: the window without its 3D view (a placeholder label), so that no
-    // QOpenGLWidget makes Qt compose the whole window through OpenGL on every repaint.
+    // OpenGL runs in the process at all (HEXAFLY_GL_VIEW=widget: the view as a QOpenGLWidget).
     MainWindow w(learningSimulationConfig(), 1, std::getenv("HEXAFLY_SOAK_NO_GL") == nullptr);
     w.resize(1280, 800);
     w.show();
@@ -450,7 +451,7 @@ int main(int argc, char** argv) {
                     w.compareWith(o);
         }
         QTimer::singleShot(seconds * 1000, [&] {
-            const bool ok = w.grab().save(QString::fromLocal8Bit(argv[3]));
+            const bool ok = grabWithView(w, w.view()).save(QString::fromLocal8Bit(argv[3]));
             QApplication::exit(ok ? 0 : 1);
         });
         return QApplication::exec();

@@ -1,114 +1,94 @@
 #include "scene/osg_view_widget.h"
 
-#include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QWheelEvent>
-#include <osg/Camera>
-#include <osgGA/OrbitManipulator>
-#include <osgViewer/GraphicsWindow>
-#include <osgViewer/Viewer>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <osg/Node>
+
+#include "scene/osg_renderer.h"
+#include "scene/osg_view_surfaces.h"
 
 namespace hexafly {
 
-namespace {
-int osgButton(Qt::MouseButton b) {
-    switch (b) {
-    case Qt::LeftButton: return 1;
-    case Qt::MiddleButton: return 2;
-    case Qt::RightButton: return 3;
-    default: return 0;
-    }
+OsgViewWidget::Surface OsgViewWidget::defaultSurface() {
+    if (qEnvironmentVariable("HEXAFLY_GL_VIEW") == "widget" || !QOpenGLContext::supportsThreadedOpenGL())
+        return Surface::Widget;
+    return Surface::Thread;
 }
-}  // namespace
 
-OsgViewWidget::OsgViewWidget(QWidget* parent) : QOpenGLWidget(parent) {
-    m_viewer = new osgViewer::Viewer;
-    m_window = new osgViewer::GraphicsWindowEmbedded(0, 0, width(), height());
-    osg::Camera* cam = m_viewer->getCamera();
-    cam->setGraphicsContext(m_window.get());
-    cam->setClearColor(osg::Vec4(0.93f, 0.94f, 0.96f, 1.0f));
-    cam->setViewport(0, 0, width(), height());
-    cam->setProjectionMatrixAsPerspective(35.0, 1.5, 0.1, 1000.0);
-    m_viewer->setThreadingModel(osgViewer::Viewer::SingleThreaded);
-    m_viewer->setKeyEventSetsDone(0);
-    m_viewer->setReleaseContextAtEndOfFrameHint(false);
-    m_manipulator = new osgGA::OrbitManipulator;
-    m_manipulator->setAllowThrow(false);
-    m_viewer->setCameraManipulator(m_manipulator.get());
-    setFocusPolicy(Qt::StrongFocus);
-    setMouseTracking(true);
+OsgViewWidget::OsgViewWidget(QWidget* parent, Surface surface)
+    : QWidget(parent), m_renderer(std::make_unique<OsgRenderer>()), m_log(std::make_unique<FrameLog>()),
+      m_surfaceKind(surface) {
+    const SurfaceParts parts = surface == Surface::Thread ? makeThreadSurface(*m_renderer, *m_log, this)
+                                                          : makeWidgetSurface(*m_renderer, *m_log, this);
+    m_surface = parts.surface;
+    m_surfaceWidget = parts.widget;
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(parts.widget);
     setMinimumSize(320, 240);
 }
 
 OsgViewWidget::~OsgViewWidget() {
-    makeCurrent();
-    m_viewer->setSceneData(nullptr);
-    m_viewer = nullptr;
-    doneCurrent();
+    m_surface->releaseGl();  // with the context current (the render thread ends here)
+    delete m_surfaceWidget;  // before the renderer and the frame log it refers to
 }
 
 void OsgViewWidget::setSceneData(osg::Node* node) {
-    m_viewer->setSceneData(node);
-    m_manipulator->home(0.0);
+    osg::ref_ptr<osg::Node> held(node);
+    m_surface->post([held](OsgRenderer& r) { r.setSceneData(held.get()); });
+}
+
+void OsgViewWidget::post(std::function<void()> op) {
+    m_surface->post([op = std::move(op)](OsgRenderer&) { op(); });
+}
+
+void OsgViewWidget::postLatest(std::function<void()> op) {
+    m_surface->postLatest(ViewSurface::kStateSlot, [op = std::move(op)](OsgRenderer&) { op(); });
 }
 
 void OsgViewWidget::setLookAtCentre(double x, double y, double z) {
-    m_manipulator->setCenter(osg::Vec3d(x, y, z));
+    m_surface->postLatest(ViewSurface::kCameraSlot, [x, y, z](OsgRenderer& r) { r.setLookAtCentre(x, y, z); });
 }
 
 void OsgViewWidget::setCameraDistance(double d) {
-    m_manipulator->setDistance(d);
+    m_surface->post([d](OsgRenderer& r) { r.setCameraDistance(d); });
 }
 
 void OsgViewWidget::setHome(double ex, double ey, double ez, double cx, double cy, double cz) {
-    m_manipulator->setHomePosition(osg::Vec3d(ex, ey, ez), osg::Vec3d(cx, cy, cz), osg::Vec3d(0, 0, 1));
-    m_manipulator->home(0.0);
+    m_surface->post([=](OsgRenderer& r) { r.setHome(ex, ey, ez, cx, cy, cz); });
 }
 
-void OsgViewWidget::initializeGL() {
-    m_viewer->realize();
-    m_glReady = context() && context()->isValid();
+void OsgViewWidget::requestFrame() {
+    m_surface->requestFrame();
 }
 
-void OsgViewWidget::resizeGL(int w, int h) {
-    const double dpr = devicePixelRatioF();
-    const int pw = int(w * dpr), ph = int(h * dpr);
-    m_window->resized(0, 0, pw, ph);
-    m_window->getEventQueue()->windowResize(0, 0, pw, ph);
-    m_viewer->getCamera()->setViewport(0, 0, pw, ph);
-    m_viewer->getCamera()->setProjectionMatrixAsPerspective(35.0, double(pw) / std::max(1, ph), 0.1, 1000.0);
+QImage OsgViewWidget::grabFrame() {
+    return m_surface->grabFrame();
 }
 
-void OsgViewWidget::paintGL() {
-    if (m_frameCallback)
-        m_frameCallback();
-    // The default FBO changes on resize and reparenting: tell OSG every frame.
-    m_window->setDefaultFboId(defaultFramebufferObject());
-    m_viewer->frame();
+void OsgViewWidget::grabFrameThen(QObject* context, std::function<void(const QImage&)> done) {
+    m_surface->grabFrameThen(context, std::move(done));
 }
 
-void OsgViewWidget::mousePressEvent(QMouseEvent* e) {
-    const double dpr = devicePixelRatioF();
-    m_window->getEventQueue()->mouseButtonPress(float(e->x() * dpr), float(e->y() * dpr), osgButton(e->button()));
-    update();
+bool OsgViewWidget::glReady() const {
+    return m_surface->ready();
 }
 
-void OsgViewWidget::mouseReleaseEvent(QMouseEvent* e) {
-    const double dpr = devicePixelRatioF();
-    m_window->getEventQueue()->mouseButtonRelease(float(e->x() * dpr), float(e->y() * dpr), osgButton(e->button()));
-    update();
+std::vector<double> OsgViewWidget::frameTimesMs() const {
+    return m_log->times();
 }
 
-void OsgViewWidget::mouseMoveEvent(QMouseEvent* e) {
-    const double dpr = devicePixelRatioF();
-    m_window->getEventQueue()->mouseMotion(float(e->x() * dpr), float(e->y() * dpr));
-    update();
-}
-
-void OsgViewWidget::wheelEvent(QWheelEvent* e) {
-    m_window->getEventQueue()->mouseScroll(e->angleDelta().y() > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                                                                   : osgGA::GUIEventAdapter::SCROLL_DOWN);
-    update();
+QImage grabWithView(QWidget& window, OsgViewWidget* view) {
+    QImage shot = window.grab().toImage();
+    if (!view || !view->isVisible() || view->surface() != OsgViewWidget::Surface::Thread)
+        return shot;  // a QOpenGLWidget is in grab() already
+    const QImage frame = view->grabFrame();
+    if (frame.isNull())
+        return shot;
+    QPainter p(&shot);
+    p.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), frame);
+    return shot;
 }
 
 }  // namespace hexafly

@@ -108,7 +108,8 @@ public:
     const std::deque<LearnSample>& learned() const { return m_learned; }
     /// Wall-clock times (ms since the window opened) of the 3D view's frames and the durations
     /// of the GUI refreshes (ms): for frame-rate measurements (bench/bench_gui.cpp).
-    const std::vector<double>& frameTimesMs() const { return m_frameTimes; }
+    /// When the 3D view drew each frame (ms; empty without a view).
+    std::vector<double> frameTimesMs() const;
     const std::vector<double>& refreshDurationsMs() const { return m_refreshDurations; }
 
 protected:
@@ -131,6 +132,7 @@ private:
     void toggleVideo(bool on);
     // main_window_scene.cpp
     void buildView(const SimulationConfig& config);
+    void showSnapshotInView();
     void rebuildScene(const SimulationConfig& c);
     void rebuildScene(const RobotDescription& robot, const ArenaConfig& arena, const SensorConfig& sensors);
     void buildSceneMenu();  ///< View: the fly's look and the overlays
@@ -165,7 +167,7 @@ private:
     ControlPanel* m_panel = nullptr;
     std::unique_ptr<PlotDocks> m_docks;
     std::unique_ptr<VideoRecorder> m_video;
-    std::unique_ptr<RobotScene> m_scene;
+    std::shared_ptr<RobotScene> m_scene;  // shared with the operations posted to the view
     OsgViewWidget* m_view = nullptr;
     QMenu* m_viewMenu = nullptr;
     QAction* m_play = nullptr;
@@ -174,7 +176,7 @@ private:
     QMessageBox* m_errorBox = nullptr;
     std::uint64_t m_errorsReported = 0;
     std::unique_ptr<QElapsedTimer> m_clock;
-    std::vector<double> m_frameTimes, m_refreshDurations;
+    std::vector<double> m_refreshDurations;
     bool m_layoutRestored = false, m_sized = false;
     std::deque<SimSample> m_samples;
     std::deque<LearnSample> m_learned;

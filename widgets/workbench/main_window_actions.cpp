@@ -12,6 +12,7 @@
 #include <QToolBar>
 
 #include "plots/figure_export.h"
+#include "scene/osg_view_widget.h"
 #include "workbench/background_writer.h"
 #include "workbench/exports.h"
 #include "workbench/map_prelearner.h"
@@ -178,7 +179,7 @@ void MainWindow::saveScreenshotDialog() {
     const QString f = QFileDialog::getSaveFileName(this, "Save screenshot", "hexafly.png", "PNG (*.png)");
     if (f.isEmpty())
         return;
-    const QImage shot = grab().toImage();
+    const QImage shot = grabWithView(*this, m_view);
     m_writer->write(
         f, [shot] { return pngBytes(shot); }, this,
         [this, f](const QString& error) {

@@ -184,7 +184,7 @@ void MainWindow::showReplayFrame(std::size_t frame) {
     updateStatus();
     if (m_view && m_scene) {
         follow();
-        m_view->update();
+        showSnapshotInView();
     }
     if (!timeline()->playing() && m_play->isChecked()) {  // played to the end
         const QSignalBlocker block(m_play);

@@ -20,21 +20,28 @@ void MainWindow::buildView(const SimulationConfig& config) {
     m_view = new OsgViewWidget;
     rebuildScene(config);
     m_view->setHome(-6.0, -6.5, 4.5, -0.6, 0.0, 0.4);  // behind-left, above: floor and legs visible
-    m_view->setFrameCallback([this] {
-        if (m_frameTimes.size() < 100000)
-            m_frameTimes.push_back(double(m_clock->nsecsElapsed()) * 1e-6);
-        if (m_haveSnapshot && m_scene)
-            m_scene->update(m_last);
-    });
     setCentralWidget(m_view);
     auto* viewTimer = new QTimer(this);  // the 3D view runs at up to 60 Hz from the latest snapshot
     viewTimer->setObjectName("viewTimer");
     viewTimer->setInterval(16);
     connect(viewTimer, &QTimer::timeout, this, [this] {
         takeLatestSnapshot();
-        m_view->update();
+        showSnapshotInView();
     });
     viewTimer->start();
+}
+
+// The scene is the drawing thread's once shown: it moves to a copy of the snapshot there.
+void MainWindow::showSnapshotInView() {
+    if (!m_view)
+        return;
+    if (m_haveSnapshot && m_scene)
+        m_view->postLatest([scene = m_scene, snapshot = m_last] { scene->update(snapshot); });
+    m_view->requestFrame();
+}
+
+std::vector<double> MainWindow::frameTimesMs() const {
+    return m_view ? m_view->frameTimesMs() : std::vector<double>{};
 }
 
 // The 3D scene for a new robot or arena (nothing without an OpenGL view).
@@ -52,13 +59,13 @@ void MainWindow::rebuildScene(const RobotDescription& robot, const ArenaConfig& 
     if (!m_view)
         return;
     m_sceneSource = {robot, arena, sensors};
-    m_scene = std::make_unique<RobotScene>(robot, arena, sensors, m_worker->spec().avoidance.triggerDistanceMm,
+    m_scene = std::make_shared<RobotScene>(robot, arena, sensors, m_worker->spec().avoidance.triggerDistanceMm,
                                            m_flyLook ? RobotScene::Look::Fly : RobotScene::Look::Shapes);
-    for (int o = 0; o < kOverlayCount; ++o)
+    for (int o = 0; o < kOverlayCount; ++o)  // not shown yet: still this thread's to change
         m_scene->setOverlay(Overlay(o), m_overlayOn[std::size_t(o)]);
-    m_view->setSceneData(m_scene->root());
     if (m_haveSnapshot)
         m_scene->update(m_last);
+    m_view->setSceneData(m_scene->root());
 }
 
 void MainWindow::buildSceneMenu() {
@@ -87,7 +94,7 @@ void MainWindow::buildSceneMenu() {
         connect(a, &QAction::toggled, this, [this, o = o](bool on) {
             m_overlayOn[std::size_t(o)] = on;
             if (m_scene)
-                m_scene->setOverlay(o, on);
+                m_view->post([scene = m_scene, o, on] { scene->setOverlay(o, on); });
         });
     }
 }

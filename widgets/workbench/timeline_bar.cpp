@@ -73,6 +73,7 @@ TimelineBar::TimelineBar(QWidget* parent) : QWidget(parent), m_wall(new QElapsed
     row->addWidget(leave);
 
     m_timer = new QTimer(this);
+    m_timer->setObjectName("playbackTimer");
     m_timer->setInterval(20);
     connect(m_timer, &QTimer::timeout, this, [this] { tick(); });
     connect(m_play, &QToolButton::toggled, this, [this](bool on) { setPlaying(on); });

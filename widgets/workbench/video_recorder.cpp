@@ -29,6 +29,8 @@ void VideoRecorder::start(const QString& dir) {
     m_dir = dir;
     m_frames = 0;
     m_dropped = 0;
+    m_inFlight = 0;
+    ++m_session;
     const QString ffmpeg = QStandardPaths::findExecutable("ffmpeg");
     if (!ffmpeg.isEmpty()) {
         const QSize sz = m_view->size() * m_view->devicePixelRatioF();
@@ -39,6 +41,7 @@ void VideoRecorder::start(const QString& dir) {
     }
     if (!m_timer) {
         m_timer = new QTimer;
+        m_timer->setObjectName("videoTimer");
         m_timer->setInterval(40);
         QObject::connect(m_timer, &QTimer::timeout, m_view, [this] { frame(); });
     }
@@ -48,6 +51,7 @@ void VideoRecorder::start(const QString& dir) {
 int VideoRecorder::stop() {
     if (m_timer)
         m_timer->stop();
+    ++m_session;  // frames still on their way are not taken
     if (m_ffmpeg) {
         m_ffmpeg->closeWriteChannel();
         m_ffmpeg->waitForFinished(10000);
@@ -57,14 +61,28 @@ int VideoRecorder::stop() {
     return m_frames;
 }
 
+// The frame is asked of the view and taken when it comes (from the render thread, the
+// interface thread does not wait); one still on its way when the next is due is left out.
 void VideoRecorder::frame() {
     const bool toFfmpeg = m_ffmpeg && m_ffmpeg->state() == QProcess::Running;
-    if (!toFfmpeg && m_writer.pending() >= kMaxPendingFrames) {  // encoding falls behind: drop, don't queue
+    if (m_inFlight >= kMaxInFlight ||
+        (!toFfmpeg && m_writer.pending() >= kMaxPendingFrames)) {  // falling behind: drop, don't queue
         ++m_dropped;
         return;
     }
-    QImage img = m_view->grabFramebuffer().convertToFormat(QImage::Format_RGBA8888);
-    if (toFfmpeg) {
+    ++m_inFlight;
+    m_view->grabFrameThen(m_timer, [this, session = m_session](const QImage& frame) {
+        if (session != m_session)
+            return;  // from a recording already stopped
+        --m_inFlight;
+        if (running() && !frame.isNull())
+            take(frame);
+    });
+}
+
+void VideoRecorder::take(const QImage& frame) {
+    QImage img = frame.convertToFormat(QImage::Format_RGBA8888);
+    if (m_ffmpeg && m_ffmpeg->state() == QProcess::Running) {
         img = img.copy(0, 0, img.width() & ~1, img.height() & ~1);
         m_ffmpeg->write(reinterpret_cast<const char*>(img.constBits()), img.sizeInBytes());
     } else {

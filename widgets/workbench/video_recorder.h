@@ -6,6 +6,7 @@
 #include <QString>
 #include <cstddef>
 
+class QImage;
 class QProcess;
 class QTimer;
 
@@ -25,11 +26,14 @@ public:
     /// Frames left out because the PNG encoding fell behind (more than kMaxPendingFrames waiting).
     int dropped() const { return m_dropped; }
     static constexpr std::size_t kMaxPendingFrames = 8;
+    /// Frames asked of the 3D view and not yet drawn, at most.
+    static constexpr int kMaxInFlight = 2;
     bool running() const;
     QString folder() const { return m_dir; }
 
 private:
     void frame();
+    void take(const QImage& frame);
     OsgViewWidget* m_view;
     BackgroundWriter& m_writer;
     QTimer* m_timer = nullptr;
@@ -37,6 +41,8 @@ private:
     QString m_dir;
     int m_frames = 0;
     int m_dropped = 0;
+    int m_inFlight = 0;
+    int m_session = 0;  // which recording a frame on its way belongs to
 };
 
 }  // namespace hexafly
