@@ -117,9 +117,13 @@ void RenderThread::run() {
     if (ok)
         m_r.realize();
     m_contextReady = ok;
+    if (!ok)
+        qWarning("hexafly: the 3D view's render thread got no OpenGL context, the view stays blank "
+                 "(HEXAFLY_GL_VIEW=widget draws it on the interface thread)");
     Work w;
     while (waitForWork(w)) {
-        if (!ok) {
+        if (!ok) {  // nothing to draw with; the posted changes still go (none draws)
+            m_ops.runAll(m_r);
             for (auto& g : w.grabs)
                 g(QImage());
             continue;
