@@ -1,8 +1,8 @@
 // Geometry for the fly's look, generated from the robot description's own shapes so that the
 // picture and the physics agree: surfaces of revolution (a capsule that tapers, with colours
 // per ring for the abdomen's stripes), the compound eyes, folded translucent wings and a soft
-// blob shadow. Built on any thread;
-// once shown, changed only on the thread that draws the view (scene/osg_view_widget.h).
+// blob shadow. Built on any thread; once shown, changed only on the thread that draws the
+// view (scene/osg_view_widget.h).
 #pragma once
 
 #include <functional>

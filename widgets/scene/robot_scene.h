@@ -1,8 +1,8 @@
 // The 3D scene of a simulation, built from the robot description and the arena config, and
 // moved from snapshots (the physics owns no render node): the robot drawn as a fly (its
 // shapes with a fly's look: scene/fly_geometry.h) or as its plain shapes, a soft shadow, and
-// the overlays (scene/scene_overlays.h). Built on any thread;
-// once shown, changed only on the thread that draws the view (scene/osg_view_widget.h).
+// the overlays (scene/scene_overlays.h). Built on any thread; once shown, changed only on
+// the thread that draws the view (scene/osg_view_widget.h).
 #pragma once
 
 #include <array>

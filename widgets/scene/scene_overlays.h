@@ -2,8 +2,8 @@
 // nearer than the reflex's threshold), the feet in contact, the centre of mass with the
 // support polygon of the feet in contact, the thorax's trail on the floor, and the contact
 // force on each foot as an arrow (|F| / (|F| + weight) body lengths). Moved from
-// snapshots. Built on any thread;
-// once shown, changed only on the thread that draws the view (scene/osg_view_widget.h).
+// snapshots. Built on any thread; once shown, changed only on the thread that draws the
+// view (scene/osg_view_widget.h).
 #pragma once
 
 #include <array>
