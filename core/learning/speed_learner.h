@@ -106,8 +106,8 @@ private:
     MotorMap::Action m_pending;  ///< the action whose effect the current window measures
     bool m_havePending = false;
     int m_discarded = 0;
-    int m_lostInARow = 0;
-    int m_stalls = 0;  ///< windows lost to falls or the reflex since the last one evaluated
+    int m_lostInARow = 0;  ///< windows lost to the reflex since the last one evaluated
+    int m_stalls = 0;      ///< trials counted at 0 BL/s after stallWindows lost in a row
     std::vector<LearnIteration> m_log;
 };
 

@@ -103,7 +103,6 @@ bool RenderThread::waitForWork(Work& w) {
     w.resized = m_resized;
     w.pw = m_pw;
     w.ph = m_ph;
-    w.exposed = m_exposed;
     w.grabs = std::move(m_grabs);
     m_grabs.clear();
     m_frame = m_resized = false;

@@ -46,7 +46,6 @@ private:
         bool frame = false;
         bool resized = false;
         int pw = 0, ph = 0;
-        bool exposed = false;
         std::vector<std::function<void(QImage)>> grabs;
     };
     bool waitForWork(Work& w);

@@ -106,9 +106,8 @@ public:
     /// The samples and Motor Map iterations behind the plots.
     const std::deque<SimSample>& samples() const { return m_samples; }
     const std::deque<LearnSample>& learned() const { return m_learned; }
-    /// Wall-clock times (ms since the window opened) of the 3D view's frames and the durations
-    /// of the GUI refreshes (ms): for frame-rate measurements (bench/bench_gui.cpp).
-    /// When the 3D view drew each frame (ms; empty without a view).
+    /// When the 3D view drew each frame (ms since the view was made; empty without a view) and
+    /// how long each GUI refresh took (ms): for frame-rate measurements (bench/bench_gui.cpp).
     std::vector<double> frameTimesMs() const;
     const std::vector<double>& refreshDurationsMs() const { return m_refreshDurations; }
 
