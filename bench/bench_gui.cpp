@@ -60,22 +60,32 @@ int main(int argc, char** argv) {
                     percentile(refresh, 0.95), w.worker().realTimeFactor());
     }
 
-    // Re-arranging the docks (View ▸ Tabbed plots / Tile every plot), each until painted.
-    std::vector<double> relayout[2];
+    // Re-arranging the docks (View ▸ Tabbed plots / Tile every plot) until every plot has
+    // repainted: the whole time, and the longest single event-loop turn in it (the plots
+    // repaint one per turn after the window's relayout).
+    std::vector<double> relayout[2], longestTurn[2];
     for (int k = 0; k < 20; ++k) {
         const bool tiled = k % 2 == 0;
         QElapsedTimer t;
         t.start();
         w.arrangePlots(tiled);
-        QApplication::processEvents();
-        w.repaint();
+        double longest = double(t.nsecsElapsed()) * 1e-6;
+        do {
+            QElapsedTimer turn;
+            turn.start();
+            QApplication::processEvents();
+            longest = std::max(longest, double(turn.nsecsElapsed()) * 1e-6);
+        } while (w.docks().repainting());
         relayout[tiled ? 1 : 0].push_back(double(t.nsecsElapsed()) * 1e-6);
+        longestTurn[tiled ? 1 : 0].push_back(longest);
         waitMs(300);
     }
-    std::printf("re-arranging the docks until painted (10 each): tabbed median %.0f ms, max %.0f ms; tiled median %.0f "
-                "ms, max %.0f ms\n",
-                percentile(relayout[0], 0.5), percentile(relayout[0], 1.0), percentile(relayout[1], 0.5),
-                percentile(relayout[1], 1.0));
+    std::printf("re-arranging the docks until every plot repainted (10 each): tabbed median %.0f ms, max %.0f ms, "
+                "longest turn median %.0f ms, max %.0f ms; tiled median %.0f ms, max %.0f ms, longest turn median "
+                "%.0f ms, max %.0f ms\n",
+                percentile(relayout[0], 0.5), percentile(relayout[0], 1.0), percentile(longestTurn[0], 0.5),
+                percentile(longestTurn[0], 1.0), percentile(relayout[1], 0.5), percentile(relayout[1], 1.0),
+                percentile(longestTurn[1], 0.5), percentile(longestTurn[1], 1.0));
 
     w.worker().setRate(0.0);
     std::vector<double> latency;

@@ -3,6 +3,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
+#include <QTimer>
 #include <cmath>
 
 #include "derived.h"
@@ -106,9 +107,38 @@ void PlotDocks::arrange(bool tiled) {
     for (QDockWidget* d : plotDocks())
         d->show();
     m_cnnDock->raise();
-    if (w->isVisible())
-        size(tiled);
+    if (!w->isVisible()) {
+        w->setUpdatesEnabled(true);
+        return;
+    }
+    size(tiled);
+    // The window repaints its new layout with the plots left out; they follow one per
+    // event-loop turn (all eight redrawn at their new sizes in one turn held the interface
+    // thread ~110 ms, README "Reliability").
+    for (QDockWidget* d : plotDocks())
+        d->widget()->setUpdatesEnabled(false);
     w->setUpdatesEnabled(true);
+    repaintInTurns(++m_repaintRound, 0);
+}
+
+void PlotDocks::repaintInTurns(int round, std::size_t next) {
+    if (round != m_repaintRound)
+        return;  // a newer arrangement has its own round
+    const std::vector<QDockWidget*> docks = plotDocks();
+    if (next >= docks.size())
+        return;
+    QWidget* plot = docks[next]->widget();
+    plot->setUpdatesEnabled(true);
+    if (plot->isVisible())
+        plot->repaint();  // in this turn, so that the next plot's turn is its own
+    QTimer::singleShot(0, m_window, [this, round, next] { repaintInTurns(round, next + 1); });
+}
+
+bool PlotDocks::repainting() const {
+    for (QDockWidget* d : plotDocks())
+        if (!d->widget()->updatesEnabled())
+            return true;
+    return false;
 }
 
 void PlotDocks::size(bool tiled) {

@@ -28,7 +28,10 @@ public:
     /// Creates the docks in window, each with its show/hide toggle in viewMenu.
     PlotDocks(QMainWindow* window, QMenu* viewMenu, ControlPanel* controls);
     /// false: the default (right-hand plots tabbed under the speed); true: every plot visible.
+    /// In a shown window the plots repaint at their new places one per event-loop turn.
     void arrange(bool tiled);
+    /// True while some plot of the last arrangement has not repainted yet.
+    bool repainting() const;
     /// Dock sizes for an arrangement (once the window has its size).
     void size(bool tiled);
     /// Redraws the stepping diagram, speed (over the last two cycles, in the robot's own body
@@ -48,6 +51,7 @@ public:
 
 private:
     std::vector<QDockWidget*> plotDocks() const;
+    void repaintInTurns(int round, std::size_t next);
     void drawPhases(const std::deque<SimSample>& samples);
     QMainWindow* m_window;
     ControlPanel* m_panel;
@@ -60,6 +64,7 @@ private:
     QDockWidget *m_controls = nullptr, *m_steppingDock = nullptr, *m_speedDock = nullptr, *m_cnnDock = nullptr,
                 *m_mapInDock = nullptr, *m_mapOutDock = nullptr, *m_latticeDock = nullptr, *m_portraitDock = nullptr,
                 *m_phasesDock = nullptr;
+    int m_repaintRound = 0;  ///< the arrangement whose plots repaint in turns
 };
 
 }  // namespace hexafly
