@@ -5,12 +5,19 @@
 // 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
 // 3. File ▸ Export plots' 33 files: how long each holds the interface thread (painting the
 //    plot) against the encoding and writing the BackgroundWriter does for it.
+// 4. (also alone: hexafly_bench_gui lines) one plot of the longest buffer, repainted with
+//    Qwt's curve and with the decimating one.
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QImage>
 #include <QTimer>
+#include <cmath>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "experiments/learning_experiments.h"
 #include "scene/gl_format.h"
@@ -18,15 +25,61 @@
 #include "workbench/main_window.h"
 #include "workbench/plot_docks.h"
 #include "gui_bench_util.h"
+#include "plots/decimating_curve.h"
 
 using namespace hexafly;
 
 using bench::percentile;
 using bench::waitMs;
 
+namespace {
+// A plot holding the workbench's longest buffer (600 s at 10 ms: 9 lines of 60 000 points,
+// antialiased, 640 x 320): how long one repaint takes with Qwt's curve and with the
+// decimating one (a few points per pixel column), 10 repaints each, alternating.
+void lineCost() {
+    std::vector<double> ms[2];
+    QwtPlot plots[2];
+    for (int kind = 0; kind < 2; ++kind) {
+        plots[kind].resize(640, 320);
+        for (int line = 0; line < 9; ++line) {
+            QVector<double> x, y;
+            for (int i = 0; i < 60000; ++i) {
+                x.push_back(0.01 * i);
+                y.push_back(std::sin(0.7 * x.back() + line) + 0.05 * std::sin(37.0 * x.back()));
+            }
+            QwtPlotCurve* c = kind == 0 ? new QwtPlotCurve : new DecimatingCurve;
+            c->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+            c->setPen(QPen(Qt::blue, 1.5));
+            c->setSamples(x, y);
+            c->attach(&plots[kind]);
+        }
+        // Drawn for real each time: no backing store to repaint from.
+        qobject_cast<QwtPlotCanvas*>(plots[kind].canvas())->setPaintAttribute(QwtPlotCanvas::BackingStore, false);
+        plots[kind].setAttribute(Qt::WA_DontShowOnScreen);
+        plots[kind].show();
+        plots[kind].replot();
+    }
+    waitMs(200);
+    QImage img(plots[0].canvas()->size(), QImage::Format_RGB32);
+    for (int k = 0; k < 20; ++k) {
+        QElapsedTimer t;
+        t.start();
+        plots[k % 2].canvas()->render(&img);
+        ms[k % 2].push_back(double(t.nsecsElapsed()) * 1e-6);
+    }
+    std::printf("one plot of 9 lines x 60 000 points (600 s at 10 ms), 640x320, repaint (10 each): Qwt's curve median "
+                "%.1f ms, decimating median %.1f ms (%.0fx)\n",
+                percentile(ms[0], 0.5), percentile(ms[1], 0.5), percentile(ms[0], 0.5) / percentile(ms[1], 0.5));
+}
+}  // namespace
+
 int main(int argc, char** argv) {
     useCompatibilityGlFormat();
     QApplication app(argc, argv);
+    if (argc > 1 && std::string(argv[1]) == "lines") {  // the line-drawing cost only
+        lineCost();
+        return 0;
+    }
     MainWindow w(learningSimulationConfig(), 1, true);
     w.resize(1280, 800);
     w.show();
@@ -128,5 +181,6 @@ int main(int argc, char** argv) {
                 "encoding off it median %.1f ms, max %.1f ms (%.0f ms in all)\n",
                 captureMs.size(), percentile(captureMs, 0.5), percentile(captureMs, 1.0), captureTotal,
                 percentile(encodeMs, 0.5), percentile(encodeMs, 1.0), encodeTotal);
+    lineCost();
     return 0;
 }

@@ -2,6 +2,7 @@
 # workbench's docks. Qt5 Widgets + Qwt; no OSG, no ODE.
 add_library(hexplots STATIC
   plots/time_series_plot.cpp
+  plots/decimating_curve.cpp
   plots/stepping_diagram_plot.cpp
   plots/figure_export.cpp
   plots/plot_data.cpp

@@ -13,6 +13,8 @@
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
+#include "plots/decimating_curve.h"
+
 namespace hexafly {
 
 TimeSeriesPlot::TimeSeriesPlot(const QString& title, QWidget* parent) : QwtPlot(parent) {
@@ -40,7 +42,7 @@ QwtPlotCurve* TimeSeriesPlot::setSeries(const QString& name, const QVector<doubl
         if (c->title().text() == name)
             curve = c;
     if (!curve) {
-        curve = new QwtPlotCurve(name);
+        curve = new DecimatingCurve(name);  // minutes of samples: a few points per pixel column
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
         curve->attach(this);
         m_curves.push_back(curve);
