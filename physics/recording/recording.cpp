@@ -63,6 +63,16 @@ LearnSample iterationOf(const nlohmann::json& e) {
     s.winner = it.winner;
     if (s.wOut2.size() != s.wIn.size() || s.wOut3.size() != s.wIn.size())
         throw std::invalid_argument("an iteration event's w_in, w_out2 and w_out3 differ in length");
+    if (e.contains("tiles")) {
+        const std::vector<double> tiles = numbers(e, "tiles");
+        if (tiles.size() != 2)
+            throw std::invalid_argument("an iteration event's 'tiles' must be [rows, cols]");
+        s.tileRows = intOf(tiles[0]);
+        s.tileCols = intOf(tiles[1]);
+        if (s.tileRows < 1 || s.tileCols < 1 ||
+            static_cast<long long>(s.tileRows) * s.tileCols != static_cast<long long>(s.wIn.size()))
+            throw std::invalid_argument("an iteration event's 'tiles' must multiply to its number of neurons");
+    }
     return s;
 }
 

@@ -74,21 +74,14 @@ void RunRecorder::step(const Simulation& sim, const SimSample& sample) {
 void RunRecorder::iteration(const LearnSample& s) {
     ++m_iterations;
     const LearnIteration& it = s.it;
-    m_writer.event({{"t", it.tS},
-                    {"kind", "iteration"},
-                    {"index", it.index},
-                    {"speed_bl_s", it.speedBlS},
-                    {"v_ref", it.refBlS},
-                    {"error", it.error},
-                    {"reward", it.reward},
-                    {"drf", it.drf},
-                    {"winner", it.winner},
-                    {"dphi2", it.dphi2},
-                    {"dphi3", it.dphi3},
-                    {"improved", it.improved},
-                    {"w_in", s.wIn},
-                    {"w_out2", s.wOut2},
-                    {"w_out3", s.wOut3}});
+    nlohmann::json e = {
+        {"t", it.tS},          {"kind", "iteration"}, {"index", it.index},   {"speed_bl_s", it.speedBlS},
+        {"v_ref", it.refBlS},  {"error", it.error},   {"reward", it.reward}, {"drf", it.drf},
+        {"winner", it.winner}, {"dphi2", it.dphi2},   {"dphi3", it.dphi3},   {"improved", it.improved},
+        {"w_in", s.wIn},       {"w_out2", s.wOut2},   {"w_out3", s.wOut3}};
+    if (s.tileRows > 0)  // (written only for a tiled map: other recordings stay as they were)
+        e["tiles"] = {s.tileRows, s.tileCols};
+    m_writer.event(e);
 }
 
 void RunRecorder::note(double t, const std::string& kind, const std::string& text) {

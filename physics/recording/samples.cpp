@@ -44,6 +44,10 @@ LearnSample learnSampleOf(const LearnIteration& it, const MotorMap& map) {
         ls.wOut3.push_back(map.wOut(n).size() > 1 ? map.wOut(n)(1) : 0.0);
     }
     ls.winner = it.winner;
+    if (map.tilesTheTorus()) {
+        ls.tileRows = map.params().rows;
+        ls.tileCols = map.params().cols;
+    }
     return ls;
 }
 

@@ -36,6 +36,9 @@ struct LearnSample {
     LearnIteration it;
     std::vector<double> wIn, wOut2, wOut3;  ///< per neuron
     int winner = -1;
+    /// A map whose lattice tiles the phase torus: its rows (along phi3) and columns (along
+    /// phi2); 0 for a map whose input weights stand for speed errors.
+    int tileRows = 0, tileCols = 0;
 };
 
 /// The sample of the simulation's current step; vRef and turning from its learning session.

@@ -31,7 +31,7 @@ MotorMapPlot::MotorMapPlot(const QString& title, QWidget* parent) : QwtPlot(pare
 }
 
 void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, const std::vector<double>& wOut2,
-                          const std::vector<double>& wOut3, int winner) {
+                          const std::vector<double>& wOut3, int winner, bool tiles) {
     detachItems(QwtPlotItem::Rtti_PlotMarker, true);
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     const int n = std::min<int>(rows * cols, int(wIn.size()));
@@ -44,17 +44,22 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
     const int disc = std::clamp(
         int(0.4 * std::min(canvasSize.width() / std::max(cols, 1), canvasSize.height() / std::max(rows, 1))), 12, 48);
     for (int i = 0; i < n; ++i) {
-        const double x = i % cols, y = rows - 1 - i / cols;
+        const double x = i % cols, y = tiles ? i / cols : rows - 1 - i / cols;
         auto* m = new QwtPlotMarker;
         m->setValue(x, y);
-        m->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(errorColor(wIn[i], 0.4)),
+        // A tile's input weights are where it lies, not a speed error: no error colour.
+        const QColor fill = tiles ? QColor(235, 235, 235) : errorColor(wIn[i], 0.4);
+        m->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(fill),
                                    QPen(i == winner ? Qt::black : QColor(120, 120, 120), i == winner ? 4 : 1),
                                    QSize(disc, disc)));
-        // The numbers under the disc when a lattice cell has room for two lines, else the error only.
+        // The numbers under the disc when a lattice cell has room for two lines, else the error
+        // (or the tile's centre) only.
         const bool roomy = canvasSize.height() / std::max(rows, 1) >= 64;
-        QwtText label(
-            roomy ? QString("e %1\n(%2°, %3°)").arg(wIn[i], 0, 'f', 2).arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0)
-                  : QString("e %1").arg(wIn[i], 0, 'f', 2));
+        const QString what = tiles ? QString("at %1°, %2°")
+                                         .arg((i % cols + 0.5) * 360.0 / cols, 0, 'f', 0)
+                                         .arg((i / cols + 0.5) * 360.0 / rows, 0, 'f', 0)
+                                   : QString("e %1").arg(wIn[i], 0, 'f', 2);
+        QwtText label(roomy ? what + QString("\n(%1°, %2°)").arg(wOut2[i], 0, 'f', 0).arg(wOut3[i], 0, 'f', 0) : what);
         QFont f = label.font();
         f.setPointSize(disc >= 30 ? 8 : 7);
         label.setFont(f);
@@ -74,7 +79,8 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
               std::vector<double>(wIn.begin(), wIn.begin() + n),
               std::vector<double>(wOut2.begin(), wOut2.begin() + n),
               std::vector<double>(wOut3.begin(), wOut3.begin() + n),
-              winner};
+              winner,
+              tiles};
     setAxisScale(QwtPlot::xBottom, -0.7, cols - 0.3);
     setAxisScale(QwtPlot::yLeft, -0.8, rows - 0.3);
 }

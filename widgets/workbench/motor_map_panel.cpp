@@ -40,11 +40,22 @@ void MotorMapPanel::draw(const std::deque<LearnSample>& learned) {
         m_out->setSeries(QString("w_out %1").arg(n + 1), t, wout[n], TimeSeriesPlot::paletteColor(n));
     }
     const LearnSample& last = learned.back();
-    setPlotTitle(m_lattice, QString("Lattice (iteration %1, winner %2)").arg(last.it.index).arg(last.winner + 1));
+    const bool tiles = last.tileRows > 0;
+    setPlotTitle(m_lattice, QString(tiles ? "Lattice over the phase torus (φ2 →, φ3 ↑; iteration %1, winner %2)"
+                                          : "Lattice (iteration %1, winner %2)")
+                                .arg(last.it.index)
+                                .arg(last.winner + 1));
+    // A tiled map's input weights stay where its tiles are: their error part is 0 throughout.
+    setPlotTitle(m_in,
+                 tiles ? "Input weights (BL/s; fixed: the lattice tiles the phase torus)" : "Input weights (BL/s)");
     m_in->replot();
     m_out->replot();
-    const int side = int(std::lround(std::sqrt(double(neurons))));
-    m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
+    if (tiles) {
+        m_lattice->setMap(last.tileRows, last.tileCols, last.wIn, last.wOut2, last.wOut3, last.winner, true);
+    } else {
+        const int side = int(std::lround(std::sqrt(double(neurons))));
+        m_lattice->setMap(side, side, last.wIn, last.wOut2, last.wOut3, last.winner);
+    }
     m_lattice->replot();
 }
 
