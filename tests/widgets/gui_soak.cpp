@@ -441,6 +441,10 @@ int main(int argc, char** argv) {
         if (const char* msg = std::getenv("HEXAFLY_SHOT_MESSAGE"))  // a transient status-bar message, after 1 s
             QTimer::singleShot(1000, &w,
                                [&w, text = QString::fromLocal8Bit(msg)] { w.statusBar()->showMessage(text); });
+        if (std::getenv("HEXAFLY_SHOT_TILED"))  // View > Tile every plot
+            w.arrangePlots(true);
+        if (const char* rate = std::getenv("HEXAFLY_SHOT_RATE"))  // simulated per wall second (0: fastest)
+            w.worker().setRate(std::atof(rate));
         if (const char* sc = std::getenv("HEXAFLY_SHOT_SCENARIO"))  // a scenario file, opened at once
             w.openScenarioFile(QString::fromLocal8Bit(sc));
         if (const char* rec = std::getenv("HEXAFLY_SHOT_OPEN")) {  // a recording, at HEXAFLY_SHOT_AT s
