@@ -53,9 +53,11 @@ PlotDocks::PlotDocks(QMainWindow* window, QMenu* viewMenu, ControlPanel* control
     m_portraitDock = dock("Portrait", "portraitDock", m_portrait, Qt::RightDockWidgetArea);
     m_phases->setAxisScale(QwtPlot::yLeft, 0, 360, 90);
     m_phasesDock = dock("Phases", "phasesDock", m_phases, Qt::RightDockWidgetArea);
-    for (const auto& [plot, name] : plots())
-        if (plot != m_cnn->plot())  // the CNN panel adds its own
+    for (const auto& [plot, name] : plots()) {
+        plot->canvas()->setObjectName(name + "Canvas");  // names a slow paint in the GUI monkey's log
+        if (plot != m_cnn->plot())                       // the CNN panel adds its own
             addExportMenu(plot, name);
+    }
     arrange(false);
 }
 
