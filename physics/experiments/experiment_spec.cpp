@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "learning/speed_learner.h"
 #include "params/param.h"
 
 namespace hexafly {
@@ -26,7 +27,15 @@ SimulationConfig defaultSimulationConfig() {
 }
 
 MotorMapParams ExperimentSpec::defaultMapParams() {
+    // The map's nine neurons tile the phase torus (input: e and the phases, fixed input
+    // weights) and its outputs are directions turned round by the error's sign; the paper's
+    // error-only map is --map-input error --steps error --set learning.input_update=rewarded
+    // (README "Speed learning" compares them).
     MotorMapParams p;
+    p.inputDim = 5;
+    p.tiledAngleRadius = kPhaseInputScale;
+    p.inputFixed = true;
+    p.signedSteps = true;
     p.errorScaledSteps = true;
     p.errorScaleBlS = 0.25;
     p.toleranceBlS = 0.025;

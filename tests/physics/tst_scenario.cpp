@@ -67,6 +67,11 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_TRUE(tiled.spec.map.signedSteps);
     EXPECT_EQ(tiled.spec.map.rows * tiled.spec.map.cols, 16);
     EXPECT_TRUE(MotorMap(tiled.spec.map, 1).tilesTheTorus());
+    const Scenario paper = loadScenario((scenarioDir() / "track_paper_map.json").string());
+    EXPECT_EQ(paper.spec.map.inputDim, 1) << "the paper's map: the speed error alone";
+    EXPECT_FALSE(paper.spec.map.inputFixed);
+    EXPECT_FALSE(paper.spec.map.signedSteps);
+    EXPECT_FALSE(MotorMap(paper.spec.map, 1).tilesTheTorus());
 }
 
 TEST(Scenario, ErrorsNameTheField) {

@@ -41,9 +41,10 @@ void MotorMapPanel::draw(const std::deque<LearnSample>& learned) {
     }
     const LearnSample& last = learned.back();
     const bool tiles = last.tileRows > 0;
-    setPlotTitle(m_lattice, tiles
-                                ? QString("Tiles of (φ2 →, φ3 ↑), winner %1").arg(last.winner + 1)
-                                : QString("Lattice (iteration %1, winner %2)").arg(last.it.index).arg(last.winner + 1));
+    setPlotTitle(m_lattice,
+                 QString(tiles ? "Torus φ2→ φ3↑ (iteration %1, winner %2)" : "Lattice (iteration %1, winner %2)")
+                     .arg(last.it.index)
+                     .arg(last.winner + 1));
     // A tiled map's input weights stay where its tiles are: their error part is 0 throughout.
     setPlotTitle(m_in,
                  tiles ? "Input weights (BL/s; fixed: the lattice tiles the phase torus)" : "Input weights (BL/s)");

@@ -97,7 +97,21 @@ TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
 
 TEST(LearningSession, TheMapInputIsSelectable) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-    EXPECT_EQ(spec.map.inputDim, 1) << "the paper's map: the speed error alone";
+    // The default: the nine neurons tile the phase torus, input e and the phases, fixed
+    // input weights, signed steps.
+    EXPECT_EQ(spec.map.inputDim, 5);
+    EXPECT_TRUE(spec.map.inputFixed);
+    EXPECT_TRUE(spec.map.signedSteps);
+    EXPECT_EQ(spec.map.rows * spec.map.cols, 9);
+    EXPECT_TRUE(MotorMap(spec.map, 1).tilesTheTorus());
+    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,phases");
+    // The paper's map: the speed error alone, input weights learned with a rewarded trial.
+    applyParams(spec,
+                {{"learning.map_input", "error"}, {"learning.steps", "error"}, {"learning.input_update", "rewarded"}});
+    EXPECT_EQ(spec.map.inputDim, 1);
+    EXPECT_FALSE(spec.map.inputFixed);
+    EXPECT_FALSE(spec.map.signedSteps);
+    EXPECT_FALSE(MotorMap(spec.map, 1).tilesTheTorus());
     applyParams(spec, {{"learning.map_input", "error,reference"}});
     EXPECT_EQ(spec.map.inputDim, 2);
     EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,reference");
