@@ -33,7 +33,23 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
     // legend can name or the palette can tell apart: the count goes into the title instead.
     const bool legend = neurons <= 12;
     const QString many = legend ? QString() : QString("\n%1 neurons, one line each").arg(neurons);
-    {
+    if (cfg.map.inputDim == 5 && cfg.map.inputFixed && cfg.map.tiledAngleRadius > 0) {
+        // A tiled map's input weights are its tiles' fixed centres (their error part 0): what
+        // Fig. 5.4 shows for the paper's map is here where the robot walked, tile by tile.
+        TimeSeriesPlot plot("Motor Map: the winning tile per iteration\n(input weights fixed: the lattice tiles "
+                            "the phase torus)");
+        plot.setLegendVisible(false);
+        QVector<double> winner;
+        for (const LearnIteration& it : h.iterations)
+            winner.push_back(it.winner + 1);
+        plot.setSeries("winning tile", t, winner, TimeSeriesPlot::paletteColor(0), TimeSeriesPlot::Style::Markers);
+        plot.setAxisScale(QwtPlot::yLeft, 0.5, cfg.map.rows * cfg.map.cols + 0.5, 1);
+        // Tile 1 is centred at (phi2, phi3) = (180 / cols, 180 / rows) deg; phi2 runs first.
+        plot.setAxisTitles(
+            "time (s)",
+            QString("tile (1 at %1°, %2°)").arg(180.0 / cfg.map.cols, 0, 'f', 0).arg(180.0 / cfg.map.rows, 0, 'f', 0));
+        write(plot, "weights_in");
+    } else {
         TimeSeriesPlot plot("Motor Map input weights (Fig. 5.4)" + many);
         plot.setLegendVisible(legend);
         for (int n = 0; n < neurons; ++n) {
