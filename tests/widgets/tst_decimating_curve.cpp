@@ -101,7 +101,9 @@ private Q_SLOTS:
         xm.setPaintInterval(0, kW);
         ym.setScaleInterval(-2, 2);
         ym.setPaintInterval(kH, 0);
-        const QPolygonF line = curve.reducedPolyline(xm, ym, QRectF(0, 0, kW, kH), 0, int(x.size()) - 1);
+        bool dense = false;
+        const QPolygonF line = curve.reducedPolyline(xm, ym, QRectF(0, 0, kW, kH), 0, int(x.size()) - 1, &dense);
+        QVERIFY2(dense, "the noisy line spans more than 3 px in most columns");
         QVERIFY(line.size() > kW);
         QVERIFY2(line.size() <= 4 * (kW + 3), qPrintable(QString::number(line.size())));
         QCOMPARE(line.front().x(), xm.transform(x.front()));
@@ -115,6 +117,15 @@ private Q_SLOTS:
         }
         QCOMPARE(top, ym.transform(*hi));
         QCOMPARE(bottom, ym.transform(*lo));
+        // A smooth line as dense in samples is no band: drawn antialiased.
+        QVector<double> sx, sy;
+        for (int i = 0; i < 120000; ++i) {
+            sx.push_back(10.0 * i / 120000);
+            sy.push_back(std::sin(0.5 * sx.back()));
+        }
+        curve.setSamples(sx, sy);
+        QVERIFY(!curve.reducedPolyline(xm, ym, QRectF(0, 0, kW, kH), 0, int(sx.size()) - 1, &dense).isEmpty());
+        QVERIFY(!dense);
         // x going back (a phase portrait) or a gap (NaN): no reduction.
         QVector<double> px = {0, 1, 0.5, 2}, py = {0, 1, 0, 1};
         curve.setSamples(px, py);

@@ -46,8 +46,10 @@ struct Column {
 }  // namespace
 
 QPolygonF DecimatingCurve::reducedPolyline(const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF& canvasRect,
-                                           int from, int to) const {
+                                           int from, int to, bool* dense) const {
     QPolygonF out;
+    if (dense)
+        *dense = false;
     if (to <= from)
         return out;
     // Points beyond the canvas gather in one column on either side, so that the lines into
@@ -55,6 +57,12 @@ QPolygonF DecimatingCurve::reducedPolyline(const QwtScaleMap& xMap, const QwtSca
     const long left = long(std::floor(canvasRect.left())) - 1, right = long(std::ceil(canvasRect.right())) + 1;
     out.reserve(int(4 * (right - left + 1)));
     Column col;
+    long columns = 0, tall = 0;
+    auto close = [&] {
+        col.appendTo(out);
+        ++columns;
+        tall += col.pHigh.y() - col.pLow.y() > 3.0 ? 1 : 0;
+    };
     double lastX = -INFINITY;
     for (int i = from; i <= to; ++i) {
         const QPointF s = sample(size_t(i));
@@ -66,13 +74,15 @@ QPolygonF DecimatingCurve::reducedPolyline(const QwtScaleMap& xMap, const QwtSca
         if (col.first < 0)
             col.start(key, i, p);
         else if (key != col.key) {
-            col.appendTo(out);
+            close();
             col.start(key, i, p);
         } else {
             col.add(i, p);
         }
     }
-    col.appendTo(out);
+    close();
+    if (dense)
+        *dense = 2 * tall > columns;
     return out;
 }
 
@@ -83,12 +93,17 @@ void DecimatingCurve::drawLines(QPainter* painter, const QwtScaleMap& xMap, cons
         QwtPlotCurve::drawLines(painter, xMap, yMap, canvasRect, from, to);
         return;
     }
-    const QPolygonF line = reducedPolyline(xMap, yMap, canvasRect, from, to);
+    bool dense = false;
+    const QPolygonF line = reducedPolyline(xMap, yMap, canvasRect, from, to, &dense);
     if (line.isEmpty()) {
         QwtPlotCurve::drawLines(painter, xMap, yMap, canvasRect, from, to);
         return;
     }
+    const bool antialiased = painter->testRenderHint(QPainter::Antialiasing);
+    if (dense)
+        painter->setRenderHint(QPainter::Antialiasing, false);
     QwtPainter::drawPolyline(painter, line);
+    painter->setRenderHint(QPainter::Antialiasing, antialiased);
 }
 
 }  // namespace hexafly
