@@ -258,9 +258,10 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
     }
     r.push_back(
         {choices(info("learning.map_input", "map-input", "", T::Choice,
-                      "the map's input: the speed error e; (e, v_ref) so that one map can serve several "
+                      "the map's input: the speed error e (the paper's map, with --steps error and "
+                      "learning.input_update=rewarded); (e, v_ref) so that one map can serve several "
                       "references; or e and the phases (on the circle), so that the map's direction can "
-                      "depend on where the robot is"),
+                      "depend on where the robot is (the default: a fresh map's lattice tiles the torus)"),
                  {"error", "error,reference", "error,phases"}),
          kLearningKinds,
          [](const ExperimentSpec& s) {
