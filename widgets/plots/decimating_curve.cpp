@@ -70,7 +70,9 @@ QPolygonF DecimatingCurve::reducedPolyline(const QwtScaleMap& xMap, const QwtSca
             return {};
         lastX = s.x();
         const QPointF p(xMap.transform(s.x()), yMap.transform(s.y()));
-        const long key = std::clamp(long(std::floor(p.x())), left, right);
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+            return {};  // a degenerate scale
+        const long key = long(std::floor(std::clamp(p.x(), double(left), double(right))));
         if (col.first < 0)
             col.start(key, i, p);
         else if (key != col.key) {
