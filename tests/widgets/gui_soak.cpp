@@ -143,22 +143,28 @@ public:
         if (!m_clock.isValid())
             return QApplication::notify(receiver, e);
         const int depth = m_depth++;  // > 0: delivered inside another delivery (a dialog's event loop)
+        // What the receiver is, read before the delivery: the delivery may delete it (a
+        // dialog's deferred delete), and nothing may touch it after that.
+        const QPointer<QObject> alive(receiver);
+        const char* className = receiver->metaObject()->className();
+        const int type = int(e->type());
+        const bool topLevelRelayout = e->type() == QEvent::LayoutRequest && receiver->isWidgetType() &&
+                                      static_cast<QWidget*>(receiver)->isWindow();
         const qint64 t0 = m_clock.nsecsElapsed();
         const bool r = QApplication::notify(receiver, e);
         const qint64 t1 = m_clock.nsecsElapsed();
         --m_depth;
-        if (e->type() == QEvent::LayoutRequest && receiver->isWidgetType() &&
-            static_cast<QWidget*>(receiver)->isWindow()) {  // a top-level window relaid out
+        if (topLevelRelayout) {  // a top-level window relaid out
             ++m_relayouts;
             m_relayoutMs += double(t1 - t0) * 1e-6;
         }
         if (t1 - t0 > 20000000) {
-            const QString name = receiver->objectName();
+            const QString name = alive ? alive->objectName() : QString("(deleted)");
             m_slow.push_back({t1, double(t1 - t0) * 1e-6,
                               QString("%1%2 event %3%4")
-                                  .arg(receiver->metaObject()->className())
+                                  .arg(className)
                                   .arg(name.isEmpty() ? QString() : " '" + name + "'")
-                                  .arg(int(e->type()))
+                                  .arg(type)
                                   .arg(depth > 0 ? QString(" (nested %1)").arg(depth) : QString())});
             if (m_slow.size() > 64)
                 m_slow.erase(m_slow.begin());
