@@ -33,7 +33,7 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
     // legend can name or the palette can tell apart: the count goes into the title instead.
     const bool legend = neurons <= 12;
     const QString many = legend ? QString() : QString("\n%1 neurons, one line each").arg(neurons);
-    if (cfg.map.inputDim == 5 && cfg.map.inputFixed && cfg.map.tiledAngleRadius > 0) {
+    if (cfg.map.tilesTheTorus() && cfg.map.inputFixed) {
         // A tiled map's input weights are its tiles' fixed centres (their error part 0): what
         // Fig. 5.4 shows for the paper's map is here where the robot walked, tile by tile.
         TimeSeriesPlot plot("Motor Map: the winning tile per iteration\n(input weights fixed: the lattice tiles "

@@ -79,6 +79,8 @@ struct MotorMapParams {
     /// a fresh map tiles the torus with its lattice instead of drawing them at random, every
     /// neuron's error weight 0 (so that where the robot is picks the winner).
     double tiledAngleRadius = 0.0;
+    /// A fresh map of these parameters tiles the phase torus with its lattice.
+    bool tilesTheTorus() const { return tiledAngleRadius > 0 && inputDim == 5; }
 };
 
 /// Throws std::invalid_argument naming the parameter.
@@ -106,7 +108,7 @@ public:
 
     int neurons() const { return m_p.rows * m_p.cols; }
     /// The lattice tiles the (phi2, phi3) torus: the input is e and the phases, with a tiling radius.
-    bool tilesTheTorus() const { return m_p.tiledAngleRadius > 0 && m_p.inputDim == 5; }
+    bool tilesTheTorus() const { return m_p.tilesTheTorus(); }
     const MotorMapParams& params() const { return m_p; }
 
     /// q = argmin_i |input - w_in[i]|.

@@ -8,6 +8,11 @@
 
 namespace hexafly {
 
+namespace {
+const char* const kLatticeTip = "one disc per neuron: colour its input weight (blue slower, red faster than the "
+                                "reference), arrow its output weights (Δφ2 right, Δφ3 up), ring the last winner";
+}  // namespace
+
 MotorMapPanel::MotorMapPanel()
     : m_in(new TimeSeriesPlot("Input weights (BL/s)")), m_out(new TimeSeriesPlot("Output weights, Δφ2")),
       m_lattice(new MotorMapPlot("Lattice")) {
@@ -17,8 +22,7 @@ MotorMapPanel::MotorMapPanel()
         p->setMinimumSize(200, 120);
         p->setLegendVisible(false);  // one line per neuron; the lattice shows which is which
     }
-    m_lattice->setToolTip("one disc per neuron: colour its input weight (blue slower, red faster than the reference), "
-                          "arrow its output weights (Δφ2 right, Δφ3 up), ring the last winner");
+    m_lattice->setToolTip(kLatticeTip);
     m_lattice->setMinimumSize(200, 120);
 }
 
@@ -41,13 +45,17 @@ void MotorMapPanel::draw(const std::deque<LearnSample>& learned) {
     }
     const LearnSample& last = learned.back();
     const bool tiles = last.tileRows > 0;
-    setPlotTitle(m_lattice,
-                 QString(tiles ? "Torus φ2→ φ3↑ (iteration %1, winner %2)" : "Lattice (iteration %1, winner %2)")
-                     .arg(last.it.index)
-                     .arg(last.winner + 1));
+    setPlotTitle(m_lattice, QString(tiles ? "Tiles (iteration %1, winner %2)" : "Lattice (iteration %1, winner %2)")
+                                .arg(last.it.index)
+                                .arg(last.winner + 1));
+    if (tiles != m_tiles) {
+        m_lattice->setToolTip(tiles ? "one disc per tile of the phase torus (φ2 to the right, φ3 up), labelled with "
+                                      "its centre; arrow its output weights (Δφ2 right, Δφ3 up); ring the last winner"
+                                    : kLatticeTip);
+        m_tiles = tiles;
+    }
     // A tiled map's input weights stay where its tiles are: their error part is 0 throughout.
-    setPlotTitle(m_in,
-                 tiles ? "Input weights (BL/s; fixed: the lattice tiles the phase torus)" : "Input weights (BL/s)");
+    setPlotTitle(m_in, tiles ? "Input weights (fixed)" : "Input weights (BL/s)");
     m_in->replot();
     m_out->replot();
     if (tiles) {

@@ -24,6 +24,7 @@ private:
     TimeSeriesPlot* m_in;  ///< the docks own the plots
     TimeSeriesPlot* m_out;
     MotorMapPlot* m_lattice;
+    bool m_tiles = false;  ///< the lattice last drawn tiles the phase torus
 };
 
 }  // namespace hexafly
