@@ -29,17 +29,39 @@ inline std::string readFile(const std::string& path) {
     return s.str();
 }
 
-/// Writes the default robot file with one textual replacement into a temp file; returns its path.
-inline std::string robotVariant(const std::string& name, const std::string& from, const std::string& to) {
+/// A file the test owns: removed when it goes out of scope (so a suite run leaves no files in
+/// the temp directory). Converts to its path.
+class TempFile {
+public:
+    explicit TempFile(std::filesystem::path p) : m_path(std::move(p).string()) {}
+    TempFile(TempFile&& o) noexcept : m_path(std::move(o.m_path)) { o.m_path.clear(); }
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+    TempFile& operator=(TempFile&&) = delete;
+    ~TempFile() {
+        std::error_code ec;
+        if (!m_path.empty())
+            std::filesystem::remove(m_path, ec);
+    }
+    const std::string& path() const { return m_path; }
+    operator const std::string&() const { return m_path; }
+
+private:
+    std::string m_path;
+};
+
+/// Writes the default robot file with one textual replacement into a temp file, removed when
+/// the returned TempFile is destroyed (for a temporary: at the end of the full expression).
+inline TempFile robotVariant(const std::string& name, const std::string& from, const std::string& to) {
     std::string text = readFile(defaultRobotFile());
     const auto pos = text.find(from);
     if (pos == std::string::npos)
         throw std::runtime_error("robotVariant: '" + from + "' not in the robot file");
     text.replace(pos, from.size(), to);
-    const auto path =
-        std::filesystem::temp_directory_path() / ("hexafly-robot-" + name + "-" + std::to_string(::getpid()) + ".urdf");
-    std::ofstream(path) << text;
-    return path.string();
+    TempFile file(std::filesystem::temp_directory_path() /
+                  ("hexafly-robot-" + name + "-" + std::to_string(::getpid()) + ".urdf"));
+    std::ofstream(file.path()) << text;
+    return file;
 }
 
 }  // namespace hexafly::testing

@@ -62,17 +62,17 @@ TEST(RobotDescription, DefaultRobotMatchesTheSpecMorphology) {
 
 TEST(RobotDescription, MissingAndMalformedFiles) {
     expectError("/nonexistent/robot.urdf", "not found");
-    const std::string broken = robotVariant("broken", "</robot>", "<link name=\"x\">");
+    const auto broken = robotVariant("broken", "</robot>", "<link name=\"x\">");
     expectError(broken, "malformed XML");
 }
 
 TEST(RobotDescription, NonPositiveMassNamesTheLink) {
-    const std::string f = robotVariant("mass", "<mass value=\"0.005\"/>", "<mass value=\"-0.005\"/>");
+    const auto f = robotVariant("mass", "<mass value=\"0.005\"/>", "<mass value=\"-0.005\"/>");
     expectError(f, "link 'L1_coxa': mass must be in [1e-6, 1e9] mg");
     try {
         load(f);
     } catch (const RobotFileError& e) {
-        EXPECT_NE(std::string(e.what()).find(f + ":"), std::string::npos) << "names the line: " << e.what();
+        EXPECT_NE(std::string(e.what()).find(f.path() + ":"), std::string::npos) << "names the line: " << e.what();
     }
 }
 
@@ -140,7 +140,8 @@ TEST(RobotDescription, ARobotTheBuilderRefusesLeavesNothingAllocated) {
     // The reader accepts it; building its legs fails (no foot to sense contacts with). The
     // world, spaces and bodies made before that are freed (the sanitizer suite checks leaks).
     SimulationConfig c;
-    c.robotFile = robotVariant("nofoot", "<collision name=\"foot\">", "<collision name=\"hand\">");
+    const auto file = robotVariant("nofoot", "<collision name=\"foot\">", "<collision name=\"hand\">");
+    c.robotFile = file;
     c.cpgWarmupS = 0;
     try {
         Simulation s(c, 1);
