@@ -9,6 +9,8 @@ add_library(hexphys STATIC
   ode_runtime.cpp
   hexapod.cpp
   simulation.cpp
+  simulation_contacts.cpp
+  simulation_config.cpp
   derived.cpp
   experiments/experiment_spec.cpp
   experiments/experiment_params.cpp

@@ -10,7 +10,6 @@
 
 #include "cnn/rotation.h"
 #include "derived.h"
-#include "friction_basis.h"
 #include "ode_runtime.h"
 
 #include <ode/threading_impl.h>
@@ -27,11 +26,6 @@ template <typename T> std::string str(T v) {
     return s.str();
 }
 
-void require(bool ok, const std::string& field, const std::string& rule, double got) {
-    if (!ok)
-        throw std::invalid_argument(field + " must be " + rule + ", got " + str(got));
-}
-
 struct RayQuery {
     dGeomID ray;
     double nearest;
@@ -45,47 +39,6 @@ void rayCallback(void* data, dGeomID a, dGeomID b) {
         q->nearest = std::min(q->nearest, double(c.depth));
 }
 }  // namespace
-
-void validateSimulationConfig(const SimulationConfig& c) {
-    if (c.robotFile.empty())
-        throw std::invalid_argument("robot file is not set");
-    const WorldConfig& w = c.world;
-    require(std::isfinite(w.dt) && w.dt > 0 && w.dt <= 0.02, "world.dt", "in (0, 0.02] s", w.dt);
-    require(std::isfinite(w.gravity) && w.gravity >= 0, "world.gravity", "a finite value >= 0 mm/s^2", w.gravity);
-    require(w.quickIterations >= 1 && w.quickIterations <= 1000, "world.quick_iterations", "in [1, 1000]",
-            w.quickIterations);
-    require(std::isfinite(w.erp) && w.erp > 0 && w.erp <= 1, "world.erp", "in (0, 1]", w.erp);
-    require(std::isfinite(w.cfm) && w.cfm >= 0 && w.cfm < 1, "world.cfm", "in [0, 1)", w.cfm);
-    require(std::isfinite(w.contact.stiffness) && w.contact.stiffness > 0, "contact.stiffness", "> 0 mg/s^2",
-            w.contact.stiffness);
-    require(std::isfinite(w.contact.damping) && w.contact.damping >= 0, "contact.damping", ">= 0 mg/s",
-            w.contact.damping);
-    require(std::isfinite(w.contact.friction) && w.contact.friction >= 0, "contact.friction", ">= 0",
-            w.contact.friction);
-    require(w.contact.maxContactsPerPair >= 1 && w.contact.maxContactsPerPair <= 16, "contact.max_contacts",
-            "in [1, 16]", w.contact.maxContactsPerPair);
-    require(std::isfinite(w.adhesion.force) && w.adhesion.force >= 0, "adhesion.force", ">= 0 nN", w.adhesion.force);
-    require(std::isfinite(w.servo.gain) && w.servo.gain > 0, "servo.gain", "> 0 1/s", w.servo.gain);
-    require(w.maxLinearSpeed > 0 && w.maxAngularSpeed > 0, "world.max_speed", "> 0",
-            std::min(w.maxLinearSpeed, w.maxAngularSpeed));
-    const ArenaConfig& a = c.arena;
-    require(std::isfinite(a.size) && a.size >= 5 && a.size <= 1e4, "arena.size", "in [5, 10000] mm", a.size);
-    require(a.wallHeight > 0 && a.wallThickness > 0, "arena.wall", "> 0 mm", std::min(a.wallHeight, a.wallThickness));
-    for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
-        const Obstacle& o = a.obstacles[i];
-        const std::string f = "arena.obstacles[" + str(i) + "]";
-        require(o.sizeX > 0 && o.sizeY > 0 && o.height > 0, f + ".size", "> 0 mm",
-                std::min({o.sizeX, o.sizeY, o.height}));
-        require(std::fabs(o.x) < a.size / 2 && std::fabs(o.y) < a.size / 2, f + " position", "inside the arena",
-                std::max(std::fabs(o.x), std::fabs(o.y)));
-    }
-    require(c.sensors.rayLength > 0, "sensors.ray_length", "> 0 mm", c.sensors.rayLength);
-    require(std::isfinite(c.dropHeight) && c.dropHeight >= 0 && c.dropHeight <= 100, "drop_height", "in [0, 100] mm",
-            c.dropHeight);
-    require(std::isfinite(c.cpgWarmupS) && c.cpgWarmupS >= 0, "cpg_warmup", ">= 0 s", c.cpgWarmupS);
-    require(std::fabs(c.startX) < a.size / 2 && std::fabs(c.startY) < a.size / 2, "start position", "inside the arena",
-            std::max(std::fabs(c.startX), std::fabs(c.startY)));
-}
 
 Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed)
     : m_config(config), m_seed(seed), m_controller(config.controller, seed) {
@@ -332,15 +285,6 @@ void Simulation::step() {
     m_profile.totalSeconds += std::chrono::duration<double>(t3 - t0).count();
 }
 
-void Simulation::sumFootForces(double weight) {
-    for (const auto& [code, fb] : m_feedback) {
-        const bool second = code >= kLegCount;
-        const dReal* f = second ? fb.f2 : fb.f1;
-        m_footForce[std::size_t(second ? code - kLegCount : code)] += weight * Eigen::Vector3d(f[0], f[1], f[2]);
-    }
-    m_feedback.clear();  // the joints go with the group; their feedback must not be read again
-}
-
 void Simulation::stepPhysicsOnly() {
     collide();
     if (m_config.world.stepper == Stepper::Exact)
@@ -393,105 +337,6 @@ void Simulation::loadState(StateReader& r) {
 void Simulation::runUntil(double t) {
     while (time() < t - 1e-12)
         step();
-}
-
-namespace {
-Eigen::Vector3d pointVelocity(dBodyID b, const dReal* p) {
-    dVector3 v{0, 0, 0, 0};
-    if (b)
-        dBodyGetPointVel(b, p[0], p[1], p[2], v);
-    return {v[0], v[1], v[2]};
-}
-
-/// Turns the friction pyramid of a sliding contact so that its first direction lies along the
-/// slip (ContactParams::Pyramid).
-void alignFrictionWithSlip(dContact& c, dBodyID a, dBodyID b, const ContactParams& cp) {
-    const Eigen::Vector3d n(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2]);
-    const auto dir = slipDirection(n, pointVelocity(a, c.geom.pos) - pointVelocity(b, c.geom.pos), cp.slidingSpeed);
-    if (!dir)
-        return;  // sticking: the default basis
-    for (int k = 0; k < 3; ++k)
-        c.fdir1[k] = (*dir)[k];
-    c.surface.mode |= dContactFDir1;
-    if (cp.pyramid == ContactParams::Pyramid::SlipCone) {
-        c.surface.mode |= dContactMu2;
-        c.surface.mu2 = 0;
-    }
-}
-}  // namespace
-
-void Simulation::nearCallback(void* self, dGeomID a, dGeomID b) {
-    auto* sim = static_cast<Simulation*>(self);
-    const ContactParams& cp = sim->m_config.world.contact;
-    dContact contacts[16];
-    const int n = dCollide(a, b, cp.maxContactsPerPair, &contacts[0].geom, sizeof(dContact));
-    if (n == 0)
-        return;
-    const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
-    for (int i = 0; i < n; ++i) {
-        dContact& c = contacts[i];
-        if (cp.frictionForceLimit > 0) {
-            c.surface.mode = dContactSoftERP | dContactSoftCFM;
-            c.surface.mu = cp.frictionForceLimit;
-        } else {
-            c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-            c.surface.mu = cp.friction;
-        }
-        if (cp.pyramid != ContactParams::Pyramid::WorldAxes)
-            alignFrictionWithSlip(c, ba, bb, cp);
-        if (cp.slip > 0) {
-            c.surface.mode |= dContactSlip1 | dContactSlip2;
-            c.surface.slip1 = c.surface.slip2 = cp.slip;
-        }
-        c.surface.soft_erp = sim->m_softErp;
-        c.surface.soft_cfm = sim->m_softCfm;
-        dJointID j = dJointCreateContact(sim->m_world, sim->m_contacts, &c);
-        dJointAttach(j, ba, bb);
-        // The force on a foot, for the snapshot only (the leg's index + kLegCount: the foot is
-        // body 2 of the joint).
-        const int footA = Hexapod::footLegOfGeom(a), footB = Hexapod::footLegOfGeom(b);
-        const int foot = footA >= 0 ? footA : footB >= 0 ? footB + kLegCount : -1;
-        if (foot >= 0 && sim->m_feedback.size() < sim->m_feedback.capacity()) {
-            sim->m_feedback.push_back({foot, dJointFeedback{}});
-            dJointSetFeedback(j, &sim->m_feedback.back().second);
-        }
-    }
-    sim->m_contactCount += n;
-    // Ground contact (the stepping diagram, and where adhesion acts) is a foot on the floor;
-    // a foot pushing against a wall or an obstacle's side collides but does not count.
-    const dGeomID floor = sim->m_envGeoms.front();
-    if (a == floor || b == floor) {
-        const int leg = Hexapod::footLegOfGeom(a == floor ? b : a);
-        if (leg >= 0)
-            sim->m_footContact[leg] = true;
-    }
-}
-
-void Simulation::collide() {
-    m_footContact.fill(false);
-    m_contactCount = 0;
-    m_feedback.clear();
-    if (m_feedback.capacity() == 0)
-        m_feedback.reserve(std::size_t(kLegCount) * 16);
-    dSpaceCollide2(reinterpret_cast<dGeomID>(m_robotSpace), reinterpret_cast<dGeomID>(m_envSpace), this,
-                   &Simulation::nearCallback);
-}
-
-void Simulation::applyAdhesion() {
-    const AdhesionParams& a = m_config.world.adhesion;
-    m_footHeld.fill(false);
-    if (!a.enabled)
-        return;
-    for (LegId leg : kAllLegs) {
-        const int j = legIndex(leg);
-        const bool held = a.when == AdhesionParams::When::Stance
-                              ? m_controller.output().stance[j]
-                              : m_controller.output().signals[j].c2 > 0.0;  // power stroke
-        if (m_footContact[j] && held) {
-            m_robot->addFootForce(leg, Eigen::Vector3d(0, 0, -a.force));
-            m_footHeld[j] = true;
-        }
-    }
 }
 
 void Simulation::readSensors() {
