@@ -82,6 +82,12 @@ if(NOT HEXAFLY_SANITIZE AND NOT HEXAFLY_TSAN)
   set_tests_properties(gui_monkey PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LP_NUM_THREADS=2" LABELS gl TIMEOUT 120)
 endif()
 
+# A soak's CSV as figures (README, "Reliability"); a malformed CSV is refused with status 2.
+add_executable(hexafly_soak_figure widgets/soak_figure.cpp)
+target_link_libraries(hexafly_soak_figure PRIVATE hexgui hexafly_options)
+add_test(NAME soak_figure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_soak_figure.sh $<TARGET_FILE:hexafly_soak_figure>)
+set_tests_properties(soak_figure PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60)
+
 # The sources match .clang-format (scripts/format.sh formats them).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -386,7 +386,7 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
     SimSnapshot snap;
     std::uint64_t seen = 0;
     double lastT = 0, lastWall = 0;
-    std::size_t lastFrames = 0;
+    std::uint64_t lastFrames = 0;
     WorkerLoad last = w.worker().load();
     double lastGui = cpuSeconds(CLOCK_THREAD_CPUTIME_ID), lastProcess = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     QTimer sample;
@@ -396,7 +396,7 @@ int soak(MainWindow& w, int seconds, const char* csvPath) {
         const WorkerLoad now = w.worker().load();
         const double gui = cpuSeconds(CLOCK_THREAD_CPUTIME_ID), process = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
         const double wall = double(clock.elapsed()) * 1e-3, span = wall - lastWall, dt = snap.time - lastT;
-        const std::size_t frames = w.frameTimesMs().size();
+        const std::uint64_t frames = w.framesDrawn();
         const double steps = double(now.steps - last.steps), cpu = now.cpuSeconds - last.cpuSeconds;
         std::fprintf(csv, "%.1f,%.2f,%.2f,%.1f,%.1f,%.3f,%.1f,%.1f,%.2f,%.3f,%.3f\n", wall, residentMb(), snap.time,
                      dt / span / w.worker().config().world.dt, double(frames - lastFrames) / span, cpu / span,

@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <vector>
@@ -22,24 +23,32 @@ namespace hexafly {
 
 class OsgRenderer;
 
-/// When each frame was drawn (ms since the view was made): filled by whichever thread draws.
+/// When each frame was drawn (ms since the view was made; the first kCapacity frames) and how
+/// many were drawn in all: filled by whichever thread draws.
 class FrameLog {
 public:
+    static constexpr std::size_t kCapacity = 100000;
     FrameLog() { m_clock.start(); }
     void mark() {
         const std::lock_guard<std::mutex> lock(m_mutex);
-        if (m_ms.size() < 100000)
+        ++m_count;
+        if (m_ms.size() < kCapacity)
             m_ms.push_back(double(m_clock.nsecsElapsed()) * 1e-6);
     }
     std::vector<double> times() const {
         const std::lock_guard<std::mutex> lock(m_mutex);
         return m_ms;
     }
+    std::uint64_t count() const {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        return m_count;
+    }
 
 private:
     mutable std::mutex m_mutex;
     QElapsedTimer m_clock;
     std::vector<double> m_ms;
+    std::uint64_t m_count = 0;
 };
 
 class ViewSurface {

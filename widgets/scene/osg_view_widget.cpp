@@ -79,6 +79,10 @@ std::vector<double> OsgViewWidget::frameTimesMs() const {
     return m_log->times();
 }
 
+std::uint64_t OsgViewWidget::framesDrawn() const {
+    return m_log->count();
+}
+
 QImage grabWithView(QWidget& window, OsgViewWidget* view) {
     QImage shot = window.grab().toImage();
     if (!view || !view->isVisible() || view->surface() != OsgViewWidget::Surface::Thread)

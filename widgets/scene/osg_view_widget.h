@@ -10,6 +10,7 @@
 
 #include <QImage>
 #include <QWidget>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -56,8 +57,10 @@ public:
     void grabFrameThen(QObject* context, std::function<void(const QImage&)> done);
     bool glReady() const;
     Surface surface() const { return m_surfaceKind; }
-    /// When each frame was drawn, ms since the view was made.
+    /// When each frame was drawn, ms since the view was made (the first FrameLog::kCapacity).
     std::vector<double> frameTimesMs() const;
+    /// Frames drawn since the view was made.
+    std::uint64_t framesDrawn() const;
 
 private:
     std::unique_ptr<OsgRenderer> m_renderer;

@@ -109,6 +109,7 @@ public:
     /// When the 3D view drew each frame (ms since the view was made; empty without a view) and
     /// how long each GUI refresh took (ms): for frame-rate measurements (bench/bench_gui.cpp).
     std::vector<double> frameTimesMs() const;
+    std::uint64_t framesDrawn() const;  ///< in all (frameTimesMs keeps the first 100 000)
     const std::vector<double>& refreshDurationsMs() const { return m_refreshDurations; }
 
 protected:

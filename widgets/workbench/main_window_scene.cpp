@@ -44,6 +44,10 @@ std::vector<double> MainWindow::frameTimesMs() const {
     return m_view ? m_view->frameTimesMs() : std::vector<double>{};
 }
 
+std::uint64_t MainWindow::framesDrawn() const {
+    return m_view ? m_view->framesDrawn() : 0;
+}
+
 // The 3D scene for a new robot or arena (nothing without an OpenGL view).
 void MainWindow::rebuildScene(const SimulationConfig& c) {
     if (m_view)
