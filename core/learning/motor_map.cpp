@@ -192,6 +192,8 @@ void MotorMap::save(const std::string& file) const {
                    {"step_length_deg", p.stepLengthDeg}};
     if (p.stallWindows > 0)  // (written only when set: the paper's protocol's files stay as they were)
         j["params"]["stall_windows"] = p.stallWindows;
+    if (p.fallFailsTrial)  // (the same)
+        j["params"]["fall_fails_trial"] = true;
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -261,6 +263,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.inputRate = q.value("input_rate", p.inputRate);
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.stallWindows = q.value("stall_windows", p.stallWindows);
+        p.fallFailsTrial = q.value("fall_fails_trial", p.fallFailsTrial);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     } catch (const nlohmann::json::exception& e) {

@@ -71,6 +71,11 @@ struct MotorMapParams {
     /// instead of waiting for a clean window that a gait which falls and cannot turn away from
     /// a wall never gives [PROPOSAL, README "A learning run can stall"; 0: never, the paper's].
     int stallWindows = 0;
+    /// For the speed learner: a fall during a trial fails it [PROPOSAL, README "Speed
+    /// learning"]: the trial counts at 0 BL/s against the last valid reward (which stays the
+    /// baseline) and the increment that led to it is undone. false: the paper's protocol, the
+    /// window goes on and the time on the robot's back counts in its speed.
+    bool fallFailsTrial = false;
     /// With errorScaledSteps: > 0 gives every full-size step this length (deg), in the direction
     /// of w_out + a lambda, so that the map's outputs are directions only and s alone sets how
     /// far a step goes [PROPOSAL, README "Speed learning"]; 0: the output's own length counts.

@@ -85,7 +85,7 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
     return inc;
 }
 
-PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
+const LearnIteration& SpeedLearner::score(double t, double speedBlS) {
     m_lostInARow = 0;
     LearnIteration it;
     it.index = int(m_log.size());
@@ -94,7 +94,6 @@ PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
     it.refBlS = m_profile.at(t);
     it.error = it.speedBlS - it.refBlS;
     it.reward = -it.error * it.error;
-    const Eigen::VectorXd in = input(it.error, it.refBlS);
     if (m_havePending) {
         it.drf = m_haveReward ? it.reward - m_reward : 0.0;
         it.winner = m_pending.winner;
@@ -103,6 +102,12 @@ PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
         it.improved = m_map->learn(m_pending, m_lastInput, it.drf);
     }
     m_log.push_back(it);
+    return m_log.back();
+}
+
+PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
+    const LearnIteration it = score(t, speedBlS);
+    const Eigen::VectorXd in = input(it.error, it.refBlS);
     m_reward = it.reward;
     m_haveReward = true;
     m_lastInput = in;
@@ -122,6 +127,17 @@ PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
     inc.dphi2 = m_pending.increment(0);
     inc.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;
     return inc;
+}
+
+std::optional<PhaseIncrement> SpeedLearner::failTrial(double t) {
+    m_inWindow = false;
+    m_measuring = false;
+    if (!m_havePending)
+        return std::nullopt;
+    ++m_failed;
+    const LearnIteration& it = score(t, 0.0);  // the baseline stays the last valid reward
+    m_havePending = false;
+    return PhaseIncrement{-it.dphi2, -it.dphi3};
 }
 
 void SpeedLearner::setAppliedIncrement(const PhaseIncrement& applied) {

@@ -58,6 +58,14 @@ public:
     /// learning step (or, with frozen weights, a control step) starts a new window.
     std::optional<PhaseIncrement> update(double tS, const Eigen::Vector2d& positionMm, bool inhibited);
 
+    /// The robot fell during the current trial (MotorMapParams::fallFailsTrial): the trial
+    /// failed. It is logged at 0 BL/s, the map learns from it against the last valid reward
+    /// (which stays the baseline), and the increment that led to it is returned, negated, for
+    /// the plant to undo; no step is proposed until a valid window from the restored phases.
+    /// Call once per fall, then report the fallen robot as inhibited until it is back on its
+    /// feet. nullopt: no action was pending (nothing to undo; the window is dropped).
+    std::optional<PhaseIncrement> failTrial(double tS);
+
     /// The increment the plant actually applied in place of the one update() returned (e.g.
     /// after a phase box reflected it): the map learns, and the log records, the applied one.
     void setAppliedIncrement(const PhaseIncrement& applied);
@@ -69,6 +77,8 @@ public:
     int discardedWindows() const { return m_discarded; }
     /// Trials counted at 0 BL/s because stallWindows windows in a row were lost (MotorMapParams).
     int stalls() const { return m_stalls; }
+    /// Trials failed by a fall (failTrial).
+    int failedTrials() const { return m_failed; }
     const MotorMap& map() const { return *m_map; }
 
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
@@ -77,6 +87,8 @@ public:
            m_lastInput, m_recentErrors, m_phases, m_pending, m_havePending, m_discarded, m_log);
         if (m_map->params().stallWindows > 0)  // (only then: the paper's protocol's checkpoints stay as they were)
             ar(m_lostInARow, m_stalls);
+        if (m_map->params().fallFailsTrial)  // (the same)
+            ar(m_failed);
         if constexpr (Ar::kLoading) {
             m_map->checkAction(m_pending);
             if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
@@ -89,6 +101,9 @@ private:
     void startWindow(double t);
     /// A window's result (speed in BL/s): learn from the pending action, propose the next.
     PhaseIncrement evaluate(double t, double speedBlS);
+    /// Logs a trial's result and lets the map learn from the pending action, against the
+    /// last valid reward.
+    const LearnIteration& score(double t, double speedBlS);
 
     MotorMap* m_map;
     SpeedProtocol m_protocol;
@@ -108,6 +123,7 @@ private:
     int m_discarded = 0;
     int m_lostInARow = 0;  ///< windows lost to the reflex since the last one evaluated
     int m_stalls = 0;      ///< trials counted at 0 BL/s after stallWindows lost in a row
+    int m_failed = 0;      ///< trials failed by a fall
     std::vector<LearnIteration> m_log;
 };
 

@@ -320,6 +320,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "wall gives no clean window); 0: never, as the paper"),
               0, 1000),
         kLearningKinds, [](auto& s) -> auto& { return s.map.stallWindows; }));
+    r.push_back(plain<bool>(
+        info("learning.fall_fails_trial", "", "", T::Bool,
+             "a fall (on its back for the righting delay) fails the trial: it counts at 0 BL/s against "
+             "the last valid reward and its phase increment is undone; false: the window goes on, as the "
+             "paper (the time on the robot's back counts in its speed)"),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.fallFailsTrial; }));
     r.push_back(plain<int>(
         range(info("learning.lattice_rows", "", "", T::Integer,
                    "rows of the map's Kohonen lattice (the paper's is 3 x 3); with "

@@ -103,6 +103,8 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     j["rescues"] = res.rescues;
     j["discarded_windows"] = res.discardedWindows;
     j["falls"] = res.falls;
+    if (res.map.params().fallFailsTrial)  // (only then: the paper's protocol's summaries stay as they were)
+        j["failed_trials"] = res.failedTrials;
     j["neurons_won_5"] = neuronsWinning(res.map, 5);
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["upright_at_end"] = sim.snapshot().upright;
@@ -278,6 +280,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.rescues = session.rescues();
     res.falls = session.falls();
     res.discardedWindows = session.learner().discardedWindows();
+    res.failedTrials = session.learner().failedTrials();
     res.finalSpeedBlS = meanOfLast(its, 5, [](const LearnIteration& it) { return it.speedBlS; });
     res.meanAbsErrorLast20 = meanOfLast(its, 20, [](const LearnIteration& it) { return std::fabs(it.error); });
     res.segments = segmentResults(profile, spec.durationS, its);

@@ -48,7 +48,8 @@ struct LearnResult {
     int reflexEscapes = 0;  ///< blocked turns that turned the other way
     int rescues = 0;        ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
-    int falls = 0;  ///< times the robot was put back on its feet
+    int falls = 0;         ///< times the robot was put back on its feet
+    int failedTrials = 0;  ///< trials a fall failed (learning.fall_fails_trial)
     std::vector<SegmentResult> segments;
     std::string mapFile;
     MotorMap map{MotorMapParams{}, 0};

@@ -47,12 +47,19 @@ void LearningSession::setPhaseBox(const PhaseBox& box) {
 }
 
 bool LearningSession::afterStep() {
-    // A robot on its back for a while is put back on its feet where it lies; the learner
-    // still sees the time lost (no inhibition), so a gait that falls is punished.
+    const std::size_t before = m_learner->iterations().size();  // (a failed trial is an iteration too)
+    // A robot on its back for a while is put back on its feet where it lies. By the paper's
+    // protocol the learner still sees the time lost (no inhibition), so a gait that falls is
+    // punished. With fallFailsTrial no window is measured while the robot is tipped over, and
+    // a fall (on its back for the righting delay) fails the trial: its increment is undone.
+    const bool fallFails = m_map->params().fallFailsTrial && m_mode != Mode::Off;
     if (!m_sim.snapshot().upright) {
         if (m_fallenSince < 0)
             m_fallenSince = m_sim.time();
         else if (m_sim.time() - m_fallenSince >= m_rightingDelayS) {
+            if (fallFails)
+                if (const auto undo = m_learner->failTrial(m_sim.time()))
+                    m_sim.controller().addPhaseIncrement(*undo);
             m_sim.rightRobot();
             ++m_falls;
             m_fallenSince = -1;
@@ -83,9 +90,9 @@ bool LearningSession::afterStep() {
     }
     if (m_mode == Mode::Off)
         return false;
-    const std::size_t before = m_learner->iterations().size();
     m_learner->setPhases(m_sim.controller().phases());
-    if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active())) {
+    const bool down = fallFails && !s.upright;
+    if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active() || down)) {
         CpgController& c = m_sim.controller();
         const PhasePair from = c.phases();
         c.addPhaseIncrement(*inc);

@@ -166,6 +166,10 @@ TEST(MotorMap, SavesAndLoadsExactly) {
     p.stallWindows = 5;
     MotorMap(p, 9).save(f.string());
     EXPECT_EQ(MotorMap::load(f.string()).params().stallWindows, 5);
+    EXPECT_FALSE(MotorMap::load(f.string()).params().fallFailsTrial);
+    p.fallFailsTrial = true;
+    MotorMap(p, 9).save(f.string());
+    EXPECT_TRUE(MotorMap::load(f.string()).params().fallFailsTrial);
     fs::remove(f);
 }
 

@@ -116,6 +116,56 @@ TEST(SpeedLearner, WindowsLostInARowCountAsAStallOnlyWhenAsked) {
     }
 }
 
+// A fall fails the trial (MotorMapParams::fallFailsTrial): it is logged at 0 BL/s, the map
+// learns from it against the last valid reward, which stays the baseline of the next window,
+// and the increment that led to it comes back negated, to be undone.
+TEST(SpeedLearner, AFailedTrialIsUndoneAndKeepsTheBaseline) {
+    MotorMapParams p;
+    p.fallFailsTrial = true;
+    MotorMap map(p, 5);
+    SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+    EXPECT_FALSE(l.failTrial(1.0)) << "nothing pending: nothing to undo";
+    EXPECT_EQ(l.failedTrials(), 0);
+    ToyPlant plant;
+    const double dt = 0.01;
+    int i = 0;
+    PhaseIncrement last;
+    auto run = [&](double until, bool inhibited) {
+        for (; i * dt < until - 1e-9;) {
+            ++i;
+            plant.step(dt);
+            if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited)) {
+                plant.phases = applyIncrement(plant.phases, *inc);
+                last = *inc;
+            }
+        }
+    };
+    run(4.52, false);  // the first window, then an action
+    ASSERT_EQ(l.iterations().size(), 1u);
+    const double r0 = l.iterations()[0].reward;
+    const PhasePair before = applyIncrement(plant.phases, {-last.dphi2, -last.dphi3});
+    run(6.0, false);
+    run(6.5, true);                      // tipped over...
+    const auto undo = l.failTrial(6.5);  // ...and on its back for the righting delay
+    ASSERT_TRUE(undo);
+    EXPECT_DOUBLE_EQ(undo->dphi2, -last.dphi2);
+    EXPECT_DOUBLE_EQ(undo->dphi3, -last.dphi3);
+    plant.phases = applyIncrement(plant.phases, *undo);
+    EXPECT_NEAR(plant.phases.phi2, before.phi2, 1e-9);
+    EXPECT_EQ(l.failedTrials(), 1);
+    ASSERT_EQ(l.iterations().size(), 2u);
+    EXPECT_EQ(l.iterations()[1].speedBlS, 0.0);
+    EXPECT_NEAR(l.iterations()[1].drf, -0.25 - r0, 1e-12);
+    EXPECT_FALSE(l.iterations()[1].improved);
+    EXPECT_FALSE(l.failTrial(6.6)) << "one fall, one failed trial";
+    const PhaseIncrement undone = last;
+    run(6.5 + 4.5 + 0.02, false);  // a fresh window from the restored phases
+    ASSERT_EQ(l.iterations().size(), 3u);
+    EXPECT_EQ(l.iterations()[2].winner, -1) << "no action was pending: the window only measures";
+    EXPECT_EQ(l.iterations()[2].drf, 0.0);
+    EXPECT_NE(last.dphi2, undone.dphi2) << "and a new step is proposed from there";
+}
+
 TEST(SpeedLearner, FrozenMapActsAsAnIntegralController) {
     // A frozen map whose output opposes the error (w_out = -g w_in) integrates the error into
     // the phases until the speed reaches the reference, whatever the start.

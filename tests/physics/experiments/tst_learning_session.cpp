@@ -162,3 +162,44 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     EXPECT_THROW(applyParams(learn, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.5})}}), ParamError)
         << "learn has no pre-learning";
 }
+
+// learning.fall_fails_trial on the real robot, started at a gait that tips over backwards
+// when it turns away from a wall (README "Speed learning": where the tiled map settles for
+// 0.57 BL/s): each fall with an action pending fails that trial, and the phases go back to
+// where they were before its increment; off (the paper's protocol), no trial fails.
+TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
+    for (bool fails : {false, true}) {
+        ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+        applyParams(spec, {{"learning.fall_fails_trial", fails},
+                           {"controller.phases_deg", {301.0, 222.0}},
+                           {"reference.speeds_bl_s", {0.50}}});
+        spec.seed = 3;  // as `learn --seed 3` builds it (learning_experiments.cpp)
+        Simulation sim(spec.sim, spec.seed);
+        LearningSession session(sim, MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull), spec.referenceProfile(),
+                                spec.avoidance, spec.rightingDelayS);
+        PhasePair before = sim.controller().phases();
+        int failed = 0, undone = 0;
+        while (sim.time() < 200.0) {
+            sim.step();
+            session.afterStep();
+            const PhasePair p = sim.controller().phases();
+            if (session.learner().failedTrials() != failed) {
+                ++failed;
+                // The failed trial's increment (0 when the map took no step) is taken back.
+                const LearnIteration& it = session.learner().iterations().back();
+                EXPECT_EQ(it.speedBlS, 0.0);
+                EXPECT_NEAR(std::remainder(p.phi2 - (before.phi2 - it.dphi2), 360.0), 0.0, 1e-9) << sim.time();
+                EXPECT_NEAR(std::remainder(p.phi3 - (before.phi3 - it.dphi3), 360.0), 0.0, 1e-9) << sim.time();
+                undone += std::hypot(it.dphi2, it.dphi3) > 1.0 ? 1 : 0;
+            }
+            before = p;
+        }
+        EXPECT_GE(session.falls(), 1) << "the gait falls at the walls";
+        if (fails) {
+            EXPECT_GE(undone, 1) << "a trial that moved the phases failed and was undone";
+            EXPECT_LE(failed, session.falls());
+        } else {
+            EXPECT_EQ(failed, 0);
+        }
+    }
+}
