@@ -243,6 +243,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
             p, kLearningKinds, [](auto& s) -> auto& { return s.avoidance.enabled; }));
     }
     r.push_back(plain<double>(
+        range(info("learning.avoid_trigger_mm", "", "mm", T::Real,
+                   "the avoidance reflex turns when a head ray sees a wall or obstacle closer than this "
+                   "(3.75 mm = 1.5 BL; the rays reach 15 mm)"),
+              0.5, 15, false),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.triggerDistanceMm; }));
+    r.push_back(plain<double>(
         range(info("learning.explore_deg", "explore", "deg", T::Real,
                    "standard deviation of the exploration noise lambda (clipped to +-40)"),
               0, 180, true),
