@@ -62,8 +62,9 @@ public:
     /// failed. It is logged at 0 BL/s, the map learns from it against the last valid reward
     /// (which stays the baseline), and the increment that led to it is returned, negated, for
     /// the plant to undo; no step is proposed until a valid window from the restored phases.
-    /// Call once per fall, then report the fallen robot as inhibited until it is back on its
-    /// feet. nullopt: no action was pending (nothing to undo; the window is dropped).
+    /// Call once per fall (LearningSession does, when it rights the robot), and report a robot
+    /// that is tipped over as inhibited (no window is measured on its back). nullopt: no action
+    /// was pending (nothing to undo; the window is dropped).
     std::optional<PhaseIncrement> failTrial(double tS);
 
     /// The increment the plant actually applied in place of the one update() returned (e.g.
