@@ -28,6 +28,7 @@ add_library(hexgui STATIC
   scene/fly_geometry.cpp
   scene/scene_overlays.cpp
   workbench/sim_worker.cpp
+  workbench/sim_worker_recording.cpp
   workbench/worker_commands.cpp
   workbench/workbench_controller.cpp
   workbench/control_panel.cpp
