@@ -30,7 +30,7 @@ PlotDocks::PlotDocks(QMainWindow* window, QMenu* viewMenu, ControlPanel* control
       m_stepping(new SteppingDiagramPlot("Stepping diagram (contact black, CPG stance grey)")),
       m_speed(timePlot("Speed (BL/s, over the last 2 cycles)", "time (s)", "BL/s")), m_cnn(new CnnPanel),
       m_portrait(timePlot("L1 command cell (x1, x2)", "x1", "x2")),
-      m_phases(timePlot("Lags behind L1 (deg)", "time (s)", "lag (deg)")) {
+      m_phases(timePlot("Lags behind L1", "time (s)", "lag (deg)")) {
     window->setDockNestingEnabled(true);
     auto dock = [&](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, window);
