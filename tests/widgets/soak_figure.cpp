@@ -8,12 +8,12 @@
 #include <QApplication>
 #include <QFile>
 #include <QStringList>
-#include <QTextStream>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 
+#include "io/csv.h"
 #include "plots/figure_export.h"
 #include "plots/time_series_plot.h"
 
@@ -23,31 +23,26 @@ namespace {
 using Columns = std::map<QString, QVector<double>>;
 
 Columns readCsv(const QString& file) {
-    QFile f(file);
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
-        throw std::runtime_error(file.toStdString() + ": cannot be opened");
-    QTextStream in(&f);
-    const QStringList header = in.readLine().split(',');
+    const std::string name = file.toStdString();
+    if (!QFile::exists(file))
+        throw std::runtime_error(name + ": cannot be opened");
+    const CsvTable t = readCsvTable(name);
     Columns c;
-    int line = 1;
-    while (!in.atEnd()) {
-        ++line;
-        const QStringList cells = in.readLine().split(',');
-        if (cells.size() != header.size())
-            throw std::runtime_error(file.toStdString() + ":" + std::to_string(line) + ": " +
-                                     std::to_string(cells.size()) + " cells, the header has " +
-                                     std::to_string(header.size()));
-        for (int k = 0; k < header.size(); ++k) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const std::string line = name + ":" + std::to_string(r + 2) + ": ";
+        if (t.rows[r].size() != t.header.size())
+            throw std::runtime_error(line + std::to_string(t.rows[r].size()) + " cells, the header has " +
+                                     std::to_string(t.header.size()));
+        for (std::size_t k = 0; k < t.header.size(); ++k) {
             bool ok = false;
-            const double v = cells[k].toDouble(&ok);
+            const double v = QString::fromStdString(t.rows[r][k]).toDouble(&ok);
             if (!ok)
-                throw std::runtime_error(file.toStdString() + ":" + std::to_string(line) + ": '" +
-                                         header[k].toStdString() + "' is not a number");
-            c[header[k]].push_back(v);
+                throw std::runtime_error(line + "'" + t.header[k] + "' is not a number");
+            c[QString::fromStdString(t.header[k])].push_back(v);
         }
     }
     if (!c.count("wall_s") || c["wall_s"].size() < 2)
-        throw std::runtime_error(file.toStdString() + ": needs a wall_s column and two samples or more");
+        throw std::runtime_error(name + ": needs a wall_s column and two samples or more");
     return c;
 }
 

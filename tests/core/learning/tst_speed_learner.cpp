@@ -17,6 +17,29 @@ struct ToyPlant {
     double speed() const { return 0.2 + 0.6 * phases.phi2 / 360.0; }
     void step(double dt) { x += speed() * 2.5 * dt; }
 };
+
+/// Steps a toy plant under a learner in 10-ms ticks, applying every increment it returns.
+struct ToyRun {
+    explicit ToyRun(SpeedLearner& l) : learner(l) {}
+    SpeedLearner& learner;
+    ToyPlant plant;
+    int tick = 0;
+    int actions = 0;      ///< increments applied
+    PhaseIncrement last;  ///< the last one
+    static constexpr double kDt = 0.01;
+    /// Runs until t = until (s), telling the learner whether the reflex inhibits it.
+    void until(double t, bool inhibited) {
+        for (; tick * kDt < t - 1e-9;) {
+            ++tick;
+            plant.step(kDt);
+            if (const auto inc = learner.update(tick * kDt, {plant.x, 0}, inhibited)) {
+                plant.phases = applyIncrement(plant.phases, *inc);
+                last = *inc;
+                ++actions;
+            }
+        }
+    }
+};
 }  // namespace
 
 TEST(SpeedLearner, WindowsFollowTheProtocol) {
@@ -46,17 +69,8 @@ TEST(SpeedLearner, WindowsFollowTheProtocol) {
 TEST(SpeedLearner, ReflexDiscardsTheWindowAndDrfUsesTheLastValidReward) {
     MotorMap map(MotorMapParams{}, 2);
     SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
-    ToyPlant plant;
-    const double dt = 0.01;
-    int i = 0;
-    auto run = [&](double until, bool inhibited) {
-        for (; i * dt < until - 1e-9;) {
-            ++i;
-            plant.step(dt);
-            if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited))
-                plant.phases = applyIncrement(plant.phases, *inc);
-        }
-    };
+    ToyRun r(l);
+    auto run = [&](double until, bool inhibited) { r.until(until, inhibited); };
     run(4.52, false);  // first window (opens at t = dt, ends at dt + 4.5)
     ASSERT_EQ(l.iterations().size(), 1u);
     const double r0 = l.iterations()[0].reward;
@@ -79,19 +93,9 @@ TEST(SpeedLearner, WindowsLostInARowCountAsAStallOnlyWhenAsked) {
         p.stallWindows = stall;
         MotorMap map(p, 4);
         SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
-        ToyPlant plant;
-        const double dt = 0.01;
-        int i = 0, actions = 0;
-        auto run = [&](double until, bool inhibited) {
-            for (; i * dt < until - 1e-9;) {
-                ++i;
-                plant.step(dt);
-                if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited)) {
-                    plant.phases = applyIncrement(plant.phases, *inc);
-                    ++actions;
-                }
-            }
-        };
+        ToyRun r(l);
+        auto run = [&](double until, bool inhibited) { r.until(until, inhibited); };
+        const int& actions = r.actions;
         run(4.52, false);  // one clean window
         ASSERT_EQ(l.iterations().size(), 1u);
         double t = 4.52;
@@ -126,20 +130,10 @@ TEST(SpeedLearner, AFailedTrialIsUndoneAndKeepsTheBaseline) {
     SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
     EXPECT_FALSE(l.failTrial(1.0)) << "nothing pending: nothing to undo";
     EXPECT_EQ(l.failedTrials(), 0);
-    ToyPlant plant;
-    const double dt = 0.01;
-    int i = 0;
-    PhaseIncrement last;
-    auto run = [&](double until, bool inhibited) {
-        for (; i * dt < until - 1e-9;) {
-            ++i;
-            plant.step(dt);
-            if (const auto inc = l.update(i * dt, {plant.x, 0}, inhibited)) {
-                plant.phases = applyIncrement(plant.phases, *inc);
-                last = *inc;
-            }
-        }
-    };
+    ToyRun r(l);
+    auto run = [&](double until, bool inhibited) { r.until(until, inhibited); };
+    ToyPlant& plant = r.plant;
+    const PhaseIncrement& last = r.last;
     run(4.52, false);  // the first window, then an action
     ASSERT_EQ(l.iterations().size(), 1u);
     const double r0 = l.iterations()[0].reward;
