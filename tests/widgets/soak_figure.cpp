@@ -116,6 +116,8 @@ void rateFigure(Columns& c, const QString& title, const QString& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))  // it draws into files: no display needed
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     if (argc < 3 || argc > 4) {
         std::fprintf(stderr, "usage: hexafly_soak_figure SOAK.csv OUT_PREFIX [TITLE]\n");
