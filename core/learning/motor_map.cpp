@@ -40,6 +40,8 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.rho > 0 && p.rho <= 1 && p.etaA >= 0 && p.etaA <= 1, "rho in (0, 1] and eta_a in [0, 1]");
     need(p.sigma > 0, "neighbourhood sigma must be > 0");
     need(p.aInit >= 0 && p.aThreshold >= 0, "search amplitudes must be >= 0");
+    need(!p.localLinear || (p.inputDim == 5 && p.outputDim == 2),
+         "a local linear map needs the phases as input (input_dim 5) and two outputs");
 }
 
 MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(seed) {
@@ -64,6 +66,31 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
     m_a.assign(n, p.aInit);
     m_b.assign(n, p.bInit);
     m_wins.assign(n, 0);
+    if (p.localLinear)
+        m_jac.assign(n, Eigen::Matrix2d::Zero());  // a fresh local map starts as the constant one
+}
+
+Eigen::Vector2d MotorMap::phaseOffset(int i, const Vec& input) const {
+    if (!m_p.localLinear || input.size() != 5)
+        return Eigen::Vector2d::Zero();
+    const Vec& c = m_wIn[i];
+    auto offset = [](double y, double x, double cy, double cx) {
+        const double d = std::remainder(std::atan2(y, x) - std::atan2(cy, cx), 2.0 * kPi);  // [-pi, pi]
+        return d * 180.0 / kPi / kLocalOffsetUnitDeg;
+    };
+    return {offset(input(2), input(1), c(2), c(1)), offset(input(4), input(3), c(4), c(3))};
+}
+
+MotorMap::Vec MotorMap::output(int i, const Vec& input) const {
+    if (!m_p.localLinear)
+        return m_wOut[i];
+    return m_wOut[i] + m_jac[i] * phaseOffset(i, input);
+}
+
+void MotorMap::setJacobian(int i, const Eigen::Matrix2d& a) {
+    if (!m_p.localLinear)
+        throw std::invalid_argument("motor map: only a local linear map has Jacobians");
+    m_jac.at(std::size_t(i)) = a;
 }
 
 double MotorMap::gaussian() {
@@ -95,7 +122,7 @@ MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
     if (!m_frozen || m_searchWhenFrozen)
         for (int k = 0; k < m_p.outputDim; ++k)
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
-    act.increment = m_wOut[act.winner] + m_a[act.winner] * act.lambda;
+    act.increment = output(act.winner, input) + m_a[act.winner] * act.lambda;
     if (m_p.errorScaledSteps) {
         const double r = stepError / m_p.errorScaleBlS;
         act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
@@ -137,10 +164,17 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
     const Vec direction = std::fabs(action.scale) > 1e-9 ? Vec(action.increment / action.scale) : action.increment;
     for (int i = 0; i < neurons(); ++i) {
         const double xi = neighbourhood(i, q);
-        if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))
-            m_wIn[i] += (m_p.inputRate > 0 ? m_p.inputRate : e) * xi * (input - m_wIn[i]);
-        if (improve)  // Eq. 5.12: winner and neighbourhood move towards the input and the action
+        if (improve && m_p.localLinear) {  // NLMS on (1, u): w_out + A u moves towards the action
+            const Eigen::Vector2d u = phaseOffset(i, input);
+            const Eigen::Vector2d r = direction - output(i, input);
+            const double k = e * xi / (1.0 + u.squaredNorm());
+            m_wOut[i] += k * r;
+            m_jac[i] += k * r * u.transpose();
+        } else if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
             m_wOut[i] += e * xi * (direction - m_wOut[i]);
+        }
+        if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))  // (after: u above is from the old centre)
+            m_wIn[i] += (m_p.inputRate > 0 ? m_p.inputRate : e) * xi * (input - m_wIn[i]);
         if (tried)
             m_a[i] += m_p.etaA * xi * (m_p.aThreshold - m_a[i]);  // Eq. 5.11, on every trial
     }
@@ -194,6 +228,8 @@ void MotorMap::save(const std::string& file) const {
         j["params"]["stall_windows"] = p.stallWindows;
     if (p.fallFailsTrial)  // (the same)
         j["params"]["fall_fails_trial"] = true;
+    if (p.localLinear)  // (the same)
+        j["params"]["local_linear"] = true;
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -202,6 +238,10 @@ void MotorMap::save(const std::string& file) const {
                       {"a", m_a[i]},
                       {"b", m_b[i]},
                       {"wins", m_wins[i]}});
+        if (p.localLinear) {
+            const Eigen::Matrix2d& a = m_jac[std::size_t(i)];
+            ns.back()["jacobian"] = {a(0, 0), a(0, 1), a(1, 0), a(1, 1)};
+        }
     }
     writeFileAtomically(file, jsonText(j, 2) + "\n");
 }
@@ -264,6 +304,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
         p.stallWindows = q.value("stall_windows", p.stallWindows);
         p.fallFailsTrial = q.value("fall_fails_trial", p.fallFailsTrial);
+        p.localLinear = q.value("local_linear", p.localLinear);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     } catch (const nlohmann::json::exception& e) {
@@ -297,6 +338,12 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
             if (!std::isfinite(m.m_a[i]) || !std::isfinite(m.m_b[i]) || m.m_a[i] < 0)
                 fail("neuron " + std::to_string(i) + ": 'a' must be finite and >= 0, 'b' finite");
             m.m_wins[i] = ns[i].value("wins", 0);
+            if (p.localLinear && ns[i].contains("jacobian")) {  // (absent: zero, the constant map)
+                const auto a = ns[i].at("jacobian").get<std::vector<double>>();
+                if (a.size() != 4 || !std::all_of(a.begin(), a.end(), [](double v) { return std::isfinite(v); }))
+                    fail("neuron " + std::to_string(i) + ": 'jacobian' must be 4 finite numbers (row-major 2 x 2)");
+                m.m_jac[std::size_t(i)] << a[0], a[1], a[2], a[3];
+            }
         }
         m.m_t = j.value("learning_steps", std::int64_t(0));
     } catch (const nlohmann::json::exception& e) {
@@ -312,6 +359,9 @@ void MotorMap::checkLoadedState() const {
     bool ok = m_wIn.size() == n && m_wOut.size() == n && m_a.size() == n && m_b.size() == n && m_wins.size() == n;
     for (std::size_t i = 0; ok && i < n; ++i)
         ok = m_wIn[i].size() == m_p.inputDim && m_wOut[i].size() == 2 && m_wIn[i].allFinite() && m_wOut[i].allFinite();
+    ok = ok && (m_p.localLinear ? m_jac.size() == n : m_jac.empty());
+    for (std::size_t i = 0; ok && i < m_jac.size(); ++i)
+        ok = m_jac[i].allFinite();
     if (!ok)
         throw CheckpointError("the saved state holds a Motor Map of another shape");
 }

@@ -84,6 +84,13 @@ struct MotorMapParams {
     /// a fresh map tiles the torus with its lattice instead of drawing them at random, every
     /// neuron's error weight 0 (so that where the robot is picks the winner).
     double tiledAngleRadius = 0.0;
+    /// With the phases as input (input_dim 5, two outputs) [PROPOSAL, README "Tracking"]: each
+    /// neuron's output is a local linear map, w_out + A u, u the phases' offset from the
+    /// neuron's own (phi2, phi3) (Ritter, Martinetz and Schulten's Motor Map
+    /// with Jacobians), both learned from the rewarded trials by normalised least mean
+    /// squares, so that the direction of a step can turn inside a tile. false: one direction
+    /// per neuron (the paper's outputs).
+    bool localLinear = false;
     /// A fresh map of these parameters tiles the phase torus with its lattice.
     bool tilesTheTorus() const { return tiledAngleRadius > 0 && inputDim == 5; }
 };
@@ -95,6 +102,11 @@ void validateMotorMapParams(const MotorMapParams& p);
 struct MotorMapFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+/// The unit of a local linear map's offsets u: 30 deg, a quarter of a 3 x 3 tile, so that
+/// over a tile u spreads about as widely as the constant term's regressor (1) and least mean
+/// squares learns A about as fast as w_out.
+inline constexpr double kLocalOffsetUnitDeg = 30.0;
 
 class MotorMap {
 public:
@@ -140,6 +152,15 @@ public:
 
     const Vec& wIn(int i) const { return m_wIn[i]; }
     const Vec& wOut(int i) const { return m_wOut[i]; }
+    /// A of neuron i (localLinear; zero otherwise): deg of output per kLocalOffsetUnitDeg of offset.
+    Eigen::Matrix2d jacobian(int i) const { return m_jac.empty() ? Eigen::Matrix2d::Zero() : m_jac[i]; }
+    void setJacobian(int i, const Eigen::Matrix2d& a);
+    /// The phases' offset u of an input from neuron i's own phases, each component wrapped to
+    /// [-180, 180] deg, in units of kLocalOffsetUnitDeg (localLinear maps; zero otherwise).
+    Eigen::Vector2d phaseOffset(int i, const Vec& input) const;
+    /// What neuron i proposes for an input, before search and scaling: w_out, plus A u for a
+    /// local linear map.
+    Vec output(int i, const Vec& input) const;
     double a(int i) const { return m_a[i]; }
     double b(int i) const { return m_b[i]; }
     int wins(int i) const { return m_wins[i]; }
@@ -159,6 +180,8 @@ public:
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
     template <class Ar> void state(Ar& ar) {
         ar(m_rng, m_wIn, m_wOut, m_a, m_b, m_wins, m_t, m_frozen, m_searchWhenFrozen);
+        if (m_p.localLinear)  // (only then: other maps' checkpoints stay as they were)
+            ar(m_jac);
         if constexpr (Ar::kLoading)
             checkLoadedState();
     }
@@ -173,6 +196,7 @@ private:
     MotorMapParams m_p;
     std::mt19937_64 m_rng;
     std::vector<Vec> m_wIn, m_wOut;
+    std::vector<Eigen::Matrix2d> m_jac;  ///< localLinear only: A per neuron
     std::vector<double> m_a, m_b;
     std::vector<int> m_wins;
     std::int64_t m_t = 0;

@@ -344,6 +344,13 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "along phi2)"),
               1, 20),
         kLearningKinds, [](auto& s) -> auto& { return s.map.cols; }));
+    r.push_back(plain<bool>(
+        info("learning.local_linear", "", "", T::Bool,
+             "with --map-input error,phases: each neuron's output is a local linear map of where the "
+             "robot is in its tile (w_out + A u, u the phases' offset from the tile's centre, both "
+             "learned from the rewarded trials), so that a step's direction can turn inside a tile; "
+             "false: one direction per tile"),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.localLinear; }));
     r.push_back({choices(info("learning.input_update", "", "", T::Choice,
                               "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
                               "on every trial, as in Kohonen's map (always), or never (never: with --map-input "

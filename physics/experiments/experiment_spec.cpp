@@ -124,6 +124,9 @@ void ExperimentSpec::validate() const {
                                                        " s, not before the end of the run (duration_s " +
                                                        formatExact(durationS) + " s)");
     }
+    if (map.localLinear && map.inputDim != 5)
+        throw ParamError("learning.local_linear",
+                         "a local linear map needs the phases as its input (learning.map_input error,phases)");
     try {
         validatePhaseBox(phaseBox);
     } catch (const std::invalid_argument& e) {

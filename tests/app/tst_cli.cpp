@@ -198,6 +198,8 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "periodd=1,2"}, "unknown parameter 'periodd'"},
         {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "period=1.5,0.1"}, "[0.3, 10] s"},
         {{"--headless", "track", "--set", "learning.mode=on"}, "frozen"},
+        {{"--headless", "learn", "--map-input", "error", "--set", "learning.local_linear=true"},
+         "learning.local_linear"},
         {{"--headless", "track", "--duration", "100", "--set", "reference.starts_s=0,50,120"}, "not before the end"},
         {{"--headless", "merge", "a"}, "needs shard folders and --out"},
         // Found by tests/fuzz: invalid UTF-8 (the JSON writer threw outside any handler) and a

@@ -1,0 +1,154 @@
+// Tests for the local linear Motor Map (MotorMapParams::localLinear, core/learning/motor_map.cpp):
+// each neuron's output w_out + A u, u the phases' offset from the neuron's own phases; a fresh
+// one acts as the constant map; NLMS learns a direction that turns inside a tile, which the
+// constant map cannot; the file, the checkpoint and the parameter checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "io/state_archive.h"
+#include "learning/motor_map.h"
+
+using namespace hexafly;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+MotorMapParams tiled(bool local) {
+    MotorMapParams p;
+    p.inputDim = 5;
+    p.tiledAngleRadius = 0.1;
+    p.inputFixed = true;
+    p.errorScaledSteps = true;
+    p.signedSteps = true;
+    p.errorScaleBlS = 0.25;
+    p.localLinear = local;
+    return p;
+}
+
+/// The map's input at phases (phi2, phi3) deg, error e.
+MotorMap::Vec at(double phi2, double phi3, double e = 0.25) {
+    MotorMap::Vec v(5);
+    v << e, 0.1 * std::cos(phi2 * kDeg), 0.1 * std::sin(phi2 * kDeg), 0.1 * std::cos(phi3 * kDeg),
+        0.1 * std::sin(phi3 * kDeg);
+    return v;
+}
+
+/// A landscape whose slower direction turns inside G1's tile (centre 300, 180 deg): towards a
+/// valley floor at phi2 = 280 from either side, and up phi3. Tries directions there, rewarded
+/// when they point the landscape's way, as the speed learner would report them.
+void teachTheValley(MotorMap& m, int trials) {
+    for (int k = 0; k < trials; ++k) {
+        const double phi2 = 250.0 + 60.0 * double(k % 7) / 6.0;  // 250..310 deg, both sides of the floor
+        const double phi3 = 160.0 + 40.0 * double(k % 5) / 4.0;
+        MotorMap::Action a = m.propose(at(phi2, phi3));
+        MotorMap::Vec valley(2);
+        valley << (280.0 - phi2) * 0.8, 20.0;  // what improved
+        a.increment = valley * a.scale;
+        m.learn(a, at(phi2, phi3), 1.0);
+    }
+}
+}  // namespace
+
+TEST(MotorMapLocal, AFreshLocalMapProposesWhatTheConstantMapDoes) {
+    MotorMap plain(tiled(false), 7), local(tiled(true), 7);
+    for (double phi2 : {10.0, 170.0, 295.0})
+        for (double phi3 : {40.0, 200.0}) {
+            const MotorMap::Action a = plain.propose(at(phi2, phi3)), b = local.propose(at(phi2, phi3));
+            EXPECT_EQ(a.winner, b.winner);
+            EXPECT_EQ(a.increment, b.increment) << "A = 0: the same step, the same draws";
+        }
+    for (int i = 0; i < local.neurons(); ++i)
+        EXPECT_EQ(local.jacobian(i), Eigen::Matrix2d::Zero());
+}
+
+TEST(MotorMapLocal, TheOffsetIsMeasuredFromTheNeuronsPhasesRoundTheTorus) {
+    const MotorMap m(tiled(true), 1);
+    // Neuron 0 sits at (60, 60) deg, neuron 5 at (300, 180).
+    const Eigen::Vector2d u = m.phaseOffset(0, at(30.0, 90.0));
+    EXPECT_NEAR(u(0), -1.0, 1e-9) << "30 deg below, in units of 30 deg";
+    EXPECT_NEAR(u(1), 1.0, 1e-9);
+    const Eigen::Vector2d w = m.phaseOffset(5, at(15.0, 180.0));  // 300 + 75 = 375 = 15 deg
+    EXPECT_NEAR(w(0), 2.5, 1e-9) << "the offset wraps round 360 deg";
+    EXPECT_NEAR(w(1), 0.0, 1e-9);
+    EXPECT_EQ(MotorMap(tiled(false), 1).phaseOffset(5, at(15.0, 180.0)), Eigen::Vector2d::Zero())
+        << "a constant map has no offsets";
+}
+
+TEST(MotorMapLocal, ALocalMapLearnsADirectionThatTurnsInsideATile) {
+    MotorMap plain(tiled(false), 3), local(tiled(true), 3);
+    teachTheValley(plain, 400);
+    teachTheValley(local, 400);
+    plain.setFrozen(true);
+    local.setFrozen(true);
+    // Either side of the floor (phi2 = 280), inside the same tile (neuron 5: 240-360 deg).
+    const MotorMap::Action left = local.propose(at(255.0, 180.0)), right = local.propose(at(305.0, 180.0));
+    ASSERT_EQ(left.winner, 5);
+    ASSERT_EQ(right.winner, 5);
+    EXPECT_GT(left.increment(0), 5.0) << "left of the floor: towards it, up phi2";
+    EXPECT_LT(right.increment(0), -5.0) << "right of the floor: towards it, down phi2";
+    EXPECT_GT(left.increment(1), 10.0);
+    EXPECT_GT(right.increment(1), 10.0);
+    EXPECT_NEAR(local.jacobian(5)(0, 0), -0.8 * 30.0, 3.0) << "d(dphi2)/du2: -0.8 deg per deg, per 30 deg";
+    // The constant map proposes one direction for the whole tile: wrong on one side.
+    const double pl = plain.propose(at(255.0, 180.0)).increment(0), pr = plain.propose(at(305.0, 180.0)).increment(0);
+    EXPECT_DOUBLE_EQ(pl, pr);
+}
+
+TEST(MotorMapLocal, TheJacobiansSurviveTheFileAndTheCheckpoint) {
+    MotorMap m(tiled(true), 3);
+    teachTheValley(m, 60);
+    const fs::path f = fs::temp_directory_path() / ("hexafly-mml-" + std::to_string(::getpid()) + ".json");
+    m.save(f.string());
+    const MotorMap back = MotorMap::load(f.string());
+    EXPECT_TRUE(back.params().localLinear);
+    for (int i = 0; i < m.neurons(); ++i)
+        EXPECT_EQ(back.jacobian(i), m.jacobian(i)) << "neuron " << i;
+    EXPECT_NE(m.jacobian(5), Eigen::Matrix2d::Zero());
+
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
+    j["neurons"][4]["jacobian"] = {1.0, 2.0, 3.0};
+    std::ofstream(f) << j.dump();
+    try {
+        MotorMap::load(f.string());
+        ADD_FAILURE() << "a 3-number jacobian was accepted";
+    } catch (const MotorMapFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("neuron 4: 'jacobian'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+    }
+    fs::remove(f);
+
+    MotorMap plain(tiled(false), 3);
+    plain.save(f.string());
+    const nlohmann::json pj = nlohmann::json::parse(std::ifstream(f));
+    EXPECT_FALSE(pj["params"].contains("local_linear")) << "other maps' files stay as they were";
+    EXPECT_FALSE(pj["neurons"][0].contains("jacobian"));
+    fs::remove(f);
+
+    StateWriter w;
+    m.state(w);
+    MotorMap restored(tiled(true), 99);
+    StateReader r(w.data());
+    restored.state(r);
+    EXPECT_TRUE(r.atEnd());
+    EXPECT_EQ(restored.jacobian(5), m.jacobian(5));
+    StateReader wrongShape(w.data());
+    MotorMap constant(tiled(false), 99);
+    constant.state(wrongShape);
+    EXPECT_FALSE(wrongShape.atEnd())
+        << "a local map's state is longer than a constant map's (the checkpoint's end check)";
+}
+
+TEST(MotorMapLocal, ALocalMapNeedsThePhasesAsInput) {
+    MotorMapParams p;
+    p.localLinear = true;
+    EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
+    EXPECT_THROW(MotorMap(tiled(false), 1).setJacobian(0, Eigen::Matrix2d::Identity()), std::invalid_argument);
+}
