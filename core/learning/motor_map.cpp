@@ -42,6 +42,8 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.aInit >= 0 && p.aThreshold >= 0, "search amplitudes must be >= 0");
     need(!p.localLinear || (p.inputDim == 5 && p.outputDim == 2),
          "a local linear map needs the phases as input (input_dim 5) and two outputs");
+    need(p.blendDeg >= 0 && p.blendDeg <= 180, "blend width must be in [0, 180] deg");
+    need(p.blendDeg == 0 || p.inputDim == 5, "blending the outputs needs the phases as input (input_dim 5)");
 }
 
 MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(seed) {
@@ -73,10 +75,16 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
 Eigen::Vector2d MotorMap::phaseOffset(int i, const Vec& input) const {
     if (!m_p.localLinear || input.size() != 5)
         return Eigen::Vector2d::Zero();
+    return phaseOffsetDeg(i, input) / kLocalOffsetUnitDeg;
+}
+
+Eigen::Vector2d MotorMap::phaseOffsetDeg(int i, const Vec& input) const {
+    if (input.size() != 5 || m_p.inputDim != 5)
+        return Eigen::Vector2d::Zero();
     const Vec& c = m_wIn[i];
     auto offset = [](double y, double x, double cy, double cx) {
         const double d = std::remainder(std::atan2(y, x) - std::atan2(cy, cx), 2.0 * kPi);  // [-pi, pi]
-        return d * 180.0 / kPi / kLocalOffsetUnitDeg;
+        return d * 180.0 / kPi;
     };
     return {offset(input(2), input(1), c(2), c(1)), offset(input(4), input(3), c(4), c(3))};
 }
@@ -85,6 +93,19 @@ MotorMap::Vec MotorMap::output(int i, const Vec& input) const {
     if (!m_p.localLinear)
         return m_wOut[i];
     return m_wOut[i] + m_jac[i] * phaseOffset(i, input);
+}
+
+MotorMap::Vec MotorMap::blendedOutput(int winner, const Vec& input) const {
+    if (m_p.blendDeg <= 0 || m_p.inputDim != 5)
+        return output(winner, input);
+    Vec sum = Vec::Zero(m_p.outputDim);
+    double weights = 0.0;
+    for (int i = 0; i < neurons(); ++i) {
+        const double g = std::exp(-phaseOffsetDeg(i, input).squaredNorm() / (2.0 * m_p.blendDeg * m_p.blendDeg));
+        sum += g * output(i, input);
+        weights += g;
+    }
+    return weights > 1e-300 ? Vec(sum / weights) : output(winner, input);
 }
 
 void MotorMap::setJacobian(int i, const Eigen::Matrix2d& a) {
@@ -122,7 +143,7 @@ MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
     if (!m_frozen || m_searchWhenFrozen)
         for (int k = 0; k < m_p.outputDim; ++k)
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
-    act.increment = output(act.winner, input) + m_a[act.winner] * act.lambda;
+    act.increment = blendedOutput(act.winner, input) + m_a[act.winner] * act.lambda;
     if (m_p.errorScaledSteps) {
         const double r = stepError / m_p.errorScaleBlS;
         act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
@@ -230,6 +251,8 @@ void MotorMap::save(const std::string& file) const {
         j["params"]["fall_fails_trial"] = true;
     if (p.localLinear)  // (the same)
         j["params"]["local_linear"] = true;
+    if (p.blendDeg > 0)  // (the same)
+        j["params"]["blend_deg"] = p.blendDeg;
     j["learning_steps"] = m_t;
     auto& ns = j["neurons"] = nlohmann::ordered_json::array();
     for (int i = 0; i < neurons(); ++i) {
@@ -305,6 +328,7 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
         p.stallWindows = q.value("stall_windows", p.stallWindows);
         p.fallFailsTrial = q.value("fall_fails_trial", p.fallFailsTrial);
         p.localLinear = q.value("local_linear", p.localLinear);
+        p.blendDeg = q.value("blend_deg", p.blendDeg);
         p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
         p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     } catch (const nlohmann::json::exception& e) {

@@ -91,6 +91,12 @@ struct MotorMapParams {
     /// squares, so that the direction of a step can turn inside a tile. false: one direction
     /// per neuron (the paper's outputs).
     bool localLinear = false;
+    /// With the phases as input, > 0 [PROPOSAL, README "Tracking"]: a step is the average of
+    /// every neuron's output at the robot's phases, weighted by a Gaussian of width blendDeg
+    /// (deg) in the phases' distance from each neuron's own (soft competition), so that the
+    /// field of steps is continuous across tile boundaries; the winner still learns. 0: the
+    /// winner's output alone (winner-take-all, the paper's).
+    double blendDeg = 0.0;
     /// A fresh map of these parameters tiles the phase torus with its lattice.
     bool tilesTheTorus() const { return tiledAngleRadius > 0 && inputDim == 5; }
 };
@@ -158,6 +164,11 @@ public:
     /// The phases' offset u of an input from neuron i's own phases, each component wrapped to
     /// [-180, 180] deg, in units of kLocalOffsetUnitDeg (localLinear maps; zero otherwise).
     Eigen::Vector2d phaseOffset(int i, const Vec& input) const;
+    /// The same in degrees, for any map with the phases as input (zero otherwise).
+    Eigen::Vector2d phaseOffsetDeg(int i, const Vec& input) const;
+    /// The step before search and scaling: the winner's output, or with blendDeg > 0 the
+    /// Gaussian-weighted average of all the neurons' outputs at the input's phases.
+    Vec blendedOutput(int winner, const Vec& input) const;
     /// What neuron i proposes for an input, before search and scaling: w_out, plus A u for a
     /// local linear map.
     Vec output(int i, const Vec& input) const;

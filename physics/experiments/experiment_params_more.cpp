@@ -351,6 +351,14 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
              "learned from the rewarded trials), so that a step's direction can turn inside a tile; "
              "false: one direction per tile"),
         kLearningKinds, [](auto& s) -> auto& { return s.map.localLinear; }));
+    r.push_back(plain<double>(
+        range(info("learning.blend_deg", "", "deg", T::Real,
+                   "with --map-input error,phases, > 0: a step is the average of every neuron's output at "
+                   "the robot's phases, weighted by a Gaussian of this width in their distance from each "
+                   "neuron's own phases (soft competition: the steps change smoothly across tile "
+                   "boundaries); 0: the winner's output alone"),
+              0, 180),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.blendDeg; }));
     r.push_back({choices(info("learning.input_update", "", "", T::Choice,
                               "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
                               "on every trial, as in Kohonen's map (always), or never (never: with --map-input "

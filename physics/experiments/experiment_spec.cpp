@@ -127,6 +127,9 @@ void ExperimentSpec::validate() const {
     if (map.localLinear && map.inputDim != 5)
         throw ParamError("learning.local_linear",
                          "a local linear map needs the phases as its input (learning.map_input error,phases)");
+    if (map.blendDeg > 0 && map.inputDim != 5)
+        throw ParamError("learning.blend_deg",
+                         "blending the map's outputs needs the phases as its input (learning.map_input error,phases)");
     try {
         validatePhaseBox(phaseBox);
     } catch (const std::invalid_argument& e) {

@@ -94,6 +94,8 @@ TEST(Scenario, ErrorsNameTheField) {
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": true}})", "'learning.phase_box'");
     expectError("{" + head + R"("experiment": "learn", "learning": {"map_input": "error", "local_linear": true}})",
                 "'learning.local_linear': a local linear map needs the phases");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"map_input": "error", "blend_deg": 20}})",
+                "'learning.blend_deg': blending the map's outputs needs the phases");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
                 "'learning.phase_box': must be false or");
     expectError("{" + head + R"("experiment": "learn", "learning": {"strict": true}})", "renamed");

@@ -152,3 +152,37 @@ TEST(MotorMapLocal, ALocalMapNeedsThePhasesAsInput) {
     EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
     EXPECT_THROW(MotorMap(tiled(false), 1).setJacobian(0, Eigen::Matrix2d::Identity()), std::invalid_argument);
 }
+
+TEST(MotorMapLocal, BlendedStepsChangeSmoothlyAcrossATileBoundary) {
+    MotorMapParams p = tiled(false);
+    p.blendDeg = 20.0;
+    MotorMap m(p, 1);
+    MotorMap::Vec left(2), right(2);
+    left << 10.0, 0.0;
+    right << -10.0, 4.0;
+    for (int i = 0; i < m.neurons(); ++i)
+        m.setWeights(i, m.wIn(i), i % 3 == 1 ? left : right);  // tile 4 (120-240 deg) points up phi2, tile 5 down
+    m.setFrozen(true);
+    // Tiles 4 and 5 meet at phi2 = 240: there the step is their average, only the shared phi3 part.
+    const MotorMap::Vec atBoundary = m.blendedOutput(m.winner(at(240.0, 180.0)), at(240.0, 180.0));
+    EXPECT_NEAR(atBoundary(0), 0.0, 1e-9);
+    EXPECT_NEAR(atBoundary(1), 2.0, 1e-9);
+    const MotorMap::Vec inside = m.blendedOutput(4, at(180.0, 180.0));  // a tile's centre: its own output
+    EXPECT_NEAR(inside(0), 10.0, 1e-6);
+    EXPECT_NEAR(inside(1), 0.0, 1e-6);
+    double last = 11.0;  // from tile 4's centre to tile 5's, the phi2 step falls steadily
+    for (double phi2 = 180.0; phi2 <= 300.0; phi2 += 5.0) {
+        const double now = m.blendedOutput(m.winner(at(phi2, 180.0)), at(phi2, 180.0))(0);
+        EXPECT_LT(now, last) << "at " << phi2;
+        last = now;
+    }
+    p.blendDeg = 0.0;
+    MotorMap plain(p, 1);
+    for (int i = 0; i < plain.neurons(); ++i)
+        plain.setWeights(i, plain.wIn(i), i % 3 == 1 ? left : right);
+    EXPECT_DOUBLE_EQ(plain.blendedOutput(4, at(239.0, 180.0))(0), 10.0) << "winner-take-all: a jump at the boundary";
+
+    MotorMapParams bad;
+    bad.blendDeg = 20.0;  // the error alone as input: no phases to blend by
+    EXPECT_THROW(MotorMap(bad, 1), std::invalid_argument);
+}
