@@ -18,6 +18,7 @@ add_library(hexphys STATIC
   experiments/run_record.cpp
   experiments/run_experiment.cpp
   experiments/study.cpp
+  experiments/parallel.cpp
   experiments/study_files.cpp
   experiments/study_resume.cpp
   experiments/study_stats.cpp

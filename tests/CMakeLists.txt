@@ -43,6 +43,7 @@ hexafly_gtest(tst_physics
   physics/experiments/tst_learning_session.cpp
   physics/experiments/tst_rollback.cpp
   physics/experiments/tst_landscape_seeds.cpp
+  physics/experiments/tst_parallel.cpp
   physics/tst_determinism.cpp
   physics/tst_derived.cpp
   physics/recording/tst_recording.cpp

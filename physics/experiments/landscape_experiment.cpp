@@ -10,6 +10,7 @@
 
 #include "derived.h"
 #include "experiments/merge_results.h"
+#include "experiments/parallel.h"
 #include "io/atomic_file.h"
 #include "io/part_file.h"
 #include "io/state_archive.h"
@@ -148,30 +149,21 @@ LandscapeResult runLandscapeExperiment(const ExperimentSpec& spec, OutputDir& ou
             todo.push_back(i);
         }
     }
-    std::atomic<std::size_t> next{0};
     std::atomic<int> done{int(mine.size() - todo.size())};
     std::mutex lock;
     const auto wall0 = steadyNowNs();
-    auto worker = [&]() {
-        for (std::size_t n = next++; n < todo.size(); n = next++) {
-            const std::size_t i = todo[n];
-            r.points[i] = measureLandscapePoint(spec.sim, phasesOf(mine[i]), spec.seed);
-            const LandscapePoint& pt = r.points[i];
-            const int d = ++done;
-            std::lock_guard<std::mutex> g(lock);
-            measured.append(std::to_string(mine[i]) + "," + formatExact(pt.speedBlS) + "," + (pt.upright ? "1" : "0") +
-                            "," + (pt.blewUp ? "1" : "0") + "\n");
-            measured.flush();
-            if (progress)
-                progress(double(d) / double(mine.size()), 0.0);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool)
-        t.join();
+    parallelFor(todo.size(), threads, [&](std::size_t n) {
+        const std::size_t i = todo[n];
+        r.points[i] = measureLandscapePoint(spec.sim, phasesOf(mine[i]), spec.seed);
+        const LandscapePoint& pt = r.points[i];
+        const int d = ++done;
+        std::lock_guard<std::mutex> g(lock);
+        measured.append(std::to_string(mine[i]) + "," + formatExact(pt.speedBlS) + "," + (pt.upright ? "1" : "0") +
+                        "," + (pt.blewUp ? "1" : "0") + "\n");
+        measured.flush();
+        if (progress)
+            progress(double(d) / double(mine.size()), 0.0);
+    });
     r.run.wallTimeS = secondsSince(wall0);
     r.run.simTimeS = double(mine.size()) * 3 * spec.sim.controller.stepPeriodS;
     writeLandscapeCsv(r.points, out.file("landscape.csv"));

@@ -2,18 +2,25 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
-#include <thread>
 
 #include "params/param.h"
 #include "experiments/experiment_params.h"
+#include "experiments/parallel.h"
 #include "experiments/scenario.h"
 #include "io/atomic_file.h"
+#include "io/state_archive.h"
 
 namespace hexafly {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+namespace {
+/// A condition's folder name longer than this is shortened (its values, e.g. long file paths).
+constexpr std::size_t kMaxLabelBytes = 200;
+}  // namespace
 
 std::size_t StudyDefinition::conditionCount() const {
     std::size_t n = 1;
@@ -52,6 +59,11 @@ fs::path StudyDefinition::runFolder(std::size_t k) const {
     for (char& c : label)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '=' && c != '-' && c != '_')
             c = '_';
+    if (label.size() > kMaxLabelBytes) {  // (a file name holds 255 bytes: long values keep a prefix and a hash)
+        char tail[24];
+        std::snprintf(tail, sizeof tail, "~%016llx", static_cast<unsigned long long>(fnv1a64(label)));
+        label = label.substr(0, kMaxLabelBytes - 40) + tail;
+    }
     return fs::path("runs") / label / ("seed-" + std::to_string(seeds[k % seeds.size()]));
 }
 
@@ -146,27 +158,23 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
     for (std::size_t i = 0; i < mine.size(); ++i)
         if (!finished[i])
             todo.push_back(i);
-    std::atomic<std::size_t> next{0};
     std::mutex lock;
     progress.begin(std::string("study ") + experimentName(def.kind), double(mine.size()), "runs");
     if (done > 0)
         progress.update(double(done) / double(mine.size()), done);
     const auto wall0 = steadyNowNs();
-    auto worker = [&]() {
-        for (std::size_t n = next++; n < todo.size(); n = next++) {
+    try {  // (a run that cannot record its failure, e.g. its folder cannot be made, ends the study)
+        parallelFor(todo.size(), threads, [&](std::size_t n) {
             const std::size_t i = todo[n];
             res.rows[i] = runOne(def, mine[i], dir, hook, resume);
             const int d = ++done;
             std::lock_guard<std::mutex> g(lock);
             progress.update(double(d) / double(mine.size()), d);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(threads, int(todo.size())); ++t)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool)
-        t.join();
+        });
+    } catch (...) {
+        progress.end();
+        throw;
+    }
     progress.end();
     res.wallTimeS = secondsSince(wall0);
     writeStudyFiles(def, res.rows, dir, shard, res.wallTimeS);
