@@ -90,9 +90,13 @@ Eigen::Vector2d MotorMap::phaseOffsetDeg(int i, const Vec& input) const {
 }
 
 MotorMap::Vec MotorMap::output(int i, const Vec& input) const {
+    return m_p.localLinear ? outputAt(i, phaseOffsetDeg(i, input)) : m_wOut[i];
+}
+
+MotorMap::Vec MotorMap::outputAt(int i, const Eigen::Vector2d& offsetDeg) const {
     if (!m_p.localLinear)
         return m_wOut[i];
-    return m_wOut[i] + m_jac[i] * phaseOffset(i, input);
+    return m_wOut[i] + m_jac[i] * (offsetDeg / kLocalOffsetUnitDeg);
 }
 
 MotorMap::Vec MotorMap::blendedOutput(int winner, const Vec& input) const {
@@ -101,8 +105,9 @@ MotorMap::Vec MotorMap::blendedOutput(int winner, const Vec& input) const {
     Vec sum = Vec::Zero(m_p.outputDim);
     double weights = 0.0;
     for (int i = 0; i < neurons(); ++i) {
-        const double g = std::exp(-phaseOffsetDeg(i, input).squaredNorm() / (2.0 * m_p.blendDeg * m_p.blendDeg));
-        sum += g * output(i, input);
+        const Eigen::Vector2d d = phaseOffsetDeg(i, input);
+        const double g = std::exp(-d.squaredNorm() / (2.0 * m_p.blendDeg * m_p.blendDeg));
+        sum += g * outputAt(i, d);
         weights += g;
     }
     return weights > 1e-300 ? Vec(sum / weights) : output(winner, input);

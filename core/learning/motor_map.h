@@ -200,6 +200,7 @@ public:
     void checkAction(const Action& a) const;
 
 private:
+    Vec outputAt(int i, const Eigen::Vector2d& offsetDeg) const;  ///< output() with the offset known
     void checkLoadedState() const;  ///< sizes as the parameters say; CheckpointError otherwise
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);
     double gaussian();

@@ -6,7 +6,6 @@
 #include <sstream>
 #include <cmath>
 #include <mutex>
-#include <thread>
 
 #include "derived.h"
 #include "experiments/merge_results.h"
