@@ -5,10 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "params/param.h"
 #include "cnn/rotation.h"
-#include "io/atomic_file.h"
-#include "io/text_file.h"
 
 namespace hexafly {
 
@@ -42,6 +39,7 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.aInit >= 0 && p.aThreshold >= 0, "search amplitudes must be >= 0");
     need(!p.localLinear || (p.inputDim == 5 && p.outputDim == 2),
          "a local linear map needs the phases as input (input_dim 5) and two outputs");
+    need(!(p.outputMean && p.localLinear), "a mean output and a local linear map cannot be combined");
     need(p.blendDeg >= 0 && p.blendDeg <= 180, "blend width must be in [0, 180] deg");
     need(p.blendDeg == 0 || p.inputDim == 5, "blending the outputs needs the phases as input (input_dim 5)");
 }
@@ -70,6 +68,8 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
     m_wins.assign(n, 0);
     if (p.localLinear)
         m_jac.assign(n, Eigen::Matrix2d::Zero());  // a fresh local map starts as the constant one
+    if (p.outputMean)
+        m_outMass.assign(n, 0.0);
 }
 
 Eigen::Vector2d MotorMap::phaseOffset(int i, const Vec& input) const {
@@ -196,7 +196,10 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
             const double k = e * xi / (1.0 + u.squaredNorm());
             m_wOut[i] += k * r;
             m_jac[i] += k * r * u.transpose();
-        } else if (improve) {  // Eq. 5.12: winner and neighbourhood move towards the input and the action
+        } else if (improve && m_p.outputMean && xi > 0) {  // the running mean of what was rewarded
+            m_outMass[i] += xi;
+            m_wOut[i] += (xi / m_outMass[i]) * (direction - m_wOut[i]);
+        } else if (improve && !m_p.outputMean) {  // Eq. 5.12: winner and neighbourhood move towards the action
             m_wOut[i] += e * xi * (direction - m_wOut[i]);
         }
         if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))  // (after: u above is from the old centre)
@@ -216,189 +219,6 @@ void MotorMap::setWeights(int i, const Vec& wIn, const Vec& wOut) {
         throw std::invalid_argument("motor map: weight sizes do not match the map");
     m_wIn[i] = wIn;
     m_wOut[i] = wOut;
-}
-
-void MotorMap::save(const std::string& file) const {
-    nlohmann::ordered_json j;
-    j["format"] = "hexafly-motor-map";
-    j["version"] = 1;
-    const MotorMapParams& p = m_p;
-    j["params"] = {{"rows", p.rows},
-                   {"cols", p.cols},
-                   {"input_dim", p.inputDim},
-                   {"output_dim", p.outputDim},
-                   {"lambda_sigma_deg", p.lambdaSigmaDeg},
-                   {"lambda_clip_deg", p.lambdaClipDeg},
-                   {"eta_floor", p.etaFloor},
-                   {"eta_amp", p.etaAmp},
-                   {"eta_rate", p.etaRate},
-                   {"a_init", p.aInit},
-                   {"b_init", p.bInit},
-                   {"a_threshold", p.aThreshold},
-                   {"rho", p.rho},
-                   {"eta_a", p.etaA},
-                   {"sigma", p.sigma},
-                   {"per_neuron_time", p.perNeuronTime},
-                   {"strict_improvement", p.strictImprovement},
-                   {"error_scaled_steps", p.errorScaledSteps},
-                   {"error_scale_bl_s", p.errorScaleBlS},
-                   {"signed_steps", p.signedSteps},
-                   {"tolerance_bl_s", p.toleranceBlS},
-                   {"input_always_learns", p.inputAlwaysLearns},
-                   {"input_fixed", p.inputFixed},
-                   {"input_rate", p.inputRate},
-                   {"confirm_windows", p.confirmWindows},
-                   {"tiled_angle_radius", p.tiledAngleRadius},
-                   {"step_length_deg", p.stepLengthDeg}};
-    if (p.stallWindows > 0)  // (written only when set: the paper's protocol's files stay as they were)
-        j["params"]["stall_windows"] = p.stallWindows;
-    if (p.fallFailsTrial)  // (the same)
-        j["params"]["fall_fails_trial"] = true;
-    if (p.localLinear)  // (the same)
-        j["params"]["local_linear"] = true;
-    if (p.blendDeg > 0)  // (the same)
-        j["params"]["blend_deg"] = p.blendDeg;
-    j["learning_steps"] = m_t;
-    auto& ns = j["neurons"] = nlohmann::ordered_json::array();
-    for (int i = 0; i < neurons(); ++i) {
-        ns.push_back({{"w_in", std::vector<double>(m_wIn[i].data(), m_wIn[i].data() + m_wIn[i].size())},
-                      {"w_out", std::vector<double>(m_wOut[i].data(), m_wOut[i].data() + m_wOut[i].size())},
-                      {"a", m_a[i]},
-                      {"b", m_b[i]},
-                      {"wins", m_wins[i]}});
-        if (p.localLinear) {
-            const Eigen::Matrix2d& a = m_jac[std::size_t(i)];
-            ns.back()["jacobian"] = {a(0, 0), a(0, 1), a(1, 0), a(1, 1)};
-        }
-    }
-    writeFileAtomically(file, jsonText(j, 2) + "\n");
-}
-
-MotorMap MotorMap::load(const std::string& file) {
-    const std::string text = readTextFileOr<MotorMapFileError>(file, "Motor Map");
-    return parse(text, file);
-}
-
-MotorMap MotorMap::parse(const std::string& text, const std::string& file) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-        throw MotorMapFileError(file + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
-    try {
-        return fromJson(j, file);
-    } catch (const MotorMapFileError&) {
-        throw;
-    } catch (const std::exception& e) {  // a wrong type anywhere (a string where a weight belongs)
-        throw MotorMapFileError(file + ": " + e.what());
-    }
-}
-
-MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
-    auto fail = [&](const std::string& what) -> void { throw MotorMapFileError(file + ": " + what); };
-    if (!j.is_object() || j.value("format", nlohmann::json()) != "hexafly-motor-map")
-        fail("not a hexafly motor map (field 'format' must be \"hexafly-motor-map\")");
-    if (j.value("version", 0) != 1)
-        fail("unsupported motor map version " + jsonText(j.value("version", nlohmann::json(nullptr))) +
-             " (this build reads 1)");
-    MotorMapParams p;
-    try {
-        const auto& q = j.at("params");
-        p.rows = q.at("rows").get<int>();
-        p.cols = q.at("cols").get<int>();
-        p.inputDim = q.at("input_dim").get<int>();
-        p.outputDim = q.at("output_dim").get<int>();
-        p.lambdaSigmaDeg = q.value("lambda_sigma_deg", p.lambdaSigmaDeg);
-        p.lambdaClipDeg = q.value("lambda_clip_deg", p.lambdaClipDeg);
-        p.etaFloor = q.value("eta_floor", p.etaFloor);
-        p.etaAmp = q.value("eta_amp", p.etaAmp);
-        p.etaRate = q.value("eta_rate", p.etaRate);
-        p.aInit = q.value("a_init", p.aInit);
-        p.bInit = q.value("b_init", p.bInit);
-        p.aThreshold = q.value("a_threshold", p.aThreshold);
-        p.rho = q.value("rho", p.rho);
-        p.etaA = q.value("eta_a", p.etaA);
-        p.sigma = q.value("sigma", p.sigma);
-        p.perNeuronTime = q.value("per_neuron_time", p.perNeuronTime);
-        p.strictImprovement = q.value("strict_improvement", p.strictImprovement);
-        p.errorScaledSteps = q.value("error_scaled_steps", p.errorScaledSteps);
-        p.errorScaleBlS = q.value("error_scale_bl_s", p.errorScaleBlS);
-        p.signedSteps = q.value("signed_steps", p.signedSteps);
-        p.toleranceBlS = q.value("tolerance_bl_s", p.toleranceBlS);
-        p.inputAlwaysLearns = q.value("input_always_learns", p.inputAlwaysLearns);
-        p.inputFixed = q.value("input_fixed", p.inputFixed);
-        p.inputRate = q.value("input_rate", p.inputRate);
-        p.confirmWindows = q.value("confirm_windows", p.confirmWindows);
-        p.stallWindows = q.value("stall_windows", p.stallWindows);
-        p.fallFailsTrial = q.value("fall_fails_trial", p.fallFailsTrial);
-        p.localLinear = q.value("local_linear", p.localLinear);
-        p.blendDeg = q.value("blend_deg", p.blendDeg);
-        p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
-        p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
-    } catch (const nlohmann::json::exception& e) {
-        fail("bad 'params': " + std::string(e.what()));
-    }
-    try {
-        validateMotorMapParams(p);  // before anything is allocated for rows x cols neurons
-    } catch (const std::invalid_argument& e) {
-        fail(std::string("bad 'params': ") + e.what());
-    }
-    MotorMap m(p, 0);
-    try {
-        const auto& ns = j.at("neurons");
-        if (!ns.is_array() || int(ns.size()) != m.neurons())
-            fail("'neurons' must list " + std::to_string(m.neurons()) + " neurons (rows x cols)");
-        for (int i = 0; i < m.neurons(); ++i) {
-            const auto wi = ns[i].at("w_in").get<std::vector<double>>();
-            const auto wo = ns[i].at("w_out").get<std::vector<double>>();
-            if (int(wi.size()) != p.inputDim || int(wo.size()) != p.outputDim)
-                fail("neuron " + std::to_string(i) + ": w_in/w_out sizes do not match input_dim/output_dim");
-            for (double v : wi)
-                if (!std::isfinite(v))
-                    fail("neuron " + std::to_string(i) + ": non-finite weight");
-            for (double v : wo)
-                if (!std::isfinite(v))
-                    fail("neuron " + std::to_string(i) + ": non-finite weight");
-            m.m_wIn[i] = Eigen::Map<const Vec>(wi.data(), Eigen::Index(wi.size()));
-            m.m_wOut[i] = Eigen::Map<const Vec>(wo.data(), Eigen::Index(wo.size()));
-            m.m_a[i] = ns[i].at("a").get<double>();
-            m.m_b[i] = ns[i].at("b").get<double>();
-            if (!std::isfinite(m.m_a[i]) || !std::isfinite(m.m_b[i]) || m.m_a[i] < 0)
-                fail("neuron " + std::to_string(i) + ": 'a' must be finite and >= 0, 'b' finite");
-            m.m_wins[i] = ns[i].value("wins", 0);
-            if (p.localLinear && ns[i].contains("jacobian")) {  // (absent: zero, the constant map)
-                const auto a = ns[i].at("jacobian").get<std::vector<double>>();
-                if (a.size() != 4 || !std::all_of(a.begin(), a.end(), [](double v) { return std::isfinite(v); }))
-                    fail("neuron " + std::to_string(i) + ": 'jacobian' must be 4 finite numbers (row-major 2 x 2)");
-                m.m_jac[std::size_t(i)] << a[0], a[1], a[2], a[3];
-            }
-        }
-        m.m_t = j.value("learning_steps", std::int64_t(0));
-    } catch (const nlohmann::json::exception& e) {
-        fail(std::string("bad neuron data: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-        fail(e.what());
-    }
-    return m;
-}
-
-void MotorMap::checkLoadedState() const {
-    const std::size_t n = std::size_t(neurons());
-    bool ok = m_wIn.size() == n && m_wOut.size() == n && m_a.size() == n && m_b.size() == n && m_wins.size() == n;
-    for (std::size_t i = 0; ok && i < n; ++i)
-        ok = m_wIn[i].size() == m_p.inputDim && m_wOut[i].size() == 2 && m_wIn[i].allFinite() && m_wOut[i].allFinite();
-    ok = ok && (m_p.localLinear ? m_jac.size() == n : m_jac.empty());
-    for (std::size_t i = 0; ok && i < m_jac.size(); ++i)
-        ok = m_jac[i].allFinite();
-    if (!ok)
-        throw CheckpointError("the saved state holds a Motor Map of another shape");
-}
-
-void MotorMap::checkAction(const Action& a) const {
-    if (a.winner < -1 || a.winner >= neurons() || (a.increment.size() != 0 && a.increment.size() != 2) ||
-        (a.lambda.size() != 0 && a.lambda.size() != 2))
-        throw CheckpointError("the saved state holds an action this Motor Map cannot take");
 }
 
 }  // namespace hexafly

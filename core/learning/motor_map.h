@@ -97,6 +97,12 @@ struct MotorMapParams {
     /// field of steps is continuous across tile boundaries; the winner still learns. 0: the
     /// winner's output alone (winner-take-all, the paper's).
     double blendDeg = 0.0;
+    /// true [PROPOSAL, README "Tracking"]: each neuron's output is the mean of the directions
+    /// of every rewarded trial that moved it, weighted by the neighbourhood (a rate of
+    /// xi / (sum of its xi so far), Robbins-Monro's 1/n), so that it keeps everything it was
+    /// taught. false: Eq. 5.12's rate eta(t), an exponential average that, at eta's floor,
+    /// remembers about the last 1 / etaFloor rewarded trials.
+    bool outputMean = false;
     /// A fresh map of these parameters tiles the phase torus with its lattice.
     bool tilesTheTorus() const { return tiledAngleRadius > 0 && inputDim == 5; }
 };
@@ -161,6 +167,9 @@ public:
     /// A of neuron i (localLinear; zero otherwise): deg of output per kLocalOffsetUnitDeg of offset.
     Eigen::Matrix2d jacobian(int i) const { return m_jac.empty() ? Eigen::Matrix2d::Zero() : m_jac[i]; }
     void setJacobian(int i, const Eigen::Matrix2d& a);
+    /// outputMean: the sum of the neighbourhood factors of the rewarded trials that moved
+    /// neuron i's output (0 otherwise, and before its first).
+    double outputMass(int i) const { return m_outMass.empty() ? 0.0 : m_outMass[i]; }
     /// The phases' offset u of an input from neuron i's own phases, each component wrapped to
     /// [-180, 180] deg, in units of kLocalOffsetUnitDeg (localLinear maps; zero otherwise).
     Eigen::Vector2d phaseOffset(int i, const Vec& input) const;
@@ -193,6 +202,8 @@ public:
         ar(m_rng, m_wIn, m_wOut, m_a, m_b, m_wins, m_t, m_frozen, m_searchWhenFrozen);
         if (m_p.localLinear)  // (only then: other maps' checkpoints stay as they were)
             ar(m_jac);
+        if (m_p.outputMean)  // (the same)
+            ar(m_outMass);
         if constexpr (Ar::kLoading)
             checkLoadedState();
     }
@@ -209,6 +220,7 @@ private:
     std::mt19937_64 m_rng;
     std::vector<Vec> m_wIn, m_wOut;
     std::vector<Eigen::Matrix2d> m_jac;  ///< localLinear only: A per neuron
+    std::vector<double> m_outMass;       ///< outputMean only: sum of xi of the rewarded trials
     std::vector<double> m_a, m_b;
     std::vector<int> m_wins;
     std::int64_t m_t = 0;

@@ -313,6 +313,17 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "0.8: no decay"),
               0, 0.8, false),
         kLearningKinds, [](auto& s) -> auto& { return s.map.aThreshold; }));
+    r.push_back({range(info("learning.eta_floor", "", "", T::Real,
+                            "the rate Eq. 5.12's eta(t) decays to from 1 (eta = f + (1 - f) exp(-0.6 t)): each "
+                            "rewarded trial moves the output weights (and input weights that learn at eta) this "
+                            "far towards what it tried, so a neuron remembers about its last 1/f rewarded trials; 0.2: "
+                            "the paper's"),
+                       0, 1, true),
+                 kLearningKinds, [](const ExperimentSpec& s) { return json(s.map.etaFloor); },
+                 [](ExperimentSpec& s, const json& v) {
+                     s.map.etaFloor = v.get<double>();
+                     s.map.etaAmp = 1.0 - s.map.etaFloor;  // eta(0) = 1, as Eq. 5.12's
+                 }});
     r.push_back(plain<int>(
         range(info("learning.confirm_windows", "", "", T::Integer,
                    "with learning.steps=error: the step follows the smallest error of the last N "
@@ -359,6 +370,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "boundaries); 0: the winner's output alone"),
               0, 180),
         kLearningKinds, [](auto& s) -> auto& { return s.map.blendDeg; }));
+    r.push_back(plain<bool>(
+        info("learning.output_mean", "", "", T::Bool,
+             "each neuron's output is the mean of every rewarded trial's direction (weighted by the "
+             "neighbourhood), so that it keeps all it was taught; false: Eq. 5.12's rate, which at "
+             "learning.eta_floor keeps about the last 1/eta_floor"),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.outputMean; }));
     r.push_back({choices(info("learning.input_update", "", "", T::Choice,
                               "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
                               "on every trial, as in Kohonen's map (always), or never (never: with --map-input "

@@ -127,6 +127,9 @@ void ExperimentSpec::validate() const {
     if (map.localLinear && map.inputDim != 5)
         throw ParamError("learning.local_linear",
                          "a local linear map needs the phases as its input (learning.map_input error,phases)");
+    if (map.outputMean && map.localLinear)
+        throw ParamError("learning.output_mean", "a mean output and a local linear map (learning.local_linear) "
+                                                 "cannot be combined");
     if (map.blendDeg > 0 && map.inputDim != 5)
         throw ParamError("learning.blend_deg",
                          "blending the map's outputs needs the phases as its input (learning.map_input error,phases)");

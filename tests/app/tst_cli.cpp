@@ -200,6 +200,9 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "track", "--set", "learning.mode=on"}, "frozen"},
         {{"--headless", "learn", "--map-input", "error", "--set", "learning.local_linear=true"},
          "learning.local_linear"},
+        {{"--headless", "learn", "--set", "learning.local_linear=true", "--set", "learning.output_mean=true"},
+         "learning.output_mean"},
+        {{"--headless", "learn", "--set", "learning.eta_floor=0"}, "(0, 1]"},
         {{"--headless", "track", "--duration", "100", "--set", "reference.starts_s=0,50,120"}, "not before the end"},
         {{"--headless", "merge", "a"}, "needs shard folders and --out"},
         // Found by tests/fuzz: invalid UTF-8 (the JSON writer threw outside any handler) and a

@@ -4,7 +4,6 @@
 // constant map cannot; the file, the checkpoint and the parameter checks.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,31 +13,17 @@
 
 #include "io/state_archive.h"
 #include "learning/motor_map.h"
+#include "tiled_map.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
+using maptest::at;
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 MotorMapParams tiled(bool local) {
-    MotorMapParams p;
-    p.inputDim = 5;
-    p.tiledAngleRadius = 0.1;
-    p.inputFixed = true;
-    p.errorScaledSteps = true;
-    p.signedSteps = true;
-    p.errorScaleBlS = 0.25;
+    MotorMapParams p = maptest::tiledMapParams();
     p.localLinear = local;
     return p;
-}
-
-/// The map's input at phases (phi2, phi3) deg, error e.
-MotorMap::Vec at(double phi2, double phi3, double e = 0.25) {
-    MotorMap::Vec v(5);
-    v << e, 0.1 * std::cos(phi2 * kDeg), 0.1 * std::sin(phi2 * kDeg), 0.1 * std::cos(phi3 * kDeg),
-        0.1 * std::sin(phi3 * kDeg);
-    return v;
 }
 
 /// A landscape whose slower direction turns inside G1's tile (centre 300, 180 deg): towards a
