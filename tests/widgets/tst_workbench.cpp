@@ -433,6 +433,27 @@ private Q_SLOTS:
             exportPlot(&plot, QString::fromLocal8Bit(dir) + "/landscape_trajectory.png", QSizeF(160, 130));
     }
 
+    void aGaitsNameMovesOffTheStartsName() {
+        // The paper report's Fig. 5.10: its track starts at (297, 148), just right of G2's
+        // marker (240, 120), whose name (right of and above it) then covered "start".
+        LandscapePlot plot("landscape");
+        plot.setGrid(24, 15, QVector<double>(24 * 24, 0.5));
+        plot.setTrajectory({297, 255}, {148, 295});
+        plot.addMarker(270, 180, "G1");
+        plot.addMarker(240, 120, "G2");
+        plot.addMarker(180, 0, "G3");
+        QMap<QString, Qt::Alignment> side;
+        for (QwtPlotItem* item : plot.itemList())
+            if (auto* m = dynamic_cast<QwtPlotMarker*>(item))
+                side[m->title().text()] = m->labelAlignment();
+        QCOMPARE(side["start"], Qt::AlignLeft | Qt::AlignBottom);
+        QCOMPARE(side["G1"], Qt::AlignRight | Qt::AlignTop);  // nothing near: the usual side
+        QVERIFY2(side["G2"] != (Qt::AlignRight | Qt::AlignTop), "G2's name would cover start's");
+        QCOMPARE(side["G2"], Qt::AlignLeft | Qt::AlignTop);
+        if (const QByteArray dir = qgetenv("HEXAFLY_FIGURE_DIR"); !dir.isEmpty())
+            exportPlot(&plot, QString::fromLocal8Bit(dir) + "/landscape_labels.png", QSizeF(160, 130));
+    }
+
     void cnnTracesAreSelectablePerCell() {
         MainWindow w(defaultSimulationConfig(), 5, false);
         w.worker().setPaused(true);

@@ -69,10 +69,10 @@ void LandscapePlot::setGrid(int n, double stepDeg, const QVector<double>& values
     enableAxis(QwtPlot::yRight);
 }
 
-namespace {
-// A labelled point on the map: a symbol and its name in bold white.
-void attachLabelledPoint(QwtPlot* plot, double phi2, double phi3, QwtSymbol* symbol, const QString& label,
-                         Qt::Alignment align) {
+// A labelled point on the map: a symbol and its name in bold white, on the first side of
+// the point (the preferred one, then the others) where the name covers no earlier name.
+void LandscapePlot::addLabelledPoint(double phi2, double phi3, QwtSymbol* symbol, const QString& label,
+                                     Qt::Alignment preferred) {
     auto* m = new QwtPlotMarker(label);
     m->setValue(phi2, phi3);
     m->setSymbol(symbol);
@@ -82,15 +82,32 @@ void attachLabelledPoint(QwtPlot* plot, double phi2, double phi3, QwtSymbol* sym
     f.setBold(true);
     t.setFont(f);
     m->setLabel(t);
-    m->setLabelAlignment(align);
-    m->attach(plot);
+    // The name's box in degrees, from the figures' scale (about 2 px per degree); enough to
+    // tell sides apart, not a layout engine.
+    const double w = 8.0 * double(label.size()) + 6.0, h = 14.0, gap = 5.0;
+    auto box = [&](Qt::Alignment al) {
+        const double x = al & Qt::AlignLeft ? phi2 - gap - w : phi2 + gap;
+        const double y = al & Qt::AlignBottom ? phi3 - gap - h : phi3 + gap;
+        return QRectF(x, y, w, h);
+    };
+    const Qt::Alignment sides[] = {preferred, Qt::AlignRight | Qt::AlignTop, Qt::AlignLeft | Qt::AlignTop,
+                                   Qt::AlignRight | Qt::AlignBottom, Qt::AlignLeft | Qt::AlignBottom};
+    Qt::Alignment chosen = preferred;
+    for (Qt::Alignment al : sides) {
+        const QRectF r = box(al);
+        if (std::none_of(m_labelBoxes.begin(), m_labelBoxes.end(), [&](const QRectF& o) { return o.intersects(r); })) {
+            chosen = al;
+            break;
+        }
+    }
+    m_labelBoxes.push_back(box(chosen));
+    m->setLabelAlignment(chosen);
+    m->attach(this);
 }
-}  // namespace
 
 void LandscapePlot::addMarker(double phi2, double phi3, const QString& label) {
-    attachLabelledPoint(this, phi2, phi3,
-                        new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(Qt::black), QSize(10, 10)), label,
-                        Qt::AlignRight | Qt::AlignTop);
+    addLabelledPoint(phi2, phi3, new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(Qt::black), QSize(10, 10)),
+                     label, Qt::AlignRight | Qt::AlignTop);
 }
 
 void LandscapePlot::addBox(double phi2Lo, double phi2Hi, double phi3Lo, double phi3Hi, const QString& label) {
@@ -144,8 +161,8 @@ void LandscapePlot::setTrajectory(const QVector<double>& phi2, const QVector<dou
     }
     flush();
     auto end = [this](double p2, double p3, QwtSymbol::Style style, const QColor& fill, const QString& label) {
-        attachLabelledPoint(this, p2, p3, new QwtSymbol(style, QBrush(fill), QPen(Qt::black, 1.5), QSize(11, 11)),
-                            label, Qt::AlignLeft | Qt::AlignBottom);
+        addLabelledPoint(p2, p3, new QwtSymbol(style, QBrush(fill), QPen(Qt::black, 1.5), QSize(11, 11)), label,
+                         Qt::AlignLeft | Qt::AlignBottom);
     };
     end(wrap(phi2[0]), wrap(phi3[0]), QwtSymbol::Ellipse, QColor(60, 200, 90), "start");
     end(wrap(phi2[n - 1]), wrap(phi3[n - 1]), QwtSymbol::Rect, QColor(230, 40, 40), "end");

@@ -2,9 +2,12 @@
 // points (the gait presets) and an optional phase trajectory overlaid.
 #pragma once
 
+#include <QRectF>
 #include <QString>
 #include <QVector>
 #include <qwt_plot.h>
+
+class QwtSymbol;
 
 namespace hexafly {
 
@@ -18,6 +21,10 @@ public:
     /// Outlines the rectangle [phi2Lo, phi2Hi] x [phi3Lo, phi3Hi] (degrees, inside 0..360), e.g.
     /// the Motor Map's phase box.
     void addBox(double phi2Lo, double phi2Hi, double phi3Lo, double phi3Hi, const QString& label);
+
+private:
+    void addLabelledPoint(double phi2, double phi3, QwtSymbol* symbol, const QString& label, Qt::Alignment preferred);
+    QVector<QRectF> m_labelBoxes;  ///< where the names placed so far are, in degrees
 };
 
 }  // namespace hexafly
