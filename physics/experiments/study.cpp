@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <set>
 
 #include "params/param.h"
 #include "experiments/experiment_params.h"
@@ -11,6 +12,7 @@
 #include "experiments/scenario.h"
 #include "io/atomic_file.h"
 #include "io/state_archive.h"
+#include "learning/motor_map.h"
 
 namespace hexafly {
 
@@ -137,8 +139,12 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
     for (std::size_t k = 0; k < def.runCount(); ++k)
         if (shard.owns(k))
             mine.push_back(k);
+    std::set<std::string> maps;
     for (std::size_t k : mine)  // every run's spec is valid before any runs
-        def.runSpec(k);
+        if (const ExperimentSpec spec = def.runSpec(k); spec.mapFile)
+            maps.insert(*spec.mapFile);
+    for (const std::string& m : maps)  // and every map file it acts with reads (MotorMapFileError)
+        MotorMap::load(m);
     StudyResult res;
     res.rows.resize(mine.size());
     std::vector<bool> finished(mine.size(), false);

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "experiments/experiment_params.h"
 #include "cnn/rotation.h"
+#include "learning/motor_map.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -377,7 +378,17 @@ TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
         EXPECT_NE(b.output.find(map.string()), std::string::npos) << b.output;
         EXPECT_FALSE(fs::exists(out));
     }
-    fs::remove(map);
+    // A study's map files are read before any run starts: one missing among several is a bad
+    // input (exit 2, named, no study folder), not a study of failed runs.
+    const fs::path good = fs::temp_directory_path() / "hexafly-cli-good-map.json";
+    MotorMap(ExperimentSpec::defaultMapParams(), 1).save(good.string());
+    fs::remove(map);  // missing
+    const auto s = runHexafly("--headless study track --seeds 1-2 --duration 10 --quiet --vary map=" + good.string() +
+                              "," + map.string() + " --out " + out.string());
+    EXPECT_EQ(s.status, 2) << s.output;
+    EXPECT_NE(s.output.find(map.string()), std::string::npos) << s.output;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove(good);
 }
 
 TEST(CliRun, LandscapeDoesNotDependOnTheThreadCount) {
