@@ -21,7 +21,7 @@ hexafly_gtest(tst_core
   core/io/tst_recording_file.cpp
   core/learning/tst_motor_map.cpp
   core/learning/tst_motor_map_local.cpp
-  core/learning/tst_motor_map_mean.cpp
+  core/learning/tst_motor_map_outputs.cpp
   core/learning/tst_speed_learner.cpp
   core/learning/tst_avoidance_reflex.cpp
   core/learning/tst_phase_box.cpp

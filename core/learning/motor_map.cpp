@@ -1,5 +1,6 @@
 #include "learning/motor_map.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -40,6 +41,8 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(!p.localLinear || (p.inputDim == 5 && p.outputDim == 2),
          "a local linear map needs the phases as input (input_dim 5) and two outputs");
     need(!(p.outputMean && p.localLinear), "a mean output and a local linear map cannot be combined");
+    need(!p.outputSlope || (p.outputDim == 2 && p.errorScaledSteps && p.signedSteps && !p.outputMean && !p.localLinear),
+         "slope outputs need two outputs and signed error-scaled steps, and no mean or local linear output");
     need(p.blendDeg >= 0 && p.blendDeg <= 180, "blend width must be in [0, 180] deg");
     need(p.blendDeg == 0 || p.inputDim == 5, "blending the outputs needs the phases as input (input_dim 5)");
 }
@@ -70,6 +73,10 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
         m_jac.assign(n, Eigen::Matrix2d::Zero());  // a fresh local map starts as the constant one
     if (p.outputMean)
         m_outMass.assign(n, 0.0);
+    if (p.outputSlope) {
+        m_slopeS.assign(n, Eigen::Matrix2d::Zero());
+        m_slopeR.assign(n, Eigen::Vector2d::Zero());
+    }
 }
 
 Eigen::Vector2d MotorMap::phaseOffset(int i, const Vec& input) const {
@@ -175,7 +182,29 @@ double MotorMap::neighbourhood(int i, int q) const {
     return std::exp(-(dr * dr + dc * dc) / (2.0 * m_p.sigma * m_p.sigma));
 }
 
-bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
+Eigen::Vector2d MotorMap::slope(int i) const {
+    if (m_slopeS.empty())
+        return Eigen::Vector2d::Zero();
+    // Ridge of 1 deg^2: a neuron with one trial takes its direction; steps are 5-40 deg.
+    return (m_slopeS[i] + Eigen::Matrix2d::Identity()).ldlt().solve(m_slopeR[i]);
+}
+
+void MotorMap::learnSlope(int q, const Vec& step, double speedChange) {
+    if (!std::isfinite(speedChange) || step.size() != 2 || step.norm() < 1e-9)
+        return;  // nothing measured, or no step to attribute the change to
+    const Eigen::Vector2d d = step.head<2>();
+    const double length = m_p.stepLengthDeg > 0 ? m_p.stepLengthDeg : m_p.lambdaClipDeg;
+    for (int i = 0; i < neurons(); ++i) {
+        const double xi = neighbourhood(i, q);
+        m_slopeS[i] += xi * d * d.transpose();
+        m_slopeR[i] += xi * speedChange * d;
+        const Eigen::Vector2d g = slope(i);
+        if (g.norm() > 1e-12)
+            m_wOut[i] = -(length / g.norm()) * g;  // the step when too fast: down the slope
+    }
+}
+
+bool MotorMap::learn(const Action& action, const Vec& input, double drf, double speedChange) {
     if (m_frozen)
         return false;
     const int q = action.winner;
@@ -199,7 +228,7 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
         } else if (improve && m_p.outputMean && xi > 0) {  // the running mean of what was rewarded
             m_outMass[i] += xi;
             m_wOut[i] += (xi / m_outMass[i]) * (direction - m_wOut[i]);
-        } else if (improve && !m_p.outputMean) {  // Eq. 5.12: winner and neighbourhood move towards the action
+        } else if (improve && !m_p.outputMean && !m_p.outputSlope) {  // Eq. 5.12: towards the action
             m_wOut[i] += e * xi * (direction - m_wOut[i]);
         }
         if (!m_p.inputFixed && (improve || m_p.inputAlwaysLearns))  // (after: u above is from the old centre)
@@ -209,6 +238,8 @@ bool MotorMap::learn(const Action& action, const Vec& input, double drf) {
     }
     if (!tried)
         return false;
+    if (m_p.outputSlope)
+        learnSlope(q, action.increment, speedChange);
     m_b[q] += m_p.rho * (drf - m_b[q]);  // Eq. 5.10, every time q wins
     ++m_t;
     return improve;

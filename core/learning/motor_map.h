@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
@@ -103,6 +104,12 @@ struct MotorMapParams {
     /// taught. false: Eq. 5.12's rate eta(t), an exponential average that, at eta's floor,
     /// remembers about the last 1 / etaFloor rewarded trials.
     bool outputMean = false;
+    /// true [PROPOSAL, README "Tracking"], for signed error-scaled steps: each neuron's output
+    /// points down the speed's slope as estimated from every trial it tried, rewarded or not:
+    /// the least-squares fit of the speed change to the step applied (dv ~ g . dphi, weighted
+    /// by the neighbourhood), w_out = -g scaled to stepLengthDeg. false: the rewarded trials'
+    /// directions (Eq. 5.12, or their mean with outputMean).
+    bool outputSlope = false;
     /// A fresh map of these parameters tiles the phase torus with its lattice.
     bool tilesTheTorus() const { return tiledAngleRadius > 0 && inputDim == 5; }
 };
@@ -147,9 +154,11 @@ public:
     /// The same, with the error that scales the step (errorScaledSteps) given apart from the
     /// input (e.g. the error confirmed over several windows).
     Action propose(const Vec& input, double stepError);
-    /// One learning step after the action was tried: drf = R(after) - R(before).
-    /// Returns true when the weights moved (drf > b[q]). No-op when frozen.
-    bool learn(const Action& action, const Vec& input, double drf);
+    /// One learning step after the action was tried: drf = R(after) - R(before); speedChange
+    /// (BL/s): v(after) - v(before), for outputSlope (NaN: not measured, e.g. a failed trial).
+    /// Returns true when the reward gate passed (drf > b[q]). No-op when frozen.
+    bool learn(const Action& action, const Vec& input, double drf,
+               double speedChange = std::numeric_limits<double>::quiet_NaN());
 
     void setFrozen(bool f) { m_frozen = f; }
     /// A frozen map that still explores (a lambda, scaled like its steps); its weights stay.
@@ -170,6 +179,9 @@ public:
     /// outputMean: the sum of the neighbourhood factors of the rewarded trials that moved
     /// neuron i's output (0 otherwise, and before its first).
     double outputMass(int i) const { return m_outMass.empty() ? 0.0 : m_outMass[i]; }
+    /// outputSlope: neuron i's estimate of the speed's slope (BL/s per deg of (phi2, phi3)) from
+    /// the trials so far (zero before any, and without outputSlope).
+    Eigen::Vector2d slope(int i) const;
     /// The phases' offset u of an input from neuron i's own phases, each component wrapped to
     /// [-180, 180] deg, in units of kLocalOffsetUnitDeg (localLinear maps; zero otherwise).
     Eigen::Vector2d phaseOffset(int i, const Vec& input) const;
@@ -204,6 +216,8 @@ public:
             ar(m_jac);
         if (m_p.outputMean)  // (the same)
             ar(m_outMass);
+        if (m_p.outputSlope)  // (the same)
+            ar(m_slopeS, m_slopeR);
         if constexpr (Ar::kLoading)
             checkLoadedState();
     }
@@ -212,15 +226,21 @@ public:
 
 private:
     Vec outputAt(int i, const Eigen::Vector2d& offsetDeg) const;  ///< output() with the offset known
-    void checkLoadedState() const;  ///< sizes as the parameters say; CheckpointError otherwise
+    void learnSlope(int q, const Vec& step, double speedChange);  ///< outputSlope's fit, and w_out from it
+    void checkLoadedState() const;
+    /// A map file's slope_moments of neuron i; MotorMapFileError naming the file otherwise.
+    void readSlopeMoments(int i, const std::vector<double>& v,
+                          const std::string& file);  ///< sizes as the parameters say; CheckpointError otherwise
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);
     double gaussian();
 
     MotorMapParams m_p;
     std::mt19937_64 m_rng;
     std::vector<Vec> m_wIn, m_wOut;
-    std::vector<Eigen::Matrix2d> m_jac;  ///< localLinear only: A per neuron
-    std::vector<double> m_outMass;       ///< outputMean only: sum of xi of the rewarded trials
+    std::vector<Eigen::Matrix2d> m_jac;     ///< localLinear only: A per neuron
+    std::vector<double> m_outMass;          ///< outputMean only: sum of xi of the rewarded trials
+    std::vector<Eigen::Matrix2d> m_slopeS;  ///< outputSlope only: sum of xi dphi dphi^T (deg^2)
+    std::vector<Eigen::Vector2d> m_slopeR;  ///< ... and of xi dphi dv (deg BL/s)
     std::vector<double> m_a, m_b;
     std::vector<int> m_wins;
     std::int64_t m_t = 0;

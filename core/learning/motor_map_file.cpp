@@ -51,6 +51,8 @@ nlohmann::ordered_json paramsToJson(const MotorMapParams& p) {
         q["blend_deg"] = p.blendDeg;
     if (p.outputMean)  // (the same)
         q["output_mean"] = true;
+    if (p.outputSlope)  // (the same)
+        q["output_slope"] = true;
     return q;
 }
 
@@ -86,6 +88,7 @@ MotorMapParams paramsFromJson(const nlohmann::json& q) {
     p.localLinear = q.value("local_linear", p.localLinear);
     p.blendDeg = q.value("blend_deg", p.blendDeg);
     p.outputMean = q.value("output_mean", p.outputMean);
+    p.outputSlope = q.value("output_slope", p.outputSlope);
     p.tiledAngleRadius = q.value("tiled_angle_radius", p.tiledAngleRadius);
     p.stepLengthDeg = q.value("step_length_deg", p.stepLengthDeg);
     return p;
@@ -107,6 +110,11 @@ void MotorMap::save(const std::string& file) const {
                       {"wins", m_wins[i]}});
         if (m_p.outputMean)
             ns.back()["output_mass"] = m_outMass[std::size_t(i)];
+        if (m_p.outputSlope) {
+            const Eigen::Matrix2d& a = m_slopeS[std::size_t(i)];
+            const Eigen::Vector2d& r = m_slopeR[std::size_t(i)];
+            ns.back()["slope_moments"] = {a(0, 0), a(0, 1), a(1, 1), r(0), r(1)};
+        }
         if (m_p.localLinear) {
             const Eigen::Matrix2d& a = m_jac[std::size_t(i)];
             ns.back()["jacobian"] = {a(0, 0), a(0, 1), a(1, 0), a(1, 1)};
@@ -183,6 +191,8 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
                     fail("neuron " + std::to_string(i) + ": 'output_mass' must be finite and >= 0");
                 m.m_outMass[std::size_t(i)] = mass;
             }
+            if (p.outputSlope && ns[i].contains("slope_moments"))  // (absent: no trial yet)
+                m.readSlopeMoments(i, ns[i].at("slope_moments").get<std::vector<double>>(), file);
             if (p.localLinear && ns[i].contains("jacobian")) {  // (absent: zero, the constant map)
                 const auto a = ns[i].at("jacobian").get<std::vector<double>>();
                 if (a.size() != 4 || !std::all_of(a.begin(), a.end(), [](double v) { return std::isfinite(v); }))
@@ -199,6 +209,17 @@ MotorMap MotorMap::fromJson(const nlohmann::json& j, const std::string& file) {
     return m;
 }
 
+void MotorMap::readSlopeMoments(int i, const std::vector<double>& v, const std::string& file) {
+    const bool finite = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+    // S is a sum of xi d d^T: symmetric, its diagonal and determinant >= 0.
+    if (v.size() != 5 || !finite || v[0] < 0 || v[2] < 0 || v[0] * v[2] - v[1] * v[1] < -1e-9 * (1 + v[0] * v[2]))
+        throw MotorMapFileError(file + ": neuron " + std::to_string(i) +
+                                ": 'slope_moments' must be 5 finite numbers (Sxx, Sxy, Syy, rx, ry; S positive "
+                                "semi-definite)");
+    m_slopeS[std::size_t(i)] << v[0], v[1], v[1], v[2];
+    m_slopeR[std::size_t(i)] << v[3], v[4];
+}
+
 void MotorMap::checkLoadedState() const {
     const std::size_t n = std::size_t(neurons());
     bool ok = m_wIn.size() == n && m_wOut.size() == n && m_a.size() == n && m_b.size() == n && m_wins.size() == n;
@@ -208,6 +229,9 @@ void MotorMap::checkLoadedState() const {
     for (std::size_t i = 0; ok && i < m_jac.size(); ++i)
         ok = m_jac[i].allFinite();
     ok = ok && (m_p.outputMean ? m_outMass.size() == n : m_outMass.empty());
+    ok = ok && (m_p.outputSlope ? m_slopeS.size() == n && m_slopeR.size() == n : m_slopeS.empty() && m_slopeR.empty());
+    for (std::size_t i = 0; ok && i < m_slopeS.size(); ++i)
+        ok = m_slopeS[i].allFinite() && m_slopeR[i].allFinite();
     for (std::size_t i = 0; ok && i < m_outMass.size(); ++i)
         ok = std::isfinite(m_outMass[i]) && m_outMass[i] >= 0;
     if (!ok)

@@ -65,7 +65,7 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
         if (stall == 0 || ++m_lostInARow <= stall)
             return std::nullopt;
         ++m_stalls;  // no clean window for a long time: the gait gets nowhere, count it as 0 BL/s
-        return evaluate(t, 0.0);
+        return evaluate(t, 0.0, false);
     }
     if (m_wasInhibited || !m_inWindow) {
         m_wasInhibited = false;
@@ -85,7 +85,7 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
     return inc;
 }
 
-const LearnIteration& SpeedLearner::score(double t, double speedBlS) {
+const LearnIteration& SpeedLearner::score(double t, double speedBlS, bool measured) {
     m_lostInARow = 0;
     LearnIteration it;
     it.index = int(m_log.size());
@@ -99,14 +99,16 @@ const LearnIteration& SpeedLearner::score(double t, double speedBlS) {
         it.winner = m_pending.winner;
         it.dphi2 = m_pending.increment(0);
         it.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;
-        it.improved = m_map->learn(m_pending, m_lastInput, it.drf);
+        const double dv = measured ? speedBlS - m_lastSpeed : std::numeric_limits<double>::quiet_NaN();
+        it.improved = m_map->learn(m_pending, m_lastInput, it.drf, dv);
     }
     m_log.push_back(it);
     return m_log.back();
 }
 
-PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS) {
-    const LearnIteration it = score(t, speedBlS);
+PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS, bool measured) {
+    const LearnIteration it = score(t, speedBlS, measured);
+    m_lastSpeed = measured ? speedBlS : std::numeric_limits<double>::quiet_NaN();
     const Eigen::VectorXd in = input(it.error, it.refBlS);
     m_reward = it.reward;
     m_haveReward = true;
@@ -135,7 +137,7 @@ std::optional<PhaseIncrement> SpeedLearner::failTrial(double t) {
     if (!m_havePending)
         return std::nullopt;
     ++m_failed;
-    const LearnIteration& it = score(t, 0.0);  // the baseline stays the last valid reward
+    const LearnIteration& it = score(t, 0.0, false);  // the baseline stays the last valid reward
     m_havePending = false;
     return PhaseIncrement{-it.dphi2, -it.dphi3};
 }

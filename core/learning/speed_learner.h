@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -90,6 +91,8 @@ public:
             ar(m_lostInARow, m_stalls);
         if (m_map->params().fallFailsTrial)  // (the same)
             ar(m_failed);
+        if (m_map->params().outputSlope)  // (the same)
+            ar(m_lastSpeed);
         if constexpr (Ar::kLoading) {
             m_map->checkAction(m_pending);
             if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
@@ -100,11 +103,12 @@ public:
 private:
     Eigen::VectorXd input(double error, double ref) const;
     void startWindow(double t);
-    /// A window's result (speed in BL/s): learn from the pending action, propose the next.
-    PhaseIncrement evaluate(double t, double speedBlS);
+    /// A window's result (speed in BL/s; measured false: a trial counted at 0 BL/s without a
+    /// window): learn from the pending action, propose the next.
+    PhaseIncrement evaluate(double t, double speedBlS, bool measured = true);
     /// Logs a trial's result and lets the map learn from the pending action, against the
-    /// last valid reward.
-    const LearnIteration& score(double t, double speedBlS);
+    /// last valid reward (and, measured, the speed change since the last measured window).
+    const LearnIteration& score(double t, double speedBlS, bool measured);
 
     MotorMap* m_map;
     SpeedProtocol m_protocol;
@@ -125,6 +129,7 @@ private:
     int m_lostInARow = 0;  ///< windows lost to the reflex since the last one evaluated
     int m_stalls = 0;      ///< trials counted at 0 BL/s after stallWindows lost in a row
     int m_failed = 0;      ///< trials failed by a fall
+    double m_lastSpeed = std::numeric_limits<double>::quiet_NaN();  ///< last measured window's, BL/s
     std::vector<LearnIteration> m_log;
 };
 

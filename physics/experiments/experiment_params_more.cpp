@@ -376,6 +376,12 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
              "neighbourhood), so that it keeps all it was taught; false: Eq. 5.12's rate, which at "
              "learning.eta_floor keeps about the last 1/eta_floor"),
         kLearningKinds, [](auto& s) -> auto& { return s.map.outputMean; }));
+    r.push_back(plain<bool>(
+        info("learning.output_slope", "", "", T::Bool,
+             "with learning.steps=signed_error: each neuron's output points down the speed's slope, "
+             "fitted by least squares to the speed change of every step it tried, rewarded or not; "
+             "false: the rewarded trials' directions"),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.outputSlope; }));
     r.push_back({choices(info("learning.input_update", "", "", T::Choice,
                               "when the map's input weights move: with a rewarded trial only (rewarded, Eq. 5.12), "
                               "on every trial, as in Kohonen's map (always), or never (never: with --map-input "

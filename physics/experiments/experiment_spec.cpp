@@ -130,6 +130,11 @@ void ExperimentSpec::validate() const {
     if (map.outputMean && map.localLinear)
         throw ParamError("learning.output_mean", "a mean output and a local linear map (learning.local_linear) "
                                                  "cannot be combined");
+    if (map.outputSlope && !(map.errorScaledSteps && map.signedSteps))
+        throw ParamError("learning.output_slope", "slope outputs need signed steps (learning.steps signed_error)");
+    if (map.outputSlope && (map.outputMean || map.localLinear))
+        throw ParamError("learning.output_slope",
+                         "slope outputs cannot be combined with learning.output_mean or learning.local_linear");
     if (map.blendDeg > 0 && map.inputDim != 5)
         throw ParamError("learning.blend_deg",
                          "blending the map's outputs needs the phases as its input (learning.map_input error,phases)");

@@ -204,6 +204,7 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "learn", "--set", "learning.local_linear=true", "--set", "learning.output_mean=true"},
          "learning.output_mean"},
         {{"--headless", "learn", "--set", "learning.eta_floor=0"}, "(0, 1]"},
+        {{"--headless", "learn", "--steps", "error", "--set", "learning.output_slope=true"}, "learning.output_slope"},
         {{"--headless", "track", "--duration", "100", "--set", "reference.starts_s=0,50,120"}, "not before the end"},
         {{"--headless", "merge", "a"}, "needs shard folders and --out"},
         // Found by tests/fuzz: invalid UTF-8 (the JSON writer threw outside any handler) and a

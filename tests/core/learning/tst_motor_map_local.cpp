@@ -98,16 +98,7 @@ TEST(MotorMapLocal, TheJacobiansSurviveTheFileAndTheCheckpoint) {
         EXPECT_EQ(back.jacobian(i), m.jacobian(i)) << "neuron " << i;
     EXPECT_NE(m.jacobian(5), Eigen::Matrix2d::Zero());
 
-    nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
-    j["neurons"][4]["jacobian"] = {1.0, 2.0, 3.0};
-    std::ofstream(f) << j.dump();
-    try {
-        MotorMap::load(f.string());
-        ADD_FAILURE() << "a 3-number jacobian was accepted";
-    } catch (const MotorMapFileError& e) {
-        EXPECT_NE(std::string(e.what()).find("neuron 4: 'jacobian'"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
-    }
+    maptest::expectBadNeuronField(f.string(), 4, "jacobian", {1.0, 2.0, 3.0});
     fs::remove(f);
 
     MotorMap plain(tiled(false), 3);
@@ -117,17 +108,11 @@ TEST(MotorMapLocal, TheJacobiansSurviveTheFileAndTheCheckpoint) {
     EXPECT_FALSE(pj["neurons"][0].contains("jacobian"));
     fs::remove(f);
 
-    StateWriter w;
-    m.state(w);
     MotorMap restored(tiled(true), 99);
-    StateReader r(w.data());
-    restored.state(r);
-    EXPECT_TRUE(r.atEnd());
+    EXPECT_TRUE(maptest::restoreState(m, restored));
     EXPECT_EQ(restored.jacobian(5), m.jacobian(5));
-    StateReader wrongShape(w.data());
     MotorMap constant(tiled(false), 99);
-    constant.state(wrongShape);
-    EXPECT_FALSE(wrongShape.atEnd())
+    EXPECT_FALSE(maptest::restoreState(m, constant))
         << "a local map's state is longer than a constant map's (the checkpoint's end check)";
 }
 

@@ -1,8 +1,11 @@
-// Tests for the Motor Map whose outputs are the mean of what was rewarded
-// (MotorMapParams::outputMean, core/learning/motor_map.cpp): the output is exactly the
-// neighbourhood-weighted mean of every rewarded direction, where Eq. 5.12's rate forgets the
-// early ones; unrewarded trials leave it; the file, the checkpoint and the parameter checks.
+// Tests for the Motor Map outputs that keep more than the last few rewarded trials
+// (core/learning/motor_map.cpp). outputMean: the output is exactly the neighbourhood-weighted
+// mean of every rewarded direction, where Eq. 5.12's rate forgets the early ones; unrewarded
+// trials leave it. outputSlope: the output points down the least-squares slope of the speed
+// changes of every trial, rewarded or not. Files, checkpoints and parameter checks of both.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -80,28 +83,15 @@ TEST(MotorMapMean, TheMeanSurvivesTheFileAndTheCheckpoint) {
     teach(back, -40, 0, 1.0);
     EXPECT_NEAR(back.wOut(5)(0), m.wOut(5)(0), 1e-9) << "a loaded map goes on averaging where it was";
 
-    nlohmann::json j = nlohmann::json::parse(std::ifstream(f));
-    j["neurons"][2]["output_mass"] = -1.0;
-    std::ofstream(f) << j.dump();
-    try {
-        MotorMap::load(f.string());
-        ADD_FAILURE() << "a negative output_mass was accepted";
-    } catch (const MotorMapFileError& e) {
-        EXPECT_NE(std::string(e.what()).find("neuron 2: 'output_mass'"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
-    }
+    maptest::expectBadNeuronField(f.string(), 2, "output_mass", -1.0);
     MotorMap(tiled(false), 3).save(f.string());
     const nlohmann::json pj = nlohmann::json::parse(std::ifstream(f));
     EXPECT_FALSE(pj["params"].contains("output_mean")) << "other maps' files stay as they were";
     EXPECT_FALSE(pj["neurons"][0].contains("output_mass"));
     fs::remove(f);
 
-    StateWriter w;
-    m.state(w);
     MotorMap restored(tiled(true), 99);
-    StateReader r(w.data());
-    restored.state(r);
-    EXPECT_TRUE(r.atEnd());
+    EXPECT_TRUE(maptest::restoreState(m, restored));
     EXPECT_EQ(restored.outputMass(5), m.outputMass(5));
     EXPECT_EQ(restored.wOut(5), m.wOut(5));
 }
@@ -109,5 +99,73 @@ TEST(MotorMapMean, TheMeanSurvivesTheFileAndTheCheckpoint) {
 TEST(MotorMapMean, AMeanOutputIsNotALocalLinearMap) {
     MotorMapParams p = tiled(true);
     p.localLinear = true;
+    EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
+}
+
+namespace {
+MotorMapParams slopeParams() {
+    MotorMapParams p = maptest::tiledMapParams();
+    p.outputSlope = true;
+    p.stepLengthDeg = 40;
+    return p;
+}
+
+/// Tries steps in many directions at G1's tile's centre on a plane v = g . phi, reporting each
+/// step's speed change; the reward gate fails for all of them (drf = -1).
+void probePlane(MotorMap& m, const Eigen::Vector2d& g, int trials) {
+    for (int k = 0; k < trials; ++k) {
+        MotorMap::Action a = m.propose(at(300.0, 180.0));
+        const double angle = 2.0 * 3.14159265358979323846 * double(k) / double(trials) + 0.3;
+        a.increment = MotorMap::Vec(2);
+        a.increment << 20.0 * std::cos(angle), 20.0 * std::sin(angle);
+        a.scale = 0.5;
+        m.learn(a, at(300.0, 180.0), -1.0, g.dot(a.increment.head<2>()));
+    }
+}
+}  // namespace
+
+TEST(MotorMapSlope, TheOutputPointsDownTheFittedSlopeFromEveryTrial) {
+    MotorMap m(slopeParams(), 4);
+    const Eigen::Vector2d g(-0.004, 0.002);  // BL/s per deg
+    probePlane(m, g, 12);
+    EXPECT_NEAR(m.slope(5)(0), g(0), 1e-5) << "least squares recovers the plane (ridge 1 deg^2)";
+    EXPECT_NEAR(m.slope(5)(1), g(1), 1e-5);
+    const Eigen::Vector2d down = -40.0 * g.normalized();
+    EXPECT_NEAR(m.wOut(5)(0), down(0), 0.01) << "no trial was rewarded: the slope is learned anyway";
+    EXPECT_NEAR(m.wOut(5)(1), down(1), 0.01);
+    EXPECT_NEAR(m.wOut(4).head<2>().normalized().dot(down.normalized()), 1.0, 1e-6)
+        << "a neighbour with no trial of its own takes the winner's slope";
+}
+
+TEST(MotorMapSlope, AnUnmeasuredTrialTeachesNoSlope) {
+    MotorMap m(slopeParams(), 4);
+    const MotorMap::Vec before = m.wOut(5);
+    MotorMap::Action a = m.propose(at(300.0, 180.0));
+    m.learn(a, at(300.0, 180.0), 1.0);  // no speed change given (a failed trial)
+    EXPECT_EQ(m.wOut(5), before);
+    EXPECT_EQ(m.slope(5), Eigen::Vector2d::Zero());
+}
+
+TEST(MotorMapSlope, TheFitSurvivesTheFileAndTheCheckpoint) {
+    MotorMap m(slopeParams(), 4);
+    probePlane(m, Eigen::Vector2d(0.003, 0.001), 5);
+    const fs::path f = fs::temp_directory_path() / ("hexafly-mms-" + std::to_string(::getpid()) + ".json");
+    m.save(f.string());
+    MotorMap back = MotorMap::load(f.string());
+    EXPECT_TRUE(back.params().outputSlope);
+    EXPECT_NEAR((back.slope(5) - m.slope(5)).norm(), 0.0, 1e-15);
+    maptest::expectBadNeuronField(f.string(), 3, "slope_moments", {-1.0, 0.0, 1.0, 0.0, 0.0});  // Sxx < 0
+    fs::remove(f);
+    MotorMap restored(slopeParams(), 99);
+    EXPECT_TRUE(maptest::restoreState(m, restored));
+    EXPECT_EQ(restored.slope(5), m.slope(5));
+}
+
+TEST(MotorMapSlope, SlopeOutputsNeedSignedSteps) {
+    MotorMapParams p = slopeParams();
+    p.signedSteps = false;
+    EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
+    p = slopeParams();
+    p.outputMean = true;
     EXPECT_THROW(MotorMap(p, 1), std::invalid_argument);
 }
