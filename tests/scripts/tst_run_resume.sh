@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
-# byte: a learn killed twice (each time between two checkpoints), a frozen track, a landscape
-# (its measured points kept), and a study whose learn run was cut mid-way.
+# byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs,
+# a frozen track, a landscape (its measured points kept), and a study whose learn run was cut
+# mid-way.
 set -euo pipefail
 hexafly=$1
 tmp=$(mktemp -d)
@@ -60,6 +61,14 @@ echo "resumed learn killed after its checkpoint at t = $(checkpoint_t "$tmp/lear
 for f in learn.csv learn_map.json learn_trajectory.csv learn.hxrec; do cmp "$tmp/learn1/$f" "$tmp/learn2/$f"; done
 same_summary "$tmp/learn1/summary.json" "$tmp/learn2/summary.json"
 [[ -z $(find "$tmp/learn2" -name 'checkpoint_*' -o -name '.*.part' -o -name run.json) ]]
+
+# The same for a map whose checkpoint holds more (slope outputs: the fit's sums, the last speed).
+slope=(learn --duration 60 --seed 2 --checkpoint 5 --set learning.output_slope=true)
+"$hexafly" --headless "${slope[@]}" --quiet --out "$tmp/slope1" >/dev/null
+kill_when "$tmp/slope2" past20 "${slope[@]}"
+"$hexafly" --headless --resume "$tmp/slope2" --quiet >/dev/null
+for f in learn.csv learn_map.json learn_trajectory.csv; do cmp "$tmp/slope1/$f" "$tmp/slope2/$f"; done
+grep -q slope_moments "$tmp/slope1/learn_map.json"
 
 track=(track --map "$tmp/learn1/learn_map.json" --duration 60 --seed 3 --checkpoint 4)
 "$hexafly" --headless "${track[@]}" --quiet --out "$tmp/track1" >/dev/null
