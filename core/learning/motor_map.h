@@ -227,10 +227,9 @@ public:
 private:
     Vec outputAt(int i, const Eigen::Vector2d& offsetDeg) const;  ///< output() with the offset known
     void learnSlope(int q, const Vec& step, double speedChange);  ///< outputSlope's fit, and w_out from it
-    void checkLoadedState() const;
+    void checkLoadedState() const;  ///< sizes as the parameters say; CheckpointError otherwise
     /// A map file's slope_moments of neuron i; MotorMapFileError naming the file otherwise.
-    void readSlopeMoments(int i, const std::vector<double>& v,
-                          const std::string& file);  ///< sizes as the parameters say; CheckpointError otherwise
+    void readSlopeMoments(int i, const std::vector<double>& v, const std::string& file);
     static MotorMap fromJson(const nlohmann::json& j, const std::string& file);
     double gaussian();
 
