@@ -47,6 +47,10 @@ void validateMotorMapParams(const MotorMapParams& p) {
     need(p.blendDeg == 0 || p.inputDim == 5, "blending the outputs needs the phases as input (input_dim 5)");
 }
 
+Eigen::Vector2d torusTileCentreDeg(int i, int rows, int cols) {
+    return {360.0 * ((i % cols) + 0.5) / cols, 360.0 * ((i / cols) + 0.5) / rows};
+}
+
 MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(seed) {
     validateMotorMapParams(p);
     const int n = neurons();
@@ -58,7 +62,7 @@ MotorMap::MotorMap(const MotorMapParams& p, std::uint64_t seed) : m_p(p), m_rng(
             out(k) = p.wOutInitRangeDeg * (2.0 * unitUniform(m_rng) - 1.0);
         if (tilesTheTorus()) {  // neuron (row, col) at (phi2, phi3) of its tile
             in(0) = 0.0;        // the same error for all: where the robot is picks the winner (until inputs learn)
-            const double a2 = 2.0 * kPi * ((i % p.cols) + 0.5) / p.cols;
+            const double a2 = 2.0 * kPi * ((i % p.cols) + 0.5) / p.cols;  // torusTileCentreDeg(i), in radians
             const double a3 = 2.0 * kPi * ((i / p.cols) + 0.5) / p.rows;
             in.tail<4>() << std::cos(a2), std::sin(a2), std::cos(a3), std::sin(a3);
             in.tail<4>() *= p.tiledAngleRadius;

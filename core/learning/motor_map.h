@@ -117,6 +117,10 @@ struct MotorMapParams {
 /// Throws std::invalid_argument naming the parameter.
 void validateMotorMapParams(const MotorMapParams& p);
 
+/// The centre (phi2, phi3 in deg) of tile i of a rows x cols tiling of the phase torus:
+/// column i % cols along phi2, row i / cols along phi3 (where a tiling map puts neuron i).
+Eigen::Vector2d torusTileCentreDeg(int i, int rows, int cols);
+
 /// A Motor Map file that cannot be read: the message names the file and the problem.
 struct MotorMapFileError : std::runtime_error {
     using std::runtime_error::runtime_error;

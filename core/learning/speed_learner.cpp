@@ -15,6 +15,14 @@ double ReferenceProfile::at(double t) const {
     return v;
 }
 
+int ReferenceProfile::segmentAt(double t) const {
+    int k = 0;
+    for (std::size_t i = 0; i < startsS.size() && i < speedsBlS.size(); ++i)
+        if (t >= startsS[i])
+            k = int(i);
+    return k;
+}
+
 SpeedLearner::SpeedLearner(MotorMap* map, const SpeedProtocol& protocol, const ReferenceProfile& profile)
     : m_map(map), m_protocol(protocol), m_profile(profile) {
     if (!map)
@@ -140,6 +148,17 @@ std::optional<PhaseIncrement> SpeedLearner::failTrial(double t) {
     const LearnIteration& it = score(t, 0.0, false);  // the baseline stays the last valid reward
     m_havePending = false;
     return PhaseIncrement{-it.dphi2, -it.dphi3};
+}
+
+void SpeedLearner::restart() {
+    m_inWindow = false;
+    m_measuring = false;
+    m_wasInhibited = false;
+    m_havePending = false;
+    m_haveReward = false;
+    m_lastSpeed = std::numeric_limits<double>::quiet_NaN();
+    m_recentErrors.clear();
+    m_lostInARow = 0;
 }
 
 void SpeedLearner::setAppliedIncrement(const PhaseIncrement& applied) {

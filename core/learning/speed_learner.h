@@ -27,6 +27,8 @@ struct ReferenceProfile {
     std::vector<double> startsS{0.0};
     std::vector<double> speedsBlS{kPaperReferenceBlS};
     double at(double t) const;
+    /// The segment holding time t (0 before the first start).
+    int segmentAt(double t) const;
     static ReferenceProfile constant(double v) { return {{0.0}, {v}}; }
 };
 
@@ -67,6 +69,11 @@ public:
     /// that is tipped over as inhibited (no window is measured on its back). nullopt: no action
     /// was pending (nothing to undo; the window is dropped).
     std::optional<PhaseIncrement> failTrial(double tS);
+
+    /// The plant's phases were set anew (e.g. a learning segment that starts from another
+    /// gait): the window under way and the action it measures are dropped, and the next
+    /// window is a first one again (no reward to compare with, nothing learned from it).
+    void restart();
 
     /// The increment the plant actually applied in place of the one update() returned (e.g.
     /// after a phase box reflected it): the map learns, and the log records, the applied one.

@@ -188,6 +188,13 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
             p, kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
             [](auto& s) -> auto& { return s.preLearnSpeedsBlS; }));
     }
+    r.push_back(enumChoice<SegmentStarts>(
+        info("learning.segment_starts", "", "", T::Choice,
+             "where each reference segment of the learning begins (learn's; for track and generalize the "
+             "map's learned first): walk_on, from where the last one left; tiles, segment 0 from the start "
+             "gait and segment k from the centre of tile k - 1 of the map's lattice on the phase torus "
+             "(phi2 along its columns, phi3 along its rows), so that the map meets every tile's slope"),
+        {"walk_on", "tiles"}, kLearningKinds, [](auto& s) -> auto& { return s.segmentStarts; }));
     r.push_back(plain<double>(
         range(info("learning.prelearn_duration_s", "", "s", T::Real,
                    "without --map: how long the map is first learned (learn's default duration)"),

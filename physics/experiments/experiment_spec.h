@@ -26,6 +26,16 @@ std::string defaultRobotFile();
 /// learn's 1500 s that visit the slow, middle and fast speeds from below and from above.
 inline const std::vector<double> kVaryingPreLearnBlS{0.46, 0.89, 0.57, 0.71, 0.46, 0.71, 0.89, 0.57, 0.71, 0.46};
 
+/// Where each segment of a map's learning begins (learn's own segments; the map that track
+/// and generalize learn first).
+enum class SegmentStarts {
+    WalkOn,  ///< from where the last one left (the paper's single run)
+    /// [PROPOSAL, README "Tracking"] segment 0 from the start gait, segment k >= 1 from the
+    /// centre of tile (k - 1) mod n of the map's lattice on the phase torus (torusTileCentreDeg),
+    /// so that the learning meets every tile's slope
+    Tiles,
+};
+
 struct ExperimentSpec {
     ExperimentKind kind = ExperimentKind::Walk;
     std::uint64_t seed = 1;
@@ -51,6 +61,7 @@ struct ExperimentSpec {
     /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
     std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
     double preLearnDurationS = 1500.0;  ///< ... over this long (learn's default duration)
+    SegmentStarts segmentStarts = SegmentStarts::WalkOn;
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet

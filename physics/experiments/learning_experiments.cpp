@@ -241,6 +241,17 @@ private:
 };
 }  // namespace
 
+std::vector<PhasePair> tileSegmentStarts(const ExperimentSpec& spec, const ReferenceProfile& profile,
+                                         const MotorMapParams& map) {
+    std::vector<PhasePair> starts{spec.sim.controller.phases};
+    const int n = map.rows * map.cols;
+    for (std::size_t k = 1; k < profile.speedsBlS.size(); ++k) {
+        const Eigen::Vector2d c = torusTileCentreDeg(int(k - 1) % n, map.rows, map.cols);
+        starts.push_back({c(0), c(1)});
+    }
+    return starts;
+}
+
 LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress, bool resume) {
     if (!isLearningKind(spec.kind))
         throw std::invalid_argument("runLearnExperiment needs learn, track or generalize");
@@ -253,6 +264,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     initial.setSearchWhenFrozen(spec.frozenSearch);
     LearningSession session(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
     session.setPhaseBox(spec.phaseBox);
+    if (spec.kind == ExperimentKind::Learn && spec.segmentStarts == SegmentStarts::Tiles)
+        session.setSegmentStarts(tileSegmentStarts(spec, profile, session.map().params()));
 
     const std::string name = experimentName(spec.kind);
     const std::int64_t steps = std::llround(spec.durationS / spec.sim.world.dt);

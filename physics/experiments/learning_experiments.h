@@ -60,6 +60,12 @@ struct LearnResult {
 LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
                                bool resume = false);
 
+/// SegmentStarts::Tiles' phases, one pair per segment of the profile: the spec's start
+/// phases, then the centres of the map's tiles in turn (round the lattice when there are more
+/// segments than tiles).
+std::vector<PhasePair> tileSegmentStarts(const ExperimentSpec& spec, const ReferenceProfile& profile,
+                                         const MotorMapParams& map);
+
 /// Neurons that won at least `times` learning steps.
 int neuronsWinning(const MotorMap& map, int times);
 

@@ -1,6 +1,7 @@
 #include "experiments/learning_session.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace hexafly {
 
@@ -32,7 +33,25 @@ void LearningSession::setMode(Mode m) {
 
 void LearningSession::setReference(const ReferenceProfile& p) {
     m_profile = p;
+    m_segmentStarts.clear();
+    m_segment = -1;
     rebuildLearner();
+}
+
+void LearningSession::setSegmentStarts(std::vector<PhasePair> starts) {
+    if (!starts.empty() && starts.size() != m_profile.speedsBlS.size())
+        throw std::invalid_argument("segment starts: one pair of phases per reference segment");
+    m_segmentStarts = std::move(starts);
+    m_segment = -1;
+}
+
+void LearningSession::applySegmentStart() {
+    const int k = m_profile.segmentAt(m_sim.time());
+    if (m_segmentStarts.empty() || k == m_segment)
+        return;
+    m_segment = k;
+    m_sim.controller().setPhases(m_segmentStarts[std::size_t(k)]);
+    m_learner->restart();
 }
 
 void LearningSession::setMap(MotorMap map) {
@@ -90,6 +109,7 @@ bool LearningSession::afterStep() {
     }
     if (m_mode == Mode::Off)
         return false;
+    applySegmentStart();
     m_learner->setPhases(m_sim.controller().phases());
     const bool down = fallFails && !s.upright;
     if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active() || down)) {

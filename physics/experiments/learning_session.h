@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "learning/avoidance_reflex.h"
 #include "learning/motor_map.h"
@@ -26,8 +27,13 @@ public:
 
     void setMode(Mode m);
     Mode mode() const { return m_mode; }
-    /// Replaces the reference profile (the learner restarts its current window).
+    /// Replaces the reference profile (the learner restarts its current window) and drops
+    /// the segment starts.
     void setReference(const ReferenceProfile& p);
+    /// The phases each reference segment begins with, one per segment (empty: every segment
+    /// walks on from where the last one left): when segment k begins, the phases are set to
+    /// starts[k] and the learner restarts (SpeedLearner::restart). Throws std::invalid_argument.
+    void setSegmentStarts(std::vector<PhasePair> starts);
     /// Replaces the map (e.g. loaded from a file); keeps the mode.
     void setMap(MotorMap map);
     /// Confines the phases the map imposes (disabled box: unconfined). Throws std::invalid_argument.
@@ -47,13 +53,18 @@ public:
     /// Checkpoint state (io/state_archive.h): reflex, learner, map and the session's counters.
     template <class Ar> void state(Ar& ar) {
         ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex);
+        if (!m_segmentStarts.empty())  // (only then: other runs' checkpoints stay as they were)
+            ar(m_segment);
         if constexpr (Ar::kLoading)
-            if (int(m_mode) < 0 || int(m_mode) > 2 || m_side < -2 || m_side > 2)
-                throw CheckpointError("the saved state holds an unknown learning mode or turn");
+            if (int(m_mode) < 0 || int(m_mode) > 2 || m_side < -2 || m_side > 2 || m_segment < -1 ||
+                m_segment >= int(m_profile.speedsBlS.size()))
+                throw CheckpointError("the saved state holds an unknown learning mode, turn or segment");
     }
 
 private:
     void rebuildLearner();
+    /// A segment with a start of its own has begun: its phases are set, the learner restarts.
+    void applySegmentStart();
 
     Simulation& m_sim;
     std::unique_ptr<MotorMap> m_map;
@@ -64,6 +75,8 @@ private:
     Mode m_mode = Mode::On;
     double m_rightingDelayS;
     PhaseBox m_box;
+    std::vector<PhasePair> m_segmentStarts;
+    int m_segment = -1;  ///< the reference segment whose start was last applied
     int m_side = 0;
     int m_falls = 0;
     int m_rescues = 0;

@@ -48,6 +48,7 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.sampleDtS = frozen.sampleDtS;
     l.durationS = frozen.preLearnDurationS;
     l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over the learning's duration
+    l.segmentStarts = frozen.segmentStarts;
     return l;
 }
 

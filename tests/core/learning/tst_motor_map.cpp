@@ -283,8 +283,16 @@ TEST(MotorMap, SignedStepsTurnRoundAndATiledMapCoversTheTorus) {
     EXPECT_NEAR(tiled.wIn(4)(1), -0.1, 1e-12);  // neuron (1, 1): 180 deg
     EXPECT_NEAR(tiled.wIn(5)(1), c60, 1e-12);   // neuron (1, 2): phi2 = 300 deg
     EXPECT_NEAR(tiled.wIn(5)(2), -s60, 1e-12);
-    for (int i = 0; i < 9; ++i)
+    for (int i = 0; i < 9; ++i) {
         EXPECT_EQ(tiled.wIn(i)(0), 0.0) << "the same error weight: the position picks the winner";
+        // torusTileCentreDeg names the phases each neuron stands for (segment starts use it).
+        const Eigen::Vector2d c = torusTileCentreDeg(i, 3, 3) * (3.14159265358979323846 / 180.0);
+        EXPECT_NEAR(tiled.wIn(i)(1), 0.1 * std::cos(c(0)), 1e-12) << i;
+        EXPECT_NEAR(tiled.wIn(i)(4), 0.1 * std::sin(c(1)), 1e-12) << i;
+    }
+    EXPECT_DOUBLE_EQ(torusTileCentreDeg(5, 3, 3)(0), 300.0);
+    EXPECT_DOUBLE_EQ(torusTileCentreDeg(5, 3, 3)(1), 180.0);
+    EXPECT_DOUBLE_EQ(torusTileCentreDeg(1, 2, 4)(0), 135.0);
     EXPECT_DOUBLE_EQ(tiled.neighbourhood(0, 2), tiled.neighbourhood(0, 1)) << "the tiling wraps round the torus";
     EXPECT_DOUBLE_EQ(tiled.neighbourhood(0, 6), tiled.neighbourhood(0, 3));
     EXPECT_LT(MotorMap(MotorMapParams{}, 1).neighbourhood(0, 2), tiled.neighbourhood(0, 2))

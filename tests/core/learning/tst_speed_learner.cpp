@@ -302,3 +302,33 @@ TEST(SpeedLearner, ConfirmedErrorsKeepOneDisturbedWindowFromThrowingThePhasesFar
     bad.confirmWindows = 0;
     EXPECT_THROW(validateMotorMapParams(bad), std::invalid_argument);
 }
+
+// A restart (the plant's phases were set anew) drops the window under way and the action it
+// measures: the next window is a first one (no winner, DRF 0, nothing learned), the one after
+// it learns against that window's reward, not the one from before the restart.
+TEST(SpeedLearner, ARestartDropsTheWindowAndTheActionUnderWay) {
+    MotorMap map(MotorMapParams{}, 5);
+    SpeedLearner l(&map, SpeedProtocol{}, ReferenceProfile::constant(0.5));
+    ToyRun r(l);
+    r.until(9.02, false);  // two windows: the second learned from the first's action
+    ASSERT_EQ(l.iterations().size(), 2u);
+    ASSERT_EQ(map.learningSteps(), 1);
+    r.until(11.0, false);  // halfway through the third
+    l.restart();
+    r.plant.phases = {90.0, 180.0};  // the plant is somewhere else now: slower
+    const int actions = r.actions;
+    r.until(11.0 + 4.5 + 0.02, false);  // a whole window from the first update after the restart
+    ASSERT_EQ(l.iterations().size(), 3u);
+    const LearnIteration& first = l.iterations()[2];
+    EXPECT_NEAR(first.tS, 11.01 + 4.5, 1e-9) << "settled and measured from scratch";
+    EXPECT_EQ(first.winner, -1);
+    EXPECT_EQ(first.drf, 0.0);
+    EXPECT_EQ(map.learningSteps(), 1) << "nothing learned across the restart";
+    EXPECT_NEAR(first.speedBlS, 0.2 + 0.6 * 90.0 / 360.0, 1e-9);
+    EXPECT_EQ(r.actions, actions + 1) << "it proposes the next step";
+    r.until(11.01 + 9.0 + 0.02, false);
+    ASSERT_EQ(l.iterations().size(), 4u);
+    EXPECT_GE(l.iterations()[3].winner, 0);
+    EXPECT_NEAR(l.iterations()[3].drf, l.iterations()[3].reward - first.reward, 1e-15);
+    EXPECT_EQ(map.learningSteps(), 2);
+}
