@@ -241,6 +241,20 @@ private:
 };
 }  // namespace
 
+std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec, Simulation& sim) {
+    const ReferenceProfile profile = spec.referenceProfile();
+    MotorMap initial =
+        spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
+    initial.setFrozen(spec.frozen);
+    initial.setSearchWhenFrozen(spec.frozenSearch);
+    auto session =
+        std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
+    session->setPhaseBox(spec.phaseBox);
+    if (spec.kind == ExperimentKind::Learn && spec.segmentStarts == SegmentStarts::Tiles)
+        session->setSegmentStarts(tileSegmentStarts(spec, profile, session->map().params()));
+    return session;
+}
+
 std::vector<PhasePair> tileSegmentStarts(const ExperimentSpec& spec, const ReferenceProfile& profile,
                                          const MotorMapParams& map) {
     std::vector<PhasePair> starts{spec.sim.controller.phases};
@@ -258,14 +272,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     spec.validate();
     const ReferenceProfile profile = spec.referenceProfile();
     Simulation sim(spec.sim, spec.seed);
-    MotorMap initial =
-        spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
-    initial.setFrozen(spec.frozen);
-    initial.setSearchWhenFrozen(spec.frozenSearch);
-    LearningSession session(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
-    session.setPhaseBox(spec.phaseBox);
-    if (spec.kind == ExperimentKind::Learn && spec.segmentStarts == SegmentStarts::Tiles)
-        session.setSegmentStarts(tileSegmentStarts(spec, profile, session.map().params()));
+    const std::unique_ptr<LearningSession> owned = makeLearningSession(spec, sim);
+    LearningSession& session = *owned;
 
     const std::string name = experimentName(spec.kind);
     const std::int64_t steps = std::llround(spec.durationS / spec.sim.world.dt);

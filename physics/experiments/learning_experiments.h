@@ -4,9 +4,11 @@
 // avoidance reflex turns it away from walls and inhibits learning meanwhile.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "experiments/learning_session.h"
 #include "experiments/run_record.h"
 #include "experiments/walking_experiments.h"
 #include "learning/avoidance_reflex.h"
@@ -59,6 +61,12 @@ struct LearnResult {
 /// spec.mapFile. The files are named after the kind (learn.csv, track_map.json, ...).
 LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
                                bool resume = false);
+
+/// A learning session on sim as a spec sets it up, whatever runs it (runLearnExperiment, the
+/// workbench's worker): the map (fresh from the seed, or spec.mapFile; frozen and searching as
+/// the spec says), the reference profile, the reflex, the righting delay, the phase box and,
+/// for learn, the segment starts. Throws MotorMapFileError, std::invalid_argument.
+std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec, Simulation& sim);
 
 /// SegmentStarts::Tiles' phases, one pair per segment of the profile: the spec's start
 /// phases, then the centres of the map's tiles in turn (round the lattice when there are more

@@ -34,6 +34,7 @@ public:
     /// walks on from where the last one left): when segment k begins, the phases are set to
     /// starts[k] and the learner restarts (SpeedLearner::restart). Throws std::invalid_argument.
     void setSegmentStarts(std::vector<PhasePair> starts);
+    const std::vector<PhasePair>& segmentStarts() const { return m_segmentStarts; }
     /// Replaces the map (e.g. loaded from a file); keeps the mode.
     void setMap(MotorMap map);
     /// Confines the phases the map imposes (disabled box: unconfined). Throws std::invalid_argument.

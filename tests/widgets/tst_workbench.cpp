@@ -163,8 +163,8 @@ private Q_SLOTS:
         std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
             "seed": 7, "controller": {"phases_deg": [250, 200], "step_period_s": 1.2, "k": 2.5}, "physics": {"friction": 0.8},
             "arena": {"size_mm": 50, "obstacles": [{"x_mm": 10, "y_mm": 0, "size_x_mm": 3, "size_y_mm": 3}]},
-            "reference": {"speeds_bl_s": [0.5]},
-            "learning": {"gate": "paper", "avoidance": false, "explore_deg": 12,
+            "reference": {"speeds_bl_s": [0.5, 0.6]},
+            "learning": {"gate": "paper", "avoidance": false, "explore_deg": 12, "segment_starts": "tiles",
                          "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
         const Scenario sc = loadScenario(file.toStdString());
         MainWindow w(learningSimulationConfig(), 1, false);
@@ -174,7 +174,7 @@ private Q_SLOTS:
                  QString::fromStdString(settingsOf(sc.spec).dump()));
         struct Seen {
             bool strict = true, avoidance = true, box = false;
-            double sigma = 0, ref = 0, friction = 0, period = 0, boxLo = 0;
+            double sigma = 0, ref = 0, friction = 0, period = 0, boxLo = 0, secondStartPhi2 = 0;
             std::uint64_t seed = 0;
             LearningSession::Mode mode = LearningSession::Mode::Off;
         };
@@ -187,6 +187,8 @@ private Q_SLOTS:
                                         seen->box = l.phaseBox().enabled;
                                         seen->boxLo = l.phaseBox().phi2.lo;
                                         seen->ref = l.reference().speedsBlS.at(0);
+                                        if (l.segmentStarts().size() == 2)
+                                            seen->secondStartPhi2 = l.segmentStarts()[1].phi2;
                                         seen->mode = l.mode();
                                         seen->friction = s.config().world.contact.friction;
                                         seen->period = s.controller().stepPeriod();
@@ -201,6 +203,7 @@ private Q_SLOTS:
         QVERIFY(seen->box);
         QCOMPARE(seen->boxLo, 200.0);
         QCOMPARE(seen->ref, 0.5);
+        QCOMPARE(seen->secondStartPhi2, 60.0);  // the second segment starts at the first tile's centre
         QVERIFY(seen->mode == LearningSession::Mode::On);
         QCOMPARE(seen->friction, 0.8);
         QCOMPARE(seen->period, 1.2);

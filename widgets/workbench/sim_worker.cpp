@@ -199,12 +199,8 @@ void SimWorker::rebuild() {
         m_session.reset();
         m_sim = std::make_unique<Simulation>(spec.sim, spec.seed);
         // As runLearnExperiment builds it; the mode is the workbench's (off until switched on).
-        MotorMap map =
-            spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
-        m_session = std::make_unique<LearningSession>(*m_sim, std::move(map), spec.referenceProfile(), spec.avoidance,
-                                                      spec.rightingDelayS);
+        m_session = makeLearningSession(spec, *m_sim);
         m_session->setMode(mode);
-        m_session->setPhaseBox(spec.phaseBox);
     } catch (const std::exception& e) {
         dropHistory();
         m_session.reset();
