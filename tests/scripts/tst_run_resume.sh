@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
-# byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs,
-# a frozen track, a landscape (its measured points kept), and a study whose learn run was cut
-# mid-way.
+# byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs
+# and segments that start from tiles, a frozen track, a landscape (its measured points kept),
+# and a study whose learn run was cut mid-way.
 set -euo pipefail
 hexafly=$1
 tmp=$(mktemp -d)
@@ -62,8 +62,10 @@ for f in learn.csv learn_map.json learn_trajectory.csv learn.hxrec; do cmp "$tmp
 same_summary "$tmp/learn1/summary.json" "$tmp/learn2/summary.json"
 [[ -z $(find "$tmp/learn2" -name 'checkpoint_*' -o -name '.*.part' -o -name run.json) ]]
 
-# The same for a map whose checkpoint holds more (slope outputs: the fit's sums, the last speed).
-slope=(learn --duration 60 --seed 2 --checkpoint 5 --set learning.output_slope=true)
+# The same for a run whose checkpoint holds more (slope outputs: the fit's sums, the last
+# speed; segments that start from tiles: the segment begun last), killed after a jump.
+slope=(learn --duration 60 --seed 2 --checkpoint 5 --set learning.output_slope=true
+  --set reference.speeds_bl_s=0.57,0.46,0.71 --set learning.segment_starts=tiles)
 "$hexafly" --headless "${slope[@]}" --quiet --out "$tmp/slope1" >/dev/null
 kill_when "$tmp/slope2" past20 "${slope[@]}"
 "$hexafly" --headless --resume "$tmp/slope2" --quiet >/dev/null
