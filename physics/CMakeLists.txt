@@ -14,7 +14,8 @@ add_library(hexphys STATIC
   derived.cpp
   experiments/experiment_spec.cpp
   experiments/experiment_params.cpp
-  experiments/experiment_params_more.cpp
+  experiments/physics_params.cpp
+  experiments/learning_params.cpp
   experiments/run_record.cpp
   experiments/run_experiment.cpp
   experiments/study.cpp

@@ -1,4 +1,4 @@
-// The registry's physics.* and the Motor Map experiments' reference.* and learning.* entries.
+// The registry's entries of the Motor Map experiments: reference.* and learning.*.
 #include <cmath>
 #include <stdexcept>
 
@@ -8,8 +8,6 @@
 namespace hexafly::params_detail {
 
 namespace {
-
-constexpr std::uint32_t kNotCpg = kRobotKinds;
 
 json phaseBoxJson(const PhaseBox& b) {
     if (!b.enabled)
@@ -57,119 +55,8 @@ json phaseBoxText(const std::string& text) {
     return json{{"phi2", part(text.substr(0, comma))}, {"phi3", part(text.substr(comma + 1))}};
 }
 
-}  // namespace
-
-void addPhysicsParams(std::vector<ExperimentParam>& r) {
-    using T = ParamType;
-    r.push_back(plain<double>(
-        range(info("physics.friction", "", "", T::Real, "Coulomb friction coefficient of every contact"), 0, 10),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.friction; }));
-    r.push_back(plain<double>(
-        range(info("physics.contact_stiffness", "", "nN/mm", T::Real, "contact spring stiffness"), 1e3, 1e8), kNotCpg,
-        [](auto& s) -> auto& { return s.sim.world.contact.stiffness; }));
-    r.push_back(plain<double>(
-        range(info("physics.contact_damping", "", "mg/s", T::Real, "contact damping"), 0, 1e6), kNotCpg,
-        [](auto& s) -> auto& { return s.sim.world.contact.damping; }));
-    r.push_back(
-        {range(info("physics.adhesion_nN", "", "nN", T::Real,
-                    "tarsal adhesion per foot touching the ground (0: none; when: physics.adhesion_when)"),
-               0, 1e6),
-         kNotCpg,
-         [](const ExperimentSpec& s) { return json(s.sim.world.adhesion.enabled ? s.sim.world.adhesion.force : 0.0); },
-         [](ExperimentSpec& s, const json& v) {
-             s.sim.world.adhesion.force = v.get<double>();
-             s.sim.world.adhesion.enabled = v.get<double>() > 0;
-         }});
-    r.push_back(enumChoice<AdhesionParams::When>(
-        info("physics.adhesion_when", "", "", T::Choice,
-             "when adhesion holds a touching foot: the whole commanded stance, or only the "
-             "power stroke (released at PEP, before the swing gate lifts the foot)"),
-        {"stance", "power_stroke"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.adhesion.when; }));
-    r.push_back(plain<double>(
-        range(info("physics.servo_gain_per_s", "", "1/s", T::Real,
-                   "joint servo gain: joint velocity = gain x (target - angle) + feed-forward"),
-              1, 1000),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.gain; }));
-    r.push_back(plain<double>(
-        range(info("physics.torque_scale", "", "", T::Real, "multiplies every joint's effort limit"), 0.01, 100),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.torqueScale; }));
-    r.push_back(plain<double>(
-        range(info("physics.servo_damping", "", "nN*mm*s/rad", T::Real,
-                   "joint servo damping (0: infinitely stiff velocity servo; > 0: PD servo of "
-                   "stiffness servo_gain x damping)"),
-              0, 1e8),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.damping; }));
-    r.push_back(enumChoice<ServoParams::Compliant>(
-        info("physics.servo_compliant_joints", "", "", T::Choice,
-             "which joints physics.servo_damping softens: all, or femur and tibia only "
-             "(the coxa stays an infinitely stiff servo)"),
-        {"all", "femur_tibia"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.compliant; }));
-    r.push_back(plain<bool>(
-        info("physics.servo_feed_forward", "", "", T::Bool,
-             "joint servos add the target's own rate of change to the commanded velocity"),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.feedForward; }));
-    r.push_back(plain<double>(
-        range(info("physics.friction_force_limit_nN", "", "nN", T::Real,
-                   "if > 0: friction per contact point is this fixed force instead of "
-                   "friction x normal force (adhesion then holds feet down without adding grip)"),
-              0, 1e6),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.frictionForceLimit; }));
-    r.push_back(plain<double>(
-        range(info("physics.friction_slip", "", "mm/s/nN", T::Real,
-                   "force-dependent slip of every contact (0: Coulomb friction only; > 0: below the "
-                   "friction limit a contact slides at this x its tangential force, a wet pad's "
-                   "viscous shear)"),
-              0, 1e-2),
-        kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.slip; }));
-    r.push_back(enumChoice<ContactParams::Pyramid>(
-        info("physics.friction_pyramid", "", "", T::Choice,
-             "orientation of each contact's friction pyramid: the world's axes (ODE's "
-             "default), along the contact's slip, or along the slip with no force across "
-             "it while sliding (slip_cone: Coulomb's cone for a sliding foot)"),
-        {"world_axes", "slip_aligned", "slip_cone"}, kNotCpg,
-        [](auto& s) -> auto& { return s.sim.world.contact.pyramid; }));
-}
-
-void addDesignParams(std::vector<ExperimentParam>& r) {
-    using T = ParamType;
-    auto refit = [](ExperimentSpec& s) { s.sim.controller.primitives = designLegPrimitives(s.design); };
-    r.push_back({range(info("controller.stride_mm", "", "mm", T::Real,
-                            "foot travel relative to the body during stance the primitives are fitted for (all legs)"),
-                       0.2, 3),
-                 kAllKinds, [](const ExperimentSpec& s) { return json(s.design.stride); },
-                 [refit](ExperimentSpec& s, const json& v) {
-                     s.design.stride = v.get<double>();
-                     refit(s);
-                 }});
-    // One value per leg type (front, middle, hind) of the primitive design, refitted when set.
-    auto perLeg = [&r, refit](ParamInfo p, double LegDesign::*field) {
-        p.count = 3;
-        r.push_back({p, kAllKinds,
-                     [field](const ExperimentSpec& s) {
-                         return json{s.design.legs[0].*field, s.design.legs[1].*field, s.design.legs[2].*field};
-                     },
-                     [field, refit](ExperimentSpec& s, const json& v) {
-                         for (int k = 0; k < 3; ++k)
-                             s.design.legs[k].*field = v[k].get<double>();
-                         refit(s);
-                     }});
-    };
-    perLeg(range(info("controller.swing_gates", "", "", T::Reals,
-                      "front, middle, hind: how far past AEP/PEP a foot stays down, as the double cell's "
-                      "-x2 threshold (0: SPEC's [-yC2]+)"),
-                 0, 1, false, true),
-           &LegDesign::swingGate);
-    perLeg(range(info("controller.coxa_offsets_deg", "", "deg", T::Reals,
-                      "front, middle, hind: coxa yaw at mid-stance (> 0 puts the stance forward)"),
-                 -60, 60),
-           &LegDesign::coxaOffsetDeg);
-    perLeg(range(info("controller.stance_lines_mm", "", "mm", T::Reals,
-                      "front, middle, hind: lateral distance of the stance line from the coxa base"),
-                 0.2, 3),
-           &LegDesign::stanceLine);
-}
-
-void addLearningParams(std::vector<ExperimentParam>& r) {
+// reference.* and the prelearning of track and generalize.
+void addReferenceParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
     {
         ParamInfo p = range(info("reference.speeds_bl_s", "profile", "BL/s", T::Reals,
@@ -214,6 +101,11 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                          s.profile.startsS = v.is_null() ? std::vector<double>{} : v.get<std::vector<double>>();
                      }});
     }
+}
+
+// The session around the map: mode, map file, gate, reflex, search, phase box.
+void addSessionParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
     r.push_back({choices(info("learning.mode", "", "", T::Choice,
                               "the map learns (on), acts with frozen weights (frozen), or acts with frozen weights "
                               "and still explores, its search scaled by the error like its steps (frozen_search)"),
@@ -269,6 +161,11 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
         r.push_back({p, kLearningKinds, [](const ExperimentSpec& s) { return phaseBoxJson(s.phaseBox); },
                      [](ExperimentSpec& s, const json& v) { s.phaseBox = phaseBoxOf(v); }});
     }
+}
+
+// What the map sees and how it steps: input, step scaling, tolerance, rates, failed trials.
+void addStepParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
     r.push_back(
         {choices(info("learning.map_input", "map-input", "", T::Choice,
                       "the map's input: the speed error e (the paper's map, with --steps error and "
@@ -350,6 +247,11 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
              "the last valid reward and its phase increment is undone; false: the window goes on, as the "
              "paper (the time on the robot's back counts in its speed)"),
         kLearningKinds, [](auto& s) -> auto& { return s.map.fallFailsTrial; }));
+}
+
+// The lattice and its outputs: size, local linear maps, blending, mean and slope outputs, inputs.
+void addLatticeParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
     r.push_back(plain<int>(
         range(info("learning.lattice_rows", "", "", T::Integer,
                    "rows of the map's Kohonen lattice (the paper's is 3 x 3); with "
@@ -408,6 +310,15 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
                    "output weights)"),
               0, 1),
         kLearningKinds, [](auto& s) -> auto& { return s.map.inputRate; }));
+}
+
+}  // namespace
+
+void addLearningParams(std::vector<ExperimentParam>& r) {
+    addReferenceParams(r);
+    addSessionParams(r);
+    addStepParams(r);
+    addLatticeParams(r);
 }
 
 }  // namespace hexafly::params_detail
