@@ -228,144 +228,157 @@ WorkerLoad SimWorker::load() const {
 }
 
 // The worker loop, in this order: rebuild if a reset was posted; apply posted commands (a
-// step boundary); choose how many steps this batch takes (requested single steps when
-// paused; else enough to keep simulated time at rate x wall time, at most ~20 ms of work; as
-// many as fit in 20 ms at rate 0); step, recording one sample per step; publish the snapshot.
+// step boundary); choose how many steps this batch takes; step, recording one sample per
+// step; publish the snapshot and the batch's samples.
 void SimWorker::run() {
-    using Clock = std::chrono::steady_clock;
     ensureOdeForThisThread();
-    Clock::time_point paceWall = Clock::now();
-    double paceSim = 0;
-    Clock::time_point rtfWall = Clock::now();
-    double rtfSim = 0;
+    m_rtfWall = Clock::now();
     while (!m_stop) {
-        bool resetNow;
-        std::vector<Pending> commands;
-        int requested;
-        {
-            std::unique_lock<std::mutex> lock(m_mutex);
-            if (m_paused && m_stepsRequested == 0 && m_commands.empty() && !m_resetPending)
-                m_wake.wait_for(lock, std::chrono::milliseconds(20));
-            resetNow = m_resetPending;
-            commands.swap(m_commands);
-            requested = m_stepsRequested;
-            m_stepsRequested = 0;
-        }
-        if (resetNow) {
+        Posted posted = takePosted();
+        if (posted.reset) {
             rebuild();
             m_repace = true;
         }
-        if (!m_sim) {  // the last spec did not build: nothing to apply a command to
-            if (!commands.empty()) {
-                const std::string why = "no simulation to apply " + std::to_string(commands.size()) +
-                                        " command(s) to: open a scenario or reset";
-                setError(why);
-                for (const Pending& p : commands)
-                    reply(p, why);
-            }
+        if (!applyPosted(posted.commands))
             continue;
-        }
-        for (const Pending& p : commands) {
-            std::string error;
-            try {  // a command that throws is reported; the simulation goes on
-                applyCommand(p.command, *m_sim, *m_session);
-            } catch (const std::exception& e) {
-                error = commandName(p.command) + " failed: " + e.what();
-                setError(error);
-            }
-            reply(p, error);
-        }
-        if (!commands.empty()) {
-            std::lock_guard<std::mutex> lock(m_mutex);
-            m_snapshot = m_sim->snapshot();
-            ++m_snapshotSeq;
-        }
-        const auto now = Clock::now();
-        if (m_repace) {
-            paceWall = now;
-            paceSim = m_sim->time();
-            m_repace = false;
-        }
-        const double dt = m_sim->dt();
-        std::int64_t steps = 0;
-        Clock::time_point deadline = now + std::chrono::milliseconds(20);
-        if (m_paused) {
-            steps = requested;
-            deadline = Clock::time_point::max();
-        } else if (m_rate.load() > 0) {
-            const double target = paceSim + m_rate.load() * std::chrono::duration<double>(now - paceWall).count();
-            steps = std::int64_t((target - m_sim->time()) / dt);
-            if (steps < 0)
-                steps = 0;
-        } else {
-            steps = std::numeric_limits<std::int64_t>::max();
-        }
-        std::vector<SimSample> batch;
-        std::vector<LearnSample> learned;
-        std::int64_t done = 0, contacts = 0;
-        const double stepSecondsBefore = m_sim->profile().totalSeconds;
-        for (; done < steps && Clock::now() < deadline; ++done) {
-            bool learnedNow = false;
-            try {
-                m_sim->step();
-                learnedNow = m_session->afterStep();
-            } catch (const SimulationBlowUp& e) {
-                if (!recover(e))
-                    break;
-                continue;
-            } catch (const std::exception& e) {  // nothing a step does may end the program
-                m_paused = true;
-                setError(std::string("the simulation stopped: ") + e.what());
-                break;
-            }
-            contacts += m_sim->contactCount();
-            if (learnedNow)
-                learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
-            batch.push_back(sampleOf(*m_sim, *m_session));
-            const LearnSample* it = learnedNow ? &learned.back() : nullptr;
-            if (m_recorder && !recordStep(*m_recorder, *m_sim, batch.back(), it, "the recording stopped")) {
-                m_recorder.reset();
-                m_recordingOn = false;
-            }
-            if (m_history &&
-                !recordStep(*m_history, *m_sim, batch.back(), it, "the live history stopped (no scrubbing back)"))
-                dropHistory();
-            if (m_history && m_sim->time() - m_historyStartS > kHistoryS)
-                startHistory(spec());  // bounded: the history restarts after an hour of simulated time
-        }
-        if (!m_paused && m_rate.load() > 0 && done < steps)
+        Batch b;
+        b.deadline = Clock::now() + std::chrono::milliseconds(20);
+        b.steps = plannedSteps(posted.requested, b.deadline);
+        stepBatch(b);
+        if (!m_paused && m_rate.load() > 0 && b.done < b.steps)
             m_repace = true;  // could not keep up: re-sync instead of spiralling
-        {
-            std::lock_guard<std::mutex> lock(m_mutex);
-            m_load.cpuSeconds = threadCpuSeconds();
-            m_load.steps += done;
-            m_load.contactSum += contacts;
-            m_load.stepSeconds += std::max(0.0, m_sim->profile().totalSeconds - stepSecondsBefore);  // 0 if rebuilt
-            if (done > 0) {
-                m_snapshot = m_sim->snapshot();
-                ++m_snapshotSeq;
-                m_learning.insert(m_learning.end(), learned.begin(), learned.end());
-                if (m_samples.size() + batch.size() > kMaxPendingSamples)
-                    m_dropped += std::int64_t(batch.size());
-                else
-                    m_samples.insert(m_samples.end(), batch.begin(), batch.end());
-            }
-        }
-        const double wallSpan = std::chrono::duration<double>(Clock::now() - rtfWall).count();
-        if (m_paused) {
-            rtfWall = Clock::now();
-            rtfSim = m_sim->time();
-        } else if (wallSpan >= 1.0) {
-            m_rtf = (m_sim->time() - rtfSim) / wallSpan;
-            rtfWall = Clock::now();
-            rtfSim = m_sim->time();
-        }
-        if (done == 0 && !m_paused)
+        publish(b);
+        updateRealTimeFactor();
+        if (b.done == 0 && !m_paused)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     if (m_recorder)  // closing the workbench finishes the recording
         endRecording({});
     dropHistory();
+}
+
+SimWorker::Posted SimWorker::takePosted() {
+    Posted p;
+    std::unique_lock<std::mutex> lock(m_mutex);
+    if (m_paused && m_stepsRequested == 0 && m_commands.empty() && !m_resetPending)
+        m_wake.wait_for(lock, std::chrono::milliseconds(20));
+    p.reset = m_resetPending;
+    p.commands.swap(m_commands);
+    p.requested = m_stepsRequested;
+    m_stepsRequested = 0;
+    return p;
+}
+
+bool SimWorker::applyPosted(const std::vector<Pending>& commands) {
+    if (!m_sim) {  // the last spec did not build: nothing to apply a command to
+        if (!commands.empty()) {
+            const std::string why = "no simulation to apply " + std::to_string(commands.size()) +
+                                    " command(s) to: open a scenario or reset";
+            setError(why);
+            for (const Pending& p : commands)
+                reply(p, why);
+        }
+        return false;
+    }
+    for (const Pending& p : commands) {
+        std::string error;
+        try {  // a command that throws is reported; the simulation goes on
+            applyCommand(p.command, *m_sim, *m_session);
+        } catch (const std::exception& e) {
+            error = commandName(p.command) + " failed: " + e.what();
+            setError(error);
+        }
+        reply(p, error);
+    }
+    if (!commands.empty()) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_snapshot = m_sim->snapshot();
+        ++m_snapshotSeq;
+    }
+    return true;
+}
+
+// Requested single steps when paused (no deadline); else enough to keep simulated time at
+// rate x wall time, at most ~20 ms of work; as many as fit in 20 ms at rate 0.
+std::int64_t SimWorker::plannedSteps(int requested, Clock::time_point& deadline) {
+    const auto now = Clock::now();
+    if (m_repace) {
+        m_paceWall = now;
+        m_paceSim = m_sim->time();
+        m_repace = false;
+    }
+    if (m_paused) {
+        deadline = Clock::time_point::max();
+        return requested;
+    }
+    if (m_rate.load() > 0) {
+        const double target = m_paceSim + m_rate.load() * std::chrono::duration<double>(now - m_paceWall).count();
+        return std::max<std::int64_t>(0, std::int64_t((target - m_sim->time()) / m_sim->dt()));
+    }
+    return std::numeric_limits<std::int64_t>::max();
+}
+
+void SimWorker::stepBatch(Batch& b) {
+    b.stepSecondsBefore = m_sim->profile().totalSeconds;
+    for (; b.done < b.steps && Clock::now() < b.deadline; ++b.done) {
+        bool learnedNow = false;
+        try {
+            m_sim->step();
+            learnedNow = m_session->afterStep();
+        } catch (const SimulationBlowUp& e) {
+            if (!recover(e))
+                break;
+            continue;
+        } catch (const std::exception& e) {  // nothing a step does may end the program
+            m_paused = true;
+            setError(std::string("the simulation stopped: ") + e.what());
+            break;
+        }
+        b.contacts += m_sim->contactCount();
+        if (learnedNow)
+            b.learned.push_back(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
+        b.samples.push_back(sampleOf(*m_sim, *m_session));
+        const LearnSample* it = learnedNow ? &b.learned.back() : nullptr;
+        if (m_recorder && !recordStep(*m_recorder, *m_sim, b.samples.back(), it, "the recording stopped")) {
+            m_recorder.reset();
+            m_recordingOn = false;
+        }
+        if (m_history &&
+            !recordStep(*m_history, *m_sim, b.samples.back(), it, "the live history stopped (no scrubbing back)"))
+            dropHistory();
+        if (m_history && m_sim->time() - m_historyStartS > kHistoryS)
+            startHistory(spec());  // bounded: the history restarts after an hour of simulated time
+    }
+}
+
+void SimWorker::publish(const Batch& b) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_load.cpuSeconds = threadCpuSeconds();
+    m_load.steps += b.done;
+    m_load.contactSum += b.contacts;
+    m_load.stepSeconds += std::max(0.0, m_sim->profile().totalSeconds - b.stepSecondsBefore);  // 0 if rebuilt
+    if (b.done == 0)
+        return;
+    m_snapshot = m_sim->snapshot();
+    ++m_snapshotSeq;
+    m_learning.insert(m_learning.end(), b.learned.begin(), b.learned.end());
+    if (m_samples.size() + b.samples.size() > kMaxPendingSamples)
+        m_dropped += std::int64_t(b.samples.size());
+    else
+        m_samples.insert(m_samples.end(), b.samples.begin(), b.samples.end());
+}
+
+void SimWorker::updateRealTimeFactor() {
+    const auto now = Clock::now();
+    const double wallSpan = std::chrono::duration<double>(now - m_rtfWall).count();
+    if (m_paused) {
+        m_rtfWall = now;
+        m_rtfSim = m_sim->time();
+    } else if (wallSpan >= 1.0) {
+        m_rtf = (m_sim->time() - m_rtfSim) / wallSpan;
+        m_rtfWall = now;
+        m_rtfSim = m_sim->time();
+    }
 }
 
 }  // namespace hexafly

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -97,7 +98,32 @@ public:
     WorkerLoad load() const;
 
 private:
+    using Clock = std::chrono::steady_clock;
+    struct Pending {
+        WorkerCommand command;
+        Reply done;
+    };
+    /// What the GUI thread posted since the last batch.
+    struct Posted {
+        bool reset = false;
+        std::vector<Pending> commands;
+        int requested = 0;  ///< single steps asked for while paused
+    };
+    /// One batch of steps and what it produced, before it is published.
+    struct Batch {
+        std::int64_t steps = 0, done = 0, contacts = 0;
+        Clock::time_point deadline;
+        double stepSecondsBefore = 0;
+        std::vector<SimSample> samples;
+        std::vector<LearnSample> learned;
+    };
     void run();
+    Posted takePosted();                                   ///< waits up to 20 ms when idle and paused
+    bool applyPosted(const std::vector<Pending>& posted);  ///< false: there is no simulation
+    std::int64_t plannedSteps(int requested, Clock::time_point& deadline);
+    void stepBatch(Batch& b);
+    void publish(const Batch& b);
+    void updateRealTimeFactor();
     void rebuild();
     void setError(const std::string& what);
     void endRecording(const std::function<void(const std::string&)>& done);  ///< worker thread
@@ -105,10 +131,6 @@ private:
 
     mutable std::mutex m_mutex;  ///< guards everything below that the GUI thread touches
     std::condition_variable m_wake;
-    struct Pending {
-        WorkerCommand command;
-        Reply done;
-    };
     std::vector<Pending> m_commands;
     static void reply(const Pending& p, const std::string& error);  ///< runs p.done, if any; never throws
     std::vector<LearnSample> m_learning;
@@ -129,6 +151,8 @@ private:
     std::atomic<double> m_rate{1.0};
     std::atomic<double> m_rtf{0.0};
     std::atomic<bool> m_repace{true};
+    Clock::time_point m_paceWall, m_rtfWall;  ///< worker thread only: pacing and real-time factor
+    double m_paceSim = 0, m_rtfSim = 0;
     std::atomic<std::int64_t> m_dropped{0};
     std::unique_ptr<Simulation> m_sim;           ///< worker thread only
     std::unique_ptr<LearningSession> m_session;  ///< worker thread only; rebuilt with the simulation
