@@ -97,6 +97,12 @@ void CpgController::setCoxaGainSign(LegId leg, double sign) {
     m_coxaSign[legIndex(leg)] = sign < 0 ? -1.0 : 1.0;
 }
 
+void CpgController::setCoxaGain(LegId leg, double gain) {
+    if (!(gain >= -1.0 && gain <= 1.0))
+        throw std::invalid_argument("coxa gain factor must be in [-1, 1]");
+    m_coxaSign[legIndex(leg)] = gain;
+}
+
 void CpgController::derivative(const State& x, State* dx) const {
     // Command network (model time), then scaled to seconds below.
     CommandNetwork::State cmdDot;

@@ -57,6 +57,9 @@ public:
     void setLegConnected(LegId leg, bool connected);
     /// Flips the coxa gain of a leg (-1) for turning on the spot, or restores it (+1).
     void setCoxaGainSign(LegId leg, double sign);
+    /// The same with any factor in [-1, 1] on the coxa gain c1 (0: the coxa holds its offset,
+    /// the leg steps in place). Throws std::invalid_argument outside it.
+    void setCoxaGain(LegId leg, double gain);
 
     // --- state ---------------------------------------------------------------------------------
     double time() const { return m_time; }
@@ -73,6 +76,7 @@ public:
     const State& state() const { return m_state; }
     const PhaseMeter& phaseMeter() const { return m_meter; }
     bool legConnected(LegId leg) const { return m_connected[legIndex(leg)]; }
+    double coxaGain(LegId leg) const { return m_coxaSign[legIndex(leg)]; }
 
     // --- parameters ----------------------------------------------------------------------------
     PhasePair phases() const { return m_network.phases(); }

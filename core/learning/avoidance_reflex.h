@@ -19,6 +19,9 @@ struct AvoidanceParams {
     double clearCycles = 1.0;         ///< ...and until the front ray is clear this long
     double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [PROPOSAL]
     double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [PROPOSAL]
+    /// While turning, the factor on the inner side's coxa gain: -1 reverses it (turning on the
+    /// spot, SPEC §3.6); 0 holds its coxae (a pivot about the inner legs) [PROPOSAL].
+    double innerCoxaGain = -1.0;
     double stepPeriodS = 1.5;
     bool enabled = true;
 };

@@ -148,6 +148,13 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
               0.5, 15, false),
         kLearningKinds, [](auto& s) -> auto& { return s.avoidance.triggerDistanceMm; }));
     r.push_back(plain<double>(
+        range(info("learning.turn_inner_gain", "", "", T::Real,
+                   "while the avoidance reflex turns, the factor on the inner side's coxa gain: -1 reverses "
+                   "it (turning on the spot, SPEC 3.6), 0 holds those coxae (a pivot about the inner legs), "
+                   "in between a slower inner side"),
+              -1, 1),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.innerCoxaGain; }));
+    r.push_back(plain<double>(
         range(info("learning.explore_deg", "explore", "deg", T::Real,
                    "standard deviation of the exploration noise lambda (clipped to +-40)"),
               0, 180, true),

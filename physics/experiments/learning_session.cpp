@@ -100,10 +100,10 @@ bool LearningSession::afterStep() {
         side = 0;
     }
     if (side != m_side) {
+        const double inner = m_reflex.params().innerCoxaGain;
         for (LegId leg : kAllLegs) {
-            const bool flip =
-                side == AvoidanceReflex::kBackUp || (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
-            m_sim.controller().setCoxaGainSign(leg, flip ? -1.0 : 1.0);
+            const bool innerSide = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
+            m_sim.controller().setCoxaGain(leg, side == AvoidanceReflex::kBackUp ? -1.0 : innerSide ? inner : 1.0);
         }
         m_side = side;
     }

@@ -120,3 +120,30 @@ TEST(MotorNeurons, DisconnectedNeuronRunsFreeAndRelocks) {
     run(c, 10);
     EXPECT_LT(gap(), 1e-4);
 }
+
+// The avoidance reflex's inner-side factor (learning.turn_inner_gain): the coxa command is
+// linear in it, so 0 is halfway between walking (+1) and turning on the spot (-1), tick by
+// tick; the other legs and the network do not notice; outside [-1, 1] is refused.
+TEST(MotorNeurons, ACoxaGainFactorScalesOnlyThatCoxasSwing) {
+    CpgController fwd(ControllerConfig{}, 8), back(ControllerConfig{}, 8), held(ControllerConfig{}, 8);
+    back.setCoxaGain(LegId::R1, -1.0);
+    held.setCoxaGain(LegId::R1, 0.0);
+    EXPECT_EQ(held.coxaGain(LegId::R1), 0.0);
+    EXPECT_EQ(back.coxaGain(LegId::R1), -1.0);
+    double swing = 0;
+    for (int i = 0; i < 3000; ++i) {
+        fwd.tick(kDt);
+        back.tick(kDt);
+        held.tick(kDt);
+        const double f = fwd.output().angles[legIndex(LegId::R1)].psi,
+                     b = back.output().angles[legIndex(LegId::R1)].psi;
+        ASSERT_NEAR(held.output().angles[legIndex(LegId::R1)].psi, 0.5 * (f + b), 1e-9) << "tick " << i;
+        ASSERT_EQ(held.output().angles[legIndex(LegId::L1)].psi, fwd.output().angles[legIndex(LegId::L1)].psi);
+        swing = std::max(swing, std::fabs(f - b));
+    }
+    EXPECT_GT(swing, 5.0) << "the factor changed something";
+    EXPECT_EQ(held.state(), fwd.state()) << "the network and the motor neurons run on unchanged";
+    EXPECT_THROW(held.setCoxaGain(LegId::R1, 1.5), std::invalid_argument);
+    EXPECT_THROW(held.setCoxaGain(LegId::R1, std::nan("")), std::invalid_argument);
+    EXPECT_EQ(held.coxaGain(LegId::R1), 0.0) << "a refused factor leaves the last one";
+}

@@ -203,3 +203,26 @@ TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
         }
     }
 }
+
+// learning.turn_inner_gain: while the reflex turns, the inner side's coxae get the factor
+// (here 0: they hold), the outer side walks on at +1; walking straight, every leg is at +1.
+TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
+    ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+    applyParams(spec, {{"learning.turn_inner_gain", 0.0}});
+    EXPECT_THROW(applyParams(spec, {{"learning.turn_inner_gain", -1.5}}), ParamError);
+    Simulation sim(spec.sim, 2);
+    const auto session = makeLearningSession(spec, sim);
+    int turningSteps = 0;
+    while (sim.time() < 90.0 && turningSteps < 200) {
+        sim.step();
+        session->afterStep();
+        const int side = session->turningSide();
+        for (LegId leg : kAllLegs) {
+            const bool inner = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
+            const double expected = side == AvoidanceReflex::kBackUp ? -1.0 : inner ? 0.0 : 1.0;
+            ASSERT_EQ(sim.controller().coxaGain(leg), expected) << "side " << side << " at " << sim.time() << " s";
+        }
+        turningSteps += side == 1 || side == -1;
+    }
+    EXPECT_GT(turningSteps, 0) << "the robot met a wall and turned";
+}
