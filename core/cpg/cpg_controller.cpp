@@ -27,7 +27,7 @@ CpgController::CpgController(const ControllerConfig& config, std::uint64_t seed)
     setStepPeriod(config.stepPeriodS);
     setCouplingGain(configuredCouplingGain(config, m_bound));
     m_connected.fill(true);
-    m_coxaSign.fill(1.0);
+    m_coxaGain.fill(1.0);
     reset(seed);
 }
 
@@ -94,13 +94,13 @@ void CpgController::setLegConnected(LegId leg, bool connected) {
 }
 
 void CpgController::setCoxaGainSign(LegId leg, double sign) {
-    m_coxaSign[legIndex(leg)] = sign < 0 ? -1.0 : 1.0;
+    m_coxaGain[legIndex(leg)] = sign < 0 ? -1.0 : 1.0;
 }
 
 void CpgController::setCoxaGain(LegId leg, double gain) {
     if (!(gain >= -1.0 && gain <= 1.0))
         throw std::invalid_argument("coxa gain factor must be in [-1, 1]");
-    m_coxaSign[legIndex(leg)] = gain;
+    m_coxaGain[legIndex(leg)] = gain;
 }
 
 void CpgController::derivative(const State& x, State* dx) const {
@@ -206,7 +206,7 @@ void CpgController::computeOutput() {
         s.c2 = cellOutput(out, m_state(kCoxaOffset + 2 * j + 1)) / y;
         s.d1 = hasDoubleCell(leg) ? cellOutput(out, m_state(kDoubleOffset + 2 * j)) / y : 0.0;
         const LegPrimitive& prim = m_config.primitives[int(legType(leg))];
-        const LegAngles a = evaluatePrimitive(prim, s, m_coxaSign[j]);
+        const LegAngles a = evaluatePrimitive(prim, s, m_coxaGain[j]);
         m_output.signals[j] = s;
         m_output.angles[j] = a;
         m_output.joints[j] = toJointCommand(a);

@@ -76,7 +76,7 @@ public:
     const State& state() const { return m_state; }
     const PhaseMeter& phaseMeter() const { return m_meter; }
     bool legConnected(LegId leg) const { return m_connected[legIndex(leg)]; }
-    double coxaGain(LegId leg) const { return m_coxaSign[legIndex(leg)]; }
+    double coxaGain(LegId leg) const { return m_coxaGain[legIndex(leg)]; }
 
     // --- parameters ----------------------------------------------------------------------------
     PhasePair phases() const { return m_network.phases(); }
@@ -92,7 +92,7 @@ public:
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
     template <class Ar> void state(Ar& ar) {
         ar(m_template, m_k, m_stepPeriod, m_timeScale, m_state, m_time, m_ticks, m_timeBase, m_tickBase, m_tickDt,
-           m_connected, m_coxaSign, m_lastJump, m_impulses, m_output, m_meter, m_network, m_warnings);
+           m_connected, m_coxaGain, m_lastJump, m_impulses, m_output, m_meter, m_network, m_warnings);
     }
 
 private:
@@ -119,7 +119,7 @@ private:
     std::int64_t m_tickBase = 0;  ///< tick count at the last change of dt
     double m_tickDt = 0;
     std::array<bool, kLegCount> m_connected{};
-    std::array<double, kLegCount> m_coxaSign{};
+    std::array<double, kLegCount> m_coxaGain{};
     std::array<double, kLegCount> m_lastJump{};
     std::array<std::int64_t, kLegCount> m_impulses{};
     ControllerOutput m_output;

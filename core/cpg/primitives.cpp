@@ -27,8 +27,8 @@ LegPrimitive specTableLegPrimitive(LegType type) {
 }
 
 namespace {
-double evalTerm(const PrimitiveTerm& t, const MotorSignals& s, double c1Sign, double lift) {
-    return t.offset + c1Sign * t.c1 * s.c1 + t.c2 * s.c2 + t.d1 * s.d1 + t.lift * lift;
+double evalTerm(const PrimitiveTerm& t, const MotorSignals& s, double c1Factor, double lift) {
+    return t.offset + c1Factor * t.c1 * s.c1 + t.c2 * s.c2 + t.d1 * s.d1 + t.lift * lift;
 }
 }  // namespace
 
@@ -37,9 +37,9 @@ double swingLift(const LegPrimitive& prim, const MotorSignals& s) {
     return std::max(0.0, -s.c2 - g) / (1.0 - g);
 }
 
-LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign) {
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGain) {
     const double lift = swingLift(prim, s);
-    return {evalTerm(prim.coxaYaw, s, coxaGainSign, lift), evalTerm(prim.femurElevation, s, 1.0, lift),
+    return {evalTerm(prim.coxaYaw, s, coxaGain, lift), evalTerm(prim.femurElevation, s, 1.0, lift),
             evalTerm(prim.kneeFlexion, s, 1.0, lift)};
 }
 

@@ -63,8 +63,9 @@ struct JointCommand {
 
 constexpr double kCoxaLinkElevationDeg = -60.0;
 
-/// coxaGainSign flips the coxa gain c1 (turning on the spot, SPEC §3.6); +1 normally.
-LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGainSign = 1.0);
+/// coxaGain multiplies the coxa gain c1: +1 normally, -1 turns on the spot (SPEC §3.6), in
+/// between a slower coxa (the avoidance reflex's inner side, learning.turn_inner_gain).
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGain = 1.0);
 JointCommand toJointCommand(const LegAngles& a);
 /// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, SPEC §3.5).
 inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) {

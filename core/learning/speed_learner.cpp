@@ -8,11 +8,7 @@
 namespace hexafly {
 
 double ReferenceProfile::at(double t) const {
-    double v = speedsBlS.empty() ? 0.0 : speedsBlS.front();
-    for (std::size_t k = 0; k < startsS.size() && k < speedsBlS.size(); ++k)
-        if (t >= startsS[k])
-            v = speedsBlS[k];
-    return v;
+    return speedsBlS.empty() ? 0.0 : speedsBlS[std::size_t(segmentAt(t))];
 }
 
 int ReferenceProfile::segmentAt(double t) const {
