@@ -93,10 +93,6 @@ void CpgController::setLegConnected(LegId leg, bool connected) {
     m_connected[legIndex(leg)] = connected;
 }
 
-void CpgController::setCoxaGainSign(LegId leg, double sign) {
-    m_coxaGain[legIndex(leg)] = sign < 0 ? -1.0 : 1.0;
-}
-
 void CpgController::setCoxaGain(LegId leg, double gain) {
     if (!(gain >= -1.0 && gain <= 1.0))
         throw std::invalid_argument("coxa gain factor must be in [-1, 1]");

@@ -55,10 +55,8 @@ public:
     void setStepPeriod(double seconds);
     /// Disconnects (k_m = 0, the motor neurons run free) or reconnects a leg.
     void setLegConnected(LegId leg, bool connected);
-    /// Flips the coxa gain of a leg (-1) for turning on the spot, or restores it (+1).
-    void setCoxaGainSign(LegId leg, double sign);
-    /// The same with any factor in [-1, 1] on the coxa gain c1 (0: the coxa holds its offset,
-    /// the leg steps in place). Throws std::invalid_argument outside it.
+    /// A factor in [-1, 1] on a leg's coxa gain c1: +1 normally, -1 turns on the spot, 0 holds
+    /// the coxa at its offset (the leg steps in place). Throws std::invalid_argument outside it.
     void setCoxaGain(LegId leg, double gain);
 
     // --- state ---------------------------------------------------------------------------------

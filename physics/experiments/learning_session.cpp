@@ -46,8 +46,10 @@ void LearningSession::setSegmentStarts(std::vector<PhasePair> starts) {
 }
 
 void LearningSession::applySegmentStart() {
+    if (m_segmentStarts.empty())  // (every step: nothing to look up without starts)
+        return;
     const int k = m_profile.segmentAt(m_sim.time());
-    if (m_segmentStarts.empty() || k == m_segment)
+    if (k == m_segment)
         return;
     m_segment = k;
     m_sim.controller().setPhases(m_segmentStarts[std::size_t(k)]);

@@ -85,7 +85,7 @@ TEST(MotorNeurons, DisconnectingALegLeavesTheCommandNetUntouched) {
     run(ref, 5);
     run(cut, 5);
     cut.setLegConnected(LegId::L2, false);
-    cut.setCoxaGainSign(LegId::R3, -1);
+    cut.setCoxaGain(LegId::R3, -1);
     for (int i = 0; i < 5000; ++i) {
         ref.tick(kDt);
         cut.tick(kDt);
@@ -94,7 +94,7 @@ TEST(MotorNeurons, DisconnectingALegLeavesTheCommandNetUntouched) {
     EXPECT_FALSE(cut.legConnected(LegId::L2));
     // Disconnected, the coxa neuron no longer follows its command cell...
     cut.setLegConnected(LegId::L2, true);
-    cut.setCoxaGainSign(LegId::R3, +1);
+    cut.setCoxaGain(LegId::R3, +1);
     // ...reconnected, it re-locks, and the command net is still identical.
     for (int i = 0; i < 10000; ++i) {
         ref.tick(kDt);
