@@ -22,6 +22,9 @@ struct AvoidanceParams {
     /// While turning, the factor on the inner side's coxa gain: -1 reverses it (turning on the
     /// spot, SPEC §3.6); 0 holds its coxae (a pivot about the inner legs) [PROPOSAL].
     double innerCoxaGain = -1.0;
+    /// ...and on the outer side's: 1 walks it on as before; with innerCoxaGain = -outerCoxaGain
+    /// the turn stays on the spot at a smaller amplitude [PROPOSAL].
+    double outerCoxaGain = 1.0;
     double stepPeriodS = 1.5;
     bool enabled = true;
 };

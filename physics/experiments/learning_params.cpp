@@ -155,6 +155,12 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
               -1, 1),
         kLearningKinds, [](auto& s) -> auto& { return s.avoidance.innerCoxaGain; }));
     r.push_back(plain<double>(
+        range(info("learning.turn_outer_gain", "", "", T::Real,
+                   "while the avoidance reflex turns, the factor on the outer side's coxa gain: 1 walks it "
+                   "on; with learning.turn_inner_gain = -this the robot turns on the spot at this amplitude"),
+              0, 1),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.outerCoxaGain; }));
+    r.push_back(plain<double>(
         range(info("learning.explore_deg", "explore", "deg", T::Real,
                    "standard deviation of the exploration noise lambda (clipped to +-40)"),
               0, 180, true),

@@ -102,10 +102,13 @@ bool LearningSession::afterStep() {
         side = 0;
     }
     if (side != m_side) {
-        const double inner = m_reflex.params().innerCoxaGain;
+        const double inner = m_reflex.params().innerCoxaGain, outer = m_reflex.params().outerCoxaGain;
         for (LegId leg : kAllLegs) {
             const bool innerSide = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
-            m_sim.controller().setCoxaGain(leg, side == AvoidanceReflex::kBackUp ? -1.0 : innerSide ? inner : 1.0);
+            m_sim.controller().setCoxaGain(leg, side == AvoidanceReflex::kBackUp ? -1.0
+                                                : innerSide                      ? inner
+                                                : side != 0                      ? outer
+                                                                                 : 1.0);
         }
         m_side = side;
     }

@@ -204,12 +204,14 @@ TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
     }
 }
 
-// learning.turn_inner_gain: while the reflex turns, the inner side's coxae get the factor
-// (here 0: they hold), the outer side walks on at +1; walking straight, every leg is at +1.
+// learning.turn_inner_gain and turn_outer_gain: while the reflex turns, the inner side's coxae
+// get the one factor (here 0: they hold), the outer side's the other (here 0.5); walking
+// straight, every leg is at +1.
 TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-    applyParams(spec, {{"learning.turn_inner_gain", 0.0}});
+    applyParams(spec, {{"learning.turn_inner_gain", 0.0}, {"learning.turn_outer_gain", 0.5}});
     EXPECT_THROW(applyParams(spec, {{"learning.turn_inner_gain", -1.5}}), ParamError);
+    EXPECT_THROW(applyParams(spec, {{"learning.turn_outer_gain", -0.1}}), ParamError);
     Simulation sim(spec.sim, 2);
     const auto session = makeLearningSession(spec, sim);
     int turningSteps = 0;
@@ -219,7 +221,7 @@ TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
         const int side = session->turningSide();
         for (LegId leg : kAllLegs) {
             const bool inner = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
-            const double expected = side == AvoidanceReflex::kBackUp ? -1.0 : inner ? 0.0 : 1.0;
+            const double expected = side == AvoidanceReflex::kBackUp ? -1.0 : inner ? 0.0 : side != 0 ? 0.5 : 1.0;
             ASSERT_EQ(sim.controller().coxaGain(leg), expected) << "side " << side << " at " << sim.time() << " s";
         }
         turningSteps += side == 1 || side == -1;
