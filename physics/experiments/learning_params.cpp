@@ -161,6 +161,12 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
               0, 1),
         kLearningKinds, [](auto& s) -> auto& { return s.avoidance.outerCoxaGain; }));
     r.push_back(plain<double>(
+        range(info("learning.turn_patience_cycles", "", "cycles", T::Real,
+                   "a reflex turn still blocked after this many step cycles tries the other side; blocked "
+                   "both ways, the robot is lifted out and faced to the arena's centre"),
+              0.5, 100),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.stuckCycles; }));
+    r.push_back(plain<double>(
         range(info("learning.explore_deg", "explore", "deg", T::Real,
                    "standard deviation of the exploration noise lambda (clipped to +-40)"),
               0, 180, true),

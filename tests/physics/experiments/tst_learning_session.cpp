@@ -212,6 +212,7 @@ TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
     applyParams(spec, {{"learning.turn_inner_gain", 0.0}, {"learning.turn_outer_gain", 0.5}});
     EXPECT_THROW(applyParams(spec, {{"learning.turn_inner_gain", -1.5}}), ParamError);
     EXPECT_THROW(applyParams(spec, {{"learning.turn_outer_gain", -0.1}}), ParamError);
+    EXPECT_THROW(applyParams(spec, {{"learning.turn_patience_cycles", 0.0}}), ParamError);
     Simulation sim(spec.sim, 2);
     const auto session = makeLearningSession(spec, sim);
     int turningSteps = 0;
