@@ -7,13 +7,17 @@ Takes a saved tiled map (e.g. a run's track_map.json) for everything but the out
 landscape.csv of `hexafly --headless landscape`; writes the map with each neuron's w_out set to
 the mean of -grad v (central differences, bilinear in between) over its tile, sampled on a 5 deg
 grid, scaled to 40 deg. --unit averages unit vectors (each point's direction counts alike).
+--rotate DEG turns every tile's direction by DEG, clockwise or anticlockwise at random
+(--seed): a map that is wrong by a known angle everywhere, to measure how right a map must be.
 
     python3 scripts/oracle_map.py LANDSCAPE.csv TEMPLATE_MAP.json OUT.json [--unit]
+                                  [--rotate DEG --seed N]
 """
 import argparse
 import json
 import math
 import os
+import random
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -26,7 +30,10 @@ def main():
     ap.add_argument("template")
     ap.add_argument("out")
     ap.add_argument("--unit", action="store_true")
+    ap.add_argument("--rotate", type=float, default=0.0, metavar="DEG")
+    ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
+    rng = random.Random(a.seed)
     grad = load_landscape(a.landscape)
     m = json.load(open(a.template))
     rows, cols = m["params"]["rows"], m["params"]["cols"]
@@ -44,6 +51,9 @@ def main():
                 if norm > 0:
                     s[0] -= g[0] / norm
                     s[1] -= g[1] / norm
+        if a.rotate:
+            r = math.radians(a.rotate) * rng.choice((-1.0, 1.0))
+            s = [s[0] * math.cos(r) - s[1] * math.sin(r), s[0] * math.sin(r) + s[1] * math.cos(r)]
         length = math.hypot(*s)
         n["w_out"] = [40.0 * s[0] / length, 40.0 * s[1] / length] if length > 0 else [0.0, 0.0]
     with open(a.out, "w") as f:
