@@ -283,6 +283,12 @@ void addLatticeParams(std::vector<ExperimentParam>& r) {
                    "along phi2)"),
               1, 20),
         kLearningKinds, [](auto& s) -> auto& { return s.map.cols; }));
+    r.push_back(plain<double>(
+        range(info("learning.neighbourhood", "", "lattice units", T::Real,
+                   "width sigma of the Kohonen neighbourhood exp(-d^2 / 2 sigma^2): how much the winner's "
+                   "lattice neighbours learn with it (with a tiled map the distance wraps round the torus)"),
+              0.05, 10),
+        kLearningKinds, [](auto& s) -> auto& { return s.map.sigma; }));
     r.push_back(plain<bool>(
         info("learning.local_linear", "", "", T::Bool,
              "with --map-input error,phases: each neuron's output is a local linear map of where the "
