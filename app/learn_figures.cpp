@@ -94,7 +94,10 @@ struct LearnFigureWriter {
             plot.setAxisTitles("time (s)", "phase (deg)");
             write(plot, "phases");
         }
-        TimeSeriesPlot plot(cfg.frozen ? "Speed and reference, frozen map (Fig. 5.8)" : "Speed and target (Fig. 5.6)");
+        const char* title = cfg.frozen                          ? "Speed and reference, frozen map (Fig. 5.8)"
+                            : cfg.kind == ExperimentKind::Learn ? "Speed and target (Fig. 5.6)"
+                                                                : "Speed and reference, map still learning";
+        TimeSeriesPlot plot(title);
         plot.setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
         if (cfg.profile.speedsBlS.size() == 1)
             plot.addBand(cfg.profile.speedsBlS[0] - 0.05, cfg.profile.speedsBlS[0] + 0.05, QColor(255, 200, 200, 120));

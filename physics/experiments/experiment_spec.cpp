@@ -106,9 +106,6 @@ void ExperimentSpec::validate() const {
                          "must divide 360 degrees (e.g. 15, 30), got " + formatExact(landscapeStepDeg));
     if (!isLearningKind(kind))
         return;
-    if ((kind == ExperimentKind::Track || kind == ExperimentKind::Generalize) && !frozen)
-        throw ParamError("learning.mode",
-                         std::string(experimentName(kind)) + " acts with a frozen map: mode must be frozen");
     if (!profile.startsS.empty()) {
         if (profile.startsS.size() != profile.speedsBlS.size())
             throw ParamError("reference.starts_s", "needs one start time per speed (" +

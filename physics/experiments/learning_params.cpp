@@ -108,7 +108,9 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
     r.push_back({choices(info("learning.mode", "", "", T::Choice,
                               "the map learns (on), acts with frozen weights (frozen), or acts with frozen weights "
-                              "and still explores, its search scaled by the error like its steps (frozen_search)"),
+                              "and still explores, its search scaled by the error like its steps (frozen_search); "
+                              "track and generalize test with frozen weights as the paper does, and with on the map "
+                              "they learn first goes on learning during the test (not the paper's test)"),
                          {"on", "frozen", "frozen_search"}),
                  kLearningKinds,
                  [](const ExperimentSpec& s) {

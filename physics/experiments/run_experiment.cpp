@@ -57,8 +57,8 @@ bool isResumableKind(ExperimentKind k) {
 }
 
 namespace {
-// A frozen run without a map learns one first, in the same folder: on resume that learning
-// is over when its map is there and its checkpoint is gone.
+// A test (track, generalize, or a frozen learn) without a map learns one first, in the same
+// folder: on resume that learning is over when its map is there and its checkpoint is gone.
 bool preLearningFinished(const OutputDir& out) {
     return std::filesystem::exists(out.path() / "learn_map.json") &&
            !std::filesystem::exists(checkpointPath(out.path(), ExperimentKind::Learn));
@@ -68,7 +68,9 @@ void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, co
                  ExperimentRun& run) {
     const std::string name = experimentName(spec.kind);
     ExperimentSpec s = spec;
-    if (s.frozen && !s.mapFile) {
+    // track and generalize test a map learned first, frozen (the paper's test) or still
+    // learning (learning.mode=on); learn with mode frozen acts with a map learned first too
+    if ((s.frozen || spec.kind != ExperimentKind::Learn) && !s.mapFile) {
         run.preLearnSpec = preLearningSpec(spec);
         if (opt.resume && preLearningFinished(out)) {
             s.mapFile = (out.path() / "learn_map.json").string();

@@ -198,7 +198,6 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "study", "walk", "--seeds", "1-2", "--shard", "3/2"}, "[1, 2]"},
         {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "periodd=1,2"}, "unknown parameter 'periodd'"},
         {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "period=1.5,0.1"}, "[0.3, 10] s"},
-        {{"--headless", "track", "--set", "learning.mode=on"}, "frozen"},
         {{"--headless", "learn", "--map-input", "error", "--set", "learning.local_linear=true"},
          "learning.local_linear"},
         {{"--headless", "learn", "--set", "learning.local_linear=true", "--set", "learning.output_mean=true"},
@@ -350,8 +349,34 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     const auto tj = nlohmann::json::parse(tin);
     ASSERT_EQ(tj["segments"].size(), 2u);
     EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
-    fs::remove_all(out);
-    fs::remove_all(out2);
+    const auto mapText = [](const fs::path& f) {
+        std::ifstream in(f);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(mapText(out2 / "track_map.json"), mapText(out / "learn_map.json")) << "a frozen test changes nothing";
+    // A test that goes on learning (not the paper's): the same map, its weights move.
+    const fs::path out3 = scratch("track_on");
+    const auto on =
+        runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --set learning.mode=on --map " +
+                   (out / "learn_map.json").string() + " --out " + out3.string());
+    ASSERT_EQ(on.status, 0) << on.output;
+    std::ifstream oin(out3 / "summary.json");
+    const auto oj = nlohmann::json::parse(oin);
+    EXPECT_EQ(oj["settings"]["learning.mode"], "on");
+    ASSERT_EQ(oj["segments"].size(), 2u);
+    const auto learned = nlohmann::json::parse(mapText(out3 / "track_map.json"));
+    EXPECT_GT(learned["learning_steps"].get<int>(),
+              nlohmann::json::parse(mapText(out / "learn_map.json"))["learning_steps"].get<int>());
+    // Without a map it learns one first, as the frozen test does.
+    const fs::path out4 = scratch("track_on_fresh");
+    const auto fresh = runHexafly("--headless track --duration 10 --quiet --set learning.mode=on --set "
+                                  "learning.prelearn_duration_s=10 --out " +
+                                  out4.string());
+    ASSERT_EQ(fresh.status, 0) << fresh.output;
+    EXPECT_TRUE(fs::exists(out4 / "learn_map.json"));
+    EXPECT_TRUE(fs::exists(out4 / "track_map.json"));
+    for (const fs::path& d : {out, out2, out3, out4})
+        fs::remove_all(d);
 }
 
 TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
