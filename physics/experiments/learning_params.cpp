@@ -184,7 +184,7 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
     }
 }
 
-// What the map sees and how it steps: input, step scaling, tolerance, rates, failed trials.
+// What the map sees and how it steps: input, step scaling, step length, tolerance.
 void addStepParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
     r.push_back(
@@ -232,6 +232,11 @@ void addStepParams(std::vector<ExperimentParam>& r) {
                    "(0: every error moves the phases)"),
               0, 1, false),
         kLearningKinds, [](auto& s) -> auto& { return s.map.toleranceBlS; }));
+}
+
+// How a trial searches and teaches, and when a lost one counts: search floor, rate, failed trials.
+void addTrialParams(std::vector<ExperimentParam>& r) {
+    using T = ParamType;
     r.push_back(plain<double>(
         range(info("learning.search_floor", "", "", T::Real,
                    "the amplitude a of Eq. 5.11 that each neuron's search amplitude (from 0.8) decays to; "
@@ -345,6 +350,7 @@ void addLearningParams(std::vector<ExperimentParam>& r) {
     addReferenceParams(r);
     addSessionParams(r);
     addStepParams(r);
+    addTrialParams(r);
     addLatticeParams(r);
 }
 
