@@ -52,6 +52,10 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     return l;
 }
 
+bool learnsMapFirst(const ExperimentSpec& spec) {
+    return (spec.frozen || spec.kind != ExperimentKind::Learn) && !spec.mapFile;
+}
+
 bool isResumableKind(ExperimentKind k) {
     return isLearningKind(k) || k == ExperimentKind::Landscape;
 }
@@ -68,9 +72,7 @@ void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, co
                  ExperimentRun& run) {
     const std::string name = experimentName(spec.kind);
     ExperimentSpec s = spec;
-    // track and generalize test a map learned first, frozen (the paper's test) or still
-    // learning (learning.mode=on); learn with mode frozen acts with a map learned first too
-    if ((s.frozen || spec.kind != ExperimentKind::Learn) && !s.mapFile) {
+    if (learnsMapFirst(s)) {
         run.preLearnSpec = preLearningSpec(spec);
         if (opt.resume && preLearningFinished(out)) {
             s.mapFile = (out.path() / "learn_map.json").string();

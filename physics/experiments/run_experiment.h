@@ -36,13 +36,17 @@ struct ExperimentRun {
     std::optional<LandscapeResult> landscape;
 };
 
-/// Runs spec into out. A frozen run (track, generalize) without spec.mapFile first learns a
-/// map with learn's defaults (same seed, robot, gate and box) into the same folder.
+/// Runs spec into out. A test (track, generalize) without spec.mapFile first learns a map
+/// with learn's defaults (same seed, robot, gate and box) into the same folder.
 /// Throws on bad input (ParamError, RobotFileError, ...); a blow-up is a record, not a throw.
 ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& progress,
                             const RunOptions& opt = {});
 
 /// The learn spec a frozen run without a map learns its map with.
 ExperimentSpec preLearningSpec(const ExperimentSpec& frozen);
+
+/// Whether spec's run learns its map first: a test (track, generalize, frozen or still
+/// learning) or a frozen learn, without a map file.
+bool learnsMapFirst(const ExperimentSpec& spec);
 
 }  // namespace hexafly

@@ -266,6 +266,14 @@ private Q_SLOTS:
         QVERIFY(!w.preLearner().running());
         QTest::qWait(1500);  // longer than the learning took above
         QVERIFY(w.statusBar()->currentMessage().isEmpty());
+
+        // A test that goes on learning (mode on) learns its map first too, as headless.
+        const QString on = dir.filePath("t_on.json");
+        std::ofstream(on.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "track",
+            "seed": 5, "duration_s": 60, "learning": {"mode": "on", "prelearn_duration_s": 30}})";
+        w.openScenarioFile(on);
+        QVERIFY(w.preLearner().running());
+        QVERIFY(w.worker().paused());
     }
 
     void aScenariosOwnProfileIsShownAndFollowed() {

@@ -24,6 +24,7 @@
 #include "workbench/timeline_bar.h"
 #include "workbench/video_recorder.h"
 #include "workbench/workbench_controller.h"
+#include "experiments/run_experiment.h"
 
 namespace hexafly {
 
@@ -132,7 +133,7 @@ void MainWindow::openScenarioFile(const QString& file) {
     m_preLearner->cancel();
     m_controller->applyScenario(o, m_panel->learning());
     rebuildScene(o.scenario.spec.sim);
-    if (o.mode == LearningSession::Mode::Frozen && !o.scenario.spec.mapFile)
+    if (learnsMapFirst(o.scenario.spec))
         learnScenarioMap(o);
     updateStatus();
     setWindowTitle("hexafly — " + QString::fromStdString(o.scenario.name));
@@ -151,7 +152,7 @@ void MainWindow::learnScenarioMap(const WorkbenchController::Opened& o) {
         m_controller->applyScenario(withMap, m_panel->learning());
         m_play->setChecked(true);
         statusBar()->showMessage("the scenario's map is learned (" + mapFile +
-                                     "); the frozen test runs with it (File ▸ Save Motor Map keeps it)",
+                                     "); the scenario's test runs with it (File ▸ Save Motor Map keeps it)",
                                  10000);
     });
 }
@@ -222,7 +223,7 @@ QString MainWindow::statusText() const {
                 .arg(timeline()->frames());
     else if (m_preLearner->running())
         return QString("learning the scenario's Motor Map first, as its headless run does: %1 % of %2 s simulated "
-                       "(then the frozen test runs with it)")
+                       "(then the scenario's test runs with it)")
             .arg(100.0 * m_preLearner->fraction(), 0, 'f', 0)
             .arg(m_preLearner->durationS(), 0, 'f', 0);
     else
