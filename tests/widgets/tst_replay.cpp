@@ -104,13 +104,20 @@ private Q_SLOTS:
                 QVERIFY(asFloat(r.legX1[g], l.legX1[g]) && asFloat(r.doubleX1[g], l.doubleX1[g]));
             ++compared;
         }
-        QCOMPARE(replayed.back().t, live.back().t);
         QVERIFY(compared > 150);
-        // Every second live step is a frame: the replay holds half the live samples since it began.
-        std::size_t since = 0;
+        // Every even step is a frame (the worker may have stepped an odd number of times before
+        // the pause took): the replay holds exactly the live samples at even steps since it began.
+        const double dt = defaultSimulationConfig().world.dt;
+        std::size_t frames = 0;
+        double lastFrameT = -1;
         for (const SimSample& l : live)
-            since += l.t >= replayed.front().t - 1e-12 ? 1 : 0;
-        QCOMPARE(replayed.size(), (since + 1) / 2);
+            if (l.t >= replayed.front().t - 1e-12 && std::llround(l.t / dt) % 2 == 0) {
+                ++frames;
+                lastFrameT = l.t;
+            }
+        QCOMPARE(replayed.size(), frames);
+        QCOMPARE(replayed.back().t, lastFrameT);
+        QVERIFY(live.back().t - replayed.back().t < 1.5 * dt);
     }
 
     void aLiveRunScrubsBackThroughItsHistory() {
