@@ -274,6 +274,12 @@ private Q_SLOTS:
         w.openScenarioFile(on);
         QVERIFY(w.preLearner().running());
         QVERIFY(w.worker().paused());
+        auto* mode = w.findChild<QComboBox*>("learnMode");
+        QCOMPARE(mode->currentIndex(), 1);  // learning, the test's mode
+        w.findChild<QSlider*>("target")->setValue(45);
+        QVERIFY(w.preLearner().running());  // its own mode's intent does not drop it
+        mode->setCurrentIndex(2);           // frozen: another test than the map is learned for
+        QVERIFY(!w.preLearner().running());
     }
 
     void aScenariosOwnProfileIsShownAndFollowed() {

@@ -110,8 +110,9 @@ void MainWindow::arrangePlots(bool tiled) {
 void MainWindow::handleIntent(const ControlIntent& i) {
     if (std::holds_alternative<intent::CouplingGain>(i))
         updateStatus();  // the bound's warning
-    if (const auto* l = std::get_if<intent::Learning>(&i); l && l->mode != LearningSession::Mode::Frozen)
-        m_preLearner->cancel();  // the user chose another mode than the frozen test the map is learned for
+    if (const auto* l = std::get_if<intent::Learning>(&i);
+        l && l->mode != (m_preLearner->forFrozenTest() ? LearningSession::Mode::Frozen : LearningSession::Mode::On))
+        m_preLearner->cancel();  // the user chose another mode than the test the map is learned for
     if (!m_controller->handle(i, m_panel->phases()))
         return;
     m_preLearner->cancel();  // the simulation was rebuilt as the user set it

@@ -32,6 +32,7 @@ void MapPreLearner::start(const ExperimentSpec& frozen,
     const std::string folder = m_dir.filePath(QString("map-%1").arg(generation)).toStdString();
     m_fraction = 0.0;
     m_durationS = spec.durationS;
+    m_forFrozenTest = frozen.frozen;
     m_running = true;
     m_thread.enqueue(m_context, [this, spec, folder, generation, done]() -> std::function<void()> {
         if (generation != m_generation)

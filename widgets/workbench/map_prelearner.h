@@ -1,7 +1,7 @@
-// A frozen scenario without a Motor Map (resources/scenarios/track_paper.json) is run headless
+// A test scenario without a Motor Map (resources/scenarios/track_paper.json) is run headless
 // after learning one first (runExperiment: preLearningSpec, the same seed, robot, gate and
 // box). The workbench does the same: the map is learned on a thread of its own, the window
-// says how far it has got, and the frozen test then runs with that map, not a fresh one.
+// says how far it has got, and the test then runs with that map, not a fresh one.
 #pragma once
 
 #include <QString>
@@ -33,6 +33,9 @@ public:
     /// Drops the learning under way (its answer is never delivered).
     void cancel();
     bool running() const { return m_running.load(); }
+    /// Whether the test the map is learned for acts with frozen weights (learning.mode frozen),
+    /// or goes on learning (on).
+    bool forFrozenTest() const { return m_forFrozenTest.load(); }
     /// Of the learning under way: the fraction done, and its length (s of simulated time).
     double fraction() const { return m_fraction.load(); }
     double durationS() const { return m_durationS.load(); }
@@ -41,7 +44,7 @@ private:
     QObject* m_context;
     QTemporaryDir m_dir;  ///< the learned maps (and their runs' files)
     std::atomic<std::uint64_t> m_generation{0};
-    std::atomic<bool> m_running{false};
+    std::atomic<bool> m_running{false}, m_forFrozenTest{true};
     std::atomic<double> m_fraction{0.0}, m_durationS{0.0};
     WorkThread m_thread{false};  ///< last: joined before the members its job uses go
 };
