@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
 # byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs
-# and segments that start from tiles, a frozen track, a landscape (its measured points kept),
-# and a study whose learn run was cut mid-way.
+# and segments that start from tiles, a frozen track, a track that goes on learning, a
+# landscape (its measured points kept) and a study whose learn run was cut mid-way.
 set -euo pipefail
 hexafly=$1
 tmp=$(mktemp -d)
@@ -79,6 +79,15 @@ kill_when "$tmp/track2" past12 "${track[@]}"
 "$hexafly" --headless --resume "$tmp/track2" --quiet >/dev/null
 for f in track.csv track_map.json track_trajectory.csv track.hxrec; do cmp "$tmp/track1/$f" "$tmp/track2/$f"; done
 same_summary "$tmp/track1/summary.json" "$tmp/track2/summary.json"
+# A track whose map goes on learning in the test (learning.mode=on): its checkpoint holds
+# the map as it learns.
+ontrack=("${track[@]}" --set learning.mode=on)
+"$hexafly" --headless "${ontrack[@]}" --quiet --out "$tmp/ontrack1" >/dev/null
+kill_when "$tmp/ontrack2" past12 "${ontrack[@]}"
+"$hexafly" --headless --resume "$tmp/ontrack2" --quiet >/dev/null
+for f in track.csv track_map.json track_trajectory.csv track.hxrec; do cmp "$tmp/ontrack1/$f" "$tmp/ontrack2/$f"; done
+same_summary "$tmp/ontrack1/summary.json" "$tmp/ontrack2/summary.json"
+! cmp -s "$tmp/ontrack1/track_map.json" "$tmp/learn1/learn_map.json"  # it did learn
 
 land=(landscape --step 60 --threads 2)
 "$hexafly" --headless "${land[@]}" --quiet --out "$tmp/land1" >/dev/null
