@@ -87,7 +87,10 @@ kill_when "$tmp/ontrack2" past12 "${ontrack[@]}"
 "$hexafly" --headless --resume "$tmp/ontrack2" --quiet >/dev/null
 for f in track.csv track_map.json track_trajectory.csv track.hxrec; do cmp "$tmp/ontrack1/$f" "$tmp/ontrack2/$f"; done
 same_summary "$tmp/ontrack1/summary.json" "$tmp/ontrack2/summary.json"
-! cmp -s "$tmp/ontrack1/track_map.json" "$tmp/learn1/learn_map.json"  # it did learn
+if cmp -s "$tmp/ontrack1/track_map.json" "$tmp/learn1/learn_map.json"; then
+  echo "a track with learning.mode=on left its map unchanged"
+  exit 1
+fi
 
 land=(landscape --step 60 --threads 2)
 "$hexafly" --headless "${land[@]}" --quiet --out "$tmp/land1" >/dev/null
