@@ -34,6 +34,11 @@ RunResult runHexafly(const std::string& args) {
     return r;
 }
 
+std::string readFile(const fs::path& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 fs::path scratch(const std::string& name) {
     fs::path d = fs::temp_directory_path() / ("hexafly-cli-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(d);
@@ -349,11 +354,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     const auto tj = nlohmann::json::parse(tin);
     ASSERT_EQ(tj["segments"].size(), 2u);
     EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
-    const auto mapText = [](const fs::path& f) {
-        std::ifstream in(f);
-        return std::string(std::istreambuf_iterator<char>(in), {});
-    };
-    EXPECT_EQ(mapText(out2 / "track_map.json"), mapText(out / "learn_map.json")) << "a frozen test changes nothing";
+    EXPECT_EQ(readFile(out2 / "track_map.json"), readFile(out / "learn_map.json")) << "a frozen test changes nothing";
     // A test that goes on learning (not the paper's): the same map, its weights move.
     const fs::path out3 = scratch("track_on");
     const auto on =
@@ -364,9 +365,9 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     const auto oj = nlohmann::json::parse(oin);
     EXPECT_EQ(oj["settings"]["learning.mode"], "on");
     ASSERT_EQ(oj["segments"].size(), 2u);
-    const auto learned = nlohmann::json::parse(mapText(out3 / "track_map.json"));
+    const auto learned = nlohmann::json::parse(readFile(out3 / "track_map.json"));
     EXPECT_GT(learned["learning_steps"].get<int>(),
-              nlohmann::json::parse(mapText(out / "learn_map.json"))["learning_steps"].get<int>());
+              nlohmann::json::parse(readFile(out / "learn_map.json"))["learning_steps"].get<int>());
     // Without a map it learns one first, as the frozen test does.
     const fs::path out4 = scratch("track_on_fresh");
     const auto fresh = runHexafly("--headless track --duration 10 --quiet --set learning.mode=on --set "
@@ -421,13 +422,9 @@ TEST(CliRun, LandscapeDoesNotDependOnTheThreadCount) {
     const fs::path a = scratch("land1"), b = scratch("land2");
     ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 1 --quiet --out " + a.string()).status, 0);
     ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 2 --quiet --out " + b.string()).status, 0);
-    auto read = [](const fs::path& p) {
-        std::ifstream in(p);
-        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    };
-    const std::string ca = read(a / "landscape.csv");
+    const std::string ca = readFile(a / "landscape.csv");
     EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), 17);  // header + 4 x 4 points
-    EXPECT_EQ(ca, read(b / "landscape.csv"));
+    EXPECT_EQ(ca, readFile(b / "landscape.csv"));
     EXPECT_TRUE(fs::exists(a / "landscape.png"));
     fs::remove_all(a);
     fs::remove_all(b);
@@ -443,10 +440,6 @@ TEST(CliRun, BadRobotFileIsNamed) {
 }
 
 namespace {
-std::string readFile(const fs::path& f) {
-    std::ifstream in(f);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 // summary.json without its timing block (wall times differ from run to run).
 nlohmann::json summaryWithoutTiming(const fs::path& dir) {
     auto j = nlohmann::json::parse(readFile(dir / "summary.json"));

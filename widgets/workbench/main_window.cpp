@@ -10,6 +10,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "experiments/run_experiment.h"
 #include "scene/osg_view_widget.h"
 #include "scene/robot_scene.h"
 #include "workbench/background_reader.h"
@@ -24,7 +25,6 @@
 #include "workbench/timeline_bar.h"
 #include "workbench/video_recorder.h"
 #include "workbench/workbench_controller.h"
-#include "experiments/run_experiment.h"
 
 namespace hexafly {
 
