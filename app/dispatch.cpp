@@ -48,6 +48,10 @@ void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
     }
     if (run.landscape)
         std::printf(": %d points in %.1f s", int(run.landscape->points.size()), r.wallTimeS);
+    if (run.preLearnRounds)
+        std::printf("\n  map learned first in %d round%s; its check (learning.validation_speeds_bl_s) %s",
+                    *run.preLearnRounds, *run.preLearnRounds == 1 ? "" : "s",
+                    run.preLearnValidated.value_or(false) ? "passed" : "missed");
     std::printf("\n");
     if (r.blewUp)
         std::cerr << "hexafly: " << r.message << "\n  results up to that step: " << r.summaryFile << "\n";
@@ -57,7 +61,7 @@ void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
 void drawFigures(const ExperimentSpec& spec, const ExperimentRun& run, const std::filesystem::path& dir, bool print) {
     std::vector<std::string> files;
     if (run.preLearn)
-        writeLearnFigures(*run.preLearn, *run.preLearnSpec, dir.string());
+        writeLearnFigures(*run.preLearn, *run.preLearnSpec, run.preLearnDir.value_or(dir).string());
     if (run.learn)
         files = writeLearnFigures(*run.learn, spec, dir.string());
     if (run.landscape &&

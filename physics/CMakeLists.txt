@@ -17,6 +17,7 @@ add_library(hexphys STATIC
   experiments/physics_params.cpp
   experiments/learning_params.cpp
   experiments/run_record.cpp
+  experiments/prelearning.cpp
   experiments/run_experiment.cpp
   experiments/study.cpp
   experiments/parallel.cpp

@@ -26,6 +26,10 @@ std::string defaultRobotFile();
 /// learn's 1500 s that visit the slow, middle and fast speeds from below and from above.
 inline const std::vector<double> kVaryingPreLearnBlS{0.46, 0.89, 0.57, 0.71, 0.46, 0.71, 0.89, 0.57, 0.71, 0.46};
 
+/// The check of a map learned in rounds: speeds that none of the README's tracking profiles
+/// uses, down, up and down again inside the robot's range (0.46-0.80 BL/s from G1's box).
+inline const std::vector<double> kValidationSpeedsBlS{0.65, 0.51, 0.73, 0.60};
+
 /// Where each segment of a map's learning begins (learn's own segments; the map that track
 /// and generalize learn first).
 enum class SegmentStarts {
@@ -61,6 +65,13 @@ struct ExperimentSpec {
     /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
     std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
     double preLearnDurationS = 1500.0;  ///< ... over this long (learn's default duration)
+    /// [PROPOSAL, README "A map that passes a check"] > 1: the map is learned in rounds, each
+    /// continuing the last one's map, until, frozen, it holds every segment of the validation
+    /// profile (validationSpeedsBlS, validationSegmentS each), at most this many; 1: the
+    /// paper's single learning, no check.
+    int preLearnRounds = 1;
+    std::vector<double> validationSpeedsBlS = kValidationSpeedsBlS;
+    double validationSegmentS = 150.0;
     SegmentStarts segmentStarts = SegmentStarts::WalkOn;
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)

@@ -88,6 +88,28 @@ void addReferenceParams(std::vector<ExperimentParam>& r) {
               1, 1e6),
         kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
         [](auto& s) -> auto& { return s.preLearnDurationS; }));
+    r.push_back(plain<int>(
+        range(info("learning.prelearn_rounds", "", "", T::Integer,
+                   "without --map: > 1, the map is learned in rounds of learning.prelearn_duration_s, each "
+                   "continuing the last one's map, until, frozen, it holds every segment of the validation "
+                   "profile within 0.05 BL/s (not the paper's; the check is another run, with a seed of its "
+                   "own), at most this many; 1: one learning, as the paper's"),
+              1, 20),
+        kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
+        [](auto& s) -> auto& { return s.preLearnRounds; }));
+    r.push_back(plain<std::vector<double>>(
+        range(info("learning.validation_speeds_bl_s", "", "BL/s", T::Reals,
+                   "with learning.prelearn_rounds > 1: the reference speeds of the check, from G1, one "
+                   "segment of learning.validation_segment_s each (keep them apart from the test's)"),
+              0.05, 2),
+        kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
+        [](auto& s) -> auto& { return s.validationSpeedsBlS; }));
+    r.push_back(plain<double>(
+        range(info("learning.validation_segment_s", "", "s", T::Real,
+                   "with learning.prelearn_rounds > 1: how long each speed of the check lasts"),
+              10, 1e5),
+        kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
+        [](auto& s) -> auto& { return s.validationSegmentS; }));
     {
         ParamInfo p = range(
             info("reference.starts_s", "", "s", T::Reals, "start of each reference segment, the first 0"), 0, 1e6);

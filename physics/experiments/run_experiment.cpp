@@ -37,59 +37,39 @@ void runCpg(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, Experim
 
 }  // namespace
 
-ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
-    ExperimentSpec l = ExperimentSpec::forKind(ExperimentKind::Learn);
-    l.sim = frozen.sim;
-    l.sim.controller.phases = gaitPhases(Gait::G1);
-    l.seed = frozen.seed;
-    l.map = frozen.map;
-    l.avoidance = frozen.avoidance;
-    l.phaseBox = frozen.phaseBox;
-    l.sampleDtS = frozen.sampleDtS;
-    l.durationS = frozen.preLearnDurationS;
-    l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over the learning's duration
-    l.segmentStarts = frozen.segmentStarts;
-    return l;
-}
-
-bool learnsMapFirst(const ExperimentSpec& spec) {
-    return (spec.frozen || spec.kind != ExperimentKind::Learn) && !spec.mapFile;
-}
-
 bool isResumableKind(ExperimentKind k) {
     return isLearningKind(k) || k == ExperimentKind::Landscape;
 }
 
 namespace {
-// A test (track, generalize, or a frozen learn) without a map learns one first, in the same
-// folder: on resume that learning is over when its map is there and its checkpoint is gone.
-bool preLearningFinished(const OutputDir& out) {
-    return std::filesystem::exists(out.path() / "learn_map.json") &&
-           !std::filesystem::exists(checkpointPath(out.path(), ExperimentKind::Learn));
-}
-
 void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, const RunOptions& opt,
                  ExperimentRun& run) {
-    const std::string name = experimentName(spec.kind);
     ExperimentSpec s = spec;
+    std::optional<PreLearning> pre;
     if (learnsMapFirst(s)) {
-        run.preLearnSpec = preLearningSpec(spec);
-        if (opt.resume && preLearningFinished(out)) {
-            s.mapFile = (out.path() / "learn_map.json").string();
-        } else {
-            run.preLearn =
-                runLearnExperiment(*run.preLearnSpec, out,
-                                   stage(p, name + ": learning a map first", run.preLearnSpec->durationS), opt.resume);
-            p.end();
-            if (run.preLearn->run.blewUp) {
-                run.record = run.preLearn->run;
-                return;
-            }
-            s.mapFile = run.preLearn->mapFile;
+        pre = learnMapFirst(spec, out, p, opt.resume);
+        run.preLearn = pre->last;
+        run.preLearnSpec = pre->lastSpec;
+        run.preLearnDir = pre->lastDir;
+        if (!pre->checks.empty()) {
+            run.preLearnRounds = pre->rounds;
+            run.preLearnValidated = pre->checks.back();
         }
+        if (pre->blewUp) {
+            run.record = *pre->blewUp;
+            return;
+        }
+        s.mapFile = pre->mapFile;
     }
-    run.learn = runLearnExperiment(s, out, stage(p, name, s.durationS), opt.resume);
+    p.begin(experimentName(spec.kind), s.durationS, "s");
+    run.learn = runLearnExperiment(
+        s, out, [&p](double f, double v) { p.update(f, v); }, opt.resume);
     run.record = run.learn->run;
+    if (pre && !pre->checks.empty()) {
+        notePreLearning(*pre, run.record);
+        notePreLearning(*pre, run.learn->run);
+        writeSummary(s, run.record, out);
+    }
 }
 }  // namespace
 

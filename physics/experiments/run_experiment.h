@@ -3,11 +3,13 @@
 // and returns the common record with the experiment's detailed result for figures.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 
 #include "experiments/cpg_experiment.h"
 #include "experiments/landscape_experiment.h"
 #include "experiments/learning_experiments.h"
+#include "experiments/prelearning.h"
 #include "experiments/progress.h"
 #include "experiments/walking_experiments.h"
 
@@ -33,6 +35,10 @@ struct ExperimentRun {
     std::optional<LearnResult> learn;
     std::optional<LearnResult> preLearn;  ///< the map learned first when a frozen run had none
     std::optional<ExperimentSpec> preLearnSpec;
+    std::optional<std::filesystem::path> preLearnDir;  ///< its folder (out, or out/prelearn-k)
+    /// With learning.prelearn_rounds > 1: the rounds learned, and whether the map passed its check.
+    std::optional<int> preLearnRounds;
+    std::optional<bool> preLearnValidated;
     std::optional<LandscapeResult> landscape;
 };
 
@@ -41,12 +47,5 @@ struct ExperimentRun {
 /// Throws on bad input (ParamError, RobotFileError, ...); a blow-up is a record, not a throw.
 ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, ProgressSink& progress,
                             const RunOptions& opt = {});
-
-/// The learn spec a frozen run without a map learns its map with.
-ExperimentSpec preLearningSpec(const ExperimentSpec& frozen);
-
-/// Whether spec's run learns its map first: a test (track, generalize, frozen or still
-/// learning) or a frozen learn, without a map file.
-bool learnsMapFirst(const ExperimentSpec& spec);
 
 }  // namespace hexafly

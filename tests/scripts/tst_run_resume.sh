@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
 # byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs
-# and segments that start from tiles, a frozen track, a track that goes on learning, a
-# landscape (its measured points kept) and a study whose learn run was cut mid-way.
+# and segments that start from tiles, a frozen track, a track that goes on learning, a track
+# whose map is learned in rounds, a landscape (its measured points kept) and a study whose learn run was cut mid-way.
 set -euo pipefail
 hexafly=$1
 tmp=$(mktemp -d)
@@ -35,8 +35,8 @@ whole() {  # every visible file is whole: JSON parses, CSV ends in a newline
   find "$1" -name '*.json' ! -name '.*' -print0 | xargs -0 -r -n1 python3 -c "import json,sys; json.load(open(sys.argv[1]))"
   find "$1" -name '*.csv' ! -name '.*' -print0 | xargs -0 -r -n1 sh -c '[ "$(tail -c1 "$1" | od -An -c | tr -d " ")" = "\n" ]' sh
 }
-same_summary() {
-  strip() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d.pop('timing'); print(json.dumps(d, sort_keys=True))" "$1"; }
+same_summary() {  # (a map learned in the run's own folder is named by its path there)
+  strip() { python3 -c "import json,sys,os; d=json.load(open(sys.argv[1])); d.pop('timing'); m=d['settings'].get('learning.map'); d['settings']['learning.map']=os.path.relpath(m, os.path.dirname(sys.argv[1])) if m else m; print(json.dumps(d, sort_keys=True))" "$1"; }
   strip "$1" >"$tmp/a.json"
   strip "$2" >"$tmp/b.json"
   cmp "$tmp/a.json" "$tmp/b.json"
@@ -91,6 +91,19 @@ if cmp -s "$tmp/ontrack1/track_map.json" "$tmp/learn1/learn_map.json"; then
   echo "a track with learning.mode=on left its map unchanged"
   exit 1
 fi
+
+# A track whose map is learned in rounds until it passes a check (learning.prelearn_rounds),
+# killed in its second round: the rounds finished are kept, the one under way resumes.
+rounds=(track --duration 30 --seed 13 --checkpoint 5 --set learning.prelearn_rounds=3
+  --set learning.prelearn_duration_s=60 --set learning.validation_segment_s=20)
+"$hexafly" --headless "${rounds[@]}" --quiet --out "$tmp/rounds1" >/dev/null
+[[ -e $tmp/rounds1/prelearn-2/learn_map.json ]] || { echo "seed 13's first map passed its check: no round 2 to kill"; exit 1; }
+round2() { [[ $(checkpoint_t "$1/prelearn-2") -ge 20 ]]; }
+kill_when "$tmp/rounds2" round2 "${rounds[@]}"
+echo "track killed in its map's round 2 after its checkpoint at t = $(checkpoint_t "$tmp/rounds2/prelearn-2") s"
+"$hexafly" --headless --resume "$tmp/rounds2" --quiet >/dev/null
+for f in track.csv track_map.json prelearn-2/learn_map.json; do cmp "$tmp/rounds1/$f" "$tmp/rounds2/$f"; done
+same_summary "$tmp/rounds1/summary.json" "$tmp/rounds2/summary.json"
 
 land=(landscape --step 60 --threads 2)
 "$hexafly" --headless "${land[@]}" --quiet --out "$tmp/land1" >/dev/null

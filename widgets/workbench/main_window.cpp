@@ -223,8 +223,9 @@ QString MainWindow::statusText() const {
                 .arg(timeline()->frame() + 1)
                 .arg(timeline()->frames());
     else if (m_preLearner->running())
-        return QString("learning the scenario's Motor Map first, as its headless run does: %1 % of %2 s simulated "
-                       "(then the scenario's test runs with it)")
+        return QString("learning the scenario's Motor Map first, as its headless run does (%1): %2 % of %3 s "
+                       "simulated (then the scenario's test runs with it)")
+            .arg(m_preLearner->stage())
             .arg(100.0 * m_preLearner->fraction(), 0, 'f', 0)
             .arg(m_preLearner->durationS(), 0, 'f', 0);
     else

@@ -1,7 +1,7 @@
 // A test scenario without a Motor Map (resources/scenarios/track_paper.json) is run headless
-// after learning one first (runExperiment: preLearningSpec, the same seed, robot, gate and
-// box). The workbench does the same: the map is learned on a thread of its own, the window
-// says how far it has got, and the test then runs with that map, not a fresh one.
+// after learning one first (learnMapFirst: the same seed, robot, gate, box and rounds). The workbench does the same:
+// the map is learned on a thread of its own, the window says how far it has got, and the test then runs with that map,
+// not a fresh one.
 #pragma once
 
 #include <QString>
@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 
 #include "experiments/experiment_spec.h"
 #include "workbench/work_thread.h"
@@ -39,6 +40,14 @@ public:
     /// Of the learning under way: the fraction done, and its length (s of simulated time).
     double fraction() const { return m_fraction.load(); }
     double durationS() const { return m_durationS.load(); }
+    /// The stage under way ("track: learning a map first (round 2)", "track: checking the
+    /// map (round 2)"; empty before the first begins).
+    QString stage() const;
+
+    // For the learning's progress (on its thread).
+    void setStage(const QString& label, double durationS);
+    /// false: the learning of `generation` has been superseded.
+    bool setFraction(std::uint64_t generation, double fraction);
 
 private:
     QObject* m_context;
@@ -46,6 +55,8 @@ private:
     std::atomic<std::uint64_t> m_generation{0};
     std::atomic<bool> m_running{false}, m_forFrozenTest{true};
     std::atomic<double> m_fraction{0.0}, m_durationS{0.0};
+    mutable std::mutex m_stageMutex;
+    QString m_stage;
     WorkThread m_thread{false};  ///< last: joined before the members its job uses go
 };
 
