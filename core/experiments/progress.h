@@ -4,6 +4,7 @@
 // whole study instead.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace hexafly {
@@ -16,6 +17,13 @@ public:
     virtual void update(double fraction, double value) = 0;
     virtual void end() = 0;
 };
+
+/// Begins a stage on p and returns the callback (fraction, value) an experiment reports it through.
+inline std::function<void(double, double)> beginStage(ProgressSink& p, const std::string& label, double total,
+                                                      const std::string& unit = "s") {
+    p.begin(label, total, unit);
+    return [&p](double f, double v) { p.update(f, v); };
+}
 
 /// Reports nothing.
 class SilentProgress : public ProgressSink {

@@ -85,9 +85,7 @@ bool learnRound(const ExperimentSpec& l, OutputDir& dir, const std::string& labe
         pre.mapFile = (dir.path() / "learn_map.json").string();
         pre.last.reset();
     } else {
-        p.begin(label, l.durationS, "s");
-        pre.last = runLearnExperiment(
-            l, dir, [&p](double f, double v) { p.update(f, v); }, resume);
+        pre.last = runLearnExperiment(l, dir, beginStage(p, label, l.durationS), resume);
         p.end();
         if (pre.last->run.blewUp) {
             pre.blewUp = pre.last->run;
@@ -102,8 +100,7 @@ bool learnRound(const ExperimentSpec& l, OutputDir& dir, const std::string& labe
 
 // The check after a round (run again on resume: it is short and deterministic); false: it blew up.
 bool checkRound(const ExperimentSpec& v, OutputDir& dir, const std::string& label, ProgressSink& p, PreLearning& pre) {
-    p.begin(label, v.durationS, "s");
-    const LearnResult r = runLearnExperiment(v, dir, [&p](double f, double x) { p.update(f, x); });
+    const LearnResult r = runLearnExperiment(v, dir, beginStage(p, label, v.durationS));
     p.end();
     if (r.run.blewUp) {
         pre.blewUp = r.run;

@@ -9,11 +9,6 @@ namespace hexafly {
 
 namespace {
 
-ProgressFn stage(ProgressSink& p, const std::string& label, double total, const std::string& unit = "s") {
-    p.begin(label, total, unit);
-    return [&p](double f, double v) { p.update(f, v); };
-}
-
 CpgExperimentConfig cpgConfigOf(const ExperimentSpec& s) {
     CpgExperimentConfig c;
     c.controller = s.sim.controller;
@@ -26,7 +21,7 @@ CpgExperimentConfig cpgConfigOf(const ExperimentSpec& s) {
 
 void runCpg(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, ExperimentRun& run) {
     spec.validate();
-    run.cpg = runCpgExperiment(cpgConfigOf(spec), out, stage(p, "cpg", spec.durationS));
+    run.cpg = runCpgExperiment(cpgConfigOf(spec), out, beginStage(p, "cpg", spec.durationS));
     RunRecord& r = run.record;
     r.simTimeS = run.cpg->simTimeS;
     r.wallTimeS = run.cpg->wallTimeS;
@@ -61,15 +56,12 @@ void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, co
         }
         s.mapFile = pre->mapFile;
     }
-    p.begin(experimentName(spec.kind), s.durationS, "s");
-    run.learn = runLearnExperiment(
-        s, out, [&p](double f, double v) { p.update(f, v); }, opt.resume);
-    run.record = run.learn->run;
+    run.learn = runLearnExperiment(s, out, beginStage(p, experimentName(spec.kind), s.durationS), opt.resume);
     if (pre && !pre->checks.empty()) {
-        notePreLearning(*pre, run.record);
         notePreLearning(*pre, run.learn->run);
-        writeSummary(s, run.record, out);
+        writeSummary(s, run.learn->run, out);
     }
+    run.record = run.learn->run;
 }
 }  // namespace
 
@@ -85,17 +77,17 @@ ExperimentRun runExperiment(const ExperimentSpec& spec, OutputDir& out, Progress
     case ExperimentKind::Cpg: runCpg(spec, out, p, run); break;
     case ExperimentKind::Gaits:
         run.gaits =
-            runGaitsExperiment(spec, out, stage(p, name, 3 * (spec.cycles + 1) * spec.sim.controller.stepPeriodS));
+            runGaitsExperiment(spec, out, beginStage(p, name, 3 * (spec.cycles + 1) * spec.sim.controller.stepPeriodS));
         run.record = run.gaits->run;
         break;
     case ExperimentKind::Walk:
-        run.walk = runWalkExperiment(spec, out, stage(p, name, spec.durationS));
+        run.walk = runWalkExperiment(spec, out, beginStage(p, name, spec.durationS));
         run.record = run.walk->run;
         break;
     case ExperimentKind::Landscape: {
         const double points = std::pow(360.0 / spec.landscapeStepDeg, 2) / opt.shard.count;
-        run.landscape =
-            runLandscapeExperiment(spec, out, stage(p, name, points, "points"), opt.threads, opt.shard, opt.resume);
+        run.landscape = runLandscapeExperiment(spec, out, beginStage(p, name, points, "points"), opt.threads, opt.shard,
+                                               opt.resume);
         run.record = run.landscape->run;
         break;
     }
