@@ -65,11 +65,11 @@ struct ExperimentSpec {
     /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
     std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
     double preLearnDurationS = 1500.0;  ///< ... over this long (learn's default duration)
-    /// [PROPOSAL, README "A map that passes a check"] > 1: the map is learned in rounds, each
-    /// continuing the last one's map, until, frozen, it holds every segment of the validation
-    /// profile (validationSpeedsBlS, validationSegmentS each), at most this many; 1: the
-    /// paper's single learning, no check.
-    int preLearnRounds = 1;
+    /// [PROPOSAL, README "A map that passes a check"] > 1 (the default, 4): the map is learned
+    /// in rounds, each continuing the last one's map, until, frozen, it holds every segment of
+    /// the validation profile (validationSpeedsBlS, validationSegmentS each), at most this
+    /// many; 1: the paper's single learning, no check.
+    int preLearnRounds = 4;
     std::vector<double> validationSpeedsBlS = kValidationSpeedsBlS;
     double validationSegmentS = 150.0;
     SegmentStarts segmentStarts = SegmentStarts::WalkOn;

@@ -93,7 +93,7 @@ void addReferenceParams(std::vector<ExperimentParam>& r) {
                    "without --map: > 1, the map is learned in rounds of learning.prelearn_duration_s, each "
                    "continuing the last one's map, until, frozen, it holds every segment of the validation "
                    "profile within 0.05 BL/s (not the paper's; the check is another run, with a seed of its "
-                   "own), at most this many; 1: one learning, as the paper's"),
+                   "own), at most this many; 1: one learning and no check, the paper's"),
               1, 20),
         kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
         [](auto& s) -> auto& { return s.preLearnRounds; }));

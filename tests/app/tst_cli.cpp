@@ -368,10 +368,10 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     const auto learned = nlohmann::json::parse(readFile(out3 / "track_map.json"));
     EXPECT_GT(learned["learning_steps"].get<int>(),
               nlohmann::json::parse(readFile(out / "learn_map.json"))["learning_steps"].get<int>());
-    // Without a map it learns one first, as the frozen test does.
+    // Without a map it learns one first, as the frozen test does (its checks short).
     const fs::path out4 = scratch("track_on_fresh");
     const auto fresh = runHexafly("--headless track --duration 10 --quiet --set learning.mode=on --set "
-                                  "learning.prelearn_duration_s=10 --out " +
+                                  "learning.prelearn_duration_s=10 --set learning.validation_segment_s=10 --out " +
                                   out4.string());
     ASSERT_EQ(fresh.status, 0) << fresh.output;
     EXPECT_TRUE(fs::exists(out4 / "learn_map.json"));

@@ -72,6 +72,9 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_FALSE(paper.spec.map.inputFixed);
     EXPECT_FALSE(paper.spec.map.signedSteps);
     EXPECT_FALSE(MotorMap(paper.spec.map, 1).tilesTheTorus());
+    EXPECT_EQ(paper.spec.preLearnRounds, 1) << "learned once, as its description's counts were measured";
+    EXPECT_EQ(tiled.spec.preLearnRounds, 1);
+    EXPECT_EQ(t.spec.preLearnRounds, 4) << "the default: learned until the map passes a check";
 }
 
 TEST(Scenario, ErrorsNameTheField) {

@@ -11,6 +11,7 @@
 
 #include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
+#include "experiments/prelearning.h"
 #include "experiments/scenario.h"
 #include "experiments/walking_experiments.h"
 #include "plots/figure_export.h"
@@ -216,17 +217,24 @@ private Q_SLOTS:
     }
 
     // A frozen scenario without a map learns the map its headless run would (same spec, same
-    // seed: the same weights), paused meanwhile, then runs the frozen test with it.
+    // seed, the same rounds and checks: the same weights), paused meanwhile, then runs the
+    // frozen test with it.
     void aFrozenScenarioWithoutAMapLearnsItsHeadlessMapFirst() {
         QTemporaryDir dir;
         const QString file = dir.filePath("t.json");
         std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "track",
             "seed": 5, "duration_s": 60, "reference": {"speeds_bl_s": [0.71, 0.57]},
-            "learning": {"mode": "frozen", "prelearn_duration_s": 30, "prelearn_speeds_bl_s": [0.46, 0.71]}})";
+            "learning": {"mode": "frozen", "prelearn_duration_s": 30, "prelearn_speeds_bl_s": [0.46, 0.71],
+                         "validation_segment_s": 20}})";
         const Scenario sc = loadScenario(file.toStdString());
+        QCOMPARE(sc.spec.preLearnRounds, 4);  // the default: learned until it passes a check
         OutputDir out;
         out.prepare(dir.filePath("headless").toStdString());
-        const MotorMap headless = MotorMap::load(runLearnExperiment(preLearningSpec(sc.spec), out).mapFile);
+        SilentProgress quiet;
+        const PreLearning pre = learnMapFirst(sc.spec, out, quiet, false);
+        QVERIFY(!pre.blewUp);
+        QVERIFY(pre.rounds >= 1 && int(pre.checks.size()) == pre.rounds);
+        const MotorMap headless = MotorMap::load(pre.mapFile);
         QVERIFY(headless.learningSteps() > 0);
 
         MainWindow w(learningSimulationConfig(), 1, false);

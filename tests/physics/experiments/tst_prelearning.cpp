@@ -1,6 +1,7 @@
 // Tests for learning.prelearn_rounds (physics/experiments/prelearning.cpp): the map a test
 // learns first, in rounds that each continue the last one's map until a frozen check on the
-// validation profile passes; one round (the default) is the paper's learning, unchanged.
+// validation profile passes (the default, at most 4 rounds); one round is the paper's
+// learning, unchanged.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,7 +72,7 @@ TEST(PreLearning, ACheckHoldsEverySegmentWithinTheBand) {
 
 TEST(PreLearning, RoundsAndChecksHaveSpecsAndSeedsOfTheirOwn) {
     ExperimentSpec t = ExperimentSpec::forKind(ExperimentKind::Track);
-    EXPECT_EQ(t.preLearnRounds, 1) << "the paper's single learning by default";
+    EXPECT_EQ(t.preLearnRounds, 4) << "learned until it passes a check by default (README)";
     EXPECT_FALSE(learnsMapFirst(ExperimentSpec::forKind(ExperimentKind::Learn)));
     EXPECT_TRUE(learnsMapFirst(t));
     EXPECT_THROW(applyParams(t, {{"learning.prelearn_rounds", 0}}), ParamError);
