@@ -41,10 +41,11 @@ Experiments:
              learn_map.json (reusable with --map), learn.hxrec (the recording: hexafly
              learn.hxrec replays it) and figures.
   track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
-             first learns one (learn's defaults) and tracks with that (--set
+             first learns one (learn's defaults), again until it holds a check profile
+             (learning.prelearn_rounds; 1: once, the paper's), and tracks with that (--set
              learning.mode=on: the map goes on learning in the test, not the paper's).
   generalize the frozen map started from another gait, G2 by default (Fig. 5.9); without
-             --map it first learns one.
+             --map it first learns one, as track does.
   landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
              learning iteration (settle one cycle, measure two), in parallel threads.
              Writes summary.json, landscape.csv and landscape.png.

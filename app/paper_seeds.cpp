@@ -99,8 +99,9 @@ int paperSeedStudies(std::ostringstream& html, const std::filesystem::path& root
             t.push_back(v);
         }
         html << "<tr><td>generalize from " << start.texts[c]
-             << " (frozen map learned from G1): 0.57 &plusmn; 0.05 BL/s within 150 s</td><td>" << reached << "/" << n
-             << "</td><td>" << reportNumber(median(t), 1) << " s to the band</td></tr>\n";
+             << " (frozen map learned from G1 until it holds the check profile): 0.57 &plusmn; 0.05 BL/s within 150 "
+                "s</td><td>"
+             << reached << "/" << n << "</td><td>" << reportNumber(median(t), 1) << " s to the band</td></tr>\n";
     }
 
     StudyDefinition track;

@@ -141,6 +141,14 @@ PreLearning learnMapFirst(const ExperimentSpec& frozen, OutputDir& out, Progress
     return pre;
 }
 
+RunRecord blownUpPreLearning(const PreLearning& pre, const fs::path& testDir) {
+    RunRecord r = pre.blewUp.value_or(RunRecord{});
+    r.blewUp = true;
+    const fs::path stage = fs::path(r.summaryFile).parent_path();
+    r.results["blew_up_in"] = r.summaryFile.empty() ? std::string(".") : fs::relative(stage, testDir).string();
+    return r;
+}
+
 void notePreLearning(const PreLearning& pre, RunRecord& r) {
     if (pre.checks.empty())
         return;  // one round, as the paper learns: the summary stays as it was

@@ -54,6 +54,11 @@ struct PreLearning {
 PreLearning learnMapFirst(const ExperimentSpec& frozen, OutputDir& out, ProgressSink& progress, bool resume,
                           bool record = true);
 
+/// A round or check that blew up (pre.blewUp), as the test's own record: that run's status,
+/// message and results, and `blew_up_in`, the folder it ran in relative to the test's
+/// ("." for round 1, "prelearn-k", "validation-k"); the test's summary.json says it.
+RunRecord blownUpPreLearning(const PreLearning& pre, const std::filesystem::path& testDir);
+
 /// The rounds' record for the test's summary: prelearn_rounds and, with checks,
 /// prelearn_validated (whether the map the test acts with passed its check).
 void notePreLearning(const PreLearning& pre, RunRecord& testRecord);

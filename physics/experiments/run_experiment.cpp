@@ -50,8 +50,9 @@ void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, co
             run.preLearnRounds = pre->rounds;
             run.preLearnValidated = pre->checks.back();
         }
-        if (pre->blewUp) {
-            run.record = *pre->blewUp;
+        if (pre->blewUp) {  // the test's summary says which round or check blew up
+            run.record = blownUpPreLearning(*pre, out.path());
+            writeSummary(spec, run.record, out);
             return;
         }
         s.mapFile = pre->mapFile;

@@ -168,3 +168,24 @@ TEST(PreLearning, OneRoundIsThePapersLearningWithNoCheck) {
     EXPECT_TRUE(fs::exists(dir / "learn_map.json"));
     fs::remove_all(dir);
 }
+
+// A round or check that blows up ends the test: its summary, at the test's top level, says so
+// and names the stage's folder (before, the top level kept round 1's learning summary).
+TEST(PreLearning, ABlownUpRoundOrCheckIsTheTestsRecordAndNamesItsFolder) {
+    const fs::path dir = "/runs/seed-3";
+    PreLearning pre;
+    RunRecord failed;
+    failed.blewUp = true;
+    failed.message = "a link ran away";
+    failed.summaryFile = (dir / "validation-2" / "summary.json").string();
+    failed.results["segments"] = nlohmann::ordered_json::array();
+    pre.blewUp = failed;
+    const RunRecord r = blownUpPreLearning(pre, dir);
+    EXPECT_TRUE(r.blewUp);
+    EXPECT_EQ(r.message, "a link ran away");
+    EXPECT_EQ(r.results["blew_up_in"], "validation-2");
+    EXPECT_TRUE(r.results.contains("segments")) << "the stage's own results kept";
+    failed.summaryFile = (dir / "summary.json").string();  // round 1 learns in the test's folder
+    pre.blewUp = failed;
+    EXPECT_EQ(blownUpPreLearning(pre, dir).results["blew_up_in"], ".");
+}
