@@ -225,15 +225,15 @@ private Q_SLOTS:
         std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "track",
             "seed": 5, "duration_s": 60, "reference": {"speeds_bl_s": [0.71, 0.57]},
             "learning": {"mode": "frozen", "prelearn_duration_s": 30, "prelearn_speeds_bl_s": [0.46, 0.71],
-                         "validation_segment_s": 20}})";
+                         "prelearn_rounds": 2, "validation_segment_s": 20}})";
         const Scenario sc = loadScenario(file.toStdString());
-        QCOMPARE(sc.spec.preLearnRounds, 4);  // the default: learned until it passes a check
         OutputDir out;
         out.prepare(dir.filePath("headless").toStdString());
         SilentProgress quiet;
         const PreLearning pre = learnMapFirst(sc.spec, out, quiet, false);
         QVERIFY(!pre.blewUp);
-        QVERIFY(pre.rounds >= 1 && int(pre.checks.size()) == pre.rounds);
+        QCOMPARE(pre.rounds, 2);  // seed 5's first short map misses its check: a second round
+        QCOMPARE(int(pre.checks.size()), 2);
         const MotorMap headless = MotorMap::load(pre.mapFile);
         QVERIFY(headless.learningSteps() > 0);
 
@@ -244,9 +244,9 @@ private Q_SLOTS:
         w.refresh();
         QVERIFY(w.findChild<QLabel*>("statusLine")->text().contains("learning the scenario's Motor Map"));
         w.findChild<QSlider*>("target")->setValue(40);
-        QVERIFY(w.preLearner().running());  // the reference slider does not drop it
-        QTRY_VERIFY_WITH_TIMEOUT(!w.preLearner().running(), 60000);
-        QVERIFY(!w.worker().paused());  // the frozen test runs
+        QVERIFY(w.preLearner().running());                            // the reference slider does not drop it
+        QTRY_VERIFY_WITH_TIMEOUT(!w.preLearner().running(), 180000);  // two rounds and checks, under ASan too
+        QVERIFY(!w.worker().paused());                                // the frozen test runs
         QVERIFY(w.statusBar()->currentMessage().contains("map is learned"));
         auto outs = std::make_shared<std::vector<MotorMap::Vec>>();
         auto frozen = std::make_shared<std::atomic<int>>(-1);
