@@ -272,7 +272,7 @@ private Q_SLOTS:
         QVERIFY(w.preLearner().running());
         w.findChild<QComboBox*>("learnMode")->setCurrentIndex(1);  // learning
         QVERIFY(!w.preLearner().running());
-        QTest::qWait(1500);  // longer than the learning took above
+        QTest::qWait(1500);  // time for a superseded learning to stop; no answer of it shows
         QVERIFY(w.statusBar()->currentMessage().isEmpty());
 
         // A test that goes on learning (mode on) learns its map first too, as headless.
