@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <cmath>
+#include <utility>
 
 #include "plots/figure_export.h"
 #include "plots/landscape_plot.h"
@@ -13,6 +14,9 @@ namespace hexafly {
 namespace {
 // The figures of one learning run, written as <experiment>_<suffix>.png into one folder.
 struct LearnFigureWriter {
+    LearnFigureWriter(const LearnHistory& history, const ExperimentSpec& spec, QDir folder, QString runName)
+        : h(history), cfg(spec), dir(std::move(folder)), name(std::move(runName)) {}
+
     const LearnHistory& h;
     const ExperimentSpec& cfg;
     QDir dir;
@@ -109,7 +113,7 @@ struct LearnFigureWriter {
 }  // namespace
 
 std::vector<std::string> writeLearnFigures(const LearnResult& r, const ExperimentSpec& cfg, const std::string& dir) {
-    LearnFigureWriter w{r.history, cfg, QDir(QString::fromStdString(dir)), QString(experimentName(cfg.kind))};
+    LearnFigureWriter w(r.history, cfg, QDir(QString::fromStdString(dir)), QString(experimentName(cfg.kind)));
     for (const LearnIteration& it : r.history.iterations)
         w.t.push_back(it.tS);
     w.neurons = r.history.wIn.empty() ? 0 : int(r.history.wIn.front().size());
