@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
         const std::vector<double> frames = w.frameTimesMs();
         for (std::size_t k = f0 + 1; k < frames.size(); ++k)
             intervals.push_back(frames[k] - frames[k - 1]);
-        std::vector<double> refresh(w.refreshDurationsMs().begin() + long(r0), w.refreshDurationsMs().end());
+        const std::vector<double> allRefresh = w.refreshDurationsMs();  // a snapshot of the durations so far
+        std::vector<double> refresh(allRefresh.begin() + long(r0), allRefresh.end());
         const double med = percentile(intervals, 0.5), p95 = percentile(intervals, 0.95);
         std::printf("1x real time, %s, %s, window %dx%d: %zu frames in 10 s; frame interval median %.1f ms (%.1f fps), "
                     "p95 %.1f ms; GUI refresh median %.1f ms, p95 %.1f ms; measured RTF %.2f\n",

@@ -266,7 +266,8 @@ std::vector<PhasePair> tileSegmentStarts(const ExperimentSpec& spec, const Refer
     return starts;
 }
 
-LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress, bool resume) {
+LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress, bool resume,
+                               const std::function<void(RunRecord&)>& annotate) {
     if (!isLearningKind(spec.kind))
         throw std::invalid_argument("runLearnExperiment needs learn, track or generalize");
     spec.validate();
@@ -310,6 +311,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.map.save(mapPath.string());
     res.mapFile = mapPath.string();
     fillLearnRecord(res, spec, sim, name);
+    if (annotate)
+        annotate(res.run);
     writeSummary(spec, res.run, out);
     loop.finish();
     return res;

@@ -59,8 +59,10 @@ struct LearnResult {
 
 /// learn, track or generalize as spec.kind says; the map starts fresh from the seed, or from
 /// spec.mapFile. The files are named after the kind (learn.csv, track_map.json, ...).
+/// annotate, when given, adds the caller's own fields to the run's record before its
+/// summary.json is written (once).
 LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const ProgressFn& progress = {},
-                               bool resume = false);
+                               bool resume = false, const std::function<void(RunRecord&)>& annotate = {});
 
 /// A learning session on sim as a spec sets it up, whatever runs it (runLearnExperiment, the
 /// workbench's worker): the map (fresh from the seed, or spec.mapFile; frozen and searching as

@@ -149,14 +149,14 @@ RunRecord blownUpPreLearning(const PreLearning& pre, const fs::path& testDir) {
     return r;
 }
 
-void notePreLearning(const PreLearning& pre, RunRecord& r) {
+void notePreLearning(const PreLearning& pre, RunRecord& r, const fs::path& testDir) {
     if (pre.checks.empty())
         return;  // one round, as the paper learns: the summary stays as it was
     r.metric("prelearn_rounds", pre.rounds);
     r.results["prelearn_rounds"] = pre.rounds;
     r.metric("prelearn_validated", pre.checks.back() ? 1.0 : 0.0);
     r.results["prelearn_validated"] = bool(pre.checks.back());
-    r.results["prelearn_map"] = fs::relative(fs::path(pre.mapFile), fs::path(r.summaryFile).parent_path()).string();
+    r.results["prelearn_map"] = fs::relative(fs::path(pre.mapFile), testDir).string();
 }
 
 }  // namespace hexafly

@@ -61,6 +61,7 @@ RunRecord blownUpPreLearning(const PreLearning& pre, const std::filesystem::path
 
 /// The rounds' record for the test's summary: prelearn_rounds and, with checks,
 /// prelearn_validated (whether the map the test acts with passed its check).
-void notePreLearning(const PreLearning& pre, RunRecord& testRecord);
+/// testDir: the test's folder (prelearn_map is relative to it).
+void notePreLearning(const PreLearning& pre, RunRecord& testRecord, const std::filesystem::path& testDir);
 
 }  // namespace hexafly

@@ -57,11 +57,10 @@ void runLearning(const ExperimentSpec& spec, OutputDir& out, ProgressSink& p, co
         }
         s.mapFile = pre->mapFile;
     }
-    run.learn = runLearnExperiment(s, out, beginStage(p, experimentName(spec.kind), s.durationS), opt.resume);
-    if (pre && !pre->checks.empty()) {
-        notePreLearning(*pre, run.learn->run);
-        writeSummary(s, run.learn->run, out);
-    }
+    std::function<void(RunRecord&)> note;  // the rounds' record, in the test's one summary
+    if (pre)
+        note = [&](RunRecord& r) { notePreLearning(*pre, r, out.path()); };
+    run.learn = runLearnExperiment(s, out, beginStage(p, experimentName(spec.kind), s.durationS), opt.resume, note);
     run.record = run.learn->run;
 }
 }  // namespace

@@ -129,15 +129,18 @@ TEST(PreLearning, ATrackLearnsInRoundsUntilItsMapPassesTheCheck) {
         SCOPED_TRACE(k);
         ASSERT_TRUE(fs::exists(dir / ("validation-" + std::to_string(k)) / "summary.json"));
         const bool passed = holds(readJson(dir / ("validation-" + std::to_string(k)) / "summary.json"));
-        if (k < rounds)
+        if (k < rounds) {
             EXPECT_FALSE(passed) << "a round follows only a missed check";
-        else
+        } else {
             EXPECT_EQ(summary["prelearn_validated"].get<bool>(), passed);
-        if (k >= 2)
+        }
+        if (k >= 2) {
             EXPECT_TRUE(fs::exists(dir / ("prelearn-" + std::to_string(k)) / "learn_map.json"));
+        }
     }
-    if (rounds < maxRounds)
+    if (rounds < maxRounds) {
         EXPECT_TRUE(summary["prelearn_validated"].get<bool>()) << "rounds stop at the first check passed";
+    }
     EXPECT_FALSE(fs::exists(dir / ("validation-" + std::to_string(rounds + 1))));
     const std::string map = summary["prelearn_map"].get<std::string>();
     EXPECT_EQ(map, "prelearn-" + std::to_string(rounds) + "/learn_map.json");
