@@ -1,6 +1,7 @@
 # hexplots (widgets/plots/): Qwt plot classes shared by the headless figures and the
 # workbench's docks. Qt5 Widgets + Qwt; no OSG, no ODE.
 add_library(hexplots STATIC
+  plots/plot_style.cpp
   plots/time_series_plot.cpp
   plots/decimating_curve.cpp
   plots/stepping_diagram_plot.cpp

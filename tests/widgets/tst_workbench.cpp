@@ -20,6 +20,7 @@
 #include "plots/stepping_diagram_plot.h"
 #include "plots/time_series_plot.h"
 #include "plots/plot_data.h"
+#include "plots/plot_style.h"
 #include "workbench/cnn_panel.h"
 #include "workbench/control_panel.h"
 #include "workbench/exports.h"
@@ -86,6 +87,35 @@ private Q_SLOTS:
         QCOMPARE(s.phi3, 100.0);
     }
 
+    // Before any data (e.g. while a scenario's map is learned first) a plot says so, with a
+    // 0-1 time axis, instead of Qwt's empty 0-1000; data take the note away.
+    void anEmptyPlotSaysSoUntilDataCome() {
+        TimeSeriesPlot plot("t");
+        QVERIFY(showsEmptyNote(&plot));
+        plot.replot();  // the axes are laid out when drawn
+        QCOMPARE(plot.axisScaleDiv(QwtPlot::xBottom).upperBound(), 1.0);
+        plot.setSeries("a", {}, {}, Qt::black);
+        QVERIFY(showsEmptyNote(&plot));  // a series without samples is still no data
+        plot.setSeries("b", {0.0, 5.0}, {1.0, 2.0}, Qt::black);
+        QVERIFY(!showsEmptyNote(&plot));
+        QVERIFY(plot.axisAutoScale(QwtPlot::xBottom));
+        plot.replot();
+        QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 5.0);
+        plot.keepOnlySeries({});
+        QVERIFY(showsEmptyNote(&plot));
+
+        SteppingDiagramPlot diagram("s");
+        QVERIFY(showsEmptyNote(&diagram));
+        diagram.setContacts(2.0, 0.5, std::vector<std::array<bool, 6>>(4));
+        QVERIFY(!showsEmptyNote(&diagram));
+        diagram.replot();
+        QCOMPARE(diagram.axisScaleDiv(QwtPlot::xBottom).upperBound(), 4.0);
+
+        MainWindow w(defaultSimulationConfig(), 2, false);
+        QVERIFY(showsEmptyNote(w.docks().speed()));
+        QVERIFY(showsEmptyNote(w.docks().stepping()));
+    }
+
     void plotsGetDataAndTheDiagramMatchesTheContacts() {
         MainWindow w(defaultSimulationConfig(), 2, false);
         w.worker().setPaused(true);
@@ -95,6 +125,8 @@ private Q_SLOTS:
             return !w.samples().empty() && w.samples().back().t >= 5.999;
         }));
         QVERIFY(w.docks().speed()->seriesCount() == 1);
+        QVERIFY(!showsEmptyNote(w.docks().speed()));
+        QVERIFY(!showsEmptyNote(w.docks().stepping()));
         QVERIFY(w.docks().cnn()->plot()->seriesCount() == 6);
         QVERIFY(w.docks().phases()->seriesCount() == 5);
         // Bars of L1 = the runs of recorded contact over the diagram's window.

@@ -25,6 +25,12 @@ inline void setPlotTitle(QwtPlot* plot, const QString& title) {
     plot->setTitle(t);
 }
 
+/// An empty plot says so: "no data yet" in grey across its canvas and a 0-1 time axis (Qwt
+/// scales an empty axis 0-1000, which reads as a time span with nothing in it). empty false
+/// removes the note and gives the time axis back to autoscaling.
+void setEmptyNote(QwtPlot* plot, bool empty);
+bool showsEmptyNote(QwtPlot* plot);
+
 inline void applyPlotStyle(QwtPlot* plot, const QString& title) {
     setPlotTitle(plot, title);
     plot->setAutoReplot(false);

@@ -65,6 +65,7 @@ SteppingDiagramPlot::SteppingDiagramPlot(const QString& title, QWidget* parent) 
     setAxisScale(QwtPlot::yLeft, -0.6, 5.6, 1.0);
     setAxisMaxMinor(QwtPlot::yLeft, 0);
     setAxisTitle(QwtPlot::xBottom, "time (s)");
+    setEmptyNote(this, true);
 }
 
 void SteppingDiagramPlot::setContacts(double t0, double dt, const std::vector<std::array<bool, 6>>& contact,
@@ -77,7 +78,9 @@ void SteppingDiagramPlot::setContacts(double t0, double dt, const std::vector<st
         if (commanded)
             addBars(this, intervals(t0, dt, *commanded, leg), y - 0.38, 3, QColor(150, 150, 150));
     }
-    setAxisScale(QwtPlot::xBottom, t0, t0 + double(contact.size()) * dt);
+    setEmptyNote(this, contact.empty());
+    if (!contact.empty())
+        setAxisScale(QwtPlot::xBottom, t0, t0 + double(contact.size()) * dt);
 }
 
 }  // namespace hexafly

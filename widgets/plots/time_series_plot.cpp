@@ -26,6 +26,14 @@ TimeSeriesPlot::TimeSeriesPlot(const QString& title, QWidget* parent) : QwtPlot(
     insertLegend(new QwtLegend, QwtPlot::RightLegend);
     // The x axis ends where the data end (a scrolling buffer), not at the next round tick.
     axisScaleEngine(QwtPlot::xBottom)->setAttribute(QwtScaleEngine::Floating, true);
+    setEmptyNote(this, true);
+}
+
+void TimeSeriesPlot::updateEmptyNote() {
+    bool empty = true;
+    for (const QwtPlotCurve* c : m_curves)
+        empty = empty && c->dataSize() == 0;
+    setEmptyNote(this, empty);
 }
 
 QColor TimeSeriesPlot::paletteColor(int i) {
@@ -56,6 +64,7 @@ QwtPlotCurve* TimeSeriesPlot::setSeries(const QString& name, const QVector<doubl
     else
         curve->setSymbol(nullptr);
     curve->setSamples(x, y);
+    updateEmptyNote();
     return curve;
 }
 
@@ -70,6 +79,7 @@ void TimeSeriesPlot::keepOnlySeries(const QStringList& keep) {
         }
     }
     m_curves = kept;
+    updateEmptyNote();
 }
 
 void TimeSeriesPlot::addHorizontalLine(double y, const QString& label, const QColor& color) {

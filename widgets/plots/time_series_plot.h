@@ -38,6 +38,8 @@ protected:
     void resizeEvent(QResizeEvent* e) override;  // fewer time ticks when narrow
 
 private:
+    void updateEmptyNote();  // "no data yet" while every series is empty
+
     QVector<QwtPlotCurve*> m_curves;
 };
 
