@@ -90,7 +90,7 @@ struct ExperimentSpec {
     /// error-scaled rule; README, "Speed learning"): --phase-box 225:345,135:285.
     static PhaseBox g1PhaseBox();
     /// The Motor Map of the experiments: Table 5.2's, with steps scaled by the error (full at
-    /// 0.25 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
+    /// 0.125 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
     /// and a search amplitude that stays at 0.8
     /// [PROPOSAL, README "Speed learning"]. The printed rule: --steps paper
     /// --set learning.search_floor=0.2 (MotorMapParams' own defaults).
