@@ -1,28 +1,36 @@
 #!/usr/bin/env python3
 """What a frozen Motor Map can do on the measured speed landscape (idealised, noise-free).
 
-Usage: python3 scripts/frozen_map_model.py LANDSCAPE.csv   (a landscape study's
-landscape_base.csv: `hexafly --headless study landscape --seeds 1-3`). Standard library only.
+Usage: python3 scripts/frozen_map_model.py LANDSCAPE.csv [--scale S]   (a landscape study's
+landscape_base.csv: `hexafly --headless study landscape --seeds 1-3`, or the paper report's
+landscape/landscape.csv; S: the error in BL/s at which a step reaches full size,
+learning.step_error_scale_bl_s, 0.125 by default as in hexafly). Standard library only.
 
 Reads a landscape study's CSV (phi2, phi3, speed_mean_bl_s on a 15-degree grid) and plays
 frozen controllers on its bilinear, periodic interpolation:
   blind:  a map with the error as its only input: one direction d+ when too fast, d- when
-          too slow, step = min(1, |e|/0.25) * L (the default step rule); every pair of the
+          too slow, step = min(1, |e|/S) * L (the error-scaled rule); every pair of the
           36 x 36 directions is tried.
   tiles:  a 3 x 3 map with the phases as input (neurons at the tile centres), each neuron's
-          direction the tile's mean descent direction, step = clamp(e/0.25, -1, 1) * L.
+          direction the tile's mean descent direction, step = clamp(e/S, -1, 1) * L (the default rule).
   local:  an oracle that steps down the local gradient (upper bound).
 Reports, per start, the fraction of direction pairs that reach the band within 33
 iterations (150 s), and the tile map's and the oracle's outcome."""
 import csv, math, sys
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+args = sys.argv[1:]
+SCALE = 0.125
+if '--scale' in args:
+    k = args.index('--scale')
+    SCALE = float(args[k + 1])
+    del args[k:k + 2]
+rows = list(csv.DictReader(open(args[0])))
 step = 15
 n = 360 // step
 grid = [[math.nan] * n for _ in range(n)]
 for r in rows:
     i, j = int(float(r['phi2'])) // step, int(float(r['phi3'])) // step
-    v = r['speed_mean_bl_s']
+    v = r.get('speed_mean_bl_s', r.get('speed_bl_s'))
     grid[i][j] = float(v) if v else math.nan
 # points that fell in every seed: their neighbours' mean less 0.2 BL/s (a fall is slow)
 for i in range(n):
@@ -44,7 +52,7 @@ def grad(p2, p3, h=7.5):
     return ((speed(p2 + h, p3) - speed(p2 - h, p3)) / (2 * h), (speed(p2, p3 + h) - speed(p2, p3 - h)) / (2 * h))
 
 STARTS = {'G1': (270, 180), 'G2': (240, 120), 'G3': (180, 0)}
-TARGET, BAND, TOL, SCALE, ITERS = 0.57, 0.05, 0.025, 0.25, 33
+TARGET, BAND, TOL, ITERS = 0.57, 0.05, 0.025, 33
 
 def run(start, target, policy):
     p = list(start)
@@ -120,8 +128,8 @@ for L in (10, 20, 30, 40):
         print(f"   {k}x{k} tile map (ideal directions): iterations to band {t}")
     print(f"   local-gradient oracle: {({s: run(st, TARGET, local(L)) for s, st in STARTS.items()})}")
 
-# The step rule as a proportional controller: a full step L at |e| = 0.25 BL/s moves the speed
-# by about |grad v| * L, so the loop gain is |grad v| * L / 0.25 (< 1: no overshoot; < 2: stable).
+# The step rule as a proportional controller: a full step L at |e| = S BL/s moves the speed
+# by about |grad v| * L, so the loop gain is |grad v| * L / S (< 1: no overshoot; < 2: stable).
 slopes = []
 for i in range(n):
     for j in range(n):

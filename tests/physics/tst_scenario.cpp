@@ -75,6 +75,9 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_EQ(paper.spec.preLearnRounds, 1) << "learned once, as its description's counts were measured";
     EXPECT_EQ(tiled.spec.preLearnRounds, 1);
     EXPECT_EQ(t.spec.preLearnRounds, 4) << "the default: learned until the map passes a check";
+    EXPECT_DOUBLE_EQ(paper.spec.map.errorScaleBlS, 0.25) << "the step rule its description's counts were measured with";
+    EXPECT_DOUBLE_EQ(tiled.spec.map.errorScaleBlS, 0.25);
+    EXPECT_DOUBLE_EQ(t.spec.map.errorScaleBlS, 0.125) << "the default: full steps at 0.125 BL/s of error";
 }
 
 TEST(Scenario, ErrorsNameTheField) {
