@@ -245,7 +245,8 @@ void addStepParams(std::vector<ExperimentParam>& r) {
         kLearningKinds, [](auto& s) -> auto& { return s.map.stepLengthDeg; }));
     r.push_back(plain<double>(
         range(info("learning.step_error_scale_bl_s", "", "BL/s", T::Real,
-                   "with learning.steps=error: the error at which steps reach full size"),
+                   "with learning.steps=error or signed_error: the error at which a step reaches full size; "
+                   "smaller errors step proportionally less (a frozen map's loop gain; 0.25 until 2026-12-22)"),
               0, 10, true),
         kLearningKinds, [](auto& s) -> auto& { return s.map.errorScaleBlS; }));
     r.push_back(plain<double>(
