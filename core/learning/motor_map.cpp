@@ -161,7 +161,7 @@ MotorMap::Action MotorMap::propose(const Vec& input, double stepError) {
             act.lambda(k) = std::clamp(m_p.lambdaSigmaDeg * gaussian(), -m_p.lambdaClipDeg, m_p.lambdaClipDeg);
     act.increment = blendedOutput(act.winner, input) + m_a[act.winner] * act.lambda;
     if (m_p.errorScaledSteps) {
-        const double r = stepError / m_p.errorScaleBlS;
+        const double r = stepError / (m_frozen && m_frozenErrorScale > 0 ? m_frozenErrorScale : m_p.errorScaleBlS);
         act.scale = m_p.signedSteps ? std::clamp(r, -1.0, 1.0) : std::min(1.0, std::fabs(r));
         if (std::fabs(stepError) < m_p.toleranceBlS)
             act.scale = 0.0;  // within tolerance: no step, nothing tried

@@ -169,6 +169,11 @@ public:
     void setSearchWhenFrozen(bool s) { m_searchWhenFrozen = s; }
     bool searchWhenFrozen() const { return m_searchWhenFrozen; }
     bool frozen() const { return m_frozen; }
+    /// > 0: while frozen, error-scaled steps reach full size at this error (BL/s) instead of
+    /// the errorScaleBlS the map learned with [PROPOSAL, README "A frozen map's gain"]: the
+    /// gain of the learned control law, set by the run, not saved with the map; 0: the map's own.
+    void setFrozenErrorScale(double blS) { m_frozenErrorScale = blS; }
+    double frozenErrorScale() const { return m_frozenErrorScale; }
 
     /// Learning rate for a time t (Eq. 5.12).
     double eta(double t) const;
@@ -249,6 +254,7 @@ private:
     std::int64_t m_t = 0;
     bool m_frozen = false;
     bool m_searchWhenFrozen = false;
+    double m_frozenErrorScale = 0.0;
 };
 
 }  // namespace hexafly

@@ -37,7 +37,7 @@ MotorMapParams ExperimentSpec::defaultMapParams() {
     p.inputFixed = true;
     p.signedSteps = true;
     p.errorScaledSteps = true;
-    p.errorScaleBlS = 0.125;  // a frozen map's loop gain; README "Speed learning", "A step as large as the error"
+    p.errorScaleBlS = 0.25;
     p.toleranceBlS = 0.025;
     p.confirmWindows = 2;
     p.stepLengthDeg = 40;  // Table 5.2's exploration bound; README "Speed learning"

@@ -57,6 +57,9 @@ struct ExperimentSpec {
     std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
     bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning
     bool frozenSearch = false;           ///< ... but with exploration (weights still frozen) [PROPOSAL]
+    /// A frozen map's steps reach full size at this error (BL/s; 0: at the map's own
+    /// errorScaleBlS) [PROPOSAL, README "A frozen map's gain"].
+    double frozenErrorScaleBlS = 0.125;
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     /// track, generalize without a map: the reference speeds the map is first learned on
@@ -90,7 +93,7 @@ struct ExperimentSpec {
     /// error-scaled rule; README, "Speed learning"): --phase-box 225:345,135:285.
     static PhaseBox g1PhaseBox();
     /// The Motor Map of the experiments: Table 5.2's, with steps scaled by the error (full at
-    /// 0.125 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
+    /// 0.25 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
     /// and a search amplitude that stays at 0.8
     /// [PROPOSAL, README "Speed learning"]. The printed rule: --steps paper
     /// --set learning.search_floor=0.2 (MotorMapParams' own defaults).

@@ -247,6 +247,7 @@ std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec,
         spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
     initial.setFrozen(spec.frozen);
     initial.setSearchWhenFrozen(spec.frozenSearch);
+    initial.setFrozenErrorScale(spec.frozenErrorScaleBlS);
     auto session =
         std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
     session->setPhaseBox(spec.phaseBox);

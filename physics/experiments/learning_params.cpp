@@ -245,10 +245,18 @@ void addStepParams(std::vector<ExperimentParam>& r) {
         kLearningKinds, [](auto& s) -> auto& { return s.map.stepLengthDeg; }));
     r.push_back(plain<double>(
         range(info("learning.step_error_scale_bl_s", "", "BL/s", T::Real,
-                   "with learning.steps=error or signed_error: the error at which a step reaches full size; "
-                   "smaller errors step proportionally less (a frozen map's loop gain; 0.25 until 2026-12-22)"),
+                   "with learning.steps=error or signed_error: the error at which a step reaches full size while "
+                   "the map learns (frozen: learning.frozen_error_scale_bl_s); smaller errors step proportionally "
+                   "less"),
               0, 10, true),
         kLearningKinds, [](auto& s) -> auto& { return s.map.errorScaleBlS; }));
+    r.push_back(plain<double>(
+        range(info("learning.frozen_error_scale_bl_s", "", "BL/s", T::Real,
+                   "with learning.steps=error or signed_error: a frozen map's steps reach full size at this "
+                   "error instead of its learning.step_error_scale_bl_s (the learned control law's gain; 0: the "
+                   "map's own, as before 2026-12-22)"),
+              0, 10),
+        kLearningKinds, [](auto& s) -> auto& { return s.frozenErrorScaleBlS; }));
     r.push_back(plain<double>(
         range(info("learning.tolerance_bl_s", "", "BL/s", T::Real,
                    "with learning.steps=error: an error smaller than this is none; the map takes no step "

@@ -2,11 +2,15 @@
 // (clear message, non-zero exit, nothing left behind) and the files a run writes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "cli.h"
 #include "experiments/experiment_params.h"
@@ -37,6 +41,22 @@ RunResult runHexafly(const std::string& args) {
 std::string readFile(const fs::path& f) {
     std::ifstream in(f);
     return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The length (deg) of the first step a track.csv records.
+double firstStepDeg(const fs::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);  // iteration,t,speed_bl_s,v_ref,error,reward,drf,winner,dphi2,dphi3,...
+    while (std::getline(in, line)) {
+        std::vector<double> f;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');)
+            f.push_back(std::stod(c));
+        if (f.size() > 9 && std::hypot(f[8], f[9]) > 0)
+            return std::hypot(f[8], f[9]);
+    }
+    return 0;
 }
 
 fs::path scratch(const std::string& name) {
@@ -355,6 +375,16 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     ASSERT_EQ(tj["segments"].size(), 2u);
     EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
     EXPECT_EQ(readFile(out2 / "track_map.json"), readFile(out / "learn_map.json")) << "a frozen test changes nothing";
+    // Frozen, the map steps with the run's gain (full at 0.125 BL/s), not the 0.25 it learned with.
+    const fs::path own = scratch("track_own_gain");
+    const auto o = runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --map " +
+                              (out / "learn_map.json").string() + " --set learning.frozen_error_scale_bl_s=0 --out " +
+                              own.string());
+    ASSERT_EQ(o.status, 0) << o.output;
+    EXPECT_DOUBLE_EQ(tj["settings"]["learning.frozen_error_scale_bl_s"].get<double>(), 0.125);
+    EXPECT_EQ(readFile(own / "track_map.json"), readFile(out / "learn_map.json")) << "the gain is not the map's";
+    EXPECT_NEAR(firstStepDeg(out2 / "track.csv"), 2 * firstStepDeg(own / "track.csv"), 1e-6)
+        << "the same first error (0.62 BL/s of G1 against 0.7), twice the step";
     // A test that goes on learning (not the paper's): the same map, its weights move.
     const fs::path out3 = scratch("track_on");
     const auto on =

@@ -75,9 +75,11 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_EQ(paper.spec.preLearnRounds, 1) << "learned once, as its description's counts were measured";
     EXPECT_EQ(tiled.spec.preLearnRounds, 1);
     EXPECT_EQ(t.spec.preLearnRounds, 4) << "the default: learned until the map passes a check";
-    EXPECT_DOUBLE_EQ(paper.spec.map.errorScaleBlS, 0.25) << "the step rule its description's counts were measured with";
-    EXPECT_DOUBLE_EQ(tiled.spec.map.errorScaleBlS, 0.25);
-    EXPECT_DOUBLE_EQ(t.spec.map.errorScaleBlS, 0.125) << "the default: full steps at 0.125 BL/s of error";
+    EXPECT_DOUBLE_EQ(paper.spec.frozenErrorScaleBlS, 0)
+        << "frozen, the gain it learned with, as its counts were measured";
+    EXPECT_DOUBLE_EQ(tiled.spec.frozenErrorScaleBlS, 0);
+    EXPECT_DOUBLE_EQ(t.spec.frozenErrorScaleBlS, 0.125) << "the default: frozen, full steps at 0.125 BL/s of error";
+    EXPECT_DOUBLE_EQ(t.spec.map.errorScaleBlS, 0.25) << "... and learning at 0.25";
 }
 
 TEST(Scenario, ErrorsNameTheField) {

@@ -325,6 +325,28 @@ TEST(MotorMap, AnErrorWithinToleranceTakesNoStepAndTeachesNothing) {
     EXPECT_THROW(validateMotorMapParams(p), std::invalid_argument);
 }
 
+TEST(MotorMap, AFrozenMapStepsWithTheRunsGainAndLearnsWithItsOwn) {
+    MotorMapParams p;
+    p.errorScaledSteps = true;
+    p.signedSteps = true;
+    p.errorScaleBlS = 0.25;
+    p.stepLengthDeg = 40;
+    MotorMap m(p, 5);
+    for (int i = 0; i < 9; ++i)
+        m.setWeights(i, v1(-0.4 + 0.1 * i), v2(30, -40));
+    m.setFrozenErrorScale(0.125);
+    const MotorMap::Action learning = m.propose(v1(0.05), 0.05);
+    EXPECT_NEAR(learning.scale, 0.2, 1e-12) << "learning: the map's own 0.25 BL/s";
+    m.setFrozen(true);
+    const MotorMap::Action frozen = m.propose(v1(0.05), 0.05);
+    EXPECT_NEAR(frozen.scale, 0.4, 1e-12) << "frozen: the run's 0.125 BL/s";
+    EXPECT_NEAR(frozen.increment.norm(), 16.0, 1e-9) << "40 deg x 0.4, along the output";
+    EXPECT_NEAR(m.propose(v1(-0.3), -0.3).scale, -1.0, 1e-12) << "clamped as before";
+    m.setFrozenErrorScale(0);
+    EXPECT_NEAR(m.propose(v1(0.05), 0.05).scale, 0.2, 1e-12) << "0: the map's own gain";
+    EXPECT_DOUBLE_EQ(m.params().errorScaleBlS, 0.25) << "nothing of it is the map's";
+}
+
 TEST(MotorMap, ASearchFloorEqualToTheInitialAmplitudeKeepsTheSearchWide) {
     MotorMapParams p;
     p.aThreshold = p.aInit;

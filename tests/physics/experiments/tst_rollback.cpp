@@ -37,7 +37,6 @@ LearnResult learn(const fs::path& dir, double maxLinkSpeed) {
     applyParams(s,
                 {{"learning.map_input", "error"}, {"learning.steps", "error"}, {"learning.input_update", "rewarded"}});
     s.map.stepLengthDeg = 0;  // the trajectory the speed limit below was found on (the rule is not under test)
-    s.map.errorScaleBlS = 0.25;
     applyParams(s, hexafly::testing::stickingRobot());  // ... on the sticking robot
     // A limit a fast leg exceeds once (a tibia at 156 mm/s at t = 18.96 s): a "blow-up".
     s.sim.world.maxLinearSpeed = maxLinkSpeed;
