@@ -3,8 +3,9 @@
 
 Usage: python3 scripts/frozen_map_model.py LANDSCAPE.csv [--scale S]   (a landscape study's
 landscape_base.csv: `hexafly --headless study landscape --seeds 1-3`, or the paper report's
-landscape/landscape.csv; S: the error in BL/s at which a step reaches full size,
-learning.step_error_scale_bl_s, 0.125 by default as in hexafly). Standard library only.
+landscape/landscape.csv; S: the error in BL/s at which a frozen map's step reaches full size,
+learning.frozen_error_scale_bl_s, 0.125 by default as in hexafly; 0.25 is the learning's).
+Standard library only.
 
 Reads a landscape study's CSV (phi2, phi3, speed_mean_bl_s on a 15-degree grid) and plays
 frozen controllers on its bilinear, periodic interpolation:
