@@ -173,7 +173,6 @@ public:
     /// the errorScaleBlS the map learned with [PROPOSAL, README "A frozen map's gain"]: the
     /// gain of the learned control law, set by the run, not saved with the map; 0: the map's own.
     void setFrozenErrorScale(double blS) { m_frozenErrorScale = blS; }
-    double frozenErrorScale() const { return m_frozenErrorScale; }
 
     /// Learning rate for a time t (Eq. 5.12).
     double eta(double t) const;
