@@ -42,6 +42,7 @@ hexafly_gtest(tst_physics
   physics/tst_gait_physics.cpp
   physics/tst_scenario.cpp
   physics/experiments/tst_learning_session.cpp
+  physics/experiments/tst_reflex_turn.cpp
   physics/experiments/tst_segment_starts.cpp
   physics/experiments/tst_prelearning.cpp
   physics/experiments/tst_rollback.cpp
@@ -107,3 +108,10 @@ add_test(NAME study_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_
 set_tests_properties(study_resume PROPERTIES TIMEOUT 300)
 add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_run_resume.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
+
+# docs/RESULTS.md is what scripts/render_results.py renders from the data in results/ (no
+# measured table is typed by hand). Debian's python3, which has python3-scipy (setup.sh).
+find_program(HEXAFLY_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(HEXAFLY_PYTHON3)
+  add_test(NAME results_rendered COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render_results.py --check)
+endif()

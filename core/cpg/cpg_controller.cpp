@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cnn/rotation.h"
+
 namespace hexafly {
 
 namespace {
@@ -27,7 +29,8 @@ CpgController::CpgController(const ControllerConfig& config, std::uint64_t seed)
     setStepPeriod(config.stepPeriodS);
     setCouplingGain(configuredCouplingGain(config, m_bound));
     m_connected.fill(true);
-    m_coxaGain.fill(1.0);
+    m_strideFactor.fill(1.0);
+    m_strideTarget.fill(1.0);
     reset(seed);
 }
 
@@ -47,7 +50,7 @@ void CpgController::reset(std::uint64_t seed) {
     m_lastJump.fill(0.0);
     m_impulses.fill(0);
     m_meter.reset();
-    computeOutput();
+    computeOutput(0.0);
 }
 
 void CpgController::setPhases(const PhasePair& p) {
@@ -93,10 +96,12 @@ void CpgController::setLegConnected(LegId leg, bool connected) {
     m_connected[legIndex(leg)] = connected;
 }
 
-void CpgController::setCoxaGain(LegId leg, double gain) {
-    if (!(gain >= -1.0 && gain <= 1.0))
-        throw std::invalid_argument("coxa gain factor must be in [-1, 1]");
-    m_coxaGain[legIndex(leg)] = gain;
+void CpgController::setStrideFactor(LegId leg, double factor) {
+    if (!(factor >= -1.0 && factor <= 1.0))
+        throw std::invalid_argument("stride factor must be in [-1, 1]");
+    m_strideTarget[legIndex(leg)] = factor;
+    if (!m_strideChange.inSwing)
+        m_strideFactor[legIndex(leg)] = factor;
 }
 
 void CpgController::derivative(const State& x, State* dx) const {
@@ -166,7 +171,7 @@ void CpgController::tick(double dt) {
     for (LegId leg : kAllLegs)
         x1[legIndex(leg)] = m_state(2 * commandCellOfLeg(leg));
     m_meter.update(m_time, x1);
-    computeOutput();
+    computeOutput(dt);
 }
 
 // The double-frequency cell is a free cell (nothing feeds it but the impulses), so the impulse
@@ -192,7 +197,10 @@ void CpgController::applyImpulse(LegId leg, const Vec2& startState, double h, do
     ++m_impulses[j];
 }
 
-void CpgController::computeOutput() {
+// A stride factor that changes in swing moves at the rate that takes it across its whole range
+// (2) in three quarters of the leg's swing, so a new factor is reached before the touchdown of
+// the first swing that begins after it was set, and no stance foot is moved by it.
+void CpgController::computeOutput(double dt) {
     const double y = m_cycle.outputAmplitude;
     const CellOutput out = m_config.cell.output;
     for (LegId leg : kAllLegs) {
@@ -202,7 +210,14 @@ void CpgController::computeOutput() {
         s.c2 = cellOutput(out, m_state(kCoxaOffset + 2 * j + 1)) / y;
         s.d1 = hasDoubleCell(leg) ? cellOutput(out, m_state(kDoubleOffset + 2 * j)) / y : 0.0;
         const LegPrimitive& prim = m_config.primitives[int(legType(leg))];
-        const LegAngles a = evaluatePrimitive(prim, s, m_coxaGain[j]);
+        double& f = m_strideFactor[j];
+        if (dt > 0.0 && f != m_strideTarget[j] && swingLift(prim, s) > 0.0) {
+            const double swingS = m_stepPeriod * (kPi - 2.0 * std::asin(prim.swingGate)) / (2.0 * kPi);
+            const double move = 2.0 * dt / (0.75 * swingS);
+            f = std::fabs(m_strideTarget[j] - f) <= move ? m_strideTarget[j]
+                                                         : f + std::copysign(move, m_strideTarget[j] - f);
+        }
+        const LegAngles a = evaluatePrimitive(prim, s, f, m_strideChange.wholeLeg);
         m_output.signals[j] = s;
         m_output.angles[j] = a;
         m_output.joints[j] = toJointCommand(a);

@@ -55,9 +55,12 @@ public:
     void setStepPeriod(double seconds);
     /// Disconnects (k_m = 0, the motor neurons run free) or reconnects a leg.
     void setLegConnected(LegId leg, bool connected);
-    /// A factor in [-1, 1] on a leg's coxa gain c1: +1 normally, -1 turns on the spot, 0 holds
-    /// the coxa at its offset (the leg steps in place). Throws std::invalid_argument outside it.
-    void setCoxaGain(LegId leg, double gain);
+    /// A factor in [-1, 1] on a leg's stride: +1 normally, -1 reverses it (the leg pushes the
+    /// body backwards: one side reversed turns the robot on the spot), 0 steps in place. How it
+    /// reaches the leg is the StrideChange rule. Throws std::invalid_argument outside [-1, 1].
+    void setStrideFactor(LegId leg, double factor);
+    /// How a stride factor reaches the primitives (docs/MODEL.md §1).
+    void setStrideChange(const StrideChange& rule) { m_strideChange = rule; }
 
     // --- state ---------------------------------------------------------------------------------
     double time() const { return m_time; }
@@ -74,7 +77,10 @@ public:
     const State& state() const { return m_state; }
     const PhaseMeter& phaseMeter() const { return m_meter; }
     bool legConnected(LegId leg) const { return m_connected[legIndex(leg)]; }
-    double coxaGain(LegId leg) const { return m_coxaGain[legIndex(leg)]; }
+    /// The stride factor the leg walks with now, and the one it is moving to (in swing).
+    double strideFactor(LegId leg) const { return m_strideFactor[legIndex(leg)]; }
+    double strideTarget(LegId leg) const { return m_strideTarget[legIndex(leg)]; }
+    const StrideChange& strideChange() const { return m_strideChange; }
 
     // --- parameters ----------------------------------------------------------------------------
     PhasePair phases() const { return m_network.phases(); }
@@ -90,7 +96,8 @@ public:
     /// Checkpoint state (io/state_archive.h): the members that change while it runs.
     template <class Ar> void state(Ar& ar) {
         ar(m_template, m_k, m_stepPeriod, m_timeScale, m_state, m_time, m_ticks, m_timeBase, m_tickBase, m_tickDt,
-           m_connected, m_coxaGain, m_lastJump, m_impulses, m_output, m_meter, m_network, m_warnings);
+           m_connected, m_strideFactor, m_strideTarget, m_lastJump, m_impulses, m_output, m_meter, m_network,
+           m_warnings);
     }
 
 private:
@@ -98,7 +105,8 @@ private:
     static constexpr int kDoubleOffset = kCommandStates + 2 * kLegCount;
 
     void derivative(const State& x, State* dx) const;
-    void computeOutput();
+    /// The primitives' joint commands; dt > 0 also moves swinging legs' stride factors.
+    void computeOutput(double dt);
     void applyImpulse(LegId leg, const Vec2& startState, double h, double fraction);
     void checkCoupling();
 
@@ -117,7 +125,9 @@ private:
     std::int64_t m_tickBase = 0;  ///< tick count at the last change of dt
     double m_tickDt = 0;
     std::array<bool, kLegCount> m_connected{};
-    std::array<double, kLegCount> m_coxaGain{};
+    std::array<double, kLegCount> m_strideFactor{};
+    std::array<double, kLegCount> m_strideTarget{};
+    StrideChange m_strideChange;
     std::array<double, kLegCount> m_lastJump{};
     std::array<std::int64_t, kLegCount> m_impulses{};
     ControllerOutput m_output;

@@ -37,10 +37,11 @@ double swingLift(const LegPrimitive& prim, const MotorSignals& s) {
     return std::max(0.0, -s.c2 - g) / (1.0 - g);
 }
 
-LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGain) {
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double strideFactor, bool wholeLeg) {
     const double lift = swingLift(prim, s);
-    return {evalTerm(prim.coxaYaw, s, coxaGain, lift), evalTerm(prim.femurElevation, s, 1.0, lift),
-            evalTerm(prim.kneeFlexion, s, 1.0, lift)};
+    const double legFactor = wholeLeg ? strideFactor : 1.0;
+    return {evalTerm(prim.coxaYaw, s, strideFactor, lift), evalTerm(prim.femurElevation, s, legFactor, lift),
+            evalTerm(prim.kneeFlexion, s, legFactor, lift)};
 }
 
 JointCommand toJointCommand(const LegAngles& a) {

@@ -63,9 +63,21 @@ struct JointCommand {
 
 constexpr double kCoxaLinkElevationDeg = -60.0;
 
-/// coxaGain multiplies the coxa gain c1: +1 normally, -1 turns on the spot (SPEC §3.6), in
-/// between a slower coxa (the avoidance reflex's inner side, learning.turn_inner_gain).
-LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double coxaGain = 1.0);
+/// strideFactor multiplies the coxa's c1 term: +1 normally, -1 reverses the stride (the
+/// avoidance reflex's turn, learning.turn_inner_gain), in between a shorter stride. With
+/// wholeLeg it multiplies the femur's and knee's c1 terms too: their c1 terms are what keeps
+/// the foot on its straight stance line as the coxa swings, so with them a reversed stride
+/// (cos(pi - th) = -cos(th)) retraces the same line backwards exactly and a shorter one stays
+/// close to it; without them (the coxa alone: the reversed-coxa turn) a reversed front
+/// or hind foot sweeps sideways by 0.7-1.2 mm in stance, against 0.06-0.15 mm walking.
+LegAngles evaluatePrimitive(const LegPrimitive& prim, const MotorSignals& s, double strideFactor = 1.0,
+                            bool wholeLeg = false);
+
+/// How a stride factor reaches a leg (CpgController::setStrideFactor).
+struct StrideChange {
+    bool wholeLeg = false;  ///< the femur and knee follow the coxa (evaluatePrimitive); false: the coxa alone
+    bool inSwing = false;   ///< the factor moves only while the leg swings; false: at once, stance legs too
+};
 JointCommand toJointCommand(const LegAngles& a);
 /// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, SPEC §3.5).
 inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) {

@@ -1,14 +1,15 @@
-// The reflexive path of Fig. 5.3 (SPEC §3.6): when the head's distance rays see an obstacle
-// closer than the trigger distance, turn on the spot (the coxa gain of one side's legs is
-// flipped, so they protract in stance and the body yaws) towards the freer side, until the
-// ray has been clear for an extra cycle and at least the minimum turning time has passed.
-// A turn that does not clear the way within stuckCycles (the robot is wedged, e.g. in a
-// corner) gives way to backing up for backUpCycles (both sides' coxae flipped: the robot
-// walks backwards), then a turn to the other side [PROPOSAL] (by default it turns the other way
-// at once: backing up into a corner can jam the legs). While it acts, Motor Map learning is
+// The reflexive path of Fig. 5.3 (docs/MODEL.md §1): when the head's distance rays see an
+// obstacle closer than the trigger distance, turn towards the freer side (the inner side's
+// stride reversed or shortened, the outer side's kept: the session sets the legs' stride
+// factors) until the ray has been clear for an extra cycle and at least the minimum turning
+// time has passed. A turn that does not clear the way within stuckCycles (the robot is wedged,
+// e.g. in a corner) gives way to backing up for backUpCycles (every leg's stride reversed: the
+// robot walks backwards), then a turn to the other side (by default it turns the other way at
+// once: backing up into a corner can jam the legs). While it acts, Motor Map learning is
 // inhibited.
 #pragma once
 
+#include "cpg/primitives.h"
 #include "io/state_archive.h"
 
 namespace hexafly {
@@ -19,12 +20,15 @@ struct AvoidanceParams {
     double clearCycles = 1.0;         ///< ...and until the front ray is clear this long
     double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [PROPOSAL]
     double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [PROPOSAL]
-    /// While turning, the factor on the inner side's coxa gain: -1 reverses it (turning on the
-    /// spot, SPEC §3.6); 0 holds its coxae (a pivot about the inner legs) [PROPOSAL].
-    double innerCoxaGain = -1.0;
-    /// ...and on the outer side's: 1 walks it on as before; with innerCoxaGain = -outerCoxaGain
-    /// the turn stays on the spot at a smaller amplitude [PROPOSAL].
-    double outerCoxaGain = 1.0;
+    /// While turning, the inner side's stride factor (CpgController::setStrideFactor): -1
+    /// reverses it (turning on the spot, the paper's turn); 0 steps in place (a pivot about the
+    /// inner legs).
+    double innerStride = -1.0;
+    /// ...and the outer side's: 1 walks it on as before; with innerStride = -outerStride the
+    /// turn stays on the spot at a smaller amplitude.
+    double outerStride = 1.0;
+    /// How the factors reach the legs: the whole leg or the coxa alone, in swing or at once.
+    StrideChange strideChange{true, true};
     double stepPeriodS = 1.5;
     bool enabled = true;
 };

@@ -80,10 +80,24 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     r.metric("mean_abs_error_last_20", res.meanAbsErrorLast20);
     r.metric("iterations", res.iterations);
     r.metric("falls", res.falls);
+    r.metric("falls_turning", res.fallsTurning);
     r.metric("avoidance_events", res.avoidanceEvents);
     r.metric("reflex_escapes", res.reflexEscapes);
     r.metric("rescues", res.rescues);
     r.metric("recoveries", double(r.recoveries.size()));
+    const LearningSession::TurnStats& t = res.turns;
+    auto share = [](std::int64_t part, std::int64_t all) { return all ? double(part) / double(all) : std::nan(""); };
+    auto mean = [](double sum, std::int64_t n) { return n ? sum / double(n) : std::nan(""); };
+    r.metric("turning_s", t.turningS);
+    r.metric("turn_rate_deg_s", t.turnSteps ? t.turnRateDegS() : std::nan(""));
+    r.metric("turn_margin_mm", mean(t.turnMarginSumMm, t.turnMarginSteps));
+    r.metric("turn_margin_min_mm", t.turnMarginSteps ? t.turnMarginMinMm : std::nan(""));
+    r.metric("turn_unstable_share", share(t.turnStepsOutside, t.turnSteps));
+    r.metric("walk_margin_mm", mean(t.walkMarginSumMm, t.walkMarginSteps));
+    r.metric("walk_unstable_share", share(t.walkStepsOutside, t.walkSteps));
+    auto ratio = [](double a, double b) { return b > 0 ? a / b : std::nan(""); };
+    r.metric("turn_sideways_force_ratio", ratio(t.turnSidewaysForce, t.turnVerticalForce));
+    r.metric("walk_sideways_force_ratio", ratio(t.walkSidewaysForce, t.walkVerticalForce));
     r.metric("neurons_won_5", neuronsWinning(res.map, 5));
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
     r.metric("final_phi3_deg", sim.controller().phases().phi3);
@@ -103,6 +117,16 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     j["rescues"] = res.rescues;
     j["discarded_windows"] = res.discardedWindows;
     j["falls"] = res.falls;
+    j["turns"] = {{"falls_turning", res.fallsTurning},
+                  {"turning_s", t.turningS},
+                  {"rate_deg_s", orNull(t.turnRateDegS())},
+                  {"margin_mean_mm", orNull(mean(t.turnMarginSumMm, t.turnMarginSteps))},
+                  {"margin_min_mm", orNull(t.turnMarginSteps ? t.turnMarginMinMm : std::nan(""))},
+                  {"unstable_share", orNull(share(t.turnStepsOutside, t.turnSteps))},
+                  {"walk_margin_mean_mm", orNull(mean(t.walkMarginSumMm, t.walkMarginSteps))},
+                  {"walk_unstable_share", orNull(share(t.walkStepsOutside, t.walkSteps))},
+                  {"sideways_force_ratio", orNull(ratio(t.turnSidewaysForce, t.turnVerticalForce))},
+                  {"walk_sideways_force_ratio", orNull(ratio(t.walkSidewaysForce, t.walkVerticalForce))}};
     if (res.map.params().fallFailsTrial)  // (only then: the paper's protocol's summaries stay as they were)
         j["failed_trials"] = res.failedTrials;
     j["neurons_won_5"] = neuronsWinning(res.map, 5);
@@ -302,6 +326,8 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.reflexEscapes = session.reflex().escapes();
     res.rescues = session.rescues();
     res.falls = session.falls();
+    res.fallsTurning = session.fallsTurning();
+    res.turns = session.turnStats();
     res.discardedWindows = session.learner().discardedWindows();
     res.failedTrials = session.learner().failedTrials();
     res.finalSpeedBlS = meanOfLast(its, 5, [](const LearnIteration& it) { return it.speedBlS; });

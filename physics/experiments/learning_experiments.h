@@ -51,7 +51,9 @@ struct LearnResult {
     int rescues = 0;        ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
     int falls = 0;         ///< times the robot was put back on its feet
+    int fallsTurning = 0;  ///< ...of which the tip-over began within 0.5 s of a reflex turn
     int failedTrials = 0;  ///< trials a fall failed (learning.fall_fails_trial)
+    LearningSession::TurnStats turns;
     std::vector<SegmentResult> segments;
     std::string mapFile;
     MotorMap map{MotorMapParams{}, 0};

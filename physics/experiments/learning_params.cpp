@@ -173,17 +173,28 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
         kLearningKinds, [](auto& s) -> auto& { return s.avoidance.triggerDistanceMm; }));
     r.push_back(plain<double>(
         range(info("learning.turn_inner_gain", "", "", T::Real,
-                   "while the avoidance reflex turns, the factor on the inner side's coxa gain: -1 reverses "
-                   "it (turning on the spot, SPEC 3.6), 0 holds those coxae (a pivot about the inner legs), "
-                   "in between a slower inner side"),
+                   "while the avoidance reflex turns, the inner side's stride factor: -1 reverses its "
+                   "stride (turning on the spot), 0 steps those legs in place (a pivot about them), in "
+                   "between a shorter stride"),
               -1, 1),
-        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.innerCoxaGain; }));
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.innerStride; }));
     r.push_back(plain<double>(
         range(info("learning.turn_outer_gain", "", "", T::Real,
-                   "while the avoidance reflex turns, the factor on the outer side's coxa gain: 1 walks it "
-                   "on; with learning.turn_inner_gain = -this the robot turns on the spot at this amplitude"),
+                   "while the avoidance reflex turns, the outer side's stride factor: 1 walks it on; "
+                   "with learning.turn_inner_gain = -this the robot turns on the spot at this amplitude"),
               0, 1),
-        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.outerCoxaGain; }));
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.outerStride; }));
+    r.push_back(plain<bool>(
+        info("learning.turn_whole_leg", "", "", T::Bool,
+             "a turning leg's femur and tibia follow its coxa's stride factor, so the foot stays on its "
+             "stance line (a reversed stride retraces it); false: the coxa alone changes (the reversed-coxa "
+             "turn), and a reversed front or hind foot sweeps 0.7-1.2 mm sideways in stance"),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.strideChange.wholeLeg; }));
+    r.push_back(plain<bool>(
+        info("learning.turn_in_swing", "", "", T::Bool,
+             "a leg's stride factor changes only while its foot swings (reaching the new one by "
+             "touchdown), as the turn begins and ends; false: every leg at once, stance legs too"),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.strideChange.inSwing; }));
     r.push_back(plain<double>(
         range(info("learning.turn_patience_cycles", "", "cycles", T::Real,
                    "a reflex turn still blocked after this many step cycles tries the other side; blocked "

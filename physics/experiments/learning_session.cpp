@@ -1,7 +1,10 @@
 #include "experiments/learning_session.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "cnn/rotation.h"
 
 namespace hexafly {
 
@@ -16,9 +19,11 @@ LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceP
                                  const AvoidanceParams& avoidance, double rightingDelayS)
     : m_sim(sim), m_map(std::make_unique<MotorMap>(std::move(map))), m_profile(profile),
       m_reflex(withPeriod(avoidance, sim.controller().stepPeriod())), m_rightingDelayS(rightingDelayS) {
+    sim.controller().setStrideChange(avoidance.strideChange);
     m_protocol.stepPeriodS = sim.controller().stepPeriod();
     m_protocol.bodyLengthMm = sim.bodyLength();
     m_mode = m_map->frozen() ? Mode::Frozen : Mode::On;
+    m_lastHeadingDeg = sim.snapshot().headingDeg;
     rebuildLearner();
 }
 
@@ -67,6 +72,42 @@ void LearningSession::setPhaseBox(const PhaseBox& box) {
     m_box = box;
 }
 
+void LearningSession::countTurn(const SimSnapshot& s) {
+    const double turned = std::remainder(s.headingDeg - m_lastHeadingDeg, 360.0);
+    m_lastHeadingDeg = s.headingDeg;
+    if (!s.upright)
+        return;
+    const bool outside = !(s.stabilityMarginMm >= 0);  // (no foot down: -inf, counted here, not in the mean)
+    const double margin = std::isfinite(s.stabilityMarginMm) ? s.stabilityMarginMm : 0.0;
+    const std::int64_t finite = std::isfinite(s.stabilityMarginMm);
+    const double h = s.headingDeg * kPi / 180.0;
+    double sideways = 0, vertical = 0;
+    for (const Eigen::Vector3d& f : s.footForce) {
+        sideways += std::fabs(-std::sin(h) * f.x() + std::cos(h) * f.y());
+        vertical += std::max(0.0, f.z());
+    }
+    if (m_side == 1 || m_side == -1) {
+        m_turns.turningS += m_sim.dt();
+        if (std::fabs(turned) < 20.0)  // (a robot put back on its feet jumps; no step turns that far)
+            m_turns.turnedDeg += m_side * turned;
+        m_turns.turnMarginSumMm += margin;
+        if (finite)
+            m_turns.turnMarginMinMm = std::min(m_turns.turnMarginMinMm, margin);
+        ++m_turns.turnSteps;
+        m_turns.turnMarginSteps += finite;
+        m_turns.turnSidewaysForce += sideways;
+        m_turns.turnVerticalForce += vertical;
+        m_turns.turnStepsOutside += outside;
+    } else if (m_side == 0) {
+        m_turns.walkMarginSumMm += margin;
+        ++m_turns.walkSteps;
+        m_turns.walkMarginSteps += finite;
+        m_turns.walkSidewaysForce += sideways;
+        m_turns.walkVerticalForce += vertical;
+        m_turns.walkStepsOutside += outside;
+    }
+}
+
 bool LearningSession::afterStep() {
     const std::size_t before = m_learner->iterations().size();  // (a failed trial is an iteration too)
     // A robot on its back for a while is put back on its feet where it lies. By the paper's
@@ -74,15 +115,19 @@ bool LearningSession::afterStep() {
     // punished. With fallFailsTrial no window is measured while the robot is tipped over, and
     // a fall (on its back for the righting delay) fails the trial: its increment is undone.
     const bool fallFails = m_map->params().fallFailsTrial && m_mode != Mode::Off;
+    if (m_side != 0)
+        m_lastTurnS = m_sim.time();
     if (!m_sim.snapshot().upright) {
-        if (m_fallenSince < 0)
+        if (m_fallenSince < 0) {
             m_fallenSince = m_sim.time();
-        else if (m_sim.time() - m_fallenSince >= m_rightingDelayS) {
+            m_tipNearTurn = m_sim.time() - m_lastTurnS <= 0.5;
+        } else if (m_sim.time() - m_fallenSince >= m_rightingDelayS) {
             if (fallFails)
                 if (const auto undo = m_learner->failTrial(m_sim.time()))
                     m_sim.controller().addPhaseIncrement(*undo);
             m_sim.rightRobot();
             ++m_falls;
+            m_fallsTurning += m_tipNearTurn;
             m_fallenSince = -1;
         }
     } else {
@@ -102,16 +147,17 @@ bool LearningSession::afterStep() {
         side = 0;
     }
     if (side != m_side) {
-        const double inner = m_reflex.params().innerCoxaGain, outer = m_reflex.params().outerCoxaGain;
+        const double inner = m_reflex.params().innerStride, outer = m_reflex.params().outerStride;
         for (LegId leg : kAllLegs) {
             const bool innerSide = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
-            m_sim.controller().setCoxaGain(leg, side == AvoidanceReflex::kBackUp ? -1.0
-                                                : innerSide                      ? inner
-                                                : side != 0                      ? outer
-                                                                                 : 1.0);
+            m_sim.controller().setStrideFactor(leg, side == AvoidanceReflex::kBackUp ? -1.0
+                                                    : innerSide                      ? inner
+                                                    : side != 0                      ? outer
+                                                                                     : 1.0);
         }
         m_side = side;
     }
+    countTurn(s);
     if (m_mode == Mode::Off)
         return false;
     applySegmentStart();

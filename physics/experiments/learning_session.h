@@ -46,14 +46,39 @@ public:
     const AvoidanceReflex& reflex() const { return m_reflex; }
     int turningSide() const { return m_side; }
     int falls() const { return m_falls; }
+    /// Falls whose tip-over began within 0.5 s of the reflex turning (the turn's, not the gait's).
+    int fallsTurning() const { return m_fallsTurning; }
     /// Times a robot wedged at a wall (two blocked turns in one manoeuvre) was lifted, turned to
     /// face the arena's centre and put down where it was (like righting a fallen robot).
     int rescues() const { return m_rescues; }
     const ReferenceProfile& reference() const { return m_profile; }
 
+    /// How the reflex's turns went (upright steps only): time, heading turned towards the side
+    /// asked, and the static stability margin while turning and while walking straight (its
+    /// mean over the steps with a foot down; outside: the centre of mass's projection outside
+    /// the support polygon, or no foot down).
+    struct TurnStats {
+        double turningS = 0, turnedDeg = 0;  ///< turnedDeg: signed, + towards the side asked
+        double turnMarginSumMm = 0, turnMarginMinMm = 1e9;
+        std::int64_t turnSteps = 0, turnStepsOutside = 0, turnMarginSteps = 0;
+        double walkMarginSumMm = 0;
+        std::int64_t walkSteps = 0, walkStepsOutside = 0, walkMarginSteps = 0;
+        /// The feet's sideways (body y) and vertical contact forces, summed over the steps:
+        /// their ratio is how hard the stance feet are dragged sideways.
+        double turnSidewaysForce = 0, turnVerticalForce = 0, walkSidewaysForce = 0, walkVerticalForce = 0;
+        double turnRateDegS() const { return turningS > 0 ? turnedDeg / turningS : 0.0; }
+        template <class Ar> void state(Ar& ar) {
+            ar(turningS, turnedDeg, turnMarginSumMm, turnMarginMinMm, turnSteps, turnStepsOutside, turnMarginSteps,
+               walkMarginSumMm, walkSteps, walkStepsOutside, walkMarginSteps, turnSidewaysForce, turnVerticalForce,
+               walkSidewaysForce, walkVerticalForce);
+        }
+    };
+    const TurnStats& turnStats() const { return m_turns; }
+
     /// Checkpoint state (io/state_archive.h): reflex, learner, map and the session's counters.
     template <class Ar> void state(Ar& ar) {
-        ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex);
+        ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex,
+           m_turns, m_lastHeadingDeg, m_fallsTurning, m_lastTurnS, m_tipNearTurn);
         if (!m_segmentStarts.empty())  // (only then: other runs' checkpoints stay as they were)
             ar(m_segment);
         if constexpr (Ar::kLoading)
@@ -66,6 +91,7 @@ private:
     void rebuildLearner();
     /// A segment with a start of its own has begun: its phases are set, the learner restarts.
     void applySegmentStart();
+    void countTurn(const SimSnapshot& s);
 
     Simulation& m_sim;
     std::unique_ptr<MotorMap> m_map;
@@ -83,6 +109,11 @@ private:
     int m_rescues = 0;
     int m_escapesAtTurnStart = 0;
     double m_fallenSince = -1;
+    TurnStats m_turns;
+    double m_lastHeadingDeg = 0;
+    int m_fallsTurning = 0;
+    double m_lastTurnS = -1e9;   ///< the last step the reflex was turning or backing up
+    bool m_tipNearTurn = false;  ///< the current tip-over began within 0.5 s of a turn
 };
 
 }  // namespace hexafly

@@ -80,6 +80,12 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_DOUBLE_EQ(tiled.spec.frozenErrorScaleBlS, 0);
     EXPECT_DOUBLE_EQ(t.spec.frozenErrorScaleBlS, 0.125) << "the default: frozen, full steps at 0.125 BL/s of error";
     EXPECT_DOUBLE_EQ(t.spec.map.errorScaleBlS, 0.25) << "... and learning at 0.25";
+    for (const Scenario* s : {&paper, &tiled}) {
+        EXPECT_FALSE(s->spec.avoidance.strideChange.wholeLeg) << "the reversed-coxa turn, as its counts were measured";
+        EXPECT_FALSE(s->spec.avoidance.strideChange.inSwing);
+    }
+    EXPECT_TRUE(t.spec.avoidance.strideChange.wholeLeg) << "the default turn: the whole leg, in swing";
+    EXPECT_TRUE(t.spec.avoidance.strideChange.inSwing);
 }
 
 TEST(Scenario, ErrorsNameTheField) {

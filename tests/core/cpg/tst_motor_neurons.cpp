@@ -1,12 +1,13 @@
 // Tests for the leg motor-neuron layer in core/cpg/cpg_controller.cpp (SPEC §3.2-3.3, §7):
 // one-way locking of the coxa neurons, the impulsive double-frequency cells, and leg
-// disconnection leaving the command network untouched.
+// disconnection leaving the command network untouched, and the stride factors of the reflex's turn.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "cnn/rotation.h"
 #include "cpg/cpg_controller.h"
+#include "cpg/leg_kinematics.h"
 
 using namespace hexafly;
 
@@ -85,7 +86,7 @@ TEST(MotorNeurons, DisconnectingALegLeavesTheCommandNetUntouched) {
     run(ref, 5);
     run(cut, 5);
     cut.setLegConnected(LegId::L2, false);
-    cut.setCoxaGain(LegId::R3, -1);
+    cut.setStrideFactor(LegId::R3, -1);
     for (int i = 0; i < 5000; ++i) {
         ref.tick(kDt);
         cut.tick(kDt);
@@ -94,7 +95,7 @@ TEST(MotorNeurons, DisconnectingALegLeavesTheCommandNetUntouched) {
     EXPECT_FALSE(cut.legConnected(LegId::L2));
     // Disconnected, the coxa neuron no longer follows its command cell...
     cut.setLegConnected(LegId::L2, true);
-    cut.setCoxaGain(LegId::R3, +1);
+    cut.setStrideFactor(LegId::R3, +1);
     // ...reconnected, it re-locks, and the command net is still identical.
     for (int i = 0; i < 10000; ++i) {
         ref.tick(kDt);
@@ -124,12 +125,12 @@ TEST(MotorNeurons, DisconnectedNeuronRunsFreeAndRelocks) {
 // The avoidance reflex's inner-side factor (learning.turn_inner_gain): the coxa command is
 // linear in it, so 0 is halfway between walking (+1) and turning on the spot (-1), tick by
 // tick; the other legs and the network do not notice; outside [-1, 1] is refused.
-TEST(MotorNeurons, ACoxaGainFactorScalesOnlyThatCoxasSwing) {
+TEST(MotorNeurons, AStrideFactorScalesOnlyThatCoxasSwing) {
     CpgController fwd(ControllerConfig{}, 8), back(ControllerConfig{}, 8), held(ControllerConfig{}, 8);
-    back.setCoxaGain(LegId::R1, -1.0);
-    held.setCoxaGain(LegId::R1, 0.0);
-    EXPECT_EQ(held.coxaGain(LegId::R1), 0.0);
-    EXPECT_EQ(back.coxaGain(LegId::R1), -1.0);
+    back.setStrideFactor(LegId::R1, -1.0);
+    held.setStrideFactor(LegId::R1, 0.0);
+    EXPECT_EQ(held.strideFactor(LegId::R1), 0.0);
+    EXPECT_EQ(back.strideFactor(LegId::R1), -1.0);
     double swing = 0;
     for (int i = 0; i < 3000; ++i) {
         fwd.tick(kDt);
@@ -143,7 +144,96 @@ TEST(MotorNeurons, ACoxaGainFactorScalesOnlyThatCoxasSwing) {
     }
     EXPECT_GT(swing, 5.0) << "the factor changed something";
     EXPECT_EQ(held.state(), fwd.state()) << "the network and the motor neurons run on unchanged";
-    EXPECT_THROW(held.setCoxaGain(LegId::R1, 1.5), std::invalid_argument);
-    EXPECT_THROW(held.setCoxaGain(LegId::R1, std::nan("")), std::invalid_argument);
-    EXPECT_EQ(held.coxaGain(LegId::R1), 0.0) << "a refused factor leaves the last one";
+    EXPECT_THROW(held.setStrideFactor(LegId::R1, 1.5), std::invalid_argument);
+    EXPECT_THROW(held.setStrideFactor(LegId::R1, std::nan("")), std::invalid_argument);
+    EXPECT_EQ(held.strideFactor(LegId::R1), 0.0) << "a refused factor leaves the last one";
+}
+
+namespace {
+/// Sideways sweep (max - min of the foot's lateral position, mm) of one leg's commanded stance
+/// over a cycle, its foot placed by the leg-plane kinematics the primitives were fitted on.
+double stanceSidewaysSweepMm(CpgController& c, LegId leg) {
+    const LegGeometry g = defaultLegGeometry(legType(leg));
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < int(1.5 / kDt); ++i) {
+        c.tick(kDt);
+        if (!c.output().stance[legIndex(leg)] ||
+            swingLift(c.config().primitives[int(legType(leg))], c.output().signals[legIndex(leg)]) > 0)
+            continue;
+        const double y = footPosition(g, c.output().angles[legIndex(leg)], true).y();
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+    }
+    return hi - lo;
+}
+}  // namespace
+
+// learning.turn_whole_leg: reversing the coxa alone drags a front or hind stance foot sideways
+// (its femur and knee still reach for the foot's forward position when it is behind); with
+// the whole leg reversed the foot retraces its straight stance line. The middle legs, centred
+// on psi = 0, have no c1 terms in the femur and knee, so either way is the same for them.
+TEST(MotorNeurons, AWholeLegReversalKeepsTheFootOnItsStanceLine) {
+    for (LegId leg : {LegId::L1, LegId::L3, LegId::L2}) {
+        CpgController walk(ControllerConfig{}, 4), coxa(ControllerConfig{}, 4), whole(ControllerConfig{}, 4);
+        whole.setStrideChange({true, false});
+        for (CpgController* c : {&walk, &coxa, &whole})
+            run(*c, 10);
+        coxa.setStrideFactor(leg, -1.0);
+        whole.setStrideFactor(leg, -1.0);
+        const double walking = stanceSidewaysSweepMm(walk, leg), coxaAlone = stanceSidewaysSweepMm(coxa, leg),
+                     wholeLeg = stanceSidewaysSweepMm(whole, leg);
+        EXPECT_NEAR(wholeLeg, walking, 0.02) << legName(leg) << ": the reversed foot retraces the walking one's line";
+        if (leg == LegId::L2)
+            EXPECT_NEAR(coxaAlone, walking, 0.02) << "the middle leg's femur and knee have no c1 terms";
+        else
+            EXPECT_GT(coxaAlone, walking + 0.5) << legName(leg) << ": the coxa alone sweeps the foot sideways";
+    }
+}
+
+// learning.turn_in_swing: a new factor waits for the leg's swing and is reached by its
+// touchdown; no leg's factor moves while its foot is commanded down, and a stance leg's coxa
+// command moves no more in a tick than walking moves it.
+TEST(MotorNeurons, AStrideFactorChangesOnlyInSwingAndArrivesByTouchdown) {
+    CpgController c(ControllerConfig{}, 6), ref(ControllerConfig{}, 6);
+    c.setStrideChange({true, true});
+    run(c, 10);
+    run(ref, 10);
+    for (LegId leg : kAllLegs)
+        c.setStrideFactor(leg, -1.0);
+    EXPECT_EQ(c.strideTarget(LegId::R2), -1.0);
+    std::array<int, kLegCount> swings{};  // swings begun after the factor was set
+    std::array<bool, kLegCount> wasSwinging{};
+    for (LegId leg : kAllLegs)
+        wasSwinging[legIndex(leg)] =
+            swingLift(c.config().primitives[int(legType(leg))], c.output().signals[legIndex(leg)]) > 0;
+    std::array<bool, kLegCount> begunAfter{};
+    double worstStep = 0, walkingStep = 0;
+    for (int i = 0; i < int(3.0 / kDt); ++i) {
+        std::array<double, kLegCount> before{}, factor{}, psiRef{};
+        for (LegId leg : kAllLegs) {
+            before[legIndex(leg)] = c.output().angles[legIndex(leg)].psi;
+            factor[legIndex(leg)] = c.strideFactor(leg);
+            psiRef[legIndex(leg)] = ref.output().angles[legIndex(leg)].psi;
+        }
+        c.tick(kDt);
+        ref.tick(kDt);
+        for (LegId leg : kAllLegs) {
+            const int j = legIndex(leg);
+            const bool swinging = swingLift(c.config().primitives[int(legType(leg))], c.output().signals[j]) > 0;
+            if (!swinging) {
+                ASSERT_EQ(c.strideFactor(leg), factor[j]) << legName(leg) << " changed its factor in stance";
+                worstStep = std::max(worstStep, std::fabs(c.output().angles[j].psi - before[j]));
+                walkingStep = std::max(walkingStep, std::fabs(ref.output().angles[j].psi - psiRef[j]));
+            }
+            if (!wasSwinging[j] && swinging)
+                begunAfter[j] = true;
+            if (wasSwinging[j] && !swinging && begunAfter[j] && ++swings[j] == 1) {
+                EXPECT_EQ(c.strideFactor(leg), -1.0) << legName(leg) << " reached the new factor by touchdown";
+            }
+            wasSwinging[j] = swinging;
+        }
+    }
+    for (LegId leg : kAllLegs)
+        EXPECT_GE(swings[legIndex(leg)], 1) << legName(leg) << " swung";
+    EXPECT_LE(worstStep, 1.05 * walkingStep) << "no stance coxa jumps";
 }

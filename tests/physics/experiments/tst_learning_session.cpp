@@ -163,14 +163,17 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
         << "learn has no pre-learning";
 }
 
-// learning.fall_fails_trial on the real robot, started at a gait that tips over backwards
-// when it turns away from a wall (README "Speed learning": where the tiled map settles for
-// 0.57 BL/s): each fall with an action pending fails that trial, and the phases go back to
-// where they were before its increment; off (the paper's protocol), no trial fails.
+// learning.fall_fails_trial on the real robot, started at a gait that tips over when the
+// reversed-coxa turn turns it away from a wall (docs/MODEL.md §1; the default turn keeps it
+// up, so the test turns the old way to have falls): each fall with an action pending fails
+// that trial, and the phases go back to where they were before its increment; off (the
+// paper's protocol), no trial fails.
 TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
     for (bool fails : {false, true}) {
         ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
         applyParams(spec, {{"learning.fall_fails_trial", fails},
+                           {"learning.turn_whole_leg", false},
+                           {"learning.turn_in_swing", false},
                            {"controller.phases_deg", {301.0, 222.0}},
                            {"reference.speeds_bl_s", {0.50}}});
         spec.seed = 3;  // as `learn --seed 3` builds it (learning_experiments.cpp)
@@ -204,10 +207,10 @@ TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
     }
 }
 
-// learning.turn_inner_gain and turn_outer_gain: while the reflex turns, the inner side's coxae
+// learning.turn_inner_gain and turn_outer_gain: while the reflex turns, the inner side's legs
 // get the one factor (here 0: they hold), the outer side's the other (here 0.5); walking
 // straight, every leg is at +1.
-TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
+TEST(LearningSession, TheReflexTurnsWithTheInnerSidesStrideFactor) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
     applyParams(spec, {{"learning.turn_inner_gain", 0.0}, {"learning.turn_outer_gain", 0.5}});
     EXPECT_THROW(applyParams(spec, {{"learning.turn_inner_gain", -1.5}}), ParamError);
@@ -223,7 +226,7 @@ TEST(LearningSession, TheReflexTurnsWithTheInnerSidesCoxaGain) {
         for (LegId leg : kAllLegs) {
             const bool inner = (side == 1 && isLeftLeg(leg)) || (side == -1 && !isLeftLeg(leg));
             const double expected = side == AvoidanceReflex::kBackUp ? -1.0 : inner ? 0.0 : side != 0 ? 0.5 : 1.0;
-            ASSERT_EQ(sim.controller().coxaGain(leg), expected) << "side " << side << " at " << sim.time() << " s";
+            ASSERT_EQ(sim.controller().strideTarget(leg), expected) << "side " << side << " at " << sim.time() << " s";
         }
         turningSteps += side == 1 || side == -1;
     }

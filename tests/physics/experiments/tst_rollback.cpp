@@ -33,9 +33,12 @@ LearnResult learn(const fs::path& dir, double maxLinkSpeed) {
     s.durationS = 60;
     s.seed = 1;
     s.checkpointS = 5;
-    // The paper's error-only map, as when the limit below was found.
-    applyParams(s,
-                {{"learning.map_input", "error"}, {"learning.steps", "error"}, {"learning.input_update", "rewarded"}});
+    // The paper's error-only map and the reversed-coxa turn, as when the limit below was found.
+    applyParams(s, {{"learning.map_input", "error"},
+                    {"learning.steps", "error"},
+                    {"learning.input_update", "rewarded"},
+                    {"learning.turn_whole_leg", false},
+                    {"learning.turn_in_swing", false}});
     s.map.stepLengthDeg = 0;  // the trajectory the speed limit below was found on (the rule is not under test)
     applyParams(s, hexafly::testing::stickingRobot());  // ... on the sticking robot
     // A limit a fast leg exceeds once (a tibia at 156 mm/s at t = 18.96 s): a "blow-up".
