@@ -109,7 +109,7 @@ set_tests_properties(study_resume PROPERTIES TIMEOUT 300)
 add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_run_resume.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
 
-# docs/RESULTS.md is what scripts/render_results.py renders from the data in results/ (no
+# docs/RESULTS.md is what scripts/render_results.py renders from the data in docs/results/ (no
 # measured table is typed by hand). Debian's python3, which has python3-scipy (setup.sh).
 find_program(HEXAFLY_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(HEXAFLY_PYTHON3)

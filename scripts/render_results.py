@@ -1,0 +1,289 @@
+#!/usr/bin/env python3
+"""Renders docs/RESULTS.md from the measured data kept in docs/results/ (each study's study.csv,
+as `hexafly --headless study` wrote it), so that no measured number is typed by hand.
+
+    python3 scripts/render_results.py            # writes docs/RESULTS.md
+    python3 scripts/render_results.py --check    # exit 1 if docs/RESULTS.md differs from the data
+
+What each table shows, and the command that measured its data, is in docs/results/README.md and in
+the SECTIONS below. Statistics: medians with interquartile ranges over seeds; "in band" is
+mean_abs_error_last_20 <= 0.05 BL/s (for track: every segment's last third within 0.05);
+paired tests on the same seeds against the section's reference condition: McNemar's exact
+test on in-band outcomes, Wilcoxon's signed-rank test on falls and other per-run numbers
+(scipy.stats)."""
+import csv
+import math
+import os
+import sys
+import warnings
+
+from scipy import stats
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+OUT = os.path.join(ROOT, "docs", "RESULTS.md")
+
+# The reflex's turn (docs/MODEL.md §1). Each section: a title, its studies' study.csv files
+# under docs/results/ (each with the turn it ran, or None when the file varies the turn's two
+# switches itself), the reference turn (paired tests are against it), the rule a run passes
+# by, and the commands that measured it.
+OLD = "reversed coxa, at once"
+NEW = "whole leg, in swing (default)"
+TURN_NAMES = {
+    ("false", "false"): OLD,
+    ("true", "false"): "whole leg, at once",
+    ("false", "true"): "reversed coxa, in swing",
+    ("true", "true"): NEW,
+}
+OLD_SET = "--set learning.turn_whole_leg=false --set learning.turn_in_swing=false"
+
+
+def turn_name(row):
+    return TURN_NAMES[(row["learning.turn_whole_leg"], row["learning.turn_in_swing"])]
+
+
+def learn_in_band(row):
+    return number(row.get("mean_abs_error_last_20")) <= 0.05
+
+
+def segments_in_band(targets):
+    """Every reference segment's last third within 0.05 BL/s of its target."""
+    def rule(row):
+        return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05 for k, t in enumerate(targets))
+    return rule
+
+
+def band_within(seconds):
+    """The speed entered the band (0.05 BL/s) within the first `seconds` of the test."""
+    def rule(row):
+        return number(row.get("segment1.time_to_band_s")) <= seconds
+    return rule
+
+
+SECTIONS = [
+    {
+        "title": "Ablation: default `learn` (0.57 BL/s from G1, walled arena, 1500 s), seeds 1-20",
+        "files": [("turns/ablation.csv", None)],
+        "pass": learn_in_band, "pass_name": "in band (err20 ≤ 0.05)",
+        "commands": ["study learn --seeds 1-20 --target 0.57 --vary learning.turn_whole_leg=false,true "
+                     "--vary learning.turn_in_swing=false,true"],
+    },
+    {
+        "title": "Default `learn` (0.57 BL/s from G1, walled arena, 1500 s), seeds 21-60",
+        "files": [("turns/walls_reversed_coxa.csv", OLD), ("turns/walls_default.csv", NEW)],
+        "pass": learn_in_band, "pass_name": "in band (err20 ≤ 0.05)",
+        "commands": ["study learn --seeds 21-60 --target 0.57 " + OLD_SET, "study learn --seeds 21-60 --target 0.57"],
+    },
+    {
+        "title": "`learn` with the two obstacles of resources/scenarios/learn_obstacles.json (600 s), seeds 1-20",
+        "files": [("turns/obstacles_reversed_coxa.csv", OLD), ("turns/obstacles_default.csv", NEW)],
+        "pass": learn_in_band, "pass_name": "in band (err20 ≤ 0.05)",
+        "commands": ["study resources/scenarios/learn_obstacles.json --seeds 1-20 " + OLD_SET,
+                     "study resources/scenarios/learn_obstacles.json --seeds 1-20"],
+    },
+    {
+        "title": "`track` 0.71 → 0.57 → 0.71 BL/s (Fig. 5.8; the map learned first with the same turn), seeds 11-50",
+        "files": [("turns/track_reversed_coxa.csv", OLD), ("turns/track_default.csv", NEW)],
+        "pass": segments_in_band([0.71, 0.57, 0.71]), "pass_name": "every segment's last third within 0.05",
+        "band_segment": 2,
+        "commands": ["study track --seeds 11-50 " + OLD_SET, "study track --seeds 11-50"],
+    },
+    {
+        "title": "`generalize` to 0.57 BL/s from G2 and G3 (Fig. 5.9; the map learned first with the same turn), seeds 11-20",
+        "files": [("turns/generalize_reversed_coxa.csv", OLD), ("turns/generalize_default.csv", NEW)],
+        "pass": band_within(150.0), "pass_name": "in band within 150 s",
+        "split": "controller.gait",
+        "commands": ["study generalize --seeds 11-20 --vary controller.gait=G2,G3 " + OLD_SET,
+                     "study generalize --seeds 11-20 --vary controller.gait=G2,G3"],
+    },
+]
+
+
+def number(v):
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        return math.nan
+    return x
+
+
+def median_iqr(xs, digits):
+    xs = sorted(x for x in xs if not math.isnan(x))
+    if not xs:
+        return "—"
+    q = stats.mstats.mquantiles(xs, prob=[0.25, 0.5, 0.75], alphap=1, betap=1)
+    f = f"{{:.{digits}f}}"
+    return f"{f.format(q[1])} ({f.format(q[0])}–{f.format(q[2])})"
+
+
+def p_text(p):
+    if p is None or math.isnan(p):
+        return "—"
+    return f"{p:.2g}" if p >= 0.001 else f"{p:.1e}"
+
+
+def mcnemar(ref, cur):
+    """Exact McNemar on paired booleans: (fixed, lost, p)."""
+    fixed = sum(1 for a, b in zip(ref, cur) if not a and b)
+    lost = sum(1 for a, b in zip(ref, cur) if a and not b)
+    n = fixed + lost
+    p = 1.0 if n == 0 else min(1.0, 2 * stats.binom.cdf(min(fixed, lost), n, 0.5))
+    return fixed, lost, p
+
+
+def wilcoxon(ref, cur):
+    """Wilcoxon's signed-rank test on the pairs' differences (zeros dropped; normal
+    approximation with ties, as scipy does for them)."""
+    d = [b - a for a, b in zip(ref, cur) if not (math.isnan(a) or math.isnan(b)) and b != a]
+    if not d:
+        return 1.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return stats.wilcoxon(d).pvalue
+
+
+def read_conditions(sec):
+    """{condition name: {seed: row}}; a split column (e.g. the start gait) joins the name."""
+    conds = {}
+    for path, label in sec["files"]:
+        full = os.path.join(ROOT, "docs", "results", path)
+        if not os.path.exists(full):
+            continue
+        for r in csv.DictReader(open(full)):
+            name = label or turn_name(r)
+            if sec.get("split"):
+                name = f"{r[sec['split']]}: {name}"
+            conds.setdefault(name, {})[int(r["seed"])] = r
+    return conds
+
+
+def outcome_cells(rs, passes, band):
+    falls = [number(r["falls"]) for r in rs]
+    turning = [number(r.get("falls_turning")) for r in rs]
+    resc = [number(r["rescues"]) for r in rs]
+    esc = [number(r["reflex_escapes"]) for r in rs]
+    return [str(len(rs)), f"{sum(passes)}/{len(rs)}",
+            median_iqr([number(r.get("mean_abs_error_last_20")) for r in rs], 3),
+            median_iqr([number(r.get(band)) for r in rs], 1),
+            f"{median_iqr(falls, 0)}; max {max(falls):.0f}",
+            "—" if all(math.isnan(x) for x in turning) else f"{sum(turning):.0f} of {sum(falls):.0f}",
+            f"{sum(f <= 1 for f in falls)}/{len(rs)}", f"{sum(f > 3 for f in falls)}/{len(rs)}",
+            f"{sum(resc):.0f} ({sum(x > 0 for x in resc)})", f"{sum(esc):.0f} ({sum(x > 0 for x in esc)})"]
+
+
+def mechanics_cells(rs):
+    col = lambda name, d: median_iqr([number(r.get(name)) for r in rs], d)
+    return [col("turn_rate_deg_s", 1), col("turning_s", 0),
+            f"{col('turn_margin_mm', 2)} / {col('walk_margin_mm', 2)}",
+            f"{col('turn_unstable_share', 2)} / {col('walk_unstable_share', 3)}",
+            f"{col('turn_sideways_force_ratio', 2)} / {col('walk_sideways_force_ratio', 2)}"]
+
+
+def paired_cells(sec, ref, runs):
+    common = [s for s in sorted(runs) if s in ref]
+    f, l, p = mcnemar([sec["pass"](ref[s]) for s in common], [sec["pass"](runs[s]) for s in common])
+    paired = lambda name: p_text(wilcoxon([number(ref[s].get(name)) for s in common],
+                                          [number(runs[s].get(name)) for s in common]))
+    return [f"{f}, {l}, {p_text(p)}", paired("mean_abs_error_last_20"), paired(band_column(sec)), paired("falls")]
+
+
+def band_column(sec):
+    return f"segment{sec.get('band_segment', 1)}.time_to_band_s"
+
+
+def table(head, rows):
+    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + ["| " + " | ".join(r) + " |" for r in rows]
+
+
+def render_turn_section(sec):
+    conds = read_conditions(sec)
+    out = [f"### {sec['title']}", ""]
+    out += ["    hexafly --headless " + c for c in sec["commands"]] + [""]
+    if not conds:
+        return out + ["(not measured yet)", ""]
+    outcomes, mechanics, pairs = [], [], []
+    for name, runs in conds.items():
+        prefix = name.split(": ")[0] + ": " if sec.get("split") else ""
+        ref = conds.get(prefix + OLD, {})
+        rs = [runs[s] for s in sorted(runs)]
+        outcomes.append([name] + outcome_cells(rs, [sec["pass"](r) for r in rs], band_column(sec)))
+        mechanics.append([name] + mechanics_cells(rs))
+        if not name.endswith(OLD) and any(s in ref for s in runs):
+            pairs.append([name] + paired_cells(sec, ref, runs))
+    band = "time to band (s)" if sec.get("band_segment", 1) == 1 else f"segment {sec['band_segment']}'s time to band (s)"
+    out += table(["turn", "n", sec["pass_name"], "err20 (BL/s)", band, "falls per run",
+                  "falls begun in a turn", "runs with ≤ 1 fall", "runs with > 3 falls", "rescues (runs)",
+                  "escapes (runs)"], outcomes) + [""]
+    out += table(["turn", "turn rate (°/s)", "time turning (s)", "stability margin (mm), turning / walking",
+                  "CoM outside the support polygon, turning / walking",
+                  "feet's sideways / vertical force, turning / walking"], mechanics) + [""]
+    if pairs:
+        out += ["Paired with the reversed coxa on the same seeds:", ""]
+        out += table(["turn", sec["pass_name"] + ": fixed, lost, p", "err20 p", "time to band p", "falls p"],
+                     pairs) + [""]
+    return out
+
+
+GAIT_FALLS = {
+    "title": "The falls the default turn leaves: phase pairs where the gait tips over on an open floor",
+    "file": "turns/gait_falls_open_floor.csv",
+    "command": 'study walk --seeds 1-10 --duration 120 --set arena.walls=false --vary '
+               '"controller.phases_deg=300,135;305,125;309,139;315,125;316,71;17,105;300,180"',
+    "text": ["A 120-s walk with no wall and no reflex at each phase pair: the first four are where the",
+             "default turn's remaining falls began (seconds after any turn, found in the runs'",
+             "trajectories); the next two, where seeds with such falls settled; (300°, 180°) is G1."],
+}
+
+
+def render_gait_falls(sec):
+    rows = list(csv.DictReader(open(os.path.join(ROOT, "docs", "results", sec["file"]))))
+    by = {}
+    for r in rows:
+        by.setdefault(r["controller.phases_deg"], []).append(r)
+    out = [f"### {sec['title']}", "", "    hexafly --headless " + sec["command"], ""] + sec["text"] + [""]
+    body = [[f"({p.replace(',', '°, ')}°)", str(len(rs)), f"{sum(r['upright'] == '1' for r in rs)}/{len(rs)}",
+             median_iqr([number(r["speed_bl_s"]) for r in rs], 3)] for p, rs in by.items()]
+    return out + table(["phases (φ2, φ3)", "n", "upright after 120 s", "speed (BL/s)"], body) + [""]
+
+
+def render():
+    lines = ["# Results", "",
+             "Rendered by `python3 scripts/render_results.py` from the data in `docs/results/` (each table's",
+             "command wrote its CSV); do not edit by hand. Medians (interquartile range) over seeds;",
+             "paired tests on the same seeds against the table's reference: McNemar's exact test",
+             "(runs fixed, runs lost, p) on passing, Wilcoxon's signed-rank test on err20, the time",
+             "to the band and falls.",
+             "", "## The avoidance reflex's turn", "",
+             "How the reflex turns the robot away from a wall: docs/MODEL.md §1. Each table pairs the",
+             "default turn (the whole leg's stride reversed, changed only while a leg swings) with the",
+             "reversed-coxa turn (`" + OLD_SET + "`) on the same seeds.",
+             "A fall is a tip-over past 60° for 1 s, after which the robot is put back on its feet;",
+             "*begun in a turn*: its tip-over began within 0.5 s of the reflex turning. Rescues: a",
+             "robot blocked both ways lifted out; escapes: a blocked turn that turned the other way.",
+             "The second table is over the upright steps of each run: the turn rate towards the side",
+             "asked, the static stability margin (centre of mass to the support polygon's edge,",
+             "negative outside), the share of steps with the centre of mass outside the support",
+             "polygon (or no foot down), and the feet's summed sideways over vertical contact force.",
+             ""]
+    for sec in SECTIONS:
+        lines += render_turn_section(sec)
+    lines += render_gait_falls(GAIT_FALLS)
+    return "\n".join(lines) + "\n"
+
+
+def main(argv):
+    text = render()
+    if "--check" in argv:
+        old = open(OUT).read() if os.path.exists(OUT) else ""
+        if old != text:
+            print(f"{OUT} differs from what docs/results/ renders: run python3 scripts/render_results.py",
+                  file=sys.stderr)
+            return 1
+        return 0
+    with open(OUT + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(OUT + ".tmp", OUT)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
