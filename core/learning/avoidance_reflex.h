@@ -21,7 +21,7 @@ struct AvoidanceParams {
     double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [PROPOSAL]
     double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [PROPOSAL]
     /// While turning, the inner side's stride factor (CpgController::setStrideFactor): -1
-    /// reverses it (turning on the spot, the paper's turn); 0 steps in place (a pivot about the
+    /// reverses it (turning on the spot); 0 steps in place (a pivot about the
     /// inner legs).
     double innerStride = -1.0;
     /// ...and the outer side's: 1 walks it on as before; with innerStride = -outerStride the

@@ -119,7 +119,7 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     j["falls"] = res.falls;
     j["turns"] = {{"falls_turning", res.fallsTurning},
                   {"turning_s", t.turningS},
-                  {"rate_deg_s", orNull(t.turnRateDegS())},
+                  {"rate_deg_s", orNull(t.turnSteps ? t.turnRateDegS() : std::nan(""))},
                   {"margin_mean_mm", orNull(mean(t.turnMarginSumMm, t.turnMarginSteps))},
                   {"margin_min_mm", orNull(t.turnMarginSteps ? t.turnMarginMinMm : std::nan(""))},
                   {"unstable_share", orNull(share(t.turnStepsOutside, t.turnSteps))},
