@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <string>
 
 #include "cnn/rotation.h"
 #include "experiments/experiment_params.h"
@@ -30,10 +28,9 @@ struct TurnOutcome {
 
 // The robot starts 9 mm from the +x wall of the walled 60-mm arena, facing it, walking with the
 // given phases; the map stays off (the reflex still acts).
-TurnOutcome turnAtTheWall(const json& phases, std::map<std::string, json> set = {}) {
+TurnOutcome turnAtTheWall(const json& phases) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-    set["controller.phases_deg"] = phases;
-    applyParams(spec, set);
+    applyParams(spec, {{"controller.phases_deg", phases}});
     spec.sim.startX = 0.5 * spec.sim.arena.size - 9.0;
     Simulation sim(spec.sim, 5);
     const auto session = makeLearningSession(spec, sim);
