@@ -74,6 +74,12 @@ SECTIONS = [
         "commands": ["study learn --seeds 21-60 --target 0.57 " + OLD_SET, "study learn --seeds 21-60 --target 0.57"],
     },
     {
+        "title": "`learn` at the slowest target, 0.46 BL/s from G1 (walled arena, 1500 s), seeds 1-20",
+        "files": [("turns/slow_reversed_coxa.csv", OLD), ("turns/slow_default.csv", NEW)],
+        "pass": learn_in_band, "pass_name": "in band (err20 ≤ 0.05)",
+        "commands": ["study learn --seeds 1-20 --target 0.46 " + OLD_SET, "study learn --seeds 1-20 --target 0.46"],
+    },
+    {
         "title": "`learn` with the two obstacles of resources/scenarios/learn_obstacles.json (600 s), seeds 1-20",
         "files": [("turns/obstacles_reversed_coxa.csv", OLD), ("turns/obstacles_default.csv", NEW)],
         "pass": learn_in_band, "pass_name": "in band (err20 ≤ 0.05)",
