@@ -74,6 +74,31 @@ nlohmann::ordered_json orNull(const std::optional<double>& v) {
     return v && std::isfinite(*v) ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
+/// The reflex's turn counts, each once: its study.csv metric, its key in summary.json's
+/// "turns" block, its value (NaN where there was no such step).
+struct TurnCount {
+    const char* metric;
+    const char* key;
+    double value;
+};
+
+std::vector<TurnCount> turnCounts(const LearningSession::TurnStats& t) {
+    const double nan = std::nan("");
+    auto share = [&](std::int64_t part, std::int64_t all) { return all ? double(part) / double(all) : nan; };
+    auto mean = [&](double sum, std::int64_t n) { return n ? sum / double(n) : nan; };
+    auto ratio = [&](double a, double b) { return b > 0 ? a / b : nan; };
+    return {
+        {"turning_s", "turning_s", t.turningS},
+        {"turn_rate_deg_s", "rate_deg_s", t.turnSteps ? t.turnRateDegS() : nan},
+        {"turn_margin_mm", "margin_mean_mm", mean(t.turnMarginSumMm, t.turnMarginSteps)},
+        {"turn_margin_min_mm", "margin_min_mm", t.turnMarginSteps ? t.turnMarginMinMm : nan},
+        {"turn_unstable_share", "unstable_share", share(t.turnStepsOutside, t.turnSteps)},
+        {"walk_margin_mm", "walk_margin_mean_mm", mean(t.walkMarginSumMm, t.walkMarginSteps)},
+        {"walk_unstable_share", "walk_unstable_share", share(t.walkStepsOutside, t.walkSteps)},
+        {"turn_sideways_force_ratio", "sideways_force_ratio", ratio(t.turnSidewaysForce, t.turnVerticalForce)},
+        {"walk_sideways_force_ratio", "walk_sideways_force_ratio", ratio(t.walkSidewaysForce, t.walkVerticalForce)}};
+}
+
 void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulation& sim, const std::string& name) {
     RunRecord& r = res.run;
     r.metric("final_speed_bl_s", res.finalSpeedBlS);
@@ -85,19 +110,9 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     r.metric("reflex_escapes", res.reflexEscapes);
     r.metric("rescues", res.rescues);
     r.metric("recoveries", double(r.recoveries.size()));
-    const LearningSession::TurnStats& t = res.turns;
-    auto share = [](std::int64_t part, std::int64_t all) { return all ? double(part) / double(all) : std::nan(""); };
-    auto mean = [](double sum, std::int64_t n) { return n ? sum / double(n) : std::nan(""); };
-    r.metric("turning_s", t.turningS);
-    r.metric("turn_rate_deg_s", t.turnSteps ? t.turnRateDegS() : std::nan(""));
-    r.metric("turn_margin_mm", mean(t.turnMarginSumMm, t.turnMarginSteps));
-    r.metric("turn_margin_min_mm", t.turnMarginSteps ? t.turnMarginMinMm : std::nan(""));
-    r.metric("turn_unstable_share", share(t.turnStepsOutside, t.turnSteps));
-    r.metric("walk_margin_mm", mean(t.walkMarginSumMm, t.walkMarginSteps));
-    r.metric("walk_unstable_share", share(t.walkStepsOutside, t.walkSteps));
-    auto ratio = [](double a, double b) { return b > 0 ? a / b : std::nan(""); };
-    r.metric("turn_sideways_force_ratio", ratio(t.turnSidewaysForce, t.turnVerticalForce));
-    r.metric("walk_sideways_force_ratio", ratio(t.walkSidewaysForce, t.walkVerticalForce));
+    const std::vector<TurnCount> turns = turnCounts(res.turns);
+    for (const TurnCount& c : turns)
+        r.metric(c.metric, c.value);
     r.metric("neurons_won_5", neuronsWinning(res.map, 5));
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
     r.metric("final_phi3_deg", sim.controller().phases().phi3);
@@ -117,16 +132,9 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     j["rescues"] = res.rescues;
     j["discarded_windows"] = res.discardedWindows;
     j["falls"] = res.falls;
-    j["turns"] = {{"falls_turning", res.fallsTurning},
-                  {"turning_s", t.turningS},
-                  {"rate_deg_s", orNull(t.turnSteps ? t.turnRateDegS() : std::nan(""))},
-                  {"margin_mean_mm", orNull(mean(t.turnMarginSumMm, t.turnMarginSteps))},
-                  {"margin_min_mm", orNull(t.turnMarginSteps ? t.turnMarginMinMm : std::nan(""))},
-                  {"unstable_share", orNull(share(t.turnStepsOutside, t.turnSteps))},
-                  {"walk_margin_mean_mm", orNull(mean(t.walkMarginSumMm, t.walkMarginSteps))},
-                  {"walk_unstable_share", orNull(share(t.walkStepsOutside, t.walkSteps))},
-                  {"sideways_force_ratio", orNull(ratio(t.turnSidewaysForce, t.turnVerticalForce))},
-                  {"walk_sideways_force_ratio", orNull(ratio(t.walkSidewaysForce, t.walkVerticalForce))}};
+    auto& turnsJson = j["turns"] = {{"falls_turning", res.fallsTurning}};
+    for (const TurnCount& c : turns)
+        turnsJson[c.key] = orNull(c.value);
     if (res.map.params().fallFailsTrial)  // (only then: the paper's protocol's summaries stay as they were)
         j["failed_trials"] = res.failedTrials;
     j["neurons_won_5"] = neuronsWinning(res.map, 5);

@@ -80,7 +80,7 @@ void LearningSession::countTurn(const SimSnapshot& s) {
     const bool outside = !(s.stabilityMarginMm >= 0);  // (no foot down: -inf, counted here, not in the mean)
     const double margin = std::isfinite(s.stabilityMarginMm) ? s.stabilityMarginMm : 0.0;
     const std::int64_t finite = std::isfinite(s.stabilityMarginMm);
-    const double h = s.headingDeg * kPi / 180.0;
+    const double h = degToRad(s.headingDeg);
     double sideways = 0, vertical = 0;
     for (const Eigen::Vector3d& f : s.footForce) {
         sideways += std::fabs(-std::sin(h) * f.x() + std::cos(h) * f.y());
