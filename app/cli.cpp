@@ -117,9 +117,13 @@ void Parser::addVary(const std::string& text) {
 void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     if (i + 1 >= args.size())
         throw UsageError("option --headless needs an experiment (" + experimentNameList() +
-                         ", paper, study, merge), FILE.json or --resume DIR");
+                         ", paper, study, merge, models), FILE.json or --resume DIR");
     inv.mode = Mode::Headless;
     std::string what = args[++i];
+    if (what == "models") {
+        inv.mode = Mode::Models;
+        return;
+    }
     if (what == "paper") {
         inv.command = Command::Paper;
         inv.label = what;
@@ -359,6 +363,11 @@ Invocation parse(const std::vector<std::string>& args) {
     }
     if (args.empty())
         return p.inv;
+    if (p.inv.mode == Mode::Models) {
+        if (args.size() != 2)
+            throw UsageError("models takes no options: hexafly --headless models");
+        return p.inv;
+    }
     if (p.inv.mode == Mode::Headless && p.inv.openPath)
         throw UsageError("unexpected argument '" + *p.inv.openPath + "'");
     if (p.inv.mode == Mode::Headless && p.inv.atS)

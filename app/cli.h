@@ -21,7 +21,8 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-enum class Mode { Help, Version, Gui, Headless };
+/// Models: `hexafly --headless models` lists the named models and their values.
+enum class Mode { Help, Version, Gui, Headless, Models };
 /// What a headless run does: one experiment (from its name or a scenario file), the paper
 /// report, a study over seeds and parameters, a merge of shard folders, or the resumption of
 /// a study that was stopped (--resume DIR: outDir is DIR).
@@ -58,8 +59,10 @@ struct Invocation {
 /// Parses argv (without argv[0]). Throws UsageError (also for scenario files that fail).
 Invocation parse(const std::vector<std::string>& args);
 
-/// The text printed by --help, generated from the registry.
+/// The text printed by --help, generated from the registry and the models.
 std::string helpText();
+/// Every named model with its values and the choices it makes where the paper is silent.
+std::string modelsText();
 
 /// Parses "A-B" or "A,B,C" or "A-B,C" (integers >= 0). Throws UsageError.
 std::vector<std::uint64_t> parseSeeds(const std::string& text);

@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "experiments/experiment_params.h"
+#include "experiments/models.h"
 
 namespace hexafly::cli {
 
@@ -25,6 +26,7 @@ Usage:
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
   hexafly --headless merge DIR... --out DIR
   hexafly --headless --resume DIR [--threads N]   finish a run or study that was stopped
+  hexafly --headless models        the named models (--model NAME) and their values
   hexafly --help | --version
 
 Experiments:
@@ -149,6 +151,20 @@ std::string optionText(const ExperimentParam& p) {
 
 }  // namespace
 
+std::string modelsText() {
+    std::ostringstream h;
+    for (const Model& m : models()) {
+        h << m.name << ": " << m.description << (m.values.empty() ? " (no values of its own)" : "") << "\n";
+        for (const ModelValue& v : m.values)
+            h << "  " << v.param << " = " << formatParamValue(v.value) << "\n      " << v.source << "\n";
+        if (!m.silent.empty())
+            h << "  where the paper is silent:\n";
+        for (const ModelChoice& c : m.silent)
+            h << "    " << c.topic << ": " << c.choice << "\n";
+    }
+    return h.str();
+}
+
 std::string helpText() {
     std::ostringstream h;
     h << kHead;
@@ -157,6 +173,12 @@ std::string helpText() {
         if (p.info.nullable)
             h << " or null (" << p.info.nullMeaning << ")";
         h << "; " << defaults(p) << kinds(p) << "\n";
+    }
+    h << "\nModels (--model NAME; hexafly --headless models says where each value comes from):\n";
+    for (const Model& m : models()) {
+        h << "  " << m.name << "  " << m.description << "\n";
+        for (const ModelValue& v : m.values)
+            h << "      " << v.param << " = " << formatParamValue(v.value) << "\n";
     }
     h << kTail;
     return h.str();

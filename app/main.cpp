@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     }
     switch (inv.mode) {
     case cli::Mode::Help: std::cout << cli::helpText(); return 0;
+    case cli::Mode::Models: std::cout << cli::modelsText(); return 0;
     case cli::Mode::Version: std::cout << "hexafly " << HEXAFLY_VERSION << "\n"; return 0;
     case cli::Mode::Headless: return runHeadless(inv);
     case cli::Mode::Gui:

@@ -14,6 +14,7 @@ add_library(hexphys STATIC
   derived.cpp
   experiments/experiment_spec.cpp
   experiments/experiment_params.cpp
+  experiments/models.cpp
   experiments/physics_params.cpp
   experiments/learning_params.cpp
   experiments/run_record.cpp

@@ -43,6 +43,7 @@ hexafly_gtest(tst_physics
   physics/tst_scenario.cpp
   physics/experiments/tst_learning_session.cpp
   physics/experiments/tst_reflex_turn.cpp
+  physics/experiments/tst_models.cpp
   physics/experiments/tst_segment_starts.cpp
   physics/experiments/tst_prelearning.cpp
   physics/experiments/tst_rollback.cpp

@@ -31,6 +31,10 @@ struct AvoidanceParams {
     StrideChange strideChange{true, true};
     double stepPeriodS = 1.5;
     bool enabled = true;
+    /// For the learning session: a robot wedged (its turn blocked both ways) is lifted, faced to
+    /// the arena's centre and put down where it was [PROPOSAL; the paper is silent]; false: the
+    /// reflex goes on trying one side and the other.
+    bool wedgeLift = true;
 };
 
 class AvoidanceReflex {

@@ -1,6 +1,7 @@
 #include "experiments/experiment_params.h"
 #include "params/param.h"
 #include "experiments/param_builders.h"
+#include "experiments/models.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -189,8 +190,23 @@ void addControllerParams(std::vector<ExperimentParam>& r) {
         {"tanh", "pwl"}, kCpgOnly, [](auto& s) -> auto& { return s.sim.controller.cell.output; }));
 }
 
+// The model comes first: applyParams lays its values under everything else given.
+ExperimentParam modelParam() {
+    std::vector<std::string> names;
+    for (const Model& m : models())
+        names.push_back(m.name);
+    ParamInfo p = choices(info("model", "model", "", ParamType::Choice,
+                               "a named set of parameter values applied before the others (a scenario's and "
+                               "the command line's override it): hexafly, the program's defaults; paper, the "
+                               "Motor Map and protocol as printed (hexafly --headless models lists their values)"),
+                          names);
+    return plain<std::string>(
+        p, kAllKinds, [](auto& s) -> auto& { return s.model; });
+}
+
 std::vector<ExperimentParam> buildRegistry() {
     std::vector<ExperimentParam> r;
+    r.push_back(modelParam());
     addRunParams(r);
     addArenaParams(r);
     addControllerParams(r);
@@ -230,7 +246,24 @@ bool paramAppliesTo(const ExperimentParam& p, ExperimentKind k) {
     return (p.appliesTo & kindBit(k)) != 0;
 }
 
-void applyParams(ExperimentSpec& spec, const std::map<std::string, json>& values) {
+std::map<std::string, json> withModel(const std::map<std::string, json>& values, ExperimentKind kind) {
+    const auto it = values.find("model");
+    if (it == values.end())
+        return values;
+    checkParamValue(paramInfo("model"), it->second);
+    std::map<std::string, json> all = values;
+    for (const ModelValue& v : findModel(it->second.get<std::string>())->values) {
+        const ExperimentParam* p = findExperimentParam(v.param);
+        if (!p)
+            throw std::logic_error("model value of an unknown parameter '" + v.param + "'");
+        if (paramAppliesTo(*p, kind))
+            all.emplace(v.param, v.value);  // (what was given stays)
+    }
+    return all;
+}
+
+void applyParams(ExperimentSpec& spec, const std::map<std::string, json>& given) {
+    const std::map<std::string, json> values = withModel(given, spec.kind);
     for (const auto& [name, v] : values) {
         const ExperimentParam* p = findExperimentParam(name);
         if (!p || p->info.name != name)

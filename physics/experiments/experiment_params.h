@@ -24,9 +24,14 @@ const ExperimentParam* findExperimentParam(const std::string& name);
 const ParamInfo& paramInfo(const std::string& name);
 bool paramAppliesTo(const ExperimentParam& p, ExperimentKind k);
 
+/// values with the values of the model they name (`model`) laid under them: a model's value
+/// of a parameter that applies to `kind` and is not given. Unchanged without a model.
+std::map<std::string, nlohmann::json> withModel(const std::map<std::string, nlohmann::json>& values,
+                                                ExperimentKind kind);
+
 /// Checks every value and writes it into spec, in the registry's order (so phases given
-/// anywhere override a gait preset). Keys are dotted names. Throws ParamError naming the field,
-/// also for a parameter that does not apply to spec.kind; finally spec.validate().
+/// anywhere override a gait preset), after the values of the model it names (withModel). Keys are dotted names. Throws
+/// ParamError naming the field, also for a parameter that does not apply to spec.kind; finally spec.validate().
 void applyParams(ExperimentSpec& spec, const std::map<std::string, nlohmann::json>& values);
 
 /// {dotted name: value} of every parameter that applies to spec.kind, in registry order.

@@ -42,6 +42,9 @@ enum class SegmentStarts {
 
 struct ExperimentSpec {
     ExperimentKind kind = ExperimentKind::Walk;
+    /// The named model the values were laid over (experiments/models.h): recorded, not applied
+    /// here; applyParams applies a model's values.
+    std::string model = "hexafly";
     std::uint64_t seed = 1;
     double durationS = 60.0;              ///< s of simulated time (cpg, walk, learn, track, generalize)
     double sampleDtS = 0.05;              ///< s between time-series CSV rows
@@ -79,6 +82,7 @@ struct ExperimentSpec {
     AvoidanceParams avoidance;
     PhaseBox phaseBox;              ///< off: the map acts on the whole torus (g1PhaseBox(): the old default)
     double rightingDelayS = 1.0;    ///< a robot fallen this long is put back on its feet
+    bool righting = true;           ///< ... or, false, stays down (docs/MODEL.md §1)
     double checkpointS = 5.0;       ///< learn, track, generalize: s between checkpoints; 0: none
     double steppingWindowS = 15.0;  ///< s of per-step contacts kept for the stepping diagram
     /// Frames per simulated second of the run's recording (docs/FORMATS.md "Recordings"):

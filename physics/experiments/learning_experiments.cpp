@@ -122,7 +122,7 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
         r.metric(p + "time_to_band_s", res.segments[k].timeToBandS.value_or(std::nan("")));
     }
     auto& j = r.results;
-    j["model"] = modelSummary(sim);
+    j["derived"] = derivedSummary(sim);
     j["iterations"] = res.iterations;
     j["final_speed_bl_s"] = res.finalSpeedBlS;
     j["mean_abs_error_last_20"] = res.meanAbsErrorLast20;
@@ -280,8 +280,8 @@ std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec,
     initial.setFrozen(spec.frozen);
     initial.setSearchWhenFrozen(spec.frozenSearch);
     initial.setFrozenErrorScale(spec.frozenErrorScaleBlS);
-    auto session =
-        std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance, spec.rightingDelayS);
+    auto session = std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance,
+                                                     spec.rightingDelayS, spec.righting);
     session->setPhaseBox(spec.phaseBox);
     if (spec.kind == ExperimentKind::Learn && spec.segmentStarts == SegmentStarts::Tiles)
         session->setSegmentStarts(tileSegmentStarts(spec, profile, session->map().params()));

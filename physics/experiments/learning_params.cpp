@@ -198,9 +198,20 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
     r.push_back(plain<double>(
         range(info("learning.turn_patience_cycles", "", "cycles", T::Real,
                    "a reflex turn still blocked after this many step cycles tries the other side; blocked "
-                   "both ways, the robot is lifted out and faced to the arena's centre"),
+                   "both ways, the robot is lifted out and faced to the arena's centre (learning.wedge_lift)"),
               0.5, 100),
         kLearningKinds, [](auto& s) -> auto& { return s.avoidance.stuckCycles; }));
+    r.push_back(plain<bool>(
+        info("learning.wedge_lift", "", "", T::Bool,
+             "a robot wedged at a wall (its reflex turn blocked both ways) is lifted, faced to the arena's "
+             "centre and put down where it was (counted as a rescue; the paper is silent); false: the reflex "
+             "goes on turning one way and the other"),
+        kLearningKinds, [](auto& s) -> auto& { return s.avoidance.wedgeLift; }));
+    r.push_back(plain<bool>(
+        info("learning.righting", "", "", T::Bool,
+             "a robot on its back for 1 s is put back on its feet where it lies (the paper is silent); "
+             "false: it stays down until it rolls back by itself (a fall is counted either way)"),
+        kLearningKinds, [](auto& s) -> auto& { return s.righting; }));
     r.push_back(plain<double>(
         range(info("learning.explore_deg", "explore", "deg", T::Real,
                    "standard deviation of the exploration noise lambda (clipped to +-40)"),

@@ -16,9 +16,10 @@ AvoidanceParams withPeriod(AvoidanceParams p, double period) {
 }  // namespace
 
 LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceProfile& profile,
-                                 const AvoidanceParams& avoidance, double rightingDelayS)
+                                 const AvoidanceParams& avoidance, double rightingDelayS, bool righting)
     : m_sim(sim), m_map(std::make_unique<MotorMap>(std::move(map))), m_profile(profile),
-      m_reflex(withPeriod(avoidance, sim.controller().stepPeriod())), m_rightingDelayS(rightingDelayS) {
+      m_reflex(withPeriod(avoidance, sim.controller().stepPeriod())), m_rightingDelayS(rightingDelayS),
+      m_righting(righting) {
     sim.controller().setStrideChange(avoidance.strideChange);
     m_protocol.stepPeriodS = sim.controller().stepPeriod();
     m_protocol.bodyLengthMm = sim.bodyLength();
@@ -121,17 +122,22 @@ bool LearningSession::afterStep() {
         if (m_fallenSince < 0) {
             m_fallenSince = m_sim.time();
             m_tipNearTurn = m_sim.time() - m_lastTurnS <= 0.5;
-        } else if (m_sim.time() - m_fallenSince >= m_rightingDelayS) {
+        } else if (!m_fallCounted && m_sim.time() - m_fallenSince >= m_rightingDelayS) {
             if (fallFails)
                 if (const auto undo = m_learner->failTrial(m_sim.time()))
                     m_sim.controller().addPhaseIncrement(*undo);
-            m_sim.rightRobot();
             ++m_falls;
             m_fallsTurning += m_tipNearTurn;
-            m_fallenSince = -1;
+            if (m_righting) {
+                m_sim.rightRobot();
+                m_fallenSince = -1;
+            } else {
+                m_fallCounted = true;
+            }
         }
     } else {
         m_fallenSince = -1;
+        m_fallCounted = false;
     }
     const SimSnapshot& s = m_sim.snapshot();
     // Rays are ordered as SensorConfig::rayAnglesDeg: -20 (right), 0 (front), +20 (left).
@@ -139,7 +145,7 @@ bool LearningSession::afterStep() {
     int side = r.size() >= 3 ? m_reflex.update(s.time, r[2], r[1], r[0]) : 0;
     if (m_side == 0 && side != 0)
         m_escapesAtTurnStart = m_reflex.escapes();
-    if (side != 0 && m_reflex.escapes() - m_escapesAtTurnStart >= 2) {
+    if (side != 0 && m_reflex.params().wedgeLift && m_reflex.escapes() - m_escapesAtTurnStart >= 2) {
         // Turning either way is blocked: the robot is wedged. Lift it, face it to the centre.
         m_sim.rightRobot(true);
         m_reflex.cancel();

@@ -19,8 +19,10 @@ public:
     /// Off: the phases are left alone (the reflex still acts). The order is the workbench combo's.
     enum class Mode { Off, On, Frozen };
 
+    /// A robot on its back for rightingDelayS is counted as a fall and, with righting, put back
+    /// on its feet where it lies; without, it stays down until it rolls back up by itself.
     LearningSession(Simulation& sim, MotorMap map, const ReferenceProfile& profile, const AvoidanceParams& avoidance,
-                    double rightingDelayS = 1.0);
+                    double rightingDelayS = 1.0, bool righting = true);
 
     /// Call after every sim.step(). Returns true when a learning iteration completed.
     bool afterStep();
@@ -81,6 +83,8 @@ public:
            m_turns, m_lastHeadingDeg, m_fallsTurning, m_lastTurnS, m_tipNearTurn);
         if (!m_segmentStarts.empty())  // (only then: other runs' checkpoints stay as they were)
             ar(m_segment);
+        if (!m_righting)  // (the same)
+            ar(m_fallCounted);
         if constexpr (Ar::kLoading)
             if (int(m_mode) < 0 || int(m_mode) > 2 || m_side < -2 || m_side > 2 || m_segment < -1 ||
                 m_segment >= int(m_profile.speedsBlS.size()))
@@ -101,6 +105,8 @@ private:
     SpeedProtocol m_protocol;
     Mode m_mode = Mode::On;
     double m_rightingDelayS;
+    bool m_righting;
+    bool m_fallCounted = false;  ///< without righting: the robot is down and its fall counted
     PhaseBox m_box;
     std::vector<PhasePair> m_segmentStarts;
     int m_segment = -1;  ///< the reference segment whose start was last applied

@@ -39,7 +39,7 @@ std::string TrajectoryHash::hex() const {
     return buf;
 }
 
-nlohmann::ordered_json modelSummary(const Simulation& sim) {
+nlohmann::ordered_json derivedSummary(const Simulation& sim) {
     const SimulationConfig& c = sim.config();
     return {{"body_length_mm", sim.bodyLength()},
             {"stepper", c.world.stepper == Stepper::Exact ? "dWorldStep" : "dWorldQuickStep"},
@@ -356,7 +356,7 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     r.metric("distance_bl", w.distanceBl);
     r.metric("upright", w.upright ? 1 : 0);
     auto& j = r.results;
-    j["model"] = modelSummary(sim);
+    j["derived"] = derivedSummary(sim);
     j["phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["speed_bl_s"] = w.speedBlS;
     j["speed_window"] = "planar displacement from the end of the first stepping cycle to the end of the run";

@@ -58,7 +58,7 @@ private:
     std::uint64_t m_hash = 1469598103934665603ull;
 };
 
-/// The simulation's model quantities for a summary: body length, k and k_min, stepper.
-nlohmann::ordered_json modelSummary(const Simulation& sim);
+/// What the run derived from its robot and controller, for a summary: body length, k and k_min, stepper.
+nlohmann::ordered_json derivedSummary(const Simulation& sim);
 
 }  // namespace hexafly

@@ -183,6 +183,41 @@ TEST(CliParse, ThePaperReportTakesSeedsForItsStudies) {
     EXPECT_THROW(cli::parse({"--headless", "learn", "--seeds", "1-3"}), cli::UsageError) << "a single run";
 }
 
+// A model lies under a scenario's values, and the command line's lie over both: model <
+// scenario < --set (a --model on the command line replaces the scenario's model, not its values).
+TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
+    auto inv = cli::parse({"--headless", "learn", "--model", "paper", "--set", "learning.gate=strict"});
+    EXPECT_EQ(inv.spec.model, "paper");
+    EXPECT_TRUE(inv.spec.map.strictImprovement);
+    EXPECT_FALSE(inv.spec.map.errorScaledSteps) << "the paper's steps";
+    const fs::path dir = scratch("model");
+    fs::create_directories(dir);
+    const fs::path file = dir / "paper_learn.json";
+    std::ofstream(file) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
+                               "model": "paper", "learning": {"gate": "strict"}})";
+    inv = cli::parse({"--headless", file.string()});
+    EXPECT_EQ(inv.spec.model, "paper");
+    EXPECT_TRUE(inv.spec.map.strictImprovement) << "the scenario over its model";
+    EXPECT_EQ(inv.spec.map.inputDim, 1);
+    inv = cli::parse({"--headless", file.string(), "--set", "learning.gate=paper", "--model", "hexafly"});
+    EXPECT_EQ(inv.spec.model, "hexafly");
+    EXPECT_FALSE(inv.spec.map.strictImprovement) << "--set over the scenario";
+    EXPECT_EQ(inv.spec.map.inputDim, 5) << "the command line's model in place of the scenario's";
+    try {
+        cli::parse({"--headless", "learn", "--model", "printed"});
+        ADD_FAILURE() << "an unknown model was accepted";
+    } catch (const cli::UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("--model"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hexafly|paper"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(cli::parse({"--headless", "models"}).mode, cli::Mode::Models);
+    EXPECT_THROW(cli::parse({"--headless", "models", "--model", "paper"}), cli::UsageError);
+    const auto study = cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--vary", "model=hexafly,paper"});
+    ASSERT_EQ(study.vary.size(), 1u);
+    EXPECT_EQ(study.vary[0].param, "model");
+    fs::remove_all(dir);
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--headless", "cpg", "--gait", "G4"}, "G1|G2|G3"},
@@ -273,6 +308,13 @@ TEST(CliRun, HelpDocumentsEveryOption) {
     EXPECT_GE(listed, 30);
     for (ExperimentKind k : allExperimentKinds())
         EXPECT_NE(r.output.find(std::string("  ") + experimentName(k) + " "), std::string::npos) << experimentName(k);
+    EXPECT_NE(r.output.find("learning.gate = paper"), std::string::npos) << "the paper model's values";
+    const auto m = runHexafly("--headless models");
+    EXPECT_EQ(m.status, 0) << m.output;
+    EXPECT_NE(m.output.find("paper: "), std::string::npos) << m.output;
+    EXPECT_NE(m.output.find("Eq. 5.12"), std::string::npos) << "where each value comes from";
+    EXPECT_NE(m.output.find("where the paper is silent"), std::string::npos);
+    EXPECT_EQ(runHexafly("--headless learn --model printed --duration 1").status, 2);
 }
 
 TEST(CliRun, ErrorsExitNonZeroAndLeaveNothing) {

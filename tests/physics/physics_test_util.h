@@ -22,6 +22,16 @@ inline std::map<std::string, nlohmann::json> stickingRobot(std::map<std::string,
     return more;
 }
 
+/// A 9 mm arena with the robot near its centre facing a corner: the head rays see a wall
+/// whichever way it turns, so every reflex turn is blocked (with seed 3 the robot is wedged).
+inline SimulationConfig wedgingArena(SimulationConfig sc) {
+    sc.arena.size = 9.0;
+    sc.startX = 0.4;
+    sc.startY = 0.3;
+    sc.startYawDeg = 45.0;
+    return sc;
+}
+
 inline std::string readFile(const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;

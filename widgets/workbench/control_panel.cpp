@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "experiments/experiment_params.h"
+#include "experiments/models.h"
 #include "workbench/stability_bound_label.h"
 
 namespace hexafly {
@@ -134,6 +135,19 @@ void ControlPanel::buildControllerRows(QFormLayout* form, const SimulationConfig
 }
 
 void ControlPanel::buildLearningRows(QFormLayout* form) {
+    m_model = new QComboBox;
+    m_model->setObjectName("model");
+    QString tips;
+    for (const Model& m : models()) {
+        m_model->addItem(QString::fromStdString(m.name));
+        tips += QString::fromStdString("\n" + m.name + ": " + m.description);
+    }
+    m_model->setToolTip("The model the simulation runs (hexafly --headless models lists its values); choosing one "
+                        "rebuilds the run from learn's defaults with it, keeping the arena, phases and period." +
+                        tips);
+    connect(m_model, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+            [this](int) { send(intent::Model{modelName()}); });
+    form->addRow("model", m_model);
     m_learnMode = new QComboBox;
     m_learnMode->setObjectName("learnMode");
     m_learnMode->addItems({"off", "learning", "frozen (test)"});  // LearningSession::Mode's order
@@ -254,8 +268,13 @@ void ControlPanel::showImposedPhases(PhasePair p) {
     showPhaseText("Motor Map:", p);
 }
 
+std::string ControlPanel::modelName() const {
+    return m_model->currentText().toStdString();
+}
+
 void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mode) {
     m_quiet = true;
+    m_model->setCurrentText(QString::fromStdString(spec.model));
     m_phi2->setValue(int(std::lround(spec.sim.controller.phases.phi2)));
     m_phi3->setValue(int(std::lround(spec.sim.controller.phases.phi3)));
     m_learnMode->setCurrentIndex(int(mode));

@@ -54,10 +54,14 @@ struct Learning {
 struct Obstacles {
     bool on;
 };
+/// A named model (experiments/models.h): the simulation and its session are rebuilt with it.
+struct Model {
+    std::string name;
+};
 }  // namespace intent
 
 using ControlIntent = std::variant<intent::Phases, intent::LegLag, intent::StepPeriod, intent::CouplingGain,
-                                   intent::Learning, intent::Obstacles>;
+                                   intent::Learning, intent::Obstacles, intent::Model>;
 
 class ControlPanel : public QScrollArea {
 public:
@@ -71,6 +75,8 @@ public:
     bool followsRobot() const;
     intent::Learning learning() const;
     QString learningModeText() const;
+    /// The model the controls were built with (the selector's name).
+    std::string modelName() const;
     const StabilityBoundLabel& bound() const { return *m_bound; }
     /// The L shortcut: cycles the Motor Map's mode (the window adds it, so it works anywhere).
     QAction* cycleLearningAction() const { return m_cycle; }
@@ -105,7 +111,7 @@ private:
     QDoubleSpinBox *m_period = nullptr, *m_k = nullptr;
     StabilityBoundLabel* m_bound = nullptr;
     std::vector<std::pair<LegId, QSpinBox*>> m_legLags;
-    QComboBox *m_learnMode = nullptr, *m_profile = nullptr;
+    QComboBox *m_learnMode = nullptr, *m_profile = nullptr, *m_model = nullptr;
     QCheckBox* m_follow = nullptr;
     QAction* m_cycle = nullptr;
     double m_bufferS = 20.0;

@@ -1,6 +1,7 @@
 #include "workbench/workbench_controller.h"
 
 #include "workbench/overloaded.h"
+#include "experiments/experiment_params.h"
 
 #include <QCoreApplication>
 #include <QMetaObject>
@@ -50,8 +51,24 @@ bool WorkbenchController::handle(const ControlIntent& i, PhasePair currentPhases
                                      m_worker.reset(c, m_seed);
                                      sendLearning();
                                      return true;
+                                 },
+                                 [&](const intent::Model& m) {
+                                     applyModel(m.name, currentPhases);
+                                     return true;
                                  }},
                       i);
+}
+
+void WorkbenchController::applyModel(const std::string& model, PhasePair phases) {
+    ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
+    applyParams(spec, {{"model", model}});
+    const SimulationConfig current = m_worker.config();
+    spec.sim.arena = current.arena;
+    spec.sim.controller.phases = phases;
+    spec.sim.controller.stepPeriodS = current.controller.stepPeriodS;
+    spec.seed = m_seed;
+    m_worker.reset(spec, m_learning.mode);
+    sendLearning();
 }
 
 SimulationConfig WorkbenchController::reset(PhasePair phases, double stepPeriodS) {

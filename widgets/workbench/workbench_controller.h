@@ -49,6 +49,9 @@ public:
 
 private:
     void sendLearning();
+    /// Rebuilds the simulation and session from learn's defaults with a named model, keeping
+    /// the arena, these phases, the period and the seed.
+    void applyModel(const std::string& model, PhasePair phases);
     SimWorker& m_worker;
     std::uint64_t m_seed;
     QPointer<QObject> m_context;

@@ -8,6 +8,7 @@
 #include "experiments/experiment_params.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/learning_session.h"
+#include "physics_test_util.h"
 #include "experiments/run_experiment.h"
 
 using namespace hexafly;
@@ -75,12 +76,7 @@ TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
     // blocked; after turning one way and the other, the robot is lifted and faced to the centre.
     // (Seed 3: with some seeds a turn clears the corner in time and no rescue is needed.)
     ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
-    SimulationConfig sc = cfg.sim;
-    sc.arena.size = 9.0;
-    sc.startX = 0.4;
-    sc.startY = 0.3;
-    sc.startYawDeg = 45.0;
-    Simulation sim(sc, 3);
+    Simulation sim(hexafly::testing::wedgingArena(cfg.sim), 3);
     LearningSession session(sim, MotorMap(cfg.map, 3), ReferenceProfile::constant(0.57), cfg.avoidance);
     session.setMode(LearningSession::Mode::Off);
     while (sim.time() < 120.0 && session.rescues() == 0) {
