@@ -15,9 +15,9 @@ import csv
 import math
 import os
 import sys
-import warnings
 
-from scipy import stats
+from results_models import render_models
+from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 OUT = os.path.join(ROOT, "docs", "RESULTS.md")
@@ -104,49 +104,6 @@ SECTIONS = [
 ]
 
 
-def number(v):
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return math.nan
-    return x
-
-
-def median_iqr(xs, digits):
-    xs = sorted(x for x in xs if not math.isnan(x))
-    if not xs:
-        return "—"
-    q = stats.mstats.mquantiles(xs, prob=[0.25, 0.5, 0.75], alphap=1, betap=1)
-    f = f"{{:.{digits}f}}"
-    return f"{f.format(q[1])} ({f.format(q[0])}–{f.format(q[2])})"
-
-
-def p_text(p):
-    if p is None or math.isnan(p):
-        return "—"
-    return f"{p:.2g}" if p >= 0.001 else f"{p:.1e}"
-
-
-def mcnemar(ref, cur):
-    """Exact McNemar on paired booleans: (fixed, lost, p)."""
-    fixed = sum(1 for a, b in zip(ref, cur) if not a and b)
-    lost = sum(1 for a, b in zip(ref, cur) if a and not b)
-    n = fixed + lost
-    p = 1.0 if n == 0 else min(1.0, 2 * stats.binom.cdf(min(fixed, lost), n, 0.5))
-    return fixed, lost, p
-
-
-def wilcoxon(ref, cur):
-    """Wilcoxon's signed-rank test on the pairs' differences (zeros dropped; normal
-    approximation with ties, as scipy does for them)."""
-    d = [b - a for a, b in zip(ref, cur) if not (math.isnan(a) or math.isnan(b)) and b != a]
-    if not d:
-        return 1.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return stats.wilcoxon(d).pvalue
-
-
 def read_conditions(sec):
     """{condition name: {seed: row}}; a split column (e.g. the start gait) joins the name."""
     conds = {}
@@ -194,10 +151,6 @@ def paired_cells(sec, ref, runs):
 
 def band_column(sec):
     return f"segment{sec.get('band_segment', 1)}.time_to_band_s"
-
-
-def table(head, rows):
-    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + ["| " + " | ".join(r) + " |" for r in rows]
 
 
 def render_turn_section(sec):
@@ -251,15 +204,17 @@ def render_gait_falls(sec):
     return out + table(["phases (φ2, φ3)", "n", "upright after 120 s", "speed (BL/s)"], body) + [""]
 
 
-def render():
+def header():
     lines = ["# Results", "",
              "Rendered by `python3 scripts/render_results.py` from the data in `docs/results/` (each table's",
              "command wrote its CSV); do not edit by hand. Medians (interquartile range) over seeds;",
              "paired tests on the same seeds against the table's reference: McNemar's exact test",
              "(runs fixed, runs lost, p) on passing, Wilcoxon's signed-rank test on err20, the time",
-             "to the band and falls.",
-             "", "## The avoidance reflex's turn", "",
-             "How the reflex turns the robot away from a wall: docs/MODEL.md §1. Each table pairs the",
+             "to the band and falls.", ""]
+    return lines
+
+
+TURN_INTRO = ["How the reflex turns the robot away from a wall: docs/MODEL.md §1. Each table pairs the",
              "default turn (the whole leg's stride reversed, changed only while a leg swings) with the",
              "reversed-coxa turn (`" + OLD_SET + "`) on the same seeds.",
              "A fall is a tip-over past 60° for 1 s, after which the robot is put back on its feet;",
@@ -270,6 +225,12 @@ def render():
              "negative outside), the share of steps with the centre of mass outside the support",
              "polygon (or no foot down), and the feet's summed sideways over vertical contact force.",
              ""]
+
+
+def render():
+    lines = header()
+    lines += render_models(ROOT)
+    lines += ["## The avoidance reflex's turn", ""] + TURN_INTRO
     for sec in SECTIONS:
         lines += render_turn_section(sec)
     lines += render_gait_falls(GAIT_FALLS)

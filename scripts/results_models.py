@@ -1,0 +1,97 @@
+"""docs/RESULTS.md's section on the two models (docs/MODEL.md §2): each experiment of the paper
+under `--model paper` and `--model hexafly` on the same seeds (one study per experiment, varying
+the model), with the in-band count, its 95% Clopper-Pearson interval and McNemar's exact test
+between the models."""
+import csv
+import os
+
+from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
+
+SEEDS = "301-320"
+
+
+def segments_in_band(targets):
+    """Every reference segment's last third within 0.05 BL/s of its target (a run's in_band)."""
+    def rule(row):
+        return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05 for k, t in enumerate(targets))
+    return rule
+
+
+def learn_in_band(row):
+    return number(row.get("mean_abs_error_last_20")) <= 0.05
+
+
+EXPERIMENTS = [
+    {"name": "learn 0.57 BL/s from G1", "paper": "Fig. 5.6: converges to 0.57 (from G2 or \"about 1 BL/s\")",
+     "file": "learn_g1.csv", "pass": learn_in_band, "command": "study learn --target 0.57"},
+    {"name": "learn 0.57 BL/s from G2", "paper": "Figs. 5.5, 5.7: learning starts from G2",
+     "file": "learn_g2.csv", "pass": learn_in_band, "command": "study learn --target 0.57 --gait G2"},
+    {"name": "learn 0.57 BL/s from the fastest point (135°, 225°)", "paper": "Fig. 5.6: starts at about 1 BL/s",
+     "file": "learn_fast.csv", "pass": learn_in_band, "command": "study learn --target 0.57 --phases 135,225"},
+    {"name": "track 0.71 → 0.57 → 0.71 BL/s", "paper": "Fig. 5.8: converges to each reference",
+     "file": "track.csv", "pass": segments_in_band([0.71, 0.57, 0.71]), "command": "study track"},
+    {"name": "generalize to 0.57 BL/s from G2", "paper": "Fig. 5.9: reaches 0.57 from another gait",
+     "file": "generalize.csv", "split": ("controller.gait", "G2"), "pass": segments_in_band([0.57]),
+     "command": "study generalize --vary controller.gait=G2,G3"},
+    {"name": "generalize to 0.57 BL/s from G3", "paper": "(the paper shows G2 only)",
+     "file": "generalize.csv", "split": ("controller.gait", "G3"), "pass": segments_in_band([0.57]),
+     "command": None},
+    {"name": "Fig. 5.10: from the fastest point to 0.46 BL/s (300 s)", "paper": "Fig. 5.10: 0.89 → 0.46",
+     "file": "fig510.csv", "pass": segments_in_band([0.46]),
+     "command": "study track --profile 0.46 --duration 300 --phases 135,225"},
+]
+
+
+def read(exp, root):
+    path = os.path.join(root, "docs", "results", "models", exp["file"])
+    if not os.path.exists(path):
+        return None
+    by = {}
+    for r in csv.DictReader(open(path)):
+        if exp.get("split") and r[exp["split"][0]] != exp["split"][1]:
+            continue
+        by.setdefault(r["model"], {})[int(r["seed"])] = r
+    return by
+
+
+def model_cells(rs, passes):
+    k, n = sum(passes), len(rs)
+    lo, hi = clopper_pearson(k, n)
+    speeds = [c for c in rs[0] if c.startswith("segment") and c.endswith(".mean_speed_bl_s")]
+    seg = " / ".join(median_iqr([number(r[c]) for r in rs], 2) for c in speeds)
+    return [f"{k}/{n} ({100 * lo:.0f}–{100 * hi:.0f} %)", seg,
+            median_iqr([number(r.get("segment1.time_to_band_s")) for r in rs], 0),
+            median_iqr([number(r.get("falls")) for r in rs], 0)]
+
+
+def render_models(root):
+    out = ["## The paper's model beside hexafly's", "",
+           "Each experiment of the paper under both models (docs/MODEL.md §2), seeds " + SEEDS + ", one study",
+           "varying the model; the command is `hexafly --headless COMMAND --seeds " + SEEDS +
+           " --vary model=hexafly,paper`.",
+           "In band: learn, the mean |error| of the last 20 iterations ≤ 0.05 BL/s; track, generalize",
+           "and Fig. 5.10, every reference segment's last third within 0.05 BL/s of its target (a run's",
+           "`in_band`). 95% Clopper-Pearson intervals; McNemar's exact test between the models on the",
+           "same seeds (runs in band under `hexafly` only, under `paper` only, p).", ""]
+    body = []
+    for exp in EXPERIMENTS:
+        by = read(exp, root)
+        if not by:
+            body.append([exp["name"], exp["paper"], "(not measured yet)", "", "", "", "", "", "", ""])
+            continue
+        h, p = by.get("hexafly", {}), by.get("paper", {})
+        row = [exp["name"], exp["paper"]]
+        for runs in (p, h):
+            rs = [runs[s] for s in sorted(runs)]
+            cells = model_cells(rs, [exp["pass"](r) for r in rs]) if rs else ["—"] * 4
+            row += [cells[0], cells[1]]
+        common = [s for s in sorted(h) if s in p]
+        f, l, pv = mcnemar([exp["pass"](p[s]) for s in common], [exp["pass"](h[s]) for s in common])
+        row += [f"{f}, {l}, {p_text(pv)}"]
+        body.append(row)
+    out += table(["experiment", "the paper", "`paper`: in band", "`paper`: segment speeds (BL/s)",
+                  "`hexafly`: in band", "`hexafly`: segment speeds (BL/s)", "hexafly only, paper only, p"],
+                 [r[:7] for r in body]) + [""]
+    out += ["Commands (each with `--seeds " + SEEDS + " --vary model=hexafly,paper`):", ""]
+    out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
+    return out
