@@ -7,6 +7,7 @@
 #include <set>
 
 #include "experiments/experiment_params.h"
+#include "experiments/models.h"
 #include "experiments/scenario.h"
 #include "io/utf8.h"
 
@@ -37,6 +38,7 @@ struct Parser {
     std::map<std::string, json> given;        // parameters from options, by dotted name
     std::map<std::string, std::string> from;  // dotted name -> the option that set it
     std::vector<std::string> runOptions;      // non-parameter options seen (for applicability)
+    bool builtInLadder = false;               // --ladder paper-to-hexafly was given
 
     std::string originOf(const std::string& param) const {
         const auto it = from.find(param);
@@ -71,6 +73,7 @@ struct Parser {
     }
 
     void addVary(const std::string& text);
+    void addLadderChange(const std::string& text);
     void option(const std::vector<std::string>& args, std::size_t& i);
     void headless(const std::vector<std::string>& args, std::size_t& i);
     void finish();
@@ -112,6 +115,27 @@ void Parser::addVary(const std::string& text) {
         if (other.param == v.param)
             throw UsageError("option --vary: " + v.name + " is varied twice");
     inv.vary.push_back(v);
+}
+
+void Parser::addLadderChange(const std::string& text) {
+    if (text == kPaperToHexaflyLadder) {  // (its changes that matter to the experiment: finish())
+        for (const ModelValue& v : paperToHexaflyLadder())
+            inv.ladder.push_back({v.param, v.value, v.param + "=" + formatParamValue(v.value)});
+        builtInLadder = true;
+        return;
+    }
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw UsageError("option --ladder needs NAME=VALUE changes, got '" + text + "'");
+    const std::string name = text.substr(0, eq);
+    const ExperimentParam* p = findExperimentParam(name);
+    if (!p)
+        throw UsageError("option --ladder: unknown parameter '" + name + "' (hexafly --help lists them)");
+    try {
+        inv.ladder.push_back({p->info.name, parseParamText(p->info, text.substr(eq + 1)), text});
+    } catch (const ParamError& e) {
+        throw UsageError("option --ladder " + name + ": " + e.what());
+    }
 }
 
 void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
@@ -192,6 +216,13 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
         inv.seeds = parseSeeds(value());
     } else if (a == "--vary") {
         addVary(value());
+    } else if (a == "--ladder") {
+        if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+            throw UsageError("option --ladder needs NAME=VALUE changes: --ladder NAME=V NAME=V ...");
+        while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+            addLadderChange(args[++i]);
+        runOptions.push_back(a);
+        return;
     } else if (a == "--shard") {
         inv.shard = parseShard(value());
     } else if (a == "--set") {
@@ -224,7 +255,7 @@ void Parser::finish() {
     };
     const bool study = inv.command == Command::Study;
     for (const std::string& o : runOptions) {
-        if (((o == "--seeds" && inv.command != Command::Paper) || o == "--vary") && !study)
+        if (((o == "--seeds" && inv.command != Command::Paper) || o == "--vary" || o == "--ladder") && !study)
             refuse(o, "a single run (use: hexafly --headless study EXPERIMENT " + o + " ...)");
         if (o == "--shard" && !study && !(inv.command == Command::Experiment && inv.kind == ExperimentKind::Landscape))
             refuse(o, "this command (studies and landscape take it)");
@@ -261,6 +292,22 @@ void Parser::finish() {
     for (const Vary& v : inv.vary)
         if (v.param == "seed")
             throw UsageError("option --vary: vary the seed with --seeds");
+    if (builtInLadder) {  // a frozen map's changes do not change a learn run
+        std::vector<LadderChange> kept;
+        for (const LadderChange& c : inv.ladder) {
+            const auto& l = paperToHexaflyLadder();
+            const auto it = std::find_if(l.begin(), l.end(),
+                                         [&](const ModelValue& v) { return v.param == c.param && v.value == c.value; });
+            if (it == l.end() || (it->kinds & kindBit(inv.kind)))
+                kept.push_back(c);
+        }
+        inv.ladder = kept;
+    }
+    if (!inv.ladder.empty() && !inv.vary.empty())
+        throw UsageError("option --ladder: a ladder is the study's only factor (no --vary with it)");
+    for (const LadderChange& c : inv.ladder)
+        if (c.param == "seed")
+            throw UsageError("option --ladder: vary the seed with --seeds");
     inv.values = overlayParams(inv.values, given);
     inv.spec = ExperimentSpec::forKind(inv.kind);
     try {
@@ -270,6 +317,11 @@ void Parser::finish() {
                 ExperimentSpec s = ExperimentSpec::forKind(inv.kind);
                 applyParams(s, overlayParams(inv.values, {{v.param, value}}));
             }
+        const StudyFactor ladder = ladderFactor(inv.ladder);  // and every rung of a ladder
+        for (std::size_t l = 1; l < ladder.values.size(); ++l) {
+            ExperimentSpec s = ExperimentSpec::forKind(inv.kind);
+            applyParams(s, overlayParams(inv.values, ladder.valuesAt(l)));
+        }
     } catch (const ParamError& e) {
         throw UsageError(originOf(e.field) + ": " + e.what());
     }

@@ -13,6 +13,7 @@
 
 #include "experiments/experiment_spec.h"
 #include "experiments/landscape_experiment.h"
+#include "experiments/study.h"
 
 namespace hexafly::cli {
 
@@ -50,6 +51,7 @@ struct Invocation {
     Shard shard;                                   ///< --shard I/N
     std::vector<std::uint64_t> seeds;              ///< study: --seeds A-B[,C...]
     std::vector<Vary> vary;                        ///< study: --vary
+    std::vector<LadderChange> ladder;              ///< study: --ladder NAME=V ..., in order
     std::vector<std::string> mergeInputs;          ///< merge: the shard folders
     std::optional<std::string> openPath;           ///< workbench: `hexafly FILE` (recording, result folder, scenario)
     std::vector<std::string> comparePaths;         ///< workbench: `hexafly FILE OTHER...`, compared with FILE

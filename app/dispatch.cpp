@@ -100,6 +100,8 @@ StudyDefinition studyOf(const cli::Invocation& inv) {
     d.seeds = inv.seeds;
     for (const cli::Vary& v : inv.vary)
         d.factors.push_back({v.name, v.param, v.values, v.texts});
+    if (!inv.ladder.empty())
+        d.factors.push_back(ladderFactor(inv.ladder));
     return d;
 }
 

@@ -24,6 +24,7 @@ Usage:
   hexafly --headless EXPERIMENT [options]
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
+  hexafly --headless study EXPERIMENT|FILE.json --seeds A-B --ladder NAME=V NAME=V ...
   hexafly --headless merge DIR... --out DIR
   hexafly --headless --resume DIR [--threads N]   finish a run or study that was stopped
   hexafly --headless models        the named models (--model NAME) and their values
@@ -80,6 +81,13 @@ Run options:
   --vary NAME=V1,V2    study: values of a parameter (dotted or short name, or target);
                        list-valued parameters separate their values with ';'. Repeat
                        --vary for a factorial design (every combination).
+  --ladder NAME=V ...  study: a ladder of changes, each rung adding one to the rung below
+                       (rung 0: the base), on the same seeds; writes ladder.csv beside
+                       study.csv: each rung's in-band count (95% Clopper-Pearson interval)
+                       and, paired by seed against the rung below, the runs it brought into
+                       the band and lost, with McNemar's exact p (learn, track, generalize).
+                       --ladder paper-to-hexafly: from --model paper to hexafly's defaults,
+                       one departure at a time (hexafly --headless models lists them)
   --shard I/N          run only the I-th of N disjoint slices of a study's runs or of a
                        landscape's points; join the folders with merge
   --quiet              no progress lines on stderr
@@ -162,6 +170,12 @@ std::string modelsText() {
         for (const ModelChoice& c : m.silent)
             h << "    " << c.topic << ": " << c.choice << "\n";
     }
+    h << "\nstudy --ladder " << kPaperToHexaflyLadder << " (with --model paper): from paper to hexafly, one departure "
+      << "a rung:\n";
+    int rung = 0;
+    for (const ModelValue& v : paperToHexaflyLadder())
+        h << "  " << ++rung << ". " << v.param << " = " << formatParamValue(v.value) << "\n      " << v.source
+          << (v.kinds == kAllKinds ? "" : " (track and generalize only)") << "\n";
     return h.str();
 }
 

@@ -26,6 +26,7 @@ add_library(hexcore STATIC
   params/param.cpp
   params/signals.cpp
   learning/motor_map.cpp
+  learning/map_order.cpp
   learning/motor_map_file.cpp
   learning/speed_learner.cpp
   learning/avoidance_reflex.cpp

@@ -41,5 +41,5 @@ add_library(hexphys STATIC
   recording/recording.cpp
 )
 target_include_directories(hexphys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 hexafly_options)
+target_link_libraries(hexphys PUBLIC hexcore PkgConfig::ODE Threads::Threads PRIVATE PkgConfig::TINYXML2 Boost::headers hexafly_options)
 target_compile_definitions(hexphys PUBLIC HEXAFLY_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

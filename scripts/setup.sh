@@ -7,7 +7,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PACKAGES=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-  libode-dev libtinyxml2-dev zlib1g-dev
+  libode-dev libtinyxml2-dev zlib1g-dev libboost-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core parallel clang-format python3 python3-scipy
 )

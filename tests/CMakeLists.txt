@@ -22,6 +22,7 @@ hexafly_gtest(tst_core
   core/learning/tst_motor_map.cpp
   core/learning/tst_motor_map_local.cpp
   core/learning/tst_motor_map_outputs.cpp
+  core/learning/tst_map_order.cpp
   core/learning/tst_speed_learner.cpp
   core/learning/tst_avoidance_reflex.cpp
   core/learning/tst_phase_box.cpp
@@ -44,6 +45,7 @@ hexafly_gtest(tst_physics
   physics/experiments/tst_learning_session.cpp
   physics/experiments/tst_reflex_turn.cpp
   physics/experiments/tst_models.cpp
+  physics/experiments/tst_ladder.cpp
   physics/experiments/tst_segment_starts.cpp
   physics/experiments/tst_prelearning.cpp
   physics/experiments/tst_rollback.cpp

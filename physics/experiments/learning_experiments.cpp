@@ -1,5 +1,7 @@
 #include "experiments/learning_experiments.h"
+#include "learning/map_order.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -113,7 +115,11 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     const std::vector<TurnCount> turns = turnCounts(res.turns);
     for (const TurnCount& c : turns)
         r.metric(c.metric, c.value);
+    r.metric("in_band", runInBand(res, spec.kind) ? 1.0 : 0.0);
     r.metric("neurons_won_5", neuronsWinning(res.map, 5));
+    const MapOrder order = mapOrder(res.map);
+    r.metric("map_topographic_rho", order.topographicRho);
+    r.metric("map_error_span_bl_s", order.errorSpanBlS);
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
     r.metric("final_phi3_deg", sim.controller().phases().phi3);
     for (std::size_t k = 0; k < res.segments.size(); ++k) {
@@ -137,7 +143,9 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
         turnsJson[c.key] = orNull(c.value);
     if (res.map.params().fallFailsTrial)  // (only then: the paper's protocol's summaries stay as they were)
         j["failed_trials"] = res.failedTrials;
+    j["in_band"] = runInBand(res, spec.kind);
     j["neurons_won_5"] = neuronsWinning(res.map, 5);
+    j["map_order"] = {{"topographic_rho", orNull(order.topographicRho)}, {"error_span_bl_s", order.errorSpanBlS}};
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["upright_at_end"] = sim.snapshot().upright;
     auto& segs = j["segments"] = nlohmann::ordered_json::array();
@@ -154,6 +162,14 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
 }
 
 }  // namespace
+
+bool runInBand(const LearnResult& r, ExperimentKind kind) {
+    if (kind == ExperimentKind::Learn)
+        return r.meanAbsErrorLast20 <= kInBandBlS;
+    return !r.segments.empty() && std::all_of(r.segments.begin(), r.segments.end(), [](const SegmentResult& s) {
+        return std::fabs(s.meanSpeedLastThirdBlS - s.targetBlS) <= kInBandBlS;
+    });
+}
 
 int neuronsWinning(const MotorMap& map, int times) {
     int n = 0;

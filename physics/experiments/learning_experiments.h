@@ -18,6 +18,9 @@
 
 namespace hexafly {
 
+/// The band of the paper's "converges to the target": |speed - reference| <= 0.05 BL/s.
+inline constexpr double kInBandBlS = 0.05;
+
 struct SegmentResult {
     double targetBlS = 0;
     double startS = 0, endS = 0;
@@ -80,5 +83,8 @@ std::vector<PhasePair> tileSegmentStarts(const ExperimentSpec& spec, const Refer
 
 /// Neurons that won at least `times` learning steps.
 int neuronsWinning(const MotorMap& map, int times);
+/// A learning run reached its reference: learn, the mean |error| of its last 20 iterations
+/// within kInBandBlS; track and generalize, every segment's last third within it.
+bool runInBand(const LearnResult& r, ExperimentKind kind);
 
 }  // namespace hexafly

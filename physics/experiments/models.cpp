@@ -1,6 +1,8 @@
 // The named models' tables (docs/MODEL.md §2 reads each printed sentence).
 #include "experiments/models.h"
 
+#include "experiments/experiment_spec.h"
+
 namespace hexafly {
 
 using nlohmann::json;
@@ -20,6 +22,7 @@ std::vector<ModelValue> paperValues() {
          "weights\")"},
         {"learning.input_rate", 0.0, "Eq. 5.12: the input weights move at the same eta as the output weights"},
         {"learning.steps", "paper", "Eq. 5.9: A_q = w_q,out + a_q lambda, the increment as it is"},
+        {"learning.step_length_deg", 0.0, "Eq. 5.9: a step is as long as the output and search make it"},
         {"learning.explore_deg", 20.0,
          "Eq. 5.9 and Table 5.2: lambda Gaussian with zero mean in [-40, 40] deg (its sd is not printed: 20, "
          "so that the bounds are 2 sd)"},
@@ -67,6 +70,29 @@ std::vector<ModelChoice> paperSilence() {
     };
 }
 
+constexpr std::uint32_t kFrozen = kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize);
+
+std::vector<ModelValue> buildLadder() {
+    return {
+        {"learning.gate", "strict", "the strict gate: learn only from a true improvement, DRF > max(b_q, 0)"},
+        {"learning.search_floor", 0.8, "a search that never decays (a_q stays 0.8)"},
+        {"learning.steps", "error", "error-scaled steps: s = min(1, |e| / 0.25 BL/s) times the map's step"},
+        {"learning.tolerance_bl_s", 0.025, "a dead band: no step within 0.025 BL/s of the reference"},
+        {"learning.confirm_windows", 2, "a two-window error: the step follows the smaller error of the last two"},
+        {"learning.step_length_deg", 40.0, "40-deg steps: the map's outputs are directions only"},
+        {"learning.steps", "signed_error", "signed steps: the error's sign turns a step round"},
+        {"learning.phase_box", false, "the whole phase torus instead of the gaits' box"},
+        {"learning.map_input", "error,phases", "the phases as input: the lattice tiles the phase torus"},
+        {"learning.input_update", "never", "fixed input weights: each neuron keeps its tile"},
+        {"learning.frozen_error_scale_bl_s", 0.125, "a frozen gain twice the learning's (full steps at 0.125 BL/s)",
+         kFrozen},
+        {"learning.prelearn_speeds_bl_s", json(kVaryingPreLearnBlS),
+         "a varying learning reference: ten 150-s segments over 0.46-0.89 BL/s", kFrozen},
+        {"learning.prelearn_rounds", 4, "a map learned again until it passes a held-out check (at most 4 rounds)",
+         kFrozen},
+    };
+}
+
 std::vector<Model> buildModels() {
     return {
         {"hexafly",
@@ -90,6 +116,11 @@ const Model* findModel(const std::string& name) {
         if (m.name == name)
             return &m;
     return nullptr;
+}
+
+const std::vector<ModelValue>& paperToHexaflyLadder() {
+    static const std::vector<ModelValue> l = buildLadder();
+    return l;
 }
 
 std::string modelNameList() {

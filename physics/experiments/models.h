@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/experiment_kind.h"
+
 namespace hexafly {
 
 /// One value of a model: the registry parameter it sets and why (the printed sentence it reads).
@@ -16,6 +18,8 @@ struct ModelValue {
     std::string param;  ///< dotted registry name
     nlohmann::json value;
     std::string source;  ///< the paper's words, or the choice it stands for
+    /// The experiments whose runs it changes (a frozen map's gain changes no learn run).
+    std::uint32_t kinds = kAllKinds;
 };
 
 /// Where the paper says nothing that fixes a behaviour, what the model does instead.
@@ -30,6 +34,13 @@ struct Model {
     std::vector<ModelValue> values;
     std::vector<ModelChoice> silent;  ///< the paper is silent; hexafly's choice is used
 };
+
+/// From `paper` to `hexafly`, one departure at a time, in the order the results measure them
+/// (study --ladder paper-to-hexafly): each value is a change, its source the departure's name.
+/// Applied in order to the paper model they give the hexafly model's values.
+const std::vector<ModelValue>& paperToHexaflyLadder();
+/// The built-in ladder's name for study --ladder.
+inline constexpr const char* kPaperToHexaflyLadder = "paper-to-hexafly";
 
 /// Every model, the default (hexafly) first.
 const std::vector<Model>& models();

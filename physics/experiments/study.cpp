@@ -24,6 +24,26 @@ namespace {
 constexpr std::size_t kMaxLabelBytes = 200;
 }  // namespace
 
+std::map<std::string, json> StudyFactor::valuesAt(std::size_t l) const {
+    if (!isLadder())
+        return {{param, values.at(l)}};
+    std::map<std::string, json> m;
+    for (auto it = values.at(l).begin(); it != values.at(l).end(); ++it)
+        m[it.key()] = it.value();
+    return m;
+}
+
+StudyFactor ladderFactor(const std::vector<LadderChange>& changes) {
+    StudyFactor f{"rung", "", {json::object()}, {"0 base"}};
+    json set = json::object();
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+        set[changes[k].param] = changes[k].value;  // (a later change of the same parameter replaces it)
+        f.values.push_back(set);
+        f.texts.push_back(std::to_string(k + 1) + " " + changes[k].text);
+    }
+    return f;
+}
+
 std::size_t StudyDefinition::conditionCount() const {
     std::size_t n = 1;
     for (const StudyFactor& f : factors)
@@ -44,7 +64,8 @@ ExperimentSpec StudyDefinition::runSpec(std::size_t k) const {
     const auto l = levels(k / seeds.size());
     std::map<std::string, json> top;
     for (std::size_t i = 0; i < factors.size(); ++i)
-        top[factors[i].param] = factors[i].values[l[i]];
+        for (const auto& [name, v] : factors[i].valuesAt(l[i]))
+            top[name] = v;
     top["seed"] = seeds[k % seeds.size()];
     ExperimentSpec s = ExperimentSpec::forKind(kind);
     applyParams(s, overlayParams(base, top));

@@ -22,10 +22,25 @@ namespace hexafly {
 
 struct StudyFactor {
     std::string column;  ///< the name as given (study.csv column, condition key)
-    std::string param;   ///< the registered parameter it sets
+    /// The registered parameter it sets; empty for a ladder (study --ladder), whose every value
+    /// is an object of {dotted name: value} (rung k: the base and the first k changes).
+    std::string param;
     std::vector<nlohmann::json> values;
     std::vector<std::string> texts;  ///< the values as written (study.csv cells)
+    bool isLadder() const { return param.empty(); }
+    /// The parameters level l sets, by dotted name.
+    std::map<std::string, nlohmann::json> valuesAt(std::size_t l) const;
 };
+
+/// A ladder of changes, as study --ladder NAME=V ... gives them: a factor "rung" whose level 0
+/// is the base ("0 base") and level k adds change k to level k - 1 ("k NAME=V"). Each change
+/// is {dotted name, value, the text as written}.
+struct LadderChange {
+    std::string param;
+    nlohmann::json value;
+    std::string text;
+};
+StudyFactor ladderFactor(const std::vector<LadderChange>& changes);
 
 struct StudyDefinition {
     ExperimentKind kind = ExperimentKind::Learn;
@@ -94,7 +109,10 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
 /// The metric columns of the rows: every name, in order of first appearance in run order.
 std::vector<std::string> metricColumns(const std::vector<StudyRow>& rows);
 
-/// Runs with mean_abs_error_last_20 at most this are "in band" (learning studies).
-inline constexpr double kInBandBlS = 0.05;
+/// ladder.csv beside study.csv (a study whose only factor is a ladder): per rung its in-band
+/// count (the runs' in_band metric) with a 95% Clopper-Pearson interval, and against the rung
+/// below, paired by seed, the runs it brought into the band and lost, McNemar's exact p, and
+/// the median falls. Nothing for other studies.
+void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::filesystem::path& file);
 
 }  // namespace hexafly

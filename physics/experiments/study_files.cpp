@@ -24,6 +24,12 @@ double cellValue(const StudyRow& r, const std::string& name) {
     return std::nan("");
 }
 
+// A learning run's in_band metric (older rows without it: learn's rule on its last 20 iterations).
+bool inBand(const StudyRow& r) {
+    const double v = cellValue(r, "in_band");
+    return std::isfinite(v) ? v > 0.5 : cellValue(r, "mean_abs_error_last_20") <= kInBandBlS;
+}
+
 void writeCsv(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::vector<std::string>& cols,
               const fs::path& file) {
     std::string s;
@@ -93,7 +99,7 @@ ojson conditionJson(const StudyDefinition& def, std::size_t c, const std::vector
     if (isLearningKind(def.kind)) {
         int in = 0;
         for (const StudyRow* r : rows)
-            in += cellValue(*r, "mean_abs_error_last_20") <= kInBandBlS ? 1 : 0;
+            in += inBand(*r) ? 1 : 0;
         j["in_band"] = in;
         j["in_band_fraction"] = rows.empty() ? ojson(nullptr) : ojson(double(in) / double(rows.size()));
     }
@@ -144,7 +150,9 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
     j["runs"] = def.runCount();
     j["runs_here"] = rows.size();
     j["shard"] = shard.whole() ? ojson(nullptr) : ojson{{"index", shard.index}, {"count", shard.count}};
-    j["in_band_rule"] = "mean_abs_error_last_20 <= 0.05 BL/s";
+    j["in_band_rule"] =
+        "each run's in_band: learn, mean_abs_error_last_20 <= 0.05 BL/s; track and generalize, every segment's "
+        "last third within 0.05 BL/s of its target";
     auto& conds = j["conditions"] = ojson::array();
     for (std::size_t c = 0; c < def.conditionCount(); ++c) {
         std::vector<const StudyRow*> in;
@@ -159,6 +167,8 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
         conds.push_back(cj);
     }
     j["comparisons"] = comparisons(conds);
+    if (shard.whole() && def.factors.size() == 1 && def.factors[0].isLadder() && isLearningKind(def.kind))
+        writeLadderTable(def, rows, dir / "ladder.csv");
     j["timing"] = {{"wall_time_s", wallTimeS}};
     writeFileAtomically(dir / "summary.json", jsonText(j, 2) + "\n");
     if (!shard.whole()) {
@@ -166,6 +176,41 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
                 {"index", shard.index},      {"count", shard.count}, {"study", def.toJson()}};
         writeFileAtomically(dir / "shard.json", jsonText(s, 2) + "\n");
     }
+}
+
+void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& rows, const fs::path& file) {
+    const std::size_t seeds = def.seeds.size(), rungs = def.conditionCount();
+    std::vector<std::vector<const StudyRow*>> byRung(rungs, std::vector<const StudyRow*>(seeds, nullptr));
+    for (const StudyRow& r : rows)
+        byRung[r.run / seeds][r.run % seeds] = &r;
+    auto pass = [](const StudyRow* r) { return r && r->status == "ok" && inBand(*r); };
+    std::string s =
+        "rung,change,n,in_band,in_band_ci_low,in_band_ci_high,fixed_vs_below,lost_vs_below,mcnemar_p_vs_below,"
+        "falls_median\n";
+    for (std::size_t c = 0; c < rungs; ++c) {
+        int n = 0, in = 0, fixed = 0, lost = 0;
+        std::vector<double> falls;
+        for (std::size_t k = 0; k < seeds; ++k) {
+            if (!byRung[c][k])
+                continue;
+            ++n;
+            in += pass(byRung[c][k]);
+            falls.push_back(cellValue(*byRung[c][k], "falls"));
+            if (c > 0 && byRung[c - 1][k]) {
+                fixed += pass(byRung[c][k]) && !pass(byRung[c - 1][k]);
+                lost += !pass(byRung[c][k]) && pass(byRung[c - 1][k]);
+            }
+        }
+        const auto [lo, hi] = clopperPearson95(in, n);
+        const std::string& text = def.factors[0].texts[c];
+        s += std::to_string(c) + "," + (text.find(',') != std::string::npos ? "\"" + text + "\"" : text) + "," +
+             std::to_string(n) + "," + std::to_string(in) + "," + formatExact(lo) + "," + formatExact(hi) + ",";
+        s += c == 0
+                 ? ",,"
+                 : std::to_string(fixed) + "," + std::to_string(lost) + "," + formatExact(mcnemarExactP(fixed, lost));
+        s += "," + formatExact(describe(falls).median) + "\n";
+    }
+    writeFileAtomically(file, s);
 }
 
 }  // namespace hexafly

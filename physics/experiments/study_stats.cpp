@@ -1,6 +1,7 @@
 #include "experiments/study_stats.h"
 
 #include <algorithm>
+#include <boost/math/distributions/binomial.hpp>
 #include <cmath>
 
 namespace hexafly {
@@ -79,6 +80,23 @@ double fisherExactTwoSided(int a, int b, int c, int d) {
         if (logP(x) <= observed + 1e-7)
             p += std::exp(logP(x));
     return std::min(1.0, p);
+}
+
+double mcnemarExactP(int b, int c) {
+    const int n = b + c;
+    if (n == 0)
+        return 1.0;
+    const boost::math::binomial_distribution<double> d(n, 0.5);
+    return std::min(1.0, 2.0 * boost::math::cdf(d, double(std::min(b, c))));
+}
+
+std::pair<double, double> clopperPearson95(int k, int n) {
+    using B = boost::math::binomial_distribution<double>;
+    if (n <= 0)
+        return {std::nan(""), std::nan("")};
+    // Each side at 2.5% (the two-sided interval).
+    return {B::find_lower_bound_on_p(n, k, 0.025, B::clopper_pearson_exact_interval),
+            B::find_upper_bound_on_p(n, k, 0.025, B::clopper_pearson_exact_interval)};
 }
 
 }  // namespace hexafly

@@ -1,9 +1,11 @@
 // Descriptive statistics of a study's runs: mean, sample standard deviation, standard error,
 // median and quartiles (linear interpolation, R's type 7), and the 95% confidence interval of
-// the mean from Student's t. Fisher's exact test compares two in-band counts.
+// the mean from Student's t. Fisher's exact test compares two in-band counts, McNemar's two
+// paired ones, and a count's Clopper-Pearson interval.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <utility>
 #include <vector>
 
 namespace hexafly {
@@ -21,5 +23,10 @@ nlohmann::ordered_json toJson(const Describe& d);
 double tQuantile975(int df);
 /// Two-sided p of Fisher's exact test on the 2x2 table [[a, b], [c, d]].
 double fisherExactTwoSided(int a, int b, int c, int d);
+/// Two-sided p of McNemar's exact test for paired outcomes: b pairs changed one way, c the
+/// other (binomial(b + c, 1/2), Boost.Math); 1 when no pair changed.
+double mcnemarExactP(int b, int c);
+/// The 95% Clopper-Pearson interval of a proportion, k successes in n trials (Boost.Math).
+std::pair<double, double> clopperPearson95(int k, int n);
 
 }  // namespace hexafly

@@ -218,6 +218,27 @@ TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
     fs::remove_all(dir);
 }
 
+TEST(CliParse, ALadderTakesItsChangesInOrderAndIsAStudysOnlyFactor) {
+    const auto inv = cli::parse({"--headless", "study", "track", "--seeds", "1-3", "--model", "paper", "--ladder",
+                                 "learning.gate=strict", "steps=error", "--quiet"});
+    ASSERT_EQ(inv.ladder.size(), 2u);
+    EXPECT_EQ(inv.ladder[0].param, "learning.gate");
+    EXPECT_EQ(inv.ladder[1].param, "learning.steps") << "short names too";
+    EXPECT_EQ(inv.ladder[1].text, "steps=error");
+    EXPECT_TRUE(inv.quiet);
+    EXPECT_THROW(cli::parse({"--headless", "learn", "--ladder", "learning.gate=strict"}), cli::UsageError)
+        << "a single run";
+    EXPECT_THROW(cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--ladder", "learning.gate=strict",
+                             "--vary", "seed=1"}),
+                 cli::UsageError);
+    EXPECT_THROW(cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--ladder", "learning.bogus=1"}),
+                 cli::UsageError);
+    EXPECT_THROW(cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--ladder", "learning.gate=never"}),
+                 cli::UsageError);
+    EXPECT_THROW(cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--ladder", "--quiet"}),
+                 cli::UsageError);
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--headless", "cpg", "--gait", "G4"}, "G1|G2|G3"},

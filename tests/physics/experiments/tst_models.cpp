@@ -11,6 +11,7 @@
 #include "physics_test_util.h"
 #include "experiments/models.h"
 #include "experiments/scenario.h"
+#include "experiments/study.h"
 
 using namespace hexafly;
 using nlohmann::json;
@@ -167,5 +168,33 @@ TEST(Models, AFallenRobotStaysDownWithoutRighting) {
             EXPECT_NEAR(firstDownS, spec.rightingDelayS, 0.05) << "put back after the delay";
         else
             EXPECT_GT(firstDownS, 2 * spec.rightingDelayS) << "left to get up by itself";
+    }
+}
+
+// study --ladder paper-to-hexafly: the departures, applied in order to the paper model, give
+// every value the hexafly model runs with; each one changes something.
+TEST(Models, TheLadderFromPaperToHexaflyEndsAtHexaflysValues) {
+    for (ExperimentKind k : {ExperimentKind::Learn, ExperimentKind::Track, ExperimentKind::Generalize}) {
+        std::vector<LadderChange> changes;
+        for (const ModelValue& v : paperToHexaflyLadder())
+            if (v.kinds & kindBit(k))
+                changes.push_back({v.param, v.value, v.param});
+        const StudyFactor ladder = ladderFactor(changes);
+        json below = settingsOf(withModel(k, "paper"));
+        for (std::size_t l = 1; l < ladder.values.size(); ++l) {
+            std::map<std::string, json> values = ladder.valuesAt(l);
+            values["model"] = "paper";
+            ExperimentSpec s = ExperimentSpec::forKind(k);
+            applyParams(s, values);
+            const json here = settingsOf(s);
+            EXPECT_NE(here, below) << experimentName(k) << ": rung " << l << " changes nothing";
+            below = here;
+        }
+        for (const ModelValue& v : paperToHexaflyLadder())  // (what a learn run does not use)
+            if (!(v.kinds & kindBit(k)) && below.contains(v.param))
+                below[v.param] = v.value;
+        json hexafly = settingsOf(ExperimentSpec::forKind(k));
+        below["model"] = "hexafly";
+        EXPECT_EQ(below, hexafly) << experimentName(k);
     }
 }
