@@ -94,4 +94,53 @@ def render_models(root):
                  [r[:7] for r in body]) + [""]
     out += ["Commands (each with `--seeds " + SEEDS + " --vary model=hexafly,paper`):", ""]
     out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
+    return out + render_ladders(root)
+
+
+LADDERS = [
+    {"title": "learn 0.57 BL/s from G1", "ladder": "ladder_learn.csv", "study": "ladder_learn_study.csv",
+     "command": "study learn --target 0.57 --model paper --ladder paper-to-hexafly"},
+]
+
+
+def render_ladders(root):
+    out = ["### The departure ladder: from `paper` to `hexafly`, one departure a rung", "",
+           "Each rung adds one departure to the rung below (the list and each departure's meaning:",
+           "`hexafly --headless models`), on the same seeds " + SEEDS + "; the table is the study's",
+           "`ladder.csv` (95% Clopper-Pearson intervals; McNemar's exact test against the rung below).", ""]
+    for lad in LADDERS:
+        path = os.path.join(root, "docs", "results", "models", lad["ladder"])
+        out += [f"#### {lad['title']}", "", "    hexafly --headless " + lad["command"] + " --seeds " + SEEDS, ""]
+        if not os.path.exists(path):
+            out += ["(not measured yet)", ""]
+            continue
+        body = []
+        for r in csv.DictReader(open(path)):
+            lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
+            vs = "—" if r["rung"] == "0" else f"{r['fixed_vs_below']}, {r['lost_vs_below']}, " \
+                                               f"{p_text(number(r['mcnemar_p_vs_below']))}"
+            body.append([r["rung"], "`" + r["change"].split(" ", 1)[1] + "`", f"{r['in_band']}/{r['n']}",
+                         f"{100 * lo:.0f}–{100 * hi:.0f} %", vs, r["falls_median"]])
+        out += table(["rung", "change", "in band", "95% CI", "fixed, lost, p (vs the rung below)",
+                      "falls (median)"], body) + [""]
+        out += render_map_order(root, lad)
     return out
+
+
+def render_map_order(root, lad):
+    """Figs. 5.4-5.6: how the lattice is ordered by the error weights, rung by rung."""
+    path = os.path.join(root, "docs", "results", "models", lad["study"])
+    if not os.path.exists(path):
+        return []
+    by = {}
+    for r in csv.DictReader(open(path)):
+        by.setdefault(r["rung"], []).append(r)
+    body = [[k.split(" ", 1)[0], median_iqr([number(r.get("map_topographic_rho")) for r in rs], 2),
+             median_iqr([number(r.get("map_error_span_bl_s")) for r in rs], 2),
+             median_iqr([number(r.get("neurons_won_5")) for r in rs], 0)] for k, rs in by.items()]
+    return ["The map's order at the end of each rung's learning (Figs. 5.4-5.6: \"each neuron specializes",
+            "to a specific range of the input value\"): Spearman's ρ of the neurons' lattice distance and",
+            "their error weights' distance (1: lattice neighbours stand for neighbouring errors; — when the",
+            "weights do not differ, as in the tiled map), the span of the error weights, and the neurons",
+            "that won at least 5 trials.", ""] + \
+        table(["rung", "topographic ρ", "error weights' span (BL/s)", "neurons winning ≥ 5"], body) + [""]
