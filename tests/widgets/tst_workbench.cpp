@@ -322,6 +322,26 @@ private Q_SLOTS:
         QVERIFY(!w.preLearner().running());
     }
 
+    void theModelSelectorRebuildsTheRunWithTheModel() {
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        auto* model = w.findChild<QComboBox*>("model");
+        QVERIFY(model);
+        QCOMPARE(model->currentText(), QString("hexafly"));
+        model->setCurrentText("paper");
+        QTRY_COMPARE(QString::fromStdString(w.worker().spec().model), QString("paper"));
+        QCOMPARE(w.worker().spec().map.inputDim, 1);  // the paper's error-only map
+        QVERIFY(w.worker().spec().phaseBox.enabled);
+        // A scenario's model is shown (quietly: the scenario's own values stay).
+        QTemporaryDir dir;
+        const QString file = dir.filePath("h.json");
+        std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
+            "model": "hexafly", "learning": {"gate": "paper"}})";
+        w.openScenarioFile(file);
+        QCOMPARE(model->currentText(), QString("hexafly"));
+        QCOMPARE(w.worker().spec().map.strictImprovement, false);
+    }
+
     void aScenariosOwnProfileIsShownAndFollowed() {
         MainWindow w(learningSimulationConfig(), 1, false);
         w.worker().setPaused(true);

@@ -65,8 +65,8 @@ TEST(Ladder, McNemarAndClopperPearsonOnHandCases) {
 
 TEST(Ladder, TheTableCountsEachRungAgainstTheOneBelow) {
     StudyDefinition def = paperLadder();
-    def.factors[0] = ladderFactor({{"learning.gate", "strict", "learning.gate=strict"},
-                                   {"learning.steps", "error", "learning.steps=error"}});
+    def.factors[0] = ladderFactor(
+        {{"learning.gate", "strict", "learning.gate=strict"}, {"learning.steps", "error", "learning.steps=error"}});
     def.seeds = {1, 2, 3, 4, 5};
     // in band by rung: 0: 0,0,0,0,1; 1: 1,1,1,0,1 (3 fixed, 0 lost); 2: 1,0,1,1,1 (1 fixed, 1 lost)
     const int in[3][5] = {{0, 0, 0, 0, 1}, {1, 1, 1, 0, 1}, {1, 0, 1, 1, 1}};
