@@ -15,7 +15,7 @@ const char* kHead = R"(hexafly - a workbench for CNN-CPG hexapod locomotion
 
 Usage:
   hexafly                          open the workbench (without a display: says so and
-                                   runs the headless reproduction, --headless paper)
+                                   runs the headless report, --headless paper)
   hexafly FILE [OTHER...] [--at T] open FILE in the workbench: a recording (.hxrec) or a
                                    result folder holding one, replayed from time T (default
                                    the end) and compared with the OTHER runs or study

@@ -1,6 +1,6 @@
 // hexafly: the program. With --headless it runs experiments, studies and merges (dispatch.h)
 // and writes their results; without it, it opens the workbench (without a display: it says so
-// and runs the headless reproduction instead).
+// and runs the headless report of the paper's experiments instead).
 #include <QApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
             return 2;
         }
         if (headless) {
-            std::cerr << "hexafly: no display: running the headless reproduction (hexafly --headless paper)\n";
+            std::cerr << "hexafly: no display: running the headless report of the paper's experiments (hexafly "
+                         "--headless paper)\n";
             inv.mode = cli::Mode::Headless;
             inv.command = cli::Command::Paper;
             inv.label = "paper";

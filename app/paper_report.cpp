@@ -100,9 +100,15 @@ int runPaperReport(OutputDir& out, std::uint64_t seed, bool show, int threads,
     html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>hexafly: the paper's experiments</title>"
             "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}table{border-collapse:collapse}"
             "td,th{border:1px solid #aaa;padding:4px 10px;text-align:right}th{background:#eee}</style></head><body>\n"
-            "<h1>hexafly: reproduction of Arena, Arena &amp; Patan&egrave;, speed control on a CNN-CPG hexapod</h1>\n"
+            "<h1>hexafly: the experiments of Arena, Arena &amp; Patan&egrave;, speed control on a CNN-CPG hexapod, "
+            "run with the hexafly model</h1>\n"
             "<p>Seed "
-         << seed << ". Every number below was measured by running the ODE simulation.</p>\n";
+         << seed
+         << ". Every number below was measured by running the ODE simulation. This report runs the "
+            "<code>hexafly</code> model (the program's defaults, with the departures from the paper that "
+            "docs/MODEL.md names), not the Motor Map as the paper prints it; the paper's model is "
+            "<code>--model paper</code> (<code>hexafly --headless models</code> lists both), and docs/RESULTS.md "
+            "has every experiment under both.</p>\n";
     gaitsSection(html, *runPart(specFor(ExperimentKind::Gaits, seed), root / "gaits", progress).gaits);
     fig52Section(html, writeFig52(root / "gaits" / "gaits.csv", root / "gaits"));
     const ExperimentRun l = runPart(specFor(ExperimentKind::Learn, seed), root / "learn", progress);

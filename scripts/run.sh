@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set up, build, then open the workbench where a display exists, or run the
-# headless reproduction of the paper's experiments and print where the results are.
+# headless report of the paper's experiments and print where the results are.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
