@@ -94,7 +94,7 @@ def render_models(root):
                  [r[:7] for r in body]) + [""]
     out += ["Commands (each with `--seeds " + SEEDS + " --vary model=hexafly,paper`):", ""]
     out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
-    return out + render_ladders(root)
+    return out + render_ladders(root) + render_input(root)
 
 
 LADDERS = [
@@ -144,3 +144,37 @@ def render_map_order(root, lad):
             "weights do not differ, as in the tiled map), the span of the error weights, and the neurons",
             "that won at least 5 trials.", ""] + \
         table(["rung", "topographic ρ", "error weights' span (BL/s)", "neurons winning ≥ 5"], body) + [""]
+
+
+def render_input(root):
+    """Item 4c: "The MM input layer receives both the actual speed of the robot and the target
+    speed" read as (e, v_ref), under the paper model, on its track test."""
+    base = os.path.join(root, "docs", "results", "models")
+    ab, varying = os.path.join(base, "input_ref.csv"), os.path.join(base, "input_ref_varying.csv")
+    out = ["### The map's input: the error alone, or the error and the reference", "",
+           "\"The MM input layer receives both the actual speed of the robot and the target speed\": the",
+           "`paper` model reads it as the error alone (§5.5's first trial); here it is read as (e, v_ref),",
+           "on `track` 0.71 → 0.57 → 0.71, seeds " + SEEDS + ", learned at 0.57 as printed and, in the",
+           "last row, on the varying reference that would let the reference input matter.", "",
+           "    hexafly --headless study track --model paper --vary \"learning.map_input=error;error,reference\"",
+           "    hexafly --headless study track --model paper --set learning.map_input=error,reference "
+           "--set learning.prelearn_speeds_bl_s=0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46", ""]
+    if not os.path.exists(ab):
+        return out + ["(not measured yet)", ""]
+    rule = segments_in_band([0.71, 0.57, 0.71])
+    conds = {}
+    for r in csv.DictReader(open(ab)):
+        conds.setdefault("`paper`, input " + r["learning.map_input"], {})[int(r["seed"])] = r
+    if os.path.exists(varying):
+        conds["`paper`, input error,reference, varying learning reference"] = {
+            int(r["seed"]): r for r in csv.DictReader(open(varying))}
+    ref = conds.get("`paper`, input error", {})
+    body = []
+    for name, runs in conds.items():
+        rs = [runs[s] for s in sorted(runs)]
+        cells = model_cells(rs, [rule(r) for r in rs])
+        common = [s for s in sorted(runs) if s in ref]
+        f, l, p = mcnemar([rule(ref[s]) for s in common], [rule(runs[s]) for s in common])
+        body.append([name, cells[0], cells[1], "—" if runs is ref else f"{f}, {l}, {p_text(p)}"])
+    return out + table(["map", "in band", "segment speeds (BL/s)", "vs the error alone: fixed, lost, p"],
+                       body) + [""]
