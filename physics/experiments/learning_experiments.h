@@ -53,7 +53,7 @@ struct LearnResult {
     int reflexEscapes = 0;  ///< blocked turns that turned the other way
     int rescues = 0;        ///< wedged robots lifted and turned to the centre
     int discardedWindows = 0;
-    int falls = 0;         ///< times the robot was put back on its feet
+    int falls = 0;         ///< times the robot lay on its back for the righting delay (then righted, by default)
     int fallsTurning = 0;  ///< ...of which the tip-over began within 0.5 s of a reflex turn
     int failedTrials = 0;  ///< trials a fall failed (learning.fall_fails_trial)
     LearningSession::TurnStats turns;
