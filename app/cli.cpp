@@ -8,7 +8,6 @@
 #include <set>
 
 #include "experiments/experiment_params.h"
-#include "experiments/models.h"
 #include "experiments/scenario.h"
 #include "io/utf8.h"
 
@@ -28,7 +27,6 @@ struct Parser {
     std::map<std::string, json> given;        // parameters from options, by dotted name
     std::map<std::string, std::string> from;  // dotted name -> the option that set it
     std::vector<std::string> runOptions;      // non-parameter options seen (for applicability)
-    bool builtInLadder = false;               // --ladder paper-to-hexafly was given
 
     std::string originOf(const std::string& param) const {
         const auto it = from.find(param);
@@ -153,9 +151,7 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
         if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
             throw UsageError("option --ladder needs NAME=VALUE changes: --ladder NAME=V NAME=V ...");
         while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
-            const std::string& change = args[++i];
-            builtInLadder = builtInLadder || change == kPaperToHexaflyLadder;
-            for (LadderChange& c : parseLadderChange(change))
+            for (LadderChange& c : parseLadderChange(args[++i]))
                 inv.ladder.push_back(std::move(c));
         }
         runOptions.push_back(a);
@@ -229,17 +225,10 @@ void Parser::finish() {
     for (const Vary& v : inv.vary)
         if (v.param == "seed")
             throw UsageError("option --vary: vary the seed with --seeds");
-    if (builtInLadder) {  // a frozen map's changes do not change a learn run
-        std::vector<LadderChange> kept;
-        for (const LadderChange& c : inv.ladder) {
-            const auto& l = paperToHexaflyLadder();
-            const auto it = std::find_if(l.begin(), l.end(),
-                                         [&](const ModelValue& v) { return v.param == c.param && v.value == c.value; });
-            if (it == l.end() || (it->kinds & kindBit(inv.kind)))
-                kept.push_back(c);
-        }
-        inv.ladder = kept;
-    }
+    // (a frozen map's changes in the built-in ladder do not change a learn run)
+    inv.ladder.erase(std::remove_if(inv.ladder.begin(), inv.ladder.end(),
+                                    [&](const LadderChange& c) { return !(c.kinds & kindBit(inv.kind)); }),
+                     inv.ladder.end());
     if (!inv.ladder.empty() && !inv.vary.empty())
         throw UsageError("option --ladder: a ladder is the study's only factor (no --vary with it)");
     for (const LadderChange& c : inv.ladder)

@@ -61,7 +61,7 @@ std::vector<LadderChange> parseLadderChange(const std::string& text) {
     if (text == kPaperToHexaflyLadder) {
         std::vector<LadderChange> all;
         for (const ModelValue& v : paperToHexaflyLadder())
-            all.push_back({v.param, v.value, v.param + "=" + formatParamValue(v.value)});
+            all.push_back({v.param, v.value, v.param + "=" + formatParamValue(v.value), v.kinds});
         return all;
     }
     const auto eq = text.find('=');

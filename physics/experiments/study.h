@@ -34,11 +34,12 @@ struct StudyFactor {
 
 /// A ladder of changes, as study --ladder NAME=V ... gives them: a factor "rung" whose level 0
 /// is the base ("0 base") and level k adds change k to level k - 1 ("k NAME=V"). Each change
-/// is {dotted name, value, the text as written}.
+/// is {dotted name, value, the text as written, the experiments whose runs it changes}.
 struct LadderChange {
     std::string param;
     nlohmann::json value;
     std::string text;
+    std::uint32_t kinds = kAllKinds;
 };
 StudyFactor ladderFactor(const std::vector<LadderChange>& changes);
 
