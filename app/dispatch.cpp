@@ -88,7 +88,7 @@ int runOne(const cli::Invocation& inv, OutputDir& out) {
     const ExperimentRun run = runExperiment(inv.spec, out, progress, opt);
     drawFigures(inv.spec, run, out.path(), true);
     printRecord(inv.spec, run);
-    if (run.learn)
+    if (run.learn && !run.learn->mapFile.empty())  // (the gait line's baseline learns no map)
         std::cout << "  map:     " << run.learn->mapFile << "\n";
     return run.record.blewUp ? 3 : 0;
 }

@@ -89,7 +89,8 @@ struct LearnFigureWriter {
             p3.push_back(h.phi3[k]);
         }
         {
-            TimeSeriesPlot plot("Phases imposed by the Motor Map");
+            TimeSeriesPlot plot(cfg.control == SpeedControl::MotorMap ? "Phases imposed by the Motor Map"
+                                                                      : "Phases set by the gait line's controller");
             plot.setSeries("phi2 (L1-L2)", t, p2, TimeSeriesPlot::paletteColor(0),
                            TimeSeriesPlot::Style::LineAndMarkers);
             plot.setSeries("phi3 (L1-L3)", t, p3, TimeSeriesPlot::paletteColor(3),
@@ -98,9 +99,10 @@ struct LearnFigureWriter {
             plot.setAxisTitles("time (s)", "phase (deg)");
             write(plot, "phases");
         }
-        const char* title = cfg.frozen                          ? "Speed and reference, frozen map (Fig. 5.8)"
-                            : cfg.kind == ExperimentKind::Learn ? "Speed and target (Fig. 5.6)"
-                                                                : "Speed and reference, map still learning";
+        const char* title = cfg.control == SpeedControl::GaitLine ? "Speed and reference, gait line's controller"
+                            : cfg.frozen                          ? "Speed and reference, frozen map (Fig. 5.8)"
+                            : cfg.kind == ExperimentKind::Learn   ? "Speed and target (Fig. 5.6)"
+                                                                  : "Speed and reference, map still learning";
         TimeSeriesPlot plot(title);
         plot.setSeries("reference", t, ref, QColor(200, 0, 0), TimeSeriesPlot::Style::Steps, Qt::DashLine);
         if (cfg.profile.speedsBlS.size() == 1)
@@ -121,8 +123,10 @@ std::vector<std::string> writeLearnFigures(const LearnResult& r, const Experimen
     // legend can name or the palette can tell apart: the count goes into the title instead.
     w.legend = w.neurons <= 12;
     w.many = w.legend ? QString() : QString("\n%1 neurons, one line each").arg(w.neurons);
-    w.inputWeights();
-    w.outputWeights();
+    if (cfg.control == SpeedControl::MotorMap) {  // (the gait line's baseline learns no map)
+        w.inputWeights();
+        w.outputWeights();
+    }
     w.phasesAndSpeed();
     const LearnHistory& h = r.history;
     if (!h.steppingContact.empty()) {

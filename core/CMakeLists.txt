@@ -29,6 +29,7 @@ add_library(hexcore STATIC
   learning/map_order.cpp
   learning/motor_map_file.cpp
   learning/speed_learner.cpp
+  learning/gait_line_controller.cpp
   learning/avoidance_reflex.cpp
   learning/phase_box.cpp
 )

@@ -16,6 +16,7 @@ import math
 import os
 import sys
 
+from results_baseline import render_baseline
 from results_models import render_models
 from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
@@ -230,6 +231,7 @@ TURN_INTRO = ["How the reflex turns the robot away from a wall: docs/MODEL.md §
 def render():
     lines = header()
     lines += render_models(ROOT)
+    lines += render_baseline(ROOT)
     lines += ["## The avoidance reflex's turn", ""] + TURN_INTRO
     for sec in SECTIONS:
         lines += render_turn_section(sec)

@@ -24,6 +24,7 @@ hexafly_gtest(tst_core
   core/learning/tst_motor_map_outputs.cpp
   core/learning/tst_map_order.cpp
   core/learning/tst_speed_learner.cpp
+  core/learning/tst_gait_line_controller.cpp
   core/learning/tst_avoidance_reflex.cpp
   core/learning/tst_phase_box.cpp
 )
@@ -45,6 +46,7 @@ hexafly_gtest(tst_physics
   physics/experiments/tst_learning_session.cpp
   physics/experiments/tst_reflex_turn.cpp
   physics/experiments/tst_models.cpp
+  physics/experiments/tst_gait_line_baseline.cpp
   physics/experiments/tst_ladder.cpp
   physics/experiments/tst_segment_starts.cpp
   physics/experiments/tst_prelearning.cpp

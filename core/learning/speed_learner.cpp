@@ -104,7 +104,7 @@ const LearnIteration& SpeedLearner::score(double t, double speedBlS, bool measur
         it.dphi2 = m_pending.increment(0);
         it.dphi3 = m_pending.increment.size() > 1 ? m_pending.increment(1) : 0.0;
         const double dv = measured ? speedBlS - m_lastSpeed : std::numeric_limits<double>::quiet_NaN();
-        it.improved = m_map->learn(m_pending, m_lastInput, it.drf, dv);
+        it.improved = !m_line && m_map->learn(m_pending, m_lastInput, it.drf, dv);
     }
     m_log.push_back(it);
     return m_log.back();
@@ -117,6 +117,13 @@ PhaseIncrement SpeedLearner::evaluate(double t, double speedBlS, bool measured) 
     m_reward = it.reward;
     m_haveReward = true;
     m_lastInput = in;
+    if (m_line) {
+        const PhaseIncrement inc = m_line->step(it.error, m_phases);
+        m_pending = MotorMap::Action{};
+        m_pending.increment = Eigen::Vector2d(inc.dphi2, inc.dphi3);
+        m_havePending = true;
+        return inc;
+    }
 
     // Next action for the current input (explored while learning, greedy when frozen); its
     // step is scaled by the error confirmed over the map's last confirmWindows windows.
@@ -141,6 +148,8 @@ std::optional<PhaseIncrement> SpeedLearner::failTrial(double t) {
     if (!m_havePending)
         return std::nullopt;
     ++m_failed;
+    if (m_line)
+        m_line->undo();
     const LearnIteration& it = score(t, 0.0, false);  // the baseline stays the last valid reward
     m_havePending = false;
     return PhaseIncrement{-it.dphi2, -it.dphi3};
@@ -155,6 +164,8 @@ void SpeedLearner::restart() {
     m_lastSpeed = std::numeric_limits<double>::quiet_NaN();
     m_recentErrors.clear();
     m_lostInARow = 0;
+    if (m_line)
+        m_line->restart();
 }
 
 void SpeedLearner::setAppliedIncrement(const PhaseIncrement& applied) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cpg/gait.h"
+#include "learning/gait_line_controller.h"
 #include "learning/motor_map.h"
 #include "io/state_archive.h"
 
@@ -81,6 +82,11 @@ public:
     /// The plant's current phases (deg), for a map whose input includes them (input_dim 5:
     /// e, then s cos phi2, s sin phi2, s cos phi3, s sin phi3 with s = kPhaseInputScale).
     void setPhases(const PhasePair& p) { m_phases = p; }
+    /// The baseline without learning: the gait line's integral law (learning/gait_line_controller.h)
+    /// proposes the increments instead of the map, which neither acts nor learns. Call before
+    /// the first update(); the plant must report its phases (setPhases) every step.
+    void useGaitLine(const GaitLineParams& p) { m_line.emplace(p); }
+    const GaitLineController* gaitLine() const { return m_line ? &*m_line : nullptr; }
 
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
@@ -100,6 +106,8 @@ public:
             ar(m_failed);
         if (m_map->params().outputSlope)  // (the same)
             ar(m_lastSpeed);
+        if (m_line)  // (the same)
+            ar(*m_line);
         if constexpr (Ar::kLoading) {
             m_map->checkAction(m_pending);
             if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
@@ -138,6 +146,7 @@ private:
     int m_failed = 0;      ///< trials failed by a fall
     double m_lastSpeed = std::numeric_limits<double>::quiet_NaN();  ///< last measured window's, BL/s
     std::vector<LearnIteration> m_log;
+    std::optional<GaitLineController> m_line;
 };
 
 }  // namespace hexafly

@@ -40,6 +40,12 @@ enum class SegmentStarts {
     Tiles,
 };
 
+/// What sets the phases in the Motor Map experiments.
+enum class SpeedControl {
+    MotorMap,  ///< the paper's Motor Map (learns, then tested frozen)
+    GaitLine,  ///< the baseline without learning: an integral law along the gait line (docs/MODEL.md §3)
+};
+
 struct ExperimentSpec {
     ExperimentKind kind = ExperimentKind::Walk;
     /// The named model the values were laid over (experiments/models.h): recorded, not applied
@@ -56,6 +62,8 @@ struct ExperimentSpec {
     PrimitiveDesign design;
 
     // The Motor Map experiments (learn, track, generalize).
+    SpeedControl control = SpeedControl::MotorMap;
+    GaitLineParams gaitLine;  ///< control GaitLine's law
     MotorMapParams map = defaultMapParams();
     std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
     bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning

@@ -116,8 +116,10 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     for (const TurnCount& c : turns)
         r.metric(c.metric, c.value);
     r.metric("in_band", runInBand(res, spec.kind) ? 1.0 : 0.0);
-    r.metric("neurons_won_5", neuronsWinning(res.map, 5));
-    const MapOrder order = mapOrder(res.map);
+    const bool learnsMap = spec.control == SpeedControl::MotorMap;  // (the gait line's baseline learns none)
+    const double nan = std::nan("");
+    r.metric("neurons_won_5", learnsMap ? neuronsWinning(res.map, 5) : nan);
+    const MapOrder order = learnsMap ? mapOrder(res.map) : MapOrder{nan, nan};
     r.metric("map_topographic_rho", order.topographicRho);
     r.metric("map_error_span_bl_s", order.errorSpanBlS);
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
@@ -144,8 +146,12 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     if (res.map.params().fallFailsTrial)  // (only then: the paper's protocol's summaries stay as they were)
         j["failed_trials"] = res.failedTrials;
     j["in_band"] = runInBand(res, spec.kind);
-    j["neurons_won_5"] = neuronsWinning(res.map, 5);
-    j["map_order"] = {{"topographic_rho", orNull(order.topographicRho)}, {"error_span_bl_s", order.errorSpanBlS}};
+    if (learnsMap) {
+        j["neurons_won_5"] = neuronsWinning(res.map, 5);
+        j["map_order"] = {{"topographic_rho", orNull(order.topographicRho)}, {"error_span_bl_s", order.errorSpanBlS}};
+    } else {
+        j["gait_line_u"] = res.gaitLineU;
+    }
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["upright_at_end"] = sim.snapshot().upright;
     auto& segs = j["segments"] = nlohmann::ordered_json::array();
@@ -155,7 +161,8 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
                         {"end_s", s.endS},
                         {"mean_speed_bl_s", orNull(s.meanSpeedLastThirdBlS)},
                         {"time_to_band_s", orNull(s.timeToBandS)}});
-    j["map_file"] = name + "_map.json";
+    if (learnsMap)
+        j["map_file"] = name + "_map.json";
     j["files"] = {{"iterations_csv", name + ".csv"}, {"trajectory_csv", name + "_trajectory.csv"}};
     if (spec.recordHz > 0)
         j["files"]["recording"] = name + ".hxrec";
@@ -299,6 +306,8 @@ std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec,
     auto session = std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance,
                                                      spec.rightingDelayS, spec.righting);
     session->setPhaseBox(spec.phaseBox);
+    if (spec.control == SpeedControl::GaitLine)
+        session->useGaitLine(spec.gaitLine);
     if (spec.kind == ExperimentKind::Learn && spec.segmentStarts == SegmentStarts::Tiles)
         session->setSegmentStarts(tileSegmentStarts(spec, profile, session->map().params()));
     return session;
@@ -358,9 +367,13 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.meanAbsErrorLast20 = meanOfLast(its, 20, [](const LearnIteration& it) { return std::fabs(it.error); });
     res.segments = segmentResults(profile, spec.durationS, its);
     res.map = session.map();
-    const auto mapPath = out.file(name + "_map.json");
-    res.map.save(mapPath.string());
-    res.mapFile = mapPath.string();
+    if (const GaitLineController* line = session.learner().gaitLine()) {
+        res.gaitLineU = line->u();
+    } else {
+        const auto mapPath = out.file(name + "_map.json");
+        res.map.save(mapPath.string());
+        res.mapFile = mapPath.string();
+    }
     fillLearnRecord(res, spec, sim, name);
     if (annotate)
         annotate(res.run);

@@ -58,8 +58,9 @@ struct LearnResult {
     int failedTrials = 0;  ///< trials a fall failed (learning.fall_fails_trial)
     LearningSession::TurnStats turns;
     std::vector<SegmentResult> segments;
-    std::string mapFile;
+    std::string mapFile;  ///< the learned map's file (empty: the gait line's baseline learns none)
     MotorMap map{MotorMapParams{}, 0};
+    double gaitLineU = 0;  ///< learning.controller=gait_line: where on the line the phases ended
 };
 
 /// learn, track or generalize as spec.kind says; the map starts fresh from the seed, or from

@@ -142,6 +142,20 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
                      s.frozen = v != "on";
                      s.frozenSearch = v == "frozen_search";
                  }});
+    r.push_back(enumChoice<SpeedControl>(
+        info("learning.controller", "", "", T::Choice,
+             "what sets the phases: motor_map, the paper's Motor Map (track and generalize learn it first and test "
+             "it frozen); gait_line, the baseline that needs no learning, an integral law that moves the phases "
+             "along the line through G3, G2 and G1 (continued to (360, 360)) by the speed error of every window, "
+             "at most 40 deg per phase (docs/MODEL.md §3): no map is learned, the experiment's run is its test"),
+        {"motor_map", "gait_line"}, kLearningKinds, [](auto& s) -> auto& { return s.control; }));
+    r.push_back(plain<double>(
+        range(info("learning.gait_line_gain", "", "1/(BL/s)", T::Real,
+                   "with learning.controller=gait_line: how far along the line (its length 1, G3 to the corner "
+                   "(360, 360)) a window's speed error of 1 BL/s moves the phases; 1.5 is half the dead-beat gain "
+                   "of Table 5.1's slope from G3 to G1"),
+              0.01, 100, false),
+        kLearningKinds, [](auto& s) -> auto& { return s.gaitLine.gain; }));
     {
         ParamInfo p = info("learning.map", "map", "", T::Text, "a saved Motor Map (JSON) to start from or to act with");
         p.isFile = true;

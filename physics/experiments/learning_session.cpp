@@ -30,6 +30,13 @@ LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceP
 
 void LearningSession::rebuildLearner() {
     m_learner = std::make_unique<SpeedLearner>(m_map.get(), m_protocol, m_profile);
+    if (m_gaitLine)
+        m_learner->useGaitLine(*m_gaitLine);
+}
+
+void LearningSession::useGaitLine(const GaitLineParams& p) {
+    m_gaitLine = p;
+    rebuildLearner();
 }
 
 void LearningSession::setMode(Mode m) {

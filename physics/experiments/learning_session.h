@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "learning/avoidance_reflex.h"
@@ -37,6 +38,9 @@ public:
     /// starts[k] and the learner restarts (SpeedLearner::restart). Throws std::invalid_argument.
     void setSegmentStarts(std::vector<PhasePair> starts);
     const std::vector<PhasePair>& segmentStarts() const { return m_segmentStarts; }
+    /// The baseline without learning sets the phases instead of the map (SpeedLearner::useGaitLine),
+    /// from now on and in every learner the session rebuilds.
+    void useGaitLine(const GaitLineParams& p);
     /// Replaces the map (e.g. loaded from a file); keeps the mode.
     void setMap(MotorMap map);
     /// Confines the phases the map imposes (disabled box: unconfined). Throws std::invalid_argument.
@@ -108,6 +112,7 @@ private:
     bool m_righting;
     bool m_fallCounted = false;  ///< without righting: the robot is down and its fall counted
     PhaseBox m_box;
+    std::optional<GaitLineParams> m_gaitLine;
     std::vector<PhasePair> m_segmentStarts;
     int m_segment = -1;  ///< the reference segment whose start was last applied
     int m_side = 0;

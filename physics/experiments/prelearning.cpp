@@ -24,7 +24,8 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
 }
 
 bool learnsMapFirst(const ExperimentSpec& spec) {
-    return (spec.frozen || spec.kind != ExperimentKind::Learn) && !spec.mapFile;
+    return (spec.frozen || spec.kind != ExperimentKind::Learn) && !spec.mapFile &&
+           spec.control == SpeedControl::MotorMap;
 }
 
 namespace {

@@ -39,6 +39,18 @@ inline std::string readFile(const std::string& path) {
     return s.str();
 }
 
+inline nlohmann::json readJsonFile(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+/// A fresh, empty folder under the temp directory: prefix + name.
+inline std::filesystem::path freshTempDir(const std::string& prefix, const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
+    std::filesystem::remove_all(dir);
+    return dir;
+}
+
 /// A file the test owns: removed when it goes out of scope (so a suite run leaves no files in
 /// the temp directory). Converts to its path.
 class TempFile {

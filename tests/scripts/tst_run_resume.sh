@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Single runs killed with SIGKILL resume to the files of a run never interrupted, byte for
 # byte: a learn killed twice (each time between two checkpoints), a learn with slope outputs
-# and segments that start from tiles, a frozen track, a track that goes on learning, a track
-# whose map is learned in rounds, a landscape (its measured points kept) and a study whose learn run was cut mid-way.
+# and segments that start from tiles, a frozen track, a track that goes on learning, the gait
+# line's baseline, a track whose map is learned in rounds, a landscape (its measured points
+# kept) and a study whose learn run was cut mid-way.
 set -euo pipefail
 hexafly=$1
 tmp=$(mktemp -d)
@@ -91,6 +92,16 @@ if cmp -s "$tmp/ontrack1/track_map.json" "$tmp/learn1/learn_map.json"; then
   echo "a track with learning.mode=on left its map unchanged"
   exit 1
 fi
+
+# The gait line's baseline (learning.controller=gait_line): its checkpoint holds where on the
+# line the controller is.
+line=(track --duration 60 --seed 3 --checkpoint 4 --set learning.controller=gait_line)
+"$hexafly" --headless "${line[@]}" --quiet --out "$tmp/line1" >/dev/null
+kill_when "$tmp/line2" past12 "${line[@]}"
+"$hexafly" --headless --resume "$tmp/line2" --quiet >/dev/null
+for f in track.csv track_trajectory.csv track.hxrec; do cmp "$tmp/line1/$f" "$tmp/line2/$f"; done
+same_summary "$tmp/line1/summary.json" "$tmp/line2/summary.json"
+[[ ! -e $tmp/line1/track_map.json && ! -e $tmp/line1/learn.csv ]]
 
 # A track whose map is learned in rounds until it passes a check (learning.prelearn_rounds),
 # killed in its second round: the rounds finished are kept, the one under way resumes.

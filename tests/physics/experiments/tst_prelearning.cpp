@@ -13,14 +13,14 @@
 #include "experiments/experiment_params.h"
 #include "experiments/prelearning.h"
 #include "experiments/run_experiment.h"
+#include "physics_test_util.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
 
 namespace {
 nlohmann::json readJson(const fs::path& f) {
-    std::ifstream in(f);
-    return nlohmann::json::parse(in);
+    return hexafly::testing::readJsonFile(f);
 }
 
 std::string readFile(const fs::path& f) {
@@ -51,9 +51,7 @@ ExperimentSpec shortTrack(int rounds) {
 }
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("hexafly_prelearning_" + name);
-    fs::remove_all(dir);
-    return dir;
+    return hexafly::testing::freshTempDir("hexafly_prelearning_", name);
 }
 }  // namespace
 

@@ -1,0 +1,66 @@
+"""docs/RESULTS.md's section on the baseline that needs no learning (docs/MODEL.md §3): the gait
+line's integral controller on each experiment of the paper, beside both models' runs on the same
+seeds (docs/results/models/), with McNemar's exact test against each model."""
+import csv
+import os
+
+from results_models import EXPERIMENTS, SEEDS, read
+from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
+
+
+def read_baseline(exp, root):
+    path = os.path.join(root, "docs", "results", "baseline", exp["file"])
+    if not os.path.exists(path):
+        return None
+    runs = {}
+    for r in csv.DictReader(open(path)):
+        if exp.get("split") and r[exp["split"][0]] != exp["split"][1]:
+            continue
+        runs[int(r["seed"])] = r
+    return runs
+
+
+def in_band_cell(rs, passes):
+    k, n = sum(passes), len(rs)
+    lo, hi = clopper_pearson(k, n)
+    return f"{k}/{n} ({100 * lo:.0f}–{100 * hi:.0f} %)"
+
+
+def segment_speeds(rs):
+    cols = [c for c in rs[0] if c.startswith("segment") and c.endswith(".mean_speed_bl_s")]
+    return " / ".join(median_iqr([number(r[c]) for r in rs], 2) for c in cols)
+
+
+def versus(base, other, rule):
+    common = [s for s in sorted(base) if s in other]
+    if not common:
+        return "—"
+    f, l, p = mcnemar([rule(other[s]) for s in common], [rule(base[s]) for s in common])
+    return f"{f}, {l}, {p_text(p)}"
+
+
+def render_baseline(root):
+    out = ["## A baseline that needs no learning: the gait line", "",
+           "The paper's claim that \"a non-linear mapping provided by the MM is needed\", against a classical",
+           "controller built from the printed data alone: an integral law on the line through G3, G2 and G1",
+           "(docs/MODEL.md §3), on the same seeds " + SEEDS + " as both models above, in band as above.",
+           "The last two columns are McNemar's exact test of the baseline against each model (runs in band",
+           "under the baseline only, under the model only, p). Time to band: from the (first) segment's",
+           "start to its first window within 0.05 BL/s.", ""]
+    body = []
+    for exp in EXPERIMENTS:
+        base = read_baseline(exp, root)
+        if not base:
+            body.append([exp["name"], "(not measured yet)", "", "", "", ""])
+            continue
+        models = read(exp, root) or {}
+        rs = [base[s] for s in sorted(base)]
+        rule = exp["pass"]
+        body.append([exp["name"], in_band_cell(rs, [rule(r) for r in rs]), segment_speeds(rs),
+                     median_iqr([number(r.get("segment1.time_to_band_s")) for r in rs], 0),
+                     versus(base, models.get("paper", {}), rule), versus(base, models.get("hexafly", {}), rule)])
+    out += table(["experiment", "gait line: in band", "segment speeds (BL/s)", "time to band (s)",
+                  "vs `paper`", "vs `hexafly`"], body) + [""]
+    out += ["Commands (each with `--seeds " + SEEDS + " --set learning.controller=gait_line`):", ""]
+    out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
+    return out
