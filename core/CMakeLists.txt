@@ -12,6 +12,7 @@ add_library(hexcore STATIC
   cpg/primitive_design.cpp
   cpg/leg_kinematics.cpp
   cpg/phase_meter.cpp
+  cpg/contact_gait.cpp
   cpg/cpg_controller.cpp
   io/atomic_file.cpp
   io/output_dir.cpp

@@ -16,6 +16,7 @@ hexafly_gtest(tst_core
   core/cpg/tst_motor_neurons.cpp
   core/cpg/tst_primitives.cpp
   core/cpg/tst_phase_meter.cpp
+  core/cpg/tst_contact_gait.cpp
   core/cpg/tst_cpg_controller.cpp
   core/io/tst_atomic_file.cpp
   core/io/tst_recording_file.cpp

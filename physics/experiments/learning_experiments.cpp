@@ -122,6 +122,13 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     const MapOrder order = learnsMap ? mapOrder(res.map) : MapOrder{nan, nan};
     r.metric("map_topographic_rho", order.topographicRho);
     r.metric("map_error_span_bl_s", order.errorSpanBlS);
+    const ContactGaitTally& cg = res.contactGaits;
+    auto share = [&](double seconds) { return cg.readS > 0 ? seconds / cg.readS : nan; };
+    r.metric("contact_g1_share", share(cg.namedS[0]));
+    r.metric("contact_g2_share", share(cg.namedS[1]));
+    r.metric("contact_g3_share", share(cg.namedS[2]));
+    r.metric("contact_free_share", share(cg.freeS));
+    r.metric("contact_command_gap_deg", cg.meanCommandGapDeg());
     r.metric("final_phi2_deg", sim.controller().phases().phi2);
     r.metric("final_phi3_deg", sim.controller().phases().phi3);
     for (std::size_t k = 0; k < res.segments.size(); ++k) {
@@ -154,6 +161,9 @@ void fillLearnRecord(LearnResult& res, const ExperimentSpec& spec, const Simulat
     }
     j["final_phases_deg"] = {{"phi2", sim.controller().phases().phi2}, {"phi3", sim.controller().phases().phi3}};
     j["upright_at_end"] = sim.snapshot().upright;
+    j["contact_gaits"] = {{"G1_s", cg.namedS[0]},   {"G2_s", cg.namedS[1]},
+                          {"G3_s", cg.namedS[2]},   {"free_s", cg.freeS},
+                          {"unread_s", cg.unreadS}, {"mean_gap_to_command_deg", orNull(cg.meanCommandGapDeg())}};
     auto& segs = j["segments"] = nlohmann::ordered_json::array();
     for (const SegmentResult& s : res.segments)
         segs.push_back({{"target_bl_s", s.targetBlS},
@@ -361,6 +371,7 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     res.falls = session.falls();
     res.fallsTurning = session.fallsTurning();
     res.turns = session.turnStats();
+    res.contactGaits = session.contactGaits();
     res.discardedWindows = session.learner().discardedWindows();
     res.failedTrials = session.learner().failedTrials();
     res.finalSpeedBlS = meanOfLast(its, 5, [](const LearnIteration& it) { return it.speedBlS; });

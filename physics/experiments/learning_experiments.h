@@ -57,6 +57,7 @@ struct LearnResult {
     int fallsTurning = 0;  ///< ...of which the tip-over began within 0.5 s of a reflex turn
     int failedTrials = 0;  ///< trials a fall failed (learning.fall_fails_trial)
     LearningSession::TurnStats turns;
+    ContactGaitTally contactGaits;  ///< the gaits the feet walked, from the contacts (Fig. 5.7)
     std::vector<SegmentResult> segments;
     std::string mapFile;  ///< the learned map's file (empty: the gait line's baseline learns none)
     MotorMap map{MotorMapParams{}, 0};

@@ -137,6 +137,7 @@ bool LearningSession::afterStep() {
             m_fallsTurning += m_tipNearTurn;
             if (m_righting) {
                 m_sim.rightRobot();
+                m_contactMeter.reset();  // (the feet start stepping again from where they are put)
                 m_fallenSince = -1;
             } else {
                 m_fallCounted = true;
@@ -171,6 +172,8 @@ bool LearningSession::afterStep() {
         m_side = side;
     }
     countTurn(s);
+    m_contactMeter.update(s.time, s.footContact);
+    m_contactTally.add(m_sim.dt(), s.upright ? m_contactMeter.reading() : std::nullopt, m_sim.controller().phases());
     if (m_mode == Mode::Off)
         return false;
     applySegmentStart();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "cpg/contact_gait.h"
 #include "learning/avoidance_reflex.h"
 #include "learning/motor_map.h"
 #include "learning/phase_box.h"
@@ -80,11 +81,13 @@ public:
         }
     };
     const TurnStats& turnStats() const { return m_turns; }
+    /// The gaits the feet walked (Fig. 5.7), read from the contacts every step while upright.
+    const ContactGaitTally& contactGaits() const { return m_contactTally; }
 
     /// Checkpoint state (io/state_archive.h): reflex, learner, map and the session's counters.
     template <class Ar> void state(Ar& ar) {
         ar(m_mode, m_side, m_falls, m_rescues, m_escapesAtTurnStart, m_fallenSince, *m_map, *m_learner, m_reflex,
-           m_turns, m_lastHeadingDeg, m_fallsTurning, m_lastTurnS, m_tipNearTurn);
+           m_turns, m_lastHeadingDeg, m_fallsTurning, m_lastTurnS, m_tipNearTurn, m_contactMeter, m_contactTally);
         if (!m_segmentStarts.empty())  // (only then: other runs' checkpoints stay as they were)
             ar(m_segment);
         if (!m_righting)  // (the same)
@@ -125,6 +128,8 @@ private:
     int m_fallsTurning = 0;
     double m_lastTurnS = -1e9;   ///< the last step the reflex was turning or backing up
     bool m_tipNearTurn = false;  ///< the current tip-over began within 0.5 s of a turn
+    ContactGaitMeter m_contactMeter;
+    ContactGaitTally m_contactTally;
 };
 
 }  // namespace hexafly
