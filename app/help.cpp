@@ -49,6 +49,9 @@ Experiments:
              learning.mode=on: the map goes on learning in the test, not the paper's).
   generalize the frozen map started from another gait, G2 by default (Fig. 5.9); without
              --map it first learns one, as track does.
+             learn, track and generalize with --set learning.controller=gait_line: the
+             baseline that needs no learning (an integral law along the line through the
+             gaits G3, G2, G1) sets the phases instead of a map; no map is learned.
   landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
              learning iteration (settle one cycle, measure two), in parallel threads.
              Writes summary.json, landscape.csv and landscape.png.

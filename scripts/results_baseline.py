@@ -5,7 +5,7 @@ import csv
 import os
 
 from results_models import EXPERIMENTS, SEEDS, read
-from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
+from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 
 def read_baseline(exp, root):
@@ -39,6 +39,13 @@ def versus(base, other, rule):
     return f"{f}, {l}, {p_text(p)}"
 
 
+def times_p(base, other):
+    """Wilcoxon's signed-rank test on the time to band, baseline against a model, same seeds."""
+    common = [s for s in sorted(base) if s in other]
+    key = "segment1.time_to_band_s"
+    return p_text(wilcoxon([number(other[s].get(key)) for s in common], [number(base[s].get(key)) for s in common]))
+
+
 def render_baseline(root):
     out = ["## A baseline that needs no learning: the gait line", "",
            "The paper's claim that \"a non-linear mapping provided by the MM is needed\", against a classical",
@@ -46,21 +53,24 @@ def render_baseline(root):
            "(docs/MODEL.md §3), on the same seeds " + SEEDS + " as both models above, in band as above.",
            "The last two columns are McNemar's exact test of the baseline against each model (runs in band",
            "under the baseline only, under the model only, p). Time to band: from the (first) segment's",
-           "start to its first window within 0.05 BL/s.", ""]
+           "start to its first window within 0.05 BL/s, with Wilcoxon's signed-rank test against `hexafly`'s.", ""]
     body = []
     for exp in EXPERIMENTS:
         base = read_baseline(exp, root)
         if not base:
-            body.append([exp["name"], "(not measured yet)", "", "", "", ""])
+            body.append([exp["name"], "(not measured yet)", "", "", "", "", "", ""])
             continue
         models = read(exp, root) or {}
         rs = [base[s] for s in sorted(base)]
         rule = exp["pass"]
+        hexafly = models.get("hexafly", {})
         body.append([exp["name"], in_band_cell(rs, [rule(r) for r in rs]), segment_speeds(rs),
                      median_iqr([number(r.get("segment1.time_to_band_s")) for r in rs], 0),
-                     versus(base, models.get("paper", {}), rule), versus(base, models.get("hexafly", {}), rule)])
+                     median_iqr([number(hexafly[s].get("segment1.time_to_band_s")) for s in sorted(hexafly)], 0),
+                     times_p(base, hexafly),
+                     versus(base, models.get("paper", {}), rule), versus(base, hexafly, rule)])
     out += table(["experiment", "gait line: in band", "segment speeds (BL/s)", "time to band (s)",
-                  "vs `paper`", "vs `hexafly`"], body) + [""]
+                  "`hexafly`: time to band (s)", "Wilcoxon p", "vs `paper`", "vs `hexafly`"], body) + [""]
     out += ["Commands (each with `--seeds " + SEEDS + " --set learning.controller=gait_line`):", ""]
     out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
     return out
