@@ -5,6 +5,7 @@ between the models."""
 import csv
 import os
 
+from results_rungs import render_rungs
 from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
 
 SEEDS = "301-320"
@@ -99,7 +100,7 @@ def render_models(root):
 
 LADDERS = [
     {"title": "learn 0.57 BL/s from G1", "ladder": "ladder_learn.csv", "study": "ladder_learn_study.csv",
-     "command": "study learn --target 0.57 --model paper --ladder paper-to-hexafly"},
+     "command": "study learn --target 0.57 --model paper --ladder paper-to-hexafly", "trials": "ladder_learn_trials.csv"},
 ]
 
 
@@ -124,6 +125,7 @@ def render_ladders(root):
         out += table(["rung", "change", "in band", "95% CI", "fixed, lost, p (vs the rung below)",
                       "falls (median)"], body) + [""]
         out += render_map_order(root, lad)
+        out += render_rungs(root, lad)
     return out
 
 
