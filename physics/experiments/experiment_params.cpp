@@ -198,7 +198,8 @@ ExperimentParam modelParam() {
     ParamInfo p = choices(info("model", "model", "", ParamType::Choice,
                                "a named set of parameter values applied before the others (a scenario's and "
                                "the command line's override it): hexafly, the program's defaults; paper, the "
-                               "Motor Map and protocol as printed (hexafly --headless models lists their values)"),
+                               "Motor Map and protocol as printed; gait_line, the baseline that needs no learning "
+                               "(hexafly --headless models lists their values)"),
                           names);
     return plain<std::string>(
         p, kAllKinds, [](auto& s) -> auto& { return s.model; });

@@ -101,6 +101,12 @@ std::vector<Model> buildModels() {
          {}},
         {"paper", "the paper's Motor Map and protocol as printed (§5.3, §5.5, Table 5.2)", paperValues(),
          paperSilence()},
+        {"gait_line",
+         "the baseline that needs no learning: hexafly's defaults with the gait line's integral controller in "
+         "place of the Motor Map (docs/MODEL.md §3)",
+         {{"learning.controller", "gait_line",
+           "the claim that the Motor Map is needed, against a classical controller"}},
+         {}},
     };
 }
 

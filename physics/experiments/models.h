@@ -46,7 +46,7 @@ inline constexpr const char* kPaperToHexaflyLadder = "paper-to-hexafly";
 const std::vector<Model>& models();
 /// By name; nullptr when unknown.
 const Model* findModel(const std::string& name);
-/// "hexafly, paper".
+/// "hexafly, paper, gait_line".
 std::string modelNameList();
 
 }  // namespace hexafly

@@ -208,7 +208,7 @@ TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
         ADD_FAILURE() << "an unknown model was accepted";
     } catch (const cli::UsageError& e) {
         EXPECT_NE(std::string(e.what()).find("--model"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("hexafly|paper"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hexafly|paper|gait_line"), std::string::npos) << e.what();
     }
     EXPECT_EQ(cli::parse({"--headless", "models"}).mode, cli::Mode::Models);
     EXPECT_THROW(cli::parse({"--headless", "models", "--model", "paper"}), cli::UsageError);

@@ -116,10 +116,10 @@ TEST(Models, AnUnknownModelIsRefusedNamingTheKnownOnes) {
         FAIL() << "accepted";
     } catch (const ParamError& e) {
         EXPECT_EQ(e.field, "model");
-        EXPECT_NE(std::string(e.what()).find("hexafly|paper"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hexafly|paper|gait_line"), std::string::npos) << e.what();
     }
     EXPECT_EQ(findModel("printed"), nullptr);
-    EXPECT_EQ(modelNameList(), "hexafly, paper");
+    EXPECT_EQ(modelNameList(), "hexafly, paper, gait_line");
 }
 
 // learning.wedge_lift: the 9 mm arena of AWedgedRobotIsRescuedAndFacesTheCentre, where the
