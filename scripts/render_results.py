@@ -17,6 +17,7 @@ import os
 import sys
 
 from results_baseline import render_baseline
+from results_contact import render_contact
 from results_landscape import render_landscape
 from results_models import render_models
 from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
@@ -232,6 +233,7 @@ TURN_INTRO = ["How the reflex turns the robot away from a wall: docs/MODEL.md §
 def render():
     lines = header()
     lines += render_models(ROOT)
+    lines += render_contact(ROOT)
     lines += render_baseline(ROOT)
     lines += render_landscape(ROOT)
     lines += ["## The avoidance reflex's turn", ""] + TURN_INTRO
