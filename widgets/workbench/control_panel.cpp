@@ -226,7 +226,9 @@ intent::Learning ControlPanel::learning() const {
 }
 
 QString ControlPanel::learningModeText() const {
-    return m_learnMode->currentText();
+    if (m_gaitLine)
+        return m_learnMode->currentIndex() == int(LearningSession::Mode::Off) ? "gait line: off" : "gait line: on";
+    return "Motor Map: " + m_learnMode->currentText();
 }
 
 int ControlPanel::naturalWidth() const {
@@ -265,7 +267,7 @@ void ControlPanel::showImposedPhases(PhasePair p) {
     m_phi3->setValue(degrees(p.phi3));
     m_quiet = false;
     showLegLags(p);
-    showPhaseText("Motor Map:", p);
+    showPhaseText(m_gaitLine ? "gait line:" : "Motor Map:", p);
 }
 
 std::string ControlPanel::modelName() const {
@@ -274,6 +276,7 @@ std::string ControlPanel::modelName() const {
 
 void ControlPanel::showSpec(const ExperimentSpec& spec, LearningSession::Mode mode) {
     m_quiet = true;
+    m_gaitLine = spec.control == SpeedControl::GaitLine;
     m_model->setCurrentText(QString::fromStdString(spec.model));
     m_phi2->setValue(int(std::lround(spec.sim.controller.phases.phi2)));
     m_phi3->setValue(int(std::lround(spec.sim.controller.phases.phi3)));

@@ -74,6 +74,8 @@ public:
     double bufferS() const { return m_bufferS; }
     bool followsRobot() const;
     intent::Learning learning() const;
+    /// What sets the phases and how: "Motor Map: learning", ..., or "gait line: on" / "off" for
+    /// the baseline that needs no learning (learning.controller=gait_line).
     QString learningModeText() const;
     /// The model the controls were built with (the selector's name).
     std::string modelName() const;
@@ -115,7 +117,8 @@ private:
     QCheckBox* m_follow = nullptr;
     QAction* m_cycle = nullptr;
     double m_bufferS = 20.0;
-    bool m_quiet = false;  ///< set while shown values change: nothing is sent
+    bool m_quiet = false;     ///< set while shown values change: nothing is sent
+    bool m_gaitLine = false;  ///< the spec shown sets the phases with the gait line, not a map
 };
 
 }  // namespace hexafly

@@ -232,8 +232,7 @@ QString MainWindow::statusText() const {
         s = QString("t = %1 s   RTF %2   ").arg(m_last.time, 0, 'f', 2).arg(m_worker->realTimeFactor(), 0, 'f', 1);
     s += QString("phases (%1°, %2°)").arg(m_last.phi2, 0, 'f', 0).arg(m_last.phi3, 0, 'f', 0);
     if (!replay())
-        s += QString("   %1   Motor Map: %2")
-                 .arg(m_worker->paused() ? "paused" : "running", m_panel->learningModeText());
+        s += QString("   %1   %2").arg(m_worker->paused() ? "paused" : "running", m_panel->learningModeText());
     if (!m_learned.empty())
         s += QString(replay() ? "   iteration %1, %2 BL/s" : " (iteration %1, last speed %2 BL/s)")
                  .arg(m_learned.back().it.index)
