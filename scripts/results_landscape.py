@@ -57,6 +57,8 @@ def reading(shapes):
     if len(axis) < 2:
         return []
     (s0, a), (s1, b) = axis[0], axis[-1]
+    reaching = [(v, s) for v, s in shapes if s["max"] >= FIG_510_START]
+    best = min(reaching, key=lambda vs: vs[1]["table_rms"]) if reaching else None
     ordered = [f"{x:g}" for x, s in axis if s["g"]["G1"] < s["g"]["G2"] < s["g"]["G3"]]
     reach = [f"{x:g}" for x, s in axis if s["max"] / s["g"]["G3"] >= FIG_510_START / PAPER["G3"]]
     return textwrap.wrap(
@@ -66,7 +68,15 @@ def reading(shapes):
         "that pushes slower or faster than the body drags on it in proportion to the difference, so the body "
         "settles near the stance feet's mean and the gaits differ less; feet that stick hold until the friction "
         "limit, and the feet that push fastest carry the body. Fig. 5.10's start (at least 1.16 × G3) is reached with slip " + (", ".join(reach) or "none") +
-        "; Table 5.1's order G1 < G2 < G3 holds with slip " + (", ".join(ordered) or "none") + ".", 100)
+        "; Table 5.1's order G1 < G2 < G3 holds with slip " + (", ".join(ordered) or "none") + "." +
+        (fit_sentence(*best) if best else ""), 100)
+
+
+def fit_sentence(v, s):
+    gaits = " / ".join(f"{s['g'][k]:.2f}" for k in PAPER)
+    return (f" Of the robots whose top reaches {FIG_510_START} BL/s, the one nearest Table 5.1 is "
+            f"{condition_label(v)}: {gaits} (RMS {s['table_rms']:.3f}) with its top {s['max']:.2f} BL/s "
+            f"({s['max'] / s['g']['G3']:.2f} × G3), {FIG_56_START - s['max']:.2f} short of Fig. 5.6's start.")
 
 
 def condition_label(v):
@@ -92,7 +102,12 @@ def render_landscape(root):
     variants = sorted(csv.DictReader(open(path)),
                       key=lambda v: (float(v["physics.friction_slip"]), float(v["controller.stride_mm"])))
     for v in variants:
-        s = shape(*read_grid(os.path.join(base, v["file"])))
+        grid, step = read_grid(os.path.join(base, v["file"]))
+        if not any(x is not None for x in grid.values()):
+            body.append([condition_label(v), v["seeds"], "no point upright in every seed (blown up or fallen)"] +
+                        [""] * 7)
+            continue
+        s = shape(grid, step)
         shapes.append((v, s))
         g = s["g"]
         body.append([condition_label(v), v["seeds"], " / ".join(f"{g[k]:.2f}" for k in PAPER),
@@ -108,5 +123,7 @@ def render_landscape(root):
             "    hexafly --headless study landscape --seeds 1-3 --vary physics.friction_slip=0,5e-05,0.0001,0.0002,"
             "0.0003,0.0005 --out slip",
             "    hexafly --headless study landscape --seeds 1-3 --vary controller.stride_mm=1.4,1.8 --out stride",
-            "    scripts/collect_landscapes.py slip stride", ""]
+            "    hexafly --headless study landscape --seeds 1-3 --set physics.friction_slip=0 --vary controller.stride_mm=1.5 "
+            "--out sticking",
+            "    scripts/collect_landscapes.py slip stride sticking", ""]
     return out
