@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Per-run measures of a ladder study's learning, from each run's learn.csv (for the rungs'
-mechanisms in docs/RESULTS.md, scripts/results_models.py): one row per run with
+"""Per-run measures of a ladder study's runs, from each run's iterations CSV (learn.csv, or
+track.csv for a track ladder's frozen tests; for the rungs' mechanisms in docs/RESULTS.md,
+scripts/results_rungs.py): one row per run with
 
   learned_worse_share   of the trials the map learned from, the share whose reward fell (DRF < 0)
   step_last60_deg       the median length of the phase step over the last 60 iterations
@@ -8,7 +9,7 @@ mechanisms in docs/RESULTS.md, scripts/results_models.py): one row per run with
   box_edge_last60_share the share of the last 60 windows whose phases lie on an edge of the
                         paper's gait region [180, 270] x [0, 180] (docs/MODEL.md §2)
 
-    scripts/collect_ladder_trials.py STUDY_DIR OUT.csv
+    scripts/collect_ladder_trials.py STUDY_DIR OUT.csv [ITERATIONS_CSV (learn.csv)]
 """
 import csv
 import glob
@@ -37,11 +38,12 @@ def measures(path):
 
 
 def main(argv):
-    if len(argv) != 2:
+    if len(argv) not in (2, 3):
         sys.exit(__doc__)
-    study, out = argv
+    study, out = argv[:2]
+    name = argv[2] if len(argv) == 3 else "learn.csv"
     rows = []
-    for f in sorted(glob.glob(os.path.join(study, "runs", "*", "seed-*", "learn.csv"))):
+    for f in sorted(glob.glob(os.path.join(study, "runs", "*", "seed-*", name))):
         run = os.path.dirname(f)
         row = {"rung": os.path.basename(os.path.dirname(run)).split("=", 1)[1].split("_", 1)[0],
                "seed": os.path.basename(run).split("-", 1)[1]}

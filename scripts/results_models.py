@@ -101,6 +101,8 @@ def render_models(root):
 LADDERS = [
     {"title": "learn 0.57 BL/s from G1", "ladder": "ladder_learn.csv", "study": "ladder_learn_study.csv",
      "command": "study learn --target 0.57 --model paper --ladder paper-to-hexafly", "trials": "ladder_learn_trials.csv"},
+    {"title": "track 0.71 → 0.57 → 0.71 BL/s", "ladder": "ladder_track.csv", "study": "ladder_track_study.csv",
+     "command": "study track --model paper --ladder paper-to-hexafly", "trials": "ladder_track_trials.csv"},
 ]
 
 
