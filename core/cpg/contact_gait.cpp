@@ -25,12 +25,14 @@ double phaseDistanceDeg(const PhasePair& a, const PhasePair& b) {
     return std::hypot(signedDiffDeg(a.phi2, b.phi2), signedDiffDeg(a.phi3, b.phi3));
 }
 
-ContactGaitMeter::ContactGaitMeter(int cycles) : m_cycles(std::max(1, cycles)) {
+ContactGaitMeter::ContactGaitMeter(int cycles, double periodS)
+    : m_cycles(std::max(1, cycles)), m_periodS(periodS > 0 ? periodS : 1.5) {
     reset();
 }
 
 void ContactGaitMeter::reset() {
     m_touchdown.fill(kNan);
+    m_liftoff.fill(kNan);
     for (auto& m : m_mids)
         m.clear();
     m_down.fill(0.0);
@@ -39,34 +41,45 @@ void ContactGaitMeter::reset() {
     m_last.fill(false);
 }
 
+void ContactGaitMeter::endBout(int j) {
+    const double start = m_touchdown[j], end = m_liftoff[j];
+    m_touchdown[j] = m_liftoff[j] = kNan;
+    if (end - start < 0.2 * m_periodS)
+        return;  // a tap, not a stance
+    const double mid = 0.5 * (start + end);
+    m_mids[j].push_back(mid);
+    if (m_mids[j].size() > std::size_t(m_cycles) + 3)
+        m_mids[j].pop_front();
+    if (j != 0)
+        return;
+    if (m_haveCycle && mid > m_cycleStart) {  // L1's bout closes a cycle: its duty factors
+        std::array<double, kLegCount> d{};
+        for (int k = 0; k < kLegCount; ++k)
+            d[k] = std::min(1.0, m_down[k] / (mid - m_cycleStart));
+        m_duties.push_back(d);
+        if (int(m_duties.size()) > m_cycles)
+            m_duties.pop_front();
+    }
+    m_haveCycle = true;
+    m_cycleStart = mid;
+    m_down.fill(0.0);
+}
+
 void ContactGaitMeter::update(double t, const std::array<bool, kLegCount>& contact) {
     const double dt = t - m_lastT;
     for (int j = 0; j < kLegCount; ++j)
         m_down[j] += m_last[j] && contact[j] ? dt : 0.0;  // (a foot down over the whole step)
-    const std::size_t keep = std::size_t(m_cycles) + 3;
     for (int j = 0; j < kLegCount; ++j) {
-        if (contact[j] && !m_last[j])
-            m_touchdown[j] = t;
-        if (contact[j] || !m_last[j] || std::isnan(m_touchdown[j]))
-            continue;
-        const double mid = 0.5 * (m_touchdown[j] + t);  // a stance bout ended
-        m_touchdown[j] = kNan;
-        m_mids[j].push_back(mid);
-        if (m_mids[j].size() > keep)
-            m_mids[j].pop_front();
-        if (j != 0)
-            continue;
-        if (m_haveCycle && mid > m_cycleStart) {  // L1's bout closes a cycle: its duty factors
-            std::array<double, kLegCount> d{};
-            for (int k = 0; k < kLegCount; ++k)
-                d[k] = std::min(1.0, m_down[k] / (mid - m_cycleStart));
-            m_duties.push_back(d);
-            if (int(m_duties.size()) > m_cycles)
-                m_duties.pop_front();
+        if (contact[j]) {
+            if (std::isnan(m_touchdown[j]))
+                m_touchdown[j] = t;  // a bout begins
+            m_liftoff[j] = kNan;     // (or a short lift is merged into it)
+        } else if (!std::isnan(m_touchdown[j])) {
+            if (std::isnan(m_liftoff[j]))
+                m_liftoff[j] = m_lastT;  // the foot was last down at the step before
+            else if (t - m_liftoff[j] > 0.1 * m_periodS)
+                endBout(j);
         }
-        m_haveCycle = true;
-        m_cycleStart = mid;
-        m_down.fill(0.0);
     }
     m_last = contact;
     m_lastT = t;

@@ -39,8 +39,10 @@ double phaseDistanceDeg(const PhasePair& a, const PhasePair& b);
 class ContactGaitMeter {
 public:
     /// Lags and duty factors are averaged over the last `cycles` complete cycles of L1 (from
-    /// one of its stance midpoints to the next).
-    explicit ContactGaitMeter(int cycles = 2);
+    /// one of its stance midpoints to the next). A stance bout is a foot down with lifts
+    /// shorter than 0.1 of the stepping period `periodS` merged into it, and at least 0.2 of
+    /// the period long (a swinging foot that taps the ground is not a stance).
+    explicit ContactGaitMeter(int cycles = 2, double periodS = 1.5);
 
     /// One sample per step: which feet touch the ground at time t (s).
     void update(double t, const std::array<bool, kLegCount>& contact);
@@ -51,12 +53,17 @@ public:
     std::optional<ContactGaitReading> reading() const;
 
     template <class Ar> void state(Ar& ar) {
-        ar(m_touchdown, m_mids, m_down, m_cycleStart, m_haveCycle, m_duties, m_last, m_lastT);
+        ar(m_touchdown, m_liftoff, m_mids, m_down, m_cycleStart, m_haveCycle, m_duties, m_last, m_lastT);
     }
 
 private:
+    /// Leg j's bout [m_touchdown, m_liftoff] has ended: its midpoint, and for L1 a cycle.
+    void endBout(int j);
+
     int m_cycles;
+    double m_periodS;
     std::array<double, kLegCount> m_touchdown{};       ///< the current bout's start (NaN: in the air)
+    std::array<double, kLegCount> m_liftoff{};         ///< its foot's lift, pending a merge (NaN: down)
     std::array<std::deque<double>, kLegCount> m_mids;  ///< the last stance bouts' midpoints (s)
     std::array<double, kLegCount> m_down{};            ///< contact time since L1's last midpoint
     double m_cycleStart = 0;

@@ -19,7 +19,7 @@ LearningSession::LearningSession(Simulation& sim, MotorMap map, const ReferenceP
                                  const AvoidanceParams& avoidance, double rightingDelayS, bool righting)
     : m_sim(sim), m_map(std::make_unique<MotorMap>(std::move(map))), m_profile(profile),
       m_reflex(withPeriod(avoidance, sim.controller().stepPeriod())), m_rightingDelayS(rightingDelayS),
-      m_righting(righting) {
+      m_righting(righting), m_contactMeter(2, sim.controller().stepPeriod()) {
     sim.controller().setStrideChange(avoidance.strideChange);
     m_protocol.stepPeriodS = sim.controller().stepPeriod();
     m_protocol.bodyLengthMm = sim.bodyLength();

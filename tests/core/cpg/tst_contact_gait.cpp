@@ -57,6 +57,29 @@ TEST(ContactGait, FeetKeptDownLongerAtBothEndsStillReadAsTheirGait) {
     EXPECT_NEAR(r->duty[0], 0.55, 0.02);
 }
 
+TEST(ContactGait, ATapInSwingAndALiftInStanceAreNotStanceBouts) {
+    // G2 with every hind foot tapping the ground for 50 ms mid-swing and L1 lifting for 50 ms
+    // mid-stance (what the hind feet of a slow gait do on the robot).
+    ContactGaitMeter m;
+    const PhasePair g2 = gaitPhases(Gait::G2);
+    const auto lags = legLags(g2);
+    for (int i = 1; i * 0.01 <= 12.0; ++i) {
+        const double t = i * 0.01;
+        auto c = contactsAt(t, g2, 0.6);
+        for (int j : {4, 5}) {
+            const double cyc = std::fmod(t / 1.5 - lags[j] / 360.0 + 10.0, 1.0);
+            c[j] = c[j] || std::fabs(cyc - 0.75) < 0.017;  // (swing is 0.55-0.95 of the cycle)
+        }
+        const double l1 = std::fmod(t / 1.5 + 10.0, 1.0);
+        c[0] = c[0] && std::fabs(l1 - 0.25) >= 0.017;
+        m.update(t, c);
+    }
+    const auto r = m.reading();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->nearest, Gait::G2);
+    EXPECT_LT(r->distanceDeg, 3.0);
+}
+
 TEST(ContactGait, APairFarFromTable51IsAFreeGait) {
     // (135, 225): 142 deg from G1 and G3 (sqrt(135^2 + 45^2)), 148 from G2 (sqrt(2) 105).
     // (10-ms samples of a 1.5-s cycle: a touchdown is placed within 1.2 deg.)
