@@ -4,20 +4,18 @@ seeds (docs/results/models/), with McNemar's exact test against each model."""
 import csv
 import os
 
-from results_models import EXPERIMENTS, SEEDS, read, segments_in_band
+from results_models import EXPERIMENTS, SEEDS, read, read_rows, segments_in_band
 from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 
+def read_runs(path, split=None):
+    """{seed: row} of a study.csv (one condition when split = (column, value)); None when absent."""
+    rows = read_rows(path, split)
+    return None if rows is None else {int(r["seed"]): r for r in rows}
+
+
 def read_baseline(exp, root):
-    path = os.path.join(root, "docs", "results", "baseline", exp["file"])
-    if not os.path.exists(path):
-        return None
-    runs = {}
-    for r in csv.DictReader(open(path)):
-        if exp.get("split") and r[exp["split"][0]] != exp["split"][1]:
-            continue
-        runs[int(r["seed"])] = r
-    return runs
+    return read_runs(os.path.join(root, "docs", "results", "baseline", exp["file"]), exp.get("split"))
 
 
 def in_band_cell(rs, passes):
@@ -87,12 +85,6 @@ BEYOND = [
 ]
 
 
-def read_runs(path, model=None):
-    if not os.path.exists(path):
-        return None
-    return {int(r["seed"]): r for r in csv.DictReader(open(path)) if model is None or r.get("model") == model}
-
-
 def render_beyond(root):
     base = os.path.join(root, "docs", "results", "baseline")
     out = ["### Beyond the paper's tests", "",
@@ -107,7 +99,7 @@ def render_beyond(root):
         rs = [line[s] for s in sorted(line)]
         row = [b["name"], in_band_cell(rs, [rule(r) for r in rs]), segment_speeds(rs)]
         for m in ("paper", "hexafly"):
-            runs = read_runs(os.path.join(base, b["models"]), m)
+            runs = read_runs(os.path.join(base, b["models"]), ("model", m))
             if not runs:
                 row += ["(not measured yet)", ""]
                 continue

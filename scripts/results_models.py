@@ -43,14 +43,21 @@ EXPERIMENTS = [
 ]
 
 
-def read(exp, root):
-    path = os.path.join(root, "docs", "results", "models", exp["file"])
+def read_rows(path, split=None):
+    """A study.csv's rows ({column: text}), those of one condition when split = (column, value);
+    None when the file is not there."""
     if not os.path.exists(path):
         return None
+    return [r for r in csv.DictReader(open(path)) if not split or r[split[0]] == split[1]]
+
+
+def read(exp, root):
+    """An experiment's runs under the models: {model: {seed: row}}."""
+    rows = read_rows(os.path.join(root, "docs", "results", "models", exp["file"]), exp.get("split"))
+    if rows is None:
+        return None
     by = {}
-    for r in csv.DictReader(open(path)):
-        if exp.get("split") and r[exp["split"][0]] != exp["split"][1]:
-            continue
+    for r in rows:
         by.setdefault(r["model"], {})[int(r["seed"])] = r
     return by
 

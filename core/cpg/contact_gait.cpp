@@ -11,19 +11,12 @@ namespace hexafly {
 namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-double signedDiffDeg(double a, double b) {
-    return std::remainder(a - b, 360.0);
-}
 // The circular mean of two angles (deg, in [0, 360)).
 double meanAngleDeg(double a, double b) {
     const double x = std::cos(degToRad(a)) + std::cos(degToRad(b)), y = std::sin(degToRad(a)) + std::sin(degToRad(b));
     return wrapDeg360(radToDeg(std::atan2(y, x)));
 }
 }  // namespace
-
-double phaseDistanceDeg(const PhasePair& a, const PhasePair& b) {
-    return std::hypot(signedDiffDeg(a.phi2, b.phi2), signedDiffDeg(a.phi3, b.phi3));
-}
 
 ContactGaitMeter::ContactGaitMeter(int cycles, double periodS)
     : m_cycles(std::max(1, cycles)), m_periodS(periodS > 0 ? periodS : 1.5) {

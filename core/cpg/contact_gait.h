@@ -33,9 +33,6 @@ struct ContactGaitReading {
     bool named() const { return distanceDeg <= kNamedGaitRadiusDeg; }
 };
 
-/// The torus distance (deg) between two phase pairs.
-double phaseDistanceDeg(const PhasePair& a, const PhasePair& b);
-
 class ContactGaitMeter {
 public:
     /// Lags and duty factors are averaged over the last `cycles` complete cycles of L1 (from

@@ -1,5 +1,7 @@
 #include "cpg/gait.h"
 
+#include <cmath>
+
 #include "cnn/rotation.h"
 
 namespace hexafly {
@@ -27,6 +29,14 @@ std::optional<Gait> parseGait(const std::string& name) {
         if (name == gaitName(g))
             return g;
     return std::nullopt;
+}
+
+double phaseDiffDeg(double to, double from) {
+    return std::remainder(to - from, 360.0);
+}
+
+double phaseDistanceDeg(const PhasePair& a, const PhasePair& b) {
+    return std::hypot(phaseDiffDeg(a.phi2, b.phi2), phaseDiffDeg(a.phi3, b.phi3));
 }
 
 PhasePair applyIncrement(const PhasePair& p, const PhaseIncrement& inc) {

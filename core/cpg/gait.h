@@ -30,6 +30,11 @@ PhasePair gaitPhases(Gait gait);
 const char* gaitName(Gait gait);
 std::optional<Gait> parseGait(const std::string& name);
 
+/// The signed difference to - from of two phases on the circle, in [-180, 180] deg.
+double phaseDiffDeg(double to, double from);
+/// The distance (deg) between two phase pairs on the torus.
+double phaseDistanceDeg(const PhasePair& a, const PhasePair& b);
+
 /// Adds an increment and wraps both phases into [0, 360).
 PhasePair applyIncrement(const PhasePair& p, const PhaseIncrement& inc);
 

@@ -4,24 +4,19 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cnn/rotation.h"
+
 namespace hexafly {
 
 namespace {
-double wrap360(double a) {
-    const double w = std::fmod(a, 360.0);
-    return w < 0 ? w + 360.0 : w;
-}
-double signedDiffDeg(double to, double from) {
-    return std::remainder(to - from, 360.0);
-}
 double torusDistance2(const PhasePair& a, const PhasePair& b) {
-    const double d2 = signedDiffDeg(a.phi2, b.phi2), d3 = signedDiffDeg(a.phi3, b.phi3);
+    const double d2 = phaseDiffDeg(a.phi2, b.phi2), d3 = phaseDiffDeg(a.phi3, b.phi3);
     return d2 * d2 + d3 * d3;
 }
 }  // namespace
 
 PhasePair gaitLinePoint(double u) {
-    return {wrap360(180.0 + 180.0 * u), wrap360(360.0 * u)};
+    return {wrapDeg360(180.0 + 180.0 * u), wrapDeg360(360.0 * u)};
 }
 
 double nearestGaitLineU(const PhasePair& p) {
@@ -56,7 +51,7 @@ PhaseIncrement GaitLineController::step(double errorBlS, const PhasePair& curren
     if (std::isfinite(errorBlS))
         m_u = std::clamp(m_u + m_p.gain * errorBlS, 0.0, 1.0);  // too fast (e > 0): towards the slow end
     const PhasePair to = gaitLinePoint(m_u);
-    const double d2 = signedDiffDeg(to.phi2, current.phi2), d3 = signedDiffDeg(to.phi3, current.phi3);
+    const double d2 = phaseDiffDeg(to.phi2, current.phi2), d3 = phaseDiffDeg(to.phi3, current.phi3);
     const double longest = std::max(std::fabs(d2), std::fabs(d3));
     const double k = longest > m_p.maxStepDeg ? m_p.maxStepDeg / longest : 1.0;  // shortened, not turned
     return {k * d2, k * d3};

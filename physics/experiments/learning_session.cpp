@@ -188,8 +188,7 @@ bool LearningSession::afterStep() {
             if (q.phi2 != p.phi2 || q.phi3 != p.phi3) {
                 c.setPhases(q);
                 // The map learns the increment that was applied, not the one that left the box.
-                auto signedDiff = [](double a, double b) { return std::remainder(a - b, 360.0); };
-                m_learner->setAppliedIncrement({signedDiff(q.phi2, from.phi2), signedDiff(q.phi3, from.phi3)});
+                m_learner->setAppliedIncrement({phaseDiffDeg(q.phi2, from.phi2), phaseDiffDeg(q.phi3, from.phi3)});
             }
         }
     }

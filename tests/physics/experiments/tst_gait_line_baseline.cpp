@@ -16,14 +16,6 @@ using namespace hexafly;
 namespace fs = std::filesystem;
 
 namespace {
-nlohmann::json readJson(const fs::path& f) {
-    return hexafly::testing::readJsonFile(f);
-}
-
-fs::path freshDir(const std::string& name) {
-    return hexafly::testing::freshTempDir("hexafly_gait_line_", name);
-}
-
 ExperimentSpec gaitLineTrack(double durationS) {
     ExperimentSpec s = ExperimentSpec::forKind(ExperimentKind::Track);
     applyParams(s, {{"seed", 5},
@@ -36,7 +28,7 @@ ExperimentSpec gaitLineTrack(double durationS) {
 }  // namespace
 
 TEST(GaitLineBaseline, ATrackRunsAtOnceWithThePhasesOnTheLine) {
-    const fs::path dir = freshDir("track");
+    const fs::path dir = hexafly::testing::freshTempDir("hexafly_gait_line_", "track");
     OutputDir out;
     out.prepare(dir);
     SilentProgress quiet;
@@ -45,7 +37,7 @@ TEST(GaitLineBaseline, ATrackRunsAtOnceWithThePhasesOnTheLine) {
     EXPECT_FALSE(run.preLearn) << "no map is learned first";
     EXPECT_FALSE(fs::exists(dir / "learn.csv"));
     EXPECT_FALSE(fs::exists(dir / "track_map.json"));
-    const auto summary = readJson(dir / "summary.json");
+    const auto summary = hexafly::testing::readJsonFile(dir / "summary.json");
     EXPECT_FALSE(summary.contains("map_file"));
     EXPECT_EQ(summary["settings"]["learning.controller"], "gait_line");
     const double u = summary["gait_line_u"].get<double>();
