@@ -45,6 +45,8 @@ public:
     static constexpr bool kLoading = true;
     explicit StateReader(std::string_view data) : m_data(data) {}
     void bytes(void* p, std::size_t n) {
+        if (n == 0)
+            return;  // an empty vector's data() may be null; memcpy must not see it
         if (n > m_data.size() - m_pos)
             throw CheckpointError("the saved state ends too early (truncated or from another build)");
         std::memcpy(p, m_data.data() + m_pos, n);
