@@ -23,6 +23,7 @@ add_library(hexphys STATIC
   experiments/study.cpp
   experiments/parallel.cpp
   experiments/study_files.cpp
+  experiments/study_maps.cpp
   experiments/study_resume.cpp
   experiments/study_stats.cpp
   experiments/study_curves.cpp

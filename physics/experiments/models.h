@@ -20,6 +20,10 @@ struct ModelValue {
     std::string source;  ///< the paper's words, or the choice it stands for
     /// The experiments whose runs it changes (a frozen map's gain changes no learn run).
     std::uint32_t kinds = kAllKinds;
+    /// A ladder's change only: "mechanism" (it answers something the robot or the map does,
+    /// measured) or "engineering" (a rule that filters or keeps good outcomes, no mechanism).
+    std::string role{};
+    std::string answers{};  ///< a ladder's change: what it answers, in one sentence
 };
 
 /// Where the paper says nothing that fixes a behaviour, what the model does instead.
@@ -39,6 +43,8 @@ struct Model {
 /// (study --ladder paper-to-hexafly): each value is a change, its source the departure's name.
 /// Applied in order to the paper model they give the hexafly model's values.
 const std::vector<ModelValue>& paperToHexaflyLadder();
+/// The built-in ladder's change that sets param to value (nullptr: not one of them).
+const ModelValue* findLadderChange(const std::string& param, const nlohmann::json& value);
 /// The built-in ladder's name for study --ladder.
 inline constexpr const char* kPaperToHexaflyLadder = "paper-to-hexafly";
 

@@ -69,6 +69,8 @@ ExperimentSpec StudyDefinition::runSpec(std::size_t k) const {
     top["seed"] = seeds[k % seeds.size()];
     ExperimentSpec s = ExperimentSpec::forKind(kind);
     applyParams(s, overlayParams(base, top));
+    if (!mapsFrom.empty())
+        s.mapFile = mapLearnedFor(*this, k);
     return s;
 }
 
@@ -100,6 +102,8 @@ nlohmann::ordered_json StudyDefinition::toJson() const {
     j["factors"] = nlohmann::ordered_json::array();
     for (const StudyFactor& f : factors)
         j["factors"].push_back({{"name", f.column}, {"param", f.param}, {"values", f.values}, {"texts", f.texts}});
+    if (!mapsFrom.empty())
+        j["maps_from"] = mapsFrom;
     return j;
 }
 
@@ -115,6 +119,7 @@ StudyDefinition StudyDefinition::fromJson(const json& j) {
     for (const json& f : j.at("factors"))
         d.factors.push_back({f.at("name").get<std::string>(), f.at("param").get<std::string>(),
                              f.at("values").get<std::vector<json>>(), f.at("texts").get<std::vector<std::string>>()});
+    d.mapsFrom = j.value("maps_from", std::string());
     return d;
 }
 

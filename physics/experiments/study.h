@@ -48,6 +48,10 @@ struct StudyDefinition {
     std::map<std::string, nlohmann::json> base;  ///< parameters shared by every run
     std::vector<std::uint64_t> seeds;
     std::vector<StudyFactor> factors;  ///< every combination of their values is a condition
+    /// A finished study whose learned maps the runs act with (study --maps-from DIR): each run
+    /// takes the map of that study's run of the same seed and the same values of the factors
+    /// both vary (mapLearnedFor). Empty: each test learns its own map first.
+    std::string mapsFrom;
 
     std::size_t conditionCount() const;
     std::size_t runCount() const { return conditionCount() * seeds.size(); }
@@ -61,6 +65,16 @@ struct StudyDefinition {
     nlohmann::ordered_json toJson() const;
     static StudyDefinition fromJson(const nlohmann::json& j);
 };
+
+/// A study whose maps another study cannot take: the message names the folder or file.
+struct StudyMapsError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+/// The map run k of def acts with, from def.mapsFrom (study_maps.cpp): an absolute path, or
+/// nullopt when that run learned none (a controller without a map). Throws StudyMapsError
+/// (not a study, no such run, not finished, varies another factor).
+std::optional<std::string> mapLearnedFor(const StudyDefinition& def, std::size_t k);
 
 /// One row of study.csv.
 struct StudyRow {

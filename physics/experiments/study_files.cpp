@@ -6,6 +6,7 @@
 
 #include "experiments/landscape_seeds.h"
 #include "params/param.h"
+#include "experiments/models.h"
 #include "experiments/study.h"
 #include "experiments/study_stats.h"
 #include "io/atomic_file.h"
@@ -178,6 +179,23 @@ void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& ro
     }
 }
 
+namespace {
+// A rung of the built-in ladder: its change's role and what it answers (CSV cells); else empty.
+std::string ladderRole(const StudyFactor& ladder, std::size_t c) {
+    if (c == 0)
+        return ",";
+    const auto now = ladder.valuesAt(c), below = ladder.valuesAt(c - 1);
+    for (const auto& [param, v] : now) {
+        const auto it = below.find(param);
+        if (it != below.end() && it->second == v)
+            continue;
+        if (const ModelValue* m = findLadderChange(param, v))
+            return m->role + ",\"" + m->answers + "\"";
+    }
+    return ",";
+}
+}  // namespace
+
 void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& rows, const fs::path& file) {
     const std::size_t seeds = def.seeds.size(), rungs = def.conditionCount();
     std::vector<std::vector<const StudyRow*>> byRung(rungs, std::vector<const StudyRow*>(seeds, nullptr));
@@ -186,7 +204,7 @@ void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& r
     auto pass = [](const StudyRow* r) { return r && r->status == "ok" && inBand(*r); };
     std::string s =
         "rung,change,n,in_band,in_band_ci_low,in_band_ci_high,fixed_vs_below,lost_vs_below,mcnemar_p_vs_below,"
-        "falls_median\n";
+        "falls_median,kind,answers\n";
     for (std::size_t c = 0; c < rungs; ++c) {
         int n = 0, in = 0, fixed = 0, lost = 0;
         std::vector<double> falls;
@@ -208,7 +226,7 @@ void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& r
         s += c == 0
                  ? ",,"
                  : std::to_string(fixed) + "," + std::to_string(lost) + "," + formatExact(mcnemarExactP(fixed, lost));
-        s += "," + formatExact(describe(falls).median) + "\n";
+        s += "," + formatExact(describe(falls).median) + "," + ladderRole(def.factors[0], c) + "\n";
     }
     writeFileAtomically(file, s);
 }

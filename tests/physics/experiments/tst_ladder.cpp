@@ -86,10 +86,10 @@ TEST(Ladder, TheTableCountsEachRungAgainstTheOneBelow) {
     std::getline(lines, r2);
     EXPECT_EQ(header,
               "rung,change,n,in_band,in_band_ci_low,in_band_ci_high,fixed_vs_below,lost_vs_below,mcnemar_p_vs_below,"
-              "falls_median");
+              "falls_median,kind,answers");
     EXPECT_EQ(r0.substr(0, 13), "0,0 base,5,1,");
-    EXPECT_EQ(r0.substr(r0.size() - 4), ",,,2");
+    EXPECT_EQ(r0.substr(r0.size() - 6), ",,,2,,");
     EXPECT_EQ(r1.substr(0, 31), "1,1 learning.gate=strict,5,4,0.");
-    EXPECT_NE(r1.find(",3,0,0.25,2"), std::string::npos) << r1;
+    EXPECT_NE(r1.find(",3,0,0.25,2,mechanism,\"the printed gate"), std::string::npos) << r1;
     EXPECT_NE(r2.find(",1,1,1,2"), std::string::npos) << r2;
 }

@@ -198,3 +198,13 @@ TEST(Models, TheLadderFromPaperToHexaflyEndsAtHexaflysValues) {
         EXPECT_EQ(below, hexafly) << experimentName(k);
     }
 }
+
+TEST(Models, EveryRungOfTheLadderSaysWhetherItIsAMechanismAndWhatItAnswers) {
+    for (const ModelValue& v : paperToHexaflyLadder()) {
+        EXPECT_TRUE(v.role == "mechanism" || v.role == "engineering") << v.param << ": '" << v.role << "'";
+        EXPECT_GT(v.answers.size(), 20u) << v.param;
+        EXPECT_EQ(v.answers.find('"'), std::string::npos) << v.param << " (a CSV cell in ladder.csv)";
+        EXPECT_EQ(findLadderChange(v.param, v.value), &v);
+    }
+    EXPECT_EQ(findLadderChange("learning.gate", "paper"), nullptr);
+}
