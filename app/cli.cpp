@@ -8,6 +8,7 @@
 #include <set>
 
 #include "experiments/experiment_params.h"
+#include "experiments/models.h"
 #include "experiments/scenario.h"
 #include "io/utf8.h"
 
@@ -49,6 +50,23 @@ struct Parser {
         setParam(*findExperimentParam("reference.speeds_bl_s"), "--target", text);
     }
 
+    // paper --model A,B,...: the report's models, each named once.
+    void setReportModels(const std::string& text) {
+        std::size_t start = 0;
+        while (true) {
+            const auto cut = text.find(',', start);
+            const std::string m = text.substr(start, cut - start);
+            if (!findModel(m))
+                throw UsageError("option --model: unknown model '" + m + "' (known: " + modelNameList() + ")");
+            if (std::find(inv.reportModels.begin(), inv.reportModels.end(), m) != inv.reportModels.end())
+                throw UsageError("option --model: " + m + " is named twice");
+            inv.reportModels.push_back(m);
+            if (cut == std::string::npos)
+                break;
+            start = cut + 1;
+        }
+    }
+
     void setAssignment(const std::string& text) {
         const auto eq = text.find('=');
         if (eq == std::string::npos || eq == 0)
@@ -63,6 +81,7 @@ struct Parser {
     void option(const std::vector<std::string>& args, std::size_t& i);
     void headless(const std::vector<std::string>& args, std::size_t& i);
     void finish();
+    void finishPaper();
 };
 
 void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
@@ -147,6 +166,11 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
             if (other.param == v.param)
                 throw UsageError("option --vary: " + v.name + " is varied twice");
         inv.vary.push_back(std::move(v));
+    } else if (a == "--ladder" && inv.command == Command::Paper) {
+        inv.reportLadder = true;
+    } else if (a == "--model" && inv.command == Command::Paper) {
+        setReportModels(value());
+        return;
     } else if (a == "--ladder") {
         if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
             throw UsageError("option --ladder needs NAME=VALUE changes: --ladder NAME=V NAME=V ...");
@@ -156,6 +180,8 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
         }
         runOptions.push_back(a);
         return;
+    } else if (a == "--maps-from") {
+        inv.mapsFrom = value();
     } else if (a == "--shard") {
         inv.shard = parseShard(value());
     } else if (a == "--set") {
@@ -182,13 +208,43 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
     runOptions.push_back(a);
 }
 
+// The report's --set values: each must apply to one of its parts and fit there.
+void Parser::finishPaper() {
+    if (given.count("model"))
+        throw UsageError(originOf("model") + ": the report's models are --model A,B,... (it runs every model by "
+                                             "default)");
+    inv.spec.seed = given.count("seed") ? given["seed"].get<std::uint64_t>() : inv.spec.seed;
+    given.erase("seed");
+    for (const auto& [name, v] : given) {
+        const ExperimentParam* p = findExperimentParam(name);
+        bool applies = false;
+        for (ExperimentKind k : {ExperimentKind::Gaits, ExperimentKind::Learn, ExperimentKind::Track,
+                                 ExperimentKind::Generalize, ExperimentKind::Landscape}) {
+            if (!paramAppliesTo(*p, k))
+                continue;
+            applies = true;
+            try {
+                ExperimentSpec s = ExperimentSpec::forKind(k);
+                applyParams(s, {{name, v}});
+            } catch (const ParamError& e) {
+                throw UsageError(originOf(name) + ": " + e.what());
+            }
+        }
+        if (!applies)
+            throw UsageError(originOf(name) + " does not apply to any part of the paper report");
+    }
+    inv.values = given;
+}
+
 void Parser::finish() {
     auto refuse = [&](const std::string& opt, const std::string& where) {
         throw UsageError("option " + opt + " does not apply to " + where);
     };
     const bool study = inv.command == Command::Study;
     for (const std::string& o : runOptions) {
-        if (((o == "--seeds" && inv.command != Command::Paper) || o == "--vary" || o == "--ladder") && !study)
+        if (((o == "--seeds" || o == "--ladder") && inv.command == Command::Paper))
+            continue;
+        if ((o == "--seeds" || o == "--vary" || o == "--ladder" || o == "--maps-from") && !study)
             refuse(o, "a single run (use: hexafly --headless study EXPERIMENT " + o + " ...)");
         if (o == "--shard" && !study && !(inv.command == Command::Experiment && inv.kind == ExperimentKind::Landscape))
             refuse(o, "this command (studies and landscape take it)");
@@ -213,15 +269,23 @@ void Parser::finish() {
         return;
     }
     if (inv.command == Command::Paper) {
-        for (const auto& [name, v] : given)
-            if (name != "seed")
-                throw UsageError(originOf(name) +
-                                 " does not apply to the paper report (it takes --seed, --seeds, --threads)");
-        inv.spec.seed = given.count("seed") ? given["seed"].get<std::uint64_t>() : inv.spec.seed;
+        finishPaper();
         return;
     }
     if (study && inv.seeds.empty())
         throw UsageError("study needs --seeds A-B (e.g. --seeds 1-10)");
+    if (inv.mapsFrom) {
+        if (given.count("learning.map"))
+            throw UsageError("option --maps-from: each run takes its map from " + *inv.mapsFrom + " (no " +
+                             originOf("learning.map") + " with it)");
+        if (inv.kind != ExperimentKind::Track && inv.kind != ExperimentKind::Generalize)
+            throw UsageError("option --maps-from: the maps are tested by track or generalize studies");
+        try {
+            readStudyPlan(*inv.mapsFrom);
+        } catch (const StudyResumeError& e) {  // (a folder that holds no study plan)
+            throw UsageError(std::string("option --maps-from: ") + e.what());
+        }
+    }
     for (const Vary& v : inv.vary)
         if (v.param == "seed")
             throw UsageError("option --vary: vary the seed with --seeds");

@@ -52,6 +52,9 @@ struct Invocation {
     std::vector<std::uint64_t> seeds;              ///< study: --seeds A-B[,C...]
     std::vector<Vary> vary;                        ///< study: --vary
     std::vector<LadderChange> ladder;              ///< study: --ladder NAME=V ..., in order
+    std::optional<std::string> mapsFrom;           ///< study: --maps-from DIR (the maps a finished study learned)
+    std::vector<std::string> reportModels;         ///< paper: --model A,B,... (empty: every model)
+    bool reportLadder = false;                     ///< paper: --ladder (the ladder from paper to hexafly)
     std::vector<std::string> mergeInputs;          ///< merge: the shard folders
     std::optional<std::string> openPath;           ///< workbench: `hexafly FILE` (recording, result folder, scenario)
     std::vector<std::string> comparePaths;         ///< workbench: `hexafly FILE OTHER...`, compared with FILE

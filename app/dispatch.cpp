@@ -102,6 +102,8 @@ StudyDefinition studyOf(const cli::Invocation& inv) {
         d.factors.push_back({v.name, v.param, v.values, v.texts});
     if (!inv.ladder.empty())
         d.factors.push_back(ladderFactor(inv.ladder));
+    if (inv.mapsFrom)
+        d.mapsFrom = std::filesystem::absolute(*inv.mapsFrom).lexically_normal().string();
     return d;
 }
 
@@ -117,6 +119,16 @@ int resumeRun(const cli::Invocation& inv, OutputDir& out) {
     drawFigures(spec, run, out.path(), true);
     printRecord(spec, run);
     return run.record.blewUp ? 3 : 0;
+}
+
+// --resume DIR of a paper report: its plan (report.json) says what it runs; finished studies stay.
+int resumeReport(const cli::Invocation& inv, OutputDir& out) {
+    PaperReportOptions opt = readReportPlan(out.path());
+    std::cout << "hexafly: resuming the paper report in " << out.path().string() << "\n";
+    opt.threads = inv.threads.value_or(defaultThreads());
+    opt.showProgress = !inv.quiet;
+    opt.resume = true;
+    return runPaperReport(out, opt);
 }
 
 int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
@@ -168,9 +180,21 @@ int run(const cli::Invocation& inv, OutputDir& out) {
     switch (inv.command) {
     case cli::Command::Experiment: return runOne(inv, out);
     case cli::Command::Study: return runStudyCommand(inv, out);
-    case cli::Command::Resume: return hasRunPlan(out.path()) ? resumeRun(inv, out) : runStudyCommand(inv, out);
-    case cli::Command::Paper:
-        return runPaperReport(out, inv.spec.seed, !inv.quiet, inv.threads.value_or(defaultThreads()), inv.seeds);
+    case cli::Command::Resume:
+        if (hasReportPlan(out.path()))
+            return resumeReport(inv, out);
+        return hasRunPlan(out.path()) ? resumeRun(inv, out) : runStudyCommand(inv, out);
+    case cli::Command::Paper: {
+        PaperReportOptions opt;
+        opt.seed = inv.spec.seed;
+        opt.seeds = inv.seeds;
+        opt.models = inv.reportModels;
+        opt.ladder = inv.reportLadder;
+        opt.set = inv.values;
+        opt.threads = inv.threads.value_or(defaultThreads());
+        opt.showProgress = !inv.quiet;
+        return runPaperReport(out, opt);
+    }
     case cli::Command::Merge: return runMerge(inv);
     }
     return 1;

@@ -25,8 +25,9 @@ Usage:
   hexafly --headless FILE.json [options]      a scenario file; options override it
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B [--vary NAME=V1,V2,...]...
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B --ladder NAME=V NAME=V ...
+  hexafly --headless paper [--seeds A-B] [--model A,B,...] [--ladder] [--set NAME=V]...
   hexafly --headless merge DIR... --out DIR
-  hexafly --headless --resume DIR [--threads N]   finish a run or study that was stopped
+  hexafly --headless --resume DIR [--threads N]   finish a run, study or report that was stopped
   hexafly --headless models        the named models (--model NAME) and their values
   hexafly --help | --version
 
@@ -55,10 +56,16 @@ Experiments:
   landscape  the speed over a grid of (phi2, phi3) (Fig. 5.10), each point measured like a
              learning iteration (settle one cycle, measure two), in parallel threads.
              Writes summary.json, landscape.csv and landscape.png.
-  paper      all of the above in one report folder with index.html comparing each result
-             with the paper's numbers, then learn, generalize (G2, G3) and track over
-             seeds 1-5 (--seeds): in-band fractions and learning-curve bands. What
-             scripts/run.sh runs without a display.
+  paper      the paper's experiments (learn 0.57 BL/s from G1, G2 and the fastest point;
+             track 0.71/0.57/0.71; generalize from G2 and G3; Fig. 5.10) each as a study
+             over seeds 1-5 (--seeds) under every model (--model A,B,...: paper, hexafly,
+             gait_line), side by side with the paper's figures: in-band counts with 95%
+             intervals, McNemar's test against the paper's model on the same seeds; the
+             ladder from paper to hexafly (listed; --ladder measures it), what runs where
+             the paper is silent, gait speeds, Fig. 5.2 and the landscape's shape. One
+             learning per model and seed serves track, generalize and Fig. 5.10. Writes
+             index.html, experiments.csv and a study_* folder per experiment. --set values
+             go to every part they apply to. What scripts/run.sh runs without a display.
   study      runs an experiment for every seed x combination of varied values; writes
              study.csv (a row per run), summary.json (mean, sd, se, median, quartiles and
              95% CI per condition), figures, and every run's folder under runs/.
@@ -80,7 +87,7 @@ Run options:
                        (default results/EXPERIMENT-YYYYmmdd-HHMMSS)
   --threads N          worker threads, 1-64 (default: the machine's cores); results do not
                        depend on it                            [landscape, study, paper]
-  --seeds A-B[,C...]   study (and the paper report's studies): the seeds, e.g. 1-10 or 1,4,7
+  --seeds A-B[,C...]   study and the paper report: the seeds, e.g. 1-10 or 1,4,7
   --vary NAME=V1,V2    study: values of a parameter (dotted or short name, or target);
                        list-valued parameters separate their values with ';'. Repeat
                        --vary for a factorial design (every combination).
@@ -91,6 +98,11 @@ Run options:
                        the band and lost, with McNemar's exact p (learn, track, generalize).
                        --ladder paper-to-hexafly: from --model paper to hexafly's defaults,
                        one departure at a time (hexafly --headless models lists them)
+  --maps-from DIR      track, generalize study: each run acts with the map that the finished
+                       study DIR's run of the same seed (and the same values of the factors
+                       both vary) learned, instead of learning its own first
+  --ladder             paper report: also measure the ladder from paper to hexafly
+  --model A,B,...      paper report: the models compared (default every model)
   --shard I/N          run only the I-th of N disjoint slices of a study's runs or of a
                        landscape's points; join the folders with merge
   --quiet              no progress lines on stderr

@@ -1,19 +1,23 @@
-// The `paper` experiment: gaits, learn, track and generalize (with the learned map) and the
-// landscape (with the tracking trajectory overlaid), each in its own sub-folder of one report
-// folder, the learning experiments again over several seeds (paper_seeds.h), and an
-// index.html comparing every result with the paper's numbers.
+// The `paper` report: every experiment of the paper as a study over seeds under each named
+// model (the paper's Motor Map as printed, hexafly's, and the gait line's baseline) side by
+// side with the paper's figures and numbers, the ladder from the paper's model to hexafly's,
+// what runs where the paper is silent, the gait speeds, Fig. 5.2 and the speed landscape's
+// shape, in one folder with index.html. Every number comes from what this run wrote.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include "io/output_dir.h"
+#include "paper_report_experiments.h"
 
 namespace hexafly {
 
-/// Runs everything; returns the process exit status (0, or 3 if a simulation blew up).
-/// seeds: the report's studies over seeds (empty: defaultReportSeeds()).
-int runPaperReport(OutputDir& out, std::uint64_t seed, bool showProgress, int threads,
-                   const std::vector<std::uint64_t>& seeds = {});
+/// Runs everything into out (report.json first, so --resume can finish it); returns the exit
+/// status (0, or 3 if a simulation blew up).
+int runPaperReport(OutputDir& out, const PaperReportOptions& opt);
+
+/// Whether dir holds a report's plan (report.json).
+bool hasReportPlan(const std::filesystem::path& dir);
+/// The options a report in dir was started with, to resume it. Throws std::invalid_argument
+/// naming the file.
+PaperReportOptions readReportPlan(const std::filesystem::path& dir);
 
 }  // namespace hexafly

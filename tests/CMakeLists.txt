@@ -114,6 +114,9 @@ add_test(NAME study_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_
 set_tests_properties(study_resume PROPERTIES TIMEOUT 300)
 add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_run_resume.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
+# The paper report (shortened) under every model, its shared maps, its resume and its refusals.
+add_test(NAME paper_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_paper_report.sh $<TARGET_FILE:hexafly>)
+set_tests_properties(paper_report PROPERTIES TIMEOUT 600)
 
 # docs/RESULTS.md is what scripts/render_results.py renders from the data in docs/results/ (no
 # measured table is typed by hand). Debian's python3, which has python3-scipy (setup.sh).
