@@ -45,9 +45,10 @@ Experiments:
              learn_map.json (reusable with --map), learn.hxrec (the recording: hexafly
              learn.hxrec replays it) and figures.
   track      a frozen map follows a reference-speed profile (Fig. 5.8); without --map it
-             first learns one (learn's defaults), again until it holds a check profile
-             (learning.prelearn_rounds; 1: once, the paper's), and tracks with that (--set
-             learning.mode=on: the map goes on learning in the test, not the paper's).
+             first learns one as learn does (1500 s at 0.57 BL/s from G1, the paper's
+             protocol; learning.prelearn_rounds > 1 learns again until a check passes) and
+             tracks with that (--set learning.mode=on: the map goes on learning in the test,
+             not the paper's).
   generalize the frozen map started from another gait, G2 by default (Fig. 5.9); without
              --map it first learns one, as track does.
              learn, track and generalize with --set learning.controller=gait_line: the

@@ -83,7 +83,7 @@ int ladderSection(std::ostringstream& h, const PaperReportOptions& opt, const fs
     h << "<h2>From the paper's model to hexafly's, one departure at a time</h2>\n<p>Each rung adds one "
          "departure to the rung below, on the same seeds; <i>mechanism</i>: it answers something the robot or "
          "the map does (measured); <i>engineering</i>: a rule that filters or keeps good outcomes, with no "
-         "mechanism behind it. The learn ladder leaves out the three changes that only a frozen map uses.</p>\n";
+         "mechanism behind it. The learn ladder leaves out the changes that only a frozen map uses.</p>\n";
     if (!opt.ladder) {
         const auto rungs = [](ExperimentKind k) {
             return 1 + std::count_if(paperToHexaflyLadder().begin(), paperToHexaflyLadder().end(),

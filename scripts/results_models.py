@@ -5,6 +5,7 @@ between the models."""
 import csv
 import os
 
+from results_departures import render_departures
 from results_rungs import render_rungs
 from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
 
@@ -72,6 +73,22 @@ def model_cells(rs, passes):
             median_iqr([number(r.get("falls")) for r in rs], 0)]
 
 
+def former_default_note(root):
+    """The studies whose hexafly runs learned their map in rounds: measured under the default
+    before those rounds and the varying reference left it (docs/MODEL.md §2)."""
+    stale = []
+    for exp in EXPERIMENTS:
+        by = read(exp, root) or {}
+        if any(r.get("prelearn_rounds") not in (None, "", "0", "1") for r in by.get("hexafly", {}).values()):
+            stale.append(exp["file"])
+    if not stale:
+        return []
+    return ["**Measured under the former default**: `hexafly`'s runs in " + ", ".join(sorted(set(stale))) +
+            " learned their map in rounds on the varying reference (`learning.prelearn_rounds=4`); both have",
+            "since left the default (below, \"Departures that left the default\"). The paper report's full version",
+            "re-measures them (docs/results/README.md).", ""]
+
+
 def render_models(root):
     out = ["## The paper's model beside hexafly's", "",
            "Each experiment of the paper under both models (docs/MODEL.md §2), seeds " + SEEDS + ", one study",
@@ -81,6 +98,7 @@ def render_models(root):
            "and Fig. 5.10, every reference segment's last third within 0.05 BL/s of its target (a run's",
            "`in_band`). 95% Clopper-Pearson intervals; McNemar's exact test between the models on the",
            "same seeds (runs in band under `hexafly` only, under `paper` only, p).", ""]
+    out += former_default_note(root)
     body = []
     for exp in EXPERIMENTS:
         by = read(exp, root)
@@ -102,7 +120,7 @@ def render_models(root):
                  [r[:7] for r in body]) + [""]
     out += ["Commands (each with `--seeds " + SEEDS + " --vary model=hexafly,paper`):", ""]
     out += ["    hexafly --headless " + e["command"] for e in EXPERIMENTS if e["command"]] + [""]
-    return out + render_ladders(root) + render_input(root)
+    return out + render_ladders(root) + render_departures(root) + render_input(root)
 
 
 LADDERS = [

@@ -41,7 +41,8 @@ MotorMapParams ExperimentSpec::defaultMapParams() {
     p.toleranceBlS = 0.025;
     p.confirmWindows = 2;
     p.stepLengthDeg = 40;  // Table 5.2's exploration bound; README "Speed learning"
-    p.aThreshold = p.aInit;
+    // The search amplitude decays to the paper's a_thr = 0.2 (Eq. 5.11): a search that never
+    // decays (learning.search_floor=0.8) did not pay for itself on held-out seeds.
     return p;
 }
 

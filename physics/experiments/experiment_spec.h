@@ -74,16 +74,17 @@ struct ExperimentSpec {
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     /// track, generalize without a map: the reference speeds the map is first learned on
-    /// (equal segments over learn's duration). The default varies it (kVaryingPreLearnBlS):
-    /// learned at one speed, the map meets only small errors and the neurons for large ones
-    /// keep their random outputs; {kPaperReferenceBlS} is the paper's single reference.
-    std::vector<double> preLearnSpeedsBlS = kVaryingPreLearnBlS;
+    /// (equal segments over learn's duration). The default is the paper's single reference
+    /// {kPaperReferenceBlS}; kVaryingPreLearnBlS varies it (ten speeds over 0.46-0.89 BL/s),
+    /// which on held-out seeds did not pay for itself (docs/RESULTS.md, the ladder).
+    std::vector<double> preLearnSpeedsBlS = {kPaperReferenceBlS};
     double preLearnDurationS = 1500.0;  ///< ... over this long (learn's default duration)
-    /// [PROPOSAL, README "A map that passes a check"] > 1 (the default, 4): the map is learned
-    /// in rounds, each continuing the last one's map, until, frozen, it holds every segment of
+    /// 1 (the default): the paper's single learning, no check. > 1: the map is learned in
+    /// rounds, each continuing the last one's map, until, frozen, it holds every segment of
     /// the validation profile (validationSpeedsBlS, validationSegmentS each), at most this
-    /// many; 1: the paper's single learning, no check.
-    int preLearnRounds = 4;
+    /// many: engineering (it keeps the maps that pass and relearns the others), which on
+    /// held-out seeds did not pay for itself.
+    int preLearnRounds = 1;
     std::vector<double> validationSpeedsBlS = kValidationSpeedsBlS;
     double validationSegmentS = 150.0;
     SegmentStarts segmentStarts = SegmentStarts::WalkOn;
@@ -106,9 +107,8 @@ struct ExperimentSpec {
     static PhaseBox g1PhaseBox();
     /// The Motor Map of the experiments: Table 5.2's, with steps scaled by the error (full at
     /// 0.25 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
-    /// and a search amplitude that stays at 0.8
-    /// [PROPOSAL, README "Speed learning"]. The printed rule: --steps paper
-    /// --set learning.search_floor=0.2 (MotorMapParams' own defaults).
+    /// and the printed search amplitude (from 0.8 down to 0.2) [PROPOSAL, docs/MODEL.md §2].
+    /// The printed rule: --model paper.
     static MotorMapParams defaultMapParams();
 
     /// The reference profile with its segment starts (equal segments when none were given).

@@ -66,11 +66,12 @@ void addReferenceParams(std::vector<ExperimentParam>& r) {
             p, kLearningKinds, [](auto& s) -> auto& { return s.profile.speedsBlS; }));
     }
     {
-        ParamInfo p = range(info("learning.prelearn_speeds_bl_s", "", "BL/s", T::Reals,
-                                 "without --map: the reference speeds the map is first learned on from G1, "
-                                 "in equal segments over learning.prelearn_duration_s (default: ten that visit "
-                                 "0.46-0.89; 0.57: the paper's single reference)"),
-                            0.05, 2);
+        ParamInfo p =
+            range(info("learning.prelearn_speeds_bl_s", "", "BL/s", T::Reals,
+                       "without --map: the reference speeds the map is first learned on from G1, "
+                       "in equal segments over learning.prelearn_duration_s (default 0.57, the paper's single "
+                       "reference; e.g. 0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46 visits 0.46-0.89)"),
+                  0.05, 2);
         r.push_back(plain<std::vector<double>>(
             p, kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
             [](auto& s) -> auto& { return s.preLearnSpeedsBlS; }));
@@ -92,8 +93,9 @@ void addReferenceParams(std::vector<ExperimentParam>& r) {
         range(info("learning.prelearn_rounds", "", "", T::Integer,
                    "without --map: > 1, the map is learned in rounds of learning.prelearn_duration_s, each "
                    "continuing the last one's map, until, frozen, it holds every segment of the validation "
-                   "profile within 0.05 BL/s (not the paper's; the check is another run, with a seed of its "
-                   "own), at most this many; 1: one learning and no check, the paper's"),
+                   "profile within 0.05 BL/s (engineering, not the paper's: it keeps the maps that pass; the check "
+                   "is another run, with a seed of its own), at most this many; 1 (default): one learning and "
+                   "no check, the paper's"),
               1, 20),
         kindBit(ExperimentKind::Track) | kindBit(ExperimentKind::Generalize),
         [](auto& s) -> auto& { return s.preLearnRounds; }));

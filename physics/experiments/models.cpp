@@ -79,9 +79,6 @@ std::vector<ModelValue> buildLadder() {
          M,
          "the printed gate DRF > b_q learns trials whose reward fell once b_q has turned negative near the "
          "target; the strict gate learns only improvements"},
-        {"learning.search_floor", 0.8, "a search that never decays (a_q stays 0.8)", kAllKinds, E,
-         "chosen for the sticking robot's far slow basins; with the printed, unscaled increment it keeps the "
-         "steps wide at the target"},
         {"learning.steps", "error", "error-scaled steps: s = min(1, |e| / 0.25 BL/s) times the map's step", kAllKinds,
          M, "the step shrinks with the error, so a map near its target stops throwing the phases"},
         {"learning.tolerance_bl_s", 0.025, "a dead band: no step within 0.025 BL/s of the reference", kAllKinds, E,
@@ -105,12 +102,6 @@ std::vector<ModelValue> buildLadder() {
          kFrozen, M,
          "a frozen map is a proportional controller; at the learning's gain its loop gain along the slope is "
          "below 1 and a new reference is reached too late"},
-        {"learning.prelearn_speeds_bl_s", json(kVaryingPreLearnBlS),
-         "a varying learning reference: ten 150-s segments over 0.46-0.89 BL/s", kFrozen, M,
-         "learned at one speed, the map meets only small errors; the neurons for large ones keep their random "
-         "outputs"},
-        {"learning.prelearn_rounds", 4, "a map learned again until it passes a held-out check (at most 4 rounds)",
-         kFrozen, E, "it keeps the maps that pass a check and learns the others again: a selection of outcomes"},
     };
 }
 

@@ -110,7 +110,9 @@ TEST(CliParse, LearningGateAndPhaseBox) {
                      0)
         << "the output's own length stays selectable";
     EXPECT_FALSE(d.map.inputAlwaysLearns);
-    EXPECT_DOUBLE_EQ(d.map.aThreshold, d.map.aInit) << "the search amplitude does not decay by default";
+    EXPECT_DOUBLE_EQ(d.map.aThreshold, 0.2) << "the search amplitude decays to the paper's a_thr by default";
+    EXPECT_DOUBLE_EQ(cli::parse({"--headless", "learn", "--set", "learning.search_floor=0.8"}).spec.map.aThreshold, 0.8)
+        << "a search that never decays stays selectable";
     const ExperimentSpec p = cli::parse({"--headless", "learn", "--gate", "paper", "--phase-box", "off", "--steps",
                                          "paper", "--set", "learning.search_floor=0.2"})
                                  .spec;

@@ -74,7 +74,7 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_FALSE(MotorMap(paper.spec.map, 1).tilesTheTorus());
     EXPECT_EQ(paper.spec.preLearnRounds, 1) << "learned once, as its description's counts were measured";
     EXPECT_EQ(tiled.spec.preLearnRounds, 1);
-    EXPECT_EQ(t.spec.preLearnRounds, 4) << "the default: learned until the map passes a check";
+    EXPECT_EQ(t.spec.preLearnRounds, 1) << "the default: learned once, as the paper does";
     EXPECT_DOUBLE_EQ(paper.spec.frozenErrorScaleBlS, 0)
         << "frozen, the gain it learned with, as its counts were measured";
     EXPECT_DOUBLE_EQ(tiled.spec.frozenErrorScaleBlS, 0);

@@ -52,6 +52,14 @@ for s in learn_g1 learn_g2 learn_fast track generalize fig510; do
 done
 cmp "$tmp/one/experiments.csv" "$tmp/two/experiments.csv"
 
+# --ladder measures both ladders (one seed, one model here): a table per ladder, each rung's kind
+"$hexafly" --headless paper --seeds 1 --model hexafly --ladder "${short[@]}" --threads 2 --quiet --out "$tmp/ladder" >/dev/null
+for k in learn track; do
+  [[ -f $tmp/ladder/study_ladder_$k/ladder.csv ]]
+  grep -q ",mechanism,\"" "$tmp/ladder/study_ladder_$k/ladder.csv"
+done
+[[ $(grep -c "<td>engineering</td>" "$tmp/ladder/index.html") -ge 2 ]]
+
 refused() {  # status 2 and the message names the culprit
   set +e
   "$hexafly" --headless "${@:2}" --out "$tmp/bad" --quiet >/dev/null 2>"$tmp/err"

@@ -106,6 +106,7 @@ same_summary "$tmp/line1/summary.json" "$tmp/line2/summary.json"
 # A track whose map is learned in rounds until it passes a check (learning.prelearn_rounds),
 # killed in its second round: the rounds finished are kept, the one under way resumes.
 rounds=(track --duration 30 --seed 13 --checkpoint 5 --set learning.prelearn_rounds=3
+  --set learning.prelearn_speeds_bl_s=0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46
   --set learning.prelearn_duration_s=60 --set learning.validation_segment_s=20)
 "$hexafly" --headless "${rounds[@]}" --quiet --out "$tmp/rounds1" >/dev/null
 [[ -e $tmp/rounds1/prelearn-2/learn_map.json ]] || { echo "seed 13's first map passed its check: no round 2 to kill"; exit 1; }

@@ -257,7 +257,8 @@ private Q_SLOTS:
         std::ofstream(file.toStdString()) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "track",
             "seed": 5, "duration_s": 60, "reference": {"speeds_bl_s": [0.71, 0.57]},
             "learning": {"mode": "frozen", "prelearn_duration_s": 30, "prelearn_speeds_bl_s": [0.46, 0.71],
-                         "prelearn_rounds": 2, "validation_speeds_bl_s": [0.65, 0.51], "validation_segment_s": 20}})";
+                         "prelearn_rounds": 2, "validation_speeds_bl_s": [0.65, 0.51], "validation_segment_s": 20,
+                         "search_floor": 0.8}})";
         const Scenario sc = loadScenario(file.toStdString());
         OutputDir out;
         out.prepare(dir.filePath("headless").toStdString());

@@ -135,7 +135,7 @@ TEST(LearningSession, TheMapInputIsSelectable) {
 }
 
 // A frozen run without a map first learns one: from G1, with the frozen spec's map settings,
-// on the pre-learning reference (by default kVaryingPreLearnBlS, ten speeds; whatever
+// on the pre-learning reference (by default the paper's single 0.57 BL/s; whatever
 // learning.prelearn_speeds_bl_s says otherwise, in equal segments over learn's duration).
 TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     ExperimentSpec track = ExperimentSpec::forKind(ExperimentKind::Track);
@@ -145,8 +145,8 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     EXPECT_FALSE(pre.frozen);
     EXPECT_EQ(pre.map.inputDim, 2);
     EXPECT_EQ(pre.sim.controller.phases.phi2, gaitPhases(Gait::G1).phi2);
-    EXPECT_EQ(pre.profile.speedsBlS, kVaryingPreLearnBlS);
-    EXPECT_EQ(pre.profile.speedsBlS.size(), 10u);
+    EXPECT_EQ(pre.profile.speedsBlS, std::vector<double>({kPaperReferenceBlS}));
+    EXPECT_EQ(pre.durationS, 1500.0);
     applyParams(track, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.46, 0.89, 0.57})}});
     EXPECT_EQ(settingsOf(track)["learning.prelearn_speeds_bl_s"].dump(), "[0.46,0.89,0.57]");
     pre = preLearningSpec(track);

@@ -1,6 +1,6 @@
 // Tests for learning.prelearn_rounds (physics/experiments/prelearning.cpp): the map a test
 // learns first, in rounds that each continue the last one's map until a frozen check on the
-// validation profile passes (the default, at most 4 rounds); one round is the paper's
+// validation profile passes (at most learning.prelearn_rounds); one round (the default) is the paper's
 // learning, unchanged.
 #include <gtest/gtest.h>
 
@@ -44,6 +44,7 @@ ExperimentSpec shortTrack(int rounds) {
     applyParams(s, {{"seed", 13},
                     {"duration_s", 60.0},
                     {"learning.prelearn_rounds", rounds},
+                    {"learning.prelearn_speeds_bl_s", kVaryingPreLearnBlS},
                     {"learning.prelearn_duration_s", 100.0},
                     {"learning.validation_segment_s", 30.0}});
     s.recordHz = 0;
@@ -70,7 +71,7 @@ TEST(PreLearning, ACheckHoldsEverySegmentWithinTheBand) {
 
 TEST(PreLearning, RoundsAndChecksHaveSpecsAndSeedsOfTheirOwn) {
     ExperimentSpec t = ExperimentSpec::forKind(ExperimentKind::Track);
-    EXPECT_EQ(t.preLearnRounds, 4) << "learned until it passes a check by default (README)";
+    EXPECT_EQ(t.preLearnRounds, 1) << "learned once by default, as the paper does (docs/MODEL.md §2)";
     EXPECT_FALSE(learnsMapFirst(ExperimentSpec::forKind(ExperimentKind::Learn)));
     EXPECT_TRUE(learnsMapFirst(t));
     EXPECT_THROW(applyParams(t, {{"learning.prelearn_rounds", 0}}), ParamError);

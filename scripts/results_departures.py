@@ -1,0 +1,86 @@
+"""docs/RESULTS.md: the departures measured against leaving them out, on seeds they were not
+developed on (a departure that does not pay for itself leaves hexafly's default and stays
+selectable; docs/MODEL.md §2). Each test pairs runs with and without the departure by seed:
+in band under each, McNemar's exact test; it pays when it brings significantly more runs into
+the band than it loses (p < 0.05)."""
+import csv
+import os
+
+from results_tables import mcnemar, number, p_text, table
+
+VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
+
+
+def track_in_band(row):
+    return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05
+               for k, t in enumerate([0.71, 0.57, 0.71]))
+
+
+def learn_in_band(row):
+    return number(row.get("mean_abs_error_last_20")) <= 0.05
+
+
+def paired(path, column, with_value, rule):
+    """{seed: passes} with and without the departure, from a study varying `column`."""
+    runs = {}
+    for r in csv.DictReader(open(path)):
+        runs.setdefault(r[column] == with_value, {})[r["seed"]] = rule(r)
+    return runs.get(True, {}), runs.get(False, {})
+
+
+def row(name, kind, test, with_, without):
+    seeds = sorted(s for s in with_ if s in without)
+    f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
+    pays = f > l and p < 0.05
+    span = f"{min(int(s) for s in seeds)}–{max(int(s) for s in seeds)}"
+    return [name, kind, test, span, f"{sum(with_[s] for s in seeds)}/{len(seeds)}",
+            f"{sum(without[s] for s in seeds)}/{len(seeds)}", f"{f}, {l}, {p_text(p)}",
+            "pays" if pays else "does not pay"]
+
+
+def ladder_rung(path, change):
+    """A ladder rung against the one below, from ladder.csv and its study.csv (rung column)."""
+    study = path.replace(".csv", "_study.csv")
+    if not os.path.exists(study):
+        return None
+    by = {}
+    for r in csv.DictReader(open(study)):
+        by.setdefault(r["rung"], {})[r["seed"]] = track_in_band(r)
+    rungs = sorted(by, key=lambda k: int(k.split(" ", 1)[0]))
+    for below, here in zip(rungs, rungs[1:]):
+        if here.split(" ", 1)[1] == change:
+            return by[here], by[below]
+    return None
+
+
+def render_departures(root):
+    base = os.path.join(root, "docs", "results", "models")
+    out = ["### Departures that left the default", "",
+           "Each departure against leaving it out, paired by seed on seeds it was not developed on: runs in",
+           "band with it and without, the runs it brought into the band and lost, McNemar's exact p. One that",
+           "does not pay (p ≥ 0.05, or no more brought in than lost) leaves `hexafly`'s default and stays",
+           "selectable (docs/MODEL.md §2).", ""]
+    body = []
+    rounds = ladder_rung(os.path.join(base, "ladder_track.csv"), "learning.prelearn_rounds=4")
+    if rounds:
+        body.append(row("`learning.prelearn_rounds=4` (learn again until a held-out check passes)", "engineering",
+                        "track, the ladder's last rung", *rounds))
+    loo = os.path.join(base, "loo_prelearn.csv")
+    if os.path.exists(loo):
+        body.append(row("`learning.prelearn_speeds_bl_s=" + VARYING + "` (a varying learning reference)",
+                        "mechanism", "track, left out of the default of the time (with rounds)",
+                        *paired(loo, "learning.prelearn_speeds_bl_s", VARYING, track_in_band)))
+    floor = os.path.join(base, "loo_search_floor.csv")
+    if os.path.exists(floor):
+        body.append(row("`learning.search_floor=0.8` (a search that never decays)", "engineering",
+                        "learn 0.57 BL/s from G1, left out of the default", 
+                        *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
+    if not body:
+        return out + ["(not measured yet)", ""]
+    out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
+                  "verdict"], body) + [""]
+    out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
+            "    hexafly --headless study track --vary \"learning.prelearn_speeds_bl_s=" + VARYING + ";0.57\" "
+            "--set learning.prelearn_rounds=4",
+            "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
+    return out
