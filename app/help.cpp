@@ -191,7 +191,8 @@ std::string modelsText() {
     int rung = 0;
     for (const ModelValue& v : paperToHexaflyLadder())
         h << "  " << ++rung << ". " << v.param << " = " << formatParamValue(v.value) << "\n      " << v.source
-          << (v.kinds == kAllKinds ? "" : " (track and generalize only)") << "\n";
+          << (v.kinds == kAllKinds ? "" : " (track and generalize only)") << "\n      " << v.role << ": " << v.answers
+          << "\n";
     return h.str();
 }
 

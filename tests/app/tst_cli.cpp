@@ -241,6 +241,27 @@ TEST(CliParse, ALadderTakesItsChangesInOrderAndIsAStudysOnlyFactor) {
                  cli::UsageError);
 }
 
+TEST(CliParse, ThePaperReportTakesItsModelsSeedsLadderAndSetValues) {
+    const auto inv = cli::parse({"--headless", "paper", "--model", "paper,gait_line", "--ladder", "--seeds", "3-4",
+                                 "--set", "duration_s=30", "--seed", "9"});
+    EXPECT_EQ(inv.command, cli::Command::Paper);
+    EXPECT_EQ(inv.reportModels, std::vector<std::string>({"paper", "gait_line"}));
+    EXPECT_TRUE(inv.reportLadder);
+    EXPECT_EQ(inv.seeds, std::vector<std::uint64_t>({3, 4}));
+    EXPECT_EQ(inv.spec.seed, 9u) << "the single runs' seed";
+    ASSERT_EQ(inv.values.size(), 1u) << "the seed is not a --set value";
+    EXPECT_EQ(inv.values.at("duration_s"), 30.0);
+    EXPECT_FALSE(cli::parse({"--headless", "paper"}).reportLadder);
+    EXPECT_TRUE(cli::parse({"--headless", "paper"}).reportModels.empty()) << "every model by default";
+    for (const auto& bad : std::vector<std::vector<std::string>>{{"--headless", "paper", "--model", "paper,nope"},
+                                                                 {"--headless", "paper", "--model", "hexafly,hexafly"},
+                                                                 {"--headless", "paper", "--set", "model=paper"},
+                                                                 {"--headless", "paper", "--phase-sign", "lead"},
+                                                                 {"--headless", "paper", "--duration", "-1"},
+                                                                 {"--headless", "paper", "--maps-from", "x"}})
+        EXPECT_THROW(cli::parse(bad), cli::UsageError) << bad.back();
+}
+
 TEST(CliParse, BadValuesNameTheProblem) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--headless", "cpg", "--gait", "G4"}, "G1|G2|G3"},
