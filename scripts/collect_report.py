@@ -30,6 +30,8 @@ def main(report):
     for s in STUDIES:
         shutil.copyfile(os.path.join(report, f"study_{s}", "study.csv"), os.path.join(OUT, f"{s}.csv"))
     shutil.copyfile(os.path.join(report, "experiments.csv"), os.path.join(OUT, "experiments.csv"))
+    with open(os.path.join(OUT, "provenance.csv"), "w") as f:  # every model's runs: the current defaults
+        f.write("file,hexafly_former_default\n")
     for kind, iterations in LADDERS.items():
         d = os.path.join(report, f"study_ladder_{kind}")
         if not os.path.exists(os.path.join(d, "ladder.csv")):

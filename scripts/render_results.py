@@ -2,8 +2,8 @@
 """Renders docs/RESULTS.md from the measured data kept in docs/results/ (each study's study.csv,
 as `hexafly --headless study` wrote it), so that no measured number is typed by hand.
 
-    python3 scripts/render_results.py            # writes docs/RESULTS.md
-    python3 scripts/render_results.py --check    # exit 1 if docs/RESULTS.md differs from the data
+    python3 scripts/render_results.py            # writes docs/RESULTS.md and the README's results table
+    python3 scripts/render_results.py --check    # exit 1 if either differs from the data
 
 What each table shows, and the command that measured its data, is in docs/results/README.md and in
 the SECTIONS below. Statistics: medians with interquartile ranges over seeds; "in band" is
@@ -20,10 +20,12 @@ from results_baseline import render_baseline
 from results_contact import render_contact
 from results_landscape import render_landscape
 from results_models import render_models
+from results_summary import splice
 from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 OUT = os.path.join(ROOT, "docs", "RESULTS.md")
+README = os.path.join(ROOT, "README.md")
 
 # The reflex's turn (docs/MODEL.md §1). Each section: a title, its studies' study.csv files
 # under docs/results/ (each with the turn it ran, or None when the file varies the turn's two
@@ -244,17 +246,21 @@ def render():
 
 
 def main(argv):
-    text = render()
+    """RESULTS.md, and the README's results table between its markers."""
+    readme = open(README).read()
+    outputs = [(OUT, render()), (README, splice(readme, ROOT))]
     if "--check" in argv:
-        old = open(OUT).read() if os.path.exists(OUT) else ""
-        if old != text:
-            print(f"{OUT} differs from what docs/results/ renders: run python3 scripts/render_results.py",
-                  file=sys.stderr)
-            return 1
+        for path, text in outputs:
+            old = open(path).read() if os.path.exists(path) else ""
+            if old != text:
+                print(f"{path} differs from what docs/results/ renders: run python3 scripts/render_results.py",
+                      file=sys.stderr)
+                return 1
         return 0
-    with open(OUT + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(OUT + ".tmp", OUT)
+    for path, text in outputs:
+        with open(path + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(path + ".tmp", path)
     return 0
 
 

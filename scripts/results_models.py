@@ -74,19 +74,15 @@ def model_cells(rs, passes):
 
 
 def former_default_note(root):
-    """The studies whose hexafly runs learned their map in rounds: measured under the default
-    before those rounds and the varying reference left it (docs/MODEL.md §2)."""
-    stale = []
-    for exp in EXPERIMENTS:
-        by = read(exp, root) or {}
-        if any(r.get("prelearn_rounds") not in (None, "", "0", "1") for r in by.get("hexafly", {}).values()):
-            stale.append(exp["file"])
-    if not stale:
+    """The studies whose hexafly runs were measured under a former default (provenance.csv)."""
+    from results_summary import former_default
+    old = former_default(root)
+    if not old:
         return []
-    return ["**Measured under the former default**: `hexafly`'s runs in " + ", ".join(sorted(set(stale))) +
-            " learned their map in rounds on the varying reference (`learning.prelearn_rounds=4`); both have",
-            "since left the default (below, \"Departures that left the default\"). The paper report's full version",
-            "re-measures them (docs/results/README.md).", ""]
+    out = ["**Measured under the former default.** `hexafly`'s runs in these files used values that have",
+           "since left its default (\"Departures that left the default\", below); the paper report's full version",
+           "measures them again (docs/results/README.md):", ""]
+    return out + table(["file", "former values"], [[f"`{f}`", f"`{v}`"] for f, v in sorted(old.items())]) + [""]
 
 
 def render_models(root):
