@@ -96,7 +96,7 @@ StudyDefinition studyOf(const std::string& name) {
     return d;
 }
 
-// The --set values that apply to kind, under the experiment's own (so fig510 keeps its start).
+// The --set values that apply to kind, over the experiment's own (what the user sets wins).
 void addGiven(StudyDefinition& d, const std::map<std::string, json>& set) {
     for (const auto& [k, v] : set)
         if (const ExperimentParam* p = findExperimentParam(k); p && paramAppliesTo(*p, d.kind))
