@@ -31,6 +31,8 @@ hexafly_gtest(tst_core
 )
 target_link_libraries(tst_core PRIVATE hexcore)
 
+hexafly_gtest(tst_report_landscape app/tst_report_landscape.cpp)
+target_link_libraries(tst_report_landscape PRIVATE hexcli)
 hexafly_gtest(tst_cli app/tst_cli.cpp)
 target_link_libraries(tst_cli PRIVATE hexcli)
 target_compile_definitions(tst_cli PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
