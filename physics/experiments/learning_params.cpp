@@ -292,7 +292,7 @@ void addStepParams(std::vector<ExperimentParam>& r) {
         range(info("learning.frozen_error_scale_bl_s", "", "BL/s", T::Real,
                    "with learning.steps=error or signed_error: a frozen map's steps reach full size at this "
                    "error instead of its learning.step_error_scale_bl_s (the learned control law's gain; 0: the "
-                   "map's own, as before 2026-12-22)"),
+                   "map's own, the paper's)"),
               0, 10),
         kLearningKinds, [](auto& s) -> auto& { return s.frozenErrorScaleBlS; }));
     r.push_back(plain<double>(
