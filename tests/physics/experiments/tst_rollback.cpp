@@ -90,7 +90,8 @@ TEST(Rollback, AWalkRollsBackInMemory) {
     auto walk = [&](const std::string& name, double limit) {
         ExperimentSpec s = ExperimentSpec::forKind(ExperimentKind::Walk);
         s.durationS = 30;
-        s.sim = learningSimulationConfig();  // the walled arena: the robot meets a wall
+        s.sim = learningSimulationConfig();                 // the walled arena: the robot meets a wall
+        applyParams(s, hexafly::testing::stickingRobot());  // whose legs outrun 150 mm/s after the start
         s.sim.world.maxLinearSpeed = limit;
         fs::remove_all(base / name);
         OutputDir out;
@@ -98,11 +99,11 @@ TEST(Rollback, AWalkRollsBackInMemory) {
         return runWalkExperiment(s, out);
     };
     const WalkResult plain = walk("plain", 1000.0);
-    // Find a limit the walk exceeds: the fastest link speed it reaches, a little lower.
+    // A limit the walk exceeds after its start (on the default robot the fastest link moves in the
+    // first step, so no limit gives a rollback mid-walk): 150 mm/s, passed at t = 28.23 s.
     WalkResult rolled = walk("rolled", 150.0);
     ASSERT_TRUE(plain.run.recoveries.empty());
-    if (rolled.run.recoveries.empty())
-        GTEST_SKIP() << "no link of this walk exceeded 150 mm/s";
+    ASSERT_FALSE(rolled.run.recoveries.empty()) << "no link of this walk exceeded 150 mm/s: the rollback is untested";
     EXPECT_NE(rolled.run.recoveries.front().action.find("rolled back"), std::string::npos)
         << rolled.run.recoveries.front().action;
     EXPECT_STREQ(rolled.run.status(), "ok");
