@@ -48,7 +48,7 @@ void header(std::ostringstream& h, const PaperReportOptions& opt) {
          "each model</title><style>body{font-family:sans-serif;max-width:1300px;margin:2em auto}"
          "table{border-collapse:collapse;margin-bottom:1em}td,th{border:1px solid #aaa;padding:3px 8px;"
          "text-align:right;vertical-align:top}th{background:#eee;text-align:center}small{color:#555}"
-         "td.n{white-space:nowrap}code.long{word-break:break-all}</style></head><body>\n"
+         "td.n{white-space:nowrap}code.long{overflow-wrap:anywhere}</style></head><body>\n"
          "<h1>Speed control on a CNN-CPG hexapod (Arena, Arena &amp; Patan&egrave;): the paper's experiments "
          "under the paper's model, hexafly's, and a controller that needs no learning</h1>\n<p>Every number "
          "below was measured by this run, in the ODE simulation, on seeds "

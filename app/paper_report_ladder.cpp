@@ -40,6 +40,12 @@ StudyDefinition ladderStudy(ExperimentKind kind, const PaperReportOptions& opt) 
     return d;
 }
 
+// "3 NAME=V" -> "NAME=V" (the rung number has its own column); "0 base" -> "base".
+std::string changeText(const std::string& c) {
+    const auto space = c.find(' ');
+    return space == std::string::npos ? c : c.substr(space + 1);
+}
+
 // ladder.csv as a table: each rung's change, kind, in-band count, the test against the rung below.
 void ladderTable(std::ostringstream& h, const fs::path& file) {
     const CsvTable t = readCsvTable(file);
@@ -52,14 +58,17 @@ void ladderTable(std::ostringstream& h, const fs::path& file) {
     for (const auto& r : t.rows) {
         const double lo = std::stod(cell(r, "in_band_ci_low")), hi = std::stod(cell(r, "in_band_ci_high"));
         const std::string p = cell(r, "mcnemar_p_vs_below");
-        h << "<tr><td>" << cell(r, "rung") << "</td><td style=\"text-align:left;max-width:260px\"><code class=\"long\">"
-          << html(cell(r, "change")) << "</code></td><td>" << cell(r, "kind") << "</td><td>" << cell(r, "in_band")
-          << "/" << cell(r, "n") << "</td><td>" << reportNumber(100 * lo, 0) << "&ndash;" << reportNumber(100 * hi, 0)
-          << " %</td><td>"
+        h << "<tr><td>" << cell(r, "rung") << "</td><td style=\"text-align:left;min-width:240px\"><code class=\"long\">"
+          << html(changeText(cell(r, "change"))) << "</code></td><td>" << cell(r, "kind") << "</td><td class=\"n\">"
+          << cell(r, "in_band") << "/" << cell(r, "n") << "</td><td class=\"n\">" << reportNumber(100 * lo, 0)
+          << "&ndash;" << reportNumber(100 * hi, 0) << " %</td><td class=\"n\">"
           << (p.empty() ? "&mdash;"
                         : cell(r, "fixed_vs_below") + ", " + cell(r, "lost_vs_below") +
                               ", p = " + reportNumber(std::stod(p), 3))
-          << "</td><td style=\"text-align:left\">" << html(cell(r, "answers")) << "</td></tr>\n";
+          << "</td><td style=\"text-align:left\">"
+          << (cell(r, "rung") == "0" ? std::string("the base: the model the ladder starts from")
+                                     : html(cell(r, "answers")))
+          << "</td></tr>\n";
     }
     h << "</table>\n";
 }
@@ -70,7 +79,7 @@ void ladderList(std::ostringstream& h) {
          "<th style=\"text-align:left\">what it answers</th></tr>\n";
     int k = 0;
     for (const ModelValue& v : paperToHexaflyLadder())
-        h << "<tr><td>" << ++k << "</td><td style=\"text-align:left;max-width:260px\"><code class=\"long\">"
+        h << "<tr><td>" << ++k << "</td><td style=\"text-align:left;min-width:240px\"><code class=\"long\">"
           << html(v.param) << "=" << html(formatParamValue(v.value)) << "</code></td><td style=\"text-align:left\">"
           << html(v.source) << "</td><td>" << v.role << "</td><td style=\"text-align:left\">" << html(v.answers)
           << "</td></tr>\n";
