@@ -20,6 +20,9 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.durationS = frozen.preLearnDurationS;
     l.profile = {{}, frozen.preLearnSpeedsBlS};  // equal segments over the learning's duration
     l.segmentStarts = frozen.segmentStarts;
+    l.righting = frozen.righting;  // the test's recovery switches hold while its map is learned too
+    l.rightingDelayS = frozen.rightingDelayS;
+    l.checkpointS = frozen.checkpointS;
     return l;
 }
 
@@ -66,6 +69,9 @@ ExperimentSpec validationSpec(const ExperimentSpec& frozen, int round, const std
     v.recordHz = 0;  // a check keeps its summary and curves, not a recording
     v.profile = {{}, frozen.validationSpeedsBlS};
     v.durationS = frozen.validationSegmentS * double(frozen.validationSpeedsBlS.size());
+    v.righting = frozen.righting;
+    v.rightingDelayS = frozen.rightingDelayS;
+    v.checkpointS = frozen.checkpointS;
     return v;
 }
 

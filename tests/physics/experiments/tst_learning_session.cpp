@@ -147,6 +147,11 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
     EXPECT_EQ(pre.sim.controller.phases.phi2, gaitPhases(Gait::G1).phi2);
     EXPECT_EQ(pre.profile.speedsBlS, std::vector<double>({kPaperReferenceBlS}));
     EXPECT_EQ(pre.durationS, 1500.0);
+    ExperimentSpec down = track;  // the test's recovery switches hold while its map is learned
+    applyParams(down, {{"learning.righting", false}, {"checkpoint_s", 20.0}});
+    EXPECT_FALSE(preLearningSpec(down).righting);
+    EXPECT_EQ(preLearningSpec(down).checkpointS, 20.0);
+    EXPECT_FALSE(validationSpec(down, 2, "m.json").righting);
     applyParams(track, {{"learning.prelearn_speeds_bl_s", nlohmann::json::array({0.46, 0.89, 0.57})}});
     EXPECT_EQ(settingsOf(track)["learning.prelearn_speeds_bl_s"].dump(), "[0.46,0.89,0.57]");
     pre = preLearningSpec(track);
