@@ -106,8 +106,9 @@ void addDesignParams(std::vector<ExperimentParam>& r) {
                      }});
     };
     perLeg(range(info("controller.swing_gates", "", "", T::Reals,
-                      "front, middle, hind: how far past AEP/PEP a foot stays down, as the double cell's "
-                      "-x2 threshold (0: SPEC's [-yC2]+)"),
+                      "front, middle, hind: how far past AEP/PEP a foot stays down: the swing lift is "
+                      "max(0, -yC2 - g) / (1 - g), yC2 the coxa motor neuron's second output (0: lift whenever "
+                      "yC2 < 0)"),
                  0, 1, false, true),
            &LegDesign::swingGate);
     perLeg(range(info("controller.coxa_offsets_deg", "", "deg", T::Reals,
