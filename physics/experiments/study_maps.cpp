@@ -43,12 +43,23 @@ std::size_t sourceRun(const StudyDefinition& src, const fs::path& dir, std::uint
 
 std::optional<std::string> mapLearnedFor(const StudyDefinition& def, std::size_t k) {
     const fs::path dir(def.mapsFrom);
+    // Reading the source's plan checks its runs, which may take maps from another study: a
+    // chain that does not end (a plan edited to take its maps from itself) is refused.
+    thread_local int depth = 0;
+    if (depth >= 8)
+        throw StudyMapsError(dir.string() + ": studies taking each other's maps more than 8 deep (a circle?)");
     StudyDefinition src;
+    ++depth;
     try {
         src = readStudyPlan(dir).definition;
     } catch (const StudyResumeError& e) {
+        --depth;
         throw StudyMapsError(std::string("the maps' study: ") + e.what());
+    } catch (...) {
+        --depth;
+        throw;
     }
+    --depth;
     std::map<std::string, std::string> want;
     const auto l = def.levels(k / def.seeds.size());
     for (std::size_t i = 0; i < def.factors.size(); ++i)

@@ -75,4 +75,19 @@ refused "maps-from" study track --seeds 1 --maps-from "$tmp/nowhere"
 refused "varies model, which the study taking its maps does not" study track --seeds 1-2 --maps-from "$tmp/one/study_generalize"
 refused "no run with seed 9" study generalize --seeds 9 --vary model=paper,hexafly,gait_line --maps-from "$tmp/one/study_track"
 refused "map" study track --seeds 1 --maps-from "$tmp/one/study_track" --map "$tmp/x.json"
+# a study plan edited to take its maps from itself is refused, not recursed into
+cp -r "$tmp/one/study_fig510" "$tmp/circle"
+python3 - "$tmp/circle" <<'PY'
+import json, sys
+f = sys.argv[1] + "/study.json"
+j = json.load(open(f))
+j["study"]["maps_from"] = sys.argv[1]
+json.dump(j, open(f, "w"))
+PY
+find "$tmp/circle" -name row.json -delete
+set +e
+"$hexafly" --headless --resume "$tmp/circle" --quiet >/dev/null 2>"$tmp/err"
+status=$?
+set -e
+[[ $status -eq 2 ]] && grep -q "a circle" "$tmp/err" || { echo "circular maps-from: status $status"; cat "$tmp/err"; exit 1; }
 echo "the paper report runs every model on the same seeds, shares track's maps exactly, resumes, refuses bad options"
