@@ -28,10 +28,7 @@ std::string img(const fs::path& root, const std::string& file, int width = 480) 
 // A single run of the report (gaits, landscape) in its own folder, with the --set values that apply.
 ExperimentRun runSingle(ExperimentKind kind, const PaperReportOptions& opt, const fs::path& dir, ProgressSink& progress,
                         ExperimentSpec& spec) {
-    std::map<std::string, nlohmann::json> values;
-    for (const auto& [k, v] : opt.set)
-        if (const ExperimentParam* p = findExperimentParam(k); p && paramAppliesTo(*p, kind))
-            values[k] = v;
+    std::map<std::string, nlohmann::json> values = opt.setFor(kind);
     values["seed"] = opt.seed;
     spec = ExperimentSpec::forKind(kind);
     applyParams(spec, values);

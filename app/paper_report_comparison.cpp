@@ -37,10 +37,17 @@ std::map<std::uint64_t, const StudyRow*> runsOf(const ReportStudy& s, const Repo
 }
 
 bool passes(const StudyRow* r) {
-    if (!r || r->status != "ok")
-        return false;
-    const double v = reportColumn({*r}, "in_band")[0];
-    return std::isfinite(v) && v > 0.5;
+    return r && r->status == "ok" && studyRowInBand(*r);
+}
+
+// The runs' rows, in seed order, and how many are in band.
+std::pair<std::vector<StudyRow>, int> rowsInBand(const std::map<std::uint64_t, const StudyRow*>& runs) {
+    std::pair<std::vector<StudyRow>, int> out{{}, 0};
+    for (const auto& [seed, r] : runs) {
+        out.first.push_back(*r);
+        out.second += passes(r);
+    }
+    return out;
 }
 
 std::string medianIqr(const std::vector<double>& v, int digits) {
@@ -53,12 +60,7 @@ std::string medianIqr(const std::vector<double>& v, int digits) {
 
 // One model's cell: in band k/n (95% CI), the segments' median speeds, the time to the band.
 std::string modelCell(const std::map<std::uint64_t, const StudyRow*>& runs) {
-    std::vector<StudyRow> rows;
-    int k = 0;
-    for (const auto& [seed, r] : runs) {
-        rows.push_back(*r);
-        k += passes(r);
-    }
+    const auto [rows, k] = rowsInBand(runs);
     const int n = int(rows.size());
     if (n == 0)
         return "<td>&mdash;</td><td></td><td></td>";
@@ -77,12 +79,7 @@ std::string modelCell(const std::map<std::uint64_t, const StudyRow*>& runs) {
 
 // In band k/n and the median time to the band.
 std::string bandCell(const std::map<std::uint64_t, const StudyRow*>& runs) {
-    std::vector<StudyRow> rows;
-    int k = 0;
-    for (const auto& [seed, r] : runs) {
-        rows.push_back(*r);
-        k += passes(r);
-    }
+    const auto [rows, k] = rowsInBand(runs);
     const double t = describe(reportColumn(rows, "segment1.time_to_band_s")).median;
     return "<td>" + std::to_string(k) + "/" + std::to_string(rows.size()) +
            (std::isfinite(t) ? ", " + reportNumber(t, 0) + " s" : std::string()) + "</td>";

@@ -20,6 +20,14 @@ std::vector<std::uint64_t> PaperReportOptions::studySeeds() const {
     return seeds.empty() ? std::vector<std::uint64_t>{1, 2, 3, 4, 5} : seeds;
 }
 
+std::map<std::string, json> PaperReportOptions::setFor(ExperimentKind kind) const {
+    std::map<std::string, json> out;
+    for (const auto& [k, v] : set)
+        if (const ExperimentParam* p = findExperimentParam(k); p && paramAppliesTo(*p, kind))
+            out[k] = v;
+    return out;
+}
+
 std::vector<std::string> PaperReportOptions::modelNames() const {
     if (!models.empty())
         return models;
@@ -96,19 +104,13 @@ StudyDefinition studyOf(const std::string& name) {
     return d;
 }
 
-// The --set values that apply to kind, over the experiment's own (what the user sets wins).
-void addGiven(StudyDefinition& d, const std::map<std::string, json>& set) {
-    for (const auto& [k, v] : set)
-        if (const ExperimentParam* p = findExperimentParam(k); p && paramAppliesTo(*p, d.kind))
-            d.base[k] = v;
-}
-
 ReportStudy runOneStudy(const std::string& name, const PaperReportOptions& opt, const fs::path& root,
                         ProgressSink& progress) {
     ReportStudy s;
     StudyDefinition& d = s.definition;
     d = studyOf(name);
-    addGiven(d, opt.set);
+    for (const auto& [k, v] : opt.setFor(d.kind))  // over the experiment's own: what the user sets wins
+        d.base[k] = v;
     d.seeds = opt.studySeeds();
     StudyFactor model{"model", "model", {}, opt.modelNames()};
     for (const std::string& m : model.texts)
@@ -157,13 +159,8 @@ std::string reportNumber(double v, int digits) {
 
 std::vector<double> reportColumn(const std::vector<StudyRow>& rows, const std::string& name) {
     std::vector<double> c;
-    for (const StudyRow& r : rows) {
-        double v = std::nan("");
-        for (const auto& [n, text] : r.cells)
-            if (n == name && !text.empty())
-                v = std::stod(text);
-        c.push_back(v);
-    }
+    for (const StudyRow& r : rows)
+        c.push_back(studyCellValue(r, name));
     return c;
 }
 

@@ -30,6 +30,8 @@ struct PaperReportOptions {
     bool resume = false;  ///< finish a report that was stopped (its studies resume)
 
     std::vector<std::uint64_t> studySeeds() const;
+    /// The --set values that apply to an experiment of this kind.
+    std::map<std::string, nlohmann::json> setFor(ExperimentKind kind) const;
     std::vector<std::string> modelNames() const;
     nlohmann::ordered_json toJson() const;  ///< report.json
     static PaperReportOptions fromJson(const nlohmann::json& j);

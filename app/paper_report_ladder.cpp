@@ -27,9 +27,7 @@ std::string html(const std::string& s) {
 StudyDefinition ladderStudy(ExperimentKind kind, const PaperReportOptions& opt) {
     StudyDefinition d;
     d.kind = kind;
-    for (const auto& [k, v] : opt.set)
-        if (const ExperimentParam* p = findExperimentParam(k); p && paramAppliesTo(*p, kind))
-            d.base[k] = v;
+    d.base = opt.setFor(kind);
     d.base["model"] = "paper";
     d.seeds = opt.studySeeds();
     std::vector<LadderChange> changes;

@@ -5,9 +5,9 @@ a paper report's full version holds them), rendered between the README's markers
 import csv
 import os
 
-from results_baseline import read_baseline
+from results_baseline import in_band_cell, read_baseline
 from results_models import EXPERIMENTS, SEEDS, read
-from results_tables import clopper_pearson, table
+from results_tables import table
 
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 
@@ -16,9 +16,7 @@ def cell(runs, rule):
     if not runs:
         return "—"
     rs = [runs[s] for s in sorted(runs)]
-    k, n = sum(rule(r) for r in rs), len(rs)
-    lo, hi = clopper_pearson(k, n)
-    return f"{k}/{n} ({100 * lo:.0f}–{100 * hi:.0f} %)"
+    return in_band_cell(rs, [rule(r) for r in rs])
 
 
 def former_default(root):

@@ -16,20 +16,19 @@ namespace hexafly {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-namespace {
-
-double cellValue(const StudyRow& r, const std::string& name) {
+double studyCellValue(const StudyRow& r, const std::string& name) {
     for (const auto& [n, text] : r.cells)
         if (n == name)
             return text.empty() ? std::nan("") : std::strtod(text.c_str(), nullptr);
     return std::nan("");
 }
 
-// A learning run's in_band metric (older rows without it: learn's rule on its last 20 iterations).
-bool inBand(const StudyRow& r) {
-    const double v = cellValue(r, "in_band");
-    return std::isfinite(v) ? v > 0.5 : cellValue(r, "mean_abs_error_last_20") <= kInBandBlS;
+bool studyRowInBand(const StudyRow& r) {
+    const double v = studyCellValue(r, "in_band");
+    return std::isfinite(v) ? v > 0.5 : studyCellValue(r, "mean_abs_error_last_20") <= kInBandBlS;
 }
+
+namespace {
 
 void writeCsv(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::vector<std::string>& cols,
               const fs::path& file) {
@@ -65,8 +64,8 @@ ojson gaitGaps(const std::vector<const StudyRow*>& rows) {
     for (auto [hi, lo] : {std::pair<const char*, const char*>{"G2", "G1"}, {"G3", "G2"}}) {
         std::vector<double> d;
         for (const StudyRow* r : rows)
-            d.push_back(cellValue(*r, std::string(hi) + ".speed_bl_s") -
-                        cellValue(*r, std::string(lo) + ".speed_bl_s"));
+            d.push_back(studyCellValue(*r, std::string(hi) + ".speed_bl_s") -
+                        studyCellValue(*r, std::string(lo) + ".speed_bl_s"));
         const Describe s = describe(d);
         ojson j = toJson(s);
         j["beyond_2se"] = s.n > 1 && std::fabs(s.mean) > 2 * s.se;
@@ -94,13 +93,13 @@ ojson conditionJson(const StudyDefinition& def, std::size_t c, const std::vector
     for (const std::string& m : cols) {
         std::vector<double> v;
         for (const StudyRow* r : rows)
-            v.push_back(cellValue(*r, m));
+            v.push_back(studyCellValue(*r, m));
         j["metrics"][m] = toJson(describe(v));
     }
     if (isLearningKind(def.kind)) {
         int in = 0;
         for (const StudyRow* r : rows)
-            in += inBand(*r) ? 1 : 0;
+            in += studyRowInBand(*r) ? 1 : 0;
         j["in_band"] = in;
         j["in_band_fraction"] = rows.empty() ? ojson(nullptr) : ojson(double(in) / double(rows.size()));
     }
@@ -201,7 +200,7 @@ void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& r
     std::vector<std::vector<const StudyRow*>> byRung(rungs, std::vector<const StudyRow*>(seeds, nullptr));
     for (const StudyRow& r : rows)
         byRung[r.run / seeds][r.run % seeds] = &r;
-    auto pass = [](const StudyRow* r) { return r && r->status == "ok" && inBand(*r); };
+    auto pass = [](const StudyRow* r) { return r && r->status == "ok" && studyRowInBand(*r); };
     std::string s =
         "rung,change,n,in_band,in_band_ci_low,in_band_ci_high,fixed_vs_below,lost_vs_below,mcnemar_p_vs_below,"
         "falls_median,kind,answers\n";
@@ -213,7 +212,7 @@ void writeLadderTable(const StudyDefinition& def, const std::vector<StudyRow>& r
                 continue;
             ++n;
             in += pass(byRung[c][k]);
-            falls.push_back(cellValue(*byRung[c][k], "falls"));
+            falls.push_back(studyCellValue(*byRung[c][k], "falls"));
             if (c > 0 && byRung[c - 1][k]) {
                 fixed += pass(byRung[c][k]) && !pass(byRung[c - 1][k]);
                 lost += !pass(byRung[c][k]) && pass(byRung[c - 1][k]);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,5 +29,11 @@ double fisherExactTwoSided(int a, int b, int c, int d);
 double mcnemarExactP(int b, int c);
 /// The 95% Clopper-Pearson interval of a proportion, k successes in n trials (Boost.Math).
 std::pair<double, double> clopperPearson95(int k, int n);
+
+struct StudyRow;
+/// A row's metric by name (NaN when empty or absent).
+double studyCellValue(const StudyRow& r, const std::string& name);
+/// A learning run's in_band metric (older rows without it: learn's rule on its last 20 iterations).
+bool studyRowInBand(const StudyRow& r);
 
 }  // namespace hexafly
