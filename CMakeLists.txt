@@ -3,10 +3,14 @@ project(hexafly VERSION 0.1.0 LANGUAGES CXX)
 
 # hexafly: a workbench for CNN-CPG hexapod locomotion (see README.md).
 # Targets and their one-way dependencies (a lower layer never links an upper one):
-#   hexcore  (core/)     neural controller, Motor Map, experiments' logic -> Eigen, nlohmann_json only
-#   hexphys  (physics/)  ODE robot and simulation                          -> hexcore, ODE, tinyxml2 (no Qt)
-#   hexplots (widgets/)  Qwt plot classes (figures and docks)              -> Qt5 Widgets, Qwt (no ODE, no OSG)
-#   hexafly  (app/)      the program: headless experiments (GUI once widgets/ lands)
+#   hexcore    (core/)             neural controller, Motor Map, file formats -> Eigen, nlohmann_json, zlib
+#   hexphys    (physics/)          ODE robot, simulation, recordings          -> hexcore, ODE, tinyxml2 (no Qt)
+#   hexlab     (lab/)              registry, models, runners, studies, report -> hexphys (no Qt)
+#   hexplots   (widgets/plots/)    Qwt plot classes (figures and docks)       -> hexcore, Qt5 Widgets, Qwt
+#   hexfigures (widgets/figures/)  headless figures of runs, studies, report  -> hexplots, hexlab
+#   hexgui     (widgets/scene, widgets/workbench)  the 3D view and workbench  -> hexplots, hexlab, OSG
+#   hexcli, hexafly (app/)         the command line and the program           -> everything above
+# Headers are included by their path from the project root ("lab/studies/study.h").
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -58,10 +62,35 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(QWT REQUIRED IMPORTED_TARGET Qt5Qwt6)
 
+# The program finds its resources relative to itself (core/io/resource_dir.h): installed, in
+# PREFIX/share/hexafly/resources; in a build tree, through this link to the sources' folder.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/hexafly)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/resources ${CMAKE_BINARY_DIR}/share/hexafly/resources SYMBOLIC)
+
 add_subdirectory(core)
 add_subdirectory(physics)
+add_subdirectory(lab)
 add_subdirectory(widgets)
 add_subdirectory(app)
+
+# cmake --install BUILD --prefix P: P/bin/hexafly, P/share/hexafly/resources, a desktop entry and
+# an icon; cpack -G DEB (in BUILD) makes the Debian package of the same.
+include(GNUInstallDirs)
+install(TARGETS hexafly RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY resources/robots resources/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/hexafly/resources)
+install(FILES resources/hexafly.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/hexafly/resources)
+install(FILES resources/hexafly.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/hexafly.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME hexafly)
+set(CPACK_PACKAGE_VENDOR "hexafly")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Workbench for CNN-CPG hexapod locomotion: an ODE-simulated Drosophila-like robot, its Motor Map and the paper's experiments")
+set(CPACK_PACKAGE_CONTACT "hexafly developers <hexafly@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
 
 if(HEXAFLY_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,4 @@
-#include "cli.h"
-#include "cli_study_options.h"
+#include "app/cli.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,10 +6,11 @@
 #include <cstdlib>
 #include <set>
 
-#include "experiments/experiment_params.h"
-#include "experiments/models.h"
-#include "experiments/scenario.h"
-#include "io/utf8.h"
+#include "app/cli_parsers.h"
+#include "core/io/utf8.h"
+#include "lab/registry/models.h"
+#include "lab/registry/registry.h"
+#include "lab/registry/scenario.h"
 
 namespace hexafly::cli {
 

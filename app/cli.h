@@ -1,26 +1,23 @@
 // Command-line interface of the hexafly program. The experiment parameters' options are
-// generated from the parameter registry (physics/experiments/experiment_params.h): every
+// generated from the parameter registry (lab/registry/registry.h): every
 // registered parameter is `--set NAME=VALUE`, and those with a short name also `--NAME VALUE`.
 // Every error is a UsageError whose message names the option or value.
 #pragma once
 
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/landscape_experiment.h"
-#include "experiments/study.h"
+#include <nlohmann/json.hpp>
+
+#include "lab/registry/experiment_spec.h"
+#include "lab/runners/landscape_experiment.h"
+#include "app/cli_parsers.h"
+#include "lab/studies/study.h"
 
 namespace hexafly::cli {
-
-/// A usage error: bad option or value. main() prints it and exits with status 2.
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 /// Models: `hexafly --headless models` lists the named models and their values.
 enum class Mode { Help, Version, Gui, Headless, Models };
@@ -28,14 +25,6 @@ enum class Mode { Help, Version, Gui, Headless, Models };
 /// report, a study over seeds and parameters, a merge of shard folders, or the resumption of
 /// a study that was stopped (--resume DIR: outDir is DIR).
 enum class Command { Experiment, Paper, Study, Merge, Resume };
-
-/// --vary NAME=V1,V2,...: the name as given (a dotted name or a short option name) and its values.
-struct Vary {
-    std::string name;   ///< as the user wrote it (the study.csv column)
-    std::string param;  ///< the dotted name it sets
-    std::vector<nlohmann::json> values;
-    std::vector<std::string> texts;  ///< the values as written
-};
 
 struct Invocation {
     Mode mode = Mode::Gui;

@@ -1,19 +1,20 @@
-#include "dispatch.h"
+#include "app/dispatch.h"
 
 #include <cstdio>
 #include <iostream>
 #include <thread>
 
-#include "console_progress.h"
-#include "experiments/merge_results.h"
-#include "experiments/run_checkpoint.h"
-#include "experiments/run_experiment.h"
-#include "experiments/scenario.h"
-#include "experiments/study.h"
-#include "learn_figures.h"
-#include "paper_report.h"
-#include "robot_description.h"
-#include "study_figures.h"
+#include "lab/console_progress.h"
+#include "lab/registry/scenario.h"
+#include "lab/report/paper_report.h"
+#include "lab/runners/run_checkpoint.h"
+#include "lab/runners/run_experiment.h"
+#include "lab/studies/merge_results.h"
+#include "lab/studies/study.h"
+#include "physics/robot_description.h"
+#include "widgets/figures/learn_figures.h"
+#include "widgets/figures/report_painter.h"
+#include "widgets/figures/study_figures.h"
 
 namespace hexafly {
 
@@ -24,7 +25,7 @@ int defaultThreads() {
 }
 
 void printRecord(const ExperimentSpec& spec, const ExperimentRun& run) {
-    const RunRecord& r = run.record;
+    const RunSummary& r = run.summary;
     std::printf("hexafly: %s %s", experimentName(spec.kind), r.blewUp ? "stopped early" : "done");
     if (run.gaits)
         for (int g = 0; g < 3; ++g)
@@ -90,7 +91,7 @@ int runOne(const cli::Invocation& inv, OutputDir& out) {
     printRecord(inv.spec, run);
     if (run.learn && !run.learn->mapFile.empty())  // (the gait line's baseline learns no map)
         std::cout << "  map:     " << run.learn->mapFile << "\n";
-    return run.record.blewUp ? 3 : 0;
+    return run.summary.blewUp ? 3 : 0;
 }
 
 StudyDefinition studyOf(const cli::Invocation& inv) {
@@ -118,7 +119,7 @@ int resumeRun(const cli::Invocation& inv, OutputDir& out) {
     const ExperimentRun run = runExperiment(spec, out, progress, opt);
     drawFigures(spec, run, out.path(), true);
     printRecord(spec, run);
-    return run.record.blewUp ? 3 : 0;
+    return run.summary.blewUp ? 3 : 0;
 }
 
 // --resume DIR of a paper report: its plan (report.json) says what it runs; finished studies stay.
@@ -128,6 +129,8 @@ int resumeReport(const cli::Invocation& inv, OutputDir& out) {
     opt.threads = inv.threads.value_or(defaultThreads());
     opt.showProgress = !inv.quiet;
     opt.resume = true;
+    ReportPainter painter;
+    opt.figures = &painter;
     return runPaperReport(out, opt);
 }
 
@@ -193,6 +196,8 @@ int run(const cli::Invocation& inv, OutputDir& out) {
         opt.set = inv.values;
         opt.threads = inv.threads.value_or(defaultThreads());
         opt.showProgress = !inv.quiet;
+        ReportPainter painter;
+        opt.figures = &painter;
         return runPaperReport(out, opt);
     }
     case cli::Command::Merge: return runMerge(inv);

@@ -3,7 +3,7 @@
 // (0 ok, 1 run failed, 2 bad input, 3 blew up).
 #pragma once
 
-#include "cli.h"
+#include "app/cli.h"
 
 namespace hexafly {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <sstream>
 
-#include "cli.h"
-#include "experiments/experiment_params.h"
-#include "experiments/models.h"
+#include "app/cli.h"
+#include "lab/registry/models.h"
+#include "lab/registry/registry.h"
 
 namespace hexafly::cli {
 

@@ -1,26 +1,29 @@
 // hexafly: the program. With --headless it runs experiments, studies and merges (dispatch.h)
 // and writes their results; without it, it opens the workbench (without a display: it says so
 // and runs the headless report of the paper's experiments instead).
-#include <QApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
-#include <QSurfaceFormat>
-#include <cstdio>
-#include <cmath>
-#include <cstdlib>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
-#include "cli.h"
-#include "dispatch.h"
-#include "experiments/experiment_spec.h"
-#include "workbench/main_window.h"
+#include <QApplication>
+#include <QIcon>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <sys/stat.h>
+
+#include "app/cli.h"
+#include "app/dispatch.h"
+#include "core/io/resource_dir.h"
+#include "lab/registry/experiment_spec.h"
+#include "widgets/workbench/main_window.h"
 
 #ifndef HEXAFLY_VERSION
 #define HEXAFLY_VERSION "unknown"
@@ -43,6 +46,7 @@ int runGui(QApplication& app, const cli::Invocation& inv) {
     const bool gl = openGlAvailable();
     if (!gl)
         std::cerr << "hexafly: no OpenGL context: the workbench opens without its 3D view\n";
+    app.setWindowIcon(QIcon(QString::fromStdString((resourceDir() / "hexafly.svg").string())));
     MainWindow w(learningSimulationConfig(), 1, gl);
     if (inv.openPath) {  // a recording, a result folder or a scenario: refused before the window opens
         const QString path = QString::fromStdString(*inv.openPath);

@@ -1,7 +1,7 @@
 // Benchmarks of the controller: one tick at the physics step (1 ms) and its parts.
 #include <benchmark/benchmark.h>
 
-#include "cpg/cpg_controller.h"
+#include "core/cpg/cpg_controller.h"
 
 using namespace hexafly;
 

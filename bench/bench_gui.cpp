@@ -7,25 +7,26 @@
 //    plot) against the encoding and writing the BackgroundWriter does for it.
 // 4. (also alone: hexafly_bench_gui lines) one plot of the longest buffer, repainted with
 //    Qwt's curve and with the decimating one.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <string>
+
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QTimer>
-#include <cmath>
-#include <qwt_plot.h>
-#include <qwt_plot_canvas.h>
-#include <algorithm>
-#include <cstdio>
-#include <string>
 
-#include "experiments/learning_experiments.h"
-#include "scene/gl_format.h"
-#include "workbench/exports.h"
-#include "workbench/main_window.h"
-#include "workbench/plot_docks.h"
-#include "gui_bench_util.h"
-#include "plots/decimating_curve.h"
+#include "bench/gui_bench_util.h"
+#include "lab/runners/learning_experiments.h"
+#include "widgets/plots/decimating_curve.h"
+#include "widgets/scene/gl_format.h"
+#include "widgets/workbench/exports.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/plot_docks.h"
 
 using namespace hexafly;
 

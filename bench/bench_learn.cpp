@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "experiments/learning_experiments.h"
+#include "lab/runners/learning_experiments.h"
 
 using namespace hexafly;
 

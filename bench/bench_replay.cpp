@@ -4,20 +4,20 @@
 // folder. Then, with every plot visible (tiled), it seeks to 200 times drawn uniformly over
 // the recording (seeded) and measures each seek until the 3D view and every plot are redrawn:
 // the median, p95 and max in ms. Also the time to open the recording.
-#include <QApplication>
-#include <QElapsedTimer>
-#include <QTemporaryDir>
 #include <algorithm>
 #include <cstdio>
 #include <random>
 
-#include "experiments/learning_experiments.h"
-#include "scene/gl_format.h"
-#include "scene/osg_view_widget.h"
-#include "scene/osg_view_widget.h"
-#include "workbench/main_window.h"
-#include "gui_bench_util.h"
-#include "workbench/timeline_bar.h"
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+
+#include "bench/gui_bench_util.h"
+#include "lab/runners/learning_experiments.h"
+#include "widgets/scene/gl_format.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/timeline_bar.h"
 
 using namespace hexafly;
 

@@ -4,7 +4,7 @@
 // come from one trajectory; BM_BareOdeStep steps the world alone from a walking state.
 #include <benchmark/benchmark.h>
 
-#include "experiments/walking_experiments.h"
+#include "lab/runners/walking_experiments.h"
 
 using namespace hexafly;
 

@@ -1,10 +1,11 @@
 // Helpers shared by the GUI benchmarks.
 #pragma once
 
-#include <QApplication>
-#include <QElapsedTimer>
 #include <algorithm>
 #include <vector>
+
+#include <QApplication>
+#include <QElapsedTimer>
 
 namespace hexafly::bench {
 

@@ -1,4 +1,4 @@
-# hexcore: the neural controller and the experiments' logic.
+# hexcore: the neural controller, the Motor Map and the file formats.
 # Depends on the C++ standard library, Eigen, nlohmann_json and zlib (recordings) only: no Qt,
 # no OSG, no ODE.
 find_package(ZLIB REQUIRED)
@@ -22,8 +22,7 @@ add_library(hexcore STATIC
   io/state_archive.cpp
   io/part_file.cpp
   io/recording_file.cpp
-  experiments/cpg_experiment.cpp
-  experiments/experiment_kind.cpp
+  io/resource_dir.cpp
   params/param.cpp
   params/signals.cpp
   learning/motor_map.cpp
@@ -34,5 +33,7 @@ add_library(hexcore STATIC
   learning/avoidance_reflex.cpp
   learning/phase_box.cpp
 )
-target_include_directories(hexcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Every project header is included by its path from the project root ("core/cpg/gait.h",
+# "lab/studies/study.h"), so a header's layer shows in its path.
+target_include_directories(hexcore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexcore PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB hexafly_options)

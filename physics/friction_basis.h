@@ -4,9 +4,10 @@
 // sliding contact's may instead be turned so that direction 1 lies along its slip.
 #pragma once
 
-#include <Eigen/Core>
 #include <cmath>
 #include <optional>
+
+#include <Eigen/Core>
 
 namespace hexafly {
 

@@ -1,12 +1,13 @@
-#include "hexapod.h"
+#include "physics/hexapod.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
-#include "cnn/rotation.h"
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

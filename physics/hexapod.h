@@ -5,14 +5,15 @@
 #pragma once
 
 #include <array>
-#include <ode/ode.h>
 #include <vector>
 
-#include "cpg/legs.h"
-#include "cpg/primitives.h"
-#include "io/state_archive.h"
-#include "robot_description.h"
-#include "world_config.h"
+#include <ode/ode.h>
+
+#include "core/cpg/legs.h"
+#include "core/cpg/primitives.h"
+#include "core/io/state_archive.h"
+#include "physics/robot_description.h"
+#include "physics/world_config.h"
 
 namespace hexafly {
 

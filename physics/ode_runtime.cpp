@@ -1,8 +1,9 @@
-#include "ode_runtime.h"
+#include "physics/ode_runtime.h"
 
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
+
 #include <ode/ode.h>
 
 namespace hexafly {

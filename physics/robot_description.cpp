@@ -1,7 +1,5 @@
-#include "robot_description.h"
+#include "physics/robot_description.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,7 +8,10 @@
 #include <sstream>
 #include <tinyxml2.h>
 
-#include "io/text_file.h"
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "core/io/text_file.h"
 
 namespace hexafly {
 

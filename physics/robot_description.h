@@ -4,10 +4,11 @@
 // Units are the file's: hexafly's robots use mm, mg, s (force nN, torque nN*mm).
 #pragma once
 
-#include <Eigen/Core>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace hexafly {
 

@@ -1,18 +1,18 @@
-#include "simulation.h"
+#include "physics/simulation.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
-#include <mutex>
-#include <vector>
 #include <cmath>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
-#include "cnn/rotation.h"
-#include "derived.h"
-#include "ode_runtime.h"
-
+#include <Eigen/Geometry>
 #include <ode/threading_impl.h>
+
+#include "core/cnn/rotation.h"
+#include "physics/body_measures.h"
+#include "physics/ode_runtime.h"
 
 namespace hexafly {
 

@@ -5,14 +5,15 @@
 
 #include <cstdint>
 #include <memory>
-#include <ode/ode.h>
 #include <stdexcept>
 #include <string>
 
-#include "cpg/cpg_controller.h"
-#include "hexapod.h"
-#include "snapshot.h"
-#include "simulation_config.h"
+#include <ode/ode.h>
+
+#include "core/cpg/cpg_controller.h"
+#include "physics/hexapod.h"
+#include "physics/simulation_config.h"
+#include "physics/snapshot.h"
 
 namespace hexafly {
 

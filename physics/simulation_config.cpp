@@ -1,6 +1,6 @@
 // Validation of a SimulationConfig (split from simulation.cpp): every field a scenario or
 // the command line can set, checked before anything is built.
-#include "simulation_config.h"
+#include "physics/simulation_config.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "cpg/controller_config.h"
-#include "world_config.h"
+#include "core/cpg/controller_config.h"
+#include "physics/world_config.h"
 
 namespace hexafly {
 

@@ -2,11 +2,10 @@
 // collisions into contact joints (soft ERP/CFM, the friction pyramid turned along the slip,
 // the feet's force feedback, which feet touch the floor), the adhesion of held feet, and the
 // feet's summed contact forces for the snapshot.
-#include "simulation.h"
-
 #include <Eigen/Geometry>
 
-#include "friction_basis.h"
+#include "physics/friction_basis.h"
+#include "physics/simulation.h"
 
 namespace hexafly {
 

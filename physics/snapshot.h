@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "cnn/cell.h"
-#include "cpg/command_network.h"
-#include "cpg/legs.h"
-#include "hexapod.h"
-#include "robot_description.h"
+#include "core/cnn/cell.h"
+#include "core/cpg/command_network.h"
+#include "core/cpg/legs.h"
+#include "physics/hexapod.h"
+#include "physics/robot_description.h"
 
 namespace hexafly {
 

@@ -2,9 +2,10 @@
 // defaults in the member initialisers. Units: mm, mg, s (force nN = mg*mm/s^2).
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace hexafly {
 
@@ -21,9 +22,9 @@ struct ContactParams {
     /// force, so adhesion holds feet down without adding grip.
     double frictionForceLimit = 0.0;
     /// How the friction pyramid (ODE's dContactApprox1: |F1|, |F2| <= mu N along two tangent
-    /// directions) is oriented (friction_basis.h). Not the cause of the stiff robot's two gaits
-    /// (README, "Why: at some phases the stiff-legged robot has two gaits"): slip-aligned, G1
-    /// itself walks in one of two modes.
+    /// directions) is oriented (friction_basis.h). Not the cause of the stiff-legged robot's two
+    /// gaits at some phases (pad slip removes them, docs/MODEL.md §5): slip-aligned, G1 itself
+    /// walks in one of two modes.
     enum class Pyramid {
         WorldAxes,    ///< ODE's default tangent basis (the world's x and y on the floor)
         SlipAligned,  ///< direction 1 along the contact's sliding velocity, mu on both
@@ -34,8 +35,8 @@ struct ContactParams {
     double slidingSpeed = 1e-3;  ///< mm/s: a contact point slower than this sticks (world axes)
     /// mm/s per nN. > 0: force-dependent slip (ODE's dContactSlip1/2): below the friction limit
     /// a contact slides at slip x its tangential force instead of sticking, as an insect's wet
-    /// adhesive pad, whose shear force grows with its sliding speed [PROPOSAL]. The default,
-    /// 3e-4, makes the robot's gait at fixed phases unique (README, "The robot", Contacts); 0 is the
+    /// adhesive pad, whose shear force grows with its sliding speed [hexafly's]. The default,
+    /// 3e-4, makes the robot's gait at fixed phases unique (docs/MODEL.md §5); 0 is the
     /// sticking robot, which walks in one of two gaits at some phases.
     double slip = 3e-4;
     int maxContactsPerPair = 3;  ///< contact points kept per colliding geom pair
@@ -49,11 +50,11 @@ struct ServoParams {
     /// an infinitely stiff servo. > 0: the motor row is softened (ODE's CFM = 1/damping), so the
     /// joint torque is damping x (commanded - actual velocity): with the commanded velocity
     /// gain x error + feed-forward, a PD servo of stiffness gain x damping (nN*mm/rad) and this
-    /// damping, integrated implicitly (stable at any step) [PROPOSAL: a compliant leg].
+    /// damping, integrated implicitly (stable at any step) [hexafly's: a compliant leg].
     double damping = 0.0;
     /// Which joints the damping softens: all 18, or only the femur and tibia hinges (the leg's
     /// vertical compliance, which lets the stance feet share the body's load), the coxa (which
-    /// sweeps the leg along the body) staying an infinitely stiff servo [PROPOSAL].
+    /// sweeps the leg along the body) staying an infinitely stiff servo [hexafly's].
     enum class Compliant { All, FemurTibia };
     Compliant compliant = Compliant::All;
 };
@@ -79,7 +80,7 @@ struct AdhesionParams {
 };
 
 struct WorldConfig {
-    double dt = 0.01;         ///< s, fixed physics step (the controller ticks with it); see README "Solver and step"
+    double dt = 0.01;         ///< s, fixed physics step (the controller ticks with it); see docs/MODEL.md §5
     double gravity = 9810.0;  ///< mm/s^2
     Stepper stepper = Stepper::Exact;
     int quickIterations = 20;  ///< dWorldQuickStep iterations

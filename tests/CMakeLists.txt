@@ -31,8 +31,6 @@ hexafly_gtest(tst_core
 )
 target_link_libraries(tst_core PRIVATE hexcore)
 
-hexafly_gtest(tst_report_landscape app/tst_report_landscape.cpp)
-target_link_libraries(tst_report_landscape PRIVATE hexcli)
 hexafly_gtest(tst_cli app/tst_cli.cpp)
 target_link_libraries(tst_cli PRIVATE hexcli)
 target_compile_definitions(tst_cli PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
@@ -42,26 +40,33 @@ hexafly_gtest(tst_physics
   physics/tst_robot_description.cpp
   physics/tst_hexapod.cpp
   physics/tst_simulation.cpp
-  physics/tst_recovery.cpp
-  physics/tst_checkpoint.cpp
   physics/tst_gait_physics.cpp
-  physics/tst_scenario.cpp
-  physics/experiments/tst_learning_session.cpp
-  physics/experiments/tst_reflex_turn.cpp
-  physics/experiments/tst_models.cpp
-  physics/experiments/tst_gait_line_baseline.cpp
-  physics/experiments/tst_ladder.cpp
-  physics/experiments/tst_segment_starts.cpp
-  physics/experiments/tst_prelearning.cpp
-  physics/experiments/tst_rollback.cpp
-  physics/experiments/tst_landscape_seeds.cpp
-  physics/experiments/tst_parallel.cpp
+  physics/tst_learning_session.cpp
   physics/tst_determinism.cpp
-  physics/tst_derived.cpp
-  physics/recording/tst_recording.cpp
+  physics/tst_body_measures.cpp
+  physics/recording/tst_recording_reader.cpp
 )
-target_link_libraries(tst_physics PRIVATE hexphys)
-target_include_directories(tst_physics PRIVATE physics)
+# (The physics tests drive the robot through the lab's runners.)
+target_link_libraries(tst_physics PRIVATE hexlab)
+
+hexafly_gtest(tst_lab
+  lab/tst_recovery.cpp
+  lab/tst_checkpoint.cpp
+  lab/tst_scenario.cpp
+  lab/tst_reflex_turn.cpp
+  lab/tst_models.cpp
+  lab/tst_gait_line_baseline.cpp
+  lab/tst_ladder.cpp
+  lab/tst_segment_starts.cpp
+  lab/tst_prelearning.cpp
+  lab/tst_rollback.cpp
+  lab/tst_landscape_seeds.cpp
+  lab/tst_parallel.cpp
+)
+target_link_libraries(tst_lab PRIVATE hexlab)
+
+hexafly_gtest(tst_report_landscape lab/tst_report_landscape.cpp)
+target_link_libraries(tst_report_landscape PRIVATE hexfigures)
 
 # Widget tests (QTest). tst_workbench runs offscreen with no display; tst_gl_view needs an X
 # server with OpenGL (label gl: scripts/test.sh runs it under xvfb-run) and skips without one.
@@ -116,6 +121,10 @@ add_test(NAME study_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_
 set_tests_properties(study_resume PROPERTIES TIMEOUT 300)
 add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_run_resume.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
+# cmake --install into a temporary prefix; the installed program walks and opens the workbench
+# with the source tree out of reach.
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 120)
 # The paper report (shortened) under every model, its shared maps, its resume and its refusals.
 add_test(NAME paper_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_paper_report.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(paper_report PROPERTIES TIMEOUT 600)
@@ -124,5 +133,7 @@ set_tests_properties(paper_report PROPERTIES TIMEOUT 600)
 # measured table is typed by hand). Debian's python3, which has python3-scipy (setup.sh).
 find_program(HEXAFLY_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(HEXAFLY_PYTHON3)
+  # The layering (core <- physics <- lab <- widgets/app), no include cycle, no GUI in the engine.
+  add_test(NAME layers COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
   add_test(NAME results_rendered COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render_results.py --check)
 endif()

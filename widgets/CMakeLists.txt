@@ -11,9 +11,19 @@ add_library(hexplots STATIC
   plots/motor_map_plot.cpp
   plots/box_plot.cpp
 )
-target_include_directories(hexplots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hexplots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexplots PUBLIC Qt5::Widgets Qt5::Svg Qt5::PrintSupport PkgConfig::QWT PRIVATE hexafly_options)
 target_compile_definitions(hexplots PUBLIC QT_NO_KEYWORDS)
+
+# hexfigures (widgets/figures/): the headless figures of runs, studies and the paper report, drawn
+# with the plot classes; used by the command line and the workbench.
+add_library(hexfigures STATIC
+  figures/learn_figures.cpp
+  figures/study_figures.cpp
+  figures/paper_fig_5_2.cpp
+  figures/report_painter.cpp
+)
+target_link_libraries(hexfigures PUBLIC hexplots hexlab PRIVATE hexafly_options)
 
 # hexviz + workbench (widgets/scene, widgets/workbench): OSG in a native child window drawn by
 # a render thread (or in a QOpenGLWidget), the scene built from snapshots, the simulation
@@ -52,5 +62,4 @@ add_library(hexgui STATIC
   workbench/main_window_recordings.cpp
   workbench/main_window_scene.cpp
 )
-target_include_directories(hexgui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexgui PUBLIC hexplots hexphys Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)
+target_link_libraries(hexgui PUBLIC hexplots hexlab Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

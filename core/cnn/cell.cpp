@@ -1,6 +1,5 @@
-#include "cnn/cell.h"
+#include "core/cnn/cell.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +8,8 @@
 #include <stdexcept>
 #include <tuple>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 namespace hexafly {
 

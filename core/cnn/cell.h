@@ -1,4 +1,4 @@
-// The CNN cell of Eq. 5.1 (SPEC §1): a two-state oscillator
+// The CNN cell of Eq. 5.1 (docs/MODEL.md §4): a two-state oscillator
 //   dx1/dt = -x1 + (1+mu+eps) y1 - s1 y2 + i1
 //   dx2/dt = -x2 + s2 y1 + (1+mu-eps) y2 + i2,      y = output(x)
 // Everything here is in model time units (the network applies the time scale).
@@ -46,7 +46,7 @@ Vec2 cellField(const CellParams& p, const Vec2& x);
 Mat2 cellJacobian(const CellParams& p, const Vec2& x);
 
 /// sup over the state space of the largest eigenvalue of the symmetric part of the Jacobian
-/// (SPEC §2.5). The symmetric part is affine in the output slopes (a1, a2), which range over
+/// (docs/MODEL.md §4). The symmetric part is affine in the output slopes (a1, a2), which range over
 /// [0, 1] for both output functions, and the largest eigenvalue of a symmetric matrix is
 /// convex; so the supremum is attained at a corner of the unit square. Exact, not a grid.
 double supSymmetricJacobianEigenvalue(const CellParams& p);

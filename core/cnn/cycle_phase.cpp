@@ -1,9 +1,9 @@
-#include "cnn/cycle_phase.h"
+#include "core/cnn/cycle_phase.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

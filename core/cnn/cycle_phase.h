@@ -1,13 +1,13 @@
 // Asymptotic (time) phase of a cell state on its limit cycle, in degrees: 0 at p* (the cycle's
 // crossing of x2 = 0 with x1 > 0), increasing uniformly in time at 360 per period.
 // The cycle's geometric angle atan2(x2, x1) runs up to ~3 deg ahead of or behind the time phase
-// (SPEC §1); this map removes that distortion so instantaneous lags between cells are exact
+// (docs/MODEL.md §4); this map removes that distortion so instantaneous lags between cells are exact
 // on the cycle. Built once by integrating the free cell over one period.
 #pragma once
 
 #include <vector>
 
-#include "cnn/cell.h"
+#include "core/cnn/cell.h"
 
 namespace hexafly {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "cnn/cell.h"
+#include "core/cnn/cell.h"
 
 namespace hexafly {
 

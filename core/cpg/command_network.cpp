@@ -1,10 +1,11 @@
-#include "cpg/command_network.h"
+#include "core/cpg/command_network.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <stdexcept>
 
-#include "cnn/rotation.h"
+#include <Eigen/Eigenvalues>
+
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-// The 9-cell command network (SPEC §2): a diffusive tree of CNN cells whose coupling,
+// The 9-cell command network (docs/MODEL.md §4): a diffusive tree of CNN cells whose coupling,
 // assembled from rotation blocks, makes the flow-invariant subspace x_c = R(theta_e) x_p
 // globally attracting when k exceeds the bound of Eq. 5.8 (partial contraction).
 //
@@ -12,13 +12,14 @@
 // behind L1 because both backbone edges and B1->L1 carry phase 0.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 
-#include "cnn/cell.h"
-#include "cpg/gait.h"
-#include "cpg/legs.h"
-#include "io/state_archive.h"
+#include <Eigen/Core>
+
+#include "core/cnn/cell.h"
+#include "core/cpg/gait.h"
+#include "core/cpg/legs.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 
@@ -57,7 +58,7 @@ public:
     using State = Eigen::Matrix<double, kCommandStates, 1>;
     using Laplacian = Eigen::Matrix<double, kCommandStates, kCommandStates>;
 
-    /// phaseSign: -1 reads edge phases as lags (default, SPEC §2.2), +1 as leads (literal).
+    /// phaseSign: -1 reads edge phases as lags (default, docs/MODEL.md §4), +1 as leads (literal).
     explicit CommandNetwork(const CellParams& cell, int phaseSign = -1);
 
     void setEdgePhase(int edge, double phaseDeg);

@@ -1,10 +1,11 @@
-#include "cpg/contact_gait.h"
+#include "core/cpg/contact_gait.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 
@@ -20,6 +21,13 @@ double meanAngleDeg(double a, double b) {
 
 ContactGaitMeter::ContactGaitMeter(int cycles, double periodS)
     : m_cycles(std::max(1, cycles)), m_periodS(periodS > 0 ? periodS : 1.5) {
+    reset();
+}
+
+void ContactGaitMeter::setPeriod(double periodS) {
+    if (!(periodS > 0))
+        throw std::invalid_argument("contact gait meter: the stepping period must be > 0 s");
+    m_periodS = periodS;
     reset();
 }
 

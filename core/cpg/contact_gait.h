@@ -12,9 +12,9 @@
 #include <deque>
 #include <optional>
 
-#include "cpg/gait.h"
-#include "cpg/legs.h"
-#include "io/state_archive.h"
+#include "core/cpg/gait.h"
+#include "core/cpg/legs.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 
@@ -45,6 +45,10 @@ public:
     void update(double t, const std::array<bool, kLegCount>& contact);
     /// Forget the cycles seen (e.g. a robot put back on its feet).
     void reset();
+    /// A new stepping period (a live change): the cycles seen belong to the old one, so they
+    /// are forgotten too.
+    void setPeriod(double periodS);
+    double period() const { return m_periodS; }
     /// nullopt until every leg has ended a stance bout in the last complete cycles, and when
     /// L1 has not ended one for two of its cycles (the feet stopped stepping).
     std::optional<ContactGaitReading> reading() const;

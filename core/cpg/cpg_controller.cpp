@@ -1,10 +1,10 @@
-#include "cpg/cpg_controller.h"
+#include "core/cpg/cpg_controller.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

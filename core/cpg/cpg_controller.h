@@ -6,17 +6,18 @@
 // Setters take effect immediately; the owner calls them between ticks (a step boundary).
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "cpg/command_network.h"
-#include "cpg/controller_config.h"
-#include "cpg/phase_meter.h"
-#include "io/state_archive.h"
+#include <Eigen/Core>
+
+#include "core/cpg/command_network.h"
+#include "core/cpg/controller_config.h"
+#include "core/cpg/phase_meter.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 

@@ -1,8 +1,8 @@
-#include "cpg/gait.h"
+#include "core/cpg/gait.h"
 
 #include <cmath>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

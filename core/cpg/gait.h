@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "cpg/legs.h"
+#include "core/cpg/legs.h"
 
 namespace hexafly {
 

@@ -1,8 +1,8 @@
-#include "cpg/leg_kinematics.h"
+#include "core/cpg/leg_kinematics.h"
 
 #include <cmath>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-// The leg kinematic model the primitives were designed on (SPEC §3.4, §4.2): a vertical leg
+// The leg kinematic model the primitives were designed on (docs/MODEL.md §4, §5): a vertical leg
 // plane yawing about the coxa base, a coxa link at a fixed -60 deg elevation, femur and tibia
 // pitching in the plane, and a rigid tarsus bent +35 deg from the tibia. Lengths in mm.
 // Frame: thorax origin, x forward, y left, z up from the ground.
@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "cpg/legs.h"
-#include "cpg/primitives.h"
+#include "core/cpg/legs.h"
+#include "core/cpg/primitives.h"
 
 namespace hexafly {
 
@@ -22,7 +22,7 @@ struct LegGeometry {
     double tarsusBendDeg = 35.0;
 };
 
-/// NeuroMechFly-proportioned geometry of SPEC §4.2 (left side).
+/// NeuroMechFly-proportioned geometry (docs/MODEL.md §5) (left side).
 LegGeometry defaultLegGeometry(LegType type);
 
 /// Tarsus-tip position for the given leg-plane angles.

@@ -1,4 +1,4 @@
-#include "cpg/legs.h"
+#include "core/cpg/legs.h"
 
 namespace hexafly {
 

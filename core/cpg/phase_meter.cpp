@@ -1,9 +1,9 @@
-#include "cpg/phase_meter.h"
+#include "core/cpg/phase_meter.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

@@ -8,8 +8,8 @@
 #include <deque>
 #include <optional>
 
-#include "cpg/legs.h"
-#include "io/state_archive.h"
+#include "core/cpg/legs.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 

@@ -1,11 +1,12 @@
-#include "cpg/primitive_design.h"
+#include "core/cpg/primitive_design.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "cnn/rotation.h"
+#include <Eigen/Dense>
+
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-// Designing the primitive functions for a stride (SPEC §3.4's procedure, as code): the coxa
+// Designing the primitive functions for a stride (docs/MODEL.md §4, as code): the coxa
 // gain is set so that the foot sweeps `stride` along a straight stance line at lateral
 // distance d, and the femur/knee terms are least-squares fits of the inverse kinematics that
 // keep the foot on the ground along that line, over the stance half-cycle.
@@ -10,22 +10,22 @@
 #include <optional>
 #include <stdexcept>
 
-#include "cpg/leg_kinematics.h"
-#include "cpg/primitives.h"
+#include "core/cpg/leg_kinematics.h"
+#include "core/cpg/primitives.h"
 
 namespace hexafly {
 
 struct LegDesign {
     double stanceLine = 1.0;   ///< mm, lateral distance of the stance line from the coxa base
     double coxaOffsetDeg = 0;  ///< deg, psi at mid-stance
-    double swingGate = 0.0;    ///< see LegPrimitive::swingGate (0: SPEC's [-yC2]+)
+    double swingGate = 0.0;    ///< see LegPrimitive::swingGate (0: the paper's [-yC2]+)
 };
 
-/// Defaults: SPEC §3.4's stance lines; stride, coxa offsets and swing gates chosen by walking
-/// the ODE robot (README, "Gait speeds"), one set for every gait: S = 1.6 mm (the stride that
+/// Defaults: the paper's (docs/MODEL.md §4) stance lines; stride, coxa offsets and swing gates chosen by walking
+/// the ODE robot (docs/MODEL.md §4), one set for every gait: S = 1.6 mm (the stride that
 /// brings the default robot, whose pads slip, to Table 5.1; 1.5 mm for the sticking robot of
 /// physics.friction_slip = 0, on which the rest was chosen); the front
-/// stance 5 deg further forward and the hind stance 10 deg further back than SPEC §3.4 (so the
+/// stance 5 deg further forward and the hind stance 10 deg further back than the paper's (docs/MODEL.md §4) (so the
 /// hind feet stay behind the centre of mass and no phase pair tips the robot onto its abdomen);
 /// the feet stay down 17 deg (front), 30 deg (middle) and 44 deg (hind) of phase past AEP and
 /// PEP, so successive support sets overlap.
@@ -46,7 +46,7 @@ struct PrimitiveFitReport {
 /// foot on the ground at horizontal reach r (mm) from the coxa axis; nullopt if out of reach.
 std::optional<LegAngles> legPlaneInverseKinematics(const LegGeometry& g, double reach, double psiDeg);
 
-/// SPEC §3.4's design: stride 1.8 mm, no swing gate (the published table's inputs).
+/// the paper's (docs/MODEL.md §4) design: stride 1.8 mm, no swing gate (the published table's inputs).
 PrimitiveDesign specPrimitiveDesign();
 
 /// Fits one leg type's primitive. Throws std::invalid_argument if the stride is out of reach.

@@ -1,4 +1,4 @@
-#include "cpg/primitives.h"
+#include "core/cpg/primitives.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-// Primitive functions (SPEC §3.4): motor-neuron outputs -> coxa/femur/tibia commands.
+// Primitive functions (docs/MODEL.md §4): motor-neuron outputs -> coxa/femur/tibia commands.
 // Every primitive has the form  angle = offset + c1*yC1 + c2*yC2 + d1*yD1 + lift*[-yC2]+
 // where yC1 ~ cos(theta), yC2 ~ sin(theta) come from the leg's coxa motor neuron,
 // yD1 ~ cos(2 theta) from its double-frequency cell (front and middle legs), all normalised
@@ -8,7 +8,7 @@
 
 #include <array>
 
-#include "cpg/legs.h"
+#include "core/cpg/legs.h"
 
 namespace hexafly {
 
@@ -20,19 +20,19 @@ struct PrimitiveTerm {
     double lift = 0;    ///< deg, swing-gated: lift * max(0, -yC2)
 };
 
-/// One leg type's three primitives, in the leg-plane angles of SPEC §3.4.
+/// One leg type's three primitives, in the leg-plane angles of docs/MODEL.md §4.
 struct LegPrimitive {
     PrimitiveTerm coxaYaw;         ///< psi, deg; > 0 puts the foot anterior (both sides)
     PrimitiveTerm femurElevation;  ///< alpha_f, deg, positive up
     PrimitiveTerm kneeFlexion;     ///< kappa, deg
     /// Swing gate g in [0, 1): the lift acts as lift * max(0, -yC2 - g) / (1 - g), so the foot
     /// stays down while yC2 > -g, i.e. for asin(g) of phase on each side of the AEP-PEP stance.
-    /// g = 0 is SPEC §3.4's [-yC2]+ (duty factor 0.5); g > 0 overlaps the stances of
+    /// g = 0 is the paper's (docs/MODEL.md §4) [-yC2]+ (duty factor 0.5); g > 0 overlaps the stances of
     /// successive tripods near AEP and PEP, where the coxa barely moves.
     double swingGate = 0.0;
 };
 
-/// The fitted table as printed in SPEC §3.4 (stride S = 1.8 mm, coxa height 0.55 mm, no swing
+/// The fitted table as printed in the paper (docs/MODEL.md §4) (stride S = 1.8 mm, coxa height 0.55 mm, no swing
 /// gate). The controller's defaults are fitted by primitive_design.h instead.
 LegPrimitive specTableLegPrimitive(LegType type);
 
@@ -43,7 +43,7 @@ struct MotorSignals {
     double d1 = 0;  ///< yD1 ~ cos(2 theta); 0 for legs without a double-frequency cell
 };
 
-/// Leg-plane angles (SPEC §3.4 kinematic model), degrees.
+/// Leg-plane angles (the kinematic model of docs/MODEL.md §4), degrees.
 struct LegAngles {
     double psi = 0;     ///< coxa yaw
     double alphaF = 0;  ///< femur elevation
@@ -79,7 +79,7 @@ struct StrideChange {
     bool inSwing = false;   ///< the factor moves only while the leg swings; false: at once, stance legs too
 };
 JointCommand toJointCommand(const LegAngles& a);
-/// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, SPEC §3.5).
+/// Commanded stance: the swing gate is closed (yC2 > -g; yC2 > 0 for g = 0, docs/MODEL.md §4).
 inline bool commandedStance(const LegPrimitive& prim, const MotorSignals& s) {
     return s.c2 > -prim.swingGate;
 }

@@ -1,4 +1,4 @@
-#include "io/output_dir.h"
+#include "core/io/output_dir.h"
 
 #include <ctime>
 #include <fstream>

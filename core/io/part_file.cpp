@@ -1,4 +1,4 @@
-#include "io/part_file.h"
+#include "core/io/part_file.h"
 
 #include <stdexcept>
 

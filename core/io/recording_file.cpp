@@ -1,13 +1,12 @@
-#include "io/recording_file.h"
-
-#include <zlib.h>
+#include "core/io/recording_file.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <zlib.h>
 
 namespace hexafly {
 

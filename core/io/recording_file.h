@@ -11,12 +11,13 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "io/part_file.h"
+#include <nlohmann/json.hpp>
+
+#include "core/io/part_file.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-#include "io/state_archive.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 

@@ -6,7 +6,6 @@
 // a layout signature), and every double comes back bit for bit.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -19,6 +18,8 @@
 #include <string_view>
 #include <type_traits>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace hexafly {
 

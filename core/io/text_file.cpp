@@ -1,4 +1,4 @@
-#include "io/text_file.h"
+#include "core/io/text_file.h"
 
 #include <cerrno>
 #include <cstring>

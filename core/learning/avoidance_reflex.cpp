@@ -1,4 +1,4 @@
-#include "learning/avoidance_reflex.h"
+#include "core/learning/avoidance_reflex.h"
 
 #include <algorithm>
 

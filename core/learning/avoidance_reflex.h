@@ -9,17 +9,17 @@
 // inhibited.
 #pragma once
 
-#include "cpg/primitives.h"
-#include "io/state_archive.h"
+#include "core/cpg/primitives.h"
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 
 struct AvoidanceParams {
-    double triggerDistanceMm = 3.75;  ///< 1.5 BL [SPEC proposal]
-    double minTurnCycles = 2.0;       ///< turn at least this long [SPEC proposal]
+    double triggerDistanceMm = 3.75;  ///< 1.5 BL [hexafly's, the paper is silent]
+    double minTurnCycles = 2.0;       ///< turn at least this long [hexafly's, the paper is silent]
     double clearCycles = 1.0;         ///< ...and until the front ray is clear this long
-    double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [PROPOSAL]
-    double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [PROPOSAL]
+    double stuckCycles = 6.0;         ///< a turn still blocked after this long backs up [hexafly's]
+    double backUpCycles = 0.0;        ///< how long it backs up first; 0: just turn the other way [hexafly's]
     /// While turning, the inner side's stride factor (CpgController::setStrideFactor): -1
     /// reverses it (turning on the spot); 0 steps in place (a pivot about the
     /// inner legs).
@@ -32,7 +32,7 @@ struct AvoidanceParams {
     double stepPeriodS = 1.5;
     bool enabled = true;
     /// For the learning session: a robot wedged (its turn blocked both ways) is lifted, faced to
-    /// the arena's centre and put down where it was [PROPOSAL; the paper is silent]; false: the
+    /// the arena's centre and put down where it was [hexafly's, the paper is silent]; false: the
     /// reflex goes on trying one side and the other.
     bool wedgeLift = true;
 };
@@ -48,6 +48,9 @@ public:
 
     bool active() const { return m_side != 0; }
     const AvoidanceParams& params() const { return m_p; }
+    /// A new stepping period (a live change): the reflex's durations, counted in cycles, follow
+    /// it from now on (a turn under way keeps the time it has already turned).
+    void setStepPeriod(double s) { m_p.stepPeriodS = s; }
     int side() const { return m_side; }
     int events() const { return m_events; }
     /// Times a blocked turn had to back up or turn the other way.

@@ -1,10 +1,10 @@
-#include "learning/gait_line_controller.h"
+#include "core/learning/gait_line_controller.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

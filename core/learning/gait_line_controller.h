@@ -12,7 +12,7 @@
 // point) joins it in a few windows.
 #pragma once
 
-#include "cpg/gait.h"
+#include "core/cpg/gait.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-#include "learning/map_order.h"
+#include "core/learning/map_order.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // speed error's.
 #pragma once
 
-#include "learning/motor_map.h"
+#include "core/learning/motor_map.h"
 
 namespace hexafly {
 

@@ -1,12 +1,13 @@
-#include "learning/motor_map.h"
+#include "core/learning/motor_map.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "cnn/rotation.h"
+#include <Eigen/Cholesky>
+#include <nlohmann/json.hpp>
+
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 

@@ -1,19 +1,21 @@
-// The Motor Map (paper §5.3, Eqs. 5.9-5.12, Table 5.2; SPEC §5): a Kohonen lattice whose
+// The Motor Map (paper §5.3, Eqs. 5.9-5.12, Table 5.2; docs/MODEL.md §6): a Kohonen lattice whose
 // neurons carry input weights (the speed-error pattern they stand for) and output weights
 // (the phase increments they propose). Learning is reward-gated: a neighbourhood moves
 // towards the input and the tried action only when the reward improved by more than the
 // winner's running expectation b.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include "io/state_archive.h"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "core/io/state_archive.h"
 
 namespace hexafly {
 
@@ -21,7 +23,7 @@ struct MotorMapParams {
     int rows = 3, cols = 3;        ///< lattice size [paper: 3x3]
     int inputDim = 1;              ///< input vector size (1: speed error e in BL/s)
     int outputDim = 2;             ///< increments of (phi2, phi3), deg
-    double lambdaSigmaDeg = 20.0;  ///< exploration noise: N(0, sigma^2) per component [SPEC proposal]
+    double lambdaSigmaDeg = 20.0;  ///< exploration noise: N(0, sigma^2) per component [hexafly's, the paper is silent]
     double lambdaClipDeg = 40.0;   ///< ... clipped to +-40 [paper Table 5.2]
     double etaFloor = 0.2;         ///< eta = etaFloor + etaAmp exp(-etaRate t) [Eq. 5.12]
     double etaAmp = 0.8;
@@ -29,30 +31,30 @@ struct MotorMapParams {
     double aInit = 0.8;              ///< initial search amplitude a_q [paper]
     double bInit = 0.0;              ///< initial expected reward increase b_q [paper]
     double aThreshold = 0.2;         ///< floor of the search amplitude, the "a" of Eq. 5.11 [paper]
-    double rho = 0.1;                ///< b update rate, Eq. 5.10 [SPEC proposal]
-    double etaA = 0.05;              ///< a update rate, Eq. 5.11 [SPEC proposal]
-    double sigma = 0.5;              ///< neighbourhood width, lattice units [SPEC proposal]
-    double wInInitRange = 0.4;       ///< w_in ~ U(-r, r) [SPEC proposal, BL/s]
-    double wOutInitRangeDeg = 10.0;  ///< w_out ~ U(-r, r) deg [SPEC proposal]
+    double rho = 0.1;                ///< b update rate, Eq. 5.10 [hexafly's, the paper is silent]
+    double etaA = 0.05;              ///< a update rate, Eq. 5.11 [hexafly's, the paper is silent]
+    double sigma = 0.5;              ///< neighbourhood width, lattice units [hexafly's, the paper is silent]
+    double wInInitRange = 0.4;       ///< w_in ~ U(-r, r) [BL/s; hexafly's, the paper is silent]
+    double wOutInitRangeDeg = 10.0;  ///< w_out ~ U(-r, r) deg [hexafly's, the paper is silent]
     bool perNeuronTime = false;      ///< t of Eq. 5.12: global learning steps (false) or the winner's wins
-    /// false: Eq. 5.12, the input weights move only with a rewarded trial. true [PROPOSAL,
-    /// README "Speed learning"]: they move on every trial, as in Kohonen's map, so the lattice
+    /// false: Eq. 5.12, the input weights move only with a rewarded trial. true [hexafly's,
+    /// docs/MODEL.md §2]: they move on every trial, as in Kohonen's map, so the lattice
     /// spreads over the errors the robot meets; the output weights stay reward-gated.
     bool inputAlwaysLearns = false;
-    /// true [PROPOSAL, README "Speed learning"]: the input weights never move (a fresh map's
+    /// true [hexafly's, docs/MODEL.md §2]: the input weights never move (a fresh map's
     /// lattice stays where it was put: with the phases as input, a fixed tiling of the torus,
     /// each neuron the direction for its own region); overrides inputAlwaysLearns.
     bool inputFixed = false;
-    /// > 0 [PROPOSAL, README "Speed learning"]: the input weights move at this constant rate
+    /// > 0 [hexafly's, docs/MODEL.md §2]: the input weights move at this constant rate
     /// instead of Eq. 5.12's eta(t) (which stays >= 0.2): with inputs that learn on every trial,
     /// a slow rate lets the lattice follow the density of the errors the robot meets, as a
     /// Kohonen map's decaying rate does, instead of each winner jumping to the latest error.
     double inputRate = 0.0;
     /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
     /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
-    /// target, so slightly worse actions get learned (SPEC §5.5's failure mode).
+    /// target, so slightly worse actions get learned (the failure the strict gate answers, docs/MODEL.md §2).
     bool strictImprovement = true;
-    /// false: Eq. 5.9 as printed. true [PROPOSAL, README "Speed learning"]: the increment is
+    /// false: Eq. 5.9 as printed. true [hexafly's, docs/MODEL.md §2]: the increment is
     /// scaled by s = min(1, |e| / errorScaleBlS), so the map's outputs are directions and the
     /// error sets the step: a robot in band stays, one far off searches widely.
     bool errorScaledSteps = false;
@@ -61,50 +63,50 @@ struct MotorMapParams {
     /// the error turns the step round, so one neuron's direction serves both signs.
     bool signedSteps = false;
     /// With errorScaledSteps: an |e| below this is no error: the map proposes no step and
-    /// learns nothing from the window after it [PROPOSAL, README "Speed learning"; 0: none].
+    /// learns nothing from the window after it [hexafly's, docs/MODEL.md §2; 0: none].
     double toleranceBlS = 0.0;
     /// With errorScaledSteps, for the speed learner: the step follows the smallest |e| of the
-    /// last N windows (1: the last window's; 2 [PROPOSAL]: one disturbed window does not throw
+    /// last N windows (1: the last window's; 2 [hexafly's]: one disturbed window does not throw
     /// the phases far).
     int confirmWindows = 1;
     /// For the speed learner: after this many windows in a row are lost to the avoidance
     /// reflex, the next loss counts as a trial that measured 0 BL/s, so that the map steps on
     /// instead of waiting for a clean window that a gait which falls and cannot turn away from
-    /// a wall never gives [PROPOSAL, README "A learning run can stall"; 0: never, the paper's].
+    /// a wall never gives [hexafly's, docs/MODEL.md §6; 0: never, the paper's].
     int stallWindows = 0;
-    /// For the speed learner: a fall during a trial fails it [PROPOSAL, README "Speed
-    /// learning"]: the trial counts at 0 BL/s against the last valid reward (which stays the
+    /// For the speed learner: a fall during a trial fails it [hexafly's, docs/MODEL.md §2]: the
+    /// trial counts at 0 BL/s against the last valid reward (which stays the
     /// baseline) and the increment that led to it is undone. false: the paper's protocol, the
     /// window goes on and the time on the robot's back counts in its speed.
     bool fallFailsTrial = false;
     /// With errorScaledSteps: > 0 gives every full-size step this length (deg), in the direction
     /// of w_out + a lambda, so that the map's outputs are directions only and s alone sets how
-    /// far a step goes [PROPOSAL, README "Speed learning"]; 0: the output's own length counts.
+    /// far a step goes [hexafly's, docs/MODEL.md §2]; 0: the output's own length counts.
     double stepLengthDeg = 0.0;
     /// input_dim 5 only: inputs 1-4 are two angles on circles of this radius (phi2, phi3);
     /// a fresh map tiles the torus with its lattice instead of drawing them at random, every
     /// neuron's error weight 0 (so that where the robot is picks the winner).
     double tiledAngleRadius = 0.0;
-    /// With the phases as input (input_dim 5, two outputs) [PROPOSAL, README "Tracking"]: each
+    /// With the phases as input (input_dim 5, two outputs) [hexafly's, docs/MODEL.md §2]: each
     /// neuron's output is a local linear map, w_out + A u, u the phases' offset from the
     /// neuron's own (phi2, phi3) (Ritter, Martinetz and Schulten's Motor Map
     /// with Jacobians), both learned from the rewarded trials by normalised least mean
     /// squares, so that the direction of a step can turn inside a tile. false: one direction
     /// per neuron (the paper's outputs).
     bool localLinear = false;
-    /// With the phases as input, > 0 [PROPOSAL, README "Tracking"]: a step is the average of
+    /// With the phases as input, > 0 [hexafly's, docs/MODEL.md §2]: a step is the average of
     /// every neuron's output at the robot's phases, weighted by a Gaussian of width blendDeg
     /// (deg) in the phases' distance from each neuron's own (soft competition), so that the
     /// field of steps is continuous across tile boundaries; the winner still learns. 0: the
     /// winner's output alone (winner-take-all, the paper's).
     double blendDeg = 0.0;
-    /// true [PROPOSAL, README "Tracking"]: each neuron's output is the mean of the directions
+    /// true [hexafly's, docs/MODEL.md §2]: each neuron's output is the mean of the directions
     /// of every rewarded trial that moved it, weighted by the neighbourhood (a rate of
     /// xi / (sum of its xi so far), Robbins-Monro's 1/n), so that it keeps everything it was
     /// taught. false: Eq. 5.12's rate eta(t), an exponential average that, at eta's floor,
     /// remembers about the last 1 / etaFloor rewarded trials.
     bool outputMean = false;
-    /// true [PROPOSAL, README "Tracking"], for signed error-scaled steps: each neuron's output
+    /// true [hexafly's, docs/MODEL.md §2], for signed error-scaled steps: each neuron's output
     /// points down the speed's slope as estimated from every trial it tried, rewarded or not:
     /// the least-squares fit of the speed change to the step applied (dv ~ g . dphi, weighted
     /// by the neighbourhood), w_out = -g scaled to stepLengthDeg. false: the rewarded trials'
@@ -170,7 +172,7 @@ public:
     bool searchWhenFrozen() const { return m_searchWhenFrozen; }
     bool frozen() const { return m_frozen; }
     /// > 0: while frozen, error-scaled steps reach full size at this error (BL/s) instead of
-    /// the errorScaleBlS the map learned with [PROPOSAL, README "A frozen map's gain"]: the
+    /// the errorScaleBlS the map learned with [hexafly's, docs/MODEL.md §2]: the
     /// gain of the learned control law, set by the run, not saved with the map; 0: the map's own.
     void setFrozenErrorScale(double blS) { m_frozenErrorScale = blS; }
 

@@ -1,14 +1,14 @@
 // The Motor Map's file (docs/FORMATS.md "Motor Map"), its parsing with messages naming the
 // file and field, and the checks of a checkpoint's map state.
-#include "learning/motor_map.h"
-
 #include <algorithm>
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "io/text_file.h"
-#include "params/param.h"
+#include "core/io/atomic_file.h"
+#include "core/io/text_file.h"
+#include "core/learning/motor_map.h"
+#include "core/params/param.h"
 
 namespace hexafly {
 

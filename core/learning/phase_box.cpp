@@ -1,8 +1,8 @@
-#include "learning/phase_box.h"
+#include "core/learning/phase_box.h"
 
 #include <cmath>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace hexafly {

@@ -1,11 +1,11 @@
 // An optional confinement of the Motor Map's phases (φ2, φ3) to a box of the torus
-// [PROPOSAL; SPEC §5.5 confines the synthetic landscape's phases the same way]. The map still
+// [the paper's "within the set of stable gaits G1, G2, G3", read as in docs/MODEL.md §2]. The map still
 // acts by increments; a phase pushed past an edge is reflected back inside (or, with
 // confine(), stops at the edge). Each range is [lo, hi] in degrees
 // with 0 <= lo < 360 and lo < hi < lo + 360 (hi may pass 360 to wrap through 0).
 #pragma once
 
-#include "cpg/gait.h"
+#include "core/cpg/gait.h"
 
 namespace hexafly {
 

@@ -1,9 +1,9 @@
-#include "learning/speed_learner.h"
+#include "core/learning/speed_learner.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "cnn/rotation.h"
+#include "core/cnn/rotation.h"
 
 namespace hexafly {
 
@@ -73,7 +73,7 @@ std::optional<PhaseIncrement> SpeedLearner::update(double t, const Eigen::Vector
     }
     if (m_wasInhibited || !m_inWindow) {
         m_wasInhibited = false;
-        startWindow(t);  // redo settle + measure from scratch (SPEC §5.4)
+        startWindow(t);  // redo settle + measure from scratch (docs/MODEL.md §6)
     }
     if (!m_measuring && t >= m_settleEnd - eps) {
         m_measuring = true;
@@ -166,6 +166,13 @@ void SpeedLearner::restart() {
     m_lostInARow = 0;
     if (m_line)
         m_line->restart();
+}
+
+void SpeedLearner::setStepPeriod(double s) {
+    if (!(s > 0))
+        throw std::invalid_argument("speed learner: the stepping period must be > 0 s");
+    m_protocol.stepPeriodS = s;
+    restart();
 }
 
 void SpeedLearner::setAppliedIncrement(const PhaseIncrement& applied) {

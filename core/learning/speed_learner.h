@@ -1,19 +1,20 @@
-// The speed-learning protocol (paper §5.4, SPEC §5.3-5.4) around a MotorMap, independent of
+// The speed-learning protocol (paper §5.4; docs/MODEL.md §6) around a MotorMap, independent of
 // the plant: after every phase change settle one stepping cycle, then measure the body's
 // planar displacement over the next two; the error e = v - v_ref is the map's input, the
 // reward R = -e^2, and the map learns from DRF = R(after) - R(before). Windows interrupted by
 // the avoidance reflex are discarded; the next valid window is compared with the last valid R.
 #pragma once
 
-#include <Eigen/Core>
 #include <limits>
 #include <optional>
 #include <vector>
 
-#include "cpg/gait.h"
-#include "learning/gait_line_controller.h"
-#include "learning/motor_map.h"
-#include "io/state_archive.h"
+#include <Eigen/Core>
+
+#include "core/cpg/gait.h"
+#include "core/io/state_archive.h"
+#include "core/learning/gait_line_controller.h"
+#include "core/learning/motor_map.h"
 
 namespace hexafly {
 
@@ -75,6 +76,11 @@ public:
     /// gait): the window under way and the action it measures are dropped, and the next
     /// window is a first one again (no reward to compare with, nothing learned from it).
     void restart();
+    /// A new stepping period (a live change): the windows follow it, and the speed the robot
+    /// walks changes with it, so the window under way is dropped as by restart(): no reward is
+    /// compared across two periods.
+    void setStepPeriod(double s);
+    const SpeedProtocol& protocol() const { return m_protocol; }
 
     /// The increment the plant actually applied in place of the one update() returned (e.g.
     /// after a phase box reflected it): the map learns, and the log records, the applied one.

@@ -1,4 +1,4 @@
-#include "params/param.h"
+#include "core/params/param.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,8 +1,8 @@
-#include "params/signals.h"
+#include "core/params/signals.h"
 
 #include <stdexcept>
 
-#include "cpg/legs.h"
+#include "core/cpg/legs.h"
 
 namespace hexafly {
 

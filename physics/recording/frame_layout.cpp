@@ -1,11 +1,12 @@
-#include "recording/frame_layout.h"
+#include "physics/recording/frame_layout.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include "hexapod.h"
+#include <Eigen/Geometry>
+
+#include "physics/hexapod.h"
 
 namespace hexafly {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "recording/samples.h"
-#include "snapshot.h"
+#include "physics/recording/plot_samples.h"
+#include "physics/snapshot.h"
 
 namespace hexafly {
 

@@ -1,10 +1,10 @@
-#include "recording/run_recorder.h"
+#include "physics/recording/run_recorder.h"
 
 #include <cmath>
 
-#include "experiments/experiment_params.h"
-#include "io/text_file.h"
-#include "simulation.h"
+#include "core/io/text_file.h"
+#include "physics/arena_obstacles.h"
+#include "physics/simulation.h"
 
 namespace hexafly {
 

@@ -6,11 +6,12 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "io/recording_file.h"
-#include "recording/frame_layout.h"
+#include <nlohmann/json.hpp>
+
+#include "core/io/recording_file.h"
+#include "physics/recording/frame_layout.h"
 
 namespace hexafly {
 

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""Writes drosophila.urdf: the Drosophila-inspired hexapod of SPEC §4 (units mm, mg, s).
+"""Writes drosophila.urdf: the Drosophila-inspired hexapod of docs/MODEL.md §5 (units mm, mg, s).
 
 Run it again after changing a number below; the URDF is what the simulator reads.
-Geometry follows SPEC §3.4/§4.2 (NeuroMechFly proportions): the leg plane yaws about a
+Geometry follows docs/MODEL.md §4-§5 (NeuroMechFly proportions): the leg plane yaws about a
 vertical axis at the coxa base; the coxa link is rigid at -60 deg elevation; femur and tibia
 pitch in the leg plane; the tarsus is rigid, bent +35 deg from the tibia.
 
 The URDF's zero pose is the primitives' neutral pose (their offsets), so every joint works
 in a range well inside (-180, 180) deg. The <hexafly:command> element of each joint says how
-the controller's command maps to the joint: q = command_deg - zero_deg (SPEC §3.4 joint
+the controller's command maps to the joint: q = command_deg - zero_deg (docs/MODEL.md §4 joint
 convention: coxa = psi, femur = alpha_f + 60, tibia = -kappa). Capsules are a hexafly
 extension of URDF (<capsule radius length/>, axis along the shape's local z like URDF's
 <cylinder>; length is the cylindrical part, the caps add a radius at each end).
@@ -17,7 +17,7 @@ import math
 
 BODY_LENGTH = 2.5                 # mm, head tip to abdomen tip (BL)
 BASE_Z = -0.35                    # mm, coxa bases below the thorax origin (coplanar)
-SEGMENT_MASS = 0.005              # mg per leg segment (>= 0.003, SPEC §4.4)
+SEGMENT_MASS = 0.005              # mg per leg segment (>= 0.003, docs/MODEL.md §5)
 LEG_RADIUS = {"coxa": 0.045, "femur": 0.04, "tibia": 0.03}
 FOOT_RADIUS = 0.03                # mm, tarsus-tip contact sphere
 TARSUS_BEND = 35.0
@@ -32,7 +32,7 @@ LEGS = {  # base x, base y (left), coxa, femur, tibia, tarsus lengths (mm)
     "middle": (-0.557, 0.125, 0.181, 0.784, 0.667, 0.72),
     "hind": (-0.784, 0.087, 0.199, 0.836, 0.684, 0.80),
 }
-# Primitive table (SPEC §3.4): offset, |gains| sum, lift; used for the neutral pose and stops.
+# Primitive table (docs/MODEL.md §4): offset, |gains| sum, lift; used for the neutral pose and stops.
 PRIM = {
     "front": dict(psi=(10.0, 43.32, 0), af=(73.17, 11.10 + 11.47, 20), k=(144.86, 15.16 + 15.22, 0)),
     "middle": dict(psi=(0.0, 34.70, 0), af=(51.52, 6.80, 20), k=(119.22, 10.66, 0)),

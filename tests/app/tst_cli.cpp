@@ -1,23 +1,25 @@
 // Tests for app/cli.cpp and the hexafly program's headless cpg run: options, error paths
 // (clear message, non-zero exit, nothing left behind) and the files a run writes.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
-#include "cli.h"
-#include "experiments/experiment_params.h"
-#include "cnn/rotation.h"
-#include "learning/motor_map.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "app/cli.h"
+#include "core/cnn/rotation.h"
+#include "core/learning/motor_map.h"
+#include "lab/registry/registry.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -57,12 +59,6 @@ double firstStepDeg(const fs::path& csv) {
             return std::hypot(f[8], f[9]);
     }
     return 0;
-}
-
-fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("hexafly-cli-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
 }
 }  // namespace
 
@@ -188,12 +184,11 @@ TEST(CliParse, ThePaperReportTakesSeedsForItsStudies) {
 // A model lies under a scenario's values, and the command line's lie over both: model <
 // scenario < --set (a --model on the command line replaces the scenario's model, not its values).
 TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
+    const ScratchDir dir("cli-model");
     auto inv = cli::parse({"--headless", "learn", "--model", "paper", "--set", "learning.gate=strict"});
     EXPECT_EQ(inv.spec.model, "paper");
     EXPECT_TRUE(inv.spec.map.strictImprovement);
     EXPECT_FALSE(inv.spec.map.errorScaledSteps) << "the paper's steps";
-    const fs::path dir = scratch("model");
-    fs::create_directories(dir);
     const fs::path file = dir / "paper_learn.json";
     std::ofstream(file) << R"({"format": "hexafly-scenario", "version": 1, "experiment": "learn",
                                "model": "paper", "learning": {"gate": "strict"}})";
@@ -217,7 +212,6 @@ TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
     const auto study = cli::parse({"--headless", "study", "learn", "--seeds", "1-2", "--vary", "model=hexafly,paper"});
     ASSERT_EQ(study.vary.size(), 1u);
     EXPECT_EQ(study.vary[0].param, "model");
-    fs::remove_all(dir);
 }
 
 TEST(CliParse, ALadderTakesItsChangesInOrderAndIsAStudysOnlyFactor) {
@@ -362,7 +356,8 @@ TEST(CliRun, HelpDocumentsEveryOption) {
 }
 
 TEST(CliRun, ErrorsExitNonZeroAndLeaveNothing) {
-    const fs::path out = scratch("err");
+    const ScratchDir tmp("cli-err");
+    const fs::path out = tmp / "out";
     for (const std::string args : {"--gait G9", "--phases 400,10", "--phases x", "--duration -1", "--bogus"}) {
         const auto r = runHexafly("--headless cpg " + args + " --out " + out.string());
         EXPECT_EQ(r.status, 2) << args;
@@ -382,11 +377,11 @@ TEST(CliRun, ErrorsExitNonZeroAndLeaveNothing) {
     r = runHexafly("--headless cpg --dt 0.01 --sample 0.001 --out " + (out / "run").string());
     EXPECT_EQ(r.status, 2);
     EXPECT_FALSE(fs::exists(out / "run"));
-    fs::remove_all(out);
 }
 
 TEST(CliRun, CpgRunWritesSummaryAndSeries) {
-    const fs::path out = scratch("ok");
+    const ScratchDir tmp("cli-ok");
+    const fs::path out = tmp / "out";
     const auto r = runHexafly("--headless cpg --phases 200,100 --duration 20 --seed 3 --quiet --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << "prints where the results are";
@@ -421,11 +416,11 @@ TEST(CliRun, CpgRunWritesSummaryAndSeries) {
     // No temporary files left beside the results.
     for (const auto& e : fs::directory_iterator(out))
         EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
-    fs::remove_all(out);
 }
 
 TEST(CliRun, GaitPresetsReadAsTable51) {
-    const fs::path out = scratch("g1");
+    const ScratchDir tmp("cli-g1");
+    const fs::path out = tmp / "out";
     const auto r = runHexafly("--headless cpg --gait G1 --quiet --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.output;
     std::ifstream sin(out / "summary.json");
@@ -435,11 +430,11 @@ TEST(CliRun, GaitPresetsReadAsTable51) {
     for (int i = 0; i < 6; ++i)
         EXPECT_LT(std::fabs(wrapDeg180(j["lags_deg"][legs[i]].get<double>() - expected[i])), 0.05) << legs[i];
     EXPECT_EQ(j["settings"]["controller.gait"], "G1");
-    fs::remove_all(out);
 }
 
 TEST(CliRun, LearnWritesSummaryMapAndFigures) {
-    const fs::path out = scratch("learn");
+    const ScratchDir tmp("cli-learn");
+    const fs::path out = tmp / "learn";
     const auto r = runHexafly("--headless learn --duration 20 --seed 2 --arena 200 --quiet --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.output;
     std::ifstream sin(out / "summary.json");
@@ -452,7 +447,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
                           "learn_weights_in.png", "learn_phases.png", "learn_stepping.png"})
         EXPECT_TRUE(fs::exists(out / f)) << f;
     // The saved map can be tracked with.
-    const fs::path out2 = scratch("track");
+    const fs::path out2 = tmp / "track";
     const auto t = runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --map " +
                               (out / "learn_map.json").string() + " --out " + out2.string());
     ASSERT_EQ(t.status, 0) << t.output;
@@ -462,7 +457,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
     EXPECT_EQ(readFile(out2 / "track_map.json"), readFile(out / "learn_map.json")) << "a frozen test changes nothing";
     // Frozen, the map steps with the run's gain (full at 0.125 BL/s), not the 0.25 it learned with.
-    const fs::path own = scratch("track_own_gain");
+    const fs::path own = tmp / "track_own_gain";
     const auto o = runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --map " +
                               (out / "learn_map.json").string() + " --set learning.frozen_error_scale_bl_s=0 --out " +
                               own.string());
@@ -472,7 +467,7 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     EXPECT_NEAR(firstStepDeg(out2 / "track.csv"), 2 * firstStepDeg(own / "track.csv"), 1e-6)
         << "the same first error (0.62 BL/s of G1 against 0.7), twice the step";
     // A test that goes on learning (not the paper's): the same map, its weights move.
-    const fs::path out3 = scratch("track_on");
+    const fs::path out3 = tmp / "track_on";
     const auto on =
         runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --set learning.mode=on --map " +
                    (out / "learn_map.json").string() + " --out " + out3.string());
@@ -485,20 +480,19 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     EXPECT_GT(learned["learning_steps"].get<int>(),
               nlohmann::json::parse(readFile(out / "learn_map.json"))["learning_steps"].get<int>());
     // Without a map it learns one first, as the frozen test does (its checks short).
-    const fs::path out4 = scratch("track_on_fresh");
+    const fs::path out4 = tmp / "track_on_fresh";
     const auto fresh = runHexafly("--headless track --duration 10 --quiet --set learning.mode=on --set "
                                   "learning.prelearn_duration_s=10 --set learning.validation_segment_s=10 --out " +
                                   out4.string());
     ASSERT_EQ(fresh.status, 0) << fresh.output;
     EXPECT_TRUE(fs::exists(out4 / "learn_map.json"));
     EXPECT_TRUE(fs::exists(out4 / "track_map.json"));
-    for (const fs::path& d : {out, out2, out3, out4})
-        fs::remove_all(d);
 }
 
 TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
-    const fs::path out = scratch("badmap");
-    const fs::path map = fs::temp_directory_path() / "hexafly-cli-broken-map.json";
+    const ScratchDir tmp("cli-badmap");
+    const fs::path out = tmp / "out";
+    const fs::path map = tmp / "broken-map.json";
     std::ofstream(map) << "{\"format\": \"hexafly-motor-map\", \"version\": 99}";
     const auto r =
         runHexafly("--headless track --duration 10 --quiet --map " + map.string() + " --out " + out.string());
@@ -523,7 +517,7 @@ TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
     }
     // A study's map files are read before any run starts: one missing among several is a bad
     // input (exit 2, named, no study folder), not a study of failed runs.
-    const fs::path good = fs::temp_directory_path() / "hexafly-cli-good-map.json";
+    const fs::path good = tmp / "good-map.json";
     MotorMap(ExperimentSpec::defaultMapParams(), 1).save(good.string());
     fs::remove(map);  // missing
     const auto s = runHexafly("--headless study track --seeds 1-2 --duration 10 --quiet --vary map=" + good.string() +
@@ -531,23 +525,22 @@ TEST(CliRun, BadMapFileIsNamedAndLeavesNothing) {
     EXPECT_EQ(s.status, 2) << s.output;
     EXPECT_NE(s.output.find(map.string()), std::string::npos) << s.output;
     EXPECT_FALSE(fs::exists(out));
-    fs::remove(good);
 }
 
 TEST(CliRun, LandscapeDoesNotDependOnTheThreadCount) {
-    const fs::path a = scratch("land1"), b = scratch("land2");
+    const ScratchDir tmp("cli-land");
+    const fs::path a = tmp / "land1", b = tmp / "land2";
     ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 1 --quiet --out " + a.string()).status, 0);
     ASSERT_EQ(runHexafly("--headless landscape --step 90 --threads 2 --quiet --out " + b.string()).status, 0);
     const std::string ca = readFile(a / "landscape.csv");
     EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), 17);  // header + 4 x 4 points
     EXPECT_EQ(ca, readFile(b / "landscape.csv"));
     EXPECT_TRUE(fs::exists(a / "landscape.png"));
-    fs::remove_all(a);
-    fs::remove_all(b);
 }
 
 TEST(CliRun, BadRobotFileIsNamed) {
-    const fs::path out = scratch("robot");
+    const ScratchDir tmp("cli-robot");
+    const fs::path out = tmp / "out";
     const auto r =
         runHexafly("--headless walk --duration 1 --quiet --robot /nonexistent/fly.urdf --out " + out.string());
     EXPECT_EQ(r.status, 2);
@@ -565,8 +558,7 @@ nlohmann::json summaryWithoutTiming(const fs::path& dir) {
 }  // namespace
 
 TEST(CliRun, ACommandLineAndItsScenarioGiveTheSameRun) {
-    const fs::path d = scratch("same");
-    fs::create_directories(d);
+    const ScratchDir d("cli-same");
     struct Case {
         std::string args, scenario;
     };
@@ -591,11 +583,11 @@ TEST(CliRun, ACommandLineAndItsScenarioGiveTheSameRun) {
         EXPECT_EQ(readFile(a / (kind + ".csv")), readFile(b / (kind + ".csv")));
         ++k;
     }
-    fs::remove_all(d);
 }
 
 TEST(CliRun, StudyTableDoesNotDependOnThreadsAndMergedShardsEqualOneProcess) {
-    const fs::path d = scratch("study");
+    const ScratchDir tmp("cli-study");
+    const fs::path d = tmp / "study";
     const std::string study = "--headless study gaits --cycles 1 --seeds 1-3 --vary period=1.5,1.2 --quiet ";
     ASSERT_EQ(runHexafly(study + "--threads 1 --out " + (d / "one").string()).status, 0);
     ASSERT_EQ(runHexafly(study + "--threads 2 --out " + (d / "two").string()).status, 0);
@@ -631,11 +623,11 @@ TEST(CliRun, StudyTableDoesNotDependOnThreadsAndMergedShardsEqualOneProcess) {
                    (d / "m2").string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("belongs to another study"), std::string::npos) << r.output;
-    fs::remove_all(d);
 }
 
 TEST(CliRun, MergedLandscapeShardsEqualOneProcess) {
-    const fs::path d = scratch("lshard");
+    const ScratchDir tmp("cli-lshard");
+    const fs::path d = tmp / "lshard";
     const std::string base = "--headless landscape --step 90 --quiet --threads 1 ";
     ASSERT_EQ(runHexafly(base + "--out " + (d / "one").string()).status, 0);
     for (int i = 1; i <= 3; ++i)
@@ -651,5 +643,4 @@ TEST(CliRun, MergedLandscapeShardsEqualOneProcess) {
     EXPECT_TRUE(fs::exists(d / "m" / "landscape.png"));
     auto a = summaryWithoutTiming(d / "one"), b = summaryWithoutTiming(d / "m");
     EXPECT_EQ(a, b);
-    fs::remove_all(d);
 }

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
-#include "fuzz_target.h"
+#include "app/cli.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::vector<std::string> args;

@@ -3,8 +3,8 @@
 // learning step, both frozen and learning.
 #include <Eigen/Core>
 
-#include "fuzz_target.h"
-#include "learning/motor_map.h"
+#include "core/learning/motor_map.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using hexafly::MotorMap;

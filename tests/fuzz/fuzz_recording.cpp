@@ -1,8 +1,8 @@
 // Fuzz target: the recording reader (Recording::parse, what the workbench opens with
 // hexafly FILE.hxrec, File > Open recording and a drop). A recording that opens is also used
 // as the replay uses it: every frame decoded, the iterations and events walked, a few seeks.
-#include "fuzz_target.h"
-#include "recording/recording.h"
+#include "physics/recording/recording_reader.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {

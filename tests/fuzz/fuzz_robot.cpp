@@ -9,9 +9,9 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "fuzz_target.h"
-#include "robot_description.h"
-#include "simulation.h"
+#include "physics/robot_description.h"
+#include "physics/simulation.h"
+#include "tests/fuzz/fuzz_target.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // Fuzz target: the scenario reader (parseScenario, what `hexafly --headless FILE.json` and the
 // workbench's File > Open scenario read), with every registered parameter's validation.
-#include "experiments/scenario.h"
-#include "fuzz_target.h"
+#include "lab/registry/scenario.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {

@@ -4,12 +4,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <unistd.h>
 
-#include "experiments/walking_experiments.h"
+#include <nlohmann/json.hpp>
+
+#include "lab/runners/walking_experiments.h"
 
 namespace hexafly::testing {
 
@@ -44,15 +45,8 @@ inline nlohmann::json readJsonFile(const std::filesystem::path& path) {
     return nlohmann::json::parse(in);
 }
 
-/// A fresh, empty folder under the temp directory: prefix + name.
-inline std::filesystem::path freshTempDir(const std::string& prefix, const std::string& name) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
-    std::filesystem::remove_all(dir);
-    return dir;
-}
-
 /// A file the test owns: removed when it goes out of scope (so a suite run leaves no files in
-/// the temp directory). Converts to its path.
+/// the temp directory). Converts to its path. (A folder the test owns: ScratchDir, tests/scratch_dir.h.)
 class TempFile {
 public:
     explicit TempFile(std::filesystem::path p) : m_path(std::move(p).string()) {}

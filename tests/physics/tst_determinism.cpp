@@ -2,12 +2,13 @@
 // joint angle of every step, bit for bit) is compared with a stored value. It changes only
 // when the physics, the controller or the robot changes; then update kGolden deliberately and
 // say why in the commit. A change here that nobody intended means lost reproducibility.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/walking_experiments.h"
+#include <gtest/gtest.h>
+
+#include "lab/registry/experiment_spec.h"
+#include "lab/runners/walking_experiments.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -27,11 +28,11 @@ std::string walkHash(Gait g) {
     spec.seed = 1;
     spec.gait = g;
     spec.sim.controller.phases = gaitPhases(g);
-    const fs::path d = fs::temp_directory_path() / ("hexafly-golden-" + std::to_string(::getpid()));
+    const hexafly::testing::ScratchDir tmp("golden");
+    const fs::path d = tmp / "walk";
     OutputDir out;
     out.prepare(d);
     const WalkResult r = runWalkExperiment(spec, out);
-    fs::remove_all(d);
     return r.trajectoryHash;
 }
 }  // namespace

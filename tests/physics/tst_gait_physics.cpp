@@ -1,20 +1,20 @@
 // The gaits issue's physics as tests: the gait speeds' order over seeds, no fall near the
 // Table 5.1 gaits, and each ablation switch of the README's table doing what the table says.
 // Short runs (4 cycles after the settling one); the 10-seed figures are in the README.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 
-#include "cpg/gait.h"
-#include "experiments/experiment_params.h"
-#include "experiments/experiment_spec.h"
-#include "experiments/landscape_experiment.h"
-#include "experiments/walking_experiments.h"
-#include "friction_basis.h"
-#include "physics_test_util.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/cpg/gait.h"
+#include "lab/registry/experiment_spec.h"
+#include "lab/registry/registry.h"
+#include "lab/runners/landscape_experiment.h"
+#include "lab/runners/walking_experiments.h"
+#include "physics/friction_basis.h"
+#include "tests/physics/physics_test_util.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -32,12 +32,11 @@ Speeds gaitsWith(const std::map<std::string, json>& params, std::uint64_t seed =
     s.seed = seed;
     s.cycles = 4;
     applyParams(s, params);
-    const fs::path d = fs::temp_directory_path() / ("hexafly-gaitphys-" + std::to_string(::getpid()));
-    fs::remove_all(d);
+    const hexafly::testing::ScratchDir tmp("gaitphys");
+    const fs::path d = tmp / "gaits";
     OutputDir out;
     out.prepare(d);
     const GaitsResult r = runGaitsExperiment(s, out);
-    fs::remove_all(d);
     return {r.gaits};
 }
 

@@ -1,12 +1,12 @@
 // Tests for physics/hexapod.cpp: the ODE robot's kinematics agree with the controller's leg
 // model, servos track, and foot contacts are sensed.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "cpg/leg_kinematics.h"
-#include "experiments/experiment_spec.h"
-#include "experiments/walking_experiments.h"
+#include <gtest/gtest.h>
+
+#include "core/cpg/leg_kinematics.h"
+#include "lab/registry/experiment_spec.h"
+#include "lab/runners/walking_experiments.h"
 
 using namespace hexafly;
 

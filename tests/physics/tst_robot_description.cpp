@@ -1,18 +1,18 @@
 // Tests for physics/robot_description.cpp: the shipped robot loads with the morphology of
 // SPEC §4, and bad files are rejected with a message naming the file, line and field.
-#include <gtest/gtest.h>
-
-#include "hexapod.h"
-#include "physics_test_util.h"
-#include "robot_description.h"
-
 #include <fstream>
-#include <ode/ode.h>
 #include <tuple>
 
-#include "experiments/experiment_spec.h"
-#include "ode_runtime.h"
-#include "simulation.h"
+#include <gtest/gtest.h>
+#include <ode/ode.h>
+
+#include "lab/registry/experiment_spec.h"
+#include "physics/hexapod.h"
+#include "physics/ode_runtime.h"
+#include "physics/robot_description.h"
+#include "physics/simulation.h"
+#include "tests/physics/physics_test_util.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
 using hexafly::testing::robotVariant;
@@ -96,12 +96,13 @@ TEST(RobotDescription, StructuralErrors) {
 namespace fs = std::filesystem;
 
 TEST(RobotDescription, HugeNumbersAreRefusedBeforeTheyReachOde) {
+    const hexafly::testing::ScratchDir dir("huge");
     // Mutations that once aborted the program inside ODE (dxNormalize3/4 assertions).
     const std::string text = [] {
         std::ifstream in(defaultRobotFile());
         return std::string(std::istreambuf_iterator<char>(in), {});
     }();
-    const fs::path f = fs::temp_directory_path() / ("hexafly-huge-" + std::to_string(::getpid()) + ".urdf");
+    const fs::path f = dir / "huge.urdf";
     for (const auto& [from, to, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
              {"<inertial><origin xyz=\"", "<inertial><origin xyz=\"1e308 ", "<origin xyz> = '1e308"},
              {"<axis xyz=\"", "<axis xyz=\"1e308 ", "<axis xyz> = '1e308"},
@@ -121,7 +122,6 @@ TEST(RobotDescription, HugeNumbersAreRefusedBeforeTheyReachOde) {
             EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
         }
     }
-    fs::remove(f);
 }
 
 TEST(RobotDescription, NumbersOutsideTheirPhysicalRangeAreRefused) {

@@ -1,13 +1,14 @@
-// Tests for physics/simulation.cpp and physics/experiments/walking_experiments.cpp:
+// Tests for physics/simulation.cpp and lab/runners/walking_experiments.cpp:
 // determinism, blow-up detection, long-walk stability, and the gait speeds as measured.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/walking_experiments.h"
+#include "lab/registry/experiment_spec.h"
+#include "lab/runners/walking_experiments.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
 namespace fs = std::filesystem;
@@ -31,12 +32,6 @@ double speedOf(const PhasePair& p, double cycles = 6, std::uint64_t seed = 1) {
     const Eigen::Vector3d p0 = s.snapshot().body.xyz;
     s.runUntil(1.5 * (1 + cycles));
     return (s.snapshot().body.xyz - p0).head<2>().norm() / (1.5 * cycles) / s.bodyLength();
-}
-
-fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("hexafly-sim-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
 }
 }  // namespace
 
@@ -139,7 +134,8 @@ TEST(Simulation, HeadRaysSeeAWall) {
 }
 
 TEST(Gaits, SpeedsOrderG1BelowG2BelowG3) {
-    const fs::path d = scratch("gaits");
+    const hexafly::testing::ScratchDir tmp("sim-gaits");
+    const fs::path d = tmp / "gaits";
     OutputDir out;
     out.prepare(d);
     ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Gaits);
@@ -164,7 +160,6 @@ TEST(Gaits, SpeedsOrderG1BelowG2BelowG3) {
         for (const char* key : {"speed_bl_s", "duty_factor", "stance_agreement", "upright"})
             EXPECT_TRUE(j["gaits"][g].contains(key)) << g << "." << key;
     EXPECT_TRUE(fs::exists(d / "gaits.csv"));
-    fs::remove_all(d);
 }
 
 TEST(Gaits, ThePhaseLandscapeIsNotFlat) {

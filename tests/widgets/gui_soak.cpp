@@ -11,6 +11,14 @@
 //     action before it). The suite runs it for 20 s (tests/CMakeLists.txt, label gl). SEED 0
 //     takes no action: the running workbench alone, the baseline for the waits and for the
 //     relayouts of top-level windows the summary counts.
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <thread>
+#include <time.h>
+
 #include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
@@ -28,18 +36,11 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTimer>
-#include <algorithm>
-#include <atomic>
-#include <cstdio>
-#include <fstream>
-#include <time.h>
-#include <random>
-#include <thread>
 
-#include "experiments/learning_experiments.h"
-#include "scene/gl_format.h"
-#include "scene/osg_view_widget.h"
-#include "workbench/main_window.h"
+#include "lab/runners/learning_experiments.h"
+#include "widgets/scene/gl_format.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/workbench/main_window.h"
 
 using namespace hexafly;
 

@@ -5,17 +5,18 @@
 // (hexafly_gui_soak soak: rss_mb, steps_per_s, frames_per_s) or scripts/soak.sh's (rss_kb,
 // sim_s: the rate is then simulated seconds per wall second). The memory figure marks the
 // first minute's value and the limit, 5 MB above it.
-#include <QApplication>
-#include <QFile>
-#include <QStringList>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 
-#include "io/csv.h"
-#include "plots/figure_export.h"
-#include "plots/time_series_plot.h"
+#include <QApplication>
+#include <QFile>
+#include <QStringList>
+
+#include "core/io/csv.h"
+#include "widgets/plots/figure_export.h"
+#include "widgets/plots/time_series_plot.h"
 
 using namespace hexafly;
 

@@ -11,14 +11,14 @@
 #include <atomic>
 #include <memory>
 
-#include "experiments/experiment_spec.h"
-#include "workbench/background_writer.h"
-#include "workbench/control_panel.h"
-#include "workbench/exports.h"
-#include "workbench/main_window.h"
-#include "workbench/plot_docks.h"
-#include "workbench/workbench_controller.h"
-#include "widget_test_util.h"
+#include "lab/registry/experiment_spec.h"
+#include "widgets/workbench/background_writer.h"
+#include "widgets/workbench/control_panel.h"
+#include "widgets/workbench/exports.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/workbench_controller.h"
+#include "tests/widgets/widget_test_util.h"
 
 using namespace hexafly;
 using hexafly::testing::waitFor;
@@ -104,6 +104,68 @@ private Q_SLOTS:
             QVERIFY2(r.error.empty(), r.error.c_str());
         QCOMPARE(QString::fromStdString(replies.got[1].command), QString("set the stepping period"));
         QVERIFY(w.error().empty());
+    }
+
+    // A period changed while the map learns reaches every part that counts in cycles: the
+    // learner's windows (the one under way dropped: the next closes a settle cycle and two
+    // measured cycles of the new period after the change), the reflex and the contact meter.
+    void aLivePeriodChangeReachesTheLearnerAndTheReflex() {
+        SimWorker w(learningSimulationConfig(), 1);
+        Replies replies;
+        w.send(cmd::SetLearning{LearningSession::Mode::On, {{0}, {0.57}}, true}, replies.collect());
+        std::uint64_t stepped = 0;
+        auto stepMore = [&w, &stepped](int n) {  // n more steps, waiting until they ran
+            w.stepOnce(n);
+            stepped += std::uint64_t(n);
+            SimSnapshot snap;
+            std::uint64_t seq = 0;
+            return waitFor([&] { return w.takeSnapshot(&snap, &seq) && std::uint64_t(snap.step) >= stepped; }, 60000);
+        };
+        QVERIFY(stepMore(1000));  // 10 s: two windows of 4.5 s at the default 1.5 s
+        struct Read {
+            double learner = 0, reflex = 0, meter = 0, time = 0;
+            std::vector<double> ends;
+        };
+        auto read = [&w, &stepped] {
+            auto r = std::make_shared<Read>();
+            auto done = std::make_shared<std::atomic<bool>>(false);
+            w.send(cmd::Custom{"read", [r, done](Simulation& s, LearningSession& l) {
+                                   r->learner = l.learner().protocol().stepPeriodS;
+                                   r->reflex = l.reflex().params().stepPeriodS;
+                                   r->meter = l.contactMeter().period();
+                                   r->time = s.time();
+                                   for (const LearnIteration& it : l.learner().iterations())
+                                       r->ends.push_back(it.tS);
+                                   *done = true;
+                               }});
+            w.stepOnce(1);
+            ++stepped;
+            return waitFor([&] { return done->load(); }) ? r : nullptr;
+        };
+        const auto before = read();
+        QVERIFY(before);
+        QCOMPARE(before->learner, 1.5);
+        QVERIFY2(!before->ends.empty(), "windows of the old period closed");
+        w.send(cmd::SetStepPeriod{1.0}, replies.collect());
+        const auto at = read();
+        QVERIFY(at);
+        QCOMPARE(at->learner, 1.0);
+        QCOMPARE(at->reflex, 1.0);
+        QCOMPARE(at->meter, 1.0);
+        QVERIFY(stepMore(500));  // 5 s more
+        const auto after = read();
+        QVERIFY(after);
+        std::vector<double> next;
+        for (double t : after->ends)
+            if (t > at->time)
+                next.push_back(t);
+        QVERIFY2(!next.empty(), "a window closed after the change");
+        // 3 s of the new period (settle 1 + measure 2 cycles) from the change, not 4.5 s of the
+        // old, nor what was left of the window under way.
+        const double window = next.front() - at->time;
+        QVERIFY2(window > 2.99 && window < 3.05, std::to_string(window).c_str());
+        for (const CommandReply& r : replies.got)
+            QVERIFY2(r.error.empty(), r.error.c_str());
     }
 
     void aFailingCommandComesBackNamedAndTheSimulationGoesOn() {

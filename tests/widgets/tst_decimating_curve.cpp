@@ -11,7 +11,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_scale_map.h>
 
-#include "plots/decimating_curve.h"
+#include "widgets/plots/decimating_curve.h"
 
 using namespace hexafly;
 

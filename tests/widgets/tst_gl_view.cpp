@@ -11,13 +11,13 @@
 #include <QThread>
 #include <QtTest>
 
-#include "experiments/learning_experiments.h"
-#include "scene/osg_view_widget.h"
-#include "scene/robot_scene.h"
-#include "workbench/main_window.h"
-#include "workbench/plot_docks.h"
-#include "workbench/video_recorder.h"
-#include "workbench/background_writer.h"
+#include "lab/runners/learning_experiments.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/scene/robot_scene.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/video_recorder.h"
+#include "widgets/workbench/background_writer.h"
 
 using namespace hexafly;
 

@@ -11,20 +11,20 @@
 
 #include <cmath>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/learning_experiments.h"
-#include "experiments/study.h"
-#include "plots/time_series_plot.h"
-#include "workbench/compare_panel.h"
-#include "plots/motor_map_plot.h"
-#include "plots/stepping_diagram_plot.h"
-#include "workbench/main_window.h"
-#include "workbench/plot_docks.h"
-#include "workbench/video_recorder.h"
-#include "workbench/background_reader.h"
-#include "workbench/background_writer.h"
-#include "workbench/timeline_bar.h"
-#include "widget_test_util.h"
+#include "lab/registry/experiment_spec.h"
+#include "lab/runners/learning_experiments.h"
+#include "lab/studies/study.h"
+#include "widgets/plots/time_series_plot.h"
+#include "widgets/workbench/compare_panel.h"
+#include "widgets/plots/motor_map_plot.h"
+#include "widgets/plots/stepping_diagram_plot.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/video_recorder.h"
+#include "widgets/workbench/background_reader.h"
+#include "widgets/workbench/background_writer.h"
+#include "widgets/workbench/timeline_bar.h"
+#include "tests/widgets/widget_test_util.h"
 
 using namespace hexafly;
 

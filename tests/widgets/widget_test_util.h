@@ -1,9 +1,10 @@
 // Helpers shared by the widget tests.
 #pragma once
 
+#include <functional>
+
 #include <QElapsedTimer>
 #include <QtTest>
-#include <functional>
 
 namespace hexafly::testing {
 

@@ -1,6 +1,5 @@
-#include "plots/box_plot.h"
+#include "widgets/plots/box_plot.h"
 
-#include <QPainter>
 #include <algorithm>
 #include <cmath>
 #include <qwt_plot_grid.h>
@@ -9,7 +8,9 @@
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 
-#include "plots/plot_style.h"
+#include <QPainter>
+
+#include "widgets/plots/plot_style.h"
 
 namespace hexafly {
 

@@ -2,10 +2,11 @@
 // median, whiskers to the extreme values and every run as a dot. For study figures.
 #pragma once
 
+#include <qwt_plot.h>
+
 #include <QString>
 #include <QStringList>
 #include <QVector>
-#include <qwt_plot.h>
 
 namespace hexafly {
 

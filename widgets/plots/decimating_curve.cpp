@@ -1,10 +1,11 @@
-#include "plots/decimating_curve.h"
+#include "widgets/plots/decimating_curve.h"
 
-#include <QPainter>
 #include <algorithm>
 #include <cmath>
 #include <qwt_painter.h>
 #include <qwt_scale_map.h>
+
+#include <QPainter>
 
 namespace hexafly {
 

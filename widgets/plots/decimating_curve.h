@@ -7,8 +7,9 @@
 // figures read them unchanged.
 #pragma once
 
-#include <QPolygonF>
 #include <qwt_plot_curve.h>
+
+#include <QPolygonF>
 
 namespace hexafly {
 

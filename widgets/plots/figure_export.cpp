@@ -1,4 +1,10 @@
-#include "plots/figure_export.h"
+#include "widgets/plots/figure_export.h"
+
+#include <cmath>
+#include <memory>
+#include <qwt_plot.h>
+#include <qwt_plot_renderer.h>
+#include <stdexcept>
 
 #include <QBuffer>
 #include <QFileInfo>
@@ -8,11 +14,6 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QSvgGenerator>
-#include <cmath>
-#include <memory>
-#include <qwt_plot.h>
-#include <qwt_plot_renderer.h>
-#include <stdexcept>
 
 namespace hexafly {
 

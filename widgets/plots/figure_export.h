@@ -2,10 +2,11 @@
 // needed. The file appears atomically (written to a temporary name, then renamed).
 #pragma once
 
+#include <functional>
+
 #include <QByteArray>
 #include <QSizeF>
 #include <QString>
-#include <functional>
 
 class QImage;
 class QwtPlot;

@@ -1,19 +1,21 @@
-#include "plots/plot_style.h"
-#include "plots/landscape_plot.h"
+#include "widgets/plots/landscape_plot.h"
 
-#include <QPen>
 #include <algorithm>
 #include <cmath>
 #include <qwt_color_map.h>
 #include <qwt_matrix_raster_data.h>
 #include <qwt_plot_curve.h>
-#include <qwt_plot_shapeitem.h>
-#include <QPainterPath>
 #include <qwt_plot_marker.h>
+#include <qwt_plot_shapeitem.h>
 #include <qwt_plot_spectrogram.h>
 #include <qwt_scale_widget.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
+
+#include <QPen>
+#include <QPainterPath>
+
+#include "widgets/plots/plot_style.h"
 
 namespace hexafly {
 

@@ -2,10 +2,11 @@
 // points (the gait presets) and an optional phase trajectory overlaid.
 #pragma once
 
+#include <qwt_plot.h>
+
 #include <QRectF>
 #include <QString>
 #include <QVector>
-#include <qwt_plot.h>
 
 class QwtSymbol;
 

@@ -1,15 +1,16 @@
-#include "plots/motor_map_plot.h"
+#include "widgets/plots/motor_map_plot.h"
 
-#include <QPen>
 #include <algorithm>
 #include <cmath>
-#include <QWidget>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
-#include "plots/plot_style.h"
+#include <QPen>
+#include <QWidget>
+
+#include "widgets/plots/plot_style.h"
 
 namespace hexafly {
 

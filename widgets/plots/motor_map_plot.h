@@ -4,9 +4,10 @@
 // phi2 (right), rows along phi3 (up), each disc labelled with its tile's centre.
 #pragma once
 
-#include <QString>
-#include <vector>
 #include <qwt_plot.h>
+#include <vector>
+
+#include <QString>
 
 namespace hexafly {
 

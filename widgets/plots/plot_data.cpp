@@ -1,18 +1,19 @@
-#include "plots/plot_data.h"
+#include "widgets/plots/plot_data.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
+#include <stdexcept>
 
 #include <QFileDialog>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSaveFile>
 #include <QTextStream>
-#include <qwt_plot.h>
-#include <qwt_plot_curve.h>
-#include <qwt_text.h>
-#include <stdexcept>
 
-#include "plots/figure_export.h"
-#include "plots/motor_map_plot.h"
-#include "plots/stepping_diagram_plot.h"
+#include "widgets/plots/figure_export.h"
+#include "widgets/plots/motor_map_plot.h"
+#include "widgets/plots/stepping_diagram_plot.h"
 
 namespace hexafly {
 

@@ -1,4 +1,4 @@
-#include "plots/plot_style.h"
+#include "widgets/plots/plot_style.h"
 
 #include <qwt_plot_textlabel.h>
 

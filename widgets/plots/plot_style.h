@@ -2,10 +2,11 @@
 // match.
 #pragma once
 
-#include <QString>
 #include <qwt_plot.h>
 #include <qwt_scale_draw.h>
 #include <qwt_text.h>
+
+#include <QString>
 
 namespace hexafly {
 

@@ -1,11 +1,13 @@
-#include "plots/plot_style.h"
-#include "plots/stepping_diagram_plot.h"
+#include "widgets/plots/stepping_diagram_plot.h"
 
-#include <QPen>
 #include <qwt_interval_symbol.h>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_scale_draw.h>
 #include <qwt_text.h>
+
+#include <QPen>
+
+#include "widgets/plots/plot_style.h"
 
 namespace hexafly {
 

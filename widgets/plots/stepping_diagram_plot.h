@@ -3,11 +3,12 @@
 // commanded stance as thin grey bars under each row.
 #pragma once
 
-#include <QString>
-#include <QVector>
 #include <array>
 #include <qwt_plot.h>
 #include <vector>
+
+#include <QString>
+#include <QVector>
 
 namespace hexafly {
 

@@ -1,8 +1,5 @@
-#include "plots/plot_style.h"
-#include "plots/time_series_plot.h"
+#include "widgets/plots/time_series_plot.h"
 
-#include <QPen>
-#include <QResizeEvent>
 #include <algorithm>
 #include <qwt_legend.h>
 #include <qwt_plot_curve.h>
@@ -13,7 +10,11 @@
 #include <qwt_symbol.h>
 #include <qwt_text.h>
 
-#include "plots/decimating_curve.h"
+#include <QPen>
+#include <QResizeEvent>
+
+#include "widgets/plots/decimating_curve.h"
+#include "widgets/plots/plot_style.h"
 
 namespace hexafly {
 

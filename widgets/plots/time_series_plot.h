@@ -2,11 +2,12 @@
 // reference lines and bands. Used for the headless figures and by the workbench's docks.
 #pragma once
 
+#include <qwt_plot.h>
+
 #include <QColor>
 #include <QString>
 #include <QStringList>
 #include <QVector>
-#include <qwt_plot.h>
 
 class QwtPlotCurve;
 

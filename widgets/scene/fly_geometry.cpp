@@ -1,8 +1,8 @@
-#include "scene/fly_geometry.h"
-#include "scene/osg_pose.h"
+#include "widgets/scene/fly_geometry.h"
+
+#include <cmath>
 
 #include <Eigen/Geometry>
-#include <cmath>
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
@@ -10,7 +10,8 @@
 #include <osg/Material>
 #include <osg/MatrixTransform>
 
-#include "robot_description.h"
+#include "physics/robot_description.h"
+#include "widgets/scene/osg_pose.h"
 
 namespace hexafly {
 

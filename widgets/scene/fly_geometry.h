@@ -6,9 +6,10 @@
 #pragma once
 
 #include <functional>
+#include <vector>
+
 #include <osg/Geometry>
 #include <osg/ref_ptr>
-#include <vector>
 
 namespace osg {
 class Node;

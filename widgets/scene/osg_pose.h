@@ -3,7 +3,7 @@
 
 #include <osg/Matrix>
 
-#include "robot_description.h"
+#include "physics/robot_description.h"
 
 namespace hexafly {
 

@@ -1,6 +1,7 @@
-#include "scene/osg_renderer.h"
+#include "widgets/scene/osg_renderer.h"
 
 #include <algorithm>
+
 #include <osg/Camera>
 #include <osgGA/OrbitManipulator>
 #include <osgViewer/GraphicsWindow>

@@ -1,11 +1,11 @@
-#include "scene/osg_view_surfaces.h"
+#include "widgets/scene/osg_view_surfaces.h"
 
 #include <QMouseEvent>
 #include <QOpenGLWidget>
 #include <QWheelEvent>
 
-#include "scene/osg_renderer.h"
-#include "scene/view_input.h"
+#include "widgets/scene/osg_renderer.h"
+#include "widgets/scene/view_input.h"
 
 namespace hexafly {
 

@@ -8,13 +8,14 @@
 // posted to the surface, run before the next frame on the thread that draws.
 #pragma once
 
-#include <QElapsedTimer>
-#include <QImage>
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <mutex>
 #include <vector>
+
+#include <QElapsedTimer>
+#include <QImage>
 
 class QObject;
 class QWidget;

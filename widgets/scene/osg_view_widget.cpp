@@ -1,12 +1,12 @@
-#include "scene/osg_view_widget.h"
+#include "widgets/scene/osg_view_widget.h"
 
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QVBoxLayout>
 #include <osg/Node>
 
-#include "scene/osg_renderer.h"
-#include "scene/osg_view_surfaces.h"
+#include "widgets/scene/osg_renderer.h"
+#include "widgets/scene/osg_view_surfaces.h"
 
 namespace hexafly {
 

@@ -8,12 +8,13 @@
 // shown, change it only through post() / postLatest().
 #pragma once
 
-#include <QImage>
-#include <QWidget>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
+
+#include <QImage>
+#include <QWidget>
 
 namespace osg {
 class Node;

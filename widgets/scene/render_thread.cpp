@@ -1,4 +1,8 @@
-#include "scene/render_thread.h"
+#include "widgets/scene/render_thread.h"
+
+#include <algorithm>
+#include <future>
+#include <memory>
 
 #include <QCoreApplication>
 #include <QMetaObject>
@@ -8,12 +12,9 @@
 #include <QPointer>
 #include <QWidget>
 #include <QWindow>
-#include <algorithm>
-#include <future>
-#include <memory>
 
-#include "scene/osg_renderer.h"
-#include "scene/view_input.h"
+#include "widgets/scene/osg_renderer.h"
+#include "widgets/scene/view_input.h"
 
 namespace hexafly {
 

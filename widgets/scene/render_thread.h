@@ -5,14 +5,15 @@
 // frame drawn into a framebuffer object of its own and handed back.
 #pragma once
 
-#include <QThread>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
 #include <vector>
 
-#include "scene/osg_view_surfaces.h"
+#include <QThread>
+
+#include "widgets/scene/osg_view_surfaces.h"
 
 class QWindow;
 

@@ -1,6 +1,7 @@
-#include "scene/robot_scene.h"
+#include "widgets/scene/robot_scene.h"
 
 #include <algorithm>
+
 #include <osg/Geode>
 #include <osg/Light>
 #include <osg/LightSource>
@@ -9,8 +10,8 @@
 #include <osg/ShapeDrawable>
 #include <osg/Switch>
 
-#include "scene/fly_geometry.h"
-#include "scene/osg_pose.h"
+#include "widgets/scene/fly_geometry.h"
+#include "widgets/scene/osg_pose.h"
 
 namespace hexafly {
 

@@ -6,13 +6,14 @@
 #pragma once
 
 #include <array>
-#include <osg/ref_ptr>
 #include <vector>
 
-#include "robot_description.h"
-#include "scene/scene_overlays.h"
-#include "snapshot.h"
-#include "world_config.h"
+#include <osg/ref_ptr>
+
+#include "physics/robot_description.h"
+#include "physics/snapshot.h"
+#include "physics/world_config.h"
+#include "widgets/scene/scene_overlays.h"
 
 namespace osg {
 class Group;

@@ -1,8 +1,9 @@
-#include "scene/scene_overlays.h"
+#include "widgets/scene/scene_overlays.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <osg/Geode>
 #include <osg/LineWidth>
 #include <osg/ShapeDrawable>

@@ -8,13 +8,14 @@
 
 #include <array>
 #include <deque>
+
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
 #include <osg/Switch>
 #include <osg/ref_ptr>
 
-#include "snapshot.h"
-#include "world_config.h"
+#include "physics/snapshot.h"
+#include "physics/world_config.h"
 
 namespace hexafly {
 

@@ -2,11 +2,12 @@
 // origin; OSG's buttons 1 left, 2 middle, 3 right), posted like any other change to the view.
 #pragma once
 
+#include <functional>
+
 #include <QMouseEvent>
 #include <QWheelEvent>
 
-#include "scene/osg_renderer.h"
-#include "scene/osg_view_surfaces.h"
+#include "widgets/scene/osg_renderer.h"
 
 namespace hexafly {
 
@@ -21,7 +22,7 @@ inline int osgButton(Qt::MouseButton b) {
     }
 }
 
-inline ViewSurface::Op mouseOp(const QMouseEvent* e, double dpr, MouseKind kind) {
+inline std::function<void(OsgRenderer&)> mouseOp(const QMouseEvent* e, double dpr, MouseKind kind) {
     const float x = float(e->localPos().x() * dpr), y = float(e->localPos().y() * dpr);
     const int button = osgButton(e->button());
     return [x, y, button, kind](OsgRenderer& r) {
@@ -33,7 +34,7 @@ inline ViewSurface::Op mouseOp(const QMouseEvent* e, double dpr, MouseKind kind)
     };
 }
 
-inline ViewSurface::Op wheelOp(const QWheelEvent* e) {
+inline std::function<void(OsgRenderer&)> wheelOp(const QWheelEvent* e) {
     const bool up = e->angleDelta().y() > 0;
     return [up](OsgRenderer& r) { r.scroll(up); };
 }

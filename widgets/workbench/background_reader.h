@@ -4,12 +4,13 @@
 // why nothing was.
 #pragma once
 
-#include <QString>
 #include <exception>
 #include <functional>
 #include <memory>
 
-#include "workbench/work_thread.h"
+#include <QString>
+
+#include "widgets/workbench/work_thread.h"
 
 class QObject;
 

@@ -1,6 +1,6 @@
-#include "workbench/background_writer.h"
+#include "widgets/workbench/background_writer.h"
 
-#include "plots/figure_export.h"
+#include "widgets/plots/figure_export.h"
 
 namespace hexafly {
 

@@ -3,11 +3,12 @@
 // bytes and hears back, on its own thread, when the file is in place or why it is not.
 #pragma once
 
-#include <QByteArray>
-#include <QString>
 #include <functional>
 
-#include "workbench/work_thread.h"
+#include <QByteArray>
+#include <QString>
+
+#include "widgets/workbench/work_thread.h"
 
 class QObject;
 

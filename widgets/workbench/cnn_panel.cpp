@@ -1,13 +1,14 @@
-#include "workbench/cnn_panel.h"
+#include "widgets/workbench/cnn_panel.h"
+
+#include <cmath>
 
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QVBoxLayout>
-#include <cmath>
 
-#include "plots/plot_data.h"
-#include "plots/time_series_plot.h"
+#include "widgets/plots/plot_data.h"
+#include "widgets/plots/time_series_plot.h"
 
 namespace hexafly {
 

@@ -4,11 +4,12 @@
 // style (command solid, coxa dashed, double-frequency dotted).
 #pragma once
 
-#include <QStringList>
-#include <QWidget>
 #include <deque>
 
-#include "workbench/sim_worker.h"
+#include <QStringList>
+#include <QWidget>
+
+#include "widgets/workbench/sim_worker.h"
 
 class QComboBox;
 class QListWidget;

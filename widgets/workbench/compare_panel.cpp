@@ -1,15 +1,16 @@
-#include "workbench/compare_panel.h"
+#include "widgets/workbench/compare_panel.h"
 
-#include <QPen>
-#include <QVBoxLayout>
 #include <cmath>
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_series_data.h>
 
-#include "experiments/study.h"
-#include "experiments/study_curves.h"
-#include "plots/time_series_plot.h"
+#include <QPen>
+#include <QVBoxLayout>
+
+#include "lab/studies/study.h"
+#include "lab/studies/study_curves.h"
+#include "widgets/plots/time_series_plot.h"
 
 namespace hexafly {
 

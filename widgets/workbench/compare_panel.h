@@ -4,11 +4,12 @@
 // seeds; a line at the replay's current time in every plot.
 #pragma once
 
-#include <QWidget>
 #include <filesystem>
 #include <vector>
 
-#include "recording/recording.h"
+#include <QWidget>
+
+#include "physics/recording/recording_reader.h"
 
 class QwtPlotMarker;
 

@@ -1,4 +1,6 @@
-#include "workbench/control_panel.h"
+#include "widgets/workbench/control_panel.h"
+
+#include <cmath>
 
 #include <QAction>
 #include <QCheckBox>
@@ -13,11 +15,10 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
-#include <cmath>
 
-#include "experiments/experiment_params.h"
-#include "experiments/models.h"
-#include "workbench/stability_bound_label.h"
+#include "lab/registry/models.h"
+#include "lab/registry/registry.h"
+#include "widgets/workbench/stability_bound_label.h"
 
 namespace hexafly {
 

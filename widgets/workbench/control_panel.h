@@ -6,13 +6,14 @@
 // show* calls, which send nothing.
 #pragma once
 
-#include <QScrollArea>
 #include <functional>
 #include <variant>
 #include <vector>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/learning_session.h"
+#include <QScrollArea>
+
+#include "lab/registry/experiment_spec.h"
+#include "physics/learning_session.h"
 
 class QAction;
 class QCheckBox;
@@ -54,7 +55,7 @@ struct Learning {
 struct Obstacles {
     bool on;
 };
-/// A named model (experiments/models.h): the simulation and its session are rebuilt with it.
+/// A named model (lab/registry/models.h): the simulation and its session are rebuilt with it.
 struct Model {
     std::string name;
 };

@@ -1,14 +1,15 @@
-#include "workbench/exports.h"
+#include "widgets/workbench/exports.h"
 
-#include <QTextStream>
-#include <QTimer>
 #include <memory>
 #include <stdexcept>
 
-#include "params/signals.h"
-#include "plots/figure_export.h"
-#include "plots/plot_data.h"
-#include "workbench/background_writer.h"
+#include <QTextStream>
+#include <QTimer>
+
+#include "core/params/signals.h"
+#include "widgets/plots/figure_export.h"
+#include "widgets/plots/plot_data.h"
+#include "widgets/workbench/background_writer.h"
 
 namespace hexafly {
 

@@ -3,15 +3,16 @@
 // there), one per turn of the event loop; encoding and writing happen on a BackgroundWriter.
 #pragma once
 
-#include <QByteArray>
-#include <QString>
-#include <QStringList>
 #include <deque>
 #include <functional>
 #include <utility>
 #include <vector>
 
-#include "recording/samples.h"
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+#include "physics/recording/plot_samples.h"
 
 class QObject;
 class QwtPlot;

@@ -1,4 +1,4 @@
-#include "workbench/file_dialog_warmup.h"
+#include "widgets/workbench/file_dialog_warmup.h"
 
 #include <QDir>
 #include <QFileDialog>

@@ -1,4 +1,4 @@
-#include "workbench/main_window.h"
+#include "widgets/workbench/main_window.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -10,21 +10,21 @@
 #include <QStatusBar>
 #include <QTimer>
 
-#include "experiments/run_experiment.h"
-#include "scene/osg_view_widget.h"
-#include "scene/robot_scene.h"
-#include "workbench/background_reader.h"
-#include "workbench/background_writer.h"
-#include "workbench/exports.h"
-#include "workbench/file_dialog_warmup.h"
-#include "workbench/map_prelearner.h"
-#include "workbench/plot_docks.h"
-#include "workbench/replay.h"
-#include "workbench/replay_mode.h"
-#include "workbench/stability_bound_label.h"
-#include "workbench/timeline_bar.h"
-#include "workbench/video_recorder.h"
-#include "workbench/workbench_controller.h"
+#include "lab/runners/run_experiment.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/scene/robot_scene.h"
+#include "widgets/workbench/background_reader.h"
+#include "widgets/workbench/background_writer.h"
+#include "widgets/workbench/exports.h"
+#include "widgets/workbench/file_dialog_warmup.h"
+#include "widgets/workbench/map_prelearner.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/replay.h"
+#include "widgets/workbench/replay_mode.h"
+#include "widgets/workbench/stability_bound_label.h"
+#include "widgets/workbench/timeline_bar.h"
+#include "widgets/workbench/video_recorder.h"
+#include "widgets/workbench/workbench_controller.h"
 
 namespace hexafly {
 

@@ -6,18 +6,19 @@
 // main_window_actions.cpp.
 #pragma once
 
-#include <QMainWindow>
-#include <QStringList>
 #include <array>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <vector>
 
-#include "scene/scene_overlays.h"
-#include "workbench/control_panel.h"
-#include "workbench/sim_worker.h"
-#include "workbench/workbench_controller.h"
+#include <QMainWindow>
+#include <QStringList>
+
+#include "widgets/scene/scene_overlays.h"
+#include "widgets/workbench/control_panel.h"
+#include "widgets/workbench/sim_worker.h"
+#include "widgets/workbench/workbench_controller.h"
 
 class QAction;
 class QDragEnterEvent;

@@ -1,7 +1,5 @@
 // MainWindow's toolbar and menus, and the dialogs behind them: each asks what it needs and
 // hands it on (to the controller, the timeline, the exports, the video recorder).
-#include "workbench/main_window.h"
-
 #include <QAction>
 #include <QComboBox>
 #include <QDateTime>
@@ -11,15 +9,16 @@
 #include <QStatusBar>
 #include <QToolBar>
 
-#include "plots/figure_export.h"
-#include "scene/osg_view_widget.h"
-#include "workbench/background_writer.h"
-#include "workbench/exports.h"
-#include "workbench/map_prelearner.h"
-#include "workbench/plot_docks.h"
-#include "workbench/timeline_bar.h"
-#include "workbench/video_recorder.h"
-#include "workbench/workbench_controller.h"
+#include "widgets/plots/figure_export.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/workbench/background_writer.h"
+#include "widgets/workbench/exports.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/map_prelearner.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/timeline_bar.h"
+#include "widgets/workbench/video_recorder.h"
+#include "widgets/workbench/workbench_controller.h"
 
 namespace hexafly {
 

@@ -1,8 +1,6 @@
 // MainWindow's recordings: the live run recorded (File ▸ Record run…), and replay mode, in
 // which a recording (or a result folder holding one) opened from the command line, the File
 // menu or a drop drives the 3D view and every plot from the timeline.
-#include "workbench/main_window.h"
-
 #include <QAction>
 #include <QApplication>
 #include <QDateTime>
@@ -17,15 +15,16 @@
 #include <QTimer>
 #include <QUrl>
 
-#include "scene/osg_view_widget.h"
-#include "scene/robot_scene.h"
-#include "workbench/background_reader.h"
-#include "workbench/control_panel.h"
-#include "workbench/map_prelearner.h"
-#include "workbench/plot_docks.h"
-#include "workbench/replay.h"
-#include "workbench/replay_mode.h"
-#include "workbench/timeline_bar.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/scene/robot_scene.h"
+#include "widgets/workbench/background_reader.h"
+#include "widgets/workbench/control_panel.h"
+#include "widgets/workbench/main_window.h"
+#include "widgets/workbench/map_prelearner.h"
+#include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/replay.h"
+#include "widgets/workbench/replay_mode.h"
+#include "widgets/workbench/timeline_bar.h"
 
 namespace hexafly {
 

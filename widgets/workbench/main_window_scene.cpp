@@ -1,18 +1,17 @@
 // MainWindow's 3D scene: built from a robot, an arena and the head sensors (the live
 // simulation's or a recording's), drawn as a fly or as the plain shapes, with the overlays
 // the View menu switches.
-#include "workbench/main_window.h"
-
 #include <QAction>
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QTimer>
 #include <osg/Group>
 
-#include "hexapod.h"
-#include "scene/osg_view_widget.h"
-#include "scene/robot_scene.h"
-#include "workbench/control_panel.h"
+#include "physics/hexapod.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/scene/robot_scene.h"
+#include "widgets/workbench/control_panel.h"
+#include "widgets/workbench/main_window.h"
 
 namespace hexafly {
 

@@ -1,9 +1,9 @@
-#include "workbench/map_prelearner.h"
+#include "widgets/workbench/map_prelearner.h"
 
 #include <filesystem>
 
-#include "experiments/prelearning.h"
-#include "io/output_dir.h"
+#include "core/io/output_dir.h"
+#include "lab/runners/prelearning.h"
 
 namespace hexafly {
 

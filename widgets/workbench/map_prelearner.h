@@ -4,15 +4,16 @@
 // not a fresh one.
 #pragma once
 
-#include <QString>
-#include <QTemporaryDir>
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <mutex>
 
-#include "experiments/experiment_spec.h"
-#include "workbench/work_thread.h"
+#include <QString>
+#include <QTemporaryDir>
+
+#include "lab/registry/experiment_spec.h"
+#include "widgets/workbench/work_thread.h"
 
 class QObject;
 

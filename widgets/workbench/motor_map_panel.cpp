@@ -1,10 +1,10 @@
-#include "workbench/motor_map_panel.h"
+#include "widgets/workbench/motor_map_panel.h"
 
 #include <cmath>
 
-#include "plots/motor_map_plot.h"
-#include "plots/plot_style.h"
-#include "plots/time_series_plot.h"
+#include "widgets/plots/motor_map_plot.h"
+#include "widgets/plots/plot_style.h"
+#include "widgets/plots/time_series_plot.h"
 
 namespace hexafly {
 

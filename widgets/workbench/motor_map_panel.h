@@ -4,7 +4,7 @@
 
 #include <deque>
 
-#include "recording/samples.h"
+#include "physics/recording/plot_samples.h"
 
 namespace hexafly {
 

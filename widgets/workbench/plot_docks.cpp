@@ -1,18 +1,19 @@
-#include "workbench/plot_docks.h"
+#include "widgets/workbench/plot_docks.h"
+
+#include <cmath>
 
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
 #include <QTimer>
-#include <cmath>
 
-#include "derived.h"
-#include "plots/motor_map_plot.h"
-#include "plots/plot_data.h"
-#include "plots/stepping_diagram_plot.h"
-#include "plots/time_series_plot.h"
-#include "workbench/cnn_panel.h"
-#include "workbench/control_panel.h"
+#include "physics/body_measures.h"
+#include "widgets/plots/motor_map_plot.h"
+#include "widgets/plots/plot_data.h"
+#include "widgets/plots/stepping_diagram_plot.h"
+#include "widgets/plots/time_series_plot.h"
+#include "widgets/workbench/cnn_panel.h"
+#include "widgets/workbench/control_panel.h"
 
 namespace hexafly {
 
@@ -116,7 +117,7 @@ void PlotDocks::arrange(bool tiled) {
     size(tiled);
     // The window repaints its new layout with the plots left out; they follow one per
     // event-loop turn (all eight redrawn at their new sizes in one turn held the interface
-    // thread ~110 ms, README "Reliability").
+    // thread ~110 ms, docs/DEVELOPMENT.md "Soak").
     for (QDockWidget* d : plotDocks())
         d->widget()->setUpdatesEnabled(false);
     w->setUpdatesEnabled(true);
@@ -170,7 +171,7 @@ void PlotDocks::drawSamples(const std::deque<SimSample>& samples, double stepPer
     }
     m_stepping->setContacts(samples[samples.size() - keep].t, dt, contact, &cmd);
     m_stepping->replot();
-    // The speed over the preceding two cycles, in the robot's own body lengths (physics/derived.h).
+    // The speed over the preceding two cycles, in the robot's own body lengths (physics/body_measures.h).
     QVector<double> t, v, ref;
     WindowedSpeed speed(2 * stepPeriodS, bodyLengthMm);
     for (const SimSample& s : samples) {

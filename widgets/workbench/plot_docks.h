@@ -3,13 +3,14 @@
 // or every one visible. Draws the live or replayed samples into them.
 #pragma once
 
-#include <QString>
 #include <deque>
 #include <utility>
 #include <vector>
 
-#include "recording/samples.h"
-#include "workbench/motor_map_panel.h"
+#include <QString>
+
+#include "physics/recording/plot_samples.h"
+#include "widgets/workbench/motor_map_panel.h"
 
 class QDockWidget;
 class QMainWindow;

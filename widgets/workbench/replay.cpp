@@ -1,4 +1,4 @@
-#include "workbench/replay.h"
+#include "widgets/workbench/replay.h"
 
 namespace hexafly {
 

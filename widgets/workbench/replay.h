@@ -5,7 +5,7 @@
 
 #include <deque>
 
-#include "recording/recording.h"
+#include "physics/recording/recording_reader.h"
 
 namespace hexafly {
 

@@ -1,12 +1,12 @@
-#include "workbench/replay_mode.h"
+#include "widgets/workbench/replay_mode.h"
 
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QToolBar>
 
-#include "experiments/study.h"
-#include "workbench/compare_panel.h"
-#include "workbench/timeline_bar.h"
+#include "lab/studies/study.h"
+#include "widgets/workbench/compare_panel.h"
+#include "widgets/workbench/timeline_bar.h"
 
 namespace hexafly {
 

@@ -7,7 +7,7 @@
 #include <functional>
 #include <memory>
 
-#include "workbench/replay.h"
+#include "widgets/workbench/replay.h"
 
 class QDockWidget;
 class QMainWindow;

@@ -1,13 +1,13 @@
-#include "workbench/sim_worker.h"
+#include "widgets/workbench/sim_worker.h"
 
 #include <algorithm>
-#include <cmath>
-
 #include <chrono>
+#include <cmath>
 #include <time.h>
 
-#include "experiments/learning_experiments.h"
-#include "ode_runtime.h"
+#include "lab/runners/blow_up_recovery.h"
+#include "lab/runners/learning_experiments.h"
+#include "physics/ode_runtime.h"
 
 namespace hexafly {
 
@@ -131,16 +131,14 @@ void SimWorker::setError(const std::string& what) {
     ++m_errorCount;
 }
 
-// As a headless run does (RunRecord::recover): the robot is rebuilt at rest where it was after
-// the last healthy step and the simulation goes on; after kMaxRecoveries blow-ups within
-// kRecoveryWindowS of simulated time it pauses instead.
+// As a headless run does (lab/runners/blow_up_recovery.h): the robot is rebuilt at rest where it
+// was after the last healthy step and the simulation goes on; after kMaxRecoveriesInWindow
+// blow-ups within kRecoveryWindowS of simulated time it pauses instead.
 bool SimWorker::recover(const SimulationBlowUp& e) {
-    constexpr int kMaxRecoveries = 3;
-    constexpr double kRecoveryWindowS = 10.0;
     const double t = m_sim->time();
     while (!m_recoveryTimes.empty() && m_recoveryTimes.front() < t - kRecoveryWindowS)
         m_recoveryTimes.pop_front();
-    if (int(m_recoveryTimes.size()) < kMaxRecoveries) {
+    if (int(m_recoveryTimes.size()) < kMaxRecoveriesInWindow) {
         try {
             m_sim->recoverFromBlowUp();
             m_recoveryTimes.push_back(t);
@@ -153,7 +151,7 @@ bool SimWorker::recover(const SimulationBlowUp& e) {
             setError(std::string(e.what()) + "; recovery failed: " + again.what());
         }
     } else {
-        setError(std::string(e.what()) + " (" + std::to_string(kMaxRecoveries) +
+        setError(std::string(e.what()) + " (" + std::to_string(kMaxRecoveriesInWindow) +
                  " recoveries in the last 10 s failed; paused)");
     }
     m_paused = true;

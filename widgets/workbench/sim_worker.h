@@ -16,12 +16,12 @@
 #include <thread>
 #include <vector>
 
-#include "experiments/experiment_spec.h"
-#include "experiments/learning_session.h"
-#include "recording/run_recorder.h"
-#include "recording/samples.h"
-#include "simulation.h"
-#include "workbench/worker_commands.h"
+#include "lab/registry/experiment_spec.h"
+#include "physics/learning_session.h"
+#include "physics/recording/plot_samples.h"
+#include "physics/recording/run_recorder.h"
+#include "physics/simulation.h"
+#include "widgets/workbench/worker_commands.h"
 
 namespace hexafly {
 

@@ -1,12 +1,11 @@
 // SimWorker's recordings (split from sim_worker.cpp): a recording the user starts and stops,
 // and the live history behind the timeline (a temporary recording at 25 Hz that lets the user
 // scrub back), both written on the worker thread by RunRecorder.
-#include "workbench/sim_worker.h"
-
 #include <filesystem>
 #include <unistd.h>
 
-#include "experiments/learning_experiments.h"
+#include "lab/runners/learning_experiments.h"
+#include "widgets/workbench/sim_worker.h"
 
 namespace hexafly {
 

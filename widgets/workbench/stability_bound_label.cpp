@@ -1,4 +1,4 @@
-#include "workbench/stability_bound_label.h"
+#include "widgets/workbench/stability_bound_label.h"
 
 namespace hexafly {
 

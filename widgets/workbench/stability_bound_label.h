@@ -5,7 +5,7 @@
 
 #include <QLabel>
 
-#include "cpg/command_network.h"
+#include "core/cpg/command_network.h"
 
 namespace hexafly {
 

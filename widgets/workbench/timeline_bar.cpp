@@ -1,4 +1,6 @@
-#include "workbench/timeline_bar.h"
+#include "widgets/workbench/timeline_bar.h"
+
+#include <algorithm>
 
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -10,7 +12,6 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
-#include <algorithm>
 
 namespace hexafly {
 

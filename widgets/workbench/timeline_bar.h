@@ -4,11 +4,12 @@
 // the frames listens through onSeek.
 #pragma once
 
-#include <QWidget>
 #include <functional>
 #include <vector>
 
-#include "recording/recording.h"
+#include <QWidget>
+
+#include "physics/recording/recording_reader.h"
 
 class QComboBox;
 class QLabel;

@@ -1,13 +1,13 @@
-#include "workbench/video_recorder.h"
+#include "widgets/workbench/video_recorder.h"
 
 #include <QImage>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTimer>
 
-#include "plots/figure_export.h"
-#include "scene/osg_view_widget.h"
-#include "workbench/background_writer.h"
+#include "widgets/plots/figure_export.h"
+#include "widgets/scene/osg_view_widget.h"
+#include "widgets/workbench/background_writer.h"
 
 namespace hexafly {
 

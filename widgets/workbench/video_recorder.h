@@ -3,8 +3,9 @@
 // thread) in the chosen folder.
 #pragma once
 
-#include <QString>
 #include <cstddef>
+
+#include <QString>
 
 class QImage;
 class QProcess;

@@ -1,4 +1,4 @@
-#include "workbench/work_thread.h"
+#include "widgets/workbench/work_thread.h"
 
 #include <QCoreApplication>
 #include <QMetaObject>

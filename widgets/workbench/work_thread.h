@@ -2,13 +2,14 @@
 // answer back to the interface thread: the BackgroundWriter's and BackgroundReader's engine.
 #pragma once
 
-#include <QPointer>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <mutex>
 #include <thread>
 #include <utility>
+
+#include <QPointer>
 
 class QObject;
 

@@ -1,10 +1,10 @@
-#include "workbench/workbench_controller.h"
-
-#include "workbench/overloaded.h"
-#include "experiments/experiment_params.h"
+#include "widgets/workbench/workbench_controller.h"
 
 #include <QCoreApplication>
 #include <QMetaObject>
+
+#include "lab/registry/registry.h"
+#include "widgets/workbench/overloaded.h"
 
 namespace hexafly {
 

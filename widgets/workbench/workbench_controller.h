@@ -3,14 +3,15 @@
 // seed and the Motor Map settings a rebuilt session must get back; it draws nothing.
 #pragma once
 
-#include <QPointer>
-#include <QString>
 #include <functional>
 #include <string>
 
-#include "experiments/scenario.h"
-#include "workbench/control_panel.h"
-#include "workbench/sim_worker.h"
+#include <QPointer>
+#include <QString>
+
+#include "lab/registry/scenario.h"
+#include "widgets/workbench/control_panel.h"
+#include "widgets/workbench/sim_worker.h"
 
 class QObject;
 

@@ -1,6 +1,6 @@
-#include "workbench/worker_commands.h"
+#include "widgets/workbench/worker_commands.h"
 
-#include "workbench/overloaded.h"
+#include "widgets/workbench/overloaded.h"
 
 namespace hexafly {
 
@@ -20,7 +20,7 @@ std::string commandName(const WorkerCommand& c) {
 void applyCommand(const WorkerCommand& c, Simulation& sim, LearningSession& session) {
     std::visit(Overloaded{[&](const cmd::SetPhases& p) { sim.controller().setPhases(p.phases); },
                           [&](const cmd::SetLegLag& l) { sim.controller().setLegLag(l.leg, l.degrees); },
-                          [&](const cmd::SetStepPeriod& p) { sim.controller().setStepPeriod(p.seconds); },
+                          [&](const cmd::SetStepPeriod& p) { session.setStepPeriod(p.seconds); },
                           [&](const cmd::SetCouplingGain& k) { sim.controller().setCouplingGain(k.k); },
                           [&](const cmd::SetLearning& l) {
                               ReferenceProfile p = l.reference;

@@ -8,7 +8,7 @@
 #include <string>
 #include <variant>
 
-#include "experiments/learning_session.h"
+#include "physics/learning_session.h"
 
 namespace hexafly {
 

@@ -1,10 +1,10 @@
 // Tests for core/cnn/cell.cpp: the Eq. 5.1 cell against SPEC §1 and §2.5.
-#include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "cnn/cell.h"
+#include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+
+#include "core/cnn/cell.h"
 
 using namespace hexafly;
 

@@ -1,8 +1,8 @@
 // Tests for core/cnn/cycle_phase.cpp: the time phase grows uniformly along the cycle.
 #include <gtest/gtest.h>
 
-#include "cnn/cycle_phase.h"
-#include "cnn/rotation.h"
+#include "core/cnn/cycle_phase.h"
+#include "core/cnn/rotation.h"
 
 using namespace hexafly;
 

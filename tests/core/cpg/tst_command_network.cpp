@@ -1,14 +1,14 @@
 // Tests for core/cpg/command_network.cpp: the Laplacian's structure, spectrum and kernel,
 // and the contraction numbers of Eq. 5.8 (SPEC §2.3-2.6, §7).
-#include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "cnn/rotation.h"
-#include "cpg/command_network.h"
+#include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+
+#include "core/cnn/rotation.h"
+#include "core/cpg/command_network.h"
 
 using namespace hexafly;
 

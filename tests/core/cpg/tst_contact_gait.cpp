@@ -2,11 +2,11 @@
 // with a given duty factor read as that gait, also when the hind feet stay down longer at both
 // ends (as the swing gates keep them), a pair far from Table 5.1 as free, a robot that stops
 // stepping as unread; the tally adds the times up.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "cpg/contact_gait.h"
+#include <gtest/gtest.h>
+
+#include "core/cpg/contact_gait.h"
 
 using namespace hexafly;
 

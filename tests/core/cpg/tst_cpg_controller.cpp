@@ -2,7 +2,7 @@
 // parameter validation.
 #include <gtest/gtest.h>
 
-#include "cpg/cpg_controller.h"
+#include "core/cpg/cpg_controller.h"
 
 using namespace hexafly;
 

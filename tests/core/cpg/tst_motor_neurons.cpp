@@ -1,13 +1,13 @@
 // Tests for the leg motor-neuron layer in core/cpg/cpg_controller.cpp (SPEC §3.2-3.3, §7):
 // one-way locking of the coxa neurons, the impulsive double-frequency cells, and leg
 // disconnection leaving the command network untouched, and the stride factors of the reflex's turn.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "cnn/rotation.h"
-#include "cpg/cpg_controller.h"
-#include "cpg/leg_kinematics.h"
+#include <gtest/gtest.h>
+
+#include "core/cnn/rotation.h"
+#include "core/cpg/cpg_controller.h"
+#include "core/cpg/leg_kinematics.h"
 
 using namespace hexafly;
 

@@ -1,14 +1,14 @@
 // Tests for the command network's phase locking (core/cpg/cpg_controller.cpp driving
 // core/cpg/command_network.cpp): from random initial states the measured lags converge to the
 // imposed ones (SPEC §7), for the gait presets and for arbitrary phase pairs.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 
-#include "cnn/cycle_phase.h"
-#include "cnn/rotation.h"
-#include "cpg/cpg_controller.h"
+#include <gtest/gtest.h>
+
+#include "core/cnn/cycle_phase.h"
+#include "core/cnn/rotation.h"
+#include "core/cpg/cpg_controller.h"
 
 using namespace hexafly;
 

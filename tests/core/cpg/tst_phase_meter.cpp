@@ -1,10 +1,10 @@
 // Tests for core/cpg/phase_meter.cpp on synthetic signals with known lags.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "cnn/rotation.h"
-#include "cpg/phase_meter.h"
+#include <gtest/gtest.h>
+
+#include "core/cnn/rotation.h"
+#include "core/cpg/phase_meter.h"
 
 using namespace hexafly;
 

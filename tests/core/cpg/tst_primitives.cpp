@@ -1,13 +1,13 @@
 // Tests for core/cpg/primitives.cpp and core/cpg/leg_kinematics.cpp: driven by the real CNN
 // signals, the primitives keep the stance foot on the ground and give the design stride
 // (SPEC §3.4, §7: height error < 0.02 mm, strides within 3 % of S = 1.8 mm).
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "cpg/cpg_controller.h"
-#include "cpg/leg_kinematics.h"
-#include "cpg/primitive_design.h"
+#include <gtest/gtest.h>
+
+#include "core/cpg/cpg_controller.h"
+#include "core/cpg/leg_kinematics.h"
+#include "core/cpg/primitive_design.h"
 
 using namespace hexafly;
 

@@ -1,29 +1,25 @@
 // Tests for core/io/atomic_file.cpp and core/io/output_dir.cpp.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 
-#include "io/atomic_file.h"
-#include "io/output_dir.h"
+#include <gtest/gtest.h>
+
+#include "core/io/atomic_file.h"
+#include "core/io/output_dir.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("hexafly-test-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
 std::size_t entries(const fs::path& d) {
     return std::distance(fs::directory_iterator(d), fs::directory_iterator());
 }
 }  // namespace
 
 TEST(AtomicFile, UncommittedWriteLeavesNothing) {
-    const fs::path d = freshDir("atomic");
-    fs::create_directories(d);
+    const ScratchDir d("atomic");
     {
         AtomicFileWriter w(d / "a.csv");
         w.stream() << "partial";
@@ -45,11 +41,11 @@ TEST(AtomicFile, UncommittedWriteLeavesNothing) {
     in >> s;
     EXPECT_EQ(s, "new");
     EXPECT_EQ(entries(d), 1u);
-    fs::remove_all(d);
 }
 
 TEST(OutputDir, AbandonRemovesWhatTheRunCreated) {
-    const fs::path d = freshDir("outdir") / "nested" / "run";
+    const ScratchDir tmp("outdir");
+    const fs::path d = tmp / "outdir" / "nested" / "run";
     OutputDir out;
     out.prepare(d);
     EXPECT_TRUE(fs::is_directory(d));
@@ -59,8 +55,7 @@ TEST(OutputDir, AbandonRemovesWhatTheRunCreated) {
 }
 
 TEST(OutputDir, ExistingFolderKeepsForeignFiles) {
-    const fs::path d = freshDir("existing");
-    fs::create_directories(d);
+    const ScratchDir d("existing");
     std::ofstream(d / "mine.txt") << "keep";
     OutputDir out;
     out.prepare(d);
@@ -68,16 +63,13 @@ TEST(OutputDir, ExistingFolderKeepsForeignFiles) {
     out.abandon();
     EXPECT_TRUE(fs::exists(d / "mine.txt"));
     EXPECT_FALSE(fs::exists(d / "summary.json"));
-    fs::remove_all(d);
 }
 
 TEST(OutputDir, UnusableFoldersAreReported) {
-    const fs::path d = freshDir("file");
-    fs::create_directories(d);
+    const ScratchDir d("file");
     std::ofstream(d / "plain") << "x";
     OutputDir out;
     EXPECT_THROW(out.prepare(d / "plain"), std::runtime_error);
     EXPECT_THROW(out.prepare(d / "plain" / "sub"), std::runtime_error);
     EXPECT_THROW(out.prepare("/proc/hexafly-cannot-exist"), std::runtime_error);
-    fs::remove_all(d);
 }

@@ -1,25 +1,22 @@
 // The recording container: values come back bit for bit, blocks check themselves, and a file
 // cut anywhere (a killed run) reads up to its last whole block.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
-#include "io/recording_file.h"
-#include "io/state_archive.h"
+#include <gtest/gtest.h>
+
+#include "core/io/recording_file.h"
+#include "core/io/state_archive.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path tempFile(const std::string& name) {
-    return fs::temp_directory_path() / ("hexafly-rec-" + std::to_string(::getpid()) + "-" + name);
-}
 
 std::uint32_t bits(float f) {
     std::uint32_t b;
@@ -27,9 +24,10 @@ std::uint32_t bits(float f) {
     return b;
 }
 
-// Three channels, 10 frames, blocks of 4: three blocks, one event in the second.
-fs::path writeSample(const std::string& name) {
-    const fs::path f = tempFile(name);
+// Three channels, 10 frames, blocks of 4: three blocks, one event in the second; written into
+// the test's folder.
+fs::path writeSample(const ScratchDir& dir, const std::string& name) {
+    const fs::path f = dir / name;
     RecordingWriter w(f, {{"experiment", "test"}}, {"a", "b", "c"}, PartFile::Open::Fresh, {}, 4);
     for (int k = 0; k < 10; ++k) {
         if (k == 5)
@@ -76,7 +74,8 @@ TEST(RecordingFile, AQuantisedChannelComesBackOnItsGrid) {
 }
 
 TEST(RecordingFile, AWrittenFileReadsBackWithItsHeaderFramesAndEvents) {
-    const fs::path f = writeSample("whole");
+    const ScratchDir dir("rec-whole");
+    const fs::path f = writeSample(dir, "whole");
     const RecordingData d = readRecording(f);
     EXPECT_EQ(d.header["experiment"], "test");
     EXPECT_EQ(d.header["version"], kRecordingFormatVersion);
@@ -92,18 +91,18 @@ TEST(RecordingFile, AWrittenFileReadsBackWithItsHeaderFramesAndEvents) {
     ASSERT_EQ(d.events.size(), 1u);
     EXPECT_EQ(d.events[0]["kind"], "fall");
     EXPECT_THROW(d.channel("nope"), RecordingFileError);
-    fs::remove(f);
 }
 
 TEST(RecordingFile, AFileCutAnywhereReadsUpToItsLastWholeBlock) {
-    const fs::path f = writeSample("cut");
+    const ScratchDir dir("rec-cut");
+    const fs::path f = writeSample(dir, "cut");
     std::ifstream in(f, std::ios::binary);
     const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const RecordingData whole = readRecording(f);
     std::size_t lastFrames = 0;
     int shortReads = 0, cleanCuts = 0;
     for (std::size_t cut = 0; cut < all.size(); ++cut) {
-        const fs::path g = tempFile("cut-part");
+        const fs::path g = dir / "cut-part";
         std::ofstream(g, std::ios::binary).write(all.data(), std::streamsize(cut));
         try {
             const RecordingData d = readRecording(g);
@@ -123,11 +122,11 @@ TEST(RecordingFile, AFileCutAnywhereReadsUpToItsLastWholeBlock) {
     EXPECT_GT(shortReads, 0);
     EXPECT_EQ(lastFrames, 8u);
     EXPECT_EQ(cleanCuts, 3) << "after the header and after blocks 1 and 2; every other cut says where it stopped";
-    fs::remove(f);
 }
 
 TEST(RecordingFile, ACorruptBlockStopsTheReadingThereAndSaysSo) {
-    const fs::path f = writeSample("corrupt");
+    const ScratchDir dir("rec-corrupt");
+    const fs::path f = writeSample(dir, "corrupt");
     std::fstream io(f, std::ios::binary | std::ios::in | std::ios::out);
     io.seekg(0, std::ios::end);
     const auto size = std::size_t(io.tellg());
@@ -137,11 +136,11 @@ TEST(RecordingFile, ACorruptBlockStopsTheReadingThereAndSaysSo) {
     const RecordingData d = readRecording(f);
     EXPECT_EQ(d.frames(), 8u);
     EXPECT_NE(d.truncated.find("block 3"), std::string::npos) << d.truncated;
-    fs::remove(f);
 }
 
 TEST(RecordingFile, WhatIsNotARecordingIsRefusedNamingTheFile) {
-    const fs::path f = tempFile("notrec");
+    const ScratchDir dir("rec-notrec");
+    const fs::path f = dir / "notrec";
     std::ofstream(f) << "{\"hello\": 1}";
     try {
         readRecording(f);
@@ -149,12 +148,12 @@ TEST(RecordingFile, WhatIsNotARecordingIsRefusedNamingTheFile) {
     } catch (const RecordingFileError& e) {
         EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos);
     }
-    EXPECT_THROW(readRecording(tempFile("missing")), RecordingFileError);
-    fs::remove(f);
+    EXPECT_THROW(readRecording(dir / "missing"), RecordingFileError);
 }
 
 TEST(RecordingFile, ACheckpointCutsTheFileBackOnResume) {
-    const fs::path f = tempFile("resume");
+    const ScratchDir dir("rec-resume");
+    const fs::path f = dir / "resume";
     std::string saved;
     {
         RecordingWriter w(f, {}, {"a"}, PartFile::Open::Fresh, {}, 100);
@@ -179,5 +178,4 @@ TEST(RecordingFile, ACheckpointCutsTheFileBackOnResume) {
     ASSERT_EQ(d.frames(), 9u);
     for (int k = 0; k < 9; ++k)
         EXPECT_EQ(d.columns[0][k], float(k));
-    fs::remove(f);
 }

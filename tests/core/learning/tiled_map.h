@@ -10,9 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/state_archive.h"
-
-#include "learning/motor_map.h"
+#include "core/io/state_archive.h"
+#include "core/learning/motor_map.h"
 
 namespace hexafly::maptest {
 

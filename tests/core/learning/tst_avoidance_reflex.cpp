@@ -1,7 +1,7 @@
 // Tests for core/learning/avoidance_reflex.cpp (SPEC §3.6).
 #include <gtest/gtest.h>
 
-#include "learning/avoidance_reflex.h"
+#include "core/learning/avoidance_reflex.h"
 
 using namespace hexafly;
 

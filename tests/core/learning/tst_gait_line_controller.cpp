@@ -2,12 +2,12 @@
 // nearest point of a start off it, the integral law with its clamps and its 40-deg steps, and
 // the controller in place of the map in a SpeedLearner (nothing learned), against hand-worked
 // cases.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "learning/gait_line_controller.h"
-#include "learning/speed_learner.h"
+#include <gtest/gtest.h>
+
+#include "core/learning/gait_line_controller.h"
+#include "core/learning/speed_learner.h"
 
 using namespace hexafly;
 

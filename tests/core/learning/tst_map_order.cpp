@@ -1,10 +1,10 @@
 // The topographic order of a Motor Map's input weights (core/learning/map_order.cpp), on hand
 // cases: Spearman's rho with ties, and a lattice whose error weights follow it or do not.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "learning/map_order.h"
+#include <gtest/gtest.h>
+
+#include "core/learning/map_order.h"
 
 using namespace hexafly;
 

@@ -1,18 +1,19 @@
 // Tests for core/learning/motor_map.cpp: initialisation, winner, exploration, the exact update
 // rules of Eqs. 5.9-5.12 and their gating, freezing, and the JSON file (SPEC §5.2-5.3, §5.5).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "learning/motor_map.h"
+#include "core/learning/motor_map.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,9 +24,6 @@ MotorMap::Vec v2(double x, double y) {
     MotorMap::Vec v(2);
     v << x, y;
     return v;
-}
-fs::path tmp(const std::string& name) {
-    return fs::temp_directory_path() / ("hexafly-mm-" + name + "-" + std::to_string(::getpid()) + ".json");
 }
 }  // namespace
 
@@ -143,12 +141,13 @@ TEST(MotorMap, FrozenMapDoesNotLearn) {
 }
 
 TEST(MotorMap, SavesAndLoadsExactly) {
+    const ScratchDir dir("mm-roundtrip");
     MotorMapParams p;
     p.inputDim = 2;
     MotorMap m(p, 9);
     MotorMap::Action act = m.propose(v2(0.1, 0.57));
     m.learn(act, v2(0.1, 0.57), 0.3);
-    const fs::path f = tmp("roundtrip");
+    const fs::path f = dir / "roundtrip.json";
     m.save(f.string());
     const MotorMap back = MotorMap::load(f.string());
     EXPECT_EQ(back.params().inputDim, 2);
@@ -170,11 +169,11 @@ TEST(MotorMap, SavesAndLoadsExactly) {
     p.fallFailsTrial = true;
     MotorMap(p, 9).save(f.string());
     EXPECT_TRUE(MotorMap::load(f.string()).params().fallFailsTrial);
-    fs::remove(f);
 }
 
 TEST(MotorMap, CorruptOrIncompatibleFilesAreNamed) {
-    const fs::path f = tmp("bad");
+    const ScratchDir dir("mm-bad");
+    const fs::path f = dir / "bad.json";
     auto expectLoadError = [&](const std::string& content, const std::string& needle) {
         std::ofstream(f) << content;
         try {
@@ -199,7 +198,6 @@ TEST(MotorMap, CorruptOrIncompatibleFilesAreNamed) {
     j["params"]["rows"] = "three";
     expectLoadError(j.dump(), "bad 'params'");
     expectLoadError("", "not valid JSON");
-    fs::remove(f);
     EXPECT_THROW(MotorMap::load("/nonexistent/map.json"), std::runtime_error);
     EXPECT_THROW(m.save("/proc/hexafly/map.json"), std::runtime_error);
 }
@@ -385,6 +383,7 @@ TEST(MotorMap, InputWeightsLearnOnEveryTrialOnlyWhenAsked) {
 }
 
 TEST(MotorMap, AConstantInputRateReplacesEtaForTheInputsOnly) {
+    const ScratchDir dir("mm-rate");
     MotorMapParams p;
     p.inputAlwaysLearns = true;
     p.inputRate = 0.02;
@@ -398,7 +397,7 @@ TEST(MotorMap, AConstantInputRateReplacesEtaForTheInputsOnly) {
     EXPECT_NEAR(m.wIn(q)(0), before(0) + 0.02 * (0.05 - before(0)), 1e-12);
     EXPECT_NEAR(m.wIn(q + 1)(0), beforeNext(0) + 0.02 * m.neighbourhood(q + 1, q) * (0.05 - beforeNext(0)), 1e-12);
     EXPECT_GT(m.wOut(q).norm(), 0.5 * act.increment.norm()) << "the output still learns at eta(0) = 1";
-    const std::string file = testing::TempDir() + "/rate_map.json";
+    const std::string file = (dir / "rate_map.json").string();
     m.save(file);
     EXPECT_DOUBLE_EQ(MotorMap::load(file).params().inputRate, 0.02) << "saved with the map";
     p.inputRate = 1.5;
@@ -406,6 +405,7 @@ TEST(MotorMap, AConstantInputRateReplacesEtaForTheInputsOnly) {
 }
 
 TEST(MotorMap, FixedInputWeightsStayWhileTheRewardedOutputsLearn) {
+    const ScratchDir dir("mm-fixed");
     MotorMapParams p;
     p.inputFixed = true;
     p.inputAlwaysLearns = true;  // overridden: fixed wins
@@ -418,10 +418,9 @@ TEST(MotorMap, FixedInputWeightsStayWhileTheRewardedOutputsLearn) {
     EXPECT_TRUE(m.learn(act, v1(0.05), 1.0)) << "a rewarded trial";
     EXPECT_EQ(m.wIn(q), before) << "the input weights never move";
     EXPECT_NEAR((m.wOut(q) - m.eta(0) * act.increment).norm(), 0.0, 1e-12) << "the output learns as before";
-    const fs::path f = tmp("fixed");
+    const fs::path f = dir / "fixed.json";
     m.save(f.string());
     EXPECT_TRUE(MotorMap::load(f.string()).params().inputFixed) << "saved with the map";
-    fs::remove(f);
     EXPECT_FALSE(MotorMapParams{}.inputFixed);
 }
 
@@ -443,6 +442,7 @@ TEST(MotorMap, AFrozenMapThatSearchesExploresButNeverLearns) {
 }
 
 TEST(MotorMap, AFixedStepLengthMakesTheOutputsDirectionsOnly) {
+    const ScratchDir dir("mm-steplength");
     MotorMapParams p;
     p.errorScaledSteps = true;
     p.errorScaleBlS = 0.25;
@@ -465,10 +465,9 @@ TEST(MotorMap, AFixedStepLengthMakesTheOutputsDirectionsOnly) {
     plain.setFrozen(true);
     EXPECT_NEAR(plain.propose(v1(0.4)).increment.norm(), 5.0, 1e-12);
     // Saved with the map, so that a frozen run steps as the map learned to.
-    const fs::path f = tmp("steplength");
+    const fs::path f = dir / "steplength.json";
     m.save(f.string());
     EXPECT_DOUBLE_EQ(MotorMap::load(f.string()).params().stepLengthDeg, 30.0);
-    fs::remove(f);
     p.stepLengthDeg = -1;
     EXPECT_THROW(validateMotorMapParams(p), std::invalid_argument);
 }

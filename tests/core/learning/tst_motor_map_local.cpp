@@ -2,20 +2,20 @@
 // each neuron's output w_out + A u, u the phases' offset from the neuron's own phases; a fresh
 // one acts as the constant map; NLMS learns a direction that turns inside a tile, which the
 // constant map cannot; the file, the checkpoint and the parameter checks.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/state_archive.h"
-#include "learning/motor_map.h"
-#include "tiled_map.h"
+#include "core/io/state_archive.h"
+#include "core/learning/motor_map.h"
+#include "tests/core/learning/tiled_map.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 using maptest::at;
 
@@ -88,9 +88,10 @@ TEST(MotorMapLocal, ALocalMapLearnsADirectionThatTurnsInsideATile) {
 }
 
 TEST(MotorMapLocal, TheJacobiansSurviveTheFileAndTheCheckpoint) {
+    const ScratchDir dir("mml");
     MotorMap m(tiled(true), 3);
     teachTheValley(m, 60);
-    const fs::path f = fs::temp_directory_path() / ("hexafly-mml-" + std::to_string(::getpid()) + ".json");
+    const fs::path f = dir / "map.json";
     m.save(f.string());
     const MotorMap back = MotorMap::load(f.string());
     EXPECT_TRUE(back.params().localLinear);
@@ -106,7 +107,6 @@ TEST(MotorMapLocal, TheJacobiansSurviveTheFileAndTheCheckpoint) {
     const nlohmann::json pj = nlohmann::json::parse(std::ifstream(f));
     EXPECT_FALSE(pj["params"].contains("local_linear")) << "other maps' files stay as they were";
     EXPECT_FALSE(pj["neurons"][0].contains("jacobian"));
-    fs::remove(f);
 
     MotorMap restored(tiled(true), 99);
     EXPECT_TRUE(maptest::restoreState(m, restored));

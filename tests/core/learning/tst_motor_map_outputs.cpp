@@ -3,22 +3,21 @@
 // mean of every rewarded direction, where Eq. 5.12's rate forgets the early ones; unrewarded
 // trials leave it. outputSlope: the output points down the least-squares slope of the speed
 // changes of every trial, rewarded or not. Files, checkpoints and parameter checks of both.
-#include <gtest/gtest.h>
-
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/state_archive.h"
-#include "learning/motor_map.h"
-#include "tiled_map.h"
+#include "core/io/state_archive.h"
+#include "core/learning/motor_map.h"
+#include "tests/core/learning/tiled_map.h"
+#include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 using maptest::at;
 
@@ -70,10 +69,11 @@ TEST(MotorMapMean, AnUnrewardedTrialLeavesTheOutput) {
 }
 
 TEST(MotorMapMean, TheMeanSurvivesTheFileAndTheCheckpoint) {
+    const ScratchDir dir("mmm");
     MotorMap m(tiled(true), 3);
     teach(m, 40, 0, 1.0);
     teach(m, 0, 40, 1.0);
-    const fs::path f = fs::temp_directory_path() / ("hexafly-mmm-" + std::to_string(::getpid()) + ".json");
+    const fs::path f = dir / "map.json";
     m.save(f.string());
     MotorMap back = MotorMap::load(f.string());
     EXPECT_TRUE(back.params().outputMean);
@@ -88,7 +88,6 @@ TEST(MotorMapMean, TheMeanSurvivesTheFileAndTheCheckpoint) {
     const nlohmann::json pj = nlohmann::json::parse(std::ifstream(f));
     EXPECT_FALSE(pj["params"].contains("output_mean")) << "other maps' files stay as they were";
     EXPECT_FALSE(pj["neurons"][0].contains("output_mass"));
-    fs::remove(f);
 
     MotorMap restored(tiled(true), 99);
     EXPECT_TRUE(maptest::restoreState(m, restored));
@@ -147,15 +146,15 @@ TEST(MotorMapSlope, AnUnmeasuredTrialTeachesNoSlope) {
 }
 
 TEST(MotorMapSlope, TheFitSurvivesTheFileAndTheCheckpoint) {
+    const ScratchDir dir("mms");
     MotorMap m(slopeParams(), 4);
     probePlane(m, Eigen::Vector2d(0.003, 0.001), 5);
-    const fs::path f = fs::temp_directory_path() / ("hexafly-mms-" + std::to_string(::getpid()) + ".json");
+    const fs::path f = dir / "map.json";
     m.save(f.string());
     MotorMap back = MotorMap::load(f.string());
     EXPECT_TRUE(back.params().outputSlope);
     EXPECT_NEAR((back.slope(5) - m.slope(5)).norm(), 0.0, 1e-15);
     maptest::expectBadNeuronField(f.string(), 3, "slope_moments", {-1.0, 0.0, 1.0, 0.0, 0.0});  // Sxx < 0
-    fs::remove(f);
     MotorMap restored(slopeParams(), 99);
     EXPECT_TRUE(maptest::restoreState(m, restored));
     EXPECT_EQ(restored.slope(5), m.slope(5));

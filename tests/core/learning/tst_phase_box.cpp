@@ -2,7 +2,7 @@
 // of phases, wrap-around ranges, and the validation messages.
 #include <gtest/gtest.h>
 
-#include "learning/phase_box.h"
+#include "core/learning/phase_box.h"
 
 using namespace hexafly;
 

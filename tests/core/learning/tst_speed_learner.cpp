@@ -1,11 +1,11 @@
 // Tests for core/learning/speed_learner.cpp on a toy plant: the measurement protocol (settle one
 // cycle, measure two), window discarding under the reflex, DRF against the last valid reward,
 // and the frozen map's integral behaviour (SPEC §5.3-5.5).
-#include <gtest/gtest.h>
-
 #include <cmath>
 
-#include "learning/speed_learner.h"
+#include <gtest/gtest.h>
+
+#include "core/learning/speed_learner.h"
 
 using namespace hexafly;
 

@@ -1,0 +1,77 @@
+#include "lab/runners/run_summary.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/io/atomic_file.h"
+#include "core/io/state_archive.h"
+#include "core/params/param.h"
+#include "lab/registry/registry.h"
+#include "physics/simulation.h"
+
+namespace hexafly {
+
+void RunSummary::markBlowUp(const SimulationBlowUp& e, double timeS) {
+    blewUp = true;
+    blowUpStep = e.step;
+    blowUpTimeS = timeS;
+    message = e.what();
+}
+
+nlohmann::ordered_json recoveriesJson(const std::vector<Recovery>& list) {
+    auto j = nlohmann::ordered_json::array();
+    for (const Recovery& x : list)
+        j.push_back({{"step", x.step}, {"time_s", x.timeS}, {"reason", x.reason}, {"action", x.action}});
+    return j;
+}
+
+std::vector<Recovery> recoveriesFromJson(const nlohmann::json& j) {
+    std::vector<Recovery> out;
+    try {
+        for (const auto& x : j)
+            out.push_back({x.at("step").get<std::int64_t>(), x.at("time_s").get<double>(),
+                           x.at("reason").get<std::string>(), x.at("action").get<std::string>()});
+    } catch (const nlohmann::json::exception& e) {
+        throw CheckpointError(std::string("malformed recoveries: ") + e.what());
+    }
+    return out;
+}
+
+double RunSummary::value(const std::string& name) const {
+    for (const auto& [n, v] : metrics)
+        if (n == name)
+            return v;
+    return std::nan("");
+}
+
+void writeSummary(const ExperimentSpec& spec, RunSummary& r, OutputDir& out) {
+    nlohmann::ordered_json j;
+    j["experiment"] = experimentName(spec.kind);
+    j["seed"] = spec.seed;
+    j["status"] = r.status();
+    if (r.blewUp)
+        j["blow_up"] = {{"step", r.blowUpStep}, {"time_s", r.blowUpTimeS}, {"message", r.message}};
+    else
+        j["blow_up"] = nullptr;
+    j["recoveries"] = recoveriesJson(r.recoveries);
+    j["timing"] = {{"sim_time_s", r.simTimeS},
+                   {"wall_time_s", r.wallTimeS},
+                   {"real_time_factor", r.wallTimeS > 0 ? nlohmann::ordered_json(r.simTimeS / r.wallTimeS) : nullptr}};
+    j["settings"] = settingsOf(spec);
+    for (auto it = r.results.begin(); it != r.results.end(); ++it)
+        j[it.key()] = it.value();
+    const auto path = out.file("summary.json");
+    writeFileAtomically(path, jsonText(j, 2) + "\n");
+    r.summaryFile = path.string();
+}
+
+std::int64_t steadyNowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+double secondsSince(std::int64_t startNs) {
+    return double(steadyNowNs() - startNs) * 1e-9;
+}
+
+}  // namespace hexafly
