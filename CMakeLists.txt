@@ -89,6 +89,7 @@ set(CPACK_PACKAGE_CONTACT "hexafly developers <hexafly@localhost>")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES TRUE)  # (the package without debug information)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
 

@@ -53,6 +53,47 @@ def ladder_rung(path, change):
     return None
 
 
+def loo_tables(base):
+    """The leave-one-out tests at the current default (scripts/collect_loo.py): per CSV, the
+    departure, the experiment, and the runs in band with it and without, paired by seed."""
+    rows = []
+    for f in sorted(os.listdir(base)):
+        if not (f.startswith("loo_learn_") or f.startswith("loo_track_")):
+            continue
+        kind = f.split("_")[1]
+        rule = learn_in_band if kind == "learn" else track_in_band
+        with_, without, name, values = {}, {}, None, {}
+        for r in csv.DictReader(open(os.path.join(base, f))):
+            name = name or next(iter(r))
+            side = with_ if r["with_departure"] == "1" else without
+            side[r["seed"]] = rule(r)
+            values[r["with_departure"]] = r[name]
+        test = "learn 0.57 BL/s from G1" if kind == "learn" else "track 0.71 → 0.57 → 0.71 BL/s"
+        rows.append((name, values.get("1"), values.get("0"), test, with_, without))
+    return rows
+
+
+def render_loo(base):
+    rows = sorted(loo_tables(base), key=lambda r: (r[0], r[3]))
+    if not rows:
+        return []
+    out = ["#### Each departure left out of the current default", "",
+           "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
+           "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
+           ""]
+    body = []
+    for name, on, off, test, with_, without in rows:
+        r = row(f"`{name}={on}` (without: {off})", "", test, with_, without)
+        body.append([r[0], r[2], r[3], r[4], r[5], r[6], r[7]])
+    out += table(["departure", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict"],
+                 body) + [""]
+    out += ["Command: the default, and the default with one departure left out, on the same seeds, e.g.", "",
+            "    hexafly --headless study learn --target 0.57 --seeds 321-340",
+            "    hexafly --headless study learn --target 0.57 --seeds 321-340 --set learning.gate=paper",
+            "    scripts/collect_loo.py DIR learning.gate=paper learn   # joins them into docs/results/models/", ""]
+    return out
+
+
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
     out = ["### Departures that left the default", "",
@@ -76,11 +117,11 @@ def render_departures(root):
                         "learn 0.57 BL/s from G1, left out of the default", 
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
-        return out + ["(not measured yet)", ""]
+        return out + ["(not measured yet)", ""] + render_loo(base)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
             "    hexafly --headless study track --vary \"learning.prelearn_speeds_bl_s=" + VARYING + ";0.57\" "
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
-    return out
+    return out + render_loo(base)
