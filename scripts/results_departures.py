@@ -80,7 +80,8 @@ def render_loo(base):
     out = ["#### Each departure left out of the current default", "",
            "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
            "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
-           ""]
+           "The verdicts change the default together, once every departure has been tested in the same default",
+           "(the default below is the one these runs had).", ""]
     body = []
     for name, on, off, test, with_, without in rows:
         r = row(f"`{name}={on}` (without: {off})", "", test, with_, without)
