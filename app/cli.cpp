@@ -156,6 +156,8 @@ void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
             throw UsageError("option --out needs a folder name");
     } else if (a == "--quiet") {
         inv.quiet = true;
+    } else if (a == "--overwrite") {
+        inv.overwrite = true;
     } else if (a == "--threads") {
         inv.threads = int(parseCount(a, value(), 1, 64));
     } else if (a == "--seeds") {
@@ -241,6 +243,8 @@ void Parser::finish() {
         throw UsageError("option " + opt + " does not apply to " + where);
     };
     const bool study = inv.command == Command::Study;
+    if (inv.overwrite && !inv.outDir && inv.command != Command::Resume)
+        throw UsageError("option --overwrite needs --out DIR (a default output folder is always a new one)");
     for (const std::string& o : runOptions) {
         if (((o == "--seeds" || o == "--ladder") && inv.command == Command::Paper))
             continue;

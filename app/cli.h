@@ -36,6 +36,7 @@ struct Invocation {
     ExperimentSpec spec;                           ///< forKind(kind) with `values` applied
     std::optional<std::string> outDir;             ///< --out
     bool quiet = false;                            ///< --quiet
+    bool overwrite = false;                        ///< --overwrite: replace the results --out holds
     std::optional<int> threads;                    ///< --threads
     Shard shard;                                   ///< --shard I/N
     std::vector<std::uint64_t> seeds;              ///< study: --seeds A-B[,C...]

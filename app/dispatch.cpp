@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "lab/console_progress.h"
@@ -9,6 +10,7 @@
 #include "lab/report/paper_report.h"
 #include "lab/runners/run_checkpoint.h"
 #include "lab/runners/run_experiment.h"
+#include "lab/result_folder.h"
 #include "lab/studies/merge_results.h"
 #include "lab/studies/study.h"
 #include "physics/robot_description.h"
@@ -205,6 +207,42 @@ int run(const cli::Invocation& inv, OutputDir& out) {
     return 1;
 }
 
+// The folder a command writes: locked for this process (FolderLock), and refused when it holds
+// results (another run's, finished or not) unless --overwrite removes them first. Resuming
+// takes the lock only. Throws ResultFolderError (exit 2); prepares `out` on success.
+std::unique_ptr<FolderLock> claimFolder(const cli::Invocation& inv, OutputDir& out, const std::filesystem::path& dir) {
+    std::unique_ptr<FolderLock> lock;
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) {
+        lock = std::make_unique<FolderLock>(dir);
+        if (inv.command != cli::Command::Resume) {
+            if (const std::optional<std::string> held = heldResults(dir)) {
+                if (!inv.overwrite)
+                    throw ResultFolderError(dir.string() + " holds the results of " + *held +
+                                            ". To keep them, write elsewhere (--out OTHER)" +
+                                            (held->find("unfinished") != std::string::npos
+                                                 ? " or finish that run (--resume " + dir.string() + ")"
+                                                 : std::string()) +
+                                            "; to replace them, add --overwrite");
+                removeResults(dir);
+            }
+        }
+    }
+    out.prepare(dir);
+    if (!lock)
+        lock = std::make_unique<FolderLock>(dir);
+    return lock;
+}
+
+// merge refuses a shard folder that a process is still writing.
+void refuseLockedInputs(const cli::Invocation& inv) {
+    for (const std::string& in : inv.mergeInputs)
+        if (const std::optional<long> pid = FolderLock::holder(in))
+            throw ResultFolderError("cannot merge " + in + ": it is still being written" +
+                                    (*pid > 0 ? " (pid " + std::to_string(*pid) + ")" : std::string()) +
+                                    "; merge it when that run has finished");
+}
+
 int fail(OutputDir& out, const std::string& what, int status) {
     out.abandon();
     std::cerr << "hexafly: " << what << "\n";
@@ -215,14 +253,22 @@ int fail(OutputDir& out, const std::string& what, int status) {
 
 int runHeadless(const cli::Invocation& inv) {
     OutputDir out;
+    std::unique_ptr<FolderLock> lock;  // held until the command ends
+    try {
+        if (inv.command == cli::Command::Merge)
+            refuseLockedInputs(inv);
+        lock =
+            claimFolder(inv, out, inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label));
+    } catch (const std::exception& e) {
+        std::cerr << "hexafly: " << e.what() << "\n";
+        return 2;
+    }
     if (inv.command == cli::Command::Resume) {
         // What a resumed run writes continues an earlier process's folder: a failure must
         // not delete it. The files stay as the kill left them, ready for another --resume.
-        OutputDir resumed;
         try {
-            resumed.prepare(*inv.outDir);
-            const int status = run(inv, resumed);
-            std::cout << "results are in " << resumed.path().string() << "\n";
+            const int status = run(inv, out);
+            std::cout << "results are in " << out.path().string() << "\n";
             return status;
         } catch (const std::exception& e) {
             const bool bad = dynamic_cast<const std::invalid_argument*>(&e) ||
@@ -232,18 +278,9 @@ int runHeadless(const cli::Invocation& inv) {
             return bad ? 2 : 1;
         }
     }
-    if (inv.command != cli::Command::Merge) {
-        try {
-            out.prepare(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label));
-        } catch (const std::exception& e) {
-            std::cerr << "hexafly: " << e.what() << "\n";
-            return 2;
-        }
-    }
     try {
         const int status = run(inv, out);
-        std::cout << "results are in " << (inv.command == cli::Command::Merge ? *inv.outDir : out.path().string())
-                  << "\n";
+        std::cout << "results are in " << out.path().string() << "\n";
         return status;
     } catch (const cli::UsageError& e) {
         return fail(out, std::string(e.what()) + "\n(see hexafly --help)", 2);

@@ -85,7 +85,11 @@ const char* kTail = R"(
 Run options:
   --target V           short for --profile V: one reference speed in BL/s  [learn, track, generalize]
   --out DIR            output folder, created if missing
-                       (default results/EXPERIMENT-YYYYmmdd-HHMMSS)
+                       (default results/EXPERIMENT-YYYYmmdd-HHMMSS). A folder that holds a
+                       run's, study's, landscape's or report's results is refused (exit 2,
+                       naming them); one process writes a folder at a time
+  --overwrite          with --out: remove the results the folder holds first (hexafly's own
+                       files only: a folder that holds anything else is refused even then)
   --threads N          worker threads, 1-64 (default: the machine's cores); results do not
                        depend on it                            [landscape, study, paper]
   --seeds A-B[,C...]   study and the paper report: the seeds, e.g. 1-10 or 1,4,7

@@ -23,6 +23,7 @@ add_library(hexlab STATIC
   runners/run_checkpoint.cpp
   studies/study.cpp
   parallel_for.cpp
+  result_folder.cpp
   studies/study_files.cpp
   studies/study_maps.cpp
   studies/study_resume.cpp

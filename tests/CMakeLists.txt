@@ -35,6 +35,10 @@ hexafly_gtest(tst_cli app/tst_cli.cpp)
 target_link_libraries(tst_cli PRIVATE hexcli)
 target_compile_definitions(tst_cli PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
 add_dependencies(tst_cli hexafly)
+hexafly_gtest(tst_result_folder app/tst_result_folder.cpp)
+target_link_libraries(tst_result_folder PRIVATE hexcli)
+target_compile_definitions(tst_result_folder PRIVATE HEXAFLY_EXE="$<TARGET_FILE:hexafly>")
+add_dependencies(tst_result_folder hexafly)
 
 hexafly_gtest(tst_physics
   physics/tst_robot_description.cpp

@@ -31,9 +31,8 @@ public:
     virtual std::vector<std::string> learnRun(const LearnResult& r, const ExperimentSpec& spec,
                                               const std::string& dir) = 0;
     /// The speed landscape with a phase trajectory (and its box) over it, to file.
-    virtual void landscape(const LandscapeResult& r, double stepDeg, const std::string& title,
-                           const std::string& file, const std::vector<double>& phi2, const std::vector<double>& phi3,
-                           const PhaseBox& box) = 0;
+    virtual void landscape(const LandscapeResult& r, double stepDeg, const std::string& title, const std::string& file,
+                           const std::vector<double>& phi2, const std::vector<double>& phi3, const PhaseBox& box) = 0;
     /// Fig. 5.2 from a gaits.csv's G1 rows into dir, and its numbers.
     virtual Fig52Numbers fig52(const std::filesystem::path& gaitsCsv, const std::filesystem::path& dir) = 0;
 };

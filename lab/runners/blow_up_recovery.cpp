@@ -12,8 +12,8 @@ bool recoverRun(RunSummary& run, Simulation& sim, const SimulationBlowUp& e,
         recent += t - r.timeS <= kRecoveryWindowS ? 1 : 0;
     if (recent >= kMaxRecoveriesInWindow) {
         run.markBlowUp(e, t);
-        run.message += " (" + std::to_string(recent) + " recoveries in the last " + std::to_string(int(kRecoveryWindowS)) +
-                   " s failed)";
+        run.message += " (" + std::to_string(recent) + " recoveries in the last " +
+                       std::to_string(int(kRecoveryWindowS)) + " s failed)";
         return false;
     }
     const Recovery r{e.step, t, e.what(), ""};

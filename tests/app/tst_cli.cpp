@@ -16,35 +16,16 @@
 #include "core/cnn/rotation.h"
 #include "core/learning/motor_map.h"
 #include "lab/registry/registry.h"
+#include "tests/app/hexafly_process.h"
 #include "tests/scratch_dir.h"
 
 using namespace hexafly;
+using hexafly::testing::readFile;
+using hexafly::testing::runHexafly;
 using hexafly::testing::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-struct RunResult {
-    int status = -1;
-    std::string output;
-};
-
-RunResult runHexafly(const std::string& args) {
-    RunResult r;
-    const std::string cmd = std::string(HEXAFLY_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[4096];
-    while (p && fgets(buf, sizeof buf, p))
-        r.output += buf;
-    const int st = p ? pclose(p) : -1;
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
-
-std::string readFile(const fs::path& f) {
-    std::ifstream in(f);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // The length (deg) of the first step a track.csv records.
 double firstStepDeg(const fs::path& csv) {
     std::ifstream in(csv);

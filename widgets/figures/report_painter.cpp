@@ -18,8 +18,8 @@ std::vector<std::string> ReportPainter::learnRun(const LearnResult& r, const Exp
 }
 
 void ReportPainter::landscape(const LandscapeResult& r, double stepDeg, const std::string& title,
-                              const std::string& file, const std::vector<double>& phi2,
-                              const std::vector<double>& phi3, const PhaseBox& box) {
+                              const std::string& file, const std::vector<double>& phi2, const std::vector<double>& phi3,
+                              const PhaseBox& box) {
     writeLandscapeFigure(r, stepDeg, QString::fromStdString(title), file, phi2, phi3, box);
 }
 
