@@ -172,7 +172,8 @@ FolderLock::FolderLock(const fs::path& dir) : m_file(dir / kFileName) {
         }
         // A holder that finished removes the file before it lets go: the lock taken may be on a
         // file no longer in the folder. Keep it only if the folder's file is still this one.
-        struct stat held {}, named {};
+        struct stat held {
+        }, named{};
         if (::fstat(m_fd, &held) == 0 && ::stat(m_file.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
             held.st_dev == named.st_dev) {
             const std::string pid = std::to_string(::getpid()) + "\n";

@@ -126,8 +126,8 @@ TEST(ResultFolder, AKilledHolderLeavesNoLockAndTheRunResumesAtOnce) {
     const ScratchDir tmp("rf-killed");
     const fs::path d = tmp / "learn";
     const std::string exe = HEXAFLY_EXE, out = d.string();
-    const char* argv[] = {exe.c_str(), "--headless", "learn", "--duration", "300", "--checkpoint", "20",
-                          "--quiet", "--out", out.c_str(), nullptr};
+    const char* argv[] = {exe.c_str(), "--headless", "learn", "--duration", "300",  "--checkpoint",
+                          "20",        "--quiet",    "--out", out.c_str(),  nullptr};
     pid_t pid = 0;
     ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, const_cast<char**>(argv), environ), 0);
     // Wait for its first checkpoint, then check that a second writer is refused while it runs.

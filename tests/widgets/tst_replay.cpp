@@ -1,16 +1,20 @@
 // Recordings in the workbench (offscreen, no OpenGL needed): a recorded live run replays
 // exactly the samples the live plots had, a seek lands on the right frame, a headless learn's
 // folder opens at its last iteration, and what cannot be opened is refused by name.
+#include <QAbstractButton>
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <cstring>
 
 #include <cmath>
 
+#include "lab/result_folder.h"
 #include "lab/registry/experiment_spec.h"
 #include "lab/runners/learning_experiments.h"
 #include "lab/studies/study.h"
@@ -189,6 +193,49 @@ private Q_SLOTS:
         QVERIFY(int(w.learned().size()) < res.iterations);
         for (const LearnSample& l : w.learned())
             QVERIFY(l.it.tS <= 20.0 + 1e-9);
+    }
+
+    // A folder a headless run is still writing (its lock held) opens as it is, read-only, and
+    // the workbench says so.
+    void aFolderStillBeingWrittenOpensReadOnlyAndSaysSo() {
+        QTemporaryDir dir;
+        learnInto(dir.filePath("learn"), 30, 4);
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        {
+            const FolderLock writing(dir.filePath("learn").toStdString());
+            w.openInBackground(dir.filePath("learn"));
+            QTRY_VERIFY(w.replaying());
+            QVERIFY2(w.statusBar()->currentMessage().contains("is still being written by a headless run (pid "),
+                     qPrintable(w.statusBar()->currentMessage()));
+            w.leaveReplay();
+        }
+        w.openInBackground(dir.filePath("learn"));
+        QTRY_VERIFY(w.replaying());
+        QVERIFY2(!w.statusBar()->currentMessage().contains("still being written"),
+                 qPrintable(w.statusBar()->currentMessage()));
+    }
+
+    // Writing files into a folder (every plot's export, the video's frames) over files of the
+    // same names asks first; a folder without them is written without a question.
+    void writingOverFilesInAFolderAsksFirst() {
+        QTemporaryDir dir;
+        MainWindow w(defaultSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        QVERIFY(w.confirmReplacing("Export", dir.path(), {"speed.png", "speed.csv"}));
+        QFile(dir.filePath("speed.csv")).open(QIODevice::WriteOnly);
+        for (const auto answer : {QMessageBox::No, QMessageBox::Yes}) {
+            QString asked;
+            QTimer::singleShot(0, [&] {
+                QTRY_VERIFY(QApplication::activeModalWidget() != nullptr);
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                QVERIFY(box);
+                asked = box->text();
+                box->button(answer)->click();
+            });
+            QCOMPARE(w.confirmReplacing("Export", dir.path(), {"speed.png", "speed.csv"}), answer == QMessageBox::Yes);
+            QVERIFY2(asked.contains("holds 1 of the files this writes (speed.csv)"), qPrintable(asked));
+        }
     }
 
     void comparingNRunsDrawsNCurvesAndAStudyItsBands() {

@@ -113,6 +113,10 @@ public:
     std::uint64_t framesDrawn() const;  ///< in all (frameTimesMs keeps the first 100 000)
     const std::vector<double>& refreshDurationsMs() const { return m_refreshDurations; }
 
+    /// Whether writing `names` into dir may replace the files of those names already there
+    /// (asks when there are any).
+    bool confirmReplacing(const QString& title, const QString& dir, const QStringList& names);
+
 protected:
     void closeEvent(QCloseEvent* e) override;
     void showEvent(QShowEvent* e) override;

@@ -3,9 +3,12 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -165,11 +168,33 @@ void MainWindow::saveMapDialog() {
     });
 }
 
+// Writing into a folder over files already there asks first (the file dialogs ask for one file).
+bool MainWindow::confirmReplacing(const QString& title, const QString& dir, const QStringList& names) {
+    QStringList there;
+    for (const QString& n : names)
+        if (QFileInfo::exists(QDir(dir).filePath(n)))
+            there << n;
+    if (there.isEmpty())
+        return true;
+    return QMessageBox::question(this, title,
+                                 QString("%1 already holds %2 of the files this writes (%3%4). Replace them?")
+                                     .arg(dir)
+                                     .arg(there.size())
+                                     .arg(there.mid(0, 3).join(", "))
+                                     .arg(there.size() > 3 ? ", ..." : "")) == QMessageBox::Yes;
+}
+
 void MainWindow::exportPlotsDialog() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Export every plot (PNG, SVG, PDF, CSV) to folder");
     if (dir.isEmpty())
         return;
-    exportInBackground(exportJobs(m_docks->plots(), m_samples, dir), dir, *m_writer, this,
+    std::vector<ExportJob> jobs = exportJobs(m_docks->plots(), m_samples, dir);
+    QStringList names;
+    for (const ExportJob& j : jobs)
+        names << j.name;
+    if (!confirmReplacing("Export", dir, names))
+        return;
+    exportInBackground(std::move(jobs), dir, *m_writer, this,
                        {[this](const QString& s) { statusBar()->showMessage(s, 8000); },
                         [this](const QString& e) { warn("Export", e); }});
 }
@@ -202,7 +227,8 @@ void MainWindow::toggleVideo(bool on) {
         return;
     }
     const QString dir = QFileDialog::getExistingDirectory(this, "Record the 3D view into folder");
-    if (!dir.isEmpty())
+    const QStringList frames = dir.isEmpty() ? QStringList() : QDir(dir).entryList({"frame_*.png"}, QDir::Files);
+    if (!dir.isEmpty() && confirmReplacing("Record video", dir, frames))
         m_video->start(dir);
 }
 
