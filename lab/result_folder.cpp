@@ -158,7 +158,8 @@ FolderLock::FolderLock(const fs::path& dir) : m_file(dir / kFileName) {
     for (int attempt = 0; attempt < 100; ++attempt) {
         m_fd = ::open(m_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
         if (m_fd < 0)
-            throw ResultFolderError("cannot lock the folder " + dir.string() + ": " + std::strerror(errno));
+            throw ResultFolderError("output folder " + dir.string() +
+                                    " is not writable (its lock file: " + std::strerror(errno) + ")");
         if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
             const int err = errno;
             ::close(m_fd);

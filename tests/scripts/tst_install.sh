@@ -27,6 +27,15 @@ if grep -q -a "$src/resources" "$p/bin/hexafly"; then fail "the program holds th
 # this user may make one (root, or unprivileged user namespaces); otherwise the checks below
 # still show the program reads its resources from the prefix.
 hide=()
+# A sanitizer's suppressions file named under the source tree is copied out of it first.
+for v in ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS TSAN_OPTIONS; do
+    val=${!v:-}
+    if [[ $val == *"suppressions=$src/"* ]]; then
+        f=$(sed -E "s|.*suppressions=($src/[^:]*).*|\1|" <<< "$val")
+        cp "$f" "$tmp/$v.supp"
+        export "$v=${val//$f/$tmp/$v.supp}"
+    fi
+done
 if unshare -m --propagation private true 2> /dev/null; then
     hide=(unshare -m --propagation private sh -c 'mount -t tmpfs none "$0" && exec "$@"' "$src")
 elif unshare -rm true 2> /dev/null; then
