@@ -126,8 +126,10 @@ std::optional<std::string> heldResults(const fs::path& dir) {
                (when.empty() ? std::string() : " (" + when.substr(2) + ")");
     }
     for (const char* f : {"landscape.csv", "shard.json"})
-        if (fs::exists(dir / f, ec))
-            return "a landscape (" + writtenAt(dir / f).substr(2) + ")";
+        if (fs::exists(dir / f, ec)) {
+            const std::string when = writtenAt(dir / f);
+            return "a landscape" + (when.empty() ? std::string() : " (" + when.substr(2) + ")");
+        }
     if (anyPartFile(dir))
         return std::string("an unfinished run (its part files)");
     return std::nullopt;
@@ -138,7 +140,8 @@ void removeResults(const fs::path& dir) {
     std::vector<fs::path> ours;
     for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
         const std::string n = e.path().filename().string();
-        if (!isHexaflyEntry(n, e.is_directory(ec)))
+        std::error_code kind;
+        if (!isHexaflyEntry(n, e.is_directory(kind)))
             throw ResultFolderError(dir.string() + " holds " + n +
                                     ", which hexafly did not write: --overwrite removes only hexafly's results, so it "
                                     "leaves this folder alone (move that file away, or write elsewhere with --out)");
