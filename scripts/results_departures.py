@@ -81,11 +81,16 @@ def render_loo(base):
            "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
            "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
            "The verdicts change the default together, once every departure has been tested in the same default",
-           "(the default below is the one these runs had).", ""]
+           "(the default below is the one these runs had). A departure that brings more runs into the band than",
+           "it loses with 0.05 ≤ p < 0.3 is measured on 20 more held-out seeds (341–360) and decided on all 40.",
+           ""]
     body = []
     for name, on, off, test, with_, without in rows:
         r = row(f"`{name}={on}` (without: {off})", "", test, with_, without)
-        body.append([r[0], r[2], r[3], r[4], r[5], r[6], r[7]])
+        seeds = sorted(s for s in with_ if s in without)
+        f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
+        verdict = r[7] if r[7] == "pays" or not (f > l and p < 0.3) else "undecided: 20 more seeds"
+        body.append([r[0], r[2], r[3], r[4], r[5], r[6], verdict])
     out += table(["departure", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict"],
                  body) + [""]
     out += ["Command: the default, and the default with one departure left out, on the same seeds, e.g.", "",
