@@ -29,7 +29,7 @@ json readJson(const fs::path& f) {
     return j.is_discarded() ? json::object() : j;
 }
 
-// ", written 2026-12-24 14:02" (the file's modification time), or "" when unreadable.
+// ", written YYYY-MM-DD HH:MM" (the file's modification time, local), or "" when unreadable.
 std::string writtenAt(const fs::path& f, const char* verb = "written") {
     std::error_code ec;
     const auto t = fs::last_write_time(f, ec);

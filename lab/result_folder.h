@@ -17,7 +17,7 @@ struct ResultFolderError : std::runtime_error {
 };
 
 /// What of hexafly's results dir holds, e.g. "the results of a learn run (seed 3, status ok,
-/// written 2026-12-24 14:02)"; nullopt when it holds none (missing, empty, or other files only).
+/// written YYYY-MM-DD HH:MM)"; nullopt when it holds none (missing, empty, or other files only).
 std::optional<std::string> heldResults(const std::filesystem::path& dir);
 
 /// For --overwrite: removes every entry of dir that hexafly writes. When dir holds anything
