@@ -206,14 +206,17 @@ private Q_SLOTS:
             const FolderLock writing(dir.filePath("learn").toStdString());
             w.openInBackground(dir.filePath("learn"));
             QTRY_VERIFY(w.replaying());
-            QVERIFY2(w.statusBar()->currentMessage().contains("is still being written by a headless run (pid "),
-                     qPrintable(w.statusBar()->currentMessage()));
+            const QString line = w.statusText();
+            QVERIFY2(line.contains(QString("(still being written by pid %1 when read: shown read-only)")
+                                       .arg(QCoreApplication::applicationPid())),
+                     qPrintable(line));
+            w.timeline()->seekTime(10.0);  // it stays said while the recording is shown
+            QVERIFY(w.statusText().contains("shown read-only"));
             w.leaveReplay();
         }
         w.openInBackground(dir.filePath("learn"));
         QTRY_VERIFY(w.replaying());
-        QVERIFY2(!w.statusBar()->currentMessage().contains("still being written"),
-                 qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY2(!w.statusText().contains("still being written"), qPrintable(w.statusText()));
     }
 
     // Writing files into a folder (every plot's export, the video's frames) over files of the

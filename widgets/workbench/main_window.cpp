@@ -214,6 +214,16 @@ void MainWindow::updateStatus() {
         reportNewError(m_worker->error());
 }
 
+namespace {
+// For a folder a headless run was still writing when it was read: what the status line says.
+QString writerNote(const std::optional<long>& writer) {
+    if (!writer)
+        return {};
+    return QString("(still being written by %1 when read: shown read-only)   ")
+        .arg(*writer > 0 ? QString("pid %1").arg(*writer) : QString("another process"));
+}
+}  // namespace
+
 QString MainWindow::statusText() const {
     QString s;
     if (replay())
@@ -221,7 +231,8 @@ QString MainWindow::statusText() const {
                 .arg(QString::fromStdString(replay()->recording().title()))
                 .arg(m_last.time, 0, 'f', 2)
                 .arg(timeline()->frame() + 1)
-                .arg(timeline()->frames());
+                .arg(timeline()->frames()) +
+            writerNote(m_replayMode->writer());
     else if (m_preLearner->running())
         return QString("learning the scenario's Motor Map first, as its headless run does (%1): %2 % of %3 s "
                        "simulated (then the scenario's test runs with it)")

@@ -117,6 +117,10 @@ public:
     /// (asks when there are any).
     bool confirmReplacing(const QString& title, const QString& dir, const QStringList& names);
 
+    /// The status line (time, phases, learning; in replay the recording and, for a folder a
+    /// headless run was still writing when read, that it is shown read-only).
+    QString statusText() const;
+
 protected:
     void closeEvent(QCloseEvent* e) override;
     void showEvent(QShowEvent* e) override;
@@ -158,7 +162,6 @@ private:
     void takeLatestSnapshot();
     void drawSamples();
     void updateStatus();
-    QString statusText() const;
     void reportNewError(const std::string& err);
     void warn(const QString& title, const QString& text);  ///< non-modal: nothing waits on it
     void learnScenarioMap(const WorkbenchController::Opened& o);

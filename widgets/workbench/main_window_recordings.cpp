@@ -15,7 +15,6 @@
 #include <QTimer>
 #include <QUrl>
 
-#include "lab/result_folder.h"
 #include "widgets/scene/osg_view_widget.h"
 #include "widgets/scene/robot_scene.h"
 #include "widgets/workbench/background_reader.h"
@@ -128,15 +127,6 @@ void MainWindow::openInBackground(const QString& fileOrFolder, double atS, std::
                 warn("Open", fileOrFolder + ": " + e.what());
                 return;
             }
-            // A folder a headless run is still writing is shown as it was when read; the
-            // workbench writes nothing into it.
-            const QFileInfo info(fileOrFolder);
-            const QString folder = info.isDir() ? info.absoluteFilePath() : info.absolutePath();
-            if (const std::optional<long> pid = FolderLock::holder(folder.toStdString()))
-                statusBar()->showMessage(QString("%1 is still being written by a headless run%2: shown as it was "
-                                                 "when read (read-only); open it again for what it holds later")
-                                             .arg(folder)
-                                             .arg(*pid > 0 ? QString(" (pid %1)").arg(*pid) : QString()));
             if (shown)
                 shown();
         });

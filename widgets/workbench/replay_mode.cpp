@@ -4,6 +4,7 @@
 #include <QMainWindow>
 #include <QToolBar>
 
+#include "lab/result_folder.h"
 #include "lab/studies/study.h"
 #include "widgets/workbench/compare_panel.h"
 #include "widgets/workbench/timeline_bar.h"
@@ -52,13 +53,16 @@ ReplayMode::ReplayMode(QMainWindow* window)
 ReplayMode::~ReplayMode() = default;
 
 ReplayMode::Loaded ReplayMode::load(const std::filesystem::path& given) {
-    Loaded l{Recording::open(recordingToOpen(given)), given};
+    Loaded l{Recording::open(recordingToOpen(given)), given, std::nullopt};
     l.recording.requireFrames();
+    std::error_code ec;
+    l.writer = FolderLock::holder(std::filesystem::is_directory(given, ec) ? given : given.parent_path());
     return l;
 }
 
 void ReplayMode::show(Loaded loaded, double atS) {
     const std::filesystem::path given = loaded.given;
+    m_writer = loaded.writer;
     m_replay = std::make_unique<Replay>(std::move(loaded.recording));
     const Recording& r = m_replay->recording();
     if (onEnter)

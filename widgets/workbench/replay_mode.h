@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <functional>
 #include <memory>
 
@@ -34,6 +35,9 @@ public:
     struct Loaded {
         Recording recording;
         std::filesystem::path given;
+        /// The folder was still being written by a headless run when read (its lock held):
+        /// that process's pid (0: unknown); it is shown as read, and nothing is written into it.
+        std::optional<long> writer;
     };
     /// Reads a recording, a result folder holding one, or a study folder's first finished
     /// run's; any thread. Throws RecordingFileError naming the file and the problem.
@@ -55,11 +59,14 @@ public:
 
     /// The recording replayed; nullptr while live.
     const Replay* current() const { return m_replay.get(); }
+    /// Who was writing the folder shown when it was read (Loaded::writer).
+    std::optional<long> writer() const { return m_writer; }
     TimelineBar* timeline() const { return m_timeline; }
     ComparePanel* compare() const { return m_compare; }
 
 private:
     std::unique_ptr<Replay> m_replay;
+    std::optional<long> m_writer;
     TimelineBar* m_timeline;
     QToolBar* m_bar;
     ComparePanel* m_compare;
