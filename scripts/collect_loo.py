@@ -5,11 +5,14 @@ study that leaves it out (--set NAME=PAPER_VALUE), on the same seeds, as one tab
 columns are NAME with the value each run had and with_departure (1: the default's run, 0: the
 run without the departure).
 
-    scripts/collect_loo.py DIR NAME=VALUE KIND [NAME=VALUE KIND ...]
+    scripts/collect_loo.py DIR NAME=VALUE KIND[:FOLDER] [NAME=VALUE KIND[:FOLDER] ...]
 
-DIR holds loo_KIND_base/ and loo_KIND_<NAME=VALUE with '=.,' as '_'>/ (KIND: learn or track);
-writes docs/results/models/loo_KIND_<name>.csv. The default's value of NAME comes from the base
-study's runs (their summary.json settings)."""
+DIR holds loo_KIND_base/ and loo_KIND_<NAME=VALUE with '=.,' as '_'>/ (KIND: learn or track;
+KIND:FOLDER names the second loo_KIND_FOLDER/ instead, for a departure left out by an option
+such as --phase-box). Where DIR also holds loo2_KIND_base/ and its loo2_KIND_... (20 more seeds
+for a departure left undecided), their runs join the table. Writes
+docs/results/models/loo_KIND_<name>.csv. The default's value of NAME comes from the base study's
+runs (their summary.json settings)."""
 import csv
 import json
 import os
@@ -37,13 +40,20 @@ def main(argv):
     src = argv[0]
     for change, kind in zip(argv[1::2], argv[2::2]):
         name, value = change.split("=", 1)
-        base = os.path.join(src, f"loo_{kind}_base")
-        left = os.path.join(src, f"loo_{kind}_{folder_name(change)}")
-        for d in (base, left):
-            if not os.path.exists(os.path.join(d, "study.csv")):
-                raise SystemExit(f"{d}/study.csv: missing (the study has not finished)")
+        kind, _, folder = kind.partition(":")
+        folder = folder or folder_name(change)
+        pairs = []
+        for prefix in ("loo", "loo2"):
+            base = os.path.join(src, f"{prefix}_{kind}_base")
+            left = os.path.join(src, f"{prefix}_{kind}_{folder}")
+            if prefix != "loo" and not os.path.exists(left):
+                continue
+            for d in (base, left):
+                if not os.path.exists(os.path.join(d, "study.csv")):
+                    raise SystemExit(f"{d}/study.csv: missing (the study has not finished)")
+            pairs += [(base, default_value(base, name), 1), (left, value, 0)]
         rows, header = [], None
-        for d, v, with_it in ((base, default_value(base, name), 1), (left, value, 0)):
+        for d, v, with_it in pairs:
             with open(os.path.join(d, "study.csv")) as f:
                 r = csv.reader(f)
                 h = next(r)
