@@ -84,19 +84,61 @@ def render_loo(base):
            "(the default below is the one these runs had). A departure that brings more runs into the band than",
            "it loses with 0.05 ≤ p < 0.3 is measured on 20 more held-out seeds (341–360) and decided on all 40.",
            ""]
-    body = []
+    body, decided = [], {}
     for name, on, off, test, with_, without in rows:
         r = row(f"`{name}={on}` (without: {off})", "", test, with_, without)
         seeds = sorted(s for s in with_ if s in without)
         f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
-        verdict = r[7] if r[7] == "pays" or not (f > l and p < 0.3) else "undecided: 20 more seeds"
+        undecided = r[7] != "pays" and f > l and p < 0.3 and len(seeds) < 40
+        verdict = "undecided: 20 more seeds" if undecided else r[7]
         body.append([r[0], r[2], r[3], r[4], r[5], r[6], verdict])
+        decided.setdefault(f"`{name}={on}`", []).append((test.split(" ")[0], verdict))
     out += table(["departure", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict"],
                  body) + [""]
+    out += ["Each departure stays in the default when it pays on one test; it leaves when it pays on none",
+            "and is undecided on none:", ""]
+    for dep, tests in decided.items():
+        pays = [t for t, v in tests if v == "pays"]
+        open_ = [t for t, v in tests if v.startswith("undecided")]
+        fate = (f"stays (pays on {' and '.join(pays)})" if pays else
+                f"undecided on {' and '.join(open_)}" if open_ else "leaves the default")
+        out.append(f"- {dep}: {fate}")
+    out.append("")
     out += ["Command: the default, and the default with one departure left out, on the same seeds, e.g.", "",
             "    hexafly --headless study learn --target 0.57 --seeds 321-340",
             "    hexafly --headless study learn --target 0.57 --seeds 321-340 --set learning.gate=paper",
             "    scripts/collect_loo.py DIR learning.gate=paper learn   # joins them into docs/results/models/", ""]
+    return out
+
+
+def render_default_change(base):
+    """The default after the leave-one-out verdicts against the former one, paired by seed
+    (scripts/collect_default_change.py)."""
+    out, body, former = [], [], None
+    for kind in ("learn", "track"):
+        path = os.path.join(base, f"default_change_{kind}.csv")
+        if not os.path.exists(path):
+            continue
+        rule = learn_in_band if kind == "learn" else track_in_band
+        test = "learn 0.57 BL/s from G1" if kind == "learn" else "track 0.71 → 0.57 → 0.71 BL/s"
+        now, then = {}, {}
+        for r in csv.DictReader(open(path)):
+            (now if r["default"] == "current" else then)[r["seed"]] = rule(r)
+            former = former if former and len(former) >= len(r["former_values"]) else r["former_values"]
+        r = row("", "", test, now, then)
+        body.append([r[2], r[3], r[4], r[5], r[6]])
+    if not body:
+        return []
+    out += ["#### The default against the former one", "",
+            "The departures that left the default leave it together; the default they leave is measured",
+            "against the former one (every departure back in) on seeds none of the tests above used, paired",
+            "by seed. The former values (each test sets those it uses):", "",
+            f"    {former}", ""]
+    out += table(["test", "seeds", "in band, current default", "former default", "brought in, lost, p"], body) + [""]
+    out += ["Command: the study, and the same study with the former values set again, e.g.", "",
+            "    hexafly --headless study track --seeds 361-380",
+            "    hexafly --headless study track --seeds 361-380 --set learning.gate=strict ...",
+            "    scripts/collect_default_change.py CURRENT FORMER track", ""]
     return out
 
 
@@ -123,11 +165,11 @@ def render_departures(root):
                         "learn 0.57 BL/s from G1, left out of the default", 
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
-        return out + ["(not measured yet)", ""] + render_loo(base)
+        return out + ["(not measured yet)", ""] + render_loo(base) + render_default_change(base)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
             "    hexafly --headless study track --vary \"learning.prelearn_speeds_bl_s=" + VARYING + ";0.57\" "
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
-    return out + render_loo(base)
+    return out + render_loo(base) + render_default_change(base)

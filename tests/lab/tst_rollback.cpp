@@ -41,7 +41,10 @@ LearnResult learn(const fs::path& dir, double maxLinkSpeed) {
                     {"learning.input_update", "rewarded"},
                     {"learning.turn_whole_leg", false},
                     {"learning.turn_in_swing", false},
-                    {"learning.search_floor", 0.8}});
+                    {"learning.search_floor", 0.8},
+                    {"learning.gate", "strict"},
+                    {"learning.tolerance_bl_s", 0.025},
+                    {"learning.confirm_windows", 2}});
     s.map.stepLengthDeg = 0;  // the trajectory the speed limit below was found on (the rule is not under test)
     applyParams(s, hexafly::testing::stickingRobot());  // ... on the sticking robot
     // A limit a fast leg exceeds once (a tibia at 156 mm/s at t = 18.96 s): a "blow-up".

@@ -58,7 +58,10 @@ for k in learn track; do
   [[ -f $tmp/ladder/study_ladder_$k/ladder.csv ]]
   grep -q ",mechanism,\"" "$tmp/ladder/study_ladder_$k/ladder.csv"
 done
-[[ $(grep -c "<td>engineering</td>" "$tmp/ladder/index.html") -ge 2 ]]
+# ... and the report shows every rung's kind that the two ladder.csv files hold
+rungs=$(cat "$tmp"/ladder/study_ladder_{learn,track}/ladder.csv | grep -c ',\(mechanism\|engineering\),"')
+shown=$(grep -o "<td>\(mechanism\|engineering\)</td>" "$tmp/ladder/index.html" | wc -l)
+[[ $rungs -ge 2 && $shown -eq $rungs ]] || { echo "the report shows $shown rung kinds of $rungs"; exit 1; }
 
 refused() {  # status 2 and the message names the culprit
   set +e

@@ -65,7 +65,8 @@ same_summary "$tmp/learn1/summary.json" "$tmp/learn2/summary.json"
 
 # The same for a run whose checkpoint holds more (slope outputs: the fit's sums, the last
 # speed; segments that start from tiles: the segment begun last), killed after a jump.
-slope=(learn --duration 60 --seed 2 --checkpoint 5 --set learning.output_slope=true
+slope=(learn --duration 60 --seed 2 --checkpoint 5 --set learning.output_slope=true --set learning.steps=signed_error
+  --set learning.map_input=error,phases --set learning.input_update=never
   --set reference.speeds_bl_s=0.57,0.46,0.71 --set learning.segment_starts=tiles)
 "$hexafly" --headless "${slope[@]}" --quiet --out "$tmp/slope1" >/dev/null
 kill_when "$tmp/slope2" past20 "${slope[@]}"
