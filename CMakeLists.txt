@@ -10,6 +10,7 @@ project(hexafly VERSION 0.1.0 LANGUAGES CXX)
 #   hexfigures (widgets/figures/)  headless figures of runs, studies, report  -> hexplots, hexlab
 #   hexgui     (widgets/scene, widgets/workbench)  the 3D view and workbench  -> hexplots, hexlab, OSG
 #   hexcli, hexafly (app/)         the command line and the program           -> everything above
+#   _hexafly   (python/)           the Python module                          -> hexlab (no Qt)
 # Headers are included by their path from the project root ("lab/studies/study.h").
 
 set(CMAKE_CXX_STANDARD 17)
@@ -26,6 +27,7 @@ option(HEXAFLY_BUILD_TESTS "Build the test suite" ON)
 option(HEXAFLY_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(HEXAFLY_TSAN "Build with ThreadSanitizer (scripts/test.sh --tsan)" OFF)
 option(HEXAFLY_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan; see tests/fuzz/README.md)" OFF)
+option(HEXAFLY_PYTHON "Build the Python module (python/; needs pybind11, Debian's pybind11-dev)" ON)
 
 # Warnings and floating-point discipline for every target of this project.
 # -ffp-contract=off: no fused multiply-add contraction, so the same source gives the same
@@ -67,11 +69,32 @@ pkg_check_modules(QWT REQUIRED IMPORTED_TARGET Qt5Qwt6)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/hexafly)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/resources ${CMAKE_BINARY_DIR}/share/hexafly/resources SYMBOLIC)
 
+# The Python module: on where pybind11 is found. Every library is then position-independent,
+# so the module and the program are built from the same objects.
+if(HEXAFLY_PYTHON AND NOT HEXAFLY_FUZZ)
+  # Debian's Python (its numpy and pandas are the module's), not another one first in PATH.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11 not found (apt-get install pybind11-dev): the Python module is not built")
+    set(HEXAFLY_PYTHON OFF)
+  endif()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(physics)
 add_subdirectory(lab)
 add_subdirectory(widgets)
 add_subdirectory(app)
+if(HEXAFLY_PYTHON AND NOT HEXAFLY_FUZZ)
+  add_subdirectory(python)
+endif()
 
 # cmake --install BUILD --prefix P: P/bin/hexafly, P/share/hexafly/resources, a desktop entry and
 # an icon; cpack -G DEB (in BUILD) makes the Debian package of the same.

@@ -207,33 +207,6 @@ int run(const cli::Invocation& inv, OutputDir& out) {
     return 1;
 }
 
-// The folder a command writes: locked for this process (FolderLock), and refused when it holds
-// results (another run's, finished or not) unless --overwrite removes them first. Resuming
-// takes the lock only. Throws ResultFolderError (exit 2); prepares `out` on success.
-std::unique_ptr<FolderLock> claimFolder(const cli::Invocation& inv, OutputDir& out, const std::filesystem::path& dir) {
-    std::unique_ptr<FolderLock> lock;
-    std::error_code ec;
-    if (std::filesystem::is_directory(dir, ec)) {
-        lock = std::make_unique<FolderLock>(dir);
-        if (inv.command != cli::Command::Resume) {
-            if (const std::optional<std::string> held = heldResults(dir)) {
-                if (!inv.overwrite)
-                    throw ResultFolderError(dir.string() + " holds the results of " + *held +
-                                            ". To keep them, write elsewhere (--out OTHER)" +
-                                            (held->find("unfinished") != std::string::npos
-                                                 ? " or finish that run (--resume " + dir.string() + ")"
-                                                 : std::string()) +
-                                            "; to replace them, add --overwrite");
-                removeResults(dir);
-            }
-        }
-    }
-    out.prepare(dir);
-    if (!lock)
-        lock = std::make_unique<FolderLock>(dir);
-    return lock;
-}
-
 // merge refuses a shard folder that a process is still writing.
 void refuseLockedInputs(const cli::Invocation& inv) {
     for (const std::string& in : inv.mergeInputs)
@@ -257,8 +230,8 @@ int runHeadless(const cli::Invocation& inv) {
     try {
         if (inv.command == cli::Command::Merge)
             refuseLockedInputs(inv);
-        lock =
-            claimFolder(inv, out, inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label));
+        lock = claimResultFolder(inv.outDir ? std::filesystem::path(*inv.outDir) : OutputDir::defaultFor(inv.label),
+                                 out, inv.overwrite, inv.command == cli::Command::Resume);
     } catch (const std::exception& e) {
         std::cerr << "hexafly: " << e.what() << "\n";
         return 2;

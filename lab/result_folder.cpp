@@ -1,5 +1,7 @@
 #include "lab/result_folder.h"
 
+#include "core/io/output_dir.h"
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -214,6 +216,30 @@ std::optional<long> FolderLock::holder(const fs::path& dir) {
     }
     ::close(fd);
     return out;
+}
+
+std::unique_ptr<FolderLock> claimResultFolder(const fs::path& dir, OutputDir& out, bool overwrite, bool resume) {
+    std::unique_ptr<FolderLock> lock;
+    std::error_code ec;
+    if (fs::is_directory(dir, ec)) {
+        lock = std::make_unique<FolderLock>(dir);
+        if (!resume) {
+            if (const std::optional<std::string> held = heldResults(dir)) {
+                if (!overwrite)
+                    throw ResultFolderError(dir.string() + " holds the results of " + *held +
+                                            ". To keep them, write elsewhere (--out OTHER)" +
+                                            (held->find("unfinished") != std::string::npos
+                                                 ? " or finish that run (--resume " + dir.string() + ")"
+                                                 : std::string()) +
+                                            "; to replace them, add --overwrite");
+                removeResults(dir);
+            }
+        }
+    }
+    out.prepare(dir);
+    if (!lock)
+        lock = std::make_unique<FolderLock>(dir);
+    return lock;
 }
 
 }  // namespace hexafly

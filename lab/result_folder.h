@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,5 +50,14 @@ private:
     std::filesystem::path m_file;
     int m_fd = -1;
 };
+
+class OutputDir;
+
+/// Claims the folder a run or study writes, for as long as the returned lock lives: locked
+/// for this process (FolderLock), and refused when it holds results (another run's, finished
+/// or not) unless `overwrite` removes them first; `resume` (continuing the run the folder
+/// holds) takes the lock only. Throws ResultFolderError; prepares `out` on success.
+std::unique_ptr<FolderLock> claimResultFolder(const std::filesystem::path& dir, OutputDir& out, bool overwrite,
+                                              bool resume = false);
 
 }  // namespace hexafly

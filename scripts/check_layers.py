@@ -24,8 +24,10 @@ ALLOWED = {
                           'widgets/workbench'},
     'app': {'core', 'physics', 'lab', 'widgets/plots', 'widgets/figures', 'widgets/scene', 'widgets/workbench',
             'app'},
+    'python': {'core', 'physics', 'lab', 'python'},
 }
 ENGINE = ('core', 'physics', 'lab')
+NO_GUI = ENGINE + ('python',)  # the engine, and the Python module built on it
 GUI_HEADER = re.compile(r'#\s*include\s*<(Q[A-Za-z]|qwt|osg|OpenThreads)')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
 OUTSIDE = re.compile(r'shared/SPEC|\bSPEC\b|README[ ,]*"')
@@ -113,17 +115,19 @@ def main():
                     problems.append(f'{path}:{n}: {layer} may not include {target}')
                 if module(target) != mod:
                     graph[mod].add(module(target))
-            if layer.split('/')[0] in ENGINE and GUI_HEADER.search(line):
-                problems.append(f'{path}:{n}: the engine ({layer}) includes a GUI header: {line.strip()}')
+            if layer.split('/')[0] in NO_GUI and GUI_HEADER.search(line):
+                problems.append(f'{path}:{n}: {layer} (no GUI) includes a GUI header: {line.strip()}')
             if OUTSIDE.search(line):
                 problems.append(f'{path}:{n}: points outside the repository or to a README section: {line.strip()}')
     for comp in cycles(graph):
         problems.append('include cycle between modules: ' + ' -> '.join(comp))
-    for top in ENGINE:
+    for top in NO_GUI:
         cm = os.path.join(ROOT, top, 'CMakeLists.txt')
+        if not os.path.exists(cm):
+            continue
         for n, line in enumerate(open(cm, encoding='utf-8'), 1):
             if re.search(r'Qt5::|Qwt|QWT|OSG|hexplots|hexgui|hexfigures', line) and not line.lstrip().startswith('#'):
-                problems.append(f'{top}/CMakeLists.txt:{n}: the engine links a GUI library: {line.strip()}')
+                problems.append(f'{top}/CMakeLists.txt:{n}: {top} (no GUI) links a GUI library: {line.strip()}')
     for p in problems:
         print(p)
     print(f'check_layers: {len(problems)} problem(s) in {ROOT}', file=sys.stderr)

@@ -21,7 +21,7 @@ if [[ ${1:-} == --full ]]; then
 fi
 if [[ ${1:-} == --tsan ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-tsan}
-  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_TSAN=ON -DHEXAFLY_BUILD_BENCH=OFF"
+  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_TSAN=ON -DHEXAFLY_BUILD_BENCH=OFF -DHEXAFLY_PYTHON=OFF"
   # ignore_noninstrumented_modules: accesses that Qt's and GLib's own (uninstrumented) code makes
   # through TSan's interceptors (malloc/free, pthread_cond_*) are not tracked, since TSan cannot
   # see the synchronisation around them; every access in hexafly's code still is.
@@ -29,7 +29,9 @@ if [[ ${1:-} == --tsan ]]; then
 fi
 if [[ ${1:-} == --sanitize ]]; then
   export HEXAFLY_BUILD_DIR=${HEXAFLY_BUILD_DIR:-build-asan}
-  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_SANITIZE=ON -DHEXAFLY_BUILD_BENCH=OFF"
+  # (the Python module is tested in the release build: a sanitized extension needs the
+  # sanitizer's runtime preloaded into Python)
+  export HEXAFLY_CMAKE_ARGS="${HEXAFLY_CMAKE_ARGS:-} -DHEXAFLY_SANITIZE=ON -DHEXAFLY_BUILD_BENCH=OFF -DHEXAFLY_PYTHON=OFF"
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

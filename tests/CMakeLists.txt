@@ -141,3 +141,10 @@ if(HEXAFLY_PYTHON3)
   add_test(NAME layers COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
   add_test(NAME results_rendered COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render_results.py --check)
 endif()
+# The Python module (python/): pytest over tests/python, importing it from the build tree and
+# comparing it with the program (HEXAFLY_PROGRAM).
+if(HEXAFLY_PYTHON3 AND HEXAFLY_PYTHON)
+  add_test(NAME python COMMAND ${HEXAFLY_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HEXAFLY_PROGRAM=$<TARGET_FILE:hexafly>")
+endif()

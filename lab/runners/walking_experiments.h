@@ -53,6 +53,7 @@ public:
     void add(const SimSnapshot& s);
     std::uint64_t value() const { return m_hash; }
     std::string hex() const;
+    template <class Ar> void state(Ar& ar) { ar(m_hash); }
 
 private:
     std::uint64_t m_hash = 1469598103934665603ull;

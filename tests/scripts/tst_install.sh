@@ -50,6 +50,19 @@ robot=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["setting
 [ "$robot" = "$(cd "$p" && pwd -P)/share/hexafly/resources/robots/drosophila.urdf" ] ||
     fail "the walk read its robot from $robot, not the prefix"
 
+# The Python package, where the build made it: imported from the prefix alone, it finds its
+# robot there too.
+pkg=$(ls -d "$p"/lib/python3*/site-packages/hexafly 2> /dev/null || true)
+if [[ -n $pkg ]]; then
+    env -u HEXAFLY_RESOURCES PYTHONPATH="$(dirname "$pkg")" "${hide[@]}" /usr/bin/python3 -c '
+import hexafly, sys
+s = hexafly.settings("walk")
+assert s["robot"].startswith(sys.argv[1]), s["robot"]
+sim = hexafly.Simulation("walk", seed=1)
+sim.step(10)
+' "$(cd "$pkg" && pwd -P)/resources" > "$tmp/py.log" 2>&1 || { cat "$tmp/py.log"; fail "the installed Python package"; }
+fi
+
 # The workbench starts (offscreen, no 3D view without OpenGL) and keeps running until stopped.
 set +e
 env -u HEXAFLY_RESOURCES DISPLAY=:hexafly-none QT_QPA_PLATFORM=offscreen \
