@@ -10,7 +10,7 @@ PACKAGES=(
   libode-dev libtinyxml2-dev zlib1g-dev libboost-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core parallel clang-format python3 python3-scipy
-  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
 
 missing=()

@@ -22,6 +22,8 @@ void bindRegistry(pybind11::module_& m);
 void bindRuns(pybind11::module_& m);
 /// Simulation: the robot stepped from Python.
 void bindSimulation(pybind11::module_& m);
+/// read_recording(): a recording's channels as numpy arrays.
+void bindRecordings(pybind11::module_& m);
 
 /// An experiment by its name; throws std::invalid_argument naming the known ones.
 ExperimentKind experimentKindOf(const std::string& name);

@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "core/io/output_dir.h"
+#include "core/io/recording_file.h"
 #include "core/io/state_archive.h"
 #include "core/learning/motor_map.h"
 #include "lab/registry/experiment_spec.h"
@@ -41,8 +42,7 @@ void registerErrors(py::module_& m) {
                 std::rethrow_exception(p);
         } catch (const ParamError& e) {
             const std::string what = e.what();
-            const std::string msg =
-                what.rfind(e.field, 0) == 0 || e.field.empty() ? what : e.field + ": " + what;
+            const std::string msg = what.rfind(e.field, 0) == 0 || e.field.empty() ? what : e.field + ": " + what;
             PyErr_SetString(PyExc_ValueError, msg.c_str());
         } catch (const ResultFolderError& e) {
             PyErr_SetString(PyExc_FileExistsError, e.what());
@@ -54,9 +54,10 @@ void registerErrors(py::module_& m) {
             PyErr_SetString(PyExc_OSError, (std::string("bad Motor Map file: ") + e.what()).c_str());
         } catch (const ScenarioError& e) {
             const std::string what = e.what();
-            PyErr_SetString(what.find("cannot open") != std::string::npos ? PyExc_FileNotFoundError
-                                                                           : PyExc_ValueError,
+            PyErr_SetString(what.find("cannot open") != std::string::npos ? PyExc_FileNotFoundError : PyExc_ValueError,
                             ("bad scenario file: " + what).c_str());
+        } catch (const RecordingFileError& e) {
+            PyErr_SetString(PyExc_OSError, (std::string("bad recording: ") + e.what()).c_str());
         } catch (const CheckpointError& e) {
             PyErr_SetString(PyExc_ValueError, (std::string("bad checkpoint: ") + e.what()).c_str());
         } catch (const StudyResumeError& e) {
@@ -116,7 +117,9 @@ void bindRegistry(py::module_& m) {
         "Every registered parameter: name, option, unit, type, range, choices, description, experiments.");
     m.def(
         "defaults",
-        [](const std::string& experiment) { return settingsOf(ExperimentSpec::forKind(experimentKindOf(experiment))).dump(); },
+        [](const std::string& experiment) {
+            return settingsOf(ExperimentSpec::forKind(experimentKindOf(experiment))).dump();
+        },
         "The JSON text of an experiment's default settings {dotted name: value}.");
     m.def(
         "settings",
@@ -151,4 +154,5 @@ PYBIND11_MODULE(_hexafly, m) {
     hexafly::python::bindRegistry(m);
     hexafly::python::bindRuns(m);
     hexafly::python::bindSimulation(m);
+    hexafly::python::bindRecordings(m);
 }

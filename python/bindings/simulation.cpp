@@ -87,8 +87,8 @@ public:
     }
 
     void record(const std::string& path, double rateHz) {
-        nlohmann::json meta{{"experiment", experimentName(m_spec.kind)}, {"seed", m_spec.seed},
-                            {"settings", settingsOf(m_spec)}};
+        nlohmann::json meta{
+            {"experiment", experimentName(m_spec.kind)}, {"seed", m_spec.seed}, {"settings", settingsOf(m_spec)}};
         m_recorder = std::make_unique<RunRecorder>(path, *m_sim, meta, rateHz, PartFile::Open::Fresh);
     }
     void closeRecording() {
@@ -171,13 +171,16 @@ void bindSimulation(py::module_& m) {
         .def_property_readonly("trajectory_hash", &PySimulation::hash)
         .def_property_readonly("settings_json", [](const PySimulation& s) { return settingsOf(s.spec()).dump(); })
         .def("set_phases",
-             [](PySimulation& s, double phi2, double phi3) { s.sim().controller().setPhases({phi2, phi3}); })
-        .def("set_period", [](PySimulation& s, double seconds) {
-            if (s.hasSession())
-                s.session().setStepPeriod(seconds);
-            else
-                s.sim().controller().setStepPeriod(seconds);
-        })
+             [](PySimulation& s, double phi2, double phi3) {
+                 s.sim().controller().setPhases({phi2, phi3});
+             })
+        .def("set_period",
+             [](PySimulation& s, double seconds) {
+                 if (s.hasSession())
+                     s.session().setStepPeriod(seconds);
+                 else
+                     s.sim().controller().setStepPeriod(seconds);
+             })
         .def("set_reference",
              [](PySimulation& s, const std::vector<double>& speeds, const std::vector<double>& starts) {
                  LearningSession& session = s.session();

@@ -32,11 +32,12 @@ if not _os.environ.get("HEXAFLY_RESOURCES") and _resources():
     _os.environ["HEXAFLY_RESOURCES"] = _resources()
 
 from . import _hexafly  # noqa: E402
+from .recording import Recording, read_recording  # noqa: E402
 from .results import Result, StudyResult  # noqa: E402
 from .simulation import Simulation  # noqa: E402
 
-__all__ = ["run", "study", "resume", "Simulation", "Result", "StudyResult", "parameters", "models",
-           "defaults", "settings", "experiments"]
+__all__ = ["run", "study", "resume", "Simulation", "Result", "StudyResult", "Recording", "read_recording",
+           "parameters", "models", "defaults", "settings", "experiments"]
 
 
 def _values(params, model=None, seed=None, **more):

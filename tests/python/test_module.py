@@ -135,3 +135,24 @@ def test_the_state_is_numpy_views_of_the_simulation():
     walk = hexafly.Simulation("walk", seed=1)
     with pytest.raises(RuntimeError, match="no learning session"):
         walk.set_reference(0.5)
+
+
+def test_a_recording_reads_into_numpy(tmp_path):
+    r = hexafly.run("learn", seed=1, out=tmp_path / "l", params={"duration_s": 10})
+    rec = hexafly.read_recording(r.folder)
+    assert rec.header["experiment"] == "learn" and rec.header["seed"] == 1
+    assert np.allclose(np.diff(rec.time_s), 0.04) and rec.time_s[-1] == pytest.approx(10.0)
+    assert rec.channels["phi2"].dtype == np.float32 and "L1.foot_x" in rec.channels
+    assert len(rec.iterations()) == r.summary["iterations"] and rec.truncated == ""
+    frames = rec.frames()
+    assert frames.index.name == "time_s" and len(frames) == len(rec)
+    # A recording made while stepping from Python opens the same way.
+    sim = hexafly.Simulation("learn", seed=1)
+    sim.record(tmp_path / "py.hxrec", rate_hz=10)
+    sim.step(500)
+    sim.close_recording()
+    mine = hexafly.read_recording(tmp_path / "py.hxrec")
+    assert np.allclose(np.diff(mine.time_s), 0.1) and mine.time_s[-1] == pytest.approx(5.0)
+    assert mine.header["settings"]["seed"] == 1
+    with pytest.raises(OSError, match="nowhere"):
+        hexafly.read_recording(tmp_path / "nowhere.hxrec")
