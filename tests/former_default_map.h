@@ -13,12 +13,9 @@ namespace hexafly::testing {
 
 /// The former default's registry values, with `more` laid over them.
 inline std::map<std::string, nlohmann::json> formerDefaultMap(std::map<std::string, nlohmann::json> more = {}) {
-    std::map<std::string, nlohmann::json> v{{"learning.map_input", "error,phases"},
-                                            {"learning.input_update", "never"},
-                                            {"learning.steps", "signed_error"},
-                                            {"learning.gate", "strict"},
-                                            {"learning.tolerance_bl_s", 0.025},
-                                            {"learning.confirm_windows", 2}};
+    std::map<std::string, nlohmann::json> v{{"learning.map_input", "error,phases"}, {"learning.input_update", "never"},
+                                            {"learning.steps", "signed_error"},     {"learning.gate", "strict"},
+                                            {"learning.tolerance_bl_s", 0.025},     {"learning.confirm_windows", 2}};
     for (auto& [k, x] : more)
         v[k] = x;
     return v;
