@@ -14,6 +14,7 @@
 #include "lab/runners/learning_experiments.h"
 #include "lab/runners/walking_experiments.h"
 #include "physics/learning_session.h"
+#include "physics/ode_runtime.h"
 #include "physics/recording/plot_samples.h"
 #include "physics/recording/run_recorder.h"
 #include "physics/simulation.h"
@@ -44,6 +45,7 @@ public:
         if (n < 0)
             throw std::invalid_argument("step: n must be >= 0, got " + std::to_string(n));
         py::gil_scoped_release nogil;
+        ensureOdeForThisThread();  // (a Python thread other than the one that made it may step it)
         for (std::int64_t i = 0; i < n; ++i) {
             m_sim->step();
             m_hash.add(m_sim->snapshot());

@@ -156,3 +156,20 @@ def test_a_recording_reads_into_numpy(tmp_path):
     assert mine.header["settings"]["seed"] == 1
     with pytest.raises(OSError, match="nowhere"):
         hexafly.read_recording(tmp_path / "nowhere.hxrec")
+
+
+def test_simulations_step_in_python_threads_as_in_one():
+    import threading
+
+    def walk():
+        sim = hexafly.Simulation("walk", seed=1, params={"controller.gait": "G1"})
+        sim.step(100)
+        return sim
+
+    sims = [walk() for _ in range(2)]
+    threads = [threading.Thread(target=s.step, args=(200,)) for s in sims]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [s.trajectory_hash for s in sims] == ["f885c8b826e36264"] * 2, "stepped on two threads at once"
