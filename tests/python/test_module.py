@@ -173,3 +173,27 @@ def test_simulations_step_in_python_threads_as_in_one():
     for t in threads:
         t.join()
     assert [s.trajectory_hash for s in sims] == ["f885c8b826e36264"] * 2, "stepped on two threads at once"
+
+
+def test_every_parameter_type_goes_in_as_python_values(tmp_path):
+    robot = hexafly.defaults("learn")["robot"]
+    given = {"learning.gate": "strict",                     # choice
+             "learning.confirm_windows": 3,                 # integer
+             "controller.step_period_s": 1.25,              # real
+             "robot": robot,                                # text (a file)
+             "arena.walls": False,                          # bool
+             "arena.obstacles": [{"x_mm": 5, "y_mm": 5, "size_x_mm": 2, "size_y_mm": 2}],  # json
+             "controller.phases_deg": np.array([200.0, 100.0]),   # reals, from numpy
+             "reference.speeds_bl_s": (0.5, 0.6)}           # reals, from a tuple
+    s = hexafly.settings("learn", params=given, seed=np.int64(7))
+    assert s["learning.gate"] == "strict" and s["learning.confirm_windows"] == 3
+    assert s["controller.step_period_s"] == 1.25 and s["robot"] == robot and s["arena.walls"] is False
+    assert s["arena.obstacles"][0]["size_x_mm"] == 2 and s["controller.phases_deg"] == [200.0, 100.0]
+    assert s["reference.speeds_bl_s"] == [0.5, 0.6] and s["seed"] == 7
+    for bad, field in [({"learning.confirm_windows": 2.5}, "learning.confirm_windows"),
+                       ({"arena.walls": "maybe"}, "arena.walls"),
+                       ({"controller.phases_deg": [1.0]}, "controller.phases_deg"),
+                       ({"arena.obstacles": [{"x_mm": 1}]}, "arena.obstacles"),
+                       ({"no.such": 1}, "no.such")]:
+        with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+            hexafly.settings("learn", params=bad)
