@@ -76,12 +76,12 @@ def loo_tables(base):
 def render_loo(base):
     rows = sorted(loo_tables(base), key=lambda r: (r[0], r[3]))
     if not rows:
-        return []
+        return [], {}
     out = ["#### Each departure left out of the current default", "",
            "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
            "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
            "The verdicts change the default together, once every departure has been tested in the same default",
-           "(the default below is the one these runs had). A departure that brings more runs into the band than",
+           "(the default below is the one these runs had) and those that do not pay have been left out together. A departure that brings more runs into the band than",
            "it loses with 0.05 ≤ p < 0.3 is measured on 20 more held-out seeds (341–360) and decided on all 40.",
            ""]
     body, decided = [], {}
@@ -95,50 +95,61 @@ def render_loo(base):
         decided.setdefault(f"`{name}={on}`", []).append((test.split(" ")[0], verdict))
     out += table(["departure", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict"],
                  body) + [""]
-    out += ["Each departure stays in the default when it pays on one test; it leaves when it pays on none",
+    out += ["One at a time, a departure pays when it pays on one test, and does not when it pays on none",
             "and is undecided on none:", ""]
+    fates = {}
     for dep, tests in decided.items():
         pays = [t for t, v in tests if v == "pays"]
         open_ = [t for t, v in tests if v.startswith("undecided")]
-        fate = (f"stays (pays on {' and '.join(pays)})" if pays else
-                f"undecided on {' and '.join(open_)}" if open_ else "leaves the default")
-        out.append(f"- {dep}: {fate}")
+        fates[dep] = ("leaves the default" if not pays and not open_ else
+                      f"pays (on {' and '.join(pays)})" if pays else f"undecided on {' and '.join(open_)}")
+        out.append(f"- {dep}: " + (fates[dep] if fates[dep] != "leaves the default" else "does not pay"))
     out.append("")
     out += ["Command: the default, and the default with one departure left out, on the same seeds, e.g.", "",
             "    hexafly --headless study learn --target 0.57 --seeds 321-340",
             "    hexafly --headless study learn --target 0.57 --seeds 321-340 --set learning.gate=paper",
             "    scripts/collect_loo.py DIR learning.gate=paper learn   # joins them into docs/results/models/", ""]
-    return out
+    return out, fates
 
 
-def render_default_change(base):
-    """The default after the leave-one-out verdicts against the former one, paired by seed
-    (scripts/collect_default_change.py)."""
-    out, body, former = [], [], None
+def render_together(base, fates):
+    """The departures that did not pay one at a time, left out together, against the default,
+    paired by seed (scripts/collect_loo_together.py)."""
+    body, left, lost_any = [], None, False
     for kind in ("learn", "track"):
-        path = os.path.join(base, f"default_change_{kind}.csv")
+        path = os.path.join(base, f"loo_together_{kind}.csv")
         if not os.path.exists(path):
             continue
         rule = learn_in_band if kind == "learn" else track_in_band
         test = "learn 0.57 BL/s from G1" if kind == "learn" else "track 0.71 → 0.57 → 0.71 BL/s"
-        now, then = {}, {}
+        with_, without = {}, {}
         for r in csv.DictReader(open(path)):
-            (now if r["default"] == "current" else then)[r["seed"]] = rule(r)
-            former = former if former and len(former) >= len(r["former_values"]) else r["former_values"]
-        r = row("", "", test, now, then)
+            (with_ if r["with_departures"] == "1" else without)[r["seed"]] = rule(r)
+            left = left or r["left_out"]
+        r = row("", "", test, with_, without)
+        seeds = sorted(s for s in with_ if s in without)
+        f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
+        lost_any = lost_any or (f > l and p < 0.05)
         body.append([r[2], r[3], r[4], r[5], r[6]])
     if not body:
         return []
-    out += ["#### The default against the former one", "",
-            "The departures that left the default leave it together; the default they leave is measured",
-            "against the former one (every departure back in) on seeds none of the tests above used, paired",
-            "by seed. The former values (each test sets those it uses):", "",
-            f"    {former}", ""]
-    out += table(["test", "seeds", "in band, current default", "former default", "brought in, lost, p"], body) + [""]
-    out += ["Command: the study, and the same study with the former values set again, e.g.", "",
-            "    hexafly --headless study track --seeds 361-380",
-            "    hexafly --headless study track --seeds 361-380 --set learning.gate=strict ...",
-            "    scripts/collect_default_change.py CURRENT FORMER track", ""]
+    leaving = [d for d, fate in fates.items() if fate == "leaves the default"]
+    out = ["#### Left out together", "",
+           "The departures that did not pay one at a time (" + ", ".join(leaving) + "), left out of the",
+           "default together, on seeds none of the tests above used, paired by seed with the default:", "",
+           f"    {left}", ""]
+    out += table(["test", "seeds", "in band, the default", "without them", "brought in, lost, p"], body) + [""]
+    if lost_any:
+        out += ["Together they pay for themselves: left out at once they lose runs the default keeps, although",
+                "none does when it alone is left out, so `hexafly`'s default keeps them all. The reading still to",
+                "be measured: several of them answer one failure, a map near its target that keeps throwing the",
+                "phases (the strict gate, the dead band, the two-window error and signed steps each calm it), so",
+                "each is redundant while the others stay; a ladder from the reduced default, adding them back one",
+                "at a time, is to show which of them the default needs.", ""]
+    out += ["Command: the default, and the same study with them left out, e.g.", "",
+            "    hexafly --headless study learn --target 0.57 --seeds 361-380",
+            "    hexafly --headless study learn --target 0.57 --seeds 361-380 --set learning.gate=paper ...",
+            "    scripts/collect_loo_together.py WITH WITHOUT learn", ""]
     return out
 
 
@@ -165,11 +176,13 @@ def render_departures(root):
                         "learn 0.57 BL/s from G1, left out of the default", 
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
-        return out + ["(not measured yet)", ""] + render_loo(base) + render_default_change(base)
+        lines, fates = render_loo(base)
+        return out + ["(not measured yet)", ""] + lines + render_together(base, fates)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
             "    hexafly --headless study track --vary \"learning.prelearn_speeds_bl_s=" + VARYING + ";0.57\" "
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
-    return out + render_loo(base) + render_default_change(base)
+    lines, fates = render_loo(base)
+    return out + lines + render_together(base, fates)

@@ -26,17 +26,22 @@ SimulationConfig defaultSimulationConfig() {
 }
 
 MotorMapParams ExperimentSpec::defaultMapParams() {
-    // The paper's map (Eqs. 5.9-5.12, Table 5.2: input the speed error, input and output
-    // weights learned from the rewarded trials, the printed gate, the search decaying to
-    // a_thr = 0.2) with the departures that paid for themselves on held-out seeds
-    // (docs/MODEL.md §2): steps scaled by the error's size (full at 0.25 BL/s), each full step
-    // Table 5.2's 40 deg. The departures that did not pay stay selectable
-    // (docs/RESULTS.md, "Each departure left out of the default").
+    // The map's nine neurons tile the phase torus (input: e and the phases, fixed input
+    // weights) and its outputs are directions turned round by the error's sign; the paper's
+    // error-only map is --map-input error --steps error --set learning.input_update=rewarded
+    // (docs/RESULTS.md compares them).
     MotorMapParams p;
-    p.strictImprovement = false;
+    p.inputDim = 5;
+    p.tiledAngleRadius = kPhaseInputScale;
+    p.inputFixed = true;
+    p.signedSteps = true;
     p.errorScaledSteps = true;
     p.errorScaleBlS = 0.25;
-    p.stepLengthDeg = 40;
+    p.toleranceBlS = 0.025;
+    p.confirmWindows = 2;
+    p.stepLengthDeg = 40;  // Table 5.2's exploration bound; docs/MODEL.md §6
+    // The search amplitude decays to the paper's a_thr = 0.2 (Eq. 5.11): a search that never
+    // decays (learning.search_floor=0.8) did not pay for itself on held-out seeds.
     return p;
 }
 

@@ -68,10 +68,9 @@ struct ExperimentSpec {
     std::optional<std::string> mapFile;  ///< start from (learn) or act with (track, generalize) a saved map
     bool frozen = false;                 ///< test phase: act with w_out, no exploration, no learning
     bool frozenSearch = false;           ///< ... but with exploration (weights still frozen) [hexafly's]
-    /// A frozen map's steps reach full size at this error (BL/s); 0: at the map's own
-    /// errorScaleBlS, the gain it learned with (the paper's; a higher frozen gain did not pay
-    /// for itself on held-out seeds, docs/RESULTS.md).
-    double frozenErrorScaleBlS = 0.0;
+    /// A frozen map's steps reach full size at this error (BL/s; 0: at the map's own
+    /// errorScaleBlS) [hexafly's, docs/MODEL.md §2].
+    double frozenErrorScaleBlS = 0.125;
     /// Reference speeds; empty startsS: equal segments over the duration (see referenceProfile()).
     ReferenceProfile profile{{}, {kPaperReferenceBlS}};
     /// track, generalize without a map: the reference speeds the map is first learned on
@@ -106,9 +105,10 @@ struct ExperimentSpec {
     /// The box around G1 that the learning experiments used to be confined to (before the
     /// error-scaled rule; docs/MODEL.md §2): --phase-box 225:345,135:285.
     static PhaseBox g1PhaseBox();
-    /// The Motor Map of the experiments: the paper's (Eqs. 5.9-5.12, Table 5.2) with steps
-    /// scaled by the error's size (full at 0.25 BL/s), each full step 40 deg [hexafly's,
-    /// docs/MODEL.md §2]. The printed rule: --model paper.
+    /// The Motor Map of the experiments: Table 5.2's, with steps scaled by the error (full at
+    /// 0.25 BL/s) and by the smaller error of the last two windows, no step within 0.025 BL/s,
+    /// and the printed search amplitude (from 0.8 down to 0.2) [hexafly's, docs/MODEL.md §2].
+    /// The printed rule: --model paper.
     static MotorMapParams defaultMapParams();
 
     /// The reference profile with its segment starts (equal segments when none were given).

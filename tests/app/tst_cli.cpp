@@ -77,15 +77,11 @@ TEST(CliParse, TheWorkbenchOpensARunAndComparesOthers) {
 
 TEST(CliParse, LearningGateAndPhaseBox) {
     const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
-    EXPECT_FALSE(d.map.strictImprovement) << "the printed gate is the default";
-    EXPECT_TRUE(cli::parse({"--headless", "learn", "--gate", "strict"}).spec.map.strictImprovement)
-        << "the strict gate stays selectable";
+    EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";
     EXPECT_FALSE(d.phaseBox.enabled) << "no phase box by default: the whole torus";
     EXPECT_TRUE(d.map.errorScaledSteps) << "error-scaled steps by default";
-    EXPECT_FALSE(d.map.signedSteps) << "the error's size, not its sign, scales a step";
-    EXPECT_DOUBLE_EQ(d.map.toleranceBlS, 0) << "every error moves the phases";
-    EXPECT_EQ(d.map.confirmWindows, 1) << "each trial judged by its own window";
-    EXPECT_EQ(d.map.inputDim, 1) << "the map's input is the speed error";
+    EXPECT_DOUBLE_EQ(d.map.toleranceBlS, 0.025);
+    EXPECT_EQ(d.map.confirmWindows, 2);
     EXPECT_DOUBLE_EQ(d.map.stepLengthDeg, 40) << "full steps of Table 5.2's exploration bound";
     EXPECT_DOUBLE_EQ(cli::parse({"--headless", "learn", "--set", "learning.step_length_deg=0"}).spec.map.stepLengthDeg,
                      0)
@@ -184,7 +180,7 @@ TEST(CliParse, AModelLiesUnderTheScenarioAndTheCommandLine) {
     inv = cli::parse({"--headless", file.string(), "--set", "learning.gate=paper", "--model", "hexafly"});
     EXPECT_EQ(inv.spec.model, "hexafly");
     EXPECT_FALSE(inv.spec.map.strictImprovement) << "--set over the scenario";
-    EXPECT_TRUE(inv.spec.map.errorScaledSteps) << "the command line's model in place of the scenario's";
+    EXPECT_EQ(inv.spec.map.inputDim, 5) << "the command line's model in place of the scenario's";
     try {
         cli::parse({"--headless", "learn", "--model", "printed"});
         ADD_FAILURE() << "an unknown model was accepted";
@@ -283,8 +279,7 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "study", "walk", "--seeds", "1-2", "--vary", "period=1.5,0.1"}, "[0.3, 10] s"},
         {{"--headless", "learn", "--map-input", "error", "--set", "learning.local_linear=true"},
          "learning.local_linear"},
-        {{"--headless", "learn", "--map-input", "error,phases", "--set", "learning.local_linear=true", "--set",
-          "learning.output_mean=true"},
+        {{"--headless", "learn", "--set", "learning.local_linear=true", "--set", "learning.output_mean=true"},
          "learning.output_mean"},
         {{"--headless", "learn", "--set", "learning.eta_floor=0"}, "(0, 1]"},
         {{"--headless", "learn", "--steps", "error", "--set", "learning.output_slope=true"}, "learning.output_slope"},
@@ -442,16 +437,15 @@ TEST(CliRun, LearnWritesSummaryMapAndFigures) {
     ASSERT_EQ(tj["segments"].size(), 2u);
     EXPECT_EQ(tj["settings"]["learning.mode"], "frozen");
     EXPECT_EQ(readFile(out2 / "track_map.json"), readFile(out / "learn_map.json")) << "a frozen test changes nothing";
-    // Frozen, the map steps with the gain it learned with (full at 0.25 BL/s), as the paper's;
-    // a frozen gain of its own (full at 0.125 BL/s) doubles the same first step.
-    EXPECT_DOUBLE_EQ(tj["settings"]["learning.frozen_error_scale_bl_s"].get<double>(), 0.0);
-    const fs::path doubled = tmp / "track_doubled_gain";
+    // Frozen, the map steps with the run's gain (full at 0.125 BL/s), not the 0.25 it learned with.
+    const fs::path own = tmp / "track_own_gain";
     const auto o = runHexafly("--headless track --duration 30 --profile 0.7,0.6 --quiet --map " +
-                              (out / "learn_map.json").string() +
-                              " --set learning.frozen_error_scale_bl_s=0.125 --out " + doubled.string());
+                              (out / "learn_map.json").string() + " --set learning.frozen_error_scale_bl_s=0 --out " +
+                              own.string());
     ASSERT_EQ(o.status, 0) << o.output;
-    EXPECT_EQ(readFile(doubled / "track_map.json"), readFile(out / "learn_map.json")) << "the gain is not the map's";
-    EXPECT_NEAR(firstStepDeg(doubled / "track.csv"), 2 * firstStepDeg(out2 / "track.csv"), 1e-6)
+    EXPECT_DOUBLE_EQ(tj["settings"]["learning.frozen_error_scale_bl_s"].get<double>(), 0.125);
+    EXPECT_EQ(readFile(own / "track_map.json"), readFile(out / "learn_map.json")) << "the gain is not the map's";
+    EXPECT_NEAR(firstStepDeg(out2 / "track.csv"), 2 * firstStepDeg(own / "track.csv"), 1e-6)
         << "the same first error (0.62 BL/s of G1 against 0.7), twice the step";
     // A test that goes on learning (not the paper's): the same map, its weights move.
     const fs::path out3 = tmp / "track_on";

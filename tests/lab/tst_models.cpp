@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/former_default_map.h"
+#include "tests/falling_gait_map.h"
 
 #include "lab/registry/models.h"
 #include "lab/registry/registry.h"
@@ -147,12 +147,12 @@ TEST(Models, AWedgedRobotIsLeftWhereItIsWithoutTheLift) {
 TEST(Models, AFallenRobotStaysDownWithoutRighting) {
     for (bool righting : {true, false}) {
         ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-        // The former default map, whose phases make this gait fall at the walls.
-        applyParams(spec, hexafly::testing::formerDefaultMap({{"learning.righting", righting},
-                                                              {"learning.turn_whole_leg", false},
-                                                              {"learning.turn_in_swing", false},
-                                                              {"controller.phases_deg", {301.0, 222.0}},
-                                                              {"reference.speeds_bl_s", {0.50}}}));
+        // The map whose phases make this gait fall at the walls.
+        applyParams(spec, hexafly::testing::fallingGaitMap({{"learning.righting", righting},
+                                                            {"learning.turn_whole_leg", false},
+                                                            {"learning.turn_in_swing", false},
+                                                            {"controller.phases_deg", {301.0, 222.0}},
+                                                            {"reference.speeds_bl_s", {0.50}}}));
         spec.seed = 3;
         Simulation sim(spec.sim, spec.seed);
         const auto session = makeLearningSession(spec, sim);

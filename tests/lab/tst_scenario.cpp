@@ -80,7 +80,7 @@ TEST(Scenario, BuiltInsLoad) {
     EXPECT_DOUBLE_EQ(paper.spec.frozenErrorScaleBlS, 0)
         << "frozen, the gain it learned with, as its counts were measured";
     EXPECT_DOUBLE_EQ(tiled.spec.frozenErrorScaleBlS, 0);
-    EXPECT_DOUBLE_EQ(t.spec.frozenErrorScaleBlS, 0) << "the default: frozen, the gain it learned with";
+    EXPECT_DOUBLE_EQ(t.spec.frozenErrorScaleBlS, 0.125) << "the default: frozen, full steps at 0.125 BL/s of error";
     EXPECT_DOUBLE_EQ(t.spec.map.errorScaleBlS, 0.25) << "... and learning at 0.25";
     for (const Scenario* s : {&paper, &tiled}) {
         EXPECT_FALSE(s->spec.avoidance.strideChange.wholeLeg) << "the reversed-coxa turn, as its counts were measured";
@@ -112,14 +112,10 @@ TEST(Scenario, ErrorsNameTheField) {
                 "'learning.local_linear': a local linear map needs the phases");
     expectError("{" + head + R"("experiment": "learn", "learning": {"map_input": "error", "blend_deg": 20}})",
                 "'learning.blend_deg': blending the map's outputs needs the phases");
-    expectError(
-        "{" + head +
-            R"("experiment": "learn", "learning": {"map_input": "error,phases", "local_linear": true, "output_mean": true}})",
-        "'learning.output_mean': a mean output and a local linear map");
-    expectError(
-        "{" + head +
-            R"("experiment": "learn", "learning": {"steps": "signed_error", "output_slope": true, "output_mean": true}})",
-        "'learning.output_slope': slope outputs cannot be combined");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"local_linear": true, "output_mean": true}})",
+                "'learning.output_mean': a mean output and a local linear map");
+    expectError("{" + head + R"("experiment": "learn", "learning": {"output_slope": true, "output_mean": true}})",
+                "'learning.output_slope': slope outputs cannot be combined");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
                 "'learning.phase_box': must be false or");
     expectError("{" + head + R"("experiment": "learn", "learning": {"strict": true}})", "renamed");
@@ -138,9 +134,9 @@ TEST(Scenario, PhaseBoxAndGate) {
     const fs::path f = dir / "box.json";
     std::ofstream(f)
         << "{" + head +
-               R"("experiment": "learn", "learning": {"gate": "strict", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+               R"("experiment": "learn", "learning": {"gate": "paper", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
     const ExperimentSpec c = loadScenario(f.string()).spec;
-    EXPECT_TRUE(c.map.strictImprovement);
+    EXPECT_FALSE(c.map.strictImprovement);
     EXPECT_TRUE(c.phaseBox.enabled);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi2.lo, 200);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi3.hi, 250);
@@ -149,7 +145,7 @@ TEST(Scenario, PhaseBoxAndGate) {
     std::ofstream(f) << "{" + head + R"("experiment": "learn"})";
     const ExperimentSpec d = loadScenario(f.string()).spec;
     EXPECT_FALSE(d.phaseBox.enabled) << "defaults as on the command line";
-    EXPECT_FALSE(d.map.strictImprovement);
+    EXPECT_TRUE(d.map.strictImprovement);
     EXPECT_EQ(settingsOf(d), settingsOf(ExperimentSpec::forKind(ExperimentKind::Learn)));
 }
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/former_default_map.h"
+#include "tests/falling_gait_map.h"
 
 #include "lab/registry/registry.h"
 #include "lab/runners/learning_experiments.h"
@@ -95,21 +95,21 @@ TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
 
 TEST(LearningSession, TheMapInputIsSelectable) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-    // The default: the paper's map, the speed error alone, input weights learned with a
-    // rewarded trial.
-    EXPECT_EQ(spec.map.inputDim, 1);
-    EXPECT_FALSE(spec.map.inputFixed);
-    EXPECT_EQ(spec.map.rows * spec.map.cols, 9);
-    EXPECT_FALSE(MotorMap(spec.map, 1).tilesTheTorus());
-    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error");
-    EXPECT_EQ(settingsOf(spec)["learning.input_update"], "rewarded");
-    // The tiled map: the nine neurons tile the phase torus, input e and the phases, fixed
-    // input weights.
-    applyParams(spec, {{"learning.map_input", "error,phases"}, {"learning.input_update", "never"}});
+    // The default: the nine neurons tile the phase torus, input e and the phases, fixed
+    // input weights, signed steps.
     EXPECT_EQ(spec.map.inputDim, 5);
     EXPECT_TRUE(spec.map.inputFixed);
+    EXPECT_TRUE(spec.map.signedSteps);
+    EXPECT_EQ(spec.map.rows * spec.map.cols, 9);
     EXPECT_TRUE(MotorMap(spec.map, 1).tilesTheTorus());
-    applyParams(spec, {{"learning.map_input", "error"}, {"learning.input_update", "rewarded"}});
+    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,phases");
+    // The paper's map: the speed error alone, input weights learned with a rewarded trial.
+    applyParams(spec,
+                {{"learning.map_input", "error"}, {"learning.steps", "error"}, {"learning.input_update", "rewarded"}});
+    EXPECT_EQ(spec.map.inputDim, 1);
+    EXPECT_FALSE(spec.map.inputFixed);
+    EXPECT_FALSE(spec.map.signedSteps);
+    EXPECT_FALSE(MotorMap(spec.map, 1).tilesTheTorus());
     applyParams(spec, {{"learning.map_input", "error,reference"}});
     EXPECT_EQ(spec.map.inputDim, 2);
     EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,reference");
@@ -174,12 +174,12 @@ TEST(LearningSession, TheMapOfAFrozenRunIsLearnedOnThePreLearningReference) {
 TEST(LearningSession, AFallFailsTheTrialAndUndoesItsIncrementOnlyWhenAsked) {
     for (bool fails : {false, true}) {
         ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-        // The former default map, whose phases make this gait fall at the walls.
-        applyParams(spec, hexafly::testing::formerDefaultMap({{"learning.fall_fails_trial", fails},
-                                                              {"learning.turn_whole_leg", false},
-                                                              {"learning.turn_in_swing", false},
-                                                              {"controller.phases_deg", {301.0, 222.0}},
-                                                              {"reference.speeds_bl_s", {0.50}}}));
+        // The map whose phases make this gait fall at the walls.
+        applyParams(spec, hexafly::testing::fallingGaitMap({{"learning.fall_fails_trial", fails},
+                                                            {"learning.turn_whole_leg", false},
+                                                            {"learning.turn_in_swing", false},
+                                                            {"controller.phases_deg", {301.0, 222.0}},
+                                                            {"reference.speeds_bl_s", {0.50}}}));
         spec.seed = 3;  // as `learn --seed 3` builds it (learning_experiments.cpp)
         Simulation sim(spec.sim, spec.seed);
         LearningSession session(sim, MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull), spec.referenceProfile(),

@@ -30,11 +30,12 @@ def test_the_registry_is_python_data():
     assert all(p["description"] for p in ps.values())
     assert {p["name"] for p in hexafly.parameters("walk")} < set(ps)
     d = hexafly.defaults("learn")
-    assert d["learning.gate"] == "paper" and d["model"] == "hexafly"
+    assert d["learning.gate"] == "strict" and d["model"] == "hexafly"
     paper = hexafly.models()["paper"]["values"]
     assert paper["learning.phase_box"] == {"phi2": [180.0, 270.0], "phi3": [0.0, 180.0]}
     s = hexafly.settings("learn", params={"learning.gate": "strict"}, model="paper", seed=4)
     assert s["learning.gate"] == "strict", "given values lie over the model"
+    assert hexafly.settings("learn", model="paper")["learning.gate"] == "paper"
     assert s["learning.steps"] == "paper" and s["seed"] == 4
     assert "landscape" in hexafly.experiments()
 
@@ -177,7 +178,7 @@ def test_simulations_step_in_python_threads_as_in_one():
 
 def test_every_parameter_type_goes_in_as_python_values(tmp_path):
     robot = hexafly.defaults("learn")["robot"]
-    given = {"learning.gate": "strict",                     # choice
+    given = {"learning.gate": "paper",                      # choice
              "learning.confirm_windows": 3,                 # integer
              "controller.step_period_s": 1.25,              # real
              "robot": robot,                                # text (a file)
@@ -186,7 +187,7 @@ def test_every_parameter_type_goes_in_as_python_values(tmp_path):
              "controller.phases_deg": np.array([200.0, 100.0]),   # reals, from numpy
              "reference.speeds_bl_s": (0.5, 0.6)}           # reals, from a tuple
     s = hexafly.settings("learn", params=given, seed=np.int64(7))
-    assert s["learning.gate"] == "strict" and s["learning.confirm_windows"] == 3
+    assert s["learning.gate"] == "paper" and s["learning.confirm_windows"] == 3
     assert s["controller.step_period_s"] == 1.25 and s["robot"] == robot and s["arena.walls"] is False
     assert s["arena.obstacles"][0]["size_x_mm"] == 2 and s["controller.phases_deg"] == [200.0, 100.0]
     assert s["reference.speeds_bl_s"] == [0.5, 0.6] and s["seed"] == 7

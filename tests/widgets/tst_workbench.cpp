@@ -197,7 +197,7 @@ private Q_SLOTS:
             "seed": 7, "controller": {"phases_deg": [250, 200], "step_period_s": 1.2, "k": 2.5}, "physics": {"friction": 0.8},
             "arena": {"size_mm": 50, "obstacles": [{"x_mm": 10, "y_mm": 0, "size_x_mm": 3, "size_y_mm": 3}]},
             "reference": {"speeds_bl_s": [0.5, 0.6]},
-            "learning": {"gate": "strict", "avoidance": false, "explore_deg": 12, "segment_starts": "tiles",
+            "learning": {"gate": "paper", "avoidance": false, "explore_deg": 12, "segment_starts": "tiles",
                          "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
         const Scenario sc = loadScenario(file.toStdString());
         MainWindow w(learningSimulationConfig(), 1, false);
@@ -206,7 +206,7 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(settingsOf(w.worker().spec()).dump()),
                  QString::fromStdString(settingsOf(sc.spec).dump()));
         struct Seen {
-            bool strict = false, avoidance = true, box = false;
+            bool strict = true, avoidance = true, box = false;
             double sigma = 0, ref = 0, friction = 0, period = 0, boxLo = 0, secondStartPhi2 = 0;
             std::uint64_t seed = 0;
             LearningSession::Mode mode = LearningSession::Mode::Off;
@@ -230,7 +230,7 @@ private Q_SLOTS:
                                     }});
         w.worker().stepOnce(1);
         QVERIFY(waitFor([&] { return done->load(); }));
-        QVERIFY(seen->strict);
+        QVERIFY(!seen->strict);
         QCOMPARE(seen->sigma, 12.0);
         QVERIFY(!seen->avoidance);
         QVERIFY(seen->box);
