@@ -36,7 +36,8 @@ def main(argv):
         if not os.path.exists(os.path.join(d, "study.csv")):
             raise SystemExit(f"{d}/study.csv: missing (the study has not finished)")
     on, off = settings(with_dir), settings(without_dir)
-    changed = sorted(k for k in off if k != "seed" and off.get(k) != on.get(k))
+    own = ("seed", "learning.map")  # (each run's own: its seed, the map it learned first in its folder)
+    changed = sorted(k for k in off if k not in own and off.get(k) != on.get(k))
     if not changed:
         raise SystemExit(f"{without_dir}: its runs have the same settings as {with_dir}'s")
     values = "; ".join(f"{k}={text(off[k])}" for k in changed)
