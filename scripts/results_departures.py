@@ -115,7 +115,7 @@ def render_loo(base):
 def render_together(base, fates):
     """The departures that did not pay one at a time, left out together, against the default,
     paired by seed (scripts/collect_loo_together.py)."""
-    body, left, lost_any = [], None, False
+    body, left, lost_any = [], set(), False
     for kind in ("learn", "track"):
         path = os.path.join(base, f"loo_together_{kind}.csv")
         if not os.path.exists(path):
@@ -125,7 +125,7 @@ def render_together(base, fates):
         with_, without = {}, {}
         for r in csv.DictReader(open(path)):
             (with_ if r["with_departures"] == "1" else without)[r["seed"]] = rule(r)
-            left = left or r["left_out"]
+            left.update(r["left_out"].split("; "))
         r = row("", "", test, with_, without)
         seeds = sorted(s for s in with_ if s in without)
         f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
@@ -137,7 +137,8 @@ def render_together(base, fates):
     out = ["#### Left out together", "",
            "The departures that did not pay one at a time (" + ", ".join(leaving) + "), left out of the",
            "default together, on seeds none of the tests above used, paired by seed with the default:", "",
-           f"    {left}", ""]
+           "    " + "; ".join(sorted(left)), "",
+           "(a learn run uses none of a frozen map's values).", ""]
     out += table(["test", "seeds", "in band, the default", "without them", "brought in, lost, p"], body) + [""]
     if lost_any:
         out += ["Together they pay for themselves: left out at once they lose runs the default keeps, although",
