@@ -127,7 +127,8 @@ add_test(NAME run_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_ru
 set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
 # cmake --install into a temporary prefix; the installed program walks and opens the workbench
 # with the source tree out of reach.
-add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                              $<IF:$<BOOL:${HEXAFLY_PYTHON}>,python,no-python>)
 set_tests_properties(install PROPERTIES TIMEOUT 120)
 # The paper report (shortened) under every model, its shared maps, its resume and its refusals.
 add_test(NAME paper_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_paper_report.sh $<TARGET_FILE:hexafly>)

@@ -2,10 +2,11 @@
 # Installed like a desktop program: cmake --install into a temporary prefix puts the program,
 # its resources, a desktop entry and an icon there, and the installed program, with the source
 # tree out of reach, walks (finding its robot under the prefix) and opens the workbench.
-#   tst_install.sh BUILD_DIR SOURCE_DIR
+#   tst_install.sh BUILD_DIR SOURCE_DIR [python|no-python]
 set -euo pipefail
 build=$1
 src=$(cd "$2" && pwd -P)
+python=${3:-no-python}  # python: the build made the Python module, so the install must hold it
 tmp=$(mktemp -d /tmp/hexafly-install-XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -52,8 +53,10 @@ robot=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["setting
 
 # The Python package, where the build made it: imported from the prefix alone, it finds its
 # robot there too.
-pkg=$(ls -d "$p"/lib/python3*/site-packages/hexafly 2> /dev/null || true)
-if [[ -n $pkg ]]; then
+if [[ $python == python ]]; then
+    so=$(find "$p" -name '_hexafly*.so' | head -1)
+    [[ -n $so ]] || fail "the build made the Python module, the install lacks it"
+    pkg=$(dirname "$so")
     env -u HEXAFLY_RESOURCES PYTHONPATH="$(dirname "$pkg")" "${hide[@]}" /usr/bin/python3 -c '
 import hexafly, sys
 s = hexafly.settings("walk")
