@@ -12,6 +12,9 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core parallel clang-format python3 python3-scipy
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
+# What a caller needs besides (test.sh: the one-node SLURM cluster of the test `slurm`).
+read -r -a extra <<< "${HEXAFLY_EXTRA_PACKAGES:-}"
+PACKAGES+=("${extra[@]}")
 
 missing=()
 for p in "${PACKAGES[@]}"; do

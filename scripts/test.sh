@@ -36,6 +36,8 @@ if [[ ${1:-} == --sanitize ]]; then
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
+# The test `slurm` starts a one-node cluster of its own (scripts/slurm_local.sh) from these.
+export HEXAFLY_EXTRA_PACKAGES="${HEXAFLY_EXTRA_PACKAGES:-} slurmctld slurmd slurm-client munge"
 bash scripts/setup.sh
 BUILD_DIR=${HEXAFLY_BUILD_DIR:-build}
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}

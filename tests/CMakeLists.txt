@@ -130,6 +130,10 @@ set_tests_properties(run_resume PROPERTIES TIMEOUT 300)
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                               $<IF:$<BOOL:${HEXAFLY_PYTHON}>,python,no-python>)
 set_tests_properties(install PROPERTIES TIMEOUT 120)
+# scripts/study_slurm.sh on a one-node SLURM cluster started for the test (skipped, saying why,
+# where its daemons cannot start).
+add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_slurm.sh $<TARGET_FILE:hexafly> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # The paper report (shortened) under every model, its shared maps, its resume and its refusals.
 add_test(NAME paper_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tst_paper_report.sh $<TARGET_FILE:hexafly>)
 set_tests_properties(paper_report PROPERTIES TIMEOUT 600)
