@@ -81,8 +81,9 @@ def render_loo(base):
            "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
            "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
            "The verdicts change the default together, once every departure has been tested in the same default",
-           "(the default below is the one these runs had) and those that do not pay have been left out together. A departure that brings more runs into the band than",
-           "it loses with 0.05 ≤ p < 0.3 is measured on 20 more held-out seeds (341–360) and decided on all 40.",
+           "(the default below is the one these runs had) and those that do not pay have been left out",
+           "together (below). A departure that brings more runs into the band than it loses with",
+           "0.05 ≤ p < 0.3 is measured on 20 more held-out seeds (341–360) and decided on all 40.",
            ""]
     body, decided = [], {}
     for name, on, off, test, with_, without in rows:
