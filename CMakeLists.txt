@@ -114,6 +114,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_STRIP_FILES TRUE)  # (the package without debug information)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# The program and its resources; the Python package (component python) installs with
+# cmake --install, where its site-packages folder is known.
+set(CPACK_INSTALL_CMAKE_PROJECTS "${CMAKE_BINARY_DIR};hexafly;Unspecified;/")
 include(CPack)
 
 if(HEXAFLY_BUILD_TESTS)
