@@ -8,11 +8,16 @@ held-out seeds, as one table whose first column `with_departures` says which (1:
     scripts/collect_loo_together.py WITH_DIR WITHOUT_DIR KIND
 
 KIND: learn or track. Writes docs/results/models/loo_together_KIND.csv. The values are read
-from the runs' summary.json settings: every setting in which the two studies' runs differ."""
+from the runs' summary.json settings: every setting in which the two studies' runs differ.
+Each row also gets its run's trial measures (scripts/collect_ladder_trials.py: the share of
+learned trials whose reward fell, the median step over the last 60 trials, ...), from the
+run's learn.csv (track: its track.csv, the frozen test)."""
 import csv
 import json
 import os
 import sys
+
+from collect_ladder_trials import measures
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 
@@ -41,7 +46,7 @@ def main(argv):
     if not changed:
         raise SystemExit(f"{without_dir}: its runs have the same settings as {with_dir}'s")
     values = "; ".join(f"{k}={text(off[k])}" for k in changed)
-    rows, header = [], None
+    rows, header, extra = [], None, None
     for d, flag in ((with_dir, 1), (without_dir, 0)):
         with open(os.path.join(d, "study.csv")) as f:
             r = csv.reader(f)
@@ -50,11 +55,15 @@ def main(argv):
             if header and h[cut:] != header:
                 raise SystemExit(f"{d}/study.csv: its columns differ from {with_dir}'s")
             header = h[cut:]
-            rows += [[flag, values] + line[cut:] for line in r]
+            for line in r:
+                trials = os.path.join(d, "runs", "base", f"seed-{line[cut]}", f"{kind}.csv")
+                m = measures(trials) if os.path.exists(trials) else {}
+                extra = extra or list(m)
+                rows.append([flag, values] + line[cut:] + [m.get(k, "") for k in extra])
     out = os.path.join(ROOT, "docs", "results", "models", f"loo_together_{kind}.csv")
     with open(out + ".part", "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow(["with_departures", "left_out"] + header)
+        w.writerow(["with_departures", "left_out"] + header + (extra or []))
         w.writerows(rows)
     os.replace(out + ".part", out)
     print(f"{out}: {len(rows)} runs; left out: {values}")

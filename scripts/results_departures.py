@@ -5,6 +5,7 @@ in band under each, McNemar's exact test; it pays when it brings significantly m
 the band than it loses (p < 0.05)."""
 import csv
 import os
+import statistics
 
 from results_tables import mcnemar, number, p_text, table
 
@@ -123,15 +124,24 @@ def render_together(base, fates):
             continue
         rule = learn_in_band if kind == "learn" else track_in_band
         test = "learn 0.57 BL/s from G1" if kind == "learn" else "track 0.71 → 0.57 → 0.71 BL/s"
-        with_, without = {}, {}
+        with_, without, measured = {}, {}, {"1": {}, "0": {}}
         for r in csv.DictReader(open(path)):
             (with_ if r["with_departures"] == "1" else without)[r["seed"]] = rule(r)
             left.update(r["left_out"].split("; "))
+            for k in ("learned_worse_share", "step_last60_deg"):
+                if r.get(k):
+                    measured[r["with_departures"]].setdefault(k, []).append(float(r[k]))
+
+        def median_of(flag, k, fmt):
+            v = measured[flag].get(k)
+            return fmt.format(statistics.median(v)) if v else "—"
         r = row("", "", test, with_, without)
         seeds = sorted(s for s in with_ if s in without)
         f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
         lost_any = lost_any or (f > l and p < 0.05)
-        body.append([r[2], r[3], r[4], r[5], r[6]])
+        body.append([r[2], r[3], r[4], r[5], r[6],
+                     median_of("1", "learned_worse_share", "{:.2f}") + " / " + median_of("0", "learned_worse_share", "{:.2f}"),
+                     median_of("1", "step_last60_deg", "{:.1f}") + " / " + median_of("0", "step_last60_deg", "{:.1f}")])
     if not body:
         return []
     leaving = [d for d, fate in fates.items() if fate == "leaves the default"]
@@ -140,14 +150,19 @@ def render_together(base, fates):
            "default together, on seeds none of the tests above used, paired by seed with the default:", "",
            "    " + "; ".join(sorted(left)), "",
            "(a learn run uses none of a frozen map's values).", ""]
-    out += table(["test", "seeds", "in band, the default", "without them", "brought in, lost, p"], body) + [""]
+    out += table(["test", "seeds", "in band, the default", "without them", "brought in, lost, p",
+                  "learned trials whose reward fell, median share (with / without)",
+                  "step over the last 60 trials, median deg (with / without)"], body) + [""]
+    out += ["(The trial measures are scripts/collect_ladder_trials.py's, from each run's learn.csv, or for",
+            "track its frozen test's track.csv, where the map learns nothing.)", ""]
     if lost_any:
         out += ["Together they pay for themselves: left out at once they lose runs the default keeps, although",
-                "none does when it alone is left out, so `hexafly`'s default keeps them all. The reading still to",
-                "be measured: several of them answer one failure, a map near its target that keeps throwing the",
-                "phases (the strict gate, the dead band, the two-window error and signed steps each calm it), so",
-                "each is redundant while the others stay; a ladder from the reduced default, adding them back one",
-                "at a time, is to show which of them the default needs.", ""]
+                "none does when it alone is left out, so `hexafly`'s default keeps them all. The two right-hand",
+                "columns show what they answer together: without them the map learns from trials whose reward",
+                "fell (the printed gate; the strict gate, DRF > max(b, 0), never does) and keeps stepping at its",
+                "target (which the dead band, the two-window error and signed steps each calm), so each is",
+                "redundant while the others stay. A ladder from the reduced default, adding them back one at a",
+                "time, is to show which of them the default needs.", ""]
     out += ["Command: the default, and the same study with them left out, e.g.", "",
             "    hexafly --headless study learn --target 0.57 --seeds 361-380",
             "    hexafly --headless study learn --target 0.57 --seeds 361-380 --set learning.gate=paper ...",
