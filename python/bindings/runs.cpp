@@ -96,13 +96,20 @@ py::dict run(const std::string& experiment, const std::string& valuesJson, const
 }
 
 py::dict resume(const std::string& folder, int threads, py::object progress) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) {
+        PyErr_SetString(PyExc_FileNotFoundError, (folder + ": is not a folder (nothing to resume)").c_str());
+        throw py::error_already_set();
+    }
     OutputDir dir;
     const auto lock = claimResultFolder(folder, dir, false, true);
     PythonProgress sink(std::move(progress));
     if (std::filesystem::exists(dir.path() / "study.json")) {
         const StudyPlan plan = readStudyPlan(dir.path());
-        py::gil_scoped_release nogil;
-        runStudy(plan.definition, dir.path(), threads, plan.shard, sink, {}, true);
+        {
+            py::gil_scoped_release nogil;
+            runStudy(plan.definition, dir.path(), threads, plan.shard, sink, {}, true);
+        }
         return runResult(dir.path(), RunSummary{});
     }
     const ExperimentSpec spec = readRunPlan(dir.path());

@@ -15,6 +15,9 @@ class Simulation:
 
     state: a dict of the latest step; its arrays are read-only views of the simulation's own
     memory (no copies), so they change with the next step: .copy() one to keep it.
+
+    step() releases the GIL, so simulations step in parallel on Python threads; one
+    simulation is used by one thread at a time.
     """
 
     def __init__(self, experiment="learn", seed=1, params=None, model=None):

@@ -91,6 +91,13 @@ def test_a_study_varies_its_parameters_over_seeds(tmp_path):
     assert len(s.runs) == 4 and all(r.summary["status"] == "ok" for r in s.runs)
     with pytest.raises(ValueError, match="controller.gait"):
         hexafly.study("walk", seeds=[1], vary={"controller.gait": ["G9"]}, out=tmp_path / "t")
+    # Resuming a finished study runs nothing again and gives the same table.
+    before = (tmp_path / "s" / "study.csv").read_bytes()
+    again = hexafly.resume(tmp_path / "s")
+    assert isinstance(again, hexafly.StudyResult) and (tmp_path / "s" / "study.csv").read_bytes() == before
+    with pytest.raises(FileNotFoundError, match="nothing to resume"):
+        hexafly.resume(tmp_path / "nowhere")
+    assert not (tmp_path / "nowhere").exists()
 
 
 # The golden walks of tests/physics/tst_determinism.cpp, stepped from Python.
