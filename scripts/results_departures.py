@@ -170,6 +170,45 @@ def render_together(base, fates):
     return out
 
 
+def render_addback(base):
+    """The departures that did not pay one at a time, added back to the reduced default one
+    at a time: the study's ladder.csv (addback_KIND.csv) and its runs' trial measures
+    (addback_KIND_trials.csv, scripts/collect_ladder_trials.py). Nothing until measured."""
+    out = []
+    for kind, test in (("learn", "learn 0.57 BL/s from G1"), ("track", "track 0.71 → 0.57 → 0.71 BL/s")):
+        path = os.path.join(base, f"addback_{kind}.csv")
+        if not os.path.exists(path):
+            continue
+        trials = {}
+        tpath = os.path.join(base, f"addback_{kind}_trials.csv")
+        if os.path.exists(tpath):
+            for r in csv.DictReader(open(tpath)):
+                for k in ("learned_worse_share", "step_last60_deg"):
+                    if r.get(k):
+                        trials.setdefault((r["rung"], k), []).append(float(r[k]))
+
+        def med(rung, k, fmt):
+            v = trials.get((rung, k))
+            return fmt.format(statistics.median(v)) if v else "—"
+        body = []
+        for r in csv.DictReader(open(path)):
+            lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
+            vs = "—" if r["rung"] == "0" else \
+                f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
+            change = r["change"].split(" ", 1)[1]
+            body.append([r["rung"], "the reduced default" if change == "base" else f"+ `{change}`",
+                         f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", vs,
+                         med(r["rung"], "learned_worse_share", "{:.2f}"), med(r["rung"], "step_last60_deg", "{:.1f}")])
+        if not out:
+            out += ["#### Added back one at a time", "",
+                    "From the reduced default (the seven left out together, above), each added back in turn, on the",
+                    "same seeds; the table is the study's `ladder.csv` with its runs' trial measures (medians).", ""]
+        out += [f"{test}:", ""]
+        out += table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
+                      "learned trials whose reward fell", "step over the last 60 trials (deg)"], body) + [""]
+    return out
+
+
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
     out = ["### Departures that left the default", "",
@@ -194,7 +233,7 @@ def render_departures(root):
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
         lines, fates = render_loo(base)
-        return out + ["(not measured yet)", ""] + lines + render_together(base, fates)
+        return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
@@ -202,4 +241,4 @@ def render_departures(root):
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
     lines, fates = render_loo(base)
-    return out + lines + render_together(base, fates)
+    return out + lines + render_together(base, fates) + render_addback(base)
