@@ -2,7 +2,6 @@
 // from Python: the same spec from the same registry values, the same folder claim, the same
 // files (figures aside: they are drawn by the Qt plots the module does not link). The GIL is
 // released while the simulation runs; progress comes back through a Python callable.
-#include <optional>
 
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -66,6 +65,25 @@ ExperimentSpec specOf(const std::string& experiment, const std::string& valuesJs
     return spec;
 }
 
+// work() with the GIL released (Python objects are made again once it has returned).
+template <class F> auto released(F work) {
+    py::gil_scoped_release nogil;
+    return work();
+}
+
+// The same; when it fails, what it wrote into dir is removed, unless Python interrupted it
+// (Ctrl-C): then the folder stays as a kill leaves it, ready to resume.
+template <class F> auto releasedOrAbandoned(OutputDir& dir, F work) {
+    try {
+        return released(work);
+    } catch (const py::error_already_set&) {
+        throw;
+    } catch (...) {
+        dir.abandon();
+        throw;
+    }
+}
+
 py::dict runResult(const std::filesystem::path& dir, const RunSummary& s) {
     py::dict d;
     d["folder"] = dir.string();
@@ -82,17 +100,8 @@ py::dict run(const std::string& experiment, const std::string& valuesJson, const
     PythonProgress sink(std::move(progress));
     RunOptions opt;
     opt.threads = threads;
-    std::optional<ExperimentRun> r;
-    try {
-        py::gil_scoped_release nogil;
-        r = runExperiment(spec, dir, sink, opt);
-    } catch (const py::error_already_set&) {
-        throw;  // (interrupted: the folder stays, as a kill leaves it)
-    } catch (...) {
-        dir.abandon();
-        throw;
-    }
-    return runResult(dir.path(), r->summary);
+    const ExperimentRun r = releasedOrAbandoned(dir, [&] { return runExperiment(spec, dir, sink, opt); });
+    return runResult(dir.path(), r.summary);
 }
 
 py::dict resume(const std::string& folder, int threads, py::object progress) {
@@ -106,22 +115,15 @@ py::dict resume(const std::string& folder, int threads, py::object progress) {
     PythonProgress sink(std::move(progress));
     if (std::filesystem::exists(dir.path() / "study.json")) {
         const StudyPlan plan = readStudyPlan(dir.path());
-        {
-            py::gil_scoped_release nogil;
-            runStudy(plan.definition, dir.path(), threads, plan.shard, sink, {}, true);
-        }
+        released([&] { return runStudy(plan.definition, dir.path(), threads, plan.shard, sink, {}, true); });
         return runResult(dir.path(), RunSummary{});
     }
     const ExperimentSpec spec = readRunPlan(dir.path());
     RunOptions opt;
     opt.threads = threads;
     opt.resume = true;
-    std::optional<ExperimentRun> r;
-    {
-        py::gil_scoped_release nogil;
-        r = runExperiment(spec, dir, sink, opt);
-    }
-    return runResult(dir.path(), r->summary);
+    const ExperimentRun r = released([&] { return runExperiment(spec, dir, sink, opt); });
+    return runResult(dir.path(), r.summary);
 }
 
 // vary: [(name, [JSON texts])]: each a factor, its values checked as the command line's --vary.
@@ -164,24 +166,15 @@ py::dict study(const std::string& experiment, const std::string& baseJson, const
     OutputDir dir;
     const auto lock = claimResultFolder(outFolder(out, "study-" + experiment), dir, overwrite);
     PythonProgress sink(std::move(progress));
-    std::optional<StudyResult> r;
-    try {
-        py::gil_scoped_release nogil;
-        r = runStudy(def, dir.path(), threads, Shard{}, sink);
-    } catch (const py::error_already_set&) {
-        throw;
-    } catch (...) {
-        dir.abandon();
-        throw;
-    }
+    const StudyResult r = releasedOrAbandoned(dir, [&] { return runStudy(def, dir.path(), threads, Shard{}, sink); });
     py::dict d;
     d["folder"] = dir.path().string();
     int ok = 0;
-    for (const StudyRow& row : r->rows)
+    for (const StudyRow& row : r.rows)
         ok += row.status == "ok";
-    d["runs"] = r->rows.size();
+    d["runs"] = r.rows.size();
     d["ok"] = ok;
-    d["wall_time_s"] = r->wallTimeS;
+    d["wall_time_s"] = r.wallTimeS;
     return d;
 }
 

@@ -49,14 +49,11 @@ public:
         for (std::int64_t i = 0; i < n; ++i) {
             m_sim->step();
             m_hash.add(m_sim->snapshot());
-            if (m_session && m_session->afterStep())
-                m_newIterations++;
+            const bool iterated = m_session && m_session->afterStep();
             if (m_recorder) {
                 m_recorder->step(*m_sim, m_session ? sampleOf(*m_sim, *m_session) : sampleOf(*m_sim, 0.0, 0));
-                if (m_session && m_newIterations > 0) {
+                if (iterated)
                     m_recorder->iteration(learnSampleOf(m_session->learner().iterations().back(), m_session->map()));
-                    m_newIterations = 0;
-                }
             }
         }
     }
@@ -105,7 +102,6 @@ private:
     std::unique_ptr<LearningSession> m_session;
     std::unique_ptr<RunRecorder> m_recorder;
     TrajectoryHash m_hash;
-    int m_newIterations = 0;
 };
 
 // A read-only numpy view of n doubles (shape) at p, kept alive by owner.

@@ -28,8 +28,10 @@ def _resources():
     return None
 
 
-if not _os.environ.get("HEXAFLY_RESOURCES") and _resources():
-    _os.environ["HEXAFLY_RESOURCES"] = _resources()
+if not _os.environ.get("HEXAFLY_RESOURCES"):
+    _found = _resources()
+    if _found:
+        _os.environ["HEXAFLY_RESOURCES"] = _found
 
 from . import _hexafly  # noqa: E402
 from .recording import Recording, read_recording  # noqa: E402
@@ -93,10 +95,9 @@ def study(experiment, seeds, params=None, vary=None, model=None, out=None, overw
     """Runs `experiment` for every seed and every combination of the values in
     vary = {dotted name: [values]}, as `hexafly --headless study`; returns a StudyResult
     (.table: study.csv as a DataFrame). threads: default every core."""
-    values = _json.loads(_values(params, model))
     factors = [(name, [_json.dumps(v, default=_jsonable) for v in vals]) for name, vals in (vary or {}).items()]
     seeds = [int(s) for s in seeds]
-    r = _hexafly.study(experiment, _json.dumps(values), seeds, factors, str(out or ""), bool(overwrite),
+    r = _hexafly.study(experiment, _values(params, model), seeds, factors, str(out or ""), bool(overwrite),
                        int(threads or _os.cpu_count() or 1), _progress(progress))
     return StudyResult(r["folder"])
 
