@@ -28,6 +28,7 @@ add_library(hexcore STATIC
   learning/motor_map.cpp
   learning/map_order.cpp
   learning/motor_map_file.cpp
+  learning/map_agent.cpp
   learning/speed_learner.cpp
   learning/gait_line_controller.cpp
   learning/avoidance_reflex.cpp

@@ -36,5 +36,7 @@ add_library(hexlab STATIC
   report/report_comparison.cpp
   report/report_ladder.cpp
   report/report_landscape.cpp
+  envs/speed_control_env.cpp
+  envs/motor_map_agent.cpp
 )
 target_link_libraries(hexlab PUBLIC hexphys PRIVATE Boost::headers hexafly_options)

@@ -32,6 +32,33 @@ void LearningSession::rebuildLearner() {
     m_learner = std::make_unique<SpeedLearner>(m_map.get(), m_protocol, m_profile);
     if (m_gaitLine)
         m_learner->useGaitLine(*m_gaitLine);
+    m_learner->setExternal(m_external);
+}
+
+void LearningSession::setExternal(bool external) {
+    m_external = external;
+    rebuildLearner();
+}
+
+PhaseIncrement LearningSession::addIncrement(const PhaseIncrement& inc) {
+    CpgController& c = m_sim.controller();
+    const PhasePair from = c.phases();
+    c.addPhaseIncrement(inc);
+    if (!m_box.enabled)
+        return inc;
+    const PhasePair p = c.phases(), q = m_box.reflect(p);
+    if (q.phi2 == p.phi2 && q.phi3 == p.phi3)
+        return inc;
+    c.setPhases(q);
+    return {phaseDiffDeg(q.phi2, from.phi2), phaseDiffDeg(q.phi3, from.phi3)};
+}
+
+PhaseIncrement LearningSession::applyAction(const PhaseIncrement& inc) {
+    if (!m_learner->awaitingAction())
+        throw std::logic_error("learning session: no action is awaited");
+    const PhaseIncrement applied = addIncrement(inc);
+    m_learner->setExternalAction(applied);
+    return applied;
 }
 
 void LearningSession::useGaitLine(const GaitLineParams& p) {
@@ -188,17 +215,10 @@ bool LearningSession::afterStep() {
     m_learner->setPhases(m_sim.controller().phases());
     const bool down = fallFails && !s.upright;
     if (const auto inc = m_learner->update(s.time, s.body.xyz.head<2>(), m_reflex.active() || down)) {
-        CpgController& c = m_sim.controller();
-        const PhasePair from = c.phases();
-        c.addPhaseIncrement(*inc);
-        if (m_box.enabled) {
-            const PhasePair p = c.phases(), q = m_box.reflect(p);
-            if (q.phi2 != p.phi2 || q.phi3 != p.phi3) {
-                c.setPhases(q);
-                // The map learns the increment that was applied, not the one that left the box.
-                m_learner->setAppliedIncrement({phaseDiffDeg(q.phi2, from.phi2), phaseDiffDeg(q.phi3, from.phi3)});
-            }
-        }
+        const PhaseIncrement applied = addIncrement(*inc);
+        // The map learns the increment that was applied, not the one that left the box.
+        if (applied.dphi2 != inc->dphi2 || applied.dphi3 != inc->dphi3)
+            m_learner->setAppliedIncrement(applied);
     }
     return m_learner->iterations().size() != before;
 }

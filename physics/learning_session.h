@@ -43,9 +43,20 @@ public:
     /// starts[k] and the learner restarts (SpeedLearner::restart). Throws std::invalid_argument.
     void setSegmentStarts(std::vector<PhasePair> starts);
     const std::vector<PhasePair>& segmentStarts() const { return m_segmentStarts; }
+    /// The reference segment whose start was last applied (-1: none yet, or no starts).
+    int segmentStarted() const { return m_segment; }
     /// The baseline without learning sets the phases instead of the map (SpeedLearner::useGaitLine),
     /// from now on and in every learner the session rebuilds.
     void useGaitLine(const GaitLineParams& p);
+    /// Decisions from outside (SpeedLearner::setExternal), from now on and in every learner the
+    /// session rebuilds: when afterStep() returns true with awaitingAction(), the caller
+    /// reports the next action with applyAction() before the next step.
+    void setExternal(bool external);
+    bool awaitingAction() const { return m_learner->awaitingAction(); }
+    /// Adds the increment to the phases (reflected into the phase box where one is set) and
+    /// tells the learner; returns the increment applied. Throws std::logic_error when no
+    /// action is awaited.
+    PhaseIncrement applyAction(const PhaseIncrement& inc);
     /// Replaces the map (e.g. loaded from a file); keeps the mode.
     void setMap(MotorMap map);
     /// Confines the phases the map imposes (disabled box: unconfined). Throws std::invalid_argument.
@@ -105,6 +116,8 @@ public:
 
 private:
     void rebuildLearner();
+    /// Adds inc to the phases, reflected into the box; the increment applied.
+    PhaseIncrement addIncrement(const PhaseIncrement& inc);
     /// A segment with a start of its own has begun: its phases are set, the learner restarts.
     void applySegmentStart();
     void countTurn(const SimSnapshot& s);
@@ -121,6 +134,7 @@ private:
     bool m_fallCounted = false;  ///< without righting: the robot is down and its fall counted
     PhaseBox m_box;
     std::optional<GaitLineParams> m_gaitLine;
+    bool m_external = false;
     std::vector<PhasePair> m_segmentStarts;
     int m_segment = -1;  ///< the reference segment whose start was last applied
     int m_side = 0;

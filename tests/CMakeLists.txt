@@ -62,6 +62,7 @@ hexafly_gtest(tst_lab
   lab/tst_gait_line_baseline.cpp
   lab/tst_ladder.cpp
   lab/tst_segment_starts.cpp
+  lab/tst_speed_control_env.cpp
   lab/tst_prelearning.cpp
   lab/tst_rollback.cpp
   lab/tst_landscape_seeds.cpp

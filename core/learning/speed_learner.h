@@ -14,16 +14,13 @@
 #include "core/cpg/gait.h"
 #include "core/io/state_archive.h"
 #include "core/learning/gait_line_controller.h"
+#include "core/learning/map_agent.h"
 #include "core/learning/motor_map.h"
 
 namespace hexafly {
 
 /// The reference speed of the paper's learning experiments (Figs. 5.4-5.7), BL/s.
 inline constexpr double kPaperReferenceBlS = 0.57;
-/// A map with the phases in its input weighs them on the circle with this scale (BL/s-like
-/// units): 90 deg apart on one phase count as 0.14, i.e. as a 0.14 BL/s difference in error.
-inline constexpr double kPhaseInputScale = 0.1;
-
 /// A piecewise-constant reference speed: segment k holds speeds[k] from starts[k] (s) on.
 struct ReferenceProfile {
     std::vector<double> startsS{0.0};
@@ -39,19 +36,6 @@ struct SpeedProtocol {
     int settleCycles = 1;       ///< cycles after a phase change before measuring [paper]
     int measureCycles = 2;      ///< cycles measured [paper]
     double bodyLengthMm = 2.5;  ///< speed unit
-};
-
-struct LearnIteration {
-    int index = 0;
-    double tS = 0;  ///< end of the measuring window
-    double speedBlS = 0;
-    double refBlS = 0;
-    double error = 0;             ///< v - v_ref
-    double reward = 0;            ///< -e^2
-    double drf = 0;               ///< reward change since the last valid window (0 for the first)
-    int winner = -1;              ///< neuron whose action led to this window (-1 for the first)
-    double dphi2 = 0, dphi3 = 0;  ///< that action, deg
-    bool improved = false;        ///< the map moved its weights
 };
 
 class SpeedLearner {
@@ -87,12 +71,23 @@ public:
     void setAppliedIncrement(const PhaseIncrement& applied);
     /// The plant's current phases (deg), for a map whose input includes them (input_dim 5:
     /// e, then s cos phi2, s sin phi2, s cos phi3, s sin phi3 with s = kPhaseInputScale).
-    void setPhases(const PhasePair& p) { m_phases = p; }
+    void setPhases(const PhasePair& p) { m_agent.m_phases = p; }
     /// The baseline without learning: the gait line's integral law (learning/gait_line_controller.h)
     /// proposes the increments instead of the map, which neither acts nor learns. Call before
     /// the first update(); the plant must report its phases (setPhases) every step.
-    void useGaitLine(const GaitLineParams& p) { m_line.emplace(p); }
-    const GaitLineController* gaitLine() const { return m_line ? &*m_line : nullptr; }
+    void useGaitLine(const GaitLineParams& p) { m_agent.useGaitLine(p); }
+    const GaitLineController* gaitLine() const { return m_agent.gaitLine(); }
+
+    /// Decisions from outside (an environment's agent): the map neither learns nor proposes;
+    /// a completed trial is logged (error and reward; the action as applied) and update()
+    /// returns nullopt with awaitingAction() set, until the plant reports the action it applied
+    /// (setExternalAction). Falls still fail the trial and undo that action. Call before the
+    /// first update().
+    void setExternal(bool external) { m_external = external; }
+    bool external() const { return m_external; }
+    bool awaitingAction() const { return m_awaiting; }
+    /// The action the plant applied for the trial under way (after a phase box), external only.
+    void setExternalAction(const PhaseIncrement& applied);
 
     const std::vector<LearnIteration>& iterations() const { return m_log; }
     int discardedWindows() const { return m_discarded; }
@@ -102,36 +97,39 @@ public:
     int failedTrials() const { return m_failed; }
     const MotorMap& map() const { return *m_map; }
 
-    /// Checkpoint state (io/state_archive.h): the members that change while it runs.
+    /// Checkpoint state (io/state_archive.h): the members that change while it runs (the
+    /// agent's among them, in the order they had before it was a class of its own).
     template <class Ar> void state(Ar& ar) {
-        ar(m_inWindow, m_measuring, m_wasInhibited, m_settleEnd, m_measureEnd, m_start, m_haveReward, m_reward,
-           m_lastInput, m_recentErrors, m_phases, m_pending, m_havePending, m_discarded, m_log);
+        MapAgent& a = m_agent;
+        ar(m_inWindow, m_measuring, m_wasInhibited, m_settleEnd, m_measureEnd, m_start, a.m_haveReward, a.m_reward,
+           a.m_lastInput, a.m_recentErrors, a.m_phases, a.m_pending, a.m_havePending, m_discarded, m_log);
         if (m_map->params().stallWindows > 0)  // (only then: the paper's protocol's checkpoints stay as they were)
             ar(m_lostInARow, m_stalls);
         if (m_map->params().fallFailsTrial)  // (the same)
             ar(m_failed);
         if (m_map->params().outputSlope)  // (the same)
-            ar(m_lastSpeed);
-        if (m_line)  // (the same)
-            ar(*m_line);
+            ar(a.m_lastSpeed);
+        if (a.m_line)  // (the same)
+            ar(*a.m_line);
+        if (m_external)  // (the same)
+            ar(m_awaiting, m_haveApplied, m_applied.dphi2, m_applied.dphi3);
         if constexpr (Ar::kLoading) {
-            m_map->checkAction(m_pending);
-            if (m_lastInput.size() != 0 && m_lastInput.size() != m_map->params().inputDim)
+            m_map->checkAction(a.m_pending);
+            if (a.m_lastInput.size() != 0 && a.m_lastInput.size() != m_map->params().inputDim)
                 throw CheckpointError("the saved state holds a learner input of another size");
         }
     }
 
 private:
-    Eigen::VectorXd input(double error, double ref) const;
     void startWindow(double t);
     /// A window's result (speed in BL/s; measured false: a trial counted at 0 BL/s without a
-    /// window): learn from the pending action, propose the next.
-    PhaseIncrement evaluate(double t, double speedBlS, bool measured = true);
-    /// Logs a trial's result and lets the map learn from the pending action, against the
-    /// last valid reward (and, measured, the speed change since the last measured window).
+    /// window): learn from the pending action, propose the next (nullopt: decided outside).
+    std::optional<PhaseIncrement> evaluate(double t, double speedBlS, bool measured = true);
+    /// Logs a trial's result and lets the agent learn from the pending action.
     const LearnIteration& score(double t, double speedBlS, bool measured);
 
     MotorMap* m_map;
+    MapAgent m_agent;
     SpeedProtocol m_protocol;
     ReferenceProfile m_profile;
     bool m_inWindow = false;
@@ -139,20 +137,15 @@ private:
     bool m_wasInhibited = false;
     double m_settleEnd = 0, m_measureEnd = 0;
     Eigen::Vector2d m_start = Eigen::Vector2d::Zero();
-    bool m_haveReward = false;
-    double m_reward = 0;
-    Eigen::VectorXd m_lastInput;
-    std::vector<double> m_recentErrors;  ///< the last confirmWindows errors, newest last
-    PhasePair m_phases{};
-    MotorMap::Action m_pending;  ///< the action whose effect the current window measures
-    bool m_havePending = false;
     int m_discarded = 0;
     int m_lostInARow = 0;  ///< windows lost to the reflex since the last one evaluated
     int m_stalls = 0;      ///< trials counted at 0 BL/s after stallWindows lost in a row
     int m_failed = 0;      ///< trials failed by a fall
-    double m_lastSpeed = std::numeric_limits<double>::quiet_NaN();  ///< last measured window's, BL/s
     std::vector<LearnIteration> m_log;
-    std::optional<GaitLineController> m_line;
+    bool m_external = false;
+    bool m_awaiting = false;     ///< external: a trial ended, its next action not yet reported
+    bool m_haveApplied = false;  ///< external: an action is under trial
+    PhaseIncrement m_applied{};
 };
 
 }  // namespace hexafly

@@ -308,14 +308,18 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec, Simulation& sim) {
-    const ReferenceProfile profile = spec.referenceProfile();
+MotorMap initialMotorMap(const ExperimentSpec& spec) {
     MotorMap initial =
         spec.mapFile ? MotorMap::load(*spec.mapFile) : MotorMap(spec.map, spec.seed ^ 0x9e3779b97f4a7c15ull);
     initial.setFrozen(spec.frozen);
     initial.setSearchWhenFrozen(spec.frozenSearch);
     initial.setFrozenErrorScale(spec.frozenErrorScaleBlS);
-    auto session = std::make_unique<LearningSession>(sim, std::move(initial), profile, spec.avoidance,
+    return initial;
+}
+
+std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec, Simulation& sim) {
+    const ReferenceProfile profile = spec.referenceProfile();
+    auto session = std::make_unique<LearningSession>(sim, initialMotorMap(spec), profile, spec.avoidance,
                                                      spec.rightingDelayS, spec.righting);
     session->setPhaseBox(spec.phaseBox);
     if (spec.control == SpeedControl::GaitLine)

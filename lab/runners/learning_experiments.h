@@ -62,6 +62,9 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
 /// the spec says), the reference profile, the reflex, the righting delay, the phase box and,
 /// for learn, the segment starts. Throws MotorMapFileError, std::invalid_argument.
 std::unique_ptr<LearningSession> makeLearningSession(const ExperimentSpec& spec, Simulation& sim);
+/// The map a run of spec starts with: fresh from the seed, or spec.mapFile; frozen, searching
+/// and with the frozen gain as the spec says. Throws MotorMapFileError.
+MotorMap initialMotorMap(const ExperimentSpec& spec);
 
 /// SegmentStarts::Tiles' phases, one pair per segment of the profile: the spec's start
 /// phases, then the centres of the map's tiles in turn (round the lattice when there are more
