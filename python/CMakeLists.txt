@@ -10,6 +10,7 @@ pybind11_add_module(_hexafly
   bindings/runs.cpp
   bindings/simulation.cpp
   bindings/recordings.cpp
+  bindings/envs.cpp
 )
 target_link_libraries(_hexafly PRIVATE hexlab hexafly_options)
 set_target_properties(_hexafly PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEXAFLY_PY_OUT})

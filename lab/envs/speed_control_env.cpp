@@ -19,8 +19,8 @@ const EnvEvent* EnvStep::lastTrial() const {
 
 SpeedControlEnv::SpeedControlEnv(const ExperimentSpec& spec) : m_spec(spec), m_episode(spec) {
     if (spec.kind != ExperimentKind::Learn)
-        throw std::invalid_argument("the speed-control environment runs a learn experiment's protocol (got " + std::string(
-                                    experimentName(spec.kind)) + ")");
+        throw std::invalid_argument("the speed-control environment runs a learn experiment's protocol (got " +
+                                    std::string(experimentName(spec.kind)) + ")");
     spec.validate();
 }
 
@@ -40,7 +40,9 @@ const LearningSession& SpeedControlEnv::session() const {
     return *m_session;
 }
 
-double SpeedControlEnv::timeS() const { return m_sim ? m_sim->time() : 0.0; }
+double SpeedControlEnv::timeS() const {
+    return m_sim ? m_sim->time() : 0.0;
+}
 
 EnvStep SpeedControlEnv::reset(std::uint64_t seed, const std::optional<ReferenceProfile>& profile) {
     ExperimentSpec e = m_spec;

@@ -24,6 +24,8 @@ void bindRuns(pybind11::module_& m);
 void bindSimulation(pybind11::module_& m);
 /// read_recording(): a recording's channels as numpy arrays.
 void bindRecordings(pybind11::module_& m);
+/// SpeedControlEnv, SpeedControlVector, MotorMapAgent: the speed-control task and its agent.
+void bindEnvs(pybind11::module_& m);
 
 /// An experiment by its name; throws std::invalid_argument naming the known ones.
 ExperimentKind experimentKindOf(const std::string& name);

@@ -155,4 +155,5 @@ PYBIND11_MODULE(_hexafly, m) {
     hexafly::python::bindRuns(m);
     hexafly::python::bindSimulation(m);
     hexafly::python::bindRecordings(m);
+    hexafly::python::bindEnvs(m);
 }

@@ -6,6 +6,8 @@
     s = hexafly.study("learn", seeds=range(1, 11), vary={"learning.gate": ["strict", "paper"]})
     sim = hexafly.Simulation("walk", seed=1, params={"controller.gait": "G1"})
     sim.step(300); sim.state["body_position_mm"]
+    env = hexafly.envs.SpeedControl(model="paper")  # the speed-control task, one trial a step
+    agent = hexafly.MotorMap(model="paper", seed=3)  # learn's Motor Map as its agent
 
 Parameters are the registry's, by dotted name (hexafly.parameters() lists them with their
 units, ranges and descriptions; `hexafly --help` prints the same). A model (hexafly.models())
@@ -37,8 +39,10 @@ from . import _hexafly  # noqa: E402
 from .recording import Recording, read_recording  # noqa: E402
 from .results import Result, StudyResult  # noqa: E402
 from .simulation import Simulation  # noqa: E402
+from .agents import MotorMap  # noqa: E402
+from . import envs  # noqa: E402
 
-__all__ = ["run", "study", "resume", "Simulation", "Result", "StudyResult", "Recording", "read_recording",
+__all__ = ["run", "study", "resume", "Simulation", "MotorMap", "envs", "Result", "StudyResult", "Recording", "read_recording",
            "parameters", "models", "defaults", "settings", "experiments"]
 
 

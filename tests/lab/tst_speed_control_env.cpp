@@ -125,10 +125,11 @@ TEST(SpeedControlEnv, FallsFailTheTrialAsInLearn) {
 }
 
 TEST(SpeedControlEnv, SegmentsAndAPhaseBoxAsInLearn) {
-    const ExperimentSpec spec = learnSpec({{"learning.segment_starts", "tiles"},
-                                           {"reference.speeds_bl_s", {0.57, 0.46, 0.71}},
-                                           {"learning.phase_box", {{"phi2", {225.0, 345.0}}, {"phi3", {135.0, 285.0}}}}},
-                                          6, 150.0);
+    const ExperimentSpec spec =
+        learnSpec({{"learning.segment_starts", "tiles"},
+                   {"reference.speeds_bl_s", {0.57, 0.46, 0.71}},
+                   {"learning.phase_box", {{"phi2", {225.0, 345.0}}, {"phi3", {135.0, 285.0}}}}},
+                  6, 150.0);
     const Loop loop = expectTheLoopIsLearn(spec, "segments");
     EXPECT_EQ(loop.events[int(EnvEvent::Kind::Restart)], 3) << "each segment starts from its own phases";
     EXPECT_GE(loop.reflected, 1) << "the box reflected an action, and the agent learned the applied one";
