@@ -16,6 +16,7 @@ import math
 import os
 import sys
 
+from results_agents import render_agents
 from results_baseline import render_baseline
 from results_contact import render_contact
 from results_landscape import render_landscape
@@ -238,6 +239,7 @@ def render():
     lines += render_contact(ROOT)
     lines += render_baseline(ROOT)
     lines += render_landscape(ROOT)
+    lines += render_agents(ROOT)
     lines += ["## The avoidance reflex's turn", ""] + TURN_INTRO
     for sec in SECTIONS:
         lines += render_turn_section(sec)
