@@ -11,6 +11,7 @@ add_library(hexlab STATIC
   registry/registry_learning.cpp
   registry/models.cpp
   registry/scenario.cpp
+  registry/live_params.cpp
   runners/cpg_experiment.cpp
   runners/run_summary.cpp
   runners/blow_up_recovery.cpp

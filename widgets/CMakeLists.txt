@@ -60,6 +60,8 @@ add_library(hexgui STATIC
   workbench/main_window.cpp
   workbench/main_window_actions.cpp
   workbench/main_window_recordings.cpp
+  workbench/main_window_parameters.cpp
+  workbench/parameter_inspector.cpp
   workbench/main_window_scene.cpp
 )
 target_link_libraries(hexgui PUBLIC hexplots hexlab Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

@@ -121,4 +121,29 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     return s;
 }
 
+std::string scenarioText(ExperimentKind kind, const std::map<std::string, json>& values, const std::string& name,
+                         const std::string& description) {
+    ExperimentSpec check = ExperimentSpec::forKind(kind);
+    applyParams(check, values);  // (throws ParamError: a file that would not read back is not made)
+    nlohmann::ordered_json j{{"format", "hexafly-scenario"}, {"version", 1}};
+    if (!name.empty())
+        j["name"] = name;
+    if (!description.empty())
+        j["description"] = description;
+    j["experiment"] = experimentName(kind);
+    for (const ExperimentParam& p : experimentParams()) {  // (the registry's order: gaits before phases)
+        const auto it = values.find(p.info.name);
+        if (it == values.end())
+            continue;
+        nlohmann::ordered_json* at = &j;
+        std::string rest = p.info.name;
+        for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+            at = &(*at)[rest.substr(0, dot)];
+            rest = rest.substr(dot + 1);
+        }
+        (*at)[rest] = it->second;
+    }
+    return j.dump(2) + "\n";
+}
+
 }  // namespace hexafly

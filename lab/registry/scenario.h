@@ -37,6 +37,12 @@ Scenario loadScenario(const std::string& file);
 /// The same from the file's text; `file` names it in the messages and anchors relative paths.
 Scenario parseScenario(const std::string& text, const std::string& file);
 
+/// A scenario file's text (format hexafly-scenario, version 1) for an experiment and its
+/// values by dotted name, nested as loadScenario reads them; name and description when given.
+/// Throws ParamError for a value the registry refuses (nothing is written by it).
+std::string scenarioText(ExperimentKind kind, const std::map<std::string, nlohmann::json>& values,
+                         const std::string& name = "", const std::string& description = "");
+
 /// values with `top` laid over them (a gait given on top drops phases given below it).
 std::map<std::string, nlohmann::json> overlayParams(std::map<std::string, nlohmann::json> base,
                                                     const std::map<std::string, nlohmann::json>& top);

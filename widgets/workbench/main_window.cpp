@@ -18,6 +18,7 @@
 #include "widgets/workbench/exports.h"
 #include "widgets/workbench/file_dialog_warmup.h"
 #include "widgets/workbench/map_prelearner.h"
+#include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/plot_docks.h"
 #include "widgets/workbench/replay.h"
 #include "widgets/workbench/replay_mode.h"
@@ -51,6 +52,7 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     addAction(m_panel->cycleLearningAction());
     buildActions();
     m_docks = std::make_unique<PlotDocks>(this, m_viewMenu, m_panel);
+    buildInspector();
     buildReplayMode();
     setAcceptDrops(true);
     m_status = new QLabel;
@@ -113,11 +115,13 @@ void MainWindow::handleIntent(const ControlIntent& i) {
     if (const auto* l = std::get_if<intent::Learning>(&i);
         l && l->mode != (m_preLearner->forFrozenTest() ? LearningSession::Mode::Frozen : LearningSession::Mode::On))
         m_preLearner->cancel();  // the user chose another mode than the test the map is learned for
+    showInInspector(i);
     if (!m_controller->handle(i, m_panel->phases()))
         return;
     m_preLearner->cancel();  // the simulation was rebuilt as the user set it
     clearBuffers();          // the simulation was rebuilt
     rebuildScene(m_worker->config());
+    m_inspector->showSpec(m_worker->spec());  // (a model's values, the arena's obstacles)
 }
 
 void MainWindow::clearBuffers() {
@@ -131,6 +135,7 @@ void MainWindow::openScenarioFile(const QString& file) {
     leaveReplay();
     clearBuffers();
     m_panel->showSpec(o.scenario.spec, o.mode);
+    m_inspector->showSpec(o.scenario.spec);
     m_preLearner->cancel();
     m_controller->applyScenario(o, m_panel->learning());
     rebuildScene(o.scenario.spec.sim);

@@ -37,6 +37,7 @@ class BackgroundWriter;
 class ComparePanel;
 class ControlPanel;
 class OsgViewWidget;
+class ParameterInspector;
 class PlotDocks;
 class Replay;
 class ReplayMode;
@@ -97,6 +98,11 @@ public:
     SimWorker& worker() { return *m_worker; }
     ControlPanel& controls() const { return *m_panel; }
     PlotDocks& docks() const { return *m_docks; }
+    ParameterInspector& inspector() const { return *m_inspector; }
+    /// Writes the inspector's settings (what differs from the model's defaults, and the model)
+    /// as a scenario file that the headless run reads back as the same run. Throws
+    /// std::runtime_error naming the file.
+    void saveScenarioFile(const QString& file);
     ComparePanel* comparePanel() const;
     TimelineBar* timeline() const;
     RobotScene* scene() const { return m_scene.get(); }
@@ -157,6 +163,11 @@ private:
     double stepPeriodS() const;
     // main_window.cpp
     void handleIntent(const ControlIntent& i);
+    void buildInspector();  ///< the Parameters dock, tabbed with the Controls (main_window_parameters.cpp)
+    void applyInspector();  ///< its Apply: the simulation rebuilt from its settings
+    void saveScenarioDialog();
+    /// A live change from the control panel, shown in the inspector (nothing is sent twice).
+    void showInInspector(const ControlIntent& i);
     void clearBuffers();
     void refreshContents();
     void takeLatestSnapshot();
@@ -173,6 +184,7 @@ private:
     std::unique_ptr<MapPreLearner> m_preLearner;
     std::uint64_t m_openRequests = 0;  ///< openInBackground calls: a read that is not the latest is dropped
     ControlPanel* m_panel = nullptr;
+    ParameterInspector* m_inspector = nullptr;
     std::unique_ptr<PlotDocks> m_docks;
     std::unique_ptr<VideoRecorder> m_video;
     std::shared_ptr<RobotScene> m_scene;  // shared with the operations posted to the view

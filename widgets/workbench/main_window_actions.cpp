@@ -18,6 +18,7 @@
 #include "widgets/workbench/exports.h"
 #include "widgets/workbench/main_window.h"
 #include "widgets/workbench/map_prelearner.h"
+#include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/plot_docks.h"
 #include "widgets/workbench/timeline_bar.h"
 #include "widgets/workbench/video_recorder.h"
@@ -102,6 +103,8 @@ void MainWindow::buildFileMenu() {
     file->addAction("Save screenshot…", this, [this] { saveScreenshotDialog(); })
         ->setShortcut(QKeySequence("Ctrl+Shift+S"));
     file->addAction("Open scenario…", this, [this] { openScenarioDialog(); })->setShortcut(QKeySequence::Open);
+    file->addAction("Save as scenario…", this, [this] { saveScenarioDialog(); })
+        ->setToolTip("The Parameters' settings as a scenario file that `hexafly --headless FILE` runs");
     file->addAction("Open recording…", this, [this] { openRecordingDialog(false); })
         ->setShortcut(QKeySequence("Ctrl+Shift+O"));
     file->addAction("Open result folder…", this, [this] { openRecordingDialog(true); });
@@ -127,6 +130,14 @@ void MainWindow::buildFileMenu() {
 }
 
 void MainWindow::resetSimulation() {
+    if (m_inspector->pendingCount() > 0) {  // Reset applies what the Parameters hold back
+        try {
+            applyInspector();
+        } catch (const std::exception& e) {
+            warn("Reset", e.what());
+        }
+        return;
+    }
     m_preLearner->cancel();  // a reset is the user's own run now
     leaveReplay();
     clearBuffers();

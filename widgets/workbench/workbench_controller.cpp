@@ -94,6 +94,13 @@ void WorkbenchController::applyScenario(const Opened& o, const intent::Learning&
     m_worker.reset(o.scenario.spec, o.mode);  // the spec's own reference profile, not the panel's
 }
 
+void WorkbenchController::applySpec(const ExperimentSpec& spec, const intent::Learning& shown) {
+    m_seed = spec.seed;
+    m_learning = shown;
+    m_scenarioProfile = spec.referenceProfile();
+    m_worker.reset(spec, shown.mode);
+}
+
 void WorkbenchController::loadMap(const QString& file) {
     m_worker.send(cmd::LoadMotorMap{MotorMap::load(file.toStdString())});
 }

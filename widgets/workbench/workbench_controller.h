@@ -38,6 +38,9 @@ public:
     /// Rebuilds the simulation and its session from the scenario's spec, as the headless run
     /// builds it; later resets re-apply `shown` (the Motor Map settings as the panel shows them).
     void applyScenario(const Opened& o, const intent::Learning& shown);
+    /// Rebuilds the simulation and its session from a learn spec (the parameter inspector's),
+    /// in the mode the panel shows, with the spec's own seed and reference profile.
+    void applySpec(const ExperimentSpec& spec, const intent::Learning& shown);
     /// Reads a Motor Map (throws MotorMapError naming the file) and gives it to the session.
     void loadMap(const QString& file);
     /// The worker writes the session's map between two steps; done(error) then runs on the
