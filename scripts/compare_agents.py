@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """The Motor Map (hexafly.MotorMap, hexafly's model) against the random search of
-examples/own_agent.py on the speed-control environment (hexafly's model, reference 0.57 BL/s,
-learn's 1500 s), one episode per seed and agent; one CSV row per episode:
+examples/own_agent.py on the speed-control environment (hexafly's model, from G1, learn's
+1500 s, a constant reference: 0.57 BL/s by default), one episode per seed and agent; one CSV
+row per episode, appended to OUT.csv (made with its header when missing):
 
-    seed, agent, trials, time_to_band_s (first trial with |e| <= 0.05 BL/s; empty: never),
+    reference_bl_s, seed, agent, trials, time_to_band_s (first trial with |e| <= 0.05 BL/s; empty: never),
     in_band_share (trials of the episode's second half with |e| <= 0.05), mean_abs_error_last_20,
     falls, failed_trials
 
-    PYTHONPATH=build/python python3 scripts/compare_agents.py FIRST-LAST OUT.csv [DURATION_S]
+    PYTHONPATH=build/python python3 scripts/compare_agents.py FIRST-LAST OUT.csv [REFERENCE_BL_S [DURATION_S]]
 
 Rendered into docs/RESULTS.md ("Another learner") by scripts/render_results.py."""
 import csv
@@ -26,8 +27,8 @@ own = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(own)
 
 
-def episode(agent, seed, duration):
-    env = hexafly.envs.SpeedControl(params={"duration_s": duration})
+def episode(agent, seed, duration, reference):
+    env = hexafly.envs.SpeedControl(params={"duration_s": duration}, reference=reference)
     obs, info = env.reset(seed=seed)
     t, e, falls, failed = [info["t_s"]], [obs[2]], info["falls"], info["failed_trials"]
     while True:
@@ -51,21 +52,24 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     first, last = (int(x) for x in sys.argv[1].split("-"))
-    duration = float(sys.argv[3]) if len(sys.argv) > 3 else 1500.0
+    reference = float(sys.argv[3]) if len(sys.argv) > 3 else 0.57
+    duration = float(sys.argv[4]) if len(sys.argv) > 4 else 1500.0
     out = pathlib.Path(sys.argv[2])
     rows = []
     for seed in range(first, last + 1):
         for name, agent in (("motor_map", hexafly.MotorMap(seed=seed, params={"duration_s": duration})),
                             ("random_search", own.RandomSearch(seed))):
-            r = {"seed": seed, "agent": name, **episode(agent, seed, duration)}
+            r = {"reference_bl_s": reference, "seed": seed, "agent": name,
+                 **episode(agent, seed, duration, reference)}
             rows.append(r)
             print(f"seed {seed} {name}: {r['trials']} trials, band at {r['time_to_band_s']} s, "
                   f"in band {r['in_band_share']:.2f}", flush=True)
+    old = list(csv.DictReader(open(out))) if out.exists() else []
     tmp = out.with_suffix(".csv.tmp")
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
-        w.writerows(rows)
+        w.writerows(old + rows)
     tmp.replace(out)
 
 
