@@ -353,9 +353,9 @@ Invocation parse(const std::vector<std::string>& args) {
             p.inv.atS = t;
         } else if (p.inv.mode != Mode::Headless && a.rfind("--", 0) != 0) {
             if (p.inv.openPath)
-                throw UsageError("the workbench opens one file at a time ('" + *p.inv.openPath + "', then '" + a +
-                                 "')");
-            p.inv.openPath = a;
+                p.inv.comparePaths.push_back(a);  // (compared with the first: hexafly FILE OTHER...)
+            else
+                p.inv.openPath = a;
         } else if (a.rfind("--", 0) == 0) {
             p.option(args, i);
         } else if (p.inv.command == Command::Merge) {

@@ -18,14 +18,10 @@ using Apply = std::function<void(const ExperimentSpec& set, Simulation&, Learnin
 // own setter; the function then hands the field it set to the running objects.
 const std::map<std::string, Apply>& table() {
     static const std::map<std::string, Apply> t{
-        {"controller.gait",
-         [](const ExperimentSpec& s, Simulation& sim, LearningSession&) {
-             sim.controller().setPhases(s.sim.controller.phases);
-         }},
-        {"controller.phases_deg",
-         [](const ExperimentSpec& s, Simulation& sim, LearningSession&) {
-             sim.controller().setPhases(s.sim.controller.phases);
-         }},
+        {"controller.gait", [](const ExperimentSpec& s, Simulation& sim,
+                               LearningSession&) { sim.controller().setPhases(s.sim.controller.phases); }},
+        {"controller.phases_deg", [](const ExperimentSpec& s, Simulation& sim,
+                                     LearningSession&) { sim.controller().setPhases(s.sim.controller.phases); }},
         {"controller.step_period_s",
          [](const ExperimentSpec& s, Simulation&, LearningSession& session) {
              session.setStepPeriod(s.sim.controller.stepPeriodS);
@@ -43,7 +39,9 @@ const std::map<std::string, Apply>& table() {
 
 }  // namespace
 
-bool paramIsLive(const std::string& name) { return table().count(name) != 0; }
+bool paramIsLive(const std::string& name) {
+    return table().count(name) != 0;
+}
 
 std::vector<std::string> liveParamNames() {
     std::vector<std::string> out;

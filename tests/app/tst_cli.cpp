@@ -64,8 +64,12 @@ TEST(CliParse, TheWorkbenchOpensARunAndComparesOthers) {
     inv = cli::parse({"--at", "350.5", "run.hxrec"});
     EXPECT_EQ(inv.openPath.value_or(""), "run.hxrec");
     EXPECT_DOUBLE_EQ(inv.atS.value_or(-1), 350.5);
+    inv = cli::parse({"a.hxrec", "results/learn-2", "--at", "3", "study-1"});
+    EXPECT_EQ(inv.openPath.value_or(""), "a.hxrec");
+    EXPECT_EQ(inv.comparePaths, (std::vector<std::string>{"results/learn-2", "study-1"}));
+    EXPECT_DOUBLE_EQ(inv.atS.value_or(-1), 3.0);
     for (const std::vector<std::string>& bad : {std::vector<std::string>{"--at", "3"},
-                                                {"a.hxrec", "b.hxrec"},
+                                                {"s.json", "b.hxrec"},
                                                 {"a.hxrec", "--at", "-1"},
                                                 {"a.hxrec", "--at", "x"},
                                                 {"a.hxrec", "--at"},

@@ -107,7 +107,7 @@ private Q_SLOTS:
         in.resetToDefault("physics.friction");
         QVERIFY(!w.findChild<QPushButton*>("reset:physics.friction")->isEnabled());
         in.resetAllToDefaults();
-        QCOMPARE(probe(w).period, 1.5);  // a live parameter goes back at once
+        QCOMPARE(probe(w).period, 1.5);                 // a live parameter goes back at once
         QCOMPARE(in.changed().size(), std::size_t(1));  // only the model
         // A gait is live and moves the phases the inspector shows.
         QVERIFY(in.edit("controller.gait", "G3"));

@@ -26,6 +26,14 @@ inline void setPlotTitle(QwtPlot* plot, const QString& title) {
     plot->setTitle(t);
 }
 
+/// Sets an axis title on one line: Qwt wraps a title to the axis's length, so that a short plot
+/// read "BL/" over "s"; a title that does not fit is clipped at its ends instead.
+inline void setAxisTitleOneLine(QwtPlot* plot, QwtPlot::Axis axis, const QString& title) {
+    QwtText t(title);
+    t.setRenderFlags(Qt::AlignHCenter | Qt::TextSingleLine);
+    plot->setAxisTitle(axis, t);
+}
+
 /// An empty plot says so: "no data yet" in grey across its canvas and a 0-1 time axis (Qwt
 /// scales an empty axis 0-1000, which reads as a time span with nothing in it). empty false
 /// removes the note and gives the time axis back to autoscaling.

@@ -127,8 +127,8 @@ void TimeSeriesPlot::setLegendVisible(bool on) {
 }
 
 void TimeSeriesPlot::setAxisTitles(const QString& x, const QString& y) {
-    setAxisTitle(QwtPlot::xBottom, x);
-    setAxisTitle(QwtPlot::yLeft, y);
+    setAxisTitleOneLine(this, QwtPlot::xBottom, x);
+    setAxisTitleOneLine(this, QwtPlot::yLeft, y);
 }
 
 }  // namespace hexafly

@@ -6,6 +6,7 @@
 #include <qwt_series_data.h>
 
 #include <QPen>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "lab/studies/study.h"
@@ -21,7 +22,7 @@ namespace {
 TimeSeriesPlot* comparePlot(const QString& title, const QString& y) {
     auto* p = new TimeSeriesPlot(title);
     p->setAxisTitles("time (s)", y);
-    p->setMinimumSize(240, 140);
+    p->setMinimumSize(240, 120);
     return p;
 }
 
@@ -39,8 +40,18 @@ double speedAt(const Recording& r, std::size_t f) {
 }  // namespace
 
 ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
-    auto* col = new QVBoxLayout(this);
+    // The three plots scroll in a short dock (an 800-px screen) instead of making the window
+    // taller than the screen; with room they share it.
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* inner = new QWidget;
+    auto* col = new QVBoxLayout(inner);
     col->setContentsMargins(0, 0, 0, 0);
+    scroll->setWidget(inner);
+    outer->addWidget(scroll);
     m_speed = comparePlot("Speed per iteration", "BL/s");
     m_phases = comparePlot("Phases (φ2 dark, φ3 light)", "deg");
     m_winner = comparePlot("Winning neuron", "neuron");

@@ -59,9 +59,9 @@ void MainWindow::showInInspector(const ControlIntent& i) {
 }
 
 void MainWindow::saveScenarioFile(const QString& file) {
-    const std::string text = scenarioText(ExperimentKind::Learn, m_inspector->changed(),
-                                          QFileInfo(file).completeBaseName().toStdString(),
-                                          "saved from the workbench's Parameters");
+    const std::string text =
+        scenarioText(ExperimentKind::Learn, m_inspector->changed(), QFileInfo(file).completeBaseName().toStdString(),
+                     "saved from the workbench's Parameters");
     AtomicFileWriter out(file.toStdString());
     out.stream() << text;
     out.commit();

@@ -45,8 +45,9 @@ QString groupOf(const std::string& name) {
 }
 
 QString tooltipOf(const ParamInfo& p, const nlohmann::json& def) {
-    QString t = QString::fromStdString(p.name) + "\n" + QString::fromStdString(p.description) + "\nrange: " +
-                QString::fromStdString(p.rangeText()) + "\ndefault: " + QString::fromStdString(formatParamValue(def));
+    QString t = QString::fromStdString(p.name) + "\n" + QString::fromStdString(p.description) +
+                "\nrange: " + QString::fromStdString(p.rangeText()) +
+                "\ndefault: " + QString::fromStdString(formatParamValue(def));
     if (p.nullable && !p.nullMeaning.empty())
         t += " (null: " + QString::fromStdString(p.nullMeaning) + ")";
     t += paramIsLive(p.name) ? "\napplies at once, to the running simulation"
@@ -272,7 +273,9 @@ void ParameterInspector::showSpec(const ExperimentSpec& spec) {
     refresh();
 }
 
-ExperimentSpec ParameterInspector::spec() const { return specOf(m_model, m_changes); }
+ExperimentSpec ParameterInspector::spec() const {
+    return specOf(m_model, m_changes);
+}
 
 ParameterInspector::Values ParameterInspector::changed() const {
     Values v = m_changes;

@@ -47,6 +47,10 @@ ReplayMode::ReplayMode(QMainWindow* window)
     m_compareDock->setObjectName("compareDock");
     m_compareDock->setWidget(m_compare);
     window->addDockWidget(Qt::RightDockWidgetArea, m_compareDock);
+    // A tab of the plots' group, not a third row under them: its three plots stacked there left
+    // them unreadable, and the window taller than a 800-px screen.
+    if (auto* cnn = window->findChild<QDockWidget*>("cnnDock"))
+        window->tabifyDockWidget(cnn, m_compareDock);
     m_compareDock->hide();
 }
 
@@ -76,6 +80,7 @@ void ReplayMode::show(Loaded loaded, double atS) {
     if (std::filesystem::exists(given / "study.json"))
         m_compare->addStudy(given);
     m_compareDock->show();
+    m_compareDock->raise();
     const std::size_t start = atS < 0 ? r.frames() - 1 : r.frameAt(atS);
     m_timeline->setTimeline(std::move(times), r.events(), QString::fromStdString(r.title()), start);
 }
