@@ -83,6 +83,8 @@ foreach(t tst_workbench tst_replay tst_commands tst_gl_view tst_decimating_curve
 endforeach()
 add_test(NAME tst_workbench COMMAND tst_workbench)
 set_tests_properties(tst_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+target_compile_definitions(tst_parameter_inspector PRIVATE HEXAFLY_PROGRAM="$<TARGET_FILE:hexafly>")
+add_dependencies(tst_parameter_inspector hexafly)
 add_test(NAME tst_parameter_inspector COMMAND tst_parameter_inspector)
 set_tests_properties(tst_parameter_inspector PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 add_test(NAME tst_commands COMMAND tst_commands)

@@ -62,6 +62,8 @@ add_library(hexgui STATIC
   workbench/main_window_recordings.cpp
   workbench/main_window_parameters.cpp
   workbench/parameter_inspector.cpp
+  workbench/study_dialog.cpp
+  workbench/study_runner.cpp
   workbench/main_window_scene.cpp
 )
 target_link_libraries(hexgui PUBLIC hexplots hexlab Qt5::Widgets PkgConfig::OSG PRIVATE hexafly_options)

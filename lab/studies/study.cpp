@@ -1,8 +1,11 @@
 #include "lab/studies/study.h"
 
+#include <algorithm>
+
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <set>
 
@@ -32,6 +35,70 @@ std::map<std::string, json> StudyFactor::valuesAt(std::size_t l) const {
     for (auto it = values.at(l).begin(); it != values.at(l).end(); ++it)
         m[it.key()] = it.value();
     return m;
+}
+
+namespace {
+std::uint64_t parseSeed(const std::string& what, const std::string& text) {
+    constexpr std::uint64_t hi = 999999999999ull;
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18 ||
+        std::strtoull(text.c_str(), nullptr, 10) > hi)
+        throw std::invalid_argument(what + " needs an integer in [0, " + std::to_string(hi) + "], got '" + text + "'");
+    return std::strtoull(text.c_str(), nullptr, 10);
+}
+}  // namespace
+
+std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& what) {
+    constexpr std::uint64_t kMaxSeeds = 100000;
+    std::vector<std::uint64_t> seeds;
+    std::size_t start = 0;
+    while (true) {
+        const auto comma = text.find(',', start);
+        const std::string part = text.substr(start, comma - start);
+        const auto dash = part.find('-');
+        if (dash == std::string::npos) {
+            seeds.push_back(parseSeed(what, part));
+        } else {
+            const auto a = parseSeed(what, part.substr(0, dash)), b = parseSeed(what, part.substr(dash + 1));
+            if (b < a || b - a >= kMaxSeeds)
+                throw std::invalid_argument(what + ": range '" + part + "' must go up, at most 100000 seeds");
+            if (seeds.size() + (b - a) >= kMaxSeeds)
+                throw std::invalid_argument(what + ": at most 100000 seeds in all");
+            for (auto s = a; s <= b; ++s)
+                seeds.push_back(s);
+        }
+        if (seeds.size() > kMaxSeeds)
+            throw std::invalid_argument(what + ": at most 100000 seeds in all");
+        if (comma == std::string::npos)
+            break;
+        start = comma + 1;
+    }
+    std::set<std::uint64_t> seen;
+    for (const std::uint64_t s : seeds)
+        if (!seen.insert(s).second)
+            throw std::invalid_argument(what + ": seed " + std::to_string(s) + " is given twice");
+    return seeds;
+}
+
+StudyFactor parseStudyFactor(const std::string& column, const std::string& param, const std::string& valuesText) {
+    const ExperimentParam* p = findExperimentParam(param);
+    if (!p)
+        throw ParamError(param, "unknown parameter '" + param + "' (hexafly --help lists them)");
+    StudyFactor f{column, p->info.name, {}, {}};
+    const bool commaChoice = std::any_of(p->info.choices.begin(), p->info.choices.end(),
+                                         [](const std::string& c) { return c.find(',') != std::string::npos; });
+    const bool list = p->info.type == ParamType::Reals || p->info.type == ParamType::Json || commaChoice;
+    const char sep = list && column != "target" ? ';' : ',';  // (target: one speed per value)
+    std::size_t start = 0;
+    while (true) {
+        const auto cut = valuesText.find(sep, start);
+        const std::string one = valuesText.substr(start, cut - start);
+        f.values.push_back(parseParamText(p->info, one));
+        f.texts.push_back(one);
+        if (cut == std::string::npos)
+            break;
+        start = cut + 1;
+    }
+    return f;
 }
 
 StudyFactor ladderFactor(const std::vector<LadderChange>& changes) {
@@ -142,11 +209,25 @@ StudyRow rowOf(std::size_t k, const RunSummary& r) {
     return row;
 }
 
-StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, const RunHook& hook, bool resume) {
+// A run's progress: nothing shown; with a cancel flag that is set, the run stops where it is.
+class RunProgress : public SilentProgress {
+public:
+    explicit RunProgress(const std::atomic<bool>* cancel) : m_cancel(cancel) {}
+    void update(double, double) override {
+        if (m_cancel && m_cancel->load())
+            throw StudyCancelled("the study was cancelled");
+    }
+
+private:
+    const std::atomic<bool>* m_cancel;
+};
+
+StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, const RunHook& hook, bool resume,
+                const std::atomic<bool>* cancel) {
     const ExperimentSpec spec = def.runSpec(k);
     OutputDir out;
     out.prepare(dir / def.runFolder(k));
-    SilentProgress quiet;
+    RunProgress quiet(cancel);
     StudyRow row;
     try {
         RunOptions opt;
@@ -155,6 +236,8 @@ StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, 
         if (hook)
             hook(spec, run, out.path());
         row = rowOf(k, run.summary);
+    } catch (const StudyCancelled&) {
+        throw;  // (no row: the run is unfinished, and a resumed study goes on with it)
     } catch (const std::exception& e) {
         // A run that cannot run (e.g. its robot file vanished) is a failed row, with the reason.
         writeFileAtomically(out.path() / "error.txt", std::string(e.what()) + "\n");
@@ -168,7 +251,7 @@ StudyRow runOne(const StudyDefinition& def, std::size_t k, const fs::path& dir, 
 }  // namespace
 
 StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int threads, const Shard& shard,
-                     ProgressSink& progress, const RunHook& hook, bool resume) {
+                     ProgressSink& progress, const RunHook& hook, bool resume, const std::atomic<bool>* cancel) {
     std::vector<std::size_t> mine;
     for (std::size_t k = 0; k < def.runCount(); ++k)
         if (shard.owns(k))
@@ -206,7 +289,9 @@ StudyResult runStudy(const StudyDefinition& def, const fs::path& dir, int thread
     try {  // (a run that cannot record its failure, e.g. its folder cannot be made, ends the study)
         parallelFor(todo.size(), threads, [&](std::size_t n) {
             const std::size_t i = todo[n];
-            res.rows[i] = runOne(def, mine[i], dir, hook, resume);
+            if (cancel && cancel->load())
+                throw StudyCancelled("the study was cancelled");
+            res.rows[i] = runOne(def, mine[i], dir, hook, resume, cancel);
             const int d = ++done;
             std::lock_guard<std::mutex> g(lock);
             progress.update(double(d) / double(mine.size()), d);

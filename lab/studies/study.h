@@ -5,6 +5,7 @@
 // records itself in shard.json; merge_results.h joins shard folders.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -32,6 +33,16 @@ struct StudyFactor {
     /// The parameters level l sets, by dotted name.
     std::map<std::string, nlohmann::json> valuesAt(std::size_t l) const;
 };
+
+/// Seeds as study --seeds writes them: "1-20", "3,5,9", "1-5,11" (at most 100000, each once,
+/// each in [0, 999999999999]). Throws std::invalid_argument, its message starting with `what`.
+std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& what = "seeds");
+
+/// A factor as study --vary NAME=V1,V2,... writes it: `param` a registered parameter (found by
+/// its dotted name), `column` the name it is shown by, `valuesText` its values as the command
+/// line writes them, separated by ',' (by ';' for lists, structured values and choices spelt
+/// with a comma). Throws ParamError naming the parameter.
+StudyFactor parseStudyFactor(const std::string& column, const std::string& param, const std::string& valuesText);
 
 /// A ladder of changes, as study --ladder NAME=V ... gives them: a factor "rung" whose level 0
 /// is the base ("0 base") and level k adds change k to level k - 1 ("k NAME=V"). Each change
@@ -117,9 +128,18 @@ std::optional<StudyRow> readStudyRow(std::size_t k, const std::filesystem::path&
 /// Called after each run in the run's own folder (e.g. to draw its figures); may be empty.
 using RunHook = std::function<void(const ExperimentSpec&, const ExperimentRun&, const std::filesystem::path& dir)>;
 
+/// A study stopped by its caller (runStudy's cancel): the runs under way stopped where they
+/// were, as a kill stops them (their checkpoints kept); --resume DIR finishes the study.
+struct StudyCancelled : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 /// resume: runs whose folder holds a row.json are not run again; their rows are read.
+/// cancel (may be null): once it holds true, the runs under way stop at their next progress
+/// report, no other run starts, and StudyCancelled is thrown.
 StudyResult runStudy(const StudyDefinition& def, const std::filesystem::path& dir, int threads, const Shard& shard,
-                     ProgressSink& progress, const RunHook& hook = {}, bool resume = false);
+                     ProgressSink& progress, const RunHook& hook = {}, bool resume = false,
+                     const std::atomic<bool>* cancel = nullptr);
 
 /// study.csv, summary.json (and shard.json for a shard) from the rows, into dir.
 void writeStudyFiles(const StudyDefinition& def, const std::vector<StudyRow>& rows, const std::filesystem::path& dir,

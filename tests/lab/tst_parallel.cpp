@@ -74,3 +74,46 @@ TEST(StudyFolders, ARunWhoseFolderCannotBeMadeEndsTheStudyWithItsError) {
     SilentProgress quiet;
     EXPECT_THROW(runStudy(walks({"a.urdf", "b.urdf"}), d, 2, Shard{}, quiet), std::exception);
 }
+
+namespace {
+// Sets the flag once `after` runs of the study have finished.
+class CancelAfter : public SilentProgress {
+public:
+    CancelAfter(std::atomic<bool>& flag, double after) : m_flag(flag), m_after(after) {}
+    void update(double, double done) override {
+        if (done >= m_after)
+            m_flag = true;
+    }
+
+private:
+    std::atomic<bool>& m_flag;
+    double m_after;
+};
+
+std::string text(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+// A cancelled study stops its runs where they are (no row for them), starts no other, and a
+// resumed one finishes with the table a study run straight writes.
+TEST(StudyCancel, ACancelledStudyStopsAndResumesToTheSameTable) {
+    StudyDefinition def;
+    def.kind = ExperimentKind::Learn;
+    def.base = {{"duration_s", 20.0}, {"record_hz", 0.0}};
+    def.seeds = {1, 2, 3, 4};
+    const hexafly::testing::ScratchDir straight("study-straight"), cancelled("study-cancelled");
+    SilentProgress quiet;
+    runStudy(def, straight, 1, Shard{}, quiet);
+    std::atomic<bool> cancel{false};
+    CancelAfter after(cancel, 1);
+    EXPECT_THROW(runStudy(def, cancelled, 1, Shard{}, after, {}, false, &cancel), StudyCancelled);
+    EXPECT_FALSE(std::filesystem::exists(cancelled / "study.csv"));
+    int rows = 0;
+    for (std::size_t k = 0; k < def.runCount(); ++k)
+        rows += std::filesystem::exists(cancelled / def.runFolder(k) / "row.json");
+    EXPECT_EQ(rows, 1) << "one run finished before the cancel; the next stopped, none started";
+    runStudy(def, cancelled, 2, Shard{}, quiet, {}, true);
+    EXPECT_EQ(text(cancelled / "study.csv"), text(straight / "study.csv"));
+}

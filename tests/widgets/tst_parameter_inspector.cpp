@@ -2,8 +2,12 @@
 // (offscreen): it lists every registry parameter of learn (against the registry), a live change
 // reaches the simulation at once while a reset-only one waits for Apply, a refused value
 // leaves the simulation untouched, and Save as scenario writes a file the headless run reads
-// back as the workbench's run (the same settings, the same trajectory).
+// back as the workbench's run (the same settings, the same trajectory); a study started from
+// the window writes the command line's study.csv, and a cancelled one stops, resumable.
+#include <QComboBox>
 #include <QLabel>
+#include <QProcess>
+#include <QSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -16,6 +20,7 @@
 #include "tests/widgets/widget_test_util.h"
 #include "widgets/workbench/main_window.h"
 #include "widgets/workbench/parameter_inspector.h"
+#include "widgets/workbench/study_dialog.h"
 
 using namespace hexafly;
 
@@ -175,6 +180,61 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(settingsOf(other.inspector().spec()).dump()),
                  QString::fromStdString(settingsOf(in.spec()).dump()));
         QCOMPARE(other.inspector().changed().at("physics.friction"), nlohmann::json(0.8));
+    }
+
+    void aStudyFromTheWindowIsTheCommandLinesStudy() {
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        QVERIFY(w.inspector().edit("duration_s", 8.0));
+        QVERIFY(w.inspector().edit("physics.friction", 0.9));
+        StudyDialog& d = w.studyDialog();
+        QTemporaryDir dir;
+        d.findChild<QComboBox*>("studyExperiment")->setCurrentText("learn");
+        d.findChild<QLineEdit*>("studySeeds")->setText("1-2");
+        d.findChild<QComboBox*>("studyParam0")->setCurrentText("learning.gate");
+        d.findChild<QLineEdit*>("studyValues0")->setText("strict,paper");
+        d.findChild<QSpinBox*>("studyThreads")->setValue(2);
+        d.findChild<QLineEdit*>("studyFolder")->setText(dir.filePath("gui"));
+        QString ended;
+        bool finished = false;
+        d.onEnded = [&](const QString& folder, bool ok) {
+            ended = folder;
+            finished = ok;
+        };
+        QVERIFY(d.run());
+        QVERIFY(!d.run());  // (one at a time)
+        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 240000);
+        QVERIFY(finished);
+        QProcess cli;
+        cli.start(HEXAFLY_PROGRAM, {"--headless", "study", "learn", "--seeds", "1-2", "--set", "duration_s=8", "--set",
+                                    "physics.friction=0.9", "--vary", "learning.gate=strict,paper", "--threads", "2",
+                                    "--quiet", "--out", dir.filePath("cli")});
+        QVERIFY(cli.waitForFinished(240000));
+        QCOMPARE(cli.exitCode(), 0);
+        QFile a(dir.filePath("gui/study.csv")), b(dir.filePath("cli/study.csv"));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QCOMPARE(a.readAll(), b.readAll());
+        // A folder that holds results is refused, as the command line refuses it.
+        d.findChild<QLineEdit*>("studyFolder")->setText(dir.filePath("cli"));
+        QVERIFY(!d.run());
+        QVERIFY(d.findChild<QLabel*>("studyStatus")->text().contains("holds the results"));
+        // Cancelled: it stops, and its folder is an unfinished study (--resume finishes it).
+        d.findChild<QLineEdit*>("studySeeds")->setText("1-4");
+        d.findChild<QSpinBox*>("studyThreads")->setValue(1);
+        d.findChild<QLineEdit*>("studyFolder")->setText(dir.filePath("cancelled"));
+        ended.clear();
+        QVERIFY(d.run());
+        d.cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(!ended.isEmpty(), 60000);
+        QVERIFY(!finished);
+        QVERIFY(QFileInfo::exists(dir.filePath("cancelled/study.json")));
+        QVERIFY(!QFileInfo::exists(dir.filePath("cancelled/study.csv")));
+        // A bad field says which, and nothing starts.
+        d.findChild<QLineEdit*>("studySeeds")->setText("5-1");
+        d.findChild<QLineEdit*>("studyFolder")->setText(dir.filePath("bad"));
+        QVERIFY(!d.run());
+        QVERIFY(d.findChild<QLabel*>("studyStatus")->text().contains("seeds"));
+        QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
     }
 };
 

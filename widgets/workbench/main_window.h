@@ -38,6 +38,7 @@ class ComparePanel;
 class ControlPanel;
 class OsgViewWidget;
 class ParameterInspector;
+class StudyDialog;
 class PlotDocks;
 class Replay;
 class ReplayMode;
@@ -99,6 +100,9 @@ public:
     ControlPanel& controls() const { return *m_panel; }
     PlotDocks& docks() const { return *m_docks; }
     ParameterInspector& inspector() const { return *m_inspector; }
+    /// Simulation ▸ Run study…: made on first use; when a study ends, its folder opens.
+    StudyDialog& studyDialog();
+    void showStudyDialog();
     /// Writes the inspector's settings (what differs from the model's defaults, and the model)
     /// as a scenario file that the headless run reads back as the same run. Throws
     /// std::runtime_error naming the file.
@@ -185,6 +189,7 @@ private:
     std::uint64_t m_openRequests = 0;  ///< openInBackground calls: a read that is not the latest is dropped
     ControlPanel* m_panel = nullptr;
     ParameterInspector* m_inspector = nullptr;
+    StudyDialog* m_studyDialog = nullptr;
     std::unique_ptr<PlotDocks> m_docks;
     std::unique_ptr<VideoRecorder> m_video;
     std::shared_ptr<RobotScene> m_scene;  // shared with the operations posted to the view

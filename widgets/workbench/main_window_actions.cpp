@@ -62,6 +62,9 @@ void MainWindow::buildActions() {
         sim->addAction(a);
     }
     buildRateControl(tb, sim);
+    sim->addSeparator();
+    sim->addAction("Run study…", this, [this] { showStudyDialog(); })
+        ->setToolTip("A study of the Parameters' settings over seeds, in the background");
     buildFileMenu();
     m_viewMenu = menuBar()->addMenu("&View");
     auto* tabbed = m_viewMenu->addAction("Tabbed plots (default layout)", this, [this] { arrangePlots(false); });

@@ -14,6 +14,7 @@
 #include "widgets/workbench/map_prelearner.h"
 #include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/study_dialog.h"
 
 namespace hexafly {
 
@@ -56,6 +57,27 @@ void MainWindow::showInInspector(const ControlIntent& i) {
         m_inspector->showLive("controller.step_period_s", s->seconds);
     else if (const auto* k = std::get_if<intent::CouplingGain>(&i))
         m_inspector->showLive("controller.k", k->k);
+}
+
+StudyDialog& MainWindow::studyDialog() {
+    if (!m_studyDialog) {
+        m_studyDialog = new StudyDialog([this] { return m_inspector->changed(); }, this);
+        m_studyDialog->onEnded = [this](const QString& folder, bool finished) {
+            if (!finished) {
+                statusBar()->showMessage("the study in " + folder + " stopped; --resume finishes it", 10000);
+                return;
+            }
+            statusBar()->showMessage("the study is done: " + folder, 10000);
+            openInBackground(folder);  // (its first run replayed, its bands in the Compare dock)
+        };
+    }
+    return *m_studyDialog;
+}
+
+void MainWindow::showStudyDialog() {
+    StudyDialog& d = studyDialog();
+    d.show();
+    d.raise();
 }
 
 void MainWindow::saveScenarioFile(const QString& file) {
