@@ -156,7 +156,9 @@ bool StudyDialog::run() {
     return true;
 }
 
-bool StudyDialog::running() const { return m_runner->running(); }
+bool StudyDialog::running() const {
+    return m_runner->running();
+}
 
 void StudyDialog::cancel() {
     m_runner->cancel();

@@ -95,6 +95,8 @@ void StudyRunner::start(const StudyDefinition& def, const std::filesystem::path&
     });
 }
 
-void StudyRunner::cancel() { m_cancel = true; }
+void StudyRunner::cancel() {
+    m_cancel = true;
+}
 
 }  // namespace hexafly
