@@ -119,6 +119,12 @@ void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
         if (i + 1 >= args.size())
             throw UsageError("study needs an experiment or FILE.json: hexafly --headless study EXPERIMENT --seeds A-B");
         what = args[++i];
+    } else if (what == "bench") {
+        inv.command = Command::Bench;
+        if (i + 1 >= args.size())
+            throw UsageError("bench needs an experiment (walk, learn, track, generalize) or FILE.json: "
+                             "hexafly --headless bench learn --duration 60");
+        what = args[++i];
     }
     if (endsWith(what, ".json")) {
         Scenario s;
@@ -141,6 +147,12 @@ void Parser::headless(const std::vector<std::string>& args, std::size_t& i) {
     }
     if (inv.command == Command::Study)
         inv.label = "study-" + inv.label;
+    if (inv.command == Command::Bench) {
+        if (inv.kind != ExperimentKind::Walk && !isLearningKind(inv.kind))
+            throw UsageError("bench measures walk, learn, track or generalize, not " +
+                             std::string(experimentName(inv.kind)));
+        inv.label = "bench-" + inv.label;
+    }
 }
 
 void Parser::option(const std::vector<std::string>& args, std::size_t& i) {
@@ -252,7 +264,8 @@ void Parser::finish() {
             refuse(o, "a single run (use: hexafly --headless study EXPERIMENT " + o + " ...)");
         if (o == "--shard" && !study && !(inv.command == Command::Experiment && inv.kind == ExperimentKind::Landscape))
             refuse(o, "this command (studies and landscape take it)");
-        if (o == "--threads" && inv.command == Command::Experiment && inv.kind != ExperimentKind::Landscape)
+        if (o == "--threads" && (inv.command == Command::Experiment || inv.command == Command::Bench) &&
+            inv.kind != ExperimentKind::Landscape)
             refuse(o,
                    std::string("experiment '") + experimentName(inv.kind) + "' (landscape, study and paper take it)");
     }

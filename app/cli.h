@@ -24,7 +24,7 @@ enum class Mode { Help, Version, Gui, Headless, Models };
 /// What a headless run does: one experiment (from its name or a scenario file), the paper
 /// report, a study over seeds and parameters, a merge of shard folders, or the resumption of
 /// a study that was stopped (--resume DIR: outDir is DIR).
-enum class Command { Experiment, Paper, Study, Merge, Resume };
+enum class Command { Experiment, Paper, Study, Merge, Resume, Bench };
 
 struct Invocation {
     Mode mode = Mode::Gui;

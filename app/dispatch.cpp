@@ -164,6 +164,27 @@ int runStudyCommand(const cli::Invocation& inv, OutputDir& out) {
     return r.rows.size() == std::size_t(ok) ? 0 : blew ? 3 : 1;
 }
 
+// bench: the run as the experiment runs it (its files written, no figures), then where its wall
+// time went per simulated second, part by part, and the real-time factor.
+int runBench(const cli::Invocation& inv, OutputDir& out) {
+    ConsoleProgress progress(!inv.quiet);
+    const ExperimentRun run = runExperiment(inv.spec, out, progress, RunOptions{});
+    const RunSummary& r = run.summary;
+    std::printf("hexafly: bench %s, %.0f s simulated in %.2f s (real-time factor %.1f), seed %llu\n",
+                experimentName(inv.kind), r.simTimeS, r.wallTimeS, r.wallTimeS > 0 ? r.simTimeS / r.wallTimeS : 0.0,
+                static_cast<unsigned long long>(inv.spec.seed));
+    if (r.costSeconds.empty() || r.costSimS <= 0)
+        return r.blewUp ? 3 : 0;
+    double total = 0;
+    for (const auto& part : r.costSeconds)
+        total += part.second;
+    std::printf("  %-22s %12s %8s\n", "part", "ms / sim s", "share");
+    for (const auto& [part, s] : r.costSeconds)
+        std::printf("  %-22s %12.2f %7.1f%%\n", part.c_str(), 1e3 * s / r.costSimS, total > 0 ? 100 * s / total : 0.0);
+    std::printf("  %-22s %12.2f\n", "total", 1e3 * total / r.costSimS);
+    return r.blewUp ? 3 : 0;
+}
+
 int runMerge(const cli::Invocation& inv) {
     std::vector<std::filesystem::path> in(inv.mergeInputs.begin(), inv.mergeInputs.end());
     const MergeResult m = mergeShards(in, *inv.outDir);
@@ -203,6 +224,7 @@ int run(const cli::Invocation& inv, OutputDir& out) {
         return runPaperReport(out, opt);
     }
     case cli::Command::Merge: return runMerge(inv);
+    case cli::Command::Bench: return runBench(inv, out);
     }
     return 1;
 }

@@ -27,6 +27,10 @@ Usage:
   hexafly --headless study EXPERIMENT|FILE.json --seeds A-B --ladder NAME=V NAME=V ...
   hexafly --headless paper [--seeds A-B] [--model A,B,...] [--ladder] [--set NAME=V]...
   hexafly --headless merge DIR... --out DIR
+  hexafly --headless bench EXPERIMENT|FILE.json [options]   run it, then where the time went
+                                   per simulated second (sensors, controller, collision,
+                                   world step, Motor Map and reflex, log and recording,
+                                   checkpoints)
   hexafly --headless --resume DIR [--threads N]   finish a run, study or report that was stopped
   hexafly --headless models        the named models (--model NAME) and their values
   hexafly --help | --version

@@ -247,21 +247,28 @@ void Simulation::step() {
     if (m_stopped)
         throw std::logic_error("the simulation stopped after a blow-up at step " + str(m_step));
     using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double>(b - a).count();
+    };
     const auto t0 = Clock::now();
     const double h = m_config.world.dt;
     readSensors();
+    const auto tSensors = Clock::now();
     m_controller.tick(h);
     m_robot->driveServos(m_controller.output().joints, m_config.world.servo, h);
     const auto t1 = Clock::now();
+    double collision = 0;
     try {
         const int n = substeps();
         for (Eigen::Vector3d& f : m_footForce)
             f.setZero();
         for (int k = 0; k < n; ++k) {
+            const auto c0 = Clock::now();
             if (k > 0)
                 dJointGroupEmpty(m_contacts);
             collide();
             applyAdhesion();
+            collision += seconds(c0, Clock::now());
             if (m_config.world.stepper == Stepper::Exact)
                 dWorldStep(m_world, h / n);
             else
@@ -281,8 +288,13 @@ void Simulation::step() {
     updateSnapshot();
     const auto t3 = Clock::now();
     ++m_profile.steps;
-    m_profile.odeSeconds += std::chrono::duration<double>(t2 - t1).count();
-    m_profile.totalSeconds += std::chrono::duration<double>(t3 - t0).count();
+    m_profile.odeSeconds += seconds(t1, t2);
+    m_profile.totalSeconds += seconds(t0, t3);
+    m_profile.sensorsSeconds += seconds(t0, tSensors);
+    m_profile.controllerSeconds += seconds(tSensors, t1);
+    m_profile.collisionSeconds += collision;
+    m_profile.worldStepSeconds += seconds(t1, t2) - collision;
+    m_profile.bookkeepingSeconds += seconds(t2, t3);
 }
 
 void Simulation::stepPhysicsOnly() {

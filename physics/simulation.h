@@ -18,10 +18,16 @@
 namespace hexafly {
 
 /// Cumulative wall time of the steps, split into ODE (collision + world step) and the rest.
+/// Where step() spends its wall time, summed over the steps (seconds).
 struct StepProfile {
     std::int64_t steps = 0;
-    double odeSeconds = 0;    ///< dSpaceCollide2 + dWorldStep + dJointGroupEmpty
-    double totalSeconds = 0;  ///< the whole step()
+    double odeSeconds = 0;          ///< dSpaceCollide2 + dWorldStep + dJointGroupEmpty
+    double totalSeconds = 0;        ///< the whole step()
+    double sensorsSeconds = 0;      ///< the rays and the feet's contacts read
+    double controllerSeconds = 0;   ///< the CPG's tick and the servos driven
+    double collisionSeconds = 0;    ///< collision and contact joints, adhesion
+    double worldStepSeconds = 0;    ///< ODE's world step (constraint solve and integration)
+    double bookkeepingSeconds = 0;  ///< health checks and the snapshot
 };
 
 /// The simulation became non-finite or ran away; it has stopped at `step`.

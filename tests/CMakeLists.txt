@@ -63,6 +63,7 @@ hexafly_gtest(tst_lab
   lab/tst_ladder.cpp
   lab/tst_segment_starts.cpp
   lab/tst_speed_control_env.cpp
+  lab/tst_run_costs.cpp
   lab/tst_prelearning.cpp
   lab/tst_rollback.cpp
   lab/tst_landscape_seeds.cpp

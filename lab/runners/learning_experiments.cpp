@@ -238,15 +238,29 @@ public:
             if (outcome == RunStep::Skip)
                 continue;
             const std::int64_t i = done = m_sim.stepCount();
-            if (m_session.afterStep())
+            const std::int64_t t0 = steadyNowNs();
+            const bool iterated = m_session.afterStep();
+            const std::int64_t t1 = steadyNowNs();
+            if (iterated)
                 m_rec.iteration(m_sim, m_session.map(), m_session.learner().iterations().back());
             m_rec.step(i, m_sim, m_session.turningSide());
-            if (m_every && i % m_every == 0 && i < steps)
+            m_sessionNs += t1 - t0;
+            m_logNs += steadyNowNs() - t1;
+            if (m_every && i % m_every == 0 && i < steps) {
+                const std::int64_t c0 = steadyNowNs();
                 checkpoint();
+                m_checkpointNs += steadyNowNs() - c0;
+            }
             if (progress && i % progressEvery == 0)
                 progress(double(i) / double(steps), m_sim.time());
         }
     }
+
+    /// Wall time in the learning session (reflex, learner, Motor Map) and in the log and
+    /// recording, seconds (this process's share of the run, not a resumed run's before).
+    double sessionSeconds() const { return 1e-9 * double(m_sessionNs); }
+    double logSeconds() const { return 1e-9 * double(m_logNs); }
+    double checkpointSeconds() const { return 1e-9 * double(m_checkpointNs); }
 
     /// The run has finished: its checkpoint is no longer needed.
     void finish() {
@@ -305,6 +319,7 @@ private:
     std::filesystem::path m_file;
     std::int64_t m_every;
     std::string m_lastGood;
+    std::int64_t m_sessionNs = 0, m_logNs = 0, m_checkpointNs = 0;
 };
 }  // namespace
 
@@ -365,6 +380,12 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     loop.run(steps, progress);
     res.run.wallTimeS = secondsSince(wall0);
     res.run.simTimeS = sim.time();
+    res.run.costSeconds = runCosts(sim.profile(),
+                                   {{"motor_map_and_reflex", loop.sessionSeconds()},
+                                    {"log_and_recording", loop.logSeconds()},
+                                    {"checkpoints", loop.checkpointSeconds()}},
+                                   res.run.wallTimeS);
+    res.run.costSimS = double(sim.profile().steps) * spec.sim.world.dt;
     res.history = rec.finish();
     const auto& its = session.learner().iterations();
     res.history.iterations = its;

@@ -57,6 +57,11 @@ void writeSummary(const ExperimentSpec& spec, RunSummary& r, OutputDir& out) {
     j["timing"] = {{"sim_time_s", r.simTimeS},
                    {"wall_time_s", r.wallTimeS},
                    {"real_time_factor", r.wallTimeS > 0 ? nlohmann::ordered_json(r.simTimeS / r.wallTimeS) : nullptr}};
+    if (!r.costSeconds.empty() && r.costSimS > 0) {
+        auto& c = j["timing"]["cost_ms_per_sim_s"] = nlohmann::ordered_json::object();
+        for (const auto& [part, s] : r.costSeconds)
+            c[part] = 1e3 * s / r.costSimS;
+    }
     j["settings"] = settingsOf(spec);
     for (auto it = r.results.begin(); it != r.results.end(); ++it)
         j[it.key()] = it.value();
@@ -72,6 +77,21 @@ std::int64_t steadyNowNs() {
 
 double secondsSince(std::int64_t startNs) {
     return double(steadyNowNs() - startNs) * 1e-9;
+}
+
+std::vector<std::pair<std::string, double>> runCosts(const StepProfile& p,
+                                                     std::vector<std::pair<std::string, double>> more, double wallS) {
+    std::vector<std::pair<std::string, double>> c{{"sensors", p.sensorsSeconds},
+                                                  {"controller", p.controllerSeconds},
+                                                  {"collision", p.collisionSeconds},
+                                                  {"world_step", p.worldStepSeconds},
+                                                  {"bookkeeping", p.bookkeepingSeconds}};
+    c.insert(c.end(), more.begin(), more.end());
+    double sum = 0;
+    for (const auto& part : c)
+        sum += part.second;
+    c.emplace_back("other", std::max(0.0, wallS - sum));
+    return c;
 }
 
 }  // namespace hexafly

@@ -47,6 +47,10 @@ struct RunSummary {
     std::string summaryFile;
 
     std::vector<Recovery> recoveries;
+    /// Where the wall time went, seconds by part (collision, world_step, ...), in the order
+    /// summary.json's timing block lists them per simulated second; empty: not measured.
+    std::vector<std::pair<std::string, double>> costSeconds;
+    double costSimS = 0;  ///< the simulated seconds they cover (a resumed run: this process's)
 
     void markBlowUp(const SimulationBlowUp& e, double timeS);
     void metric(const std::string& name, double v) { metrics.emplace_back(name, v); }
@@ -54,6 +58,13 @@ struct RunSummary {
     double value(const std::string& name) const;
     const char* status() const { return blewUp ? "blew_up" : "ok"; }
 };
+
+struct StepProfile;
+/// RunSummary::costSeconds of a run: the simulation's parts (sensors, controller, collision,
+/// world_step, bookkeeping), then the run's own (`more`, e.g. the learning session, the log),
+/// then "other": the rest of wallS.
+std::vector<std::pair<std::string, double>> runCosts(const StepProfile& physics,
+                                                     std::vector<std::pair<std::string, double>> more, double wallS);
 
 /// Writes out/summary.json atomically: the common block, then record.results. Sets record.summaryFile.
 void writeSummary(const ExperimentSpec& spec, RunSummary& record, OutputDir& out);

@@ -346,6 +346,8 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     p0 = tal.p0;
     w.upright = tal.upright;
     r.wallTimeS = secondsSince(wall0);
+    r.costSeconds = runCosts(sim.profile(), {}, r.wallTimeS);  // (the rest: hash, CSV rows, recording)
+    r.costSimS = double(sim.profile().steps) * spec.sim.world.dt;
     csv.commit();
     const SimSnapshot& s = sim.snapshot();
     const double bl = sim.bodyLength();

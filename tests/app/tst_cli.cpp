@@ -79,6 +79,17 @@ TEST(CliParse, TheWorkbenchOpensARunAndComparesOthers) {
         EXPECT_THROW(cli::parse(bad), cli::UsageError) << bad.front() << " " << bad.back();
 }
 
+TEST(CliParse, BenchRunsAnExperimentAndSaysWhereTheTimeWent) {
+    const auto inv = cli::parse({"--headless", "bench", "learn", "--duration", "30"});
+    EXPECT_EQ(inv.command, cli::Command::Bench);
+    EXPECT_EQ(inv.kind, ExperimentKind::Learn);
+    EXPECT_EQ(inv.label, "bench-learn");
+    EXPECT_DOUBLE_EQ(inv.spec.durationS, 30.0);
+    EXPECT_THROW(cli::parse({"--headless", "bench"}), cli::UsageError);
+    EXPECT_THROW(cli::parse({"--headless", "bench", "gaits"}), cli::UsageError);
+    EXPECT_THROW(cli::parse({"--headless", "bench", "walk", "--threads", "2"}), cli::UsageError);
+}
+
 TEST(CliParse, LearningGateAndPhaseBox) {
     const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
     EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";

@@ -5,6 +5,8 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMessageBox>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QSettings>
 #include <QShowEvent>
 #include <QStatusBar>
@@ -62,8 +64,16 @@ MainWindow::MainWindow(const SimulationConfig& config, std::uint64_t seed, bool 
     // message no room: QStatusBar draws messages left of the first permanent widget.)
     statusBar()->addWidget(m_status, 1);
     QSettings settings("hexafly", "workbench");
-    restoreGeometry(settings.value("geometry").toByteArray());
-    m_layoutRestored = restoreState(settings.value("state").toByteArray());
+    // A layout saved on a larger screen is not restored on a smaller one: squeezed into it, its
+    // docks clipped their plots; the default layout fits.
+    const QSize savedOn = settings.value("screen").toSize();
+    const QScreen* screen = QGuiApplication::primaryScreen();
+    const QSize here = screen ? screen->availableGeometry().size() : QSize();
+    if (!savedOn.isValid() || !here.isValid() ||
+        (savedOn.width() <= here.width() && savedOn.height() <= here.height())) {
+        restoreGeometry(settings.value("geometry").toByteArray());
+        m_layoutRestored = restoreState(settings.value("state").toByteArray());
+    }
     auto* timer = new QTimer(this);
     timer->setObjectName("refreshTimer");  // (named: a profiler or the GUI monkey can tell timers apart)
     timer->setInterval(40);  // 25 Hz: the plots redraw at the GUI's rate from buffered samples, never per step
@@ -102,6 +112,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     QSettings settings("hexafly", "workbench");
     settings.setValue("geometry", saveGeometry());
     settings.setValue("state", saveState());
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        settings.setValue("screen", screen->availableGeometry().size());
     QMainWindow::closeEvent(e);
 }
 
