@@ -79,6 +79,28 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
              "it while sliding (slip_cone: Coulomb's cone for a sliding foot)"),
         {"world_axes", "slip_aligned", "slip_cone"}, kNotCpg,
         [](auto& s) -> auto& { return s.sim.world.contact.pyramid; }));
+    // ODE's solver and its joint constants (docs/DEVELOPMENT.md, "The iterative solver").
+    r.push_back(enumChoice<Stepper>(
+        info("physics.stepper", "", "", T::Choice,
+             "ODE's constraint solver: exact (dWorldStep, a direct factorisation, the default) or "
+             "quick (dWorldQuickStep, physics.quick_iterations sweeps of an iterative solver)"),
+        {"exact", "quick"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.stepper; }));
+    r.push_back(plain<int>(range(info("physics.quick_iterations", "", "", T::Integer,
+                                      "sweeps of the iterative solver per step (physics.stepper=quick)"),
+                                 1, 1000),
+                           kNotCpg, [](auto& s) -> auto& { return s.sim.world.quickIterations; }));
+    r.push_back(plain<double>(
+        range(info("physics.joint_erp", "", "", T::Real, "ODE's error reduction of the joints (dWorldSetERP)"), 0, 1),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.erp; }));
+    r.push_back(plain<double>(
+        range(info("physics.joint_cfm", "", "", T::Real, "ODE's constraint force mixing of the joints (dWorldSetCFM)"),
+              0, 1),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.cfm; }));
+    r.push_back(plain<double>(range(info("physics.min_inertia", "", "mg*mm^2", T::Real,
+                                         "every body's principal moments of inertia raised to at least this "
+                                         "(0: the robot's own; thin leg segments' axial moments are tiny)"),
+                                    0, 1e3),
+                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.minPrincipalInertia; }));
 }
 
 void addDesignParams(std::vector<ExperimentParam>& r) {

@@ -175,27 +175,29 @@ QWidget* ParameterInspector::makeEditor(const std::string& name) {
         return c;
     }
     case ParamType::Integer: {
+        if (p.hi > INT_MAX || p.lo < INT_MIN)  // (a seed: past what a spin box holds; the line edit below)
+            break;
         auto* s = new QSpinBox;
-        s->setRange(int(std::max<double>(p.lo, INT_MIN)), int(std::min<double>(p.hi, INT_MAX)));
+        s->setRange(int(p.lo), int(p.hi));
         s->setKeyboardTracking(false);
         connect(s, QOverload<int>::of(&QSpinBox::valueChanged), this, [edited](int v) { edited(v); });
         return s;
     }
-    default: {  // numbers, lists, files and structured values, as the command line writes them
-        auto* e = new QLineEdit;
-        connect(e, &QLineEdit::editingFinished, this, [this, e, name, &p] {
-            if (m_showing || !e->isModified())
-                return;
-            e->setModified(false);
-            try {
-                commit(name, parseParamText(p, e->text().toStdString()), nullptr);
-            } catch (const std::exception& ex) {
-                refused(name, name + ": " + ex.what());
-            }
-        });
-        return e;
+    default: break;
     }
-    }
+    // Numbers, lists, files and structured values, as the command line writes them.
+    auto* e = new QLineEdit;
+    connect(e, &QLineEdit::editingFinished, this, [this, e, name, &p] {
+        if (m_showing || !e->isModified())
+            return;
+        e->setModified(false);
+        try {
+            commit(name, parseParamText(p, e->text().toStdString()), nullptr);
+        } catch (const std::exception& ex) {
+            refused(name, name + ": " + ex.what());
+        }
+    });
+    return e;
 }
 
 bool ParameterInspector::commit(const std::string& name, const nlohmann::json& value, std::string* error) {
