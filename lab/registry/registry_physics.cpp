@@ -85,10 +85,11 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
              "ODE's constraint solver: exact (dWorldStep, a direct factorisation, the default) or "
              "quick (dWorldQuickStep, physics.quick_iterations sweeps of an iterative solver)"),
         {"exact", "quick"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.stepper; }));
-    r.push_back(plain<int>(range(info("physics.quick_iterations", "", "", T::Integer,
-                                      "sweeps of the iterative solver per step (physics.stepper=quick)"),
-                                 1, 1000),
-                           kNotCpg, [](auto& s) -> auto& { return s.sim.world.quickIterations; }));
+    r.push_back(plain<int>(
+        range(info("physics.quick_iterations", "", "", T::Integer,
+                   "sweeps of the iterative solver per step (physics.stepper=quick)"),
+              1, 1000),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.quickIterations; }));
     r.push_back(plain<double>(
         range(info("physics.joint_erp", "", "", T::Real, "ODE's error reduction of the joints (dWorldSetERP)"), 0, 1),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.erp; }));
@@ -96,11 +97,12 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
         range(info("physics.joint_cfm", "", "", T::Real, "ODE's constraint force mixing of the joints (dWorldSetCFM)"),
               0, 1),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.cfm; }));
-    r.push_back(plain<double>(range(info("physics.min_inertia", "", "mg*mm^2", T::Real,
-                                         "every body's principal moments of inertia raised to at least this "
-                                         "(0: the robot's own; thin leg segments' axial moments are tiny)"),
-                                    0, 1e3),
-                              kNotCpg, [](auto& s) -> auto& { return s.sim.world.minPrincipalInertia; }));
+    r.push_back(plain<double>(
+        range(info("physics.min_inertia", "", "mg*mm^2", T::Real,
+                   "every body's principal moments of inertia raised to at least this "
+                   "(0: the robot's own; thin leg segments' axial moments are tiny)"),
+              0, 1e3),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.minPrincipalInertia; }));
 }
 
 void addDesignParams(std::vector<ExperimentParam>& r) {

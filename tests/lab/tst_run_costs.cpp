@@ -18,8 +18,9 @@ TEST(RunCosts, ALearnRunSaysWhereItsTimeWent) {
     OutputDir out;
     out.prepare(tmp / "learn");
     const LearnResult r = runLearnExperiment(spec, out);
-    const char* parts[] = {"sensors",     "controller",           "collision",         "world_step", "bookkeeping",
-                           "motor_map_and_reflex", "log_and_recording", "checkpoints", "other"};
+    const char* parts[] = {"sensors",           "controller",  "collision",
+                           "world_step",        "bookkeeping", "motor_map_and_reflex",
+                           "log_and_recording", "checkpoints", "other"};
     ASSERT_EQ(r.run.costSeconds.size(), std::size(parts));
     double sum = 0;
     for (std::size_t k = 0; k < std::size(parts); ++k) {
