@@ -21,6 +21,7 @@ from results_baseline import render_baseline
 from results_contact import render_contact
 from results_landscape import render_landscape
 from results_models import render_models
+from results_physics import render_solver
 from results_summary import splice
 from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
@@ -240,6 +241,7 @@ def render():
     lines += render_baseline(ROOT)
     lines += render_landscape(ROOT)
     lines += render_agents(ROOT)
+    lines += render_solver(ROOT)
     lines += ["## The avoidance reflex's turn", ""] + TURN_INTRO
     for sec in SECTIONS:
         lines += render_turn_section(sec)

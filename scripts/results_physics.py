@@ -1,0 +1,42 @@
+"""docs/RESULTS.md: ODE's iterative solver (physics.stepper=quick) against the exact one on the
+three gaits' walks, with the inertia floor that keeps it from blowing up (docs/results/physics/)."""
+import csv
+import os
+
+from results_tables import median_iqr, number, table
+
+
+def render_solver(root):
+    base = os.path.join(root, "docs", "results", "physics")
+    out = ["## ODE's iterative solver", "",
+           "Walks of 30 s from rest in each gait, seeds 501-510, under the exact solver (`dWorldStep`, the",
+           "default) and the iterative one (`dWorldQuickStep`, 20 sweeps), each with a floor under every body's",
+           "principal moments of inertia (`physics.min_inertia`, mg·mm²). Speed: median (interquartile range)",
+           "over the seeds of the runs that did not blow up for good (three blow-ups within 10 s end a run); upright:",
+           "runs standing at the end; blown up: runs ended so. (The iterative solver reorders its constraint rows",
+           "with ODE's one global random generator, so its runs also depend on what else the process stepped.)", "",
+           "    hexafly --headless study walk --seeds 501-510 --set duration_s=30 --vary controller.gait=G1,G2,G3 "
+           "--vary physics.min_inertia=0,0.1",
+           "    hexafly --headless study walk --seeds 501-510 --set duration_s=30 --set physics.stepper=quick "
+           "--vary controller.gait=G1,G2,G3 --vary physics.min_inertia=0,0.03,0.1,0.3,1", ""]
+    body = []
+    for name, solver in (("solver_exact.csv", "exact"), ("solver_quick.csv", "quick")):
+        path = os.path.join(base, name)
+        if not os.path.exists(path):
+            continue
+        by = {}
+        for r in csv.DictReader(open(path)):
+            by.setdefault(r["physics.min_inertia"], {}).setdefault(r["controller.gait"], []).append(r)
+        for floor in sorted(by, key=float):
+            cells = []
+            for gait in ("G1", "G2", "G3"):
+                rows = by[floor].get(gait, [])
+                ran = [r for r in rows if r["status"] == "ok"]
+                up = sum(number(r["upright"]) == 1 for r in ran)
+                blew = len(rows) - len(ran)
+                cells.append(f"{median_iqr([number(r['speed_bl_s']) for r in ran], 3)}, {up}/{len(rows)} upright" +
+                             (f", {blew} blown up" if blew else ""))
+            body.append([solver, floor] + cells)
+    if not body:
+        return out + ["(not measured yet)", ""]
+    return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""]
