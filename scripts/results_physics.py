@@ -2,6 +2,7 @@
 three gaits' walks, with the inertia floor that keeps it from blowing up (docs/results/physics/)."""
 import csv
 import os
+import statistics
 
 from results_tables import median_iqr, number, table
 
@@ -39,4 +40,31 @@ def render_solver(root):
             body.append([solver, floor] + cells)
     if not body:
         return out + ["(not measured yet)", ""]
-    return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""]
+    return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""] + \
+        render_step_size(root)
+
+
+def render_step_size(root):
+    path = os.path.join(root, "docs", "results", "physics", "step_size.csv")
+    out = ["### The step size", "",
+           "The exact solver at dt = 10 ms (the default) and 20 ms (half the steps), the same walks and seeds;",
+           "each gait's speed (median, interquartile range) and its change from 10 ms, and the gaps between the",
+           "gaits' medians.", "",
+           "    hexafly --headless study walk --seeds 501-510 --set duration_s=30 --vary controller.gait=G1,G2,G3 "
+           "--vary dt_s=0.01,0.02", ""]
+    if not os.path.exists(path):
+        return out + ["(not measured yet)", ""]
+    by = {}
+    for r in csv.DictReader(open(path)):
+        by.setdefault(r["dt_s"], {}).setdefault(r["controller.gait"], []).append(number(r["speed_bl_s"]))
+    med = {dt: {g: statistics.median(v) for g, v in gaits.items()} for dt, gaits in by.items()}
+    ref = med.get("0.01", {})
+    body = []
+    for dt in sorted(by, key=float):
+        cells = []
+        for g in ("G1", "G2", "G3"):
+            change = f", {100 * (med[dt][g] / ref[g] - 1):+.1f} %" if g in ref and dt != "0.01" else ""
+            cells.append(median_iqr(by[dt].get(g, []), 3) + change)
+        gaps = f"{med[dt]['G2'] - med[dt]['G1']:.3f} / {med[dt]['G3'] - med[dt]['G2']:.3f}"
+        body.append([f"{1e3 * float(dt):.0f} ms"] + cells + [gaps])
+    return out + table(["dt", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)", "gaps G2−G1 / G3−G2"], body) + [""]
