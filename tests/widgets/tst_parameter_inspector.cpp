@@ -118,6 +118,9 @@ private Q_SLOTS:
         QVERIFY(in.edit("controller.gait", "G3"));
         QCOMPARE(probe(w).phi2, gaitPhases(Gait::G3).phi2);
         QCOMPARE(in.spec().sim.controller.phases.phi2, gaitPhases(Gait::G3).phi2);
+        QCOMPARE(w.controls().phases().phi2, gaitPhases(Gait::G3).phi2);  // the Controls follow
+        QVERIFY(in.edit("controller.step_period_s", 1.8));
+        QCOMPARE(w.controls().stepPeriodS(), 1.8);
     }
 
     void aRefusedValueIsRefusedInPlaceAndNothingChanges() {

@@ -271,6 +271,15 @@ void ControlPanel::showImposedPhases(PhasePair p) {
     showPhaseText(m_gaitLine ? "gait line:" : "Motor Map:", p);
 }
 
+void ControlPanel::showPhases(PhasePair p) {
+    m_quiet = true;
+    m_phi2->setValue(degrees(p.phi2));
+    m_phi3->setValue(degrees(p.phi3));
+    m_quiet = false;
+    showLegLags(p);
+    showPhaseText("imposed", p);
+}
+
 std::string ControlPanel::modelName() const {
     return m_model->currentText().toStdString();
 }

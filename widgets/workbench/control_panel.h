@@ -94,6 +94,8 @@ public:
 
     /// Shown only: the phases the Motor Map imposes (while a slider is not held).
     void showImposedPhases(PhasePair p);
+    /// Shown only: phases set elsewhere (the Parameters dock), as if the sliders had set them.
+    void showPhases(PhasePair p);
     /// Shown only: a scenario's start phases, Motor Map mode, reference and controller.
     void showSpec(const ExperimentSpec& spec, LearningSession::Mode mode);
     /// Shown only: the period and k a configuration sets, and the bound beside k for its cell.

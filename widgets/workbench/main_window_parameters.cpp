@@ -34,6 +34,11 @@ void MainWindow::buildInspector() {
         m_worker->send(cmd::Custom{"set " + name, [name, value](Simulation& sim, LearningSession& session) {
                                        applyLiveParam(name, value, sim, session);
                                    }});
+        const ControllerConfig c = m_inspector->spec().sim.controller;  // (the Controls show it too)
+        if (name == "controller.gait" || name == "controller.phases_deg")
+            m_panel->showPhases(c.phases);
+        else if (name == "controller.step_period_s" || name == "controller.k")
+            m_panel->showController(c);
     };
     m_inspector->onApply = [this] { applyInspector(); };
 }
