@@ -4,7 +4,7 @@ import csv
 import os
 import statistics
 
-from results_tables import median_iqr, number, table
+from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 
 def render_solver(root):
@@ -67,4 +67,33 @@ def render_step_size(root):
             cells.append(median_iqr(by[dt].get(g, []), 3) + change)
         gaps = f"{med[dt]['G2'] - med[dt]['G1']:.3f} / {med[dt]['G3'] - med[dt]['G2']:.3f}"
         body.append([f"{1e3 * float(dt):.0f} ms"] + cells + [gaps])
-    return out + table(["dt", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)", "gaps G2−G1 / G3−G2"], body) + [""]
+    return out + table(["dt", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)", "gaps G2−G1 / G3−G2"], body) + [""] + \
+        render_step_size_learn(root)
+
+
+def render_step_size_learn(root):
+    path = os.path.join(root, "docs", "results", "physics", "step_size_learn.csv")
+    out = ["`learn` 0.57 BL/s from G1 (1500 s, the walled arena, the reflex on) at both step sizes, seeds",
+           "521-540, paired by seed: in band (mean |error| of the last 20 trials ≤ 0.05 BL/s) with McNemar's test,",
+           "falls (median, interquartile range; total) with Wilcoxon's.", "",
+           "    hexafly --headless study learn --target 0.57 --seeds 521-540 --vary dt_s=0.01,0.02", ""]
+    if not os.path.exists(path):
+        return out + ["(not measured yet)", ""]
+    by = {}
+    for r in csv.DictReader(open(path)):
+        by.setdefault(r["dt_s"], {})[r["seed"]] = r
+    ref = by.get("0.01", {})
+    body = []
+    for dt in sorted(by, key=float):
+        runs = by[dt]
+        seeds = sorted(s for s in runs if s in ref)
+        inb = [number(runs[s]["in_band"]) == 1 for s in seeds]
+        falls = [number(runs[s]["falls"]) for s in seeds]
+        row = [f"{1e3 * float(dt):.0f} ms", f"{sum(inb)}/{len(seeds)}", f"{median_iqr(falls, 0)}; {sum(falls):.0f}"]
+        if dt == "0.01":
+            row += ["—", "—"]
+        else:
+            fixed, lost, p = mcnemar([number(ref[s]["in_band"]) == 1 for s in seeds], inb)
+            row += [f"{fixed}, {lost}, {p_text(p)}", p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))]
+        body.append(row)
+    return out + table(["dt", "in band", "falls", "vs 10 ms: brought in, lost, p", "falls p"], body) + [""]
