@@ -260,6 +260,7 @@ public:
     /// recording, seconds (this process's share of the run, not a resumed run's before).
     double sessionSeconds() const { return 1e-9 * double(m_sessionNs); }
     double logSeconds() const { return 1e-9 * double(m_logNs); }
+    /// ... and in the checkpoints (with the log and recording flushed to disk for each).
     double checkpointSeconds() const { return 1e-9 * double(m_checkpointNs); }
 
     /// The run has finished: its checkpoint is no longer needed.
