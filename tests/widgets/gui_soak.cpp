@@ -277,6 +277,10 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
     std::mt19937_64 rng(seed), answers(seed ^ 0x5bd1e995ull);  // actions; dialog answers
     const QString scratch = QDir::tempPath() + "/hexafly_monkey_" + QString::number(QApplication::applicationPid());
     QDir().mkpath(scratch);
+    // What the window writes into a default folder of its own (a study run from its dialog:
+    // results/study-...) lands in the scratch folder, not where the test was started.
+    const QString startedIn = QDir::currentPath();
+    QDir::setCurrent(scratch);
     std::atomic<std::int64_t> heartbeat{0};
     std::atomic<bool> done{false};
     QElapsedTimer clock;
@@ -358,6 +362,7 @@ int monkey(MainWindow& w, int seconds, std::uint64_t seed, double maxWaitMs) {
         static_cast<long long>(over), maxWaitMs, static_cast<long long>(longest),
         static_cast<unsigned long long>(w.worker().errorCount()), residentMb(), timedApp()->relayouts(),
         timedApp()->relayoutMs());
+    QDir::setCurrent(startedIn);
     QDir(scratch).removeRecursively();
     return over == 0 ? 0 : 1;
 }

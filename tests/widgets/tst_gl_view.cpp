@@ -68,7 +68,8 @@ private Q_SLOTS:
         const auto window = openWindow();
         MainWindow& w = *window;
         QVERIFY(showsTheRobot(w));
-        QCOMPARE(w.findChildren<QDockWidget*>().size(), 10);  // the controls, eight plots, and Compare (replay only)
+        // The controls, the parameters, eight plots, and Compare (replay only).
+        QCOMPARE(w.findChildren<QDockWidget*>().size(), 11);
         grabWithView(w, w.view()).save(QDir::temp().filePath("hexafly-tst-gl-window.png"));
         // Video recording: frames of the 3D view (PNG sequence without ffmpeg).
         QTemporaryDir dir;
