@@ -17,7 +17,8 @@ cos phi2, sin phi2, cos phi3, sin phi3]; the reward is -e^2 of the trial the act
 The avoidance reflex, righting a fallen robot and a fall failing the trial (where the model
 says so) are `learn`'s: windows the reflex interrupts are measured again, a fall counts the
 trial at 0 BL/s and undoes its increment, and info says what happened. An episode lasts the
-learn experiment's duration_s (1500 s: about 330 trials) and is then truncated.
+learn experiment's duration_s (1500 s: a few hundred trials, fewer where the reflex
+interrupts windows) and is then truncated.
 
 Where the `gymnasium` package is installed, SpeedControl is a gymnasium.Env with
 gymnasium.spaces.Box spaces, registered as "hexafly/SpeedControl-v0"; where it is not (Debian
