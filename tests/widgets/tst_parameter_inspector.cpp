@@ -18,6 +18,7 @@
 #include "lab/registry/scenario.h"
 #include "lab/runners/learning_experiments.h"
 #include "tests/widgets/widget_test_util.h"
+#include "widgets/workbench/compare_panel.h"
 #include "widgets/workbench/main_window.h"
 #include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/study_dialog.h"
@@ -238,6 +239,23 @@ private Q_SLOTS:
         QVERIFY(!d.run());
         QVERIFY(d.findChild<QLabel*>("studyStatus")->text().contains("seeds"));
         QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
+    }
+
+    // When a study from the window ends, the window opens its folder: its first run replayed,
+    // compared with the study's bands.
+    void aFinishedStudyOpensWithItsBands() {
+        MainWindow w(learningSimulationConfig(), 1, false);
+        w.worker().setPaused(true);
+        QVERIFY(w.inspector().edit("duration_s", 10.0));
+        StudyDialog& d = w.studyDialog();
+        QTemporaryDir dir;
+        d.findChild<QLineEdit*>("studySeeds")->setText("1-2");
+        d.findChild<QComboBox*>("studyParam0")->setCurrentText("learning.gate");
+        d.findChild<QLineEdit*>("studyValues0")->setText("strict,paper");
+        d.findChild<QLineEdit*>("studyFolder")->setText(dir.filePath("s"));
+        QVERIFY(d.run());
+        QTRY_VERIFY_WITH_TIMEOUT(w.replaying(), 240000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.comparePanel()->entries() >= 3, 20000);  // the run and a band per condition
     }
 };
 
