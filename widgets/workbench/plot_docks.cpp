@@ -145,9 +145,11 @@ bool PlotDocks::repainting() const {
 }
 
 void PlotDocks::size(bool tiled) {
-    // The controls at their natural width (no horizontal scrolling) unless every plot is tiled.
+    // The controls at their natural width (no horizontal scrolling), unless every plot is tiled
+    // in a window too narrow for both: then a fifth of it, at least 300 px.
     const int natural = m_panel->naturalWidth();
-    m_window->resizeDocks({m_controls}, {tiled ? std::min(natural, 300) : natural}, Qt::Horizontal);
+    const int tiledWidth = std::min(natural, std::max(300, m_window->width() / 5));
+    m_window->resizeDocks({m_controls}, {tiled ? tiledWidth : natural}, Qt::Horizontal);
     m_window->resizeDocks({m_steppingDock}, {tiled ? 220 : 200}, Qt::Vertical);
     if (!tiled) {
         m_window->resizeDocks({m_speedDock, m_cnnDock}, {200, 320}, Qt::Vertical);
