@@ -35,8 +35,6 @@ struct EnvEvent {
     double speedBlS = 0, refBlS = 0, error = 0, reward = 0;  ///< trials
     PhasePair phases{};                                      ///< the phases after the event
     PhaseIncrement increment{};                              ///< Applied, FailedTrial
-    bool measured() const { return kind == Kind::Trial; }
-    bool isTrial() const { return kind == Kind::Trial || kind == Kind::Stall || kind == Kind::FailedTrial; }
 };
 
 struct EnvStep {

@@ -17,11 +17,12 @@ using Apply = std::function<void(const ExperimentSpec& set, Simulation&, Learnin
 // Each live parameter's value is first written into a copy of the learn spec by the registry's
 // own setter; the function then hands the field it set to the running objects.
 const std::map<std::string, Apply>& table() {
+    static const Apply phases = [](const ExperimentSpec& s, Simulation& sim, LearningSession&) {
+        sim.controller().setPhases(s.sim.controller.phases);  // (a gait sets the phases too)
+    };
     static const std::map<std::string, Apply> t{
-        {"controller.gait", [](const ExperimentSpec& s, Simulation& sim,
-                               LearningSession&) { sim.controller().setPhases(s.sim.controller.phases); }},
-        {"controller.phases_deg", [](const ExperimentSpec& s, Simulation& sim,
-                                     LearningSession&) { sim.controller().setPhases(s.sim.controller.phases); }},
+        {"controller.gait", phases},
+        {"controller.phases_deg", phases},
         {"controller.step_period_s",
          [](const ExperimentSpec& s, Simulation&, LearningSession& session) {
              session.setStepPeriod(s.sim.controller.stepPeriodS);

@@ -142,7 +142,6 @@ public:
     }
     std::size_t size() const { return m_envs.size(); }
     int threads() const { return m_pool.threads(); }
-    SpeedControlEnv& env(std::size_t i) { return m_envs.at(i); }
 
     /// One seed and one reference (speeds, starts; empty: the spec's) per environment.
     std::vector<EnvStep> reset(const std::vector<std::uint64_t>& seeds, const std::vector<std::vector<double>>& speeds,
@@ -238,7 +237,6 @@ void bindEnvs(py::module_& m) {
                                    const PhasePair p = e.simulation().controller().phases();
                                    return py::make_tuple(p.phi2, p.phi3);
                                })
-        .def_property_readonly("falls", [](const SpeedControlEnv& e) { return e.session().falls(); })
         .def_property_readonly("settings_json",
                                [](const SpeedControlEnv& e) { return settingsOf(e.episodeSpec()).dump(); });
     py::class_<PyEnvVector>(m, "SpeedControlVector")
@@ -246,11 +244,7 @@ void bindEnvs(py::module_& m) {
         .def("__len__", &PyEnvVector::size)
         .def_property_readonly("threads", &PyEnvVector::threads)
         .def("reset", &PyEnvVector::reset, py::arg("seeds"), py::arg("speeds"), py::arg("starts"))
-        .def("step", &PyEnvVector::step, py::arg("actions"))
-        .def("phases_deg", [](PyEnvVector& v, std::size_t i) {
-            const PhasePair p = v.env(i).simulation().controller().phases();
-            return py::make_tuple(p.phi2, p.phi3);
-        });
+        .def("step", &PyEnvVector::step, py::arg("actions"));
     py::class_<MotorMapAgent>(m, "MotorMapAgent")
         .def(py::init([](const std::string& values) { return MotorMapAgent(learnSpecOf(values)); }))
         .def(

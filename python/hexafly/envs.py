@@ -163,7 +163,7 @@ class SpeedControl(_Base):
     def __init__(self, model="hexafly", params=None, reference=None, reference_range=(0.4, 0.8),
                  max_step_deg=MAX_STEP_DEG):
         self._env = _hexafly.SpeedControlEnv(_values(model, params))
-        self.settings = json.loads(_hexafly.settings("learn", _values(model, params)))
+        self.settings = json.loads(self._env.settings_json)
         self._reference = _Reference(reference, reference_range, self._env.duration_s)
         self.max_step_deg = None if max_step_deg is None else float(max_step_deg)
         bound = self.max_step_deg if self.max_step_deg is not None else 180.0

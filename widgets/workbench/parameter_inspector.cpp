@@ -229,7 +229,7 @@ bool ParameterInspector::commit(const std::string& name, const nlohmann::json& v
         if (onLiveChange)
             onLiveChange(name, value);
     } else {
-        m_pending[name] = value;
+        m_pending.insert(name);
     }
     refresh();
     return true;
@@ -339,7 +339,7 @@ void ParameterInspector::resetAllToDefaults() {
             if (onLiveChange)
                 onLiveChange(name, m_defaults[name]);
         } else {
-            m_pending[name] = m_defaults[name];
+            m_pending.insert(name);
         }
     }
     refresh();

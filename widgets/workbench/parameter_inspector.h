@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 
 #include <QWidget>
@@ -78,10 +79,10 @@ private:
     void updateApply();
 
     std::string m_model = "hexafly";
-    Values m_defaults;  ///< the model's settings
-    Values m_changes;   ///< what the user (or a scenario) set over them
-    Values m_shown;     ///< the settings the rows show
-    std::map<std::string, nlohmann::json> m_pending;
+    Values m_defaults;                ///< the model's settings
+    Values m_changes;                 ///< what the user (or a scenario) set over them
+    Values m_shown;                   ///< the settings the rows show
+    std::set<std::string> m_pending;  ///< reset-only parameters changed since the last Apply
     std::map<std::string, Row> m_rows;
     QLineEdit* m_search = nullptr;
     QTreeWidget* m_tree = nullptr;

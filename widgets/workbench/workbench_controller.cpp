@@ -88,17 +88,19 @@ WorkbenchController::Opened WorkbenchController::readScenario(const QString& fil
 }
 
 void WorkbenchController::applyScenario(const Opened& o, const intent::Learning& shown) {
-    m_seed = o.scenario.spec.seed;
-    m_learning = shown;
-    m_scenarioProfile = o.scenario.spec.referenceProfile();
-    m_worker.reset(o.scenario.spec, o.mode);  // the spec's own reference profile, not the panel's
+    rebuild(o.scenario.spec, shown, o.mode);
 }
 
 void WorkbenchController::applySpec(const ExperimentSpec& spec, const intent::Learning& shown) {
+    rebuild(spec, shown, shown.mode);
+}
+
+void WorkbenchController::rebuild(const ExperimentSpec& spec, const intent::Learning& shown,
+                                  LearningSession::Mode mode) {
     m_seed = spec.seed;
     m_learning = shown;
     m_scenarioProfile = spec.referenceProfile();
-    m_worker.reset(spec, shown.mode);
+    m_worker.reset(spec, mode);  // the spec's own reference profile, not the panel's
 }
 
 void WorkbenchController::loadMap(const QString& file) {

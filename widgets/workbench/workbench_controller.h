@@ -53,6 +53,8 @@ public:
 
 private:
     void sendLearning();
+    /// Rebuilds from spec in mode; later resets re-apply `shown`, the spec's profile is kept.
+    void rebuild(const ExperimentSpec& spec, const intent::Learning& shown, LearningSession::Mode mode);
     /// Rebuilds the simulation and session from learn's defaults with a named model, keeping
     /// the arena, these phases, the period and the seed.
     void applyModel(const std::string& model, PhasePair phases);
