@@ -35,6 +35,7 @@
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QScrollBar>
 #include <QSlider>
 #include <QStatusBar>
 #include <atomic>
@@ -161,6 +162,7 @@ private Q_SLOTS:
     void learningOnProducesIterationsAndMapPlots() {
         MainWindow w(learningSimulationConfig(), 4, false);
         w.worker().setPaused(true);
+        QVERIFY(showsEmptyNote(w.docks().motorMap().lattice()));  // no map drawn yet says so
         w.controls().setLearning(LearningSession::Mode(1), 0.6);
         w.worker().stepOnce(1000);  // 10 s: windows close at 4.5 and 9.0 s after the first step
         QVERIFY(waitFor([&] {
@@ -172,6 +174,7 @@ private Q_SLOTS:
         QVERIFY(w.learned()[1].winner >= 0);
         QCOMPARE(w.docks().motorMap().inputWeights()->seriesCount(), 9);
         QCOMPARE(w.docks().motorMap().lattice()->drawnNeurons(), 9);
+        QVERIFY(!showsEmptyNote(w.docks().motorMap().lattice()));
         // A profile preset starts now: 0.71 BL/s for its first 150 s.
         w.controls().setProfile(ProfilePreset(1));
         w.worker().stepOnce(500);
@@ -610,8 +613,11 @@ private Q_SLOTS:
             QVERIFY2(dock && w.tabifiedDockWidgets(dock).isEmpty(), qPrintable(name));
         }
         QVERIFY2(w.width() <= 1280, qPrintable(QString("window %1 px wide").arg(w.width())));
+        auto sideways = [&w] { return w.controls().horizontalScrollBar()->maximum(); };
+        QVERIFY2(sideways() == 0, qPrintable(QString("the Controls scroll %1 px sideways").arg(sideways())));
         w.arrangePlots(false);  // back to tabs: the CNN dock shares its tab group
         QTest::qWait(50);
+        QCOMPARE(sideways(), 0);
         QVERIFY(!w.tabifiedDockWidgets(qobject_cast<QDockWidget*>(w.docks().cnn()->parentWidget())).isEmpty());
     }
 

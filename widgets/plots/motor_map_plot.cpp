@@ -29,6 +29,7 @@ MotorMapPlot::MotorMapPlot(const QString& title, QWidget* parent) : QwtPlot(pare
     setCanvasBackground(Qt::white);
     enableAxis(QwtPlot::xBottom, false);
     enableAxis(QwtPlot::yLeft, false);
+    setEmptyNote(this, true);  // until a map is drawn (the Motor Map off, no map loaded)
 }
 
 void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, const std::vector<double>& wOut2,
@@ -82,6 +83,7 @@ void MotorMapPlot::setMap(int rows, int cols, const std::vector<double>& wIn, co
               std::vector<double>(wOut3.begin(), wOut3.begin() + n),
               winner,
               tiles};
+    setEmptyNote(this, n == 0);
     setAxisScale(QwtPlot::xBottom, -0.7, cols - 0.3);
     setAxisScale(QwtPlot::yLeft, -0.8, rows - 0.3);
 }

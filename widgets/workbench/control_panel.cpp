@@ -31,9 +31,11 @@ int degrees(double d) {
 ControlPanel::ControlPanel(const SimulationConfig& config, QWidget* parent) : QScrollArea(parent) {
     auto* controls = new QWidget;
     auto* form = new QFormLayout(controls);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // narrow, a field goes under its label
     buildPhaseRows(form, config);
     buildControllerRows(form, config);
-    auto* obstacles = new QCheckBox("obstacles in the arena (resets)");
+    auto* obstacles = new QCheckBox("obstacles (resets)");
+    obstacles->setToolTip("Obstacles in the arena: the reflex turns the robot away from them; toggling resets");
     connect(obstacles, &QCheckBox::toggled, this, [this](bool on) { send(intent::Obstacles{on}); });
     form->addRow("", obstacles);
     auto* buffer = new QSpinBox;
@@ -44,9 +46,9 @@ ControlPanel::ControlPanel(const SimulationConfig& config, QWidget* parent) : QS
     connect(buffer, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int v) { m_bufferS = v; });
     form->addRow("plot buffer", buffer);
     buildLearningRows(form);
-    m_follow = new QCheckBox("camera follows the robot");
+    m_follow = new QCheckBox("follows the robot");
     m_follow->setChecked(true);
-    form->addRow("", m_follow);
+    form->addRow("camera", m_follow);
     for (QComboBox* c : controls->findChildren<QComboBox*>()) {  // long entries must not widen the dock
         c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         c->setMinimumContentsLength(12);
@@ -61,6 +63,7 @@ void ControlPanel::buildPhaseRows(QFormLayout* form, const SimulationConfig& con
     auto* gaits = new QHBoxLayout;
     for (Gait g : {Gait::G1, Gait::G2, Gait::G3}) {
         auto* b = new QPushButton(gaitName(g));
+        b->setMinimumWidth(36);  // three of them fit a narrow dock
         b->setShortcut(QKeySequence(QString::number(int(g) + 1)));
         b->setToolTip(QString("Gait %1 (key %2)").arg(gaitName(g)).arg(int(g) + 1));
         connect(b, &QPushButton::clicked, this, [this, g] { setGait(g); });
@@ -70,6 +73,7 @@ void ControlPanel::buildPhaseRows(QFormLayout* form, const SimulationConfig& con
     m_phi2 = new QSlider(Qt::Horizontal);
     m_phi3 = new QSlider(Qt::Horizontal);
     m_phiLabel = new QLabel;
+    m_phiLabel->setWordWrap(true);
     m_quiet = true;
     for (QSlider* s : {m_phi2, m_phi3}) {
         s->setRange(0, 359);
@@ -112,10 +116,13 @@ void ControlPanel::buildControllerRows(QFormLayout* form, const SimulationConfig
     });
     form->addRow("coupling k", m_k);
     form->addRow("", m_bound);
-    // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once.
+    // Per-leg lags (each leg's tree edge): the Table 5.1 pairs set four of them at once. Laid
+    // out as the legs are (left and right, front to back), two to a row so a narrow dock fits.
     auto* legs = new QGridLayout;
     legs->setHorizontalSpacing(4);
-    int slot = 0;
+    auto* reference = new QLabel("L1 0°");
+    reference->setToolTip("L1 is the reference leg: the lags are behind it");
+    legs->addWidget(reference, 0, 0, 1, 2, Qt::AlignCenter);
     const auto lags = legLags(config.controller.phases);
     for (LegId leg : {LegId::R1, LegId::L2, LegId::R2, LegId::L3, LegId::R3}) {
         auto* spin = new QSpinBox;
@@ -128,9 +135,10 @@ void ControlPanel::buildControllerRows(QFormLayout* form, const SimulationConfig
             send(intent::LegLag{leg, v});
         });
         m_legLags.emplace_back(leg, spin);
-        legs->addWidget(new QLabel(legName(leg)), slot / 3, 2 * (slot % 3), Qt::AlignRight);
-        legs->addWidget(spin, slot / 3, 2 * (slot % 3) + 1);
-        ++slot;
+        const QString name = legName(leg);
+        const int row = name.back().digitValue() - 1, column = name.front() == 'L' ? 0 : 2;
+        legs->addWidget(new QLabel(name), row, column, Qt::AlignRight);
+        legs->addWidget(spin, row, column + 1);
     }
     form->addRow("leg lags", legs);
 }
