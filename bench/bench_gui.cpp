@@ -2,7 +2,8 @@
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/bench/hexafly_bench_gui
 // 1. 10 s at 1x real time with every dock visible: the 3D view's frame intervals (median,
 //    p95 -> fps) and the GUI refresh durations.
-// 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy).
+// 2. 5 s at as-fast-as-possible: how late a zero-delay timer event runs (input latency proxy);
+//    then the same at 1x while a study started from the window runs on both cores.
 // 3. File ▸ Export plots' 33 files: how long each holds the interface thread (painting the
 //    plot) against the encoding and writing the BackgroundWriter does for it.
 // 4. (also alone: hexafly_bench_gui lines) one plot of the longest buffer, repainted with
@@ -18,6 +19,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QTemporaryDir>
 #include <QTimer>
 
 #include "bench/gui_bench_util.h"
@@ -27,6 +29,7 @@
 #include "widgets/workbench/exports.h"
 #include "widgets/workbench/main_window.h"
 #include "widgets/workbench/plot_docks.h"
+#include "widgets/workbench/study_runner.h"
 
 using namespace hexafly;
 
@@ -71,6 +74,51 @@ void lineCost() {
     std::printf("one plot of 9 lines x 60 000 points (600 s at 10 ms), 640x320, repaint (10 each): Qwt's curve median "
                 "%.1f ms, decimating median %.1f ms (%.0fx)\n",
                 percentile(ms[0], 0.5), percentile(ms[1], 0.5), percentile(ms[0], 0.5) / percentile(ms[1], 0.5));
+}
+}  // namespace
+
+namespace {
+// How late a zero-delay timer event runs, posted every 100 ms for ms milliseconds.
+std::vector<double> postedEventLatencyMs(int ms) {
+    std::vector<double> latency;
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < ms) {
+        QElapsedTimer posted;
+        posted.start();
+        bool ran = false;
+        QTimer::singleShot(0, [&] {
+            latency.push_back(double(posted.nsecsElapsed()) * 1e-6);
+            ran = true;
+        });
+        while (!ran)
+            QApplication::processEvents(QEventLoop::AllEvents, 5);
+        waitMs(100);
+    }
+    return latency;
+}
+
+// Simulation ▸ Run study… under way (two learn runs on both cores) while the window runs at
+// 1x: the posted-event latency the user feels.
+void studyLatency(MainWindow& w) {
+    w.worker().setRate(1.0);
+    QTemporaryDir dir;
+    StudyDefinition def;
+    def.base = {};  // learn's 1500 s: the study outlasts the measurement
+    def.seeds = {1, 2};
+    StudyRunner runner(&w);
+    int progress = 0;
+    bool finished = false;
+    runner.onProgress = [&](const StudyRunner::Status&) { ++progress; };
+    runner.onFinished = [&](const std::string&, bool) { finished = true; };
+    runner.start(def, dir.filePath("study").toStdString(), 2);
+    waitMs(500);
+    const std::vector<double> latency = postedEventLatencyMs(5000);
+    std::printf("a study under way (2 learn runs, 2 threads) at 1x: event latency median %.1f ms, p95 %.1f ms, "
+                "max %.1f ms; %d progress reports delivered%s\n",
+                percentile(latency, 0.5), percentile(latency, 0.95), percentile(latency, 1.0), progress,
+                finished ? ", finished" : "");
+    runner.cancel();
 }
 }  // namespace
 
@@ -143,24 +191,11 @@ int main(int argc, char** argv) {
                 percentile(longestTurn[1], 0.5), percentile(longestTurn[1], 1.0));
 
     w.worker().setRate(0.0);
-    std::vector<double> latency;
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < 5000) {
-        QElapsedTimer posted;
-        posted.start();
-        bool ran = false;
-        QTimer::singleShot(0, [&] {
-            latency.push_back(double(posted.nsecsElapsed()) * 1e-6);
-            ran = true;
-        });
-        while (!ran)
-            QApplication::processEvents(QEventLoop::AllEvents, 5);
-        waitMs(100);
-    }
+    std::vector<double> latency = postedEventLatencyMs(5000);
     std::printf("as fast as possible: measured RTF %.1f; event latency median %.1f ms, p95 %.1f ms, max %.1f ms\n",
                 w.worker().realTimeFactor(), percentile(latency, 0.5), percentile(latency, 0.95),
                 percentile(latency, 1.0));
+    studyLatency(w);
 
     w.worker().setPaused(true);
     std::vector<double> captureMs, encodeMs;

@@ -112,9 +112,13 @@ void TimeSeriesPlot::addBand(double y0, double y1, const QColor& color) {
 void TimeSeriesPlot::resizeEvent(QResizeEvent* e) {
     QwtPlot::resizeEvent(e);  // lays out the canvas for the new size first
     const int x = std::clamp(canvas()->width() / 70, 2, 8), y = std::clamp(canvas()->height() / 28, 3, 8);
-    if (x != axisMaxMajor(QwtPlot::xBottom) || y != axisMaxMajor(QwtPlot::yLeft)) {
+    // Minor ticks at least 6 px apart: a short plot's axis is otherwise a solid ladder of them.
+    const int yMinor = std::clamp(canvas()->height() / (6 * y), 1, 5);
+    if (x != axisMaxMajor(QwtPlot::xBottom) || y != axisMaxMajor(QwtPlot::yLeft) ||
+        yMinor != axisMaxMinor(QwtPlot::yLeft)) {
         setAxisMaxMajor(QwtPlot::xBottom, x);  // labels ~5 digits wide
         setAxisMaxMajor(QwtPlot::yLeft, y);
+        setAxisMaxMinor(QwtPlot::yLeft, yMinor);
         replot();
     }
 }
