@@ -19,6 +19,10 @@
 #include "lab/runners/learning_experiments.h"
 #include "tests/widgets/widget_test_util.h"
 #include "widgets/workbench/compare_panel.h"
+#include "widgets/plots/time_series_plot.h"
+#include <QDockWidget>
+#include <QScrollBar>
+#include <qwt_legend.h>
 #include "widgets/workbench/main_window.h"
 #include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/study_dialog.h"
@@ -256,6 +260,19 @@ private Q_SLOTS:
         QVERIFY(d.run());
         QTRY_VERIFY_WITH_TIMEOUT(w.replaying(), 240000);
         QTRY_VERIFY_WITH_TIMEOUT(w.comparePanel()->entries() >= 3, 20000);  // the run and a band per condition
+        // At 1280 x 800 the bands' long names are read whole: no legend scrolls sideways.
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        for (QWidget* p = w.comparePanel(); p; p = p->parentWidget())
+            if (auto* dock = qobject_cast<QDockWidget*>(p))
+                dock->raise();
+        QTest::qWait(100);
+        for (TimeSeriesPlot* plot : {w.comparePanel()->speedPlot(), w.comparePanel()->phasePlot()}) {
+            auto* legend = qobject_cast<QwtLegend*>(plot->legend());
+            QVERIFY(legend && legend->isVisible());
+            QCOMPARE(legend->horizontalScrollBar()->maximum(), 0);
+        }
     }
 };
 

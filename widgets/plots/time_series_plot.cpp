@@ -127,7 +127,13 @@ void TimeSeriesPlot::setLegendVisible(bool on) {
     if (!on)
         insertLegend(nullptr);
     else if (!legend())
-        insertLegend(new QwtLegend, QwtPlot::RightLegend);
+        insertLegend(new QwtLegend, m_legendBelow ? QwtPlot::BottomLegend : QwtPlot::RightLegend);
+}
+
+void TimeSeriesPlot::setLegendBelow(bool below) {
+    m_legendBelow = below;
+    if (legend())
+        insertLegend(new QwtLegend, below ? QwtPlot::BottomLegend : QwtPlot::RightLegend);
 }
 
 void TimeSeriesPlot::setAxisTitles(const QString& x, const QString& y) {

@@ -27,8 +27,9 @@ public:
     /// A shaded horizontal band [y0, y1] (e.g. the +-0.05 BL/s tolerance).
     void addBand(double y0, double y1, const QColor& color);
     void setAxisTitles(const QString& x, const QString& y);
-    /// Shows or hides the legend (on the right).
+    /// Shows or hides the legend (on the right, or below the plot: long names in a narrow dock).
     void setLegendVisible(bool on);
+    void setLegendBelow(bool below);
     int seriesCount() const { return int(m_curves.size()); }
     /// Detaches and deletes every series whose name is not in keep.
     void keepOnlySeries(const QStringList& keep);
@@ -42,6 +43,7 @@ private:
     void updateEmptyNote();  // "no data yet" while every series is empty
 
     QVector<QwtPlotCurve*> m_curves;
+    bool m_legendBelow = false;
 };
 
 }  // namespace hexafly

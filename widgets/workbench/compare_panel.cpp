@@ -1,7 +1,10 @@
 #include "widgets/workbench/compare_panel.h"
 
 #include <cmath>
+#include <algorithm>
+#include <qwt_abstract_legend.h>
 #include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_layout.h>
 #include <qwt_plot_marker.h>
 #include <qwt_series_data.h>
 
@@ -22,7 +25,9 @@ namespace {
 TimeSeriesPlot* comparePlot(const QString& title, const QString& y) {
     auto* p = new TimeSeriesPlot(title);
     p->setAxisTitles("time (s)", y);
-    p->setMinimumSize(240, 120);
+    p->setLegendBelow(true);               // a study's names are long: under the plot they keep the canvas wide
+    p->plotLayout()->setLegendRatio(0.8);  // and the plot grows with them (fitLegends), not a scroll bar
+    p->setMinimumSize(240, 200);
     return p;
 }
 
@@ -35,6 +40,16 @@ double speedAt(const Recording& r, std::size_t f) {
         return std::nan("");
     const SimSample &a = r.sample(f0), &b = r.sample(f);
     return std::hypot(b.x - a.x, b.y - a.y) / dt / r.bodyLengthMm();
+}
+
+// One line per varied parameter (name=value), so that a legend under the plot keeps a narrow
+// dock's width; "base" when nothing varies.
+QString conditionName(const StudyDefinition& def, std::size_t c) {
+    const std::vector<std::size_t> levels = def.levels(c);
+    QStringList lines;
+    for (std::size_t f = 0; f < def.factors.size(); ++f)
+        lines << QString::fromStdString(def.factors[f].column + "=" + def.factors[f].texts[levels[f]]);
+    return lines.isEmpty() ? QString("base") : lines.join('\n');
 }
 
 }  // namespace
@@ -119,8 +134,7 @@ int ComparePanel::addStudy(const fs::path& dir) {
         const LearningCurves lc = learningCurves(def, c, dir);
         if (lc.seeds.empty())
             continue;
-        const QString label =
-            uniqueLabel(QString("%1 (%2 seeds)").arg(QString::fromStdString(lc.condition)).arg(lc.seeds.size()));
+        const QString label = uniqueLabel(conditionName(def, c) + QString(" (%1 seeds)").arg(lc.seeds.size()));
         const QColor colour = TimeSeriesPlot::paletteColor(m_labels.size() - 1);
         QVector<QwtIntervalSample> band;
         for (std::size_t k = 0; k < lc.t.size(); ++k)
@@ -133,9 +147,15 @@ int ComparePanel::addStudy(const fs::path& dir) {
         iqr->setBrush(fill);
         iqr->setItemAttribute(QwtPlotItem::Legend, false);
         iqr->attach(m_speed);
-        m_speed->setSeries(label + ": median (30-s bins)", QVector<double>(lc.t.begin(), lc.t.end()),
+        m_speed->setSeries(label, QVector<double>(lc.t.begin(), lc.t.end()),
                            QVector<double>(lc.median.begin(), lc.median.end()), colour, TimeSeriesPlot::Style::Line);
         ++drawn;
+    }
+    if (drawn > 0) {
+        QwtText note("a study: the median over its seeds of 30-s bins, shaded between the quartiles");
+        note.setColor(QColor(90, 90, 90));
+        note.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+        m_speed->setFooter(note);
     }
     replotAll();
     return drawn;
@@ -146,6 +166,7 @@ void ComparePanel::clear() {
         p->keepOnlySeries({});
         p->detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
     }
+    m_speed->setFooter(QwtText());
     m_labels.clear();
     m_referenceDrawn = false;
     replotAll();
@@ -158,8 +179,24 @@ void ComparePanel::setTime(double t) {
 }
 
 void ComparePanel::replotAll() {
+    fitLegends();
     for (TimeSeriesPlot* p : {m_speed, m_phases, m_winner})
         p->replot();
+}
+
+void ComparePanel::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    fitLegends();
+}
+
+void ComparePanel::fitLegends() {
+    // The legend's rows at this width plus a canvas of 150 px; the panel scrolls when the sum of
+    // the three is taller than the dock (a study of many conditions).
+    for (TimeSeriesPlot* p : {m_speed, m_phases, m_winner}) {
+        const QwtAbstractLegend* legend = p->legend();
+        const int rows = legend ? legend->heightForWidth(p->width()) : 0;
+        p->setMinimumHeight(std::max(200, 150 + std::max(rows, 0) + p->footer().textSize().toSize().height()));
+    }
 }
 
 }  // namespace hexafly

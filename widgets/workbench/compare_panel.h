@@ -36,7 +36,11 @@ public:
     TimeSeriesPlot* phasePlot() const { return m_phases; }
     TimeSeriesPlot* winnerPlot() const { return m_winner; }
 
+protected:
+    void resizeEvent(QResizeEvent* e) override;  // the legends' rows follow the width
+
 private:
+    void fitLegends();  // each plot tall enough for its canvas and its whole legend
     QString uniqueLabel(const QString& title);
     void replotAll();
 
