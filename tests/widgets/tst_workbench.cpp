@@ -29,6 +29,7 @@
 #include "lab/runners/run_experiment.h"
 #include "core/io/output_dir.h"
 #include <QLabel>
+#include "widgets/workbench/parameter_inspector.h"
 #include "widgets/workbench/plot_docks.h"
 #include "widgets/workbench/stability_bound_label.h"
 #include "tests/widgets/widget_test_util.h"
@@ -336,6 +337,10 @@ private Q_SLOTS:
         QTRY_COMPARE(QString::fromStdString(w.worker().spec().model), QString("paper"));
         QCOMPARE(w.worker().spec().map.inputDim, 1);  // the paper's error-only map
         QVERIFY(w.worker().spec().phaseBox.enabled);
+        // The Parameters dock shows the model's values as its defaults (nothing marked changed).
+        QTRY_COMPARE(w.inspector().model(), std::string("paper"));
+        QCOMPARE(w.inspector().spec().map.inputDim, 1);
+        QVERIFY(w.inspector().spec().phaseBox.enabled);
         // A scenario's model is shown (quietly: the scenario's own values stay).
         QTemporaryDir dir;
         const QString file = dir.filePath("h.json");
