@@ -126,6 +126,23 @@ private Q_SLOTS:
         QCOMPARE(w.controls().phases().phi2, gaitPhases(Gait::G3).phi2);  // the Controls follow
         QVERIFY(in.edit("controller.step_period_s", 1.8));
         QCOMPARE(w.controls().stepPeriodS(), 1.8);
+        // k may be null (the registry's meaning: 1.3 x k_min): an empty field saying so, typed
+        // into live, and emptied back to null.
+        auto* k = w.findChild<QLineEdit*>("param:controller.k");
+        QVERIFY(k && k->text().isEmpty());
+        QCOMPARE(k->placeholderText(), QString::fromStdString(paramInfo("controller.k").nullMeaning));
+        const auto type = [k](const QString& text) {
+            k->selectAll();
+            QTest::keyClicks(k, text);
+            if (text.isEmpty())
+                QTest::keyClick(k, Qt::Key_Delete);
+            QTest::keyClick(k, Qt::Key_Return);
+        };
+        type("2.5");
+        QCOMPARE(in.spec().sim.controller.k.value_or(0.0), 2.5);
+        type("");
+        QVERIFY(!in.spec().sim.controller.k.has_value());
+        QVERIFY(k->text().isEmpty());
     }
 
     void aRefusedValueIsRefusedInPlaceAndNothingChanges() {

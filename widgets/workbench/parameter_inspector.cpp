@@ -1,5 +1,6 @@
 #include "widgets/workbench/parameter_inspector.h"
 
+#include <algorithm>
 #include <climits>
 
 #include <QCheckBox>
@@ -71,18 +72,17 @@ ParameterInspector::ParameterInspector(QWidget* parent) : QWidget(parent) {
     m_tree->setObjectName("parameterTree");
     m_tree->setColumnCount(4);
     m_tree->setHeaderLabels({"parameter", "value", "unit", ""});
-    // (Widths set, not sized to contents, so that the values keep their room; the tooltip
-    // has the whole name and unit. The buttons are short: the dock fits beside the plots at
-    // 1280 px.)
+    // (Widths set, not sized to contents, so that the values keep their room: resizeEvent; the
+    // tooltip has the whole name and unit. The buttons are short: the dock fits beside the
+    // plots at 1280 px.)
     QHeaderView* h = m_tree->header();
     h->setStretchLastSection(false);
     h->setSectionResizeMode(0, QHeaderView::Interactive);
     h->setSectionResizeMode(1, QHeaderView::Stretch);
     h->setSectionResizeMode(2, QHeaderView::Interactive);
     h->setSectionResizeMode(3, QHeaderView::Fixed);
-    h->resizeSection(0, 180);
-    h->resizeSection(2, 56);
     h->resizeSection(3, 28);
+    m_tree->setIndentation(12);
     m_tree->setMinimumWidth(120);
     m_tree->setUniformRowHeights(true);
     lay->addWidget(m_tree, 1);
@@ -117,6 +117,15 @@ ParameterInspector::ParameterInspector(QWidget* parent) : QWidget(parent) {
     lay->addLayout(buttons);
     build();
     showSpec(ExperimentSpec::forKind(kKind));
+}
+
+void ParameterInspector::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    // The name gets up to 180 px but no more than 45 % of the tree, the unit 44 px: in the tiled
+    // layout's 300-px dock the value keeps about 80 px instead of none.
+    const int width = m_tree->viewport()->width();
+    m_tree->header()->resizeSection(0, std::clamp(int(0.45 * width), 90, 180));
+    m_tree->header()->resizeSection(2, 44);
 }
 
 void ParameterInspector::build() {
@@ -186,13 +195,18 @@ QWidget* ParameterInspector::makeEditor(const std::string& name) {
     default: break;
     }
     // Numbers, lists, files and structured values, as the command line writes them.
+    // A value that may be null (the registry says what null means) shows null as an empty field
+    // with that meaning greyed in it, and an emptied field is null.
     auto* e = new QLineEdit;
+    if (p.nullable && !p.nullMeaning.empty())
+        e->setPlaceholderText(QString::fromStdString(p.nullMeaning));
     connect(e, &QLineEdit::editingFinished, this, [this, e, name, &p] {
         if (m_showing || !e->isModified())
             return;
         e->setModified(false);
         try {
-            commit(name, parseParamText(p, e->text().toStdString()), nullptr);
+            const std::string text = e->text().trimmed().toStdString();
+            commit(name, text.empty() && p.nullable ? nlohmann::json() : parseParamText(p, text), nullptr);
         } catch (const std::exception& ex) {
             refused(name, name + ": " + ex.what());
         }
@@ -313,7 +327,8 @@ void ParameterInspector::showValue(const std::string& name, const nlohmann::json
     else if (auto* s = qobject_cast<QSpinBox*>(w))
         s->setValue(v.is_number() ? v.get<int>() : 0);
     else if (auto* e = qobject_cast<QLineEdit*>(w)) {
-        e->setText(QString::fromStdString(formatParamValue(v)));
+        e->setText(v.is_null() && !e->placeholderText().isEmpty() ? QString()
+                                                                  : QString::fromStdString(formatParamValue(v)));
         e->setModified(false);
         e->setCursorPosition(0);
     }

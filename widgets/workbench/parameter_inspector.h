@@ -62,6 +62,9 @@ public:
     /// Apply was clicked: rebuild the simulation from spec().
     std::function<void()> onApply;
 
+protected:
+    void resizeEvent(QResizeEvent* e) override;  // the columns share a narrow dock
+
 private:
     struct Row {
         QTreeWidgetItem* item = nullptr;
