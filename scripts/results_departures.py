@@ -7,7 +7,7 @@ import csv
 import os
 import statistics
 
-from results_tables import mcnemar, number, p_text, table
+from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
 
@@ -209,6 +209,55 @@ def render_addback(base):
     return out
 
 
+# The departures that did not pay one at a time, set to the paper's values (the ladder's base).
+REDUCED = (" --set learning.confirm_windows=1 --set learning.gate={gate} --set learning.input_update=rewarded"
+           " --set learning.map_input=error --set learning.steps=error --set learning.tolerance_bl_s={tolerance}")
+FRESH = (("reduced", "the reduced default (those departures left out together)",
+          REDUCED.format(gate="paper", tolerance=0)),
+         ("tolerance", "+ the dead band", REDUCED.format(gate="paper", tolerance=0.025)),
+         ("gate_tolerance", "+ the strict gate and the dead band", REDUCED.format(gate="strict", tolerance=0.025)),
+         ("default", "every one back (hexafly's default)", ""))
+
+
+def render_fresh(base):
+    """The add-back ladder's answer on seeds it was not found on (fresh_learn.csv,
+    scripts/collect_variants.py): the reduced default, the steps that paid on the ladder, and the
+    whole default, paired by seed against the whole default."""
+    path = os.path.join(base, "fresh_learn.csv")
+    if not os.path.exists(path):
+        return []
+    runs = {}
+    for r in csv.DictReader(open(path)):
+        runs.setdefault(r["variant"], {})[r["seed"]] = r
+    ref = runs.get("default", {})
+    seeds = sorted(ref, key=int)
+    body = []
+    for name, label, _ in FRESH:
+        if name not in runs:
+            continue
+        inb = [learn_in_band(runs[name][s]) for s in seeds]
+        falls = [number(runs[name][s]["falls"]) for s in seeds]
+        lo, hi = clopper_pearson(sum(inb), len(seeds))
+        if name == "default":
+            vs = ["—", "—"]
+        else:
+            f, l, p = mcnemar([learn_in_band(ref[s]) for s in seeds], inb)
+            vs = [f"{f}, {l}, {p_text(p)}", p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))]
+        body.append([label, f"{sum(inb)}/{len(seeds)}", f"{100 * lo:.0f}–{100 * hi:.0f} %",
+                     f"{median_iqr(falls, 0)}; {sum(falls):.0f}"] + vs)
+    out = ["#### The ladder's answer on fresh seeds", "",
+           "The steps that paid on the ladder, on seeds it was not found on "
+           f"({seeds[0]}–{seeds[-1]}), learn 0.57 BL/s from",
+           "G1, paired by seed against the whole default: in band (mean |error| of the last 20 trials ≤ 0.05",
+           "BL/s) with its 95% interval and McNemar's test; falls (median, interquartile range; total) with",
+           "Wilcoxon's. The reduced default is the ladder's base (the departures left out together set to the",
+           "paper's values); each row adds to it:", ""]
+    out += [f"    hexafly --headless study learn --target 0.57 --seeds {seeds[0]}-{seeds[-1]}{flags}"
+            for _, _, flags in FRESH] + [""]
+    return out + table(["the default", "in band", "95% CI", "falls", "vs the whole default: brought in, lost, p",
+                        "falls p"], body) + [""]
+
+
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
     out = ["### Departures that left the default", "",
@@ -233,7 +282,7 @@ def render_departures(root):
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
         lines, fates = render_loo(base)
-        return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base)
+        return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base) + render_fresh(base)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
@@ -241,4 +290,4 @@ def render_departures(root):
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
     lines, fates = render_loo(base)
-    return out + lines + render_together(base, fates) + render_addback(base)
+    return out + lines + render_together(base, fates) + render_addback(base) + render_fresh(base)

@@ -13,6 +13,12 @@ constexpr std::uint32_t kNotCpg = kRobotKinds;
 void addPhysicsParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
     r.push_back(plain<double>(
+        range(info("physics.gravity", "", "mm/s^2", T::Real,
+                   "gravitational acceleration (Earth's 9810 mm/s^2; the free fall across the body's height, "
+                   "about 13 ms, bounds the step size)"),
+              0, 1e5),
+        kNotCpg, [](auto& s) -> auto& { return s.sim.world.gravity; }));
+    r.push_back(plain<double>(
         range(info("physics.friction", "", "", T::Real, "Coulomb friction coefficient of every contact"), 0, 10),
         kNotCpg, [](auto& s) -> auto& { return s.sim.world.contact.friction; }));
     r.push_back(plain<double>(
