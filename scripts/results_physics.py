@@ -96,4 +96,86 @@ def render_step_size_learn(root):
             fixed, lost, p = mcnemar([number(ref[s]["in_band"]) == 1 for s in seeds], inb)
             row += [f"{fixed}, {lost}, {p_text(p)}", p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))]
         body.append(row)
-    return out + table(["dt", "in band", "falls", "vs 10 ms: brought in, lost, p", "falls p"], body) + [""]
+    tuned = os.path.join(root, "docs", "results", "physics", "step_size_learn_tuned.csv")
+    if os.path.exists(tuned):
+        for name, flags in (("servo_gain_30", "physics.servo_gain_per_s=30"),
+                            ("servo_gain_30+joint_erp_0.4", "physics.servo_gain_per_s=30, physics.joint_erp=0.4")):
+            runs = {r["seed"]: r for r in csv.DictReader(open(tuned)) if r["variant"] == name}
+            seeds = sorted(s for s in runs if s in ref)
+            if not seeds:
+                continue
+            inb = [number(runs[s]["in_band"]) == 1 for s in seeds]
+            falls = [number(runs[s]["falls"]) for s in seeds]
+            fixed, lost, p = mcnemar([number(ref[s]["in_band"]) == 1 for s in seeds], inb)
+            body.append([f"20 ms, {flags}", f"{sum(inb)}/{len(seeds)}", f"{median_iqr(falls, 0)}; {sum(falls):.0f}",
+                         f"{fixed}, {lost}, {p_text(p)}",
+                         p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))])
+    return out + table(["dt", "in band", "falls", "vs 10 ms: brought in, lost, p", "falls p"], body) + [""] + \
+        render_step_size_falls(root)
+
+
+# One factor at a time at 20 ms (step_size_ablation.csv's variants): the flags and what they change.
+ABLATION = (
+    ("ref_10ms", "dt_s=0.01", "the default step"),
+    ("base_20ms", "dt_s=0.02", "half the steps"),
+    ("servo_gain_30", "physics.servo_gain_per_s=30", "the servo's gain per step (gain x dt) back to 0.6"),
+    ("joint_erp_0.4", "physics.joint_erp=0.4", "the joints' error reduction per second back to 10 ms's"),
+    ("servo_gain_30+joint_erp_0.4", "physics.servo_gain_per_s=30 physics.joint_erp=0.4", "both"),
+    ("min_inertia_0.01", "physics.min_inertia=0.01", "the legs' moments raised (their thinnest ~4000x; the body's untouched)"),
+    ("min_inertia_0.1", "physics.min_inertia=0.1", "every moment at least 0.1 mg·mm² (the legs' ~1000x, the body's roll 2.9x)"),
+    ("adhesion_stance", "physics.adhesion_when=stance", "adhesion over the whole stance, not the power stroke"),
+    ("adhesion_half", "physics.adhesion_nN=10000", "half the adhesion"),
+    ("friction_slip_0", "physics.friction_slip=0", "no pad slip"),
+    ("contact_stiffness_x4", "physics.contact_stiffness=1.6e6", "contacts 4x stiffer"),
+    ("contact_damping_x4", "physics.contact_damping=6000", "contacts 4x more damped"),
+    ("servo_damping_2000", "physics.servo_damping=2000", "compliant servos"),
+    ("turn_coxa", "learning.turn_whole_leg=false learning.turn_in_swing=false", "the reflex turns with the coxa, at once"),
+    ("no_walls", "arena.walls=false", "no walls (so no turns)"),
+    ("avoid_trigger_6", "learning.avoid_trigger_mm=6", "the reflex turns 6 mm from a wall (the legs off it)"),
+    ("no_reflex", "learning.avoidance=false", "no reflex (the robot pushes against the walls)"),
+)
+
+
+def render_step_size_falls(root):
+    base = os.path.join(root, "docs", "results", "physics")
+    out = ["### Where the step size's falls come from", "",
+           "Shorter learns (300 s, seeds 521-530), falls counted as above; *in a turn*: the tip-over began",
+           "within 0.5 s of the reflex turning. First the step size alone:", "",
+           "    hexafly --headless study learn --target 0.57 --seeds 521-530 --set duration_s=300 "
+           "--vary dt_s=0.005,0.01,0.0125,0.015,0.0175,0.02", ""]
+    sweep = os.path.join(base, "step_size_sweep.csv")
+    ablation = os.path.join(base, "step_size_ablation.csv")
+    if not os.path.exists(sweep) or not os.path.exists(ablation):
+        return out + ["(not measured yet)", ""]
+
+    def cells(rows, ref):
+        falls = [number(rows[s]["falls"]) for s in sorted(rows)]
+        turning = sum(number(r["falls_turning"]) for r in rows.values())
+        seeds = sorted(s for s in rows if s in ref)
+        p = wilcoxon([number(ref[s]["falls"]) for s in seeds], [number(rows[s]["falls"]) for s in seeds])
+        return [f"{sum(falls):.0f}", f"{sum(f > 0 for f in falls)}/{len(falls)}", f"{turning:.0f}",
+                f"{sum(number(r['in_band']) == 1 for r in rows.values())}/{len(rows)}", p_text(p)]
+    by = {}
+    for r in csv.DictReader(open(sweep)):
+        by.setdefault(r["dt_s"], {})[r["seed"]] = r
+    ref = by.get("0.01", {})
+    body = [[f"{1e3 * float(dt):g} ms"] + cells(by[dt], ref) for dt in sorted(by, key=float)]
+    head = ["falls", "runs with a fall", "in a turn", "in band", "falls p (Wilcoxon, vs {})"]
+    out += table(["dt"] + head[:-1] + [head[-1].format("10 ms")], body) + [""]
+    out += ["Then one factor at a time at 20 ms (`--set dt_s=0.02` and the setting), the same seeds, against",
+            "20 ms as it is:", ""]
+    by = {}
+    for r in csv.DictReader(open(ablation)):
+        by.setdefault(r["variant"], {})[r["seed"]] = r
+    ref = by.get("base_20ms", {})
+    body = [[f"`{flags}`", what] + cells(by[name], ref) for name, flags, what in ABLATION if name in by]
+    out += table(["setting", "what it changes"] + head[:-1] + [head[-1].format("20 ms")], body) + [""]
+    out += ["The falls grow with the step from 12.5 ms on, most of them begun in the reflex's turns. No",
+            "numerical constant brings 20 ms back to 10 ms: the servo's gain per step and the joints' error",
+            "reduction per second set to 10 ms's remove most falls over 300 s but not over 1500 s (the table",
+            "above); what removes them changes the robot (adhesion over the whole stance, the moments of",
+            "inertia raised); stiffer contacts make it worse. A trace of one fall (seed 526 at 186 s, 20 ms with the servo gain 30) shows",
+            "the whole robot pitching some 40° within one step with four feet down and every joint within",
+            "4° of its target: an impulse the contacts and servos do not report, not a slow tip. The",
+            "mechanism is not found; 20 ms stays an option (`--set dt_s=0.02`), not the default.", ""]
+    return out
