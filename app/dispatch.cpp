@@ -182,6 +182,9 @@ int runBench(const cli::Invocation& inv, OutputDir& out) {
     for (const auto& [part, s] : r.costSeconds)
         std::printf("  %-22s %12.2f %7.1f%%\n", part.c_str(), 1e3 * s / r.costSimS, total > 0 ? 100 * s / total : 0.0);
     std::printf("  %-22s %12.2f\n", "total", 1e3 * total / r.costSimS);
+    if (r.worldStepsSolvedAgain > 0 || inv.spec.sim.world.servo.limitRows == ServoParams::LimitRows::WhenReached)
+        std::printf("  world steps solved again with the torque limits: %lld of %lld\n",
+                    static_cast<long long>(r.worldStepsSolvedAgain), static_cast<long long>(r.worldSteps));
     return r.blewUp ? 3 : 0;
 }
 

@@ -9,6 +9,7 @@ add_library(hexphys STATIC
   robot_description.cpp
   ode_runtime.cpp
   hexapod.cpp
+  torque_limit_rows.cpp
   simulation.cpp
   simulation_contacts.cpp
   simulation_config.cpp

@@ -311,15 +311,29 @@ void setQuaternionExactly(dBodyID b, const dReal* q) {
 }
 }  // namespace
 
+Hexapod::BodyState Hexapod::bodyState(int link) const {
+    const dBodyID b = m_bodies[std::size_t(link)];
+    BodyState s{};
+    std::copy_n(dBodyGetPosition(b), 3, s.begin());
+    std::copy_n(dBodyGetQuaternion(b), 4, s.begin() + 3);
+    std::copy_n(dBodyGetLinearVel(b), 3, s.begin() + 7);
+    std::copy_n(dBodyGetAngularVel(b), 3, s.begin() + 10);
+    return s;
+}
+
+void Hexapod::setBodyState(int link, const BodyState& s) {
+    const dBodyID b = m_bodies[std::size_t(link)];
+    dBodySetPosition(b, s[0], s[1], s[2]);
+    setQuaternionExactly(b, &s[3]);
+    dBodySetLinearVel(b, s[7], s[8], s[9]);
+    dBodySetAngularVel(b, s[10], s[11], s[12]);
+}
+
 void Hexapod::saveState(StateWriter& w) const {
     auto self = const_cast<Hexapod*>(this);  // the writer only reads
     w(self->m_targetDeg, self->m_prevTargetRad, self->m_hasPrevTarget);
-    for (dBodyID b : m_bodies) {
-        std::array<double, 13> s{};
-        std::copy_n(dBodyGetPosition(b), 3, s.begin());
-        std::copy_n(dBodyGetQuaternion(b), 4, s.begin() + 3);
-        std::copy_n(dBodyGetLinearVel(b), 3, s.begin() + 7);
-        std::copy_n(dBodyGetAngularVel(b), 3, s.begin() + 10);
+    for (int link = 0; link < linkCount(); ++link) {
+        BodyState s = bodyState(link);
         w(s);
     }
     std::vector<std::int32_t> order;
@@ -335,8 +349,8 @@ void Hexapod::saveState(StateWriter& w) const {
 
 void Hexapod::loadState(StateReader& r) {
     r(m_targetDeg, m_prevTargetRad, m_hasPrevTarget);
-    for (dBodyID b : m_bodies) {
-        std::array<double, 13> s{};
+    for (int link = 0; link < linkCount(); ++link) {
+        BodyState s{};
         r(s);
         for (double v : s)
             if (!std::isfinite(v))
@@ -344,10 +358,7 @@ void Hexapod::loadState(StateReader& r) {
         const double qn = s[3] * s[3] + s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
         if (std::fabs(qn - 1.0) > 1e-6)
             throw CheckpointError("the saved state holds an orientation that is not a unit quaternion");
-        dBodySetPosition(b, s[0], s[1], s[2]);
-        setQuaternionExactly(b, &s[3]);
-        dBodySetLinearVel(b, s[7], s[8], s[9]);
-        dBodySetAngularVel(b, s[10], s[11], s[12]);
+        setBodyState(link, s);
     }
     std::vector<std::int32_t> order;
     r(order);

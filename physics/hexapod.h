@@ -67,6 +67,14 @@ public:
     /// Lowest point of any collision shape (world z), for placing the robot.
     double lowestPoint() const;
 
+    /// A body's state: position, quaternion, linear and angular velocity (what a world step
+    /// changes); set back bit for bit.
+    using BodyState = std::array<double, 13>;
+    BodyState bodyState(int link) const;
+    void setBodyState(int link, const BodyState& s);
+    dJointID joint(int k) const { return m_joints[std::size_t(k)]; }
+    int jointCount() const { return int(m_joints.size()); }
+
     /// Checkpoint: the servos' memory, every body's position, orientation and velocities, and
     /// the order of the geoms in their space (it decides the order of contacts, hence the bits
     /// of the solution). Loading expects a robot built from the same arguments.

@@ -1,5 +1,7 @@
 #include "physics/simulation.h"
 
+#include "physics/torque_limit_rows.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -104,6 +106,7 @@ Simulation::~Simulation() {
 }
 
 void Simulation::release() noexcept {
+    m_limitRows.reset();
     m_robot.reset();
     for (dGeomID r : m_rays)
         dGeomDestroy(r);
@@ -173,6 +176,7 @@ void Simulation::buildRobot(double x, double y, double yawDeg) {
 }
 
 void Simulation::buildRobot(const RobotBuild& b) {
+    m_limitRows.reset();
     m_robot.reset();
     m_lastBuild = b;
     Pose start;
@@ -181,6 +185,7 @@ void Simulation::buildRobot(const RobotBuild& b) {
     m_robot = std::make_unique<Hexapod>(m_description, m_world, m_robotSpace, start, b.commands,
                                         m_config.world.minPrincipalInertia);
     m_robot->translate(Eigen::Vector3d(0, 0, m_config.dropHeight - m_robot->lowestPoint()));
+    m_limitRows = std::make_unique<TorqueLimitRows>(*m_robot, m_config.world.servo);
 }
 
 void Simulation::rightRobot(bool faceCentre) {
@@ -269,10 +274,7 @@ void Simulation::step() {
             collide();
             applyAdhesion();
             collision += seconds(c0, Clock::now());
-            if (m_config.world.stepper == Stepper::Exact)
-                dWorldStep(m_world, h / n);
-            else
-                dWorldQuickStep(m_world, h / n);
+            worldStep(h / n);
             sumFootForces(1.0 / n);
         }
     } catch (const OdeError& e) {  // an internal failure is a blow-up: stop, and say where
@@ -295,6 +297,28 @@ void Simulation::step() {
     m_profile.collisionSeconds += collision;
     m_profile.worldStepSeconds += seconds(t1, t2) - collision;
     m_profile.bookkeepingSeconds += seconds(t2, t3);
+}
+
+void Simulation::worldStep(double h) {
+    auto solve = [this, h] {
+        if (m_config.world.stepper == Stepper::Exact)
+            dWorldStep(m_world, h);
+        else
+            dWorldQuickStep(m_world, h);
+    };
+    ++m_profile.worldSteps;
+    if (!m_limitRows->checked())
+        return solve();
+    m_limitRows->beforeStep();
+    solve();
+    if (m_limitRows->acceptStep())
+        return;
+    // A motor reached its limit: the same step again, bounded, from the same contacts (the
+    // contact joints live until the group is emptied) and the same external forces (ODE
+    // cleared them: adhesion is applied again).
+    ++m_profile.boundedResolves;
+    applyAdhesion();
+    solve();
 }
 
 void Simulation::stepPhysicsOnly() {

@@ -19,6 +19,8 @@ namespace hexafly {
 
 /// Cumulative wall time of the steps, split into ODE (collision + world step) and the rest.
 /// Where step() spends its wall time, summed over the steps (seconds).
+class TorqueLimitRows;
+
 struct StepProfile {
     std::int64_t steps = 0;
     double odeSeconds = 0;          ///< dSpaceCollide2 + dWorldStep + dJointGroupEmpty
@@ -28,6 +30,9 @@ struct StepProfile {
     double collisionSeconds = 0;    ///< collision and contact joints, adhesion
     double worldStepSeconds = 0;    ///< ODE's world step (constraint solve and integration)
     double bookkeepingSeconds = 0;  ///< health checks and the snapshot
+    /// physics.torque_limit_rows=when_reached: world steps solved again bounded (a motor came
+    /// out at or above its limit) and world steps in all.
+    std::int64_t boundedResolves = 0, worldSteps = 0;
 };
 
 /// The simulation became non-finite or ran away; it has stopped at `step`.
@@ -129,6 +134,8 @@ private:
     std::vector<dGeomID> m_envGeoms;
     std::vector<dGeomID> m_rays;
     std::unique_ptr<Hexapod> m_robot;
+    std::unique_ptr<TorqueLimitRows> m_limitRows;  ///< the robot's motors' rows (physics.torque_limit_rows)
+    void worldStep(double h);                      ///< one ODE world step of the stepper chosen
     RobotBuild m_lastBuild;
     int m_substeps = 1;
     std::int64_t m_substepUntil = 0;

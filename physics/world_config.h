@@ -57,6 +57,12 @@ struct ServoParams {
     /// sweeps the leg along the body) staying an infinitely stiff servo [hexafly's].
     enum class Compliant { All, FemurTibia };
     Compliant compliant = Compliant::All;
+    /// How the effort limits reach ODE's solver (physics/torque_limit_rows.h): every motor row
+    /// bounded by its limit (ODE's dense solver then pivots the 18 rows in one at a time), or
+    /// no bound unless needed: the rows are solved with the joints' equalities and a step in
+    /// which a motor came out above its limit is solved again, from the same state, bounded.
+    enum class LimitRows { Always, WhenReached };
+    LimitRows limitRows = LimitRows::Always;
 };
 
 /// Tarsal adhesion (as FlyGym/NeuroMechFly's adhesion actuators): a force pulls a foot that

@@ -48,6 +48,7 @@ hexafly_gtest(tst_physics
   physics/tst_learning_session.cpp
   physics/tst_determinism.cpp
   physics/tst_body_measures.cpp
+  physics/tst_torque_limit_rows.cpp
   physics/recording/tst_recording_reader.cpp
 )
 # (The physics tests drive the robot through the lab's runners.)

@@ -381,12 +381,11 @@ LearnResult runLearnExperiment(const ExperimentSpec& spec, OutputDir& out, const
     loop.run(steps, progress);
     res.run.wallTimeS = secondsSince(wall0);
     res.run.simTimeS = sim.time();
-    res.run.costSeconds = runCosts(sim.profile(),
-                                   {{"motor_map_and_reflex", loop.sessionSeconds()},
-                                    {"log_and_recording", loop.logSeconds()},
-                                    {"checkpoints", loop.checkpointSeconds()}},
-                                   res.run.wallTimeS);
-    res.run.costSimS = double(sim.profile().steps) * spec.sim.world.dt;
+    setRunCosts(res.run, sim.profile(),
+                {{"motor_map_and_reflex", loop.sessionSeconds()},
+                 {"log_and_recording", loop.logSeconds()},
+                 {"checkpoints", loop.checkpointSeconds()}},
+                spec.sim.world.dt);
     res.history = rec.finish();
     const auto& its = session.learner().iterations();
     res.history.iterations = its;

@@ -61,6 +61,8 @@ void writeSummary(const ExperimentSpec& spec, RunSummary& r, OutputDir& out) {
         auto& c = j["timing"]["cost_ms_per_sim_s"] = nlohmann::ordered_json::object();
         for (const auto& [part, s] : r.costSeconds)
             c[part] = 1e3 * s / r.costSimS;
+        j["timing"]["world_steps"] = r.worldSteps;
+        j["timing"]["world_steps_solved_again"] = r.worldStepsSolvedAgain;
     }
     j["settings"] = settingsOf(spec);
     for (auto it = r.results.begin(); it != r.results.end(); ++it)
@@ -92,6 +94,14 @@ std::vector<std::pair<std::string, double>> runCosts(const StepProfile& p,
         sum += part.second;
     c.emplace_back("other", std::max(0.0, wallS - sum));
     return c;
+}
+
+void setRunCosts(RunSummary& r, const StepProfile& physics, std::vector<std::pair<std::string, double>> more,
+                 double dt) {
+    r.costSeconds = runCosts(physics, std::move(more), r.wallTimeS);
+    r.costSimS = double(physics.steps) * dt;
+    r.worldSteps = physics.worldSteps;
+    r.worldStepsSolvedAgain = physics.boundedResolves;
 }
 
 }  // namespace hexafly

@@ -51,6 +51,8 @@ struct RunSummary {
     /// summary.json's timing block lists them per simulated second; empty: not measured.
     std::vector<std::pair<std::string, double>> costSeconds;
     double costSimS = 0;  ///< the simulated seconds they cover (a resumed run: this process's)
+    /// ODE world steps over them, and those solved again bounded (physics.torque_limit_rows).
+    std::int64_t worldSteps = 0, worldStepsSolvedAgain = 0;
 
     void markBlowUp(const SimulationBlowUp& e, double timeS);
     void metric(const std::string& name, double v) { metrics.emplace_back(name, v); }
@@ -65,6 +67,9 @@ struct StepProfile;
 /// then "other": the rest of wallS.
 std::vector<std::pair<std::string, double>> runCosts(const StepProfile& physics,
                                                      std::vector<std::pair<std::string, double>> more, double wallS);
+/// Sets r's costSeconds (runCosts), costSimS and world step counts from the simulation's profile.
+void setRunCosts(RunSummary& r, const StepProfile& physics, std::vector<std::pair<std::string, double>> more,
+                 double dt);
 
 /// Writes out/summary.json atomically: the common block, then record.results. Sets record.summaryFile.
 void writeSummary(const ExperimentSpec& spec, RunSummary& record, OutputDir& out);

@@ -346,8 +346,7 @@ WalkResult runWalkExperiment(const ExperimentSpec& spec, OutputDir& out, const P
     p0 = tal.p0;
     w.upright = tal.upright;
     r.wallTimeS = secondsSince(wall0);
-    r.costSeconds = runCosts(sim.profile(), {}, r.wallTimeS);  // (the rest: hash, CSV rows, recording)
-    r.costSimS = double(sim.profile().steps) * spec.sim.world.dt;
+    setRunCosts(r, sim.profile(), {}, spec.sim.world.dt);  // (the rest: hash, CSV rows, recording)
     csv.commit();
     const SimSnapshot& s = sim.snapshot();
     const double bl = sim.bodyLength();
