@@ -1,18 +1,22 @@
 // Wall time of the `learn` experiment (1500 s simulated, G1 start, target 0.57 BL/s), on one
 // thread: the target is <= 30 s. Runs the same seed several times, so the spread shows
 // the machine's noise rather than differences between trajectories, then one run per extra
-// seed. Usage: hexafly_bench_learn [RUNS_OF_SEED_1 (3)] [EXTRA_SEEDS (0)]
+// seed. Usage: hexafly_bench_learn [RUNS_OF_SEED_1 (3)] [EXTRA_SEEDS (0)] [NAME=VALUE ...]
+// (registry settings, e.g. physics.torque_limit_rows=when_reached; VALUE as the CLI's --set).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
+#include "lab/registry/registry.h"
 #include "lab/runners/learning_experiments.h"
 
 using namespace hexafly;
 
 namespace {
+std::map<std::string, nlohmann::json> g_settings;
+
 double runOnce(std::uint64_t seed, int* iterations) {
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() / ("hexafly-bench-learn-" + std::to_string(seed));
@@ -20,6 +24,7 @@ double runOnce(std::uint64_t seed, int* iterations) {
     OutputDir out;
     out.prepare(dir);
     ExperimentSpec cfg = ExperimentSpec::forKind(ExperimentKind::Learn);
+    applyParams(cfg, g_settings);
     cfg.seed = seed;
     const LearnResult r = runLearnExperiment(cfg, out);
     std::filesystem::remove_all(dir);
@@ -38,6 +43,23 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
     const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
     const int seeds = argc > 2 ? std::max(0, std::atoi(argv[2])) : 0;
+    for (int k = 3; k < argc; ++k) {
+        const std::string a = argv[k];
+        const std::size_t eq = a.find('=');
+        const ExperimentParam* p = eq == std::string::npos ? nullptr : findExperimentParam(a.substr(0, eq));
+        if (!p) {
+            std::fprintf(stderr, "hexafly_bench_learn: %s is not NAME=VALUE of a registered parameter\n", a.c_str());
+            return 2;
+        }
+        try {
+            g_settings[a.substr(0, eq)] = parseParamText(p->info, a.substr(eq + 1));
+            ExperimentSpec check = ExperimentSpec::forKind(ExperimentKind::Learn);
+            applyParams(check, g_settings);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "hexafly_bench_learn: %s\n", e.what());
+            return 2;
+        }
+    }
     std::vector<double> same, all;
     for (int k = 0; k < runs; ++k) {
         int its = 0;

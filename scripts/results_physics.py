@@ -41,7 +41,7 @@ def render_solver(root):
     if not body:
         return out + ["(not measured yet)", ""]
     return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""] + \
-        render_step_size(root)
+        render_step_size(root) + render_learn_time(root)
 
 
 def render_step_size(root):
@@ -134,6 +134,24 @@ ABLATION = (
     ("avoid_trigger_6", "learning.avoid_trigger_mm=6", "the reflex turns 6 mm from a wall (the legs off it)"),
     ("no_reflex", "learning.avoidance=false", "no reflex (the robot pushes against the walls)"),
 )
+
+
+def render_learn_time(root):
+    path = os.path.join(root, "docs", "results", "physics", "learn_time.csv")
+    out = ["### The cost of a learn", "",
+           "A 1500-s `learn` (seed 1, one thread) timed under each setting one after the other on one machine",
+           "(`build/bench/hexafly_bench_learn`, median of the runs; scripts/bench_learn_csv.py writes the CSV):",
+           "wall time and its ratio to the default's. The exact stepper's dense LCP (ODE's `solveL1Straight`,",
+           "`solveL1Transposed`, `factorMatrixAsLDLT`) is most of a step; `physics.torque_limit_rows=when_reached`",
+           "moves the 18 motor rows out of its pivoting (above: the same walk).", ""]
+    if not os.path.exists(path):
+        return out + ["(not measured yet)", ""]
+    rows = list(csv.DictReader(open(path)))
+    ref = next((number(r["median_s"]) for r in rows if not r["settings"]), None)
+    body = [[r["label"], f"`{r['settings']}`" if r["settings"] else "—", r["runs"],
+             f"{number(r['median_s']):.1f} s ({number(r['min_s']):.1f}–{number(r['max_s']):.1f})",
+             f"{ref / number(r['median_s']):.2f}×" if ref else "—"] for r in rows]
+    return out + table(["setting", "flags", "runs", "wall time (min–max)", "speed-up"], body) + [""]
 
 
 def render_step_size_falls(root):
