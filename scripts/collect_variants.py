@@ -3,9 +3,10 @@
 CSV docs/RESULTS.md renders: a row per run, its first column `variant` the name given to the
 study's folder, then the columns every study.csv has (seed, status, in_band, falls, ...).
 
-    scripts/collect_variants.py OUT.csv NAME=STUDY_DIR [NAME=STUDY_DIR ...]
+    scripts/collect_variants.py OUT.csv NAME=STUDY_DIR[@COLUMN=VALUE] [...]
 
-A study without study.csv (unfinished: hexafly --headless --resume DIR finishes it) is refused,
+STUDY_DIR may also be a study.csv kept elsewhere (docs/results/...). @COLUMN=VALUE keeps only the rows of the study with that value (one condition of a study that
+varied COLUMN). A study without study.csv (unfinished: hexafly --headless --resume DIR finishes it) is refused,
 and so are studies whose seeds differ (the renderers pair runs by seed)."""
 import csv
 import os
@@ -18,11 +19,19 @@ def main(argv):
     out, pairs = argv[0], [a.split("=", 1) for a in argv[1:]]
     studies, seeds = [], None
     for name, folder in pairs:
-        path = os.path.join(folder, "study.csv")
+        folder, _, keep = folder.partition("@")
+        path = folder if folder.endswith(".csv") else os.path.join(folder, "study.csv")
         if not os.path.exists(path):
             raise SystemExit(f"{folder}: no study.csv (an unfinished study: --resume it first)")
         rows = list(csv.DictReader(open(path)))
-        these = sorted(r["seed"] for r in rows)
+        if keep:
+            column, _, value = keep.partition("=")
+            if not rows or column not in rows[0]:
+                raise SystemExit(f"{folder}: study.csv has no column {column}")
+            rows = [r for r in rows if r[column] == value]
+            if not rows:
+                raise SystemExit(f"{folder}: no run with {column} = {value}")
+        these = sorted(set(r["seed"] for r in rows))
         if seeds is not None and these != seeds:
             raise SystemExit(f"{folder}: its seeds differ from {pairs[0][1]}'s")
         seeds = these

@@ -4,6 +4,7 @@ import csv
 import os
 import statistics
 
+from results_fidelity import render_fidelity
 from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
 
 
@@ -41,7 +42,7 @@ def render_solver(root):
     if not body:
         return out + ["(not measured yet)", ""]
     return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""] + \
-        render_step_size(root) + render_learn_time(root)
+        render_step_size(root) + render_learn_time(root) + render_fidelity(root)
 
 
 def render_step_size(root):
