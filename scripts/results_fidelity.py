@@ -62,9 +62,16 @@ def landscape(base):
         if not cur or not ref:
             continue
         points = [k for k in ref if k in cur]
+        if v == "reference":
+            sd = statistics.median(number(ref[k]["speed_sd_bl_s"]) for k in points)
+            cells[v] = (f"{len(points)} points; seed-to-seed SD median {sd:.3f} BL/s", True)
+            continue
         within = sum(abs(number(cur[k]["speed_mean_bl_s"]) - number(ref[k]["speed_mean_bl_s"])) <=
                      2 * number(ref[k]["speed_sd_bl_s"]) for k in points)
-        cells[v] = (f"{within}/{len(points)} points within 2 SD", within >= 0.95 * len(points))
+        diffs = [abs(number(cur[k]["speed_mean_bl_s"]) - number(ref[k]["speed_mean_bl_s"])) for k in points]
+        diffs = [d for d in diffs if d == d]
+        cells[v] = (f"{within}/{len(points)} points within 2 SD; median difference "
+                    f"{statistics.median(diffs):.3f} BL/s", within >= 0.95 * len(points))
     return cells
 
 
