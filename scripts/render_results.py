@@ -217,7 +217,12 @@ def header():
              "command wrote its CSV); do not edit by hand. Medians (interquartile range) over seeds;",
              "paired tests on the same seeds against the table's reference: McNemar's exact test",
              "(runs fixed, runs lost, p) on passing, Wilcoxon's signed-rank test on err20, the time",
-             "to the band and falls.", ""]
+             "to the band and falls.", "",
+             "The data measured before the motors' torque bounds reached ODE only when needed",
+             "(`physics.torque_limit_rows=when_reached`, the default since \"Fidelity of the faster paths\"",
+             "below) ran with every motor row bounded: add `--set physics.torque_limit_rows=always` to a",
+             "command to repeat its runs bit for bit; the default gives the same solution with other",
+             "rounding.", ""]
     return lines
 
 

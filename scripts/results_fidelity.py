@@ -11,14 +11,14 @@ from results_tables import mcnemar, number, p_text, table, wilcoxon
 
 # (variant, its settings, what it is); the first is the reference.
 VARIANTS = (
-    ("reference", "", "today's stepper: dt 10 ms, every motor row bounded"),
-    ("limit_rows", "physics.torque_limit_rows=when_reached", "the motors' rows bounded only when a limit is reached"),
+    ("reference", "physics.torque_limit_rows=always", "the former stepper: dt 10 ms, every motor row bounded"),
+    ("limit_rows", "physics.torque_limit_rows=when_reached", "the motors' rows bounded only when a limit is reached (the default)"),
     ("step_20ms", "dt_s=0.02", "half the steps"),
     ("step_20ms_tuned", "dt_s=0.02 physics.servo_gain_per_s=30 physics.joint_erp=0.4",
      "half the steps, the servo and joints matched to 10 ms"),
 )
 # The studies, per test (the reference's and 20 ms's from one study varying dt_s).
-COMMANDS = (
+COMMANDS = (  # SETTINGS: a column's; the reference's and 20 ms's also physics.torque_limit_rows=always
     "study walk --seeds 501-510 --set duration_s=30 --vary controller.gait=G1,G2,G3 [--vary dt_s=0.01,0.02 | SETTINGS]",
     "study learn --target 0.57 --seeds 521-540 [--vary dt_s=0.01,0.02 | SETTINGS]",
     "study track --seeds 541-560 [--vary dt_s=0.01,0.02 | SETTINGS]",
@@ -116,7 +116,9 @@ def segments_rule(targets):
 def render_fidelity(root):
     base = os.path.join(root, "docs", "results", "physics", "fidelity")
     out = ["### Fidelity of the faster paths", "",
-           "Each path against today's stepper on the same seeds: the gait speeds (walks of 30 s, seeds",
+           "Each path against the stepper as it was (every motor row bounded, dt 10 ms: the reference and",
+           "the 20-ms columns ran with `physics.torque_limit_rows=always`, the second column is the",
+           "default of now) on the same seeds: the gait speeds (walks of 30 s, seeds",
            "501-510) within 1 % of the reference's medians, in the same order, with their gaps; the",
            "landscape (seeds 561-570) point by point within twice the reference's seed-to-seed SD (95 % of",
            "the points or more passes); learn 0.57 BL/s from G1 (seeds 521-540), track 0.71 → 0.57 → 0.71",

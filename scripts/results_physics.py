@@ -142,13 +142,13 @@ def render_learn_time(root):
     out = ["### The cost of a learn", "",
            "A 1500-s `learn` (seed 1, one thread) timed under each setting one after the other on one machine",
            "(`build/bench/hexafly_bench_learn`, median of the runs; scripts/bench_learn_csv.py writes the CSV):",
-           "wall time and its ratio to the default's. The exact stepper's dense LCP (ODE's `solveL1Straight`,",
+           "wall time and its ratio to the first row's. The exact stepper's dense LCP (ODE's `solveL1Straight`,",
            "`solveL1Transposed`, `factorMatrixAsLDLT`) is most of a step; `physics.torque_limit_rows=when_reached`",
            "moves the 18 motor rows out of its pivoting (above: the same walk).", ""]
     if not os.path.exists(path):
         return out + ["(not measured yet)", ""]
     rows = list(csv.DictReader(open(path)))
-    ref = next((number(r["median_s"]) for r in rows if not r["settings"]), None)
+    ref = number(rows[0]["median_s"]) if rows else None  # the first row: today's stepper
     body = [[r["label"], f"`{r['settings']}`" if r["settings"] else "—", r["runs"],
              f"{number(r['median_s']):.1f} s ({number(r['min_s']):.1f}–{number(r['max_s']):.1f})",
              f"{ref / number(r['median_s']):.2f}×" if ref else "—"] for r in rows]

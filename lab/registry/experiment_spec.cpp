@@ -18,6 +18,9 @@ SimulationConfig learningSimulationConfig() {
     c.robotFile = defaultRobotFile();
     c.arena.walls = true;
     c.arena.size = 60.0;
+    // The motors' torque bounds only in the steps that reach them: the bounded solution with
+    // fewer pivots (physics/torque_limit_rows.h; docs/RESULTS.md, "Fidelity of the faster paths").
+    c.world.servo.limitRows = ServoParams::LimitRows::WhenReached;
     return c;
 }
 

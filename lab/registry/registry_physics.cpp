@@ -63,9 +63,9 @@ void addPhysicsParams(std::vector<ExperimentParam>& r) {
         {"all", "femur_tibia"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.compliant; }));
     r.push_back(enumChoice<ServoParams::LimitRows>(
         info("physics.torque_limit_rows", "", "", T::Choice,
-             "how the joints' effort limits reach ODE's solver: always (every motor row bounded, the "
-             "default) or when_reached (no bound unless a motor comes out within 5 % of its limit, then "
-             "that step is solved again bounded: the same solution, fewer pivots)"),
+             "how the joints' effort limits reach ODE's solver: when_reached (no bound unless a motor "
+             "comes out within 5 % of its limit, then that step is solved again bounded: the bounded "
+             "solution with fewer pivots) or always (every motor row bounded every step)"),
         {"always", "when_reached"}, kNotCpg, [](auto& s) -> auto& { return s.sim.world.servo.limitRows; }));
     r.push_back(plain<bool>(
         info("physics.servo_feed_forward", "", "", T::Bool,

@@ -19,8 +19,10 @@ struct Golden {
     const char* hash;
 };
 // 3 s from rest (after the 12 s CPG warm-up), seed 1, dt 0.01 s, open floor, default robot.
-// (Changed 2026-12-17: the default robot's pads slip, 3e-4 mm/s per nN, and its stride is 1.6 mm.)
-constexpr Golden kGolden[] = {{Gait::G1, "f885c8b826e36264"}, {Gait::G3, "3a93bc111c6ab0cb"}};
+// (The motors' torque bounds reach ODE only in the steps that need them,
+// physics.torque_limit_rows=when_reached: the same solution pivoted in another order, other
+// rounding. With always: f885c8b826e36264 and 3a93bc111c6ab0cb.)
+constexpr Golden kGolden[] = {{Gait::G1, "d3a99da0b77a1eea"}, {Gait::G3, "37dec84c0c3d3a17"}};
 
 std::string walkHash(Gait g) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Walk);

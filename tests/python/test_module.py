@@ -101,7 +101,7 @@ def test_a_study_varies_its_parameters_over_seeds(tmp_path):
 
 
 # The golden walks of tests/physics/tst_determinism.cpp, stepped from Python.
-@pytest.mark.parametrize("gait,golden", [("G1", "f885c8b826e36264"), ("G3", "3a93bc111c6ab0cb")])
+@pytest.mark.parametrize("gait,golden", [("G1", "d3a99da0b77a1eea"), ("G3", "37dec84c0c3d3a17")])
 def test_the_stepped_walk_has_the_golden_trajectory_hash(gait, golden):
     sim = hexafly.Simulation("walk", seed=1, params={"controller.gait": gait})
     sim.step(300)
@@ -180,7 +180,7 @@ def test_simulations_step_in_python_threads_as_in_one():
         t.start()
     for t in threads:
         t.join()
-    assert [s.trajectory_hash for s in sims] == ["f885c8b826e36264"] * 2, "stepped on two threads at once"
+    assert [s.trajectory_hash for s in sims] == ["d3a99da0b77a1eea"] * 2, "stepped on two threads at once"
 
 
 def test_every_parameter_type_goes_in_as_python_values(tmp_path):
