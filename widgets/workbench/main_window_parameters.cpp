@@ -2,6 +2,7 @@
 // to the simulation as typed commands, Apply rebuilds it, File ▸ Save as scenario writes the
 // settings for the headless run.
 #include <QDockWidget>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
@@ -95,7 +96,10 @@ void MainWindow::saveScenarioFile(const QString& file) {
 }
 
 void MainWindow::saveScenarioDialog() {
-    QString f = QFileDialog::getSaveFileName(this, "Save as scenario", QString(), "hexafly scenario (*.json)");
+    // In the working folder, not the last one a dialog showed (Open scenario's is the program's
+    // own scenarios, which a user's file must not join: installed, it is not theirs to write).
+    QString f = QFileDialog::getSaveFileName(this, "Save as scenario", QDir::current().filePath("scenario.json"),
+                                             "hexafly scenario (*.json)");
     if (f.isEmpty())
         return;
     if (!f.endsWith(".json"))
