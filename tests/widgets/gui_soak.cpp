@@ -96,7 +96,10 @@ void answerModal(std::mt19937_64& rng, const QString& scratch) {
         });
         return;
     }
-    const QString title = fd->windowTitle();
+    // Opening reads a file of the tree (a scenario, a map); saving writes to the scratch folder
+    // only (File > Save as scenario had saved into resources/scenarios).
+    const bool saving = fd->acceptMode() == QFileDialog::AcceptSave;
+    const QString title = saving ? QString() : fd->windowTitle();
     const QString src = QStringLiteral(HEXAFLY_SOURCE_DIR);
     QStringList files;
     if (title.contains("scenario", Qt::CaseInsensitive))
