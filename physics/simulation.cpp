@@ -299,13 +299,17 @@ void Simulation::step() {
     m_profile.bookkeepingSeconds += seconds(t2, t3);
 }
 
+namespace {
+void solveWorld(dWorldID world, Stepper stepper, double h) {
+    if (stepper == Stepper::Exact)
+        dWorldStep(world, h);
+    else
+        dWorldQuickStep(world, h);
+}
+}  // namespace
+
 void Simulation::worldStep(double h) {
-    auto solve = [this, h] {
-        if (m_config.world.stepper == Stepper::Exact)
-            dWorldStep(m_world, h);
-        else
-            dWorldQuickStep(m_world, h);
-    };
+    auto solve = [this, h] { solveWorld(m_world, m_config.world.stepper, h); };
     ++m_profile.worldSteps;
     if (!m_limitRows->checked())
         return solve();
@@ -323,10 +327,7 @@ void Simulation::worldStep(double h) {
 
 void Simulation::stepPhysicsOnly() {
     collide();
-    if (m_config.world.stepper == Stepper::Exact)
-        dWorldStep(m_world, m_config.world.dt);
-    else
-        dWorldQuickStep(m_world, m_config.world.dt);
+    solveWorld(m_world, m_config.world.stepper, m_config.world.dt);
     dJointGroupEmpty(m_contacts);
 }
 

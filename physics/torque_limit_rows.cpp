@@ -20,11 +20,13 @@ TorqueLimitRows::TorqueLimitRows(Hexapod& robot, const ServoParams& servo)
     m_saved.resize(std::size_t(robot.linkCount()));
 }
 
+double TorqueLimitRows::limit(int k) const {
+    return m_robot.description().joints[std::size_t(k)].effort * m_servo.torqueScale;
+}
+
 void TorqueLimitRows::setBounds(bool bounded) {
-    const auto& joints = m_robot.description().joints;
     for (int k = 0; k < m_robot.jointCount(); ++k)
-        dJointSetHingeParam(m_robot.joint(k), dParamFMax,
-                            bounded ? joints[std::size_t(k)].effort * m_servo.torqueScale : dInfinity);
+        dJointSetHingeParam(m_robot.joint(k), dParamFMax, bounded ? limit(k) : dInfinity);
 }
 
 void TorqueLimitRows::beforeStep() {
@@ -40,7 +42,6 @@ bool TorqueLimitRows::withinLimits() const {
     // poses before the step and this reads them after it (a link turns a degree or two in a
     // step), so a torque within 5 % of its limit counts as reaching it: solved again bounded,
     // which is merely slower. (So does a stop at its limit, whose torque adds in.)
-    const auto& joints = m_robot.description().joints;
     for (int k = 0; k < m_robot.jointCount(); ++k) {
         const dJointID j = m_robot.joint(k);
         const dJointFeedback& fb = m_feedback[std::size_t(k)];
@@ -53,8 +54,7 @@ bool TorqueLimitRows::withinLimits() const {
                                   fb.t1[1] - (r[2] * fb.f1[0] - r[0] * fb.f1[2]),
                                   fb.t1[2] - (r[0] * fb.f1[1] - r[1] * fb.f1[0])};
         const double torque = couple[0] * axis[0] + couple[1] * axis[1] + couple[2] * axis[2];
-        const double limit = joints[std::size_t(k)].effort * m_servo.torqueScale;
-        if (!(std::fabs(torque) < kMargin * limit))  // (a NaN is not within either)
+        if (!(std::fabs(torque) < kMargin * limit(k)))  // (a NaN is not within either)
             return false;
     }
     return true;

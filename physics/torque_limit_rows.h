@@ -35,6 +35,7 @@ public:
 
 private:
     bool withinLimits() const;
+    double limit(int k) const;  ///< description joint k's effort limit, scaled
     void setBounds(bool bounded);
 
     Hexapod& m_robot;

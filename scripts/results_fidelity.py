@@ -7,6 +7,7 @@ import csv
 import os
 import statistics
 
+from results_models import learn_in_band, segments_in_band
 from results_tables import mcnemar, number, p_text, table, wilcoxon
 
 # (variant, its settings, what it is); the first is the reference.
@@ -108,11 +109,6 @@ def reflex(runs):
     return cells
 
 
-def segments_rule(targets):
-    return lambda r: all(abs(number(r.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05
-                         for k, t in enumerate(targets))
-
-
 def render_fidelity(root):
     base = os.path.join(root, "docs", "results", "physics", "fidelity")
     out = ["### Fidelity of the faster paths", "",
@@ -125,11 +121,11 @@ def render_fidelity(root):
            "and generalize to 0.57 from G2 (seeds 541-560) in band, with McNemar's test (p ≥ 0.05 passes);",
            "the reflex in learn: falls and the turn rate, with Wilcoxon's test. ✓ passes, ✗ fails.", "",
            "    hexafly --headless " + "\n    hexafly --headless ".join(COMMANDS), ""]
-    learn, learn_runs = in_band(base, "learn.csv", lambda r: number(r["mean_abs_error_last_20"]) <= 0.05)
+    learn, learn_runs = in_band(base, "learn.csv", learn_in_band)
     tests = (("gait speeds (vs the reference)", gaits(base)), ("landscape", landscape(base)),
              ("learn in band", learn),
-             ("track in band", in_band(base, "track.csv", segments_rule([0.71, 0.57, 0.71]))[0]),
-             ("generalize in band", in_band(base, "generalize.csv", segments_rule([0.57]))[0]),
+             ("track in band", in_band(base, "track.csv", segments_in_band([0.71, 0.57, 0.71]))[0]),
+             ("generalize in band", in_band(base, "generalize.csv", segments_in_band([0.57]))[0]),
              ("reflex (learn)", reflex(learn_runs)))
     if not any(cells for _, cells in tests):
         return out + ["(not measured yet)", ""]
