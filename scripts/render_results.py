@@ -23,7 +23,7 @@ from results_landscape import render_landscape
 from results_models import render_models
 from results_physics import render_solver
 from results_summary import splice
-from results_tables import mcnemar, median_iqr, number, p_text, table, wilcoxon
+from results_tables import learn_in_band, mcnemar, median_iqr, number, p_text, segments_in_band, table, wilcoxon
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 OUT = os.path.join(ROOT, "docs", "RESULTS.md")
@@ -48,15 +48,8 @@ def turn_name(row):
     return TURN_NAMES[(row["learning.turn_whole_leg"], row["learning.turn_in_swing"])]
 
 
-def learn_in_band(row):
-    return number(row.get("mean_abs_error_last_20")) <= 0.05
 
 
-def segments_in_band(targets):
-    """Every reference segment's last third within 0.05 BL/s of its target."""
-    def rule(row):
-        return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05 for k, t in enumerate(targets))
-    return rule
 
 
 def band_within(seconds):

@@ -4,8 +4,8 @@ seeds (docs/results/models/), with McNemar's exact test against each model."""
 import csv
 import os
 
-from results_models import EXPERIMENTS, SEEDS, read, read_rows, segments_in_band
-from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table, wilcoxon
+from results_models import EXPERIMENTS, SEEDS, read, read_rows
+from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, segments_in_band, table, wilcoxon
 
 
 def read_runs(path, split=None):

@@ -7,18 +7,14 @@ import csv
 import os
 import statistics
 
-from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table, wilcoxon
+from results_addback import render_addback, render_fresh, render_fresh_track
+from results_tables import learn_in_band, mcnemar, number, p_text, table, track_in_band
 
 VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
 
 
-def track_in_band(row):
-    return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05
-               for k, t in enumerate([0.71, 0.57, 0.71]))
 
 
-def learn_in_band(row):
-    return number(row.get("mean_abs_error_last_20")) <= 0.05
 
 
 def paired(path, column, with_value, rule):
@@ -170,94 +166,6 @@ def render_together(base, fates):
     return out
 
 
-def render_addback(base):
-    """The departures that did not pay one at a time, added back to the reduced default one
-    at a time: the study's ladder.csv (addback_KIND.csv) and its runs' trial measures
-    (addback_KIND_trials.csv, scripts/collect_ladder_trials.py). Nothing until measured."""
-    out = []
-    for kind, test in (("learn", "learn 0.57 BL/s from G1"), ("track", "track 0.71 → 0.57 → 0.71 BL/s")):
-        path = os.path.join(base, f"addback_{kind}.csv")
-        if not os.path.exists(path):
-            continue
-        trials = {}
-        tpath = os.path.join(base, f"addback_{kind}_trials.csv")
-        if os.path.exists(tpath):
-            for r in csv.DictReader(open(tpath)):
-                for k in ("learned_worse_share", "step_last60_deg"):
-                    if r.get(k):
-                        trials.setdefault((r["rung"], k), []).append(float(r[k]))
-
-        def med(rung, k, fmt):
-            v = trials.get((rung, k))
-            return fmt.format(statistics.median(v)) if v else "—"
-        body = []
-        for r in csv.DictReader(open(path)):
-            lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
-            vs = "—" if r["rung"] == "0" else \
-                f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
-            change = r["change"].split(" ", 1)[1]
-            body.append([r["rung"], "the reduced default" if change == "base" else f"+ `{change}`",
-                         f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", vs,
-                         med(r["rung"], "learned_worse_share", "{:.2f}"), med(r["rung"], "step_last60_deg", "{:.1f}")])
-        if not out:
-            out += ["#### Added back one at a time", "",
-                    "From the reduced default (the seven left out together, above), each added back in turn, on the",
-                    "same seeds; the table is the study's `ladder.csv` with its runs' trial measures (medians).", ""]
-        out += [f"{test}:", ""]
-        out += table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
-                      "learned trials whose reward fell", "step over the last 60 trials (deg)"], body) + [""]
-    return out
-
-
-# The departures that did not pay one at a time, set to the paper's values (the ladder's base).
-REDUCED = (" --set learning.confirm_windows=1 --set learning.gate={gate} --set learning.input_update=rewarded"
-           " --set learning.map_input=error --set learning.steps=error --set learning.tolerance_bl_s={tolerance}")
-FRESH = (("reduced", "the reduced default (those departures left out together)",
-          REDUCED.format(gate="paper", tolerance=0)),
-         ("tolerance", "+ the dead band", REDUCED.format(gate="paper", tolerance=0.025)),
-         ("gate_tolerance", "+ the strict gate and the dead band", REDUCED.format(gate="strict", tolerance=0.025)),
-         ("default", "every one back (hexafly's default)", ""))
-
-
-def render_fresh(base):
-    """The add-back ladder's answer on seeds it was not found on (fresh_learn.csv,
-    scripts/collect_variants.py): the reduced default, the steps that paid on the ladder, and the
-    whole default, paired by seed against the whole default."""
-    path = os.path.join(base, "fresh_learn.csv")
-    if not os.path.exists(path):
-        return []
-    runs = {}
-    for r in csv.DictReader(open(path)):
-        runs.setdefault(r["variant"], {})[r["seed"]] = r
-    ref = runs.get("default", {})
-    seeds = sorted(ref, key=int)
-    body = []
-    for name, label, _ in FRESH:
-        if name not in runs:
-            continue
-        inb = [learn_in_band(runs[name][s]) for s in seeds]
-        falls = [number(runs[name][s]["falls"]) for s in seeds]
-        lo, hi = clopper_pearson(sum(inb), len(seeds))
-        if name == "default":
-            vs = ["—", "—"]
-        else:
-            f, l, p = mcnemar([learn_in_band(ref[s]) for s in seeds], inb)
-            vs = [f"{f}, {l}, {p_text(p)}", p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))]
-        body.append([label, f"{sum(inb)}/{len(seeds)}", f"{100 * lo:.0f}–{100 * hi:.0f} %",
-                     f"{median_iqr(falls, 0)}; {sum(falls):.0f}"] + vs)
-    out = ["#### The ladder's answer on fresh seeds", "",
-           "The steps that paid on the ladder, on seeds it was not found on "
-           f"({seeds[0]}–{seeds[-1]}), learn 0.57 BL/s from",
-           "G1, paired by seed against the whole default: in band (mean |error| of the last 20 trials ≤ 0.05",
-           "BL/s) with its 95% interval and McNemar's test; falls (median, interquartile range; total) with",
-           "Wilcoxon's. The reduced default is the ladder's base (the departures left out together set to the",
-           "paper's values); each row adds to it:", ""]
-    out += [f"    hexafly --headless study learn --target 0.57 --seeds {seeds[0]}-{seeds[-1]}{flags}"
-            for _, _, flags in FRESH] + [""]
-    return out + table(["the default", "in band", "95% CI", "falls", "vs the whole default: brought in, lost, p",
-                        "falls p"], body) + [""]
-
-
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
     out = ["### Departures that left the default", "",
@@ -282,7 +190,7 @@ def render_departures(root):
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
     if not body:
         lines, fates = render_loo(base)
-        return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base) + render_fresh(base)
+        return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base) + render_fresh(base) + render_fresh_track(base)
     out += table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
                   "verdict"], body) + [""]
     out += ["Commands (the ladder's: above; the others with `--seeds 321-340`):", "",
@@ -290,4 +198,4 @@ def render_departures(root):
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
     lines, fates = render_loo(base)
-    return out + lines + render_together(base, fates) + render_addback(base) + render_fresh(base)
+    return out + lines + render_together(base, fates) + render_addback(base) + render_fresh(base) + render_fresh_track(base)

@@ -7,8 +7,7 @@ import csv
 import os
 import statistics
 
-from results_models import learn_in_band, segments_in_band
-from results_tables import mcnemar, number, p_text, table, wilcoxon
+from results_tables import learn_in_band, mcnemar, number, p_text, segments_in_band, table, wilcoxon
 
 # (variant, its settings, what it is); the first is the reference.
 VARIANTS = (

@@ -7,20 +7,13 @@ import os
 
 from results_departures import render_departures
 from results_rungs import render_rungs
-from results_tables import clopper_pearson, mcnemar, median_iqr, number, p_text, table
+from results_tables import clopper_pearson, learn_in_band, mcnemar, median_iqr, number, p_text, segments_in_band, table
 
 SEEDS = "301-320"
 
 
-def segments_in_band(targets):
-    """Every reference segment's last third within 0.05 BL/s of its target (a run's in_band)."""
-    def rule(row):
-        return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05 for k, t in enumerate(targets))
-    return rule
 
 
-def learn_in_band(row):
-    return number(row.get("mean_abs_error_last_20")) <= 0.05
 
 
 EXPERIMENTS = [

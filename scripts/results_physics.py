@@ -42,7 +42,7 @@ def render_solver(root):
     if not body:
         return out + ["(not measured yet)", ""]
     return out + table(["solver", "inertia floor", "G1 (BL/s)", "G2 (BL/s)", "G3 (BL/s)"], body) + [""] + \
-        render_step_size(root) + render_learn_time(root) + render_fidelity(root)
+        render_step_size(root) + render_learn_time(root) + render_command_time(root) + render_fidelity(root)
 
 
 def render_step_size(root):
@@ -153,6 +153,30 @@ def render_learn_time(root):
              f"{number(r['median_s']):.1f} s ({number(r['min_s']):.1f}–{number(r['max_s']):.1f})",
              f"{ref / number(r['median_s']):.2f}×" if ref else "—"] for r in rows]
     return out + table(["setting", "flags", "runs", "wall time (min–max)", "speed-up"], body) + [""]
+
+
+def render_command_time(root):
+    path = os.path.join(root, "docs", "results", "physics", "command_time.csv")
+    out = ["### The cost of a report and of a study", "",
+           "Whole commands timed one after the other on one machine (scripts/bench_commands_csv.py: the",
+           "wall time of `hexafly --headless COMMAND --out TEMP --quiet`, median of the runs): the default",
+           "paper report (5 seeds, every model, both cores) under the former stepper and the default, and a",
+           "study on one thread and on two; the speed-up is over the group's first row.", ""]
+    if not os.path.exists(path):
+        return out + ["(not measured yet)", ""]
+    rows = list(csv.DictReader(open(path)))
+    first = {}
+    body = []
+    for r in rows:
+        ref = first.setdefault(r["group"], number(r["median_s"]))
+        wall = number(r["median_s"])
+        minutes = f" = {wall / 60:.1f} min" if wall >= 120 else ""
+        body.append([r["group"], r["label"], f"`{r['command']}`", r["runs"],
+                     f"{wall:.1f} s{minutes} ({number(r['min_s']):.1f}–{number(r['max_s']):.1f})",
+                     f"{ref / wall:.2f}×"])
+    cores = sorted({r["cores"] for r in rows})
+    return out + table(["what", "setting", "command", "runs", "wall time (min–max)", "speed-up"], body) + [
+        "", f"({'/'.join(cores)} cores.)", ""]
 
 
 def render_step_size_falls(root):

@@ -1,6 +1,6 @@
 """Statistics and Markdown tables shared by the renderers of docs/RESULTS.md (scripts/render_results.py):
-medians with interquartile ranges, McNemar's exact test on paired outcomes, Wilcoxon's signed-rank
-test on paired numbers, Clopper-Pearson intervals (scipy.stats)."""
+the runs' in-band rules, medians with interquartile ranges, McNemar's exact test on paired
+outcomes, Wilcoxon's signed-rank test on paired numbers, Clopper-Pearson intervals (scipy.stats)."""
 import math
 import warnings
 
@@ -61,3 +61,18 @@ def clopper_pearson(k, n):
 
 def table(head, rows):
     return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + ["| " + " | ".join(r) + " |" for r in rows]
+
+
+def learn_in_band(row):
+    """A learn run passes: the mean |error| of its last 20 iterations within 0.05 BL/s."""
+    return number(row.get("mean_abs_error_last_20")) <= 0.05
+
+
+def segments_in_band(targets):
+    """Every reference segment's last third within 0.05 BL/s of its target (a run's in_band)."""
+    def rule(row):
+        return all(abs(number(row.get(f"segment{k + 1}.mean_speed_bl_s")) - t) <= 0.05 for k, t in enumerate(targets))
+    return rule
+
+
+track_in_band = segments_in_band([0.71, 0.57, 0.71])  # track 0.71 -> 0.57 -> 0.71 BL/s

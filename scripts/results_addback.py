@@ -1,0 +1,158 @@
+"""docs/RESULTS.md: the departures that did not pay one at a time, added back to the reduced
+default (the ladder from it, learn and track), the ladder's answer on fresh learn seeds, and the
+track ladder from that answer to the whole default, on fresh seeds (docs/MODEL.md §2)."""
+import csv
+import os
+import statistics
+
+from results_tables import clopper_pearson, learn_in_band, mcnemar, median_iqr, number, p_text, table, \
+    track_in_band, wilcoxon
+
+
+def render_addback(base):
+    """The departures that did not pay one at a time, added back to the reduced default one
+    at a time: the study's ladder.csv (addback_KIND.csv) and its runs' trial measures
+    (addback_KIND_trials.csv, scripts/collect_ladder_trials.py). Nothing until measured."""
+    out = []
+    for kind, test in (("learn", "learn 0.57 BL/s from G1"), ("track", "track 0.71 → 0.57 → 0.71 BL/s")):
+        path = os.path.join(base, f"addback_{kind}.csv")
+        if not os.path.exists(path):
+            continue
+        trials = {}
+        tpath = os.path.join(base, f"addback_{kind}_trials.csv")
+        if os.path.exists(tpath):
+            for r in csv.DictReader(open(tpath)):
+                for k in ("learned_worse_share", "step_last60_deg"):
+                    if r.get(k):
+                        trials.setdefault((r["rung"], k), []).append(float(r[k]))
+
+        def med(rung, k, fmt):
+            v = trials.get((rung, k))
+            return fmt.format(statistics.median(v)) if v else "—"
+        body = []
+        for r in csv.DictReader(open(path)):
+            lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
+            vs = "—" if r["rung"] == "0" else \
+                f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
+            change = r["change"].split(" ", 1)[1]
+            body.append([r["rung"], "the reduced default" if change == "base" else f"+ `{change}`",
+                         f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", vs,
+                         med(r["rung"], "learned_worse_share", "{:.2f}"), med(r["rung"], "step_last60_deg", "{:.1f}")])
+        if not out:
+            out += ["#### Added back one at a time", "",
+                    "From the reduced default (the seven left out together, above), each added back in turn, on the",
+                    "same seeds; the table is the study's `ladder.csv` with its runs' trial measures (medians).", ""]
+        out += [f"{test}:", ""]
+        out += table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
+                      "learned trials whose reward fell", "step over the last 60 trials (deg)"], body) + [""]
+    return out
+
+
+# The departures that did not pay one at a time, set to the paper's values (the ladder's base).
+REDUCED = (" --set learning.confirm_windows=1 --set learning.gate={gate} --set learning.input_update=rewarded"
+           " --set learning.map_input=error --set learning.steps=error --set learning.tolerance_bl_s={tolerance}")
+FRESH = (("reduced", "the reduced default (those departures left out together)",
+          REDUCED.format(gate="paper", tolerance=0)),
+         ("tolerance", "+ the dead band", REDUCED.format(gate="paper", tolerance=0.025)),
+         ("gate_tolerance", "+ the strict gate and the dead band", REDUCED.format(gate="strict", tolerance=0.025)),
+         ("default", "every one back (hexafly's default)", ""))
+# Learn's answer as a track ladder's base: the reduced default with the strict gate, the dead band
+# and the frozen map at the learning's gain.
+FROZEN_BASE = REDUCED.format(gate="strict", tolerance=0.025) + " --set learning.frozen_error_scale_bl_s=0"
+
+
+def render_fresh(base):
+    """The add-back ladder's answer on seeds it was not found on (fresh_learn.csv,
+    scripts/collect_variants.py): the reduced default, the steps that paid on the ladder, and the
+    whole default, paired by seed against the whole default."""
+    path = os.path.join(base, "fresh_learn.csv")
+    if not os.path.exists(path):
+        return []
+    runs = {}
+    for r in csv.DictReader(open(path)):
+        runs.setdefault(r["variant"], {})[r["seed"]] = r
+    ref = runs.get("default", {})
+    seeds = sorted(ref, key=int)
+    body = []
+    for name, label, _ in FRESH:
+        if name not in runs:
+            continue
+        inb = [learn_in_band(runs[name][s]) for s in seeds]
+        falls = [number(runs[name][s]["falls"]) for s in seeds]
+        lo, hi = clopper_pearson(sum(inb), len(seeds))
+        if name == "default":
+            vs = ["—", "—"]
+        else:
+            f, l, p = mcnemar([learn_in_band(ref[s]) for s in seeds], inb)
+            vs = [f"{f}, {l}, {p_text(p)}", p_text(wilcoxon([number(ref[s]["falls"]) for s in seeds], falls))]
+        body.append([label, f"{sum(inb)}/{len(seeds)}", f"{100 * lo:.0f}–{100 * hi:.0f} %",
+                     f"{median_iqr(falls, 0)}; {sum(falls):.0f}"] + vs)
+    out = ["#### The ladder's answer on fresh seeds", "",
+           "The steps that paid on the ladder, on seeds it was not found on "
+           f"({seeds[0]}–{seeds[-1]}), learn 0.57 BL/s from",
+           "G1, paired by seed against the whole default: in band (mean |error| of the last 20 trials ≤ 0.05",
+           "BL/s) with its 95% interval and McNemar's test; falls (median, interquartile range; total) with",
+           "Wilcoxon's. The reduced default is the ladder's base (the departures left out together set to the",
+           "paper's values); each row adds to it:", ""]
+    out += [f"    hexafly --headless study learn --target 0.57 --seeds {seeds[0]}-{seeds[-1]}{flags}"
+            for _, _, flags in FRESH] + [""]
+    return out + table(["the default", "in band", "95% CI", "falls", "vs the whole default: brought in, lost, p",
+                        "falls p"], body) + [""]
+
+
+def trial_medians(path):
+    """{(rung, measure): [values]} from a ladder's per-run measures (scripts/collect_ladder_trials.py)."""
+    trials = {}
+    if os.path.exists(path):
+        for r in csv.DictReader(open(path)):
+            for k in ("step_last60_deg", "in_band_last60_share"):
+                if r.get(k):
+                    trials.setdefault((r["rung"], k), []).append(float(r[k]))
+    return trials
+
+
+def render_fresh_track(base):
+    """The track ladder from learn's answer (the reduced default with the strict gate and the dead
+    band) back to the whole default, on fresh seeds: the study's ladder.csv (fresh_track_ladder.csv),
+    its study.csv (each rung paired with the whole default, the top rung) and trial measures."""
+    path = os.path.join(base, "fresh_track_ladder.csv")
+    spath = os.path.join(base, "fresh_track_ladder_study.csv")
+    if not os.path.exists(path) or not os.path.exists(spath):
+        return []
+    runs = {}
+    for r in csv.DictReader(open(spath)):
+        runs.setdefault(r["rung"].split(" ", 1)[0], {})[r["seed"]] = r
+    rows = list(csv.DictReader(open(path)))
+    top = runs[rows[-1]["rung"]]
+    seeds = sorted(top, key=int)
+    trials = trial_medians(os.path.join(base, "fresh_track_ladder_trials.csv"))
+
+    def med(rung, k, fmt):
+        v = trials.get((rung, k))
+        return fmt.format(statistics.median(v)) if v else "—"
+    body = []
+    for r in rows:
+        rung = r["rung"]
+        lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
+        below = "—" if rung == "0" else \
+            f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
+        if rung == rows[-1]["rung"]:
+            vs_top = "—"
+        else:
+            f, l, p = mcnemar([track_in_band(top[s]) for s in seeds], [track_in_band(runs[rung][s]) for s in seeds])
+            vs_top = f"{f}, {l}, {p_text(p)}"
+        change = r["change"].split(" ", 1)[1]
+        body.append([rung, "learn's answer" if change == "base" else f"+ `{change}`", f"{r['in_band']}/{r['n']}",
+                     f"{100 * lo:.0f}–{100 * hi:.0f} %", below, vs_top,
+                     med(rung, "in_band_last60_share", "{:.2f}"), med(rung, "step_last60_deg", "{:.1f}")])
+    out = ["#### The track ladder from learn's answer", "",
+           "Learn's answer (the reduced default with the strict gate and the dead band) on `track` 0.71 → 0.57",
+           f"→ 0.71 BL/s, fresh seeds {seeds[0]}–{seeds[-1]}, and the departures it leaves out added back one at a "
+           "time up to",
+           "the whole default (the top rung); each rung paired by seed with the rung below and with the whole",
+           "default (McNemar's exact test); the frozen test's last 60 windows: the share within 0.05 BL/s and the",
+           "median phase step (medians over the seeds).", "",
+           f"    hexafly --headless study track --seeds {seeds[0]}-{seeds[-1]}" + FROZEN_BASE +
+           " --ladder " + " ".join(r["change"].split(" ", 1)[1] for r in rows[1:]), ""]
+    return out + table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
+                        "vs the whole default", "frozen windows in band", "frozen step (deg)"], body) + [""]
