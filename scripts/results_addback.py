@@ -112,12 +112,20 @@ def trial_medians(path):
 
 
 def render_fresh_track(base):
-    """The track ladder from learn's answer (the reduced default with the strict gate and the dead
-    band) back to the whole default, on fresh seeds: the study's ladder.csv (fresh_track_ladder.csv),
-    its study.csv (each rung paired with the whole default, the top rung) and trial measures."""
-    path = os.path.join(base, "fresh_track_ladder.csv")
-    spath = os.path.join(base, "fresh_track_ladder_study.csv")
-    if not os.path.exists(path) or not os.path.exists(spath):
+    """The track ladders from learn's answer (the reduced default with the strict gate and the dead
+    band) back to the whole default, on fresh seeds, each in its own order: each study's ladder.csv
+    (fresh_track_ladder*.csv), its study.csv (each rung paired with the whole default, the top rung)
+    and trial measures."""
+    out = []
+    for name in fresh_track_names(base):
+        out += render_track_ladder(base, name, first=not out)
+    return out + render_track_verdicts(base) if out else []
+
+
+def render_track_ladder(base, name, first):
+    path = os.path.join(base, name + ".csv")
+    spath = os.path.join(base, name + "_study.csv")
+    if not os.path.exists(spath):
         return []
     runs = {}
     for r in csv.DictReader(open(spath)):
@@ -125,7 +133,7 @@ def render_fresh_track(base):
     rows = list(csv.DictReader(open(path)))
     top = runs[rows[-1]["rung"]]
     seeds = sorted(top, key=int)
-    trials = trial_medians(os.path.join(base, "fresh_track_ladder_trials.csv"))
+    trials = trial_medians(os.path.join(base, name + "_trials.csv"))
 
     def med(rung, k, fmt):
         v = trials.get((rung, k))
@@ -143,16 +151,83 @@ def render_fresh_track(base):
             vs_top = f"{f}, {l}, {p_text(p)}"
         change = r["change"].split(" ", 1)[1]
         body.append([rung, "learn's answer" if change == "base" else f"+ `{change}`", f"{r['in_band']}/{r['n']}",
-                     f"{100 * lo:.0f}–{100 * hi:.0f} %", below, vs_top,
-                     med(rung, "in_band_last60_share", "{:.2f}"), med(rung, "step_last60_deg", "{:.1f}")])
-    out = ["#### The track ladder from learn's answer", "",
-           "Learn's answer (the reduced default with the strict gate and the dead band) on `track` 0.71 → 0.57",
+                     f"{100 * lo:.0f}–{100 * hi:.0f} %", below, vs_top, med(rung, "in_band_last60_share", "{:.2f}")])
+    command = [f"    hexafly --headless study track --seeds {seeds[0]}-{seeds[-1]}" + FROZEN_BASE +
+               " --ladder " + " ".join(r["change"].split(" ", 1)[1] for r in rows[1:]), ""]
+    head = table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
+                  "brought in, lost, p (vs the former default)", "frozen windows in band"], body) + [""]
+    if not first:
+        return [f"The same ladder in another order, fresh seeds {seeds[0]}–{seeds[-1]}:", ""] + command + head
+    out = ["#### The track ladder from learn's answer", ""]
+    out += ["Learn's answer (the reduced default with the strict gate and the dead band) on `track` 0.71 → 0.57",
            f"→ 0.71 BL/s, fresh seeds {seeds[0]}–{seeds[-1]}, and the departures it leaves out added back one at a "
            "time up to",
-           "the whole default (the top rung); each rung paired by seed with the rung below and with the whole",
-           "default (McNemar's exact test); the frozen test's last 60 windows: the share within 0.05 BL/s and the",
-           "median phase step (medians over the seeds).", "",
-           f"    hexafly --headless study track --seeds {seeds[0]}-{seeds[-1]}" + FROZEN_BASE +
-           " --ladder " + " ".join(r["change"].split(" ", 1)[1] for r in rows[1:]), ""]
-    return out + table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
-                        "vs the whole default", "frozen windows in band", "frozen step (deg)"], body) + [""]
+           "the former default (every one back: the top rung); each rung paired by seed with the rung below and",
+           "with the former default (McNemar's exact test); the share of the frozen test's last 60 windows",
+           "within 0.05 BL/s (median over the seeds). Rung 1, learn's answer with the frozen gain, is",
+           "`hexafly`'s default now (docs/MODEL.md §2).", ""]
+    return out + command + head
+
+
+def ladder_runs(base, name):
+    """([change, ...] by rung, {rung: {seed: passes}}) of one track ladder study."""
+    rows = list(csv.DictReader(open(os.path.join(base, name + ".csv"))))
+    runs = {}
+    for r in csv.DictReader(open(os.path.join(base, name + "_study.csv"))):
+        runs.setdefault(int(r["rung"].split(" ", 1)[0]), {})[r["seed"]] = track_in_band(r)
+    return [r["change"].split(" ", 1)[1] for r in rows], runs
+
+
+def pooled_runs(base, changes):
+    """The changes added together on every track ladder that adds them on adjacent rungs: each
+    ladder's runs at the rung with the last and at the rung below the first, pooled over the
+    ladders' (disjoint) seeds: ({seed: passes} with them, {seed: passes} without), or None."""
+    with_, without = {}, {}
+    for name in fresh_track_names(base):
+        order, runs = ladder_runs(base, name)
+        at = sorted(order.index(c) for c in changes if c in order)
+        if len(at) != len(changes) or at[-1] - at[0] != len(changes) - 1:
+            continue
+        with_.update(runs[at[-1]])
+        without.update(runs[at[0] - 1])
+    return (with_, without) if with_ else None
+
+
+def pooled_verdict(base, changes):
+    """pooled_runs' (in band with them, without, brought in, lost, p, runs paired), McNemar's
+    exact test, or None."""
+    pooled = pooled_runs(base, changes)
+    if pooled is None:
+        return None
+    with_, without = pooled
+    seeds = sorted(with_, key=int)
+    above, below = [with_[s] for s in seeds], [without[s] for s in seeds]
+    return (sum(above), sum(below)) + mcnemar(below, above) + (len(seeds),)
+
+
+def fresh_track_names(base):
+    return sorted(f[:-4] for f in os.listdir(base) if f.startswith("fresh_track_ladder") and f.endswith(".csv")
+                  and not f.endswith(("_study.csv", "_trials.csv")))
+
+
+# What the two track ladders decide, each departure (or pair) added where both ladders add it.
+DECIDED = (("learning.frozen_error_scale_bl_s=0.125",), ("learning.confirm_windows=2",),
+           ("learning.steps=signed_error",), ("learning.map_input=error,phases",),
+           ("learning.steps=signed_error", "learning.map_input=error,phases"), ("learning.input_update=never",))
+
+
+def render_track_verdicts(base):
+    body = []
+    for changes in DECIDED:
+        v = pooled_verdict(base, changes)
+        if v is None:
+            continue
+        _, _, f, l, p, n = v
+        verdict = "pays" if p < 0.05 and f > l else "does not pay"
+        body.append([" with ".join(f"`{c}`" for c in changes), str(n), f"{f}, {l}, {p_text(p)}", verdict])
+    if not body:
+        return []
+    return ["Both ladders together: each departure against the rung below it, on every ladder that adds it",
+            "(in that ladder's order, so its company differs between them; a pair: the rung below the first",
+            "against the rung with both), the seeds pooled:", ""] + \
+        table(["added", "runs paired", "brought in, lost, p", "verdict"], body) + [""]

@@ -7,7 +7,7 @@ import csv
 import os
 import statistics
 
-from results_addback import render_addback, render_fresh, render_fresh_track
+from results_addback import pooled_runs, render_addback, render_fresh, render_fresh_track
 from results_tables import learn_in_band, mcnemar, number, p_text, table, track_in_band
 
 VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
@@ -166,6 +166,14 @@ def render_together(base, fates):
     return out
 
 
+# Left by the track ladders from learn's answer (docs/results/models/fresh_track_ladder*.csv).
+LEFT_ON_THE_LADDERS = (
+    (("learning.steps=signed_error", "learning.map_input=error,phases"),
+     "`learning.map_input=error,phases` with `learning.steps=signed_error` (the tiled map)", "mechanism"),
+    (("learning.confirm_windows=2",), "`learning.confirm_windows=2` (a two-window error)", "engineering"),
+    (("learning.input_update=never",), "`learning.input_update=never` (fixed input weights)", "mechanism"))
+
+
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
     out = ["### Departures that left the default", "",
@@ -188,6 +196,11 @@ def render_departures(root):
         body.append(row("`learning.search_floor=0.8` (a search that never decays)", "engineering",
                         "learn 0.57 BL/s from G1, left out of the default", 
                         *paired(floor, "learning.search_floor", "0.8", learn_in_band)))
+    ladders = "track, the two track ladders from learn's answer"
+    for changes, label, kind in LEFT_ON_THE_LADDERS:
+        pooled = pooled_runs(base, changes)
+        if pooled:
+            body.append(row(label, kind, ladders, *pooled))
     if not body:
         lines, fates = render_loo(base)
         return out + ["(not measured yet)", ""] + lines + render_together(base, fates) + render_addback(base) + render_fresh(base) + render_fresh_track(base)

@@ -41,9 +41,10 @@ struct MotorMapParams {
     /// docs/MODEL.md §2]: they move on every trial, as in Kohonen's map, so the lattice
     /// spreads over the errors the robot meets; the output weights stay reward-gated.
     bool inputAlwaysLearns = false;
-    /// true [hexafly's, docs/MODEL.md §2]: the input weights never move (a fresh map's
-    /// lattice stays where it was put: with the phases as input, a fixed tiling of the torus,
-    /// each neuron the direction for its own region); overrides inputAlwaysLearns.
+    /// true [an option; it left hexafly's default, docs/MODEL.md §2]: the input weights never
+    /// move (a fresh map's lattice stays where it was put: with the phases as input, a fixed
+    /// tiling of the torus, each neuron the direction for its own region); overrides
+    /// inputAlwaysLearns.
     bool inputFixed = false;
     /// > 0 [hexafly's, docs/MODEL.md §2]: the input weights move at this constant rate
     /// instead of Eq. 5.12's eta(t) (which stays >= 0.2): with inputs that learn on every trial,
@@ -66,7 +67,7 @@ struct MotorMapParams {
     /// learns nothing from the window after it [hexafly's, docs/MODEL.md §2; 0: none].
     double toleranceBlS = 0.0;
     /// With errorScaledSteps, for the speed learner: the step follows the smallest |e| of the
-    /// last N windows (1: the last window's; 2 [hexafly's]: one disturbed window does not throw
+    /// last N windows (1: the last window's, the default; 2: one disturbed window does not throw
     /// the phases far).
     int confirmWindows = 1;
     /// For the speed learner: after this many windows in a row are lost to the avoidance

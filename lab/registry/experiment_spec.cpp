@@ -29,19 +29,16 @@ SimulationConfig defaultSimulationConfig() {
 }
 
 MotorMapParams ExperimentSpec::defaultMapParams() {
-    // The map's nine neurons tile the phase torus (input: e and the phases, fixed input
-    // weights) and its outputs are directions turned round by the error's sign; the paper's
-    // error-only map is --map-input error --steps error --set learning.input_update=rewarded
-    // (docs/RESULTS.md compares them).
+    // The paper's map (input: the speed error; input weights that move with rewarded trials,
+    // Eq. 5.12) stepping by the error: its outputs are directions whose full length is Table
+    // 5.2's 40 deg, scaled by the error and none within a dead band. The tiled map (the phases
+    // as input), signed steps, a two-window error and fixed input weights did not pay for
+    // themselves on held-out seeds and stay selectable (docs/RESULTS.md, "Departures that left
+    // the default"; docs/MODEL.md §2).
     MotorMapParams p;
-    p.inputDim = 5;
-    p.tiledAngleRadius = kPhaseInputScale;
-    p.inputFixed = true;
-    p.signedSteps = true;
     p.errorScaledSteps = true;
     p.errorScaleBlS = 0.25;
     p.toleranceBlS = 0.025;
-    p.confirmWindows = 2;
     p.stepLengthDeg = 40;  // Table 5.2's exploration bound; docs/MODEL.md §6
     // The search amplitude decays to the paper's a_thr = 0.2 (Eq. 5.11): a search that never
     // decays (learning.search_floor=0.8) did not pay for itself on held-out seeds.

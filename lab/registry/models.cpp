@@ -83,21 +83,12 @@ std::vector<ModelValue> buildLadder() {
          M, "the step shrinks with the error, so a map near its target stops throwing the phases"},
         {"learning.tolerance_bl_s", 0.025, "a dead band: no step within 0.025 BL/s of the reference", kAllKinds, E,
          "no step within 0.025 BL/s of the target (a deadband, not a property of the robot)"},
-        {"learning.confirm_windows", 2, "a two-window error: the step follows the smaller error of the last two",
-         kAllKinds, E, "a filter on the measured error"},
         {"learning.step_length_deg", 40.0, "40-deg steps: the map's outputs are directions only", kAllKinds, M,
          "every full step is Table 5.2's 40 deg in the direction the map proposes, so a neuron whose output was "
          "learned short still moves the phases as far as the error asks"},
-        {"learning.steps", "signed_error", "signed steps: the error's sign turns a step round", kAllKinds, M,
-         "the step reverses with the error's sign: one output serves both sides of the target"},
         {"learning.phase_box", false, "the whole phase torus instead of the gaits' box", kAllKinds, M,
          "the gait region holds no gait as slow as 0.46 BL/s and reaches 0.57 only far from G1, where learning "
          "starts"},
-        {"learning.map_input", "error,phases", "the phases as input: the lattice tiles the phase torus", kAllKinds, M,
-         "the winner depends on where the phases are, so each tile of the torus learns its own slope of the "
-         "landscape"},
-        {"learning.input_update", "never", "fixed input weights: each neuron keeps its tile", kAllKinds, M,
-         "the tiles stay where they are, one per region of the torus"},
         {"learning.frozen_error_scale_bl_s", 0.125, "a frozen gain twice the learning's (full steps at 0.125 BL/s)",
          kFrozen, M,
          "a frozen map is a proportional controller; at the learning's gain its loop gain along the slope is "

@@ -249,10 +249,9 @@ void addStepParams(std::vector<ExperimentParam>& r) {
     using T = ParamType;
     r.push_back(
         {choices(info("learning.map_input", "map-input", "", T::Choice,
-                      "the map's input: the speed error e (the paper's map, with --steps error and "
-                      "learning.input_update=rewarded); (e, v_ref) so that one map can serve several "
-                      "references; or e and the phases (on the circle), so that the map's direction can "
-                      "depend on where the robot is (the default: a fresh map's lattice tiles the torus)"),
+                      "the map's input: the speed error e (the paper's); (e, v_ref) so that one map can "
+                      "serve several references; or e and the phases (on the circle), so that the map's "
+                      "direction can depend on where the robot is (a fresh map's lattice tiles the torus)"),
                  {"error", "error,reference", "error,phases"}),
          kLearningKinds,
          [](const ExperimentSpec& s) {

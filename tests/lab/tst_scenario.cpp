@@ -112,9 +112,11 @@ TEST(Scenario, ErrorsNameTheField) {
                 "'learning.local_linear': a local linear map needs the phases");
     expectError("{" + head + R"("experiment": "learn", "learning": {"map_input": "error", "blend_deg": 20}})",
                 "'learning.blend_deg': blending the map's outputs needs the phases");
-    expectError("{" + head + R"("experiment": "learn", "learning": {"local_linear": true, "output_mean": true}})",
+    expectError("{" + head + R"("experiment": "learn", "learning": {"map_input": "error,phases", "local_linear": true,
+                               "output_mean": true}})",
                 "'learning.output_mean': a mean output and a local linear map");
-    expectError("{" + head + R"("experiment": "learn", "learning": {"output_slope": true, "output_mean": true}})",
+    expectError("{" + head + R"("experiment": "learn", "learning": {"steps": "signed_error", "output_slope": true,
+                               "output_mean": true}})",
                 "'learning.output_slope': slope outputs cannot be combined");
     expectError("{" + head + R"("experiment": "learn", "learning": {"phase_box": {"phi2": [10]}}})",
                 "'learning.phase_box': must be false or");

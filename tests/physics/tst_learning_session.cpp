@@ -95,21 +95,23 @@ TEST(LearningSession, AWedgedRobotIsRescuedAndFacesTheCentre) {
 
 TEST(LearningSession, TheMapInputIsSelectable) {
     ExperimentSpec spec = ExperimentSpec::forKind(ExperimentKind::Learn);
-    // The default: the nine neurons tile the phase torus, input e and the phases, fixed
-    // input weights, signed steps.
+    // The default: the paper's map, the speed error alone, input weights that move with a
+    // rewarded trial (Eq. 5.12), unsigned steps.
+    EXPECT_EQ(spec.map.inputDim, 1);
+    EXPECT_FALSE(spec.map.inputFixed);
+    EXPECT_FALSE(spec.map.inputAlwaysLearns);
+    EXPECT_FALSE(spec.map.signedSteps);
+    EXPECT_EQ(spec.map.rows * spec.map.cols, 9);
+    EXPECT_FALSE(MotorMap(spec.map, 1).tilesTheTorus());
+    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error");
+    // The tiled map: e and the phases, the nine neurons spread over the torus.
+    applyParams(spec, {{"learning.map_input", "error,phases"},
+                       {"learning.steps", "signed_error"},
+                       {"learning.input_update", "never"}});
     EXPECT_EQ(spec.map.inputDim, 5);
     EXPECT_TRUE(spec.map.inputFixed);
     EXPECT_TRUE(spec.map.signedSteps);
-    EXPECT_EQ(spec.map.rows * spec.map.cols, 9);
     EXPECT_TRUE(MotorMap(spec.map, 1).tilesTheTorus());
-    EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,phases");
-    // The paper's map: the speed error alone, input weights learned with a rewarded trial.
-    applyParams(spec,
-                {{"learning.map_input", "error"}, {"learning.steps", "error"}, {"learning.input_update", "rewarded"}});
-    EXPECT_EQ(spec.map.inputDim, 1);
-    EXPECT_FALSE(spec.map.inputFixed);
-    EXPECT_FALSE(spec.map.signedSteps);
-    EXPECT_FALSE(MotorMap(spec.map, 1).tilesTheTorus());
     applyParams(spec, {{"learning.map_input", "error,reference"}});
     EXPECT_EQ(spec.map.inputDim, 2);
     EXPECT_EQ(settingsOf(spec)["learning.map_input"], "error,reference");

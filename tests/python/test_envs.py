@@ -40,7 +40,7 @@ def learn_csv_lines(df):
             for r in df.itertuples()]
 
 
-@pytest.mark.parametrize("model,seed,max_step", [("hexafly", 4, 40.0), ("paper", 8, None)])
+@pytest.mark.parametrize("model,seed,max_step", [("hexafly", 3, 40.0), ("paper", 8, None)])
 def test_the_motor_maps_loop_is_learn(tmp_path, model, seed, max_step):
     params = {"duration_s": 120}
     env = SpeedControl(model=model, params=params, max_step_deg=max_step)

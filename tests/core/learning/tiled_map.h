@@ -1,5 +1,5 @@
 // Shared by the Motor Map tests: a map whose lattice tiles the phase torus (input e and the
-// phases, fixed input weights, signed error-scaled steps, as the default map), and its input
+// phases, fixed input weights so that it stays a tiling, signed error-scaled steps), and its input
 // at given phases.
 #pragma once
 
