@@ -215,7 +215,12 @@ def header():
              "(`physics.torque_limit_rows=when_reached`, the default since \"Fidelity of the faster paths\"",
              "below) ran with every motor row bounded: add `--set physics.torque_limit_rows=always` to a",
              "command to repeat its runs bit for bit; the default gives the same solution with other",
-             "rounding.", ""]
+             "rounding.", "",
+             "A table whose commands name no model or map settings ran under `hexafly`'s default of its time;",
+             "departures that have since left the default (\"Departures that left the default\" lists them, with",
+             "the values that repeat them) were in it: the paired comparisons inside such a table hold between",
+             "its conditions, on that default. Where the section says so, its data were measured again under",
+             "the current one.", ""]
     return lines
 
 

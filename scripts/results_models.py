@@ -124,7 +124,10 @@ def render_ladders(root):
     out = ["### The departure ladder: from `paper` to `hexafly`, one departure a rung", "",
            "Each rung adds one departure to the rung below (the list and each departure's meaning:",
            "`hexafly --headless models`), on the same seeds " + SEEDS + "; the table is the study's",
-           "`ladder.csv` (95% Clopper-Pearson intervals; McNemar's exact test against the rung below).", ""]
+           "`ladder.csv` (95% Clopper-Pearson intervals; McNemar's exact test against the rung below).",
+           "A rung whose change `hexafly --headless models` no longer lists was measured on the ladder of",
+           "an earlier default: that departure has left the default since (\"Departures that left the",
+           "default\", below).", ""]
     for lad in LADDERS:
         path = os.path.join(root, "docs", "results", "models", lad["ladder"])
         out += [f"#### {lad['title']}", "", "    hexafly --headless " + lad["command"] + " --seeds " + SEEDS, ""]
