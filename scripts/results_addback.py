@@ -5,8 +5,8 @@ import csv
 import os
 import statistics
 
-from results_tables import clopper_pearson, learn_in_band, mcnemar, median_iqr, number, p_text, table, \
-    track_in_band, wilcoxon
+from results_tables import clopper_pearson, learn_in_band, mcnemar, median_iqr, number, p_text, \
+    segments_in_band, table, track_in_band, wilcoxon
 
 
 def render_addback(base):
@@ -100,6 +100,14 @@ def render_fresh(base):
                         "falls p"], body) + [""]
 
 
+def rung_cells(r):
+    """A ladder.csv row's in-band count, its 95% interval and its test against the rung below."""
+    lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
+    below = "—" if r["rung"] == "0" else \
+        f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
+    return f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", below
+
+
 def trial_medians(path):
     """{(rung, measure): [values]} from a ladder's per-run measures (scripts/collect_ladder_trials.py)."""
     trials = {}
@@ -119,7 +127,7 @@ def render_fresh_track(base):
     out = []
     for name in fresh_track_names(base):
         out += render_track_ladder(base, name, first=not out)
-    return out + render_track_verdicts(base) if out else []
+    return (out + render_track_verdicts(base) if out else []) + render_fig510_tiled(base)
 
 
 def render_track_ladder(base, name, first):
@@ -141,17 +149,15 @@ def render_track_ladder(base, name, first):
     body = []
     for r in rows:
         rung = r["rung"]
-        lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
-        below = "—" if rung == "0" else \
-            f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
+        count, ci, below = rung_cells(r)
         if rung == rows[-1]["rung"]:
             vs_top = "—"
         else:
             f, l, p = mcnemar([track_in_band(top[s]) for s in seeds], [track_in_band(runs[rung][s]) for s in seeds])
             vs_top = f"{f}, {l}, {p_text(p)}"
         change = r["change"].split(" ", 1)[1]
-        body.append([rung, "learn's answer" if change == "base" else f"+ `{change}`", f"{r['in_band']}/{r['n']}",
-                     f"{100 * lo:.0f}–{100 * hi:.0f} %", below, vs_top, med(rung, "in_band_last60_share", "{:.2f}")])
+        body.append([rung, "learn's answer" if change == "base" else f"+ `{change}`", count, ci, below, vs_top,
+                     med(rung, "in_band_last60_share", "{:.2f}")])
     command = [f"    hexafly --headless study track --seeds {seeds[0]}-{seeds[-1]}" + FROZEN_BASE +
                " --ladder " + " ".join(r["change"].split(" ", 1)[1] for r in rows[1:]), ""]
     head = table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
@@ -231,3 +237,41 @@ def render_track_verdicts(base):
             "(in that ladder's order, so its company differs between them; a pair: the rung below the first",
             "against the rung with both), the seeds pooled:", ""] + \
         table(["added", "runs paired", "brought in, lost, p", "verdict"], body) + [""]
+
+
+def render_fig510_tiled(base):
+    """Fig. 5.10 (from the fastest point to 0.46 BL/s) on fresh seeds: the default, + the phases as
+    the map's input, + signed steps: the study's ladder.csv (fig510_tiled.csv) and study.csv."""
+    path = os.path.join(base, "fig510_tiled.csv")
+    spath = os.path.join(base, "fig510_tiled_study.csv")
+    if not os.path.exists(path) or not os.path.exists(spath):
+        return []
+    rule = segments_in_band([0.46])
+    runs = {}
+    for r in csv.DictReader(open(spath)):
+        runs.setdefault(r["rung"].split(" ", 1)[0], {})[r["seed"]] = r
+    rows = list(csv.DictReader(open(path)))
+    seeds = sorted(runs["0"], key=int)
+    body = []
+    for r in rows:
+        rung = r["rung"]
+        count, ci, below = rung_cells(r)
+        vs = "—"
+        if rung != "0":
+            f, l, p = mcnemar([rule(runs["0"][s]) for s in seeds], [rule(runs[rung][s]) for s in seeds])
+            vs = f"{f}, {l}, {p_text(p)}"
+        speeds = [number(runs[rung][s]["segment1.mean_speed_bl_s"]) for s in seeds]
+        change = r["change"].split(" ", 1)[1]
+        body.append([rung, "`hexafly`'s default" if change == "base" else f"+ `{change}`", count, ci, below, vs,
+                     median_iqr(speeds, 2)])
+    out = ["#### The tiled map on Fig. 5.10", "",
+           "The tests above decided on `learn` and `track`. Fig. 5.10's test (the map learned at 0.57 BL/s from",
+           f"G1, then from the fastest point (135°, 225°) to 0.46 BL/s, 300 s), fresh seeds {seeds[0]}–{seeds[-1]}: "
+           "the default,",
+           "and the tiled map added back (the phases as the map's input, then signed steps); each rung paired",
+           "by seed with the rung below and with the default (McNemar's exact test); the segment's speed over",
+           "its last third (median, interquartile range).", "",
+           f"    hexafly --headless study track --profile 0.46 --duration 300 --phases 135,225 --seeds "
+           f"{seeds[0]}-{seeds[-1]} --ladder " + " ".join(r["change"].split(" ", 1)[1] for r in rows[1:]), ""]
+    return out + table(["rung", "the default", "in band", "95% CI", "brought in, lost, p (vs the rung below)",
+                        "brought in, lost, p (vs the default)", "speed (BL/s)"], body) + [""]
