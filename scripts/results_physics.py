@@ -159,9 +159,8 @@ def render_command_time(root):
     path = os.path.join(root, "docs", "results", "physics", "command_time.csv")
     out = ["### The cost of a report and of a study", "",
            "Whole commands timed one after the other on one machine (scripts/bench_commands_csv.py: the",
-           "wall time of `hexafly --headless COMMAND --out TEMP --quiet`, median of the runs): the default",
-           "paper report (5 seeds, every model, both cores) under the former stepper and the default, and a",
-           "study on one thread and on two; the speed-up is over the group's first row.", ""]
+           "wall time of `hexafly --headless COMMAND --out TEMP --quiet`, median of the runs); the speed-up",
+           "is over the first row of its group.", ""]
     if not os.path.exists(path):
         return out + ["(not measured yet)", ""]
     rows = list(csv.DictReader(open(path)))
