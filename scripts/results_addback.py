@@ -18,25 +18,16 @@ def render_addback(base):
         path = os.path.join(base, f"addback_{kind}.csv")
         if not os.path.exists(path):
             continue
-        trials = {}
-        tpath = os.path.join(base, f"addback_{kind}_trials.csv")
-        if os.path.exists(tpath):
-            for r in csv.DictReader(open(tpath)):
-                for k in ("learned_worse_share", "step_last60_deg"):
-                    if r.get(k):
-                        trials.setdefault((r["rung"], k), []).append(float(r[k]))
+        trials = trial_medians(os.path.join(base, f"addback_{kind}_trials.csv"),
+                               ("learned_worse_share", "step_last60_deg"))
 
         def med(rung, k, fmt):
             v = trials.get((rung, k))
             return fmt.format(statistics.median(v)) if v else "—"
         body = []
         for r in csv.DictReader(open(path)):
-            lo, hi = number(r["in_band_ci_low"]), number(r["in_band_ci_high"])
-            vs = "—" if r["rung"] == "0" else \
-                f"{r['fixed_vs_below']}, {r['lost_vs_below']}, {p_text(number(r['mcnemar_p_vs_below']))}"
             change = r["change"].split(" ", 1)[1]
-            body.append([r["rung"], "the reduced default" if change == "base" else f"+ `{change}`",
-                         f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", vs,
+            body.append([r["rung"], "the reduced default" if change == "base" else f"+ `{change}`", *rung_cells(r),
                          med(r["rung"], "learned_worse_share", "{:.2f}"), med(r["rung"], "step_last60_deg", "{:.1f}")])
         if not out:
             out += ["#### Added back one at a time", "",
@@ -48,6 +39,10 @@ def render_addback(base):
     return out
 
 
+# The map of the default these ladders started from (the tiled map, signed steps, a two-window error,
+# fixed input weights), which has since left the default: what repeats its runs.
+FORMER = (" --set learning.map_input=error,phases --set learning.steps=signed_error --set learning.confirm_windows=2"
+          " --set learning.input_update=never")
 # The departures that did not pay one at a time, set to the paper's values (the ladder's base).
 REDUCED = (" --set learning.confirm_windows=1 --set learning.gate={gate} --set learning.input_update=rewarded"
            " --set learning.map_input=error --set learning.steps=error --set learning.tolerance_bl_s={tolerance}")
@@ -55,7 +50,7 @@ FRESH = (("reduced", "the reduced default (those departures left out together)",
           REDUCED.format(gate="paper", tolerance=0)),
          ("tolerance", "+ the dead band", REDUCED.format(gate="paper", tolerance=0.025)),
          ("gate_tolerance", "+ the strict gate and the dead band", REDUCED.format(gate="strict", tolerance=0.025)),
-         ("default", "every one back (hexafly's default)", ""))
+         ("default", "every one back (the default of the time)", FORMER))
 # Learn's answer as a track ladder's base: the reduced default with the strict gate, the dead band
 # and the frozen map at the learning's gain.
 FROZEN_BASE = REDUCED.format(gate="strict", tolerance=0.025) + " --set learning.frozen_error_scale_bl_s=0"
@@ -108,12 +103,12 @@ def rung_cells(r):
     return f"{r['in_band']}/{r['n']}", f"{100 * lo:.0f}–{100 * hi:.0f} %", below
 
 
-def trial_medians(path):
+def trial_medians(path, measures):
     """{(rung, measure): [values]} from a ladder's per-run measures (scripts/collect_ladder_trials.py)."""
     trials = {}
     if os.path.exists(path):
         for r in csv.DictReader(open(path)):
-            for k in ("step_last60_deg", "in_band_last60_share"):
+            for k in measures:
                 if r.get(k):
                     trials.setdefault((r["rung"], k), []).append(float(r[k]))
     return trials
@@ -141,7 +136,7 @@ def render_track_ladder(base, name, first):
     rows = list(csv.DictReader(open(path)))
     top = runs[rows[-1]["rung"]]
     seeds = sorted(top, key=int)
-    trials = trial_medians(os.path.join(base, name + "_trials.csv"))
+    trials = trial_medians(os.path.join(base, name + "_trials.csv"), ("in_band_last60_share",))
 
     def med(rung, k, fmt):
         v = trials.get((rung, k))

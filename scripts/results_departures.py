@@ -7,7 +7,7 @@ import csv
 import os
 import statistics
 
-from results_addback import pooled_runs, render_addback, render_fresh, render_fresh_track
+from results_addback import FORMER, pooled_runs, render_addback, render_fresh, render_fresh_track
 from results_tables import learn_in_band, mcnemar, number, p_text, table, track_in_band
 
 VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
@@ -74,8 +74,8 @@ def render_loo(base):
     rows = sorted(loo_tables(base), key=lambda r: (r[0], r[3]))
     if not rows:
         return [], {}
-    out = ["#### Each departure left out of the current default", "",
-           "Every departure still in `hexafly`'s default, left out one at a time (set to the paper's value)",
+    out = ["#### Each departure left out of the default of the time", "",
+           "Every departure then in `hexafly`'s default, left out one at a time (set to the paper's value)",
            "while the others stay, on seeds none of them was developed on; paired by seed with the default.",
            "The verdicts change the default together, once every departure has been tested in the same default",
            "(the default below is the one these runs had) and those that do not pay have been left out",
@@ -153,14 +153,14 @@ def render_together(base, fates):
             "track its frozen test's track.csv, where the map learns nothing.)", ""]
     if lost_any:
         out += ["Together they pay for themselves: left out at once they lose runs the default keeps, although",
-                "none does when it alone is left out, so `hexafly`'s default keeps them all. The two right-hand",
+                "none does when it alone is left out, so the default of the time kept them all. The two right-hand",
                 "columns show what they answer together: without them the map learns from trials whose reward",
                 "fell (the printed gate; the strict gate, DRF > max(b, 0), never does) and keeps stepping at its",
                 "target (which the dead band, the two-window error and signed steps each calm), so each is",
-                "redundant while the others stay. A ladder from the reduced default, adding them back one at a",
-                "time, is to show which of them the default needs.", ""]
+                "redundant while the others stay. Ladders from the reduced default, adding them back one at a",
+                "time (below), showed which of them the default needs.", ""]
     out += ["Command: the default, and the same study with them left out, e.g.", "",
-            "    hexafly --headless study learn --target 0.57 --seeds 361-380",
+            "    hexafly --headless study learn --target 0.57 --seeds 361-380" + FORMER,
             "    hexafly --headless study learn --target 0.57 --seeds 361-380 --set learning.gate=paper ...",
             "    scripts/collect_loo_together.py WITH WITHOUT learn", ""]
     return out
