@@ -34,7 +34,10 @@ RunStep stepRecovering(RunSummary& run, Simulation& sim, std::int64_t& recorded,
         sim.step();
     } catch (const SimulationBlowUp& e) {
         const std::int64_t before = sim.stepCount();
-        if (!recoverRun(run, sim, e, [&] { return rollback(e); }))
+        std::function<std::optional<std::string>()> undo;  // none given: the robot is rebuilt
+        if (rollback)
+            undo = [&] { return rollback(e); };
+        if (!recoverRun(run, sim, e, undo))
             return RunStep::Stop;
         if (sim.stepCount() < before) {  // rolled back to a step already recorded
             recorded = sim.stepCount();

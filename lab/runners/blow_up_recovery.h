@@ -29,7 +29,8 @@ bool recoverRun(RunSummary& run, Simulation& sim, const SimulationBlowUp& e,
 
 /// One step of a long run under that policy. Skip: nothing new to record (rolled back to a
 /// step already recorded, or a step that failed inside ODE never happened); Stop: the run has
-/// blown up for good. `recorded` is the last step the caller recorded.
+/// blown up for good. `recorded` is the last step the caller recorded. An empty `rollback`
+/// (a caller with no checkpoint, as the speed-control environment) rebuilds the robot.
 enum class RunStep { Record, Skip, Stop };
 RunStep stepRecovering(RunSummary& run, Simulation& sim, std::int64_t& recorded,
                        const std::function<std::optional<std::string>(const SimulationBlowUp&)>& rollback);

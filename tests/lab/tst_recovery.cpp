@@ -80,3 +80,22 @@ TEST(Recovery, BlowUpsFarApartAreAllRecovered) {
     s.runUntil(s.time() + 2.0);
     EXPECT_TRUE(s.snapshot().upright);
 }
+
+// A caller with no checkpoint to go back to (the speed-control environment) passes no
+// rollback: the step is recovered by rebuilding the robot (it used to throw bad_function_call).
+TEST(Recovery, AStepWithoutARollbackRebuildsTheRobot) {
+    Simulation s(defaultSimulationConfig(), 3);
+    s.runUntil(1.0);
+    RunSummary r;
+    std::int64_t recorded = s.stepCount();
+    dBodySetLinearVel(s.robot().body(0), std::numeric_limits<double>::quiet_NaN(), 0, 0);
+    EXPECT_EQ(stepRecovering(r, s, recorded, {}), RunStep::Skip) << "the step that failed inside ODE never happened";
+    ASSERT_EQ(r.recoveries.size(), 1u);
+    EXPECT_EQ(r.recoveries[0].action, "robot rebuilt at rest where it last stood healthy");
+    EXPECT_FALSE(r.blewUp);
+    dBodySetLinearVel(s.robot().body(0), 1e5, 0, 0);
+    EXPECT_EQ(stepRecovering(r, s, recorded, {}), RunStep::Record) << "a runaway step happened and is recovered";
+    EXPECT_EQ(r.recoveries.size(), 2u);
+    s.runUntil(s.time() + 2.0);
+    EXPECT_TRUE(s.snapshot().upright);
+}
