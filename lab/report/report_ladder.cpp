@@ -7,6 +7,7 @@
 #include "core/io/csv.h"
 #include "lab/registry/models.h"
 #include "lab/registry/registry.h"
+#include "lab/runners/prelearning.h"
 
 namespace hexafly {
 
@@ -88,7 +89,8 @@ int ladderSection(std::ostringstream& h, const PaperReportOptions& opt, const fs
     h << "<h2>From the paper's model to hexafly's, one departure at a time</h2>\n<p>Each rung adds one "
          "departure to the rung below, on the same seeds; <i>mechanism</i>: it answers something the robot or "
          "the map does (measured); <i>engineering</i>: a rule that filters or keeps good outcomes, with no "
-         "mechanism behind it. The learn ladder leaves out the changes that only a frozen map uses.</p>\n";
+         "mechanism behind it. The learn ladder leaves out the changes that only a frozen map uses; each track rung "
+         "tests the map its learn rung learned (the same rules and seed learn the same map).</p>\n";
     if (!opt.ladder) {
         const auto rungs = [](ExperimentKind k) {
             return 1 + std::count_if(paperToHexaflyLadder().begin(), paperToHexaflyLadder().end(),
@@ -103,8 +105,13 @@ int ladderSection(std::ostringstream& h, const PaperReportOptions& opt, const fs
     int blewUp = 0;
     for (const auto& [kind, name] : {std::pair{ExperimentKind::Learn, "learn 0.57 BL/s from G1"},
                                      std::pair{ExperimentKind::Track, "track 0.71 → 0.57 → 0.71 BL/s"}}) {
-        const StudyDefinition d = ladderStudy(kind, opt);
+        StudyDefinition d = ladderStudy(kind, opt);
         const fs::path dir = root / (std::string("study_ladder_") + experimentName(kind));
+        // Each track rung tests the map the learn rung of the same rules learned, when that
+        // learning is the one the test would do first (not with --set changing the pre-learning).
+        if (kind == ExperimentKind::Track &&
+            learnsTheMapOf(ladderStudy(ExperimentKind::Learn, opt).runSpec(0), d.runSpec(0)))
+            d.mapsFrom = fs::absolute(root / "study_ladder_learn").lexically_normal().string();
         const StudyResult r =
             runStudy(d, dir, opt.threads, Shard{}, progress, {}, opt.resume && fs::exists(dir / "study.json"));
         blewUp +=

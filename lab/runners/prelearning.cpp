@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lab/registry/registry.h"
 #include "lab/runners/run_checkpoint.h"
 
 namespace hexafly {
@@ -13,6 +14,7 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.sim = frozen.sim;
     l.sim.controller.phases = gaitPhases(Gait::G1);
     l.seed = frozen.seed;
+    l.model = frozen.model;  // (a label: its values are in the fields copied here)
     l.map = frozen.map;
     l.avoidance = frozen.avoidance;
     l.phaseBox = frozen.phaseBox;
@@ -24,6 +26,17 @@ ExperimentSpec preLearningSpec(const ExperimentSpec& frozen) {
     l.rightingDelayS = frozen.rightingDelayS;
     l.checkpointS = frozen.checkpointS;
     return l;
+}
+
+bool learnsTheMapOf(const ExperimentSpec& learn, const ExperimentSpec& test) {
+    if (learn.kind != ExperimentKind::Learn || learn.frozen || !learnsMapFirst(test))
+        return false;
+    nlohmann::ordered_json a = settingsOf(learn), b = settingsOf(preLearningSpec(test));
+    for (const char* unused : {"record_hz", "learning.frozen_error_scale_bl_s"}) {  // (no learning uses the latter)
+        a.erase(unused);
+        b.erase(unused);
+    }
+    return a == b;
 }
 
 bool learnsMapFirst(const ExperimentSpec& spec) {

@@ -19,6 +19,12 @@ namespace hexafly {
 /// The learn spec a frozen run without a map learns its map with (its first round).
 ExperimentSpec preLearningSpec(const ExperimentSpec& frozen);
 
+/// Whether the learn run `learn` learns the map `test` would learn first: the same settings as
+/// its first round's (but for the recording's rate and a frozen map's gain, which no
+/// learning uses). Then a study of such tests may
+/// take that learning's maps (study --maps-from) and act exactly as if it had learned them.
+bool learnsTheMapOf(const ExperimentSpec& learn, const ExperimentSpec& test);
+
 /// Whether spec's run learns its map first: a test (track, generalize, frozen or still
 /// learning) or a frozen learn, without a map file.
 bool learnsMapFirst(const ExperimentSpec& spec);

@@ -2,10 +2,14 @@
 // with the map of the source study's run of the same seed and the same values of the factors
 // both studies vary. A test's map is its own learning's when the source learned it the way the
 // test would have (the same model and seed learn the same map: the report shares one learning
-// per model and seed between track, generalize and Fig. 5.10 this way).
+// per model and seed between track, generalize and Fig. 5.10 this way). A ladder's rung takes
+// the map of the source's rung that sets the same values, leaving out the changes that do not
+// touch the source's experiment (a frozen map's gain does not change what a learning learns), so
+// a track ladder can test the maps a learn ladder learned.
 #include <nlohmann/json.hpp>
 
 #include "core/io/text_file.h"
+#include "lab/registry/models.h"
 #include "lab/studies/study.h"
 
 namespace hexafly {
@@ -39,6 +43,22 @@ std::size_t sourceRun(const StudyDefinition& src, const fs::path& dir, std::uint
     throw StudyMapsError(dir.string() + ": no run with " + what);
 }
 
+// The text of the source ladder's rung that learned what the test's rung `values` would have:
+// its values equal, less the built-in ladder's changes that do not apply to the source's kind.
+std::string sourceRung(const StudyDefinition& src, const StudyFactor& ladder, const nlohmann::json& values,
+                       const fs::path& dir) {
+    nlohmann::json want = nlohmann::json::object();
+    for (const auto& [name, v] : values.items()) {
+        const ModelValue* c = findLadderChange(name, v);
+        if (!c || (c->kinds & kindBit(src.kind)))
+            want[name] = v;
+    }
+    for (std::size_t j = 0; j < ladder.values.size(); ++j)
+        if (ladder.values[j] == want)
+            return ladder.texts[j];
+    throw StudyMapsError(dir.string() + ": no rung of its ladder sets " + want.dump());
+}
+
 }  // namespace
 
 std::optional<std::string> mapLearnedFor(const StudyDefinition& def, std::size_t k) {
@@ -65,7 +85,9 @@ std::optional<std::string> mapLearnedFor(const StudyDefinition& def, std::size_t
     for (std::size_t i = 0; i < def.factors.size(); ++i)
         for (const StudyFactor& f : src.factors)
             if (f.column == def.factors[i].column)
-                want[f.column] = def.factors[i].texts[l[i]];
+                want[f.column] = f.isLadder() && def.factors[i].isLadder()
+                                     ? sourceRung(src, f, def.factors[i].values[l[i]], dir)
+                                     : def.factors[i].texts[l[i]];
     const fs::path run = dir / src.runFolder(sourceRun(src, dir, def.seeds[k % def.seeds.size()], want));
     const fs::path summary = run / "summary.json";
     if (!fs::exists(summary))

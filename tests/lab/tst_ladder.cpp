@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lab/registry/models.h"
 #include "lab/registry/registry.h"
 #include "lab/studies/study.h"
 #include "lab/studies/study_stats.h"
@@ -14,6 +15,7 @@
 
 using namespace hexafly;
 namespace fs = std::filesystem;
+using hexafly::testing::ScratchDir;
 using nlohmann::json;
 
 namespace {
@@ -92,4 +94,46 @@ TEST(Ladder, TheTableCountsEachRungAgainstTheOneBelow) {
     EXPECT_EQ(r1.substr(0, 31), "1,1 learning.gate=strict,5,4,0.");
     EXPECT_NE(r1.find(",3,0,0.25,2,mechanism,\"the printed gate"), std::string::npos) << r1;
     EXPECT_NE(r2.find(",1,1,1,2"), std::string::npos) << r2;
+}
+
+// study --maps-from with ladders: a track rung takes the map of the learn rung of the same
+// rules; a change only a frozen map uses (the frozen gain) takes the rung below's map.
+TEST(Ladder, ATrackLadderTakesTheMapsOfTheLearnLadderRungOfTheSameRules) {
+    const ScratchDir tmp("ladder-maps");
+    const std::vector<LadderChange> all = paperToHexaflyChanges();
+    std::vector<LadderChange> learnChanges;
+    for (const LadderChange& c : all)
+        if (c.kinds & kindBit(ExperimentKind::Learn))
+            learnChanges.push_back(c);
+    ASSERT_LT(learnChanges.size(), all.size()) << "the built-in ladder has a change only a frozen map uses";
+    StudyDefinition learn;
+    learn.kind = ExperimentKind::Learn;
+    learn.base = {{"model", "paper"}};
+    learn.seeds = {3, 4};
+    learn.factors.push_back(ladderFactor(learnChanges));
+    const fs::path src = tmp / "learn";
+    writeStudyPlan(learn, Shard{}, src);
+    for (std::size_t k = 0; k < learn.runCount(); ++k) {
+        fs::create_directories(src / learn.runFolder(k));
+        std::ofstream(src / learn.runFolder(k) / "summary.json") << "{}";
+        std::ofstream(src / learn.runFolder(k) / "learn_map.json") << "{}";
+    }
+    StudyDefinition track = learn;
+    track.kind = ExperimentKind::Track;
+    track.factors = {ladderFactor(all)};
+    track.mapsFrom = src.string();
+    ASSERT_EQ(track.conditionCount(), learn.conditionCount() + (all.size() - learnChanges.size()));
+    for (std::size_t k = 0; k < track.runCount(); ++k) {
+        const std::size_t rung = k / track.seeds.size(), seed = k % track.seeds.size();
+        std::size_t learnRung = 0;  // the rung below every frozen-only change
+        for (std::size_t i = 0; i < rung; ++i)
+            learnRung += (all[i].kinds & kindBit(ExperimentKind::Learn)) ? 1 : 0;
+        const auto map = mapLearnedFor(track, k);
+        ASSERT_TRUE(map) << k;
+        EXPECT_EQ(fs::path(*map), fs::absolute(src / learn.runFolder(learnRung * 2 + seed) / "learn_map.json"))
+            << "track rung " << rung;
+    }
+    StudyDefinition other = track;  // a rung the learn ladder never learned: refused, named
+    other.factors = {ladderFactor({{"learning.eta_floor", 0.5, "learning.eta_floor=0.5"}})};
+    EXPECT_THROW(mapLearnedFor(other, 2), StudyMapsError);
 }

@@ -188,3 +188,31 @@ TEST(PreLearning, ABlownUpRoundOrCheckIsTheTestsRecordAndNamesItsFolder) {
     pre.blewUp = failed;
     EXPECT_EQ(blownUpPreLearning(pre, dir).results["blew_up_in"], ".");
 }
+
+// study --maps-from: a learn study's maps serve a test study when the learning is the one the
+// test would have done itself (the report's track ladder tests its learn ladder's maps).
+TEST(PreLearning, ALearnOfTheSameRulesAndSeedLearnsTheMapATrackWouldLearnFirst) {
+    const auto spec = [](ExperimentKind kind, std::map<std::string, nlohmann::json> v) {
+        ExperimentSpec s = ExperimentSpec::forKind(kind);
+        if (kind == ExperimentKind::Learn)
+            v["reference.speeds_bl_s"] = nlohmann::json::array({0.57});
+        applyParams(s, v);
+        return s;
+    };
+    for (const char* model : {"paper", "hexafly"}) {
+        const ExperimentSpec learn = spec(ExperimentKind::Learn, {{"model", model}, {"seed", 7}});
+        EXPECT_TRUE(learnsTheMapOf(learn, spec(ExperimentKind::Track, {{"model", model}, {"seed", 7}}))) << model;
+        EXPECT_TRUE(
+            learnsTheMapOf(learn, spec(ExperimentKind::Track,
+                                       {{"model", model}, {"seed", 7}, {"learning.frozen_error_scale_bl_s", 0.3}})))
+            << "a frozen map's gain is not the learning's";
+        EXPECT_FALSE(learnsTheMapOf(learn, spec(ExperimentKind::Track, {{"model", model}, {"seed", 8}})));
+        EXPECT_FALSE(
+            learnsTheMapOf(learn, spec(ExperimentKind::Track,
+                                       {{"model", model}, {"seed", 7}, {"learning.prelearn_duration_s", 300}})));
+        EXPECT_FALSE(learnsTheMapOf(
+            learn, spec(ExperimentKind::Track, {{"model", model}, {"seed", 7}, {"learning.eta_floor", 0.5}})));
+    }
+    EXPECT_FALSE(learnsTheMapOf(spec(ExperimentKind::Learn, {{"model", "paper"}, {"seed", 7}}),
+                                spec(ExperimentKind::Track, {{"model", "hexafly"}, {"seed", 7}})));
+}

@@ -58,6 +58,8 @@ for k in learn track; do
   [[ -f $tmp/ladder/study_ladder_$k/ladder.csv ]]
   grep -q ",mechanism,\"" "$tmp/ladder/study_ladder_$k/ladder.csv"
 done
+# ... the track ladder tests the maps its learn ladder learned (the same learning: 30 s each here)
+grep -q '"maps_from": *"[^"]*study_ladder_learn"' "$tmp/ladder/study_ladder_track/study.json"
 # ... and the report shows every rung's kind that the two ladder.csv files hold
 rungs=$(cat "$tmp"/ladder/study_ladder_{learn,track}/ladder.csv | grep -c ',\(mechanism\|engineering\),"')
 shown=$(grep -o "<td>\(mechanism\|engineering\)</td>" "$tmp/ladder/index.html" | wc -l)
