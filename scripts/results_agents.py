@@ -30,7 +30,8 @@ def render_agents(root):
            "trials within it; the mean |error| of the last 20 trials; each as median (interquartile range) over",
            "the seeds, with Wilcoxon's signed-rank test between the agents on the same seeds; in band at the end:",
            "learn's criterion (that mean ≤ 0.05 BL/s), McNemar's exact test. The start gait G1 walks close to",
-           "0.57 BL/s, so there the first trials are near the band already; 0.8 BL/s needs the phases moved.", "",
+           "0.57 BL/s, so there the first trials are near the band already; 0.8 BL/s needs the phases moved.",
+           "Both targets were measured under the current default (the error-only map, docs/MODEL.md §2).", "",
            "    PYTHONPATH=build/python python3 scripts/compare_agents.py FIRST-LAST docs/results/agents/agents.csv REF",
            ""]
     if not os.path.exists(path):

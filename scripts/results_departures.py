@@ -182,10 +182,10 @@ def render_departures(root):
            "does not pay (p ≥ 0.05, or no more brought in than lost) leaves `hexafly`'s default and stays",
            "selectable (docs/MODEL.md §2).", ""]
     body = []
-    rounds = ladder_rung(os.path.join(base, "ladder_track.csv"), "learning.prelearn_rounds=4")
+    rounds = ladder_rung(os.path.join(base, "former_ladder_track.csv"), "learning.prelearn_rounds=4")
     if rounds:
         body.append(row("`learning.prelearn_rounds=4` (learn again until a held-out check passes)", "engineering",
-                        "track, the ladder's last rung", *rounds))
+                        "track, the last rung of an earlier default's ladder", *rounds))
     loo = os.path.join(base, "loo_prelearn.csv")
     if os.path.exists(loo):
         body.append(row("`learning.prelearn_speeds_bl_s=" + VARYING + "` (a varying learning reference)",

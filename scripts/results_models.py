@@ -116,7 +116,8 @@ LADDERS = [
     {"title": "learn 0.57 BL/s from G1", "ladder": "ladder_learn.csv", "study": "ladder_learn_study.csv",
      "command": "study learn --target 0.57 --model paper --ladder paper-to-hexafly", "trials": "ladder_learn_trials.csv"},
     {"title": "track 0.71 → 0.57 → 0.71 BL/s", "ladder": "ladder_track.csv", "study": "ladder_track_study.csv",
-     "command": "study track --model paper --ladder paper-to-hexafly", "trials": "ladder_track_trials.csv"},
+     "command": "study track --model paper --ladder paper-to-hexafly --maps-from LEARN_LADDER",
+     "trials": "ladder_track_trials.csv"},
 ]
 
 
@@ -125,9 +126,10 @@ def render_ladders(root):
            "Each rung adds one departure to the rung below (the list and each departure's meaning:",
            "`hexafly --headless models`), on the same seeds " + SEEDS + "; the table is the study's",
            "`ladder.csv` (95% Clopper-Pearson intervals; McNemar's exact test against the rung below).",
-           "A rung whose change `hexafly --headless models` no longer lists was measured on the ladder of",
-           "an earlier default: that departure has left the default since (\"Departures that left the",
-           "default\", below).", ""]
+           "Each track rung tests the map that the learn ladder's rung of the same rules learned",
+           "(`--maps-from LEARN_LADDER`, the learn ladder's folder: the same rules and seed learn the same",
+           "map, so it is the map the test would have learned itself; the frozen gain, which no learning",
+           "uses, tests the rung below's). `hexafly --headless paper --ladder` runs both this way.", ""]
     for lad in LADDERS:
         path = os.path.join(root, "docs", "results", "models", lad["ladder"])
         out += [f"#### {lad['title']}", "", "    hexafly --headless " + lad["command"] + " --seeds " + SEEDS, ""]
