@@ -159,4 +159,7 @@ if(HEXAFLY_PYTHON3 AND HEXAFLY_PYTHON)
   add_test(NAME python COMMAND ${HEXAFLY_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES TIMEOUT 900
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;HEXAFLY_PROGRAM=$<TARGET_FILE:hexafly>")
+  # docs/PARAMETERS.md is what scripts/render_parameters.py renders from the registry.
+  add_test(NAME parameters_rendered COMMAND ${HEXAFLY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/render_parameters.py --check)
+  set_tests_properties(parameters_rendered PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()

@@ -84,6 +84,7 @@ py::dict paramDict(const ExperimentParam& p) {
     d["range"] = i.rangeText();
     d["choices"] = i.choices;
     d["description"] = i.description;
+    d["null_means"] = i.nullable ? py::object(py::str(i.nullMeaning)) : py::object(py::none());
     py::list kinds;
     for (ExperimentKind k : allExperimentKinds())
         if (paramAppliesTo(p, k))
@@ -114,7 +115,8 @@ void bindRegistry(py::module_& m) {
                 out.append(paramDict(p));
             return out;
         },
-        "Every registered parameter: name, option, unit, type, range, choices, description, experiments.");
+        "Every registered parameter: name, option, unit, type, range, choices, description, null_means (what null\n"
+        "stands for, where a value may be null), experiments.");
     m.def(
         "defaults",
         [](const std::string& experiment) {
