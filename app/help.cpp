@@ -109,7 +109,8 @@ Run options:
                        one departure at a time (hexafly --headless models lists them)
   --maps-from DIR      track, generalize study: each run acts with the map that the finished
                        study DIR's run of the same seed (and the same values of the factors
-                       both vary) learned, instead of learning its own first
+                       both vary; a ladder's rung: DIR's rung of the same values, less the
+                       changes no learning uses) learned, instead of learning its own first
   --ladder             paper report: also measure the ladder from paper to hexafly
   --model A,B,...      paper report: the models compared (default every model)
   --shard I/N          run only the I-th of N disjoint slices of a study's runs or of a
