@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Per-run measures of a ladder study's runs, from each run's iterations CSV (learn.csv, or
-track.csv for a track ladder's frozen tests; for the rungs' mechanisms in docs/RESULTS.md,
+"""Per-run measures of a ladder study's runs (or of a study varying one factor: its column
+instead of `rung`), from each run's iterations CSV (learn.csv, or track.csv for a track
+ladder's frozen tests; for the rungs' mechanisms in docs/RESULTS.md,
 scripts/results_rungs.py): one row per run with
 
   learned_worse_share   of the trials the map learned from, the share whose reward fell (DRF < 0)
@@ -45,11 +46,14 @@ def main(argv):
     rows = []
     for f in sorted(glob.glob(os.path.join(study, "runs", "*", "seed-*", name))):
         run = os.path.dirname(f)
-        row = {"rung": os.path.basename(os.path.dirname(run)).split("=", 1)[1].split("_", 1)[0],
-               "seed": os.path.basename(run).split("-", 1)[1]}
+        factor, value = os.path.basename(os.path.dirname(run)).split("=", 1)
+        if factor == "rung":  # "rung=3_learning.steps=error" -> rung 3
+            value = value.split("_", 1)[0]
+        row = {factor: value, "seed": os.path.basename(run).split("-", 1)[1]}
         row.update(measures(f))
         rows.append(row)
-    rows.sort(key=lambda r: (int(r["rung"]), int(r["seed"])))
+    factor = list(rows[0])[0]
+    rows.sort(key=lambda r: (int(r[factor]) if factor == "rung" else r[factor], int(r["seed"])))
     with open(out + ".tmp", "w", newline="") as f:
         w = csv.DictWriter(f, list(rows[0]))
         w.writeheader()

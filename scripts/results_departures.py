@@ -4,6 +4,7 @@ selectable; docs/MODEL.md §2). Each test pairs runs with and without the depart
 in band under each, McNemar's exact test; it pays when it brings significantly more runs into
 the band than it loses (p < 0.05)."""
 import csv
+import math
 import os
 import statistics
 
@@ -11,10 +12,6 @@ from results_addback import FORMER, pooled_runs, render_addback, render_fresh, r
 from results_tables import learn_in_band, mcnemar, number, p_text, table, track_in_band
 
 VARYING = "0.46,0.89,0.57,0.71,0.46,0.71,0.89,0.57,0.71,0.46"
-
-
-
-
 
 
 def paired(path, column, with_value, rule):
@@ -25,11 +22,11 @@ def paired(path, column, with_value, rule):
     return runs.get(True, {}), runs.get(False, {})
 
 
-def row(name, kind, test, with_, without):
+def row(name, kind, test, with_, without, span=None):
     seeds = sorted(s for s in with_ if s in without)
     f, l, p = mcnemar([without[s] for s in seeds], [with_[s] for s in seeds])
     pays = f > l and p < 0.05
-    span = f"{min(int(s) for s in seeds)}–{max(int(s) for s in seeds)}"
+    span = span or f"{min(int(s) for s in seeds)}–{max(int(s) for s in seeds)}"
     return [name, kind, test, span, f"{sum(with_[s] for s in seeds)}/{len(seeds)}",
             f"{sum(without[s] for s in seeds)}/{len(seeds)}", f"{f}, {l}, {p_text(p)}",
             "pays" if pays else "does not pay"]
@@ -174,9 +171,65 @@ LEFT_ON_THE_LADDERS = (
     (("learning.input_update=never",), "`learning.input_update=never` (fixed input weights)", "mechanism"))
 
 
+KEPT = (("learn 0.57 BL/s from G1", learn_in_band, "study learn --target 0.57", "kept_steps_learn"),
+        ("track, each run on its learn run's map", track_in_band, "study track --maps-from LEARN_STUDY",
+         "kept_steps_track"))
+KEPT_SEEDS = (("", "321-340"), ("_2", "421-440"))  # (file suffix, seeds)
+
+
+def render_kept(base):
+    """The step rule (error-scaled steps, with the dead band, 40-deg steps and the frozen gain that
+    act only on them) left out of the current default: learning.steps=paper, the rest kept."""
+    out = ["### The step rule left out of the current default", "",
+           "Error-scaled steps with the departures that act only on them (the dead band, 40° steps, the",
+           "frozen gain) are one rule: `learning.steps=paper` leaves all four out while the default's other",
+           "departures (the strict gate, the whole torus) stay, paired by seed with the default; on seeds",
+           "321-340 (where an earlier default's leave-one-out tests ran, which kept this rule) and on fresh",
+           "seeds 421-440, then both sets together.", ""]
+    body, commands = [], []
+    label = "`learning.steps=error` with the dead band, 40° steps and the frozen gain"
+    for test, rule, command, stem in KEPT:
+        pooled, trials = ({}, {}), []
+        for suffix, seeds in KEPT_SEEDS:
+            path = os.path.join(base, stem + suffix + ".csv")
+            if not os.path.exists(path):
+                continue
+            with_, without = paired(path, "learning.steps", "error", rule)
+            rows = trial_rows(os.path.join(base, stem + suffix + "_trials.csv"))
+            body.append(row(label, "mechanism", test, with_, without) + last60(rows))
+            pooled[0].update(with_)
+            pooled[1].update(without)
+            trials += rows
+            commands.append(f"    hexafly --headless {command} --seeds {seeds} --vary learning.steps=error,paper")
+        if len(pooled[0]) > 20:
+            body.append(row(label, "mechanism", test + ", both sets", *pooled, span="321–340, 421–440") +
+                        last60(trials))
+    if not body:
+        return out + ["(not measured yet)", ""]
+    return out + table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
+                        "verdict", "step, last 60 (°): with, without", "windows in band, last 60: with, without"],
+                       body) + [""] + commands + \
+        ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_steps_KIND_trials.csv KIND.csv", ""]
+
+
+def trial_rows(path):
+    """scripts/collect_ladder_trials.py's per-run measures of a study varying learning.steps."""
+    return list(csv.DictReader(open(path))) if os.path.exists(path) else []
+
+
+def last60(rows):
+    """Medians over the runs of the step's length and the windows in band over the last 60
+    iterations, with the rule (steps=error) and without (steps=paper)."""
+    def cell(column, digits):
+        m = [statistics.median([number(r[column]) for r in rows if r["learning.steps"] == v] or [math.nan])
+             for v in ("error", "paper")]
+        return ", ".join("—" if math.isnan(x) else f"{x:.{digits}f}" for x in m)
+    return [cell("step_last60_deg", 1), cell("in_band_last60_share", 2)]
+
+
 def render_departures(root):
     base = os.path.join(root, "docs", "results", "models")
-    out = ["### Departures that left the default", "",
+    out = render_kept(base) + ["### Departures that left the default", "",
            "Each departure against leaving it out, paired by seed on seeds it was not developed on: runs in",
            "band with it and without, the runs it brought into the band and lost, McNemar's exact p. One that",
            "does not pay (p ≥ 0.05, or no more brought in than lost) leaves `hexafly`'s default and stays",
