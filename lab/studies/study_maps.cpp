@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/text_file.h"
+#include "core/params/param.h"
 #include "lab/registry/models.h"
 #include "lab/studies/study.h"
 
@@ -56,7 +57,7 @@ std::string sourceRung(const StudyDefinition& src, const StudyFactor& ladder, co
     for (std::size_t j = 0; j < ladder.values.size(); ++j)
         if (ladder.values[j] == want)
             return ladder.texts[j];
-    throw StudyMapsError(dir.string() + ": no rung of its ladder sets " + want.dump());
+    throw StudyMapsError(dir.string() + ": no rung of its ladder sets " + jsonText(want));
 }
 
 }  // namespace
