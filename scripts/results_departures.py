@@ -171,60 +171,68 @@ LEFT_ON_THE_LADDERS = (
     (("learning.input_update=never",), "`learning.input_update=never` (fixed input weights)", "mechanism"))
 
 
-KEPT = (("learn 0.57 BL/s from G1", learn_in_band, "study learn --target 0.57", "kept_steps_learn"),
-        ("track, each run on its learn run's map", track_in_band, "study track --maps-from LEARN_STUDY",
-         "kept_steps_track"))
-KEPT_SEEDS = (("", "321-340"), ("_2", "421-440"))  # (file suffix, seeds)
+KEPT_TESTS = (("learn", "learn 0.57 BL/s from G1", learn_in_band, "study learn --target 0.57"),
+              ("track", "track, each run on its learn run's map", track_in_band, "study track --maps-from LEARN_STUDY"))
+KEPT = (  # a departure of the current default left out: its CSVs kept_<stem>_<test><suffix>.csv, seed sets
+    {"stem": "steps", "param": "learning.steps", "with": "error", "without": "paper", "kind": "mechanism",
+     "label": "`learning.steps=error` with the dead band, 40° steps and the frozen gain",
+     "sets": (("", "321-340"), ("_2", "421-440"))},
+    {"stem": "gate", "param": "learning.gate", "with": "strict", "without": "paper", "kind": "mechanism",
+     "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),)},
+)
 
 
 def render_kept(base):
-    """The step rule (error-scaled steps, with the dead band, 40-deg steps and the frozen gain that
-    act only on them) left out of the current default: learning.steps=paper, the rest kept."""
-    out = ["### The step rule left out of the current default", "",
+    """Departures of the current default left out of it, the others kept, paired by seed."""
+    out = ["### Departures kept, left out of the current default", "",
+           "Each left out of the current default while the others stay, paired by seed with the default.",
            "Error-scaled steps with the departures that act only on them (the dead band, 40° steps, the",
-           "frozen gain) are one rule: `learning.steps=paper` leaves all four out while the default's other",
-           "departures (the strict gate, the whole torus) stay, paired by seed with the default; on seeds",
-           "321-340 (where an earlier default's leave-one-out tests ran, which kept this rule) and on fresh",
-           "seeds 421-440, then both sets together.", ""]
+           "frozen gain) are one rule: `learning.steps=paper` leaves all four out. Seeds 321-340 are those of",
+           "an earlier default's leave-one-out tests; 421-440 were used for nothing before; several sets are",
+           "then pooled. Over the last 60 iterations of each run (medians over the runs, with and without):",
+           "learned worse, the share of the trials the map learned from whose reward fell (— for a frozen",
+           "map); the step's length; the windows within 0.05 BL/s.", ""]
     body, commands = [], []
-    label = "`learning.steps=error` with the dead band, 40° steps and the frozen gain"
-    for test, rule, command, stem in KEPT:
-        pooled, trials = ({}, {}), []
-        for suffix, seeds in KEPT_SEEDS:
-            path = os.path.join(base, stem + suffix + ".csv")
-            if not os.path.exists(path):
-                continue
-            with_, without = paired(path, "learning.steps", "error", rule)
-            rows = trial_rows(os.path.join(base, stem + suffix + "_trials.csv"))
-            body.append(row(label, "mechanism", test, with_, without) + last60(rows))
-            pooled[0].update(with_)
-            pooled[1].update(without)
-            trials += rows
-            commands.append(f"    hexafly --headless {command} --seeds {seeds} --vary learning.steps=error,paper")
-        if len(pooled[0]) > 20:
-            body.append(row(label, "mechanism", test + ", both sets", *pooled, span="321–340, 421–440") +
-                        last60(trials))
+    for k in KEPT:
+        for name, test, rule, command in KEPT_TESTS:
+            pooled, trials, spans = ({}, {}), [], []
+            for suffix, seeds in k["sets"]:
+                stem = f"kept_{k['stem']}_{name}{suffix}"
+                path = os.path.join(base, stem + ".csv")
+                if not os.path.exists(path):
+                    continue
+                with_, without = paired(path, k["param"], k["with"], rule)
+                rows = trial_rows(os.path.join(base, stem + "_trials.csv"))
+                body.append(row(k["label"], k["kind"], test, with_, without) + last60(rows, k))
+                pooled[0].update(with_)
+                pooled[1].update(without)
+                trials += rows
+                spans.append(seeds.replace("-", "–"))
+                commands.append(f"    hexafly --headless {command} --seeds {seeds} "
+                                f"--vary {k['param']}={k['with']},{k['without']}")
+            if len(spans) > 1:
+                body.append(row(k["label"], k["kind"], test + ", the sets pooled", *pooled, span=", ".join(spans)) +
+                            last60(trials, k))
     if not body:
         return out + ["(not measured yet)", ""]
     return out + table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
-                        "verdict", "step, last 60 (°): with, without", "windows in band, last 60: with, without"],
-                       body) + [""] + commands + \
-        ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_steps_KIND_trials.csv KIND.csv", ""]
+                        "verdict", "learned worse", "step (°)", "windows in band"], body) + [""] + commands + \
+        ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_RULE_TEST_trials.csv TEST.csv", ""]
 
 
 def trial_rows(path):
-    """scripts/collect_ladder_trials.py's per-run measures of a study varying learning.steps."""
+    """scripts/collect_ladder_trials.py's per-run measures of a study varying one departure."""
     return list(csv.DictReader(open(path))) if os.path.exists(path) else []
 
 
-def last60(rows):
-    """Medians over the runs of the step's length and the windows in band over the last 60
-    iterations, with the rule (steps=error) and without (steps=paper)."""
+def last60(rows, k):
+    """Medians over the runs, with the departure and without, of collect_ladder_trials.py's
+    measures over the last 60 iterations."""
     def cell(column, digits):
-        m = [statistics.median([number(r[column]) for r in rows if r["learning.steps"] == v] or [math.nan])
-             for v in ("error", "paper")]
+        m = [statistics.median([number(r[column]) for r in rows if r[k["param"]] == v] or [math.nan])
+             for v in (k["with"], k["without"])]
         return ", ".join("—" if math.isnan(x) else f"{x:.{digits}f}" for x in m)
-    return [cell("step_last60_deg", 1), cell("in_band_last60_share", 2)]
+    return [cell("learned_worse_share", 2), cell("step_last60_deg", 1), cell("in_band_last60_share", 2)]
 
 
 def render_departures(root):
