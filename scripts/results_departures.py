@@ -215,8 +215,10 @@ def render_kept(base):
                             last60(trials, k))
     if not body:
         return out + ["(not measured yet)", ""]
+    unpaid = sorted({r[0] for r in body} - {r[0] for r in body if r[7] == "pays"})  # on no test
+    note = ["Still in the default while not paying here: " + "; ".join(unpaid) + ".", ""] if unpaid else []
     return out + table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
-                        "verdict", "learned worse", "step (°)", "windows in band"], body) + [""] + commands + \
+                        "verdict", "learned worse", "step (°)", "windows in band"], body) + [""] + note + commands + \
         ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_RULE_TEST_trials.csv TEST.csv", ""]
 
 
