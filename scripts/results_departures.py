@@ -189,9 +189,9 @@ def render_kept(base):
            "Error-scaled steps with the departures that act only on them (the dead band, 40° steps, the",
            "frozen gain) are one rule: `learning.steps=paper` leaves all four out. Seeds 321-340 are those of",
            "an earlier default's leave-one-out tests; 421-440 were used for nothing before; several sets are",
-           "then pooled. Over the last 60 iterations of each run (medians over the runs, with and without):",
-           "learned worse, the share of the trials the map learned from whose reward fell (— for a frozen",
-           "map); the step's length; the windows within 0.05 BL/s.", ""]
+           "then pooled. Medians over the runs, with and without: learned worse, the share of all the trials",
+           "the map learned from whose reward fell (— for a frozen map); over each run's last 60 iterations,",
+           "the step's length and the windows within 0.05 BL/s.", ""]
     body, commands = [], []
     for k in KEPT:
         for name, test, rule, command in KEPT_TESTS:
@@ -229,7 +229,7 @@ def trial_rows(path):
 
 def last60(rows, k):
     """Medians over the runs, with the departure and without, of collect_ladder_trials.py's
-    measures over the last 60 iterations."""
+    measures (learned worse over the whole run, the others over its last 60 iterations)."""
     def cell(column, digits):
         m = [statistics.median([number(r[column]) for r in rows if r[k["param"]] == v] or [math.nan])
              for v in (k["with"], k["without"])]

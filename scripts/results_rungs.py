@@ -43,8 +43,8 @@ def render_rungs(root, lad):
         body.append([r["rung"], "`" + change + "`", kind, why] +
                     [median_iqr([number(x[m]) for x in rs], d) for m, _, d in MEASURES])
     return ["What each rung answers, and each rung's runs measured over their last 60 iterations (learn: the",
-            "learning; track: the frozen test; medians over the seeds): learned worse, the share of the trials",
-            "the map learned from whose reward fell (— for a frozen map, which learns nothing);",
+            "learning; track: the frozen test; medians over the seeds), but for learned worse, the share of all",
+            "the trials the map learned from whose reward fell (— for a frozen map, which learns nothing);",
             "step, the phase step's length; windows in band, within 0.05 BL/s; on the region's edge, phases on",
             "an edge of the gait region [180°, 270°] × [0°, 180°].", ""] + \
         table(["rung", "change", "kind", "what it answers"] + [h for _, h, _ in MEASURES], body) + [""] + \
