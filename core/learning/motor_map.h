@@ -51,10 +51,10 @@ struct MotorMapParams {
     /// a slow rate lets the lattice follow the density of the errors the robot meets, as a
     /// Kohonen map's decaying rate does, instead of each winner jumping to the latest error.
     double inputRate = 0.0;
-    /// Learn only from true improvements: DRF > max(b_q, 0) [default; measured in README
-    /// "Speed learning"]. false: Eq. 5.12 as printed, DRF > b_q; b_q turns negative near the
-    /// target, so slightly worse actions get learned (the failure the strict gate answers, docs/MODEL.md §2).
-    bool strictImprovement = true;
+    /// false: Eq. 5.12 as printed, DRF > b_q. true [an option; it left hexafly's default,
+    /// docs/MODEL.md §2]: learn only from true improvements, DRF > max(b_q, 0), since b_q turns
+    /// negative near the target and the printed gate then learns slightly worse actions.
+    bool strictImprovement = false;
     /// false: Eq. 5.9 as printed. true [hexafly's, docs/MODEL.md §2]: the increment is
     /// scaled by s = min(1, |e| / errorScaleBlS), so the map's outputs are directions and the
     /// error sets the step: a robot in band stays, one far off searches widely.

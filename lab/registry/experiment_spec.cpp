@@ -31,10 +31,11 @@ SimulationConfig defaultSimulationConfig() {
 MotorMapParams ExperimentSpec::defaultMapParams() {
     // The paper's map (input: the speed error; input weights that move with rewarded trials,
     // Eq. 5.12) stepping by the error: its outputs are directions whose full length is Table
-    // 5.2's 40 deg, scaled by the error and none within a dead band. The tiled map (the phases
-    // as input), signed steps, a two-window error and fixed input weights did not pay for
-    // themselves on held-out seeds and stay selectable (docs/RESULTS.md, "Departures that left
-    // the default"; docs/MODEL.md §2).
+    // 5.2's 40 deg, scaled by the error and none within a dead band; the gate as printed
+    // (MotorMapParams' default). The tiled map (the phases as input), signed steps, a two-window
+    // error, fixed input weights and the strict gate did not pay for themselves on held-out
+    // seeds and stay selectable (docs/RESULTS.md, "Departures that left the default";
+    // docs/MODEL.md §2).
     MotorMapParams p;
     p.errorScaledSteps = true;
     p.errorScaleBlS = 0.25;

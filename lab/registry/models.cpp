@@ -75,10 +75,6 @@ constexpr std::uint32_t kFrozen = kindBit(ExperimentKind::Track) | kindBit(Exper
 std::vector<ModelValue> buildLadder() {
     const std::string M = "mechanism", E = "engineering";
     return {
-        {"learning.gate", "strict", "the strict gate: learn only from a true improvement, DRF > max(b_q, 0)", kAllKinds,
-         M,
-         "the printed gate DRF > b_q learns trials whose reward fell once b_q has turned negative near the "
-         "target; the strict gate learns only improvements"},
         {"learning.steps", "error", "error-scaled steps: s = min(1, |e| / 0.25 BL/s) times the map's step", kAllKinds,
          M, "the step shrinks with the error, so a map near its target stops throwing the phases"},
         {"learning.tolerance_bl_s", 0.025, "a dead band: no step within 0.025 BL/s of the reference", kAllKinds, E,

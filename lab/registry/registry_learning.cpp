@@ -171,8 +171,8 @@ void addSessionParams(std::vector<ExperimentParam>& r) {
     }
     r.push_back(
         {choices(info("learning.gate", "gate", "", T::Choice,
-                      "learn from a trial: strict, only when DRF > max(b, 0); paper, Eq. 5.12 as printed, DRF > b"),
-                 {"strict", "paper"}),
+                      "learn from a trial: paper, Eq. 5.12 as printed, DRF > b; strict, only when DRF > max(b, 0)"),
+                 {"paper", "strict"}),
          kLearningKinds, [](const ExperimentSpec& s) { return json(s.map.strictImprovement ? "strict" : "paper"); },
          [](ExperimentSpec& s, const json& v) { s.map.strictImprovement = v == "strict"; }});
     {

@@ -92,7 +92,9 @@ TEST(CliParse, BenchRunsAnExperimentAndSaysWhereTheTimeWent) {
 
 TEST(CliParse, LearningGateAndPhaseBox) {
     const ExperimentSpec d = cli::parse({"--headless", "learn"}).spec;
-    EXPECT_TRUE(d.map.strictImprovement) << "the strict gate is the default";
+    EXPECT_FALSE(d.map.strictImprovement) << "the printed gate is the default";
+    EXPECT_TRUE(cli::parse({"--headless", "learn", "--gate", "strict"}).spec.map.strictImprovement)
+        << "the strict gate stays selectable";
     EXPECT_FALSE(d.phaseBox.enabled) << "no phase box by default: the whole torus";
     EXPECT_TRUE(d.map.errorScaledSteps) << "error-scaled steps by default";
     EXPECT_DOUBLE_EQ(d.map.toleranceBlS, 0.025);
@@ -279,7 +281,7 @@ TEST(CliParse, BadValuesNameTheProblem) {
         {{"--headless", "walk", "--threads", "2"}, "does not apply to experiment 'walk'"},
         {{"--headless", "cpg", "--duration"}, "needs a value"},
         {{"--gait", "G1"}, "need --headless"},
-        {{"--headless", "learn", "--gate", "loose"}, "strict|paper"},
+        {{"--headless", "learn", "--gate", "loose"}, "paper|strict"},
         {{"--headless", "learn", "--phase-box", "200:100,0:90"}, "phi2 range"},
         {{"--headless", "learn", "--phase-box", "10:20"}, "PHI2LO:PHI2HI,PHI3LO:PHI3HI"},
         {{"--headless", "learn", "--phase-box", "10-20,30:40"}, "is not LO:HI"},

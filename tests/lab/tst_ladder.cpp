@@ -68,8 +68,8 @@ TEST(Ladder, McNemarAndClopperPearsonOnHandCases) {
 TEST(Ladder, TheTableCountsEachRungAgainstTheOneBelow) {
     const hexafly::testing::ScratchDir dir("ladder");
     StudyDefinition def = paperLadder();
-    def.factors[0] = ladderFactor(
-        {{"learning.gate", "strict", "learning.gate=strict"}, {"learning.steps", "error", "learning.steps=error"}});
+    def.factors[0] = ladderFactor({{"learning.steps", "error", "learning.steps=error"},
+                                   {"learning.tolerance_bl_s", 0.025, "learning.tolerance_bl_s=0.025"}});
     def.seeds = {1, 2, 3, 4, 5};
     // in band by rung: 0: 0,0,0,0,1; 1: 1,1,1,0,1 (3 fixed, 0 lost); 2: 1,0,1,1,1 (1 fixed, 1 lost)
     const int in[3][5] = {{0, 0, 0, 0, 1}, {1, 1, 1, 0, 1}, {1, 0, 1, 1, 1}};
@@ -91,9 +91,9 @@ TEST(Ladder, TheTableCountsEachRungAgainstTheOneBelow) {
               "falls_median,kind,answers");
     EXPECT_EQ(r0.substr(0, 13), "0,0 base,5,1,");
     EXPECT_EQ(r0.substr(r0.size() - 6), ",,,2,,");
-    EXPECT_EQ(r1.substr(0, 31), "1,1 learning.gate=strict,5,4,0.");
-    EXPECT_NE(r1.find(",3,0,0.25,2,mechanism,\"the printed gate"), std::string::npos) << r1;
-    EXPECT_NE(r2.find(",1,1,1,2"), std::string::npos) << r2;
+    EXPECT_EQ(r1.substr(0, 31), "1,1 learning.steps=error,5,4,0.");
+    EXPECT_NE(r1.find(",3,0,0.25,2,mechanism,\"the step shrinks"), std::string::npos) << r1;
+    EXPECT_NE(r2.find(",1,1,1,2,engineering,"), std::string::npos) << r2;
 }
 
 // study --maps-from with ladders: a track rung takes the map of the learn rung of the same

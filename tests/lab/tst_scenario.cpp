@@ -136,9 +136,9 @@ TEST(Scenario, PhaseBoxAndGate) {
     const fs::path f = dir / "box.json";
     std::ofstream(f)
         << "{" + head +
-               R"("experiment": "learn", "learning": {"gate": "paper", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
+               R"("experiment": "learn", "learning": {"gate": "strict", "phase_box": {"phi2": [200, 300], "phi3": [100, 250]}}})";
     const ExperimentSpec c = loadScenario(f.string()).spec;
-    EXPECT_FALSE(c.map.strictImprovement);
+    EXPECT_TRUE(c.map.strictImprovement);
     EXPECT_TRUE(c.phaseBox.enabled);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi2.lo, 200);
     EXPECT_DOUBLE_EQ(c.phaseBox.phi3.hi, 250);
@@ -147,7 +147,7 @@ TEST(Scenario, PhaseBoxAndGate) {
     std::ofstream(f) << "{" + head + R"("experiment": "learn"})";
     const ExperimentSpec d = loadScenario(f.string()).spec;
     EXPECT_FALSE(d.phaseBox.enabled) << "defaults as on the command line";
-    EXPECT_TRUE(d.map.strictImprovement);
+    EXPECT_FALSE(d.map.strictImprovement);
     EXPECT_EQ(settingsOf(d), settingsOf(ExperimentSpec::forKind(ExperimentKind::Learn)));
 }
 

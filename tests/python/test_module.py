@@ -24,13 +24,13 @@ def cli(*args):
 def test_the_registry_is_python_data():
     ps = {p["name"]: p for p in hexafly.parameters()}
     gate = ps["learning.gate"]
-    assert gate["choices"] == ["strict", "paper"] and gate["option"] == "--gate"
+    assert gate["choices"] == ["paper", "strict"] and gate["option"] == "--gate"
     assert "learn" in gate["experiments"] and "walk" not in gate["experiments"]
     assert ps["controller.step_period_s"]["unit"] == "s"
     assert all(p["description"] for p in ps.values())
     assert {p["name"] for p in hexafly.parameters("walk")} < set(ps)
     d = hexafly.defaults("learn")
-    assert d["learning.gate"] == "strict" and d["model"] == "hexafly"
+    assert d["learning.gate"] == "paper" and d["model"] == "hexafly"
     paper = hexafly.models()["paper"]["values"]
     assert paper["learning.phase_box"] == {"phi2": [180.0, 270.0], "phi3": [0.0, 180.0]}
     s = hexafly.settings("learn", params={"learning.gate": "strict"}, model="paper", seed=4)

@@ -204,7 +204,7 @@ TEST(MotorMap, CorruptOrIncompatibleFilesAreNamed) {
 
 TEST(MotorMap, TheStrictGateRefusesWorseTrialsThatThePaperGateLearns) {
     // b_q < 0 (the winner's recent trials made things worse): a trial with DRF = -0.001 passes
-    // Eq. 5.12's DRF > b_q but not the default DRF > max(b_q, 0).
+    // Eq. 5.12's DRF > b_q (the default) but not the strict gate's DRF > max(b_q, 0).
     for (const bool strict : {true, false}) {
         MotorMapParams p;
         p.strictImprovement = strict;
@@ -221,7 +221,7 @@ TEST(MotorMap, TheStrictGateRefusesWorseTrialsThatThePaperGateLearns) {
         EXPECT_EQ(map.wOut(a.winner) == before, strict);
         EXPECT_NEAR(map.b(a.winner), -0.01 + p.rho * (-0.001 + 0.01), 1e-15) << "b is updated either way";
     }
-    EXPECT_TRUE(MotorMapParams{}.strictImprovement) << "the strict gate is the default";
+    EXPECT_FALSE(MotorMapParams{}.strictImprovement) << "the printed gate is the default";
 }
 
 TEST(MotorMap, ErrorScaledStepsScaleTheIncrementAndLearnTheDirection) {
