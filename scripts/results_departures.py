@@ -173,27 +173,61 @@ LEFT_ON_THE_LADDERS = (
 
 KEPT_TESTS = (("learn", "learn 0.57 BL/s from G1", learn_in_band, "study learn --target 0.57"),
               ("track", "track, each run on its learn run's map", track_in_band, "study track --maps-from LEARN_STUDY"))
-KEPT = (  # a departure of the current default left out: its CSVs kept_<stem>_<test><suffix>.csv, seed sets
+KEPT = (  # a departure of a default left out of it: its CSVs kept_<stem>_<test><suffix>.csv, seed sets;
+    # "left": it did not pay and left the default (rendered under "Departures that left the default")
     {"stem": "steps", "param": "learning.steps", "with": "error", "without": "paper", "kind": "mechanism",
      "label": "`learning.steps=error` with the dead band, 40° steps and the frozen gain",
      "sets": (("", "321-340"), ("_2", "421-440"))},
     {"stem": "gate", "param": "learning.gate", "with": "strict", "without": "paper", "kind": "mechanism",
-     "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),)},
+     "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),),
+     "left": True},
 )
+KEPT_HEAD = ["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict",
+             "learned worse", "step (°)", "windows in band"]
+KEPT_MEASURES = ["Medians over the runs, with and without: learned worse, the share of all the trials",
+                 "the map learned from whose reward fell (— for a frozen map); over each run's last 60 iterations,",
+                 "the step's length and the windows within 0.05 BL/s.", ""]
 
 
 def render_kept(base):
     """Departures of the current default left out of it, the others kept, paired by seed."""
     out = ["### Departures kept, left out of the current default", "",
-           "Each left out of the current default while the others stay, paired by seed with the default.",
+           "Each left out of the default while the others stay, paired by seed with the default.",
            "Error-scaled steps with the departures that act only on them (the dead band, 40° steps, the",
            "frozen gain) are one rule: `learning.steps=paper` leaves all four out. Seeds 321-340 are those of",
            "an earlier default's leave-one-out tests; 421-440 were used for nothing before; several sets are",
-           "then pooled. Medians over the runs, with and without: learned worse, the share of all the trials",
-           "the map learned from whose reward fell (— for a frozen map); over each run's last 60 iterations,",
-           "the step's length and the windows within 0.05 BL/s.", ""]
+           "then pooled. These runs had the strict gate on both sides (`learning.gate=strict`, the default of",
+           "their time; it left the default after them, \"The strict gate, left out of the default of the",
+           "time\" below); the ladder above measures the same rules under the current default.", ""] + KEPT_MEASURES
+    body, commands = kept_rows(base, [k for k in KEPT if not k.get("left")])
+    if not body:
+        return out + ["(not measured yet)", ""]
+    unpaid = sorted({r[0] for r in body} - {r[0] for r in body if r[7] == "pays"})  # on no test
+    note = ["Still in the default while not paying here: " + "; ".join(unpaid) + ".", ""] if unpaid else []
+    return out + table(KEPT_HEAD, body) + [""] + note + commands + \
+        ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_RULE_TEST_trials.csv TEST.csv", ""]
+
+
+def render_kept_left(base):
+    """The departures a kept-departure test showed not to pay, which then left the default."""
+    out = []
+    for k in (k for k in KEPT if k.get("left")):
+        body, commands = kept_rows(base, [k])
+        if not body:
+            continue
+        out += [f"#### {k['label'].split(' (')[0]}, left out of the default of the time", "",
+                "Left out of the default of its time while the others stayed, on seeds none of them was",
+                "developed on, paired by seed with that default. It brought no more runs into the band than it",
+                "lost, so it left the default. The report's tables (\"The paper's model beside hexafly's\", the",
+                "ladder, the baseline) were measured again without it.", ""] + KEPT_MEASURES
+        out += table(KEPT_HEAD, body) + [""] + commands + [""]
+    return out
+
+
+def kept_rows(base, entries):
+    """The rows (one per test and seed set, and the sets pooled) and commands of KEPT entries."""
     body, commands = [], []
-    for k in KEPT:
+    for k in entries:
         for name, test, rule, command in KEPT_TESTS:
             pooled, trials, spans = ({}, {}), [], []
             for suffix, seeds in k["sets"]:
@@ -213,13 +247,7 @@ def render_kept(base):
             if len(spans) > 1:
                 body.append(row(k["label"], k["kind"], test + ", the sets pooled", *pooled, span=", ".join(spans)) +
                             last60(trials, k))
-    if not body:
-        return out + ["(not measured yet)", ""]
-    unpaid = sorted({r[0] for r in body} - {r[0] for r in body if r[7] == "pays"})  # on no test
-    note = ["Still in the default while not paying here: " + "; ".join(unpaid) + ".", ""] if unpaid else []
-    return out + table(["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p",
-                        "verdict", "learned worse", "step (°)", "windows in band"], body) + [""] + note + commands + \
-        ["    scripts/collect_ladder_trials.py STUDY docs/results/models/kept_RULE_TEST_trials.csv TEST.csv", ""]
+    return body, commands
 
 
 def trial_rows(path):
@@ -274,4 +302,4 @@ def render_departures(root):
             "--set learning.prelearn_rounds=4",
             "    hexafly --headless study learn --target 0.57 --vary learning.search_floor=0.8,0.2", ""]
     lines, fates = render_loo(base)
-    return out + lines + render_together(base, fates) + render_addback(base) + render_fresh(base) + render_fresh_track(base)
+    return out + render_kept_left(base) + lines + render_together(base, fates) + render_addback(base) + render_fresh(base) + render_fresh_track(base)
