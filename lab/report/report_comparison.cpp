@@ -100,8 +100,7 @@ std::string pairedCell(const std::map<std::uint64_t, const StudyRow*>& model,
     if (n == 0)
         return "<td>&mdash;</td>";
     const double p = mcnemarExactP(fixed, lost);
-    return "<td class=\"n\">" + std::to_string(fixed) + ", " + std::to_string(lost) +
-           ", p = " + reportNumber(p, p < 0.001 ? 5 : 3) + "</td>";
+    return "<td class=\"n\">" + std::to_string(fixed) + ", " + std::to_string(lost) + ", p = " + reportP(p) + "</td>";
 }
 
 // The baseline against each Motor Map model: in band under each, and the seeds it fixed and lost.

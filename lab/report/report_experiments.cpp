@@ -156,6 +156,14 @@ std::string reportNumber(double v, int digits) {
     return b;
 }
 
+std::string reportP(double p) {
+    if (!std::isfinite(p))
+        return "&mdash;";
+    char b[32];
+    std::snprintf(b, sizeof b, p >= 0.001 ? "%.2g" : "%.1e", p);
+    return b;
+}
+
 std::vector<double> reportColumn(const std::vector<StudyRow>& rows, const std::string& name) {
     std::vector<double> c;
     for (const StudyRow& r : rows)

@@ -81,6 +81,9 @@ void writeComparison(std::ostringstream& html, const std::map<std::string, Repor
 
 /// A number for the report's HTML ("&mdash;" when not finite).
 std::string reportNumber(double v, int digits = 3);
+/// A p-value with two significant digits, in scientific notation below 0.001 (3.8e-06), as
+/// docs/RESULTS.md prints them.
+std::string reportP(double p);
 /// A metric of every row (NaN where unmeasured).
 std::vector<double> reportColumn(const std::vector<StudyRow>& rows, const std::string& name);
 

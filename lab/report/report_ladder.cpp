@@ -59,9 +59,9 @@ void ladderTable(std::ostringstream& h, const fs::path& file) {
           << html(changeText(cell(r, "change"))) << "</code></td><td>" << cell(r, "kind") << "</td><td class=\"n\">"
           << cell(r, "in_band") << "/" << cell(r, "n") << "</td><td class=\"n\">" << reportNumber(100 * lo, 0)
           << "&ndash;" << reportNumber(100 * hi, 0) << " %</td><td class=\"n\">"
-          << (p.empty() ? "&mdash;"
-                        : cell(r, "fixed_vs_below") + ", " + cell(r, "lost_vs_below") +
-                              ", p = " + reportNumber(std::stod(p), 3))
+          << (p.empty()
+                  ? "&mdash;"
+                  : cell(r, "fixed_vs_below") + ", " + cell(r, "lost_vs_below") + ", p = " + reportP(std::stod(p)))
           << "</td><td style=\"text-align:left\">"
           << (cell(r, "rung") == "0" ? std::string("the base: the model the ladder starts from")
                                      : html(cell(r, "answers")))

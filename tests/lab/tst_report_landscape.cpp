@@ -1,8 +1,9 @@
-// The paper report's landscape shape (lab/report/report_landscape.h) on a hand-worked grid.
+// The paper report's landscape shape (lab/report/report_landscape.h) on a hand-worked grid, and its numbers.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "lab/report/report_experiments.h"
 #include "lab/report/report_landscape.h"
 
 using namespace hexafly;
@@ -47,4 +48,13 @@ TEST(ReportLandscape, TheShapeOfAHandWorkedGrid) {
     EXPECT_EQ(f.fallen, 1);
     EXPECT_DOUBLE_EQ(f.maxBlS, 0.5);
     EXPECT_TRUE(std::isnan(f.roughness)) << "a flat landscape has no roughness to speak of (sd 0)";
+}
+
+TEST(ReportNumbers, PValuesKeepTwoSignificantDigits) {
+    // A p of 3.8e-06 printed with a fixed number of decimals read "0.00000".
+    EXPECT_EQ(reportP(3.8147e-06), "3.8e-06");
+    EXPECT_EQ(reportP(0.0078125), "0.0078");
+    EXPECT_EQ(reportP(0.25), "0.25");
+    EXPECT_EQ(reportP(1.0), "1");
+    EXPECT_EQ(reportP(std::nan("")), "&mdash;");
 }
