@@ -15,12 +15,8 @@ def read_runs(path, split=None):
 
 
 def read_baseline(exp, root):
-    """The gait line's runs: from the models' study (a paper report's, which runs every model)
-    when it has them, else from the baseline's own study."""
-    models = read(exp, root) or {}
-    if "gait_line" in models:
-        return models["gait_line"]
-    return read_runs(os.path.join(root, "docs", "results", "baseline", exp["file"]), exp.get("split"))
+    """The gait line's runs, from the models' study (a paper report's, which runs every model)."""
+    return (read(exp, root) or {}).get("gait_line")
 
 
 def in_band_cell(rs, passes):

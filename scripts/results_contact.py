@@ -10,7 +10,7 @@ SHARES = [("contact_g1_share", "G1"), ("contact_g2_share", "G2"), ("contact_g3_s
 
 
 def render_contact(root):
-    path = os.path.join(root, "docs", "results", "models", "contact_learn_g2.csv")
+    path = os.path.join(root, "docs", "results", "models", "learn_g2.csv")  # the report's study
     out = ["## The gaits the feet walk while the map learns (Fig. 5.7)", "",
            "`learn` 0.57 BL/s from G2 (as Figs. 5.5 and 5.7 start), 1500 s, seeds 301-320, both models. The",
            "gait is read every step from the feet's contacts alone: each leg's lag behind L1 from the midpoints",

@@ -32,19 +32,33 @@ def row(name, kind, test, with_, without, span=None):
             "pays" if pays else "does not pay"]
 
 
-def ladder_rung(path, change):
-    """A ladder rung against the one below, from ladder.csv and its study.csv (rung column)."""
+def ladder_rung(path, change, rule=track_in_band, names=False):
+    """A ladder rung against the one below, from ladder.csv and its study.csv (rung column);
+    with names, also the two rungs' names (the trials files' rung numbers)."""
     study = path.replace(".csv", "_study.csv")
     if not os.path.exists(study):
         return None
     by = {}
     for r in csv.DictReader(open(study)):
-        by.setdefault(r["rung"], {})[r["seed"]] = track_in_band(r)
+        by.setdefault(r["rung"], {})[r["seed"]] = rule(r)
     rungs = sorted(by, key=lambda k: int(k.split(" ", 1)[0]))
     for below, here in zip(rungs, rungs[1:]):
         if here.split(" ", 1)[1] == change:
-            return by[here], by[below]
+            return (by[here], by[below], here, below) if names else (by[here], by[below])
     return None
+
+
+def ladder_rung_row(base, k, name, test, rule):
+    """A KEPT entry's rung on an earlier default's ladder (k["ladder"]), as a kept-table row."""
+    found = ladder_rung(os.path.join(base, f"{k['ladder']}_{name}.csv"), f"{k['param']}={k['with']}", rule, True)
+    if not found:
+        return None
+    with_, without, here, below = found
+    trials = trial_rows(os.path.join(base, f"{k['ladder']}_{name}_trials.csv"))
+    rung = {here.split(" ", 1)[0]: k["with"], below.split(" ", 1)[0]: k["without"]}
+    rows = [dict(r, **{k["param"]: rung[r["rung"]]}) for r in trials if r["rung"] in rung]
+    return row(k["label"], k["kind"], test + ", on the ladder of the default of the time, against the rung below",
+               with_, without) + last60(rows, k)
 
 
 def loo_tables(base):
@@ -180,7 +194,7 @@ KEPT = (  # a departure of a default left out of it: its CSVs kept_<stem>_<test>
      "sets": (("", "321-340"), ("_2", "421-440"))},
     {"stem": "gate", "param": "learning.gate", "with": "strict", "without": "paper", "kind": "mechanism",
      "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),),
-     "left": True},
+     "left": True, "ladder": "gate_ladder"},
 )
 KEPT_HEAD = ["departure", "kind", "test", "seeds", "in band with it", "without", "brought in, lost, p", "verdict",
              "learned worse", "step (°)", "windows in band"]
@@ -213,13 +227,18 @@ def render_kept_left(base):
     out = []
     for k in (k for k in KEPT if k.get("left")):
         body, commands = kept_rows(base, [k])
+        if k.get("ladder"):
+            body = [r for r in (ladder_rung_row(base, k, name, test, rule) for name, test, rule, _ in KEPT_TESTS)
+                    if r] + body
         if not body:
             continue
         out += [f"#### {k['label'].split(' (')[0]}, left out of the default of the time", "",
-                "Left out of the default of its time while the others stayed, on seeds none of them was",
-                "developed on, paired by seed with that default. It brought no more runs into the band than it",
-                "lost, so it left the default. The report's tables (\"The paper's model beside hexafly's\", the",
-                "ladder, the baseline) were measured again without it.", ""] + KEPT_MEASURES
+                "On the ladder from `paper` of the default of its time (seeds 301-320, the rung below it the",
+                "printed model; docs/results/models/" + k.get("ladder", "") + "_*.csv), and left out of that default",
+                "while the others stayed, on seeds none of them was developed on, paired by seed. It brought no",
+                "more runs into the band than it lost, so it left the default. The report's tables (\"The",
+                "paper's model beside hexafly's\", the ladder, the baseline) were measured again without it.", ""] + \
+            KEPT_MEASURES
         out += table(KEPT_HEAD, body) + [""] + commands + [""]
     return out
 

@@ -1,6 +1,6 @@
 """The README's results table: each experiment of the paper, what the paper shows, and the runs
-in band under each model (docs/results/models/, the baseline's from docs/results/baseline/ until
-a paper report's full version holds them), rendered between the README's markers
+in band under each model (docs/results/models/, a paper report's full version), rendered between
+the README's markers
 <!-- results:begin --> and <!-- results:end -->."""
 import csv
 import os
