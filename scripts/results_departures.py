@@ -191,7 +191,8 @@ KEPT = (  # a departure of a default left out of it: its CSVs kept_<stem>_<test>
     # "left": it did not pay and left the default (rendered under "Departures that left the default")
     {"stem": "steps", "param": "learning.steps", "with": "error", "without": "paper", "kind": "mechanism",
      "label": "`learning.steps=error` with the dead band, 40° steps and the frozen gain",
-     "sets": (("", "321-340"), ("_2", "421-440"))},
+     "sets": (("", "321-340", "the strict gate on both sides"), ("_2", "421-440", "the strict gate on both sides"),
+              ("_3", "441-460"))},
     {"stem": "gate", "param": "learning.gate", "with": "strict", "without": "paper", "kind": "mechanism",
      "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),),
      "left": True, "ladder": "gate_ladder"},
@@ -209,10 +210,11 @@ def render_kept(base):
            "Each left out of the default while the others stay, paired by seed with the default.",
            "Error-scaled steps with the departures that act only on them (the dead band, 40° steps, the",
            "frozen gain) are one rule: `learning.steps=paper` leaves all four out. Seeds 321-340 are those of",
-           "an earlier default's leave-one-out tests; 421-440 were used for nothing before; several sets are",
-           "then pooled. These runs had the strict gate on both sides (`learning.gate=strict`, the default of",
-           "their time; it left the default after them, \"The strict gate, left out of the default of the",
-           "time\" below); the ladder above measures the same rules under the current default.", ""] + KEPT_MEASURES
+           "an earlier default's leave-one-out tests; 421-440 and 441-460 were used for nothing before; sets",
+           "measured under the same default are then pooled. The runs of 321-340 and 421-440 had the strict",
+           "gate on both sides (`learning.gate=strict`, the default of their time; it left the default after",
+           "them, \"The strict gate, left out of the default of the time\" below); 441-460 ran under the",
+           "current default.", ""] + KEPT_MEASURES
     body, commands = kept_rows(base, [k for k in KEPT if not k.get("left")])
     if not body:
         return out + ["(not measured yet)", ""]
@@ -248,24 +250,29 @@ def kept_rows(base, entries):
     body, commands = [], []
     for k in entries:
         for name, test, rule, command in KEPT_TESTS:
-            pooled, trials, spans = ({}, {}), [], []
-            for suffix, seeds in k["sets"]:
+            groups = {}  # the sets measured under the same default, pooled
+            for suffix, seeds, *former in k["sets"]:
                 stem = f"kept_{k['stem']}_{name}{suffix}"
                 path = os.path.join(base, stem + ".csv")
                 if not os.path.exists(path):
                     continue
+                where = f", {former[0]}" if former else ""
                 with_, without = paired(path, k["param"], k["with"], rule)
                 rows = trial_rows(os.path.join(base, stem + "_trials.csv"))
-                body.append(row(k["label"], k["kind"], test, with_, without) + last60(rows, k))
+                pooled, trials, spans, lines = groups.setdefault(where, (({}, {}), [], [], []))
+                lines.append(row(k["label"], k["kind"], test + where, with_, without) + last60(rows, k))
                 pooled[0].update(with_)
                 pooled[1].update(without)
                 trials += rows
                 spans.append(seeds.replace("-", "–"))
                 commands.append(f"    hexafly --headless {command} --seeds {seeds} "
-                                f"--vary {k['param']}={k['with']},{k['without']}")
-            if len(spans) > 1:
-                body.append(row(k["label"], k["kind"], test + ", the sets pooled", *pooled, span=", ".join(spans)) +
-                            last60(trials, k))
+                                f"--vary {k['param']}={k['with']},{k['without']}" +
+                                (" --set learning.gate=strict" if former else ""))
+            for where, (pooled, trials, spans, lines) in groups.items():
+                body += lines
+                if len(spans) > 1:
+                    body.append(row(k["label"], k["kind"], test + where + ", the sets pooled", *pooled,
+                                    span=", ".join(spans)) + last60(trials, k))
     return body, commands
 
 
