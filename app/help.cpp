@@ -135,7 +135,6 @@ std::string defaults(const ExperimentParam& p) {
     for (ExperimentKind k : allExperimentKinds())
         if (paramAppliesTo(p, k))
             per.emplace_back(experimentName(k), shownDefault(p.get(ExperimentSpec::forKind(k))));
-    auto show = [&](const std::string& v) { return v == "null" ? p.info.nullMeaning : v; };
     std::string common;
     std::size_t best = 0;
     for (const auto& d : per) {
@@ -146,10 +145,11 @@ std::string defaults(const ExperimentParam& p) {
             common = d.second;
         }
     }
-    std::string s = "default " + show(common), others;
+    // null's meaning is given with the range, just before
+    std::string s = "default " + common, others;
     for (const auto& [kind, v] : per)
         if (v != common)
-            others += (others.empty() ? "" : ", ") + kind + " " + show(v);
+            others += (others.empty() ? "" : ", ") + kind + " " + v;
     return others.empty() ? s : s + " (" + others + ")";
 }
 
