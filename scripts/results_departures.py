@@ -187,12 +187,14 @@ LEFT_ON_THE_LADDERS = (
 
 KEPT_TESTS = (("learn", "learn 0.57 BL/s from G1", learn_in_band, "study learn --target 0.57"),
               ("track", "track, each run on its learn run's map", track_in_band, "study track --maps-from LEARN_STUDY"))
-KEPT = (  # a departure of a default left out of it: its CSVs kept_<stem>_<test><suffix>.csv, seed sets;
-    # "left": it did not pay and left the default (rendered under "Departures that left the default")
+# A former default's seed set: what its runs had on both sides, and the setting that repeats it.
+STRICT_GATE = ("the strict gate on both sides", "--set learning.gate=strict")
+KEPT = (  # a departure of a default left out of it: its CSVs kept_<stem>_<test><suffix>.csv, seed sets
+    # (suffix, seeds[, a former default]); "left": it did not pay and left the default (rendered
+    # under "Departures that left the default")
     {"stem": "steps", "param": "learning.steps", "with": "error", "without": "paper", "kind": "mechanism",
      "label": "`learning.steps=error` with the dead band, 40° steps and the frozen gain",
-     "sets": (("", "321-340", "the strict gate on both sides"), ("_2", "421-440", "the strict gate on both sides"),
-              ("_3", "441-460"))},
+     "sets": (("", "321-340", STRICT_GATE), ("_2", "421-440", STRICT_GATE), ("_3", "441-460"))},
     {"stem": "gate", "param": "learning.gate", "with": "strict", "without": "paper", "kind": "mechanism",
      "label": "`learning.gate=strict` (learn only from a true improvement)", "sets": (("", "421-440"),),
      "left": True, "ladder": "gate_ladder"},
@@ -234,9 +236,10 @@ def render_kept_left(base):
                     if r] + body
         if not body:
             continue
-        out += [f"#### {k['label'].split(' (')[0]}, left out of the default of the time", "",
-                "On the ladder from `paper` of the default of its time (seeds 301-320, the rung below it the",
-                "printed model; docs/results/models/" + k.get("ladder", "") + "_*.csv), and left out of that default",
+        ladder = ["On the ladder from `paper` of the default of its time (seeds 301-320, the rung below it the",
+                  f"printed model; docs/results/models/{k['ladder']}_*.csv), and left out of that default"] \
+            if k.get("ladder") else ["Left out of the default of its time"]
+        out += [f"#### {k['label'].split(' (')[0]}, left out of the default of the time", ""] + ladder + [
                 "while the others stayed, on seeds none of them was developed on, paired by seed. It brought no",
                 "more runs into the band than it lost, so it left the default. The report's tables (\"The",
                 "paper's model beside hexafly's\", the ladder, the baseline) were measured again without it.", ""] + \
@@ -256,7 +259,7 @@ def kept_rows(base, entries):
                 path = os.path.join(base, stem + ".csv")
                 if not os.path.exists(path):
                     continue
-                where = f", {former[0]}" if former else ""
+                where, setting = (f", {former[0][0]}", " " + former[0][1]) if former else ("", "")
                 with_, without = paired(path, k["param"], k["with"], rule)
                 rows = trial_rows(os.path.join(base, stem + "_trials.csv"))
                 pooled, trials, spans, lines = groups.setdefault(where, (({}, {}), [], [], []))
@@ -266,8 +269,7 @@ def kept_rows(base, entries):
                 trials += rows
                 spans.append(seeds.replace("-", "–"))
                 commands.append(f"    hexafly --headless {command} --seeds {seeds} "
-                                f"--vary {k['param']}={k['with']},{k['without']}" +
-                                (" --set learning.gate=strict" if former else ""))
+                                f"--vary {k['param']}={k['with']},{k['without']}{setting}")
             for where, (pooled, trials, spans, lines) in groups.items():
                 body += lines
                 if len(spans) > 1:
